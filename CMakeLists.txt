@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.20)
+project(raisc VERSION 0.1.0 LANGUAGES CXX)
+
+# raisc: road-adaptive active suspension design studies.
+# Dependencies come from Debian packages only (see scripts/setup.sh).
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+add_compile_options(-Wall -Wextra)
+# GCC 12's -Wrestrict misfires inside std::string concatenation (GCC bug
+# 105329, fixed in 13); it is silenced for that compiler only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+# Results must not depend on the compiler's freedom to contract a*b+c: keep
+# IEEE semantics (no -ffast-math, no FMA contraction) so that one thread or
+# many, this build or the next, give identical files.
+add_compile_options(-ffp-contract=off)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(NLopt REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(Catch2 2 REQUIRED)
+
+# Version and commit recorded in every result's provenance.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE RAISC_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+  ERROR_QUIET)
+if(NOT RAISC_GIT_COMMIT)
+  set(RAISC_GIT_COMMIT "unknown")
+endif()
+
+add_subdirectory(core)
+add_subdirectory(optimize)
+add_subdirectory(studies)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,29 @@
+#pragma once
+// The error thrown for bad user input: YAML, CSV, flags, parameter values.
+//
+// Its message always names where (file:line:column when there is a file),
+// what (the dotted key path) and the rule that was broken, so a user can fix
+// the input without reading the source.
+#include <stdexcept>
+#include <string>
+
+namespace raisc {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Location of a value in an input file; line and column are 1-based.
+struct SourceMark {
+  std::string file;  ///< file name, or "--set" / "command line"
+  int line = 0;      ///< 0 when unknown
+  int column = 0;
+
+  std::string str() const {
+    if (line <= 0) return file;
+    return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+  }
+};
+
+}  // namespace raisc

@@ -1,0 +1,130 @@
+#include "core/config/scenario_config.hpp"
+
+#include "core/config/config_error.hpp"
+
+namespace raisc {
+namespace {
+
+void describe_road_sequence(FieldRegistry& r, std::vector<RoadSegment>& seq) {
+  Field f;
+  f.path = "road.sequence";
+  f.type = "list";
+  f.unit = "";
+  f.doc = "segments [{class: A..H, duration: s}, ...] for road.type sequence";
+  f.set = [&seq](const YAML::Node& n) {
+    if (!n.IsSequence()) throw ConfigError("expected a list of {class, duration} segments");
+    std::vector<RoadSegment> out;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const YAML::Node item = n[i];
+      const std::string where = "item " + std::to_string(i + 1) + " (line " +
+                                std::to_string(item.Mark().line + 1) + ")";
+      if (!item.IsMap()) throw ConfigError(where + ": expected {class: A..H, duration: s}");
+      RoadSegment s;
+      bool has_class = false, has_duration = false;
+      for (const auto& kv : item) {
+        const std::string k = kv.first.as<std::string>();
+        if (k == "class") {
+          s.road_class = kv.second.as<std::string>();
+          has_class = true;
+        } else if (k == "duration") {
+          try {
+            s.duration = kv.second.as<double>();
+          } catch (const YAML::Exception&) {
+            throw ConfigError(where + ": duration must be a number of seconds");
+          }
+          has_duration = true;
+        } else {
+          throw ConfigError(where + ": unknown key '" + k + "' (a segment has class and duration)");
+        }
+      }
+      if (!has_class || !has_duration)
+        throw ConfigError(where + ": a segment needs both class and duration");
+      out.push_back(s);
+    }
+    seq = std::move(out);
+  };
+  f.get = [&seq] {
+    YAML::Node n(YAML::NodeType::Sequence);
+    for (const auto& s : seq) {
+      YAML::Node m;
+      m["class"] = s.road_class;
+      m["duration"] = s.duration;
+      n.push_back(m);
+    }
+    return n;
+  };
+  r.add(std::move(f));
+}
+
+}  // namespace
+
+FieldRegistry ScenarioConfig::registry() {
+  FieldRegistry r;
+  VehicleParams& v = vehicle;
+  r.number("vehicle.sprung_mass", v.sprung_mass, "kg", "m_b, sprung mass (eq 1)");
+  r.number("vehicle.unsprung_mass", v.unsprung_mass, "kg", "m_w, unsprung mass (eq 1)");
+  r.number("vehicle.tire_stiffness", v.tire_stiffness, "N/m", "k_t, tyre stiffness (eq 1)");
+  r.number("vehicle.spring_stiffness", v.spring_stiffness, "N/m", "k_s, linear spring rate (eq 2)");
+  r.number("vehicle.spring_cubic", v.spring_cubic, "N/m^3", "k_n, cubic spring coefficient (eq 2)");
+  r.number("vehicle.damping", v.damping, "N s/m", "c_p, damping coefficient (eq 1)");
+  r.number("vehicle.gravity", v.gravity, "m/s^2", "g, for the static tyre load of S_c");
+
+  ActuatorParams& a = actuator;
+  r.number("actuator.alpha", a.alpha, "N/m^5", "alpha = 4 beta_e / V_t (eq 6-7)");
+  r.number("actuator.leakage", a.leakage, "m^5/(N s)", "C_tp, total leakage coefficient (eq 6-7)");
+  r.number("actuator.supply_pressure", a.supply_pressure, "Pa", "P_s, supply pressure (eq 35)");
+  r.number("actuator.piston_area", a.piston_area, "m^2", "A_p, piston area (eq 6-7)");
+  r.number("actuator.discharge_coefficient", a.discharge_coefficient, "-", "C_d (eq 35)");
+  r.number("actuator.valve_width", a.valve_width, "m", "w, orifice area gradient (eq 35)");
+  r.number("actuator.fluid_density", a.fluid_density, "kg/m^3", "rho (eq 35)");
+  r.number("actuator.max_valve_opening", a.max_valve_opening, "m", "largest |U|, the valve command limit");
+
+  RoadConfig& rd = road;
+  r.text("road.type", rd.type, "road kind", {"iso", "sequence", "profile"});
+  r.text("road.class", rd.road_class, "ISO 8608 class A..H for road.type iso");
+  r.number("road.speed_kmh", rd.speed_kmh, "km/h", "vehicle speed v");
+  r.number("road.waviness", rd.waviness, "-", "W, ISO 8608 waviness (eq 3)");
+  r.number("road.f_min", rd.f_min, "Hz", "f1, lower edge of the harmonic band (eq 5)");
+  r.number("road.f_max", rd.f_max, "Hz", "f2, upper edge of the harmonic band (eq 5)");
+  r.integer("road.harmonics", rd.harmonics, "-", "M, number of harmonics (eq 5)");
+  r.number("road.sample_rate", rd.sample_rate, "Hz", "rate of the precomputed road table");
+  describe_road_sequence(r, rd.sequence);
+  r.number("road.blend_time", rd.blend_time, "s", "cross-fade between sequence segments");
+  r.text("road.profile", rd.profile, "CSV file (distance m, elevation m) for road.type profile");
+
+  SimulationParams& s = simulation;
+  r.number("simulation.duration", s.duration, "s", "simulated time");
+  r.number("simulation.dt", s.dt, "s", "RK4 step of the plant");
+  r.number("simulation.control_period", s.control_period, "s", "controller sample period (multiple of dt)");
+  r.number("simulation.settle_time", s.settle_time, "s", "initial time excluded from metrics");
+  r.seed("simulation.seed", s.seed, "run seed (road and sensor seeds derive from it)");
+  r.number("simulation.initial_stroke", s.initial_stroke, "m", "x_b - x_w at t = 0");
+  r.integer("simulation.trace_decimation", s.trace_decimation, "-", "keep every n-th step in a trace");
+
+  controller.describe(r);
+
+  SensorParams& n = sensor;
+  r.number("sensor.stroke_noise", n.stroke_noise, "m", "std of noise on x_b - x_w (Table 5)");
+  r.number("sensor.stroke_rate_noise", n.stroke_rate_noise, "m/s", "std of noise on xb_dot - xw_dot");
+  r.number("sensor.force_noise", n.force_noise, "N", "std of noise on F_a");
+  r.number("sensor.body_vel_noise", n.body_vel_noise, "m/s", "std of noise on xb_dot");
+  r.number("sensor.wheel_vel_noise", n.wheel_vel_noise, "m/s", "std of noise on xw_dot");
+  r.number("sensor.body_acc_noise", n.body_acc_noise, "m/s^2", "std of noise on xb_ddot");
+  r.number("sensor.wheel_acc_noise", n.wheel_acc_noise, "m/s^2", "std of noise on xw_ddot");
+  r.number("sensor.tire_deflection_noise", n.tire_deflection_noise, "m", "std of noise on x_w - x_f");
+
+  ConstraintLimits& l = limits;
+  r.number("limits.max_stroke", l.max_stroke, "m", "|x_b - x_w| limit (Sect 2)");
+  r.number("limits.max_force", l.max_force, "N", "|F_a| limit (Sect 2)");
+  r.number("limits.max_tire_load_ratio", l.max_tire_load_ratio, "-", "S_c limit, S_c < value (Sect 2)");
+  return r;
+}
+
+std::string ScenarioConfig::validate() const {
+  for (auto e : {vehicle.validate(), actuator.validate(), road.validate(), simulation.validate(),
+                 controller.validate(), sensor.validate(), limits.validate()})
+    if (!e.empty()) return e;
+  return {};
+}
+
+}  // namespace raisc

@@ -1,0 +1,162 @@
+#include "core/config/yaml_config.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace raisc {
+namespace {
+
+SourceMark mark_of(const YAML::Node& n, const std::string& file) {
+  const YAML::Mark m = n.Mark();
+  return {file, m.line + 1, m.column + 1};
+}
+
+[[noreturn]] void fail(const SourceMark& where, const std::string& msg) {
+  throw ConfigError(where.str() + ": " + msg);
+}
+
+/// Which other controller types know this key (for a clearer message).
+std::string owners_of(const std::string& path) {
+  std::string out;
+  for (const auto& t : controller_types()) {
+    ScenarioConfig probe;
+    probe.controller.type = t;
+    if (probe.registry().find(path)) out += (out.empty() ? "" : ", ") + t;
+  }
+  return out;
+}
+
+std::string unknown_key_message(const std::string& path, const ScenarioConfig& cfg,
+                                const FieldRegistry& reg) {
+  std::string msg = "unknown key '" + path + "'";
+  if (path.rfind("controller.", 0) == 0) {
+    const std::string owners = owners_of(path);
+    if (!owners.empty())
+      return msg + ": not a key of controller type '" + cfg.controller.type +
+             "' (it belongs to: " + owners + "; set controller.type first)";
+  }
+  const std::string near = reg.nearest(path);
+  if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+  else msg += " (run 'raisc keys' for the list of keys)";
+  return msg;
+}
+
+struct Leaf {
+  std::string path;
+  YAML::Node node;
+  SourceMark mark;
+};
+
+void collect(const YAML::Node& map, const std::string& prefix, const std::string& file,
+             ScenarioConfig& cfg, const FieldRegistry& reg, std::vector<Leaf>& out) {
+  for (const auto& kv : map) {
+    const SourceMark km = mark_of(kv.first, file);
+    if (!kv.first.IsScalar()) fail(km, "keys must be plain names");
+    const std::string key = kv.first.Scalar();
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (reg.find(path)) {
+      out.push_back({path, kv.second, mark_of(kv.second, file)});
+    } else if (reg.is_section(path)) {
+      if (!kv.second.IsMap()) fail(mark_of(kv.second, file), path + ": is a section, expected a mapping of keys");
+      collect(kv.second, path, file, cfg, reg, out);
+    } else {
+      fail(km, unknown_key_message(path, cfg, reg));
+    }
+  }
+}
+
+}  // namespace
+
+std::string ConfigSources::locate(const std::string& message) const {
+  // The message starts with the dotted path, possibly with "[i]" and " = v".
+  const auto end = message.find_first_of(" :[");
+  const std::string path = message.substr(0, end);
+  auto it = marks.find(path);
+  if (it == marks.end()) return {};
+  return it->second.str() + ": ";
+}
+
+void apply_value(const std::string& path, const YAML::Node& value, const SourceMark& where,
+                 ScenarioConfig& cfg, ConfigSources& src) {
+  FieldRegistry reg = cfg.registry();
+  const Field* f = reg.find(path);
+  if (!f) fail(where, unknown_key_message(path, cfg, reg));
+  try {
+    f->set(value);
+  } catch (const ConfigError& e) {
+    fail(where, path + ": " + e.what());
+  }
+  src.marks[path] = where;
+}
+
+void apply_yaml(const YAML::Node& root, const std::string& file, ScenarioConfig& cfg,
+                ConfigSources& src) {
+  if (!root || root.IsNull()) return;
+  if (!root.IsMap()) fail(mark_of(root, file), "the top level must be a mapping of sections");
+  // controller.type first: it decides which controller keys exist.
+  if (root["controller"] && root["controller"].IsMap() && root["controller"]["type"]) {
+    const YAML::Node t = root["controller"]["type"];
+    apply_value("controller.type", t, mark_of(t, file), cfg, src);
+  }
+  FieldRegistry reg = cfg.registry();
+  std::vector<Leaf> leaves;
+  collect(root, "", file, cfg, reg, leaves);
+  for (const auto& l : leaves)
+    if (l.path != "controller.type") apply_value(l.path, l.node, l.mark, cfg, src);
+}
+
+void load_yaml_file(const std::string& file, ScenarioConfig& cfg, ConfigSources& src) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError(file + ": cannot open file for reading");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(SourceMark{file, e.mark.line + 1, e.mark.column + 1}.str() +
+                      ": invalid YAML: " + e.msg);
+  }
+  apply_yaml(root, file, cfg, src);
+}
+
+void apply_assignment(const std::string& a, ScenarioConfig& cfg, ConfigSources& src,
+                      const std::string& origin) {
+  const auto eq = a.find('=');
+  const SourceMark where{origin + " " + a, 0, 0};
+  if (eq == std::string::npos || eq == 0)
+    fail(where, "expected dotted.path=value, e.g. vehicle.sprung_mass=350");
+  const std::string path = a.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(a.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    fail(where, path + ": value is not valid YAML: " + e.msg);
+  }
+  apply_value(path, value, where, cfg, src);
+}
+
+void check_valid(const ScenarioConfig& cfg, const ConfigSources& src) {
+  const std::string e = cfg.validate();
+  if (!e.empty()) throw ConfigError(src.locate(e) + e);
+}
+
+YAML::Node resolved_yaml(ScenarioConfig& cfg) {
+  YAML::Node root(YAML::NodeType::Map);
+  const FieldRegistry reg = cfg.registry();
+  for (const auto& f : reg.fields()) {
+    std::vector<std::string> parts;
+    std::stringstream ss(f.path);
+    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+    // yaml-cpp nodes are handles: create each map before walking into it.
+    YAML::Node cur = root;
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      if (!cur[parts[i]]) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next = cur[parts[i]];
+      cur.reset(next);
+    }
+    cur[parts.back()] = f.get();
+  }
+  return root;
+}
+
+}  // namespace raisc

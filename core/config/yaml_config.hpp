@@ -1,0 +1,50 @@
+#pragma once
+// Strict YAML configuration: files, `--set path=value` overrides and the
+// resolved-configuration dump, all through ScenarioConfig::registry().
+//
+// Every error is a ConfigError whose message starts with where the value
+// came from (file:line:column, 1-based, or "--set"), then the dotted path
+// and the rule broken, and for an unknown key the nearest valid key.
+#include <map>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/config/config_error.hpp"
+#include "core/config/scenario_config.hpp"
+
+namespace raisc {
+
+/// Where each value was last set, by dotted path (for error messages and
+/// provenance).
+struct ConfigSources {
+  std::map<std::string, SourceMark> marks;
+  /// "file:line:col: " for the path a validation message starts with, or "".
+  std::string locate(const std::string& message) const;
+};
+
+/// Applies a parsed YAML mapping (the top level of a config file).
+/// `controller.type` is applied first so the design's keys are known.
+void apply_yaml(const YAML::Node& root, const std::string& file, ScenarioConfig& cfg,
+                ConfigSources& src);
+
+/// Loads a YAML file (throws ConfigError for a missing file or bad YAML).
+void load_yaml_file(const std::string& file, ScenarioConfig& cfg, ConfigSources& src);
+
+/// Applies "dotted.path=value" (the value is parsed as YAML: numbers, text,
+/// lists). `origin` names the source in errors, e.g. "--set".
+void apply_assignment(const std::string& assignment, ScenarioConfig& cfg, ConfigSources& src,
+                      const std::string& origin = "--set");
+
+/// Sets one dotted path from a YAML value.
+void apply_value(const std::string& path, const YAML::Node& value, const SourceMark& where,
+                 ScenarioConfig& cfg, ConfigSources& src);
+
+/// Runs ScenarioConfig::validate() and throws the first violation with the
+/// location of the offending value.
+void check_valid(const ScenarioConfig& cfg, const ConfigSources& src);
+
+/// The fully resolved configuration as YAML (every key, current values).
+YAML::Node resolved_yaml(ScenarioConfig& cfg);
+
+}  // namespace raisc

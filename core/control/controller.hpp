@@ -1,0 +1,56 @@
+#pragma once
+// The one controller interface (Drake-style: the configured controller is
+// immutable; everything that evolves lives in ControllerState, so one
+// controller object is shared by many threads).
+//
+// A controller is called at its own sample instants with a (possibly noisy)
+// Measurement and returns the valve opening U [m]; the simulator holds U
+// until the next sample (zero-order hold) and applies the valve limit.
+#include <array>
+#include <string>
+
+#include "core/control/measurement.hpp"
+
+namespace raisc {
+
+/// Evolving quantities of a controller (integrals, filters, network state).
+/// Fixed size so that a run allocates nothing per step.
+struct ControllerState {
+  static constexpr int kSize = 48;
+  std::array<double, kSize> v{};
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Short type name as used in configs and CSV ("passive", "hosm", ...).
+  virtual std::string name() const = 0;
+  /// False for the passive car: the actuator is absent from the plant.
+  virtual bool uses_actuator() const { return true; }
+  /// State at t = 0.
+  virtual void reset(ControllerState& s) const { s = ControllerState{}; }
+  /// Valve opening U [m] for measurement m; dt is the sample period [s].
+  virtual double command(const Measurement& m, double dt, ControllerState& s) const = 0;
+};
+
+/// Spring and damper alone (Table 4 "Passive"): the actuator is absent.
+class PassiveController final : public Controller {
+ public:
+  std::string name() const override { return "passive"; }
+  bool uses_actuator() const override { return false; }
+  double command(const Measurement&, double, ControllerState&) const override { return 0.0; }
+};
+
+/// A fixed valve opening (U = 0 is the closed valve, a stiff hydraulic
+/// spring). Used by benchmarks and actuator tests.
+class ConstantCommandController final : public Controller {
+ public:
+  explicit ConstantCommandController(double u) : u_(u) {}
+  std::string name() const override { return "constant"; }
+  double command(const Measurement&, double, ControllerState&) const override { return u_; }
+
+ private:
+  double u_;
+};
+
+}  // namespace raisc

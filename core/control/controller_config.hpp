@@ -1,0 +1,46 @@
+#pragma once
+// The YAML section `controller:`: which design runs and its parameters.
+// Each design's parameters are a plain struct with defaults, a validity
+// check and (for tuned gains) ranges; `controller.type` picks the design
+// and only that design's keys are accepted.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config/field_registry.hpp"
+#include "core/control/controller.hpp"
+#include "core/model/actuator_params.hpp"
+#include "core/model/vehicle_params.hpp"
+
+namespace raisc {
+
+struct ConstantParams {
+  double valve_command = 0.0;  ///< U held for the whole run [m]
+  void describe(FieldRegistry& r, const std::string& prefix);
+  std::string validate() const;
+};
+
+struct ControllerConfig {
+  std::string type = "passive";
+  ConstantParams constant;
+
+  /// Registers controller.type and the keys of the selected design.
+  void describe(FieldRegistry& r);
+  std::string validate() const;
+};
+
+/// Names of every controller type.
+const std::vector<std::string>& controller_types();
+
+/// The model a controller is designed on (what it believes the plant is:
+/// the nominal parameters, which may differ from the simulated plant's).
+struct DesignModel {
+  VehicleParams vehicle;
+  ActuatorParams actuator;
+};
+
+/// Builds the configured controller. Throws ConfigError for invalid
+/// parameters.
+std::unique_ptr<Controller> make_controller(const ControllerConfig& cfg, const DesignModel& model);
+
+}  // namespace raisc

@@ -1,0 +1,100 @@
+#include "core/io/csv_reader.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/config/config_error.hpp"
+
+namespace raisc {
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur.push_back(c);
+    }
+  }
+  out.push_back(cur);
+  for (auto& f : out) {
+    const auto b = f.find_first_not_of(" \t");
+    const auto e = f.find_last_not_of(" \t");
+    f = b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
+  }
+  return out;
+}
+
+bool parse_double(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  const char* b = s.data();
+  const char* e = b + s.size();
+  if (*b == '+') ++b;
+  auto r = std::from_chars(b, e, v);
+  return r.ec == std::errc() && r.ptr == e;
+}
+
+}  // namespace
+
+std::size_t NumericCsv::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  std::string have;
+  for (const auto& h : header) have += (have.empty() ? "" : ", ") + h;
+  throw ConfigError(path + ": missing column '" + name + "' (columns present: " +
+                    (have.empty() ? "none, the file has no header" : have) + ")");
+}
+
+NumericCsv read_numeric_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open file for reading");
+  NumericCsv csv;
+  csv.path = path;
+  std::string line;
+  int lineno = 0;
+  std::size_t ncol = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    auto fields = split(line);
+    if (ncol == 0) {
+      ncol = fields.size();
+      csv.columns.assign(ncol, {});
+      double v;
+      bool numeric = true;
+      for (const auto& f : fields) numeric = numeric && parse_double(f, v);
+      if (!numeric) {
+        csv.header = fields;
+        continue;
+      }
+    }
+    if (fields.size() != ncol) {
+      std::ostringstream os;
+      os << path << ":" << lineno << ": " << fields.size() << " fields, expected " << ncol
+         << " (every row must have as many fields as the first)";
+      throw ConfigError(os.str());
+    }
+    for (std::size_t c = 0; c < ncol; ++c) {
+      double v;
+      if (!parse_double(fields[c], v) || !std::isfinite(v)) {
+        std::ostringstream os;
+        os << path << ":" << lineno << ":" << (c + 1) << ": '" << fields[c] << "'";
+        if (!csv.header.empty() && c < csv.header.size()) os << " (column " << csv.header[c] << ")";
+        os << ": must be a finite number";
+        throw ConfigError(os.str());
+      }
+      csv.columns[c].push_back(v);
+    }
+    csv.line_of_row.push_back(lineno);
+  }
+  if (ncol == 0) throw ConfigError(path + ": file is empty");
+  return csv;
+}
+
+}  // namespace raisc

@@ -1,0 +1,27 @@
+#pragma once
+// Strict reader for numeric CSV files (road profiles, bench data, recorded
+// signals). Errors are ConfigError with "file:line: rule".
+#include <string>
+#include <vector>
+
+namespace raisc {
+
+struct NumericCsv {
+  std::string path;
+  std::vector<std::string> header;         ///< empty when the file has none
+  std::vector<std::vector<double>> columns;  ///< columns[c][row]
+  std::vector<int> line_of_row;            ///< 1-based file line of each row
+
+  std::size_t rows() const { return columns.empty() ? 0 : columns[0].size(); }
+  /// Index of a header column; throws ConfigError naming the file, the
+  /// missing column and the columns present.
+  std::size_t column(const std::string& name) const;
+};
+
+/// Reads a CSV of finite numbers. A first line whose fields are not all
+/// numbers is the header. Blank lines and lines starting with '#' are
+/// skipped. Every row must have the same number of fields; NaN, inf and
+/// non-numbers are rejected with their line and column.
+NumericCsv read_numeric_csv(const std::string& path);
+
+}  // namespace raisc

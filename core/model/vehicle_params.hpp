@@ -1,0 +1,28 @@
+#pragma once
+// Quarter-car parameters (paper Sect 2, eqs 1-2; values Sect 4.1).
+//
+// Sign convention used throughout raisc: every displacement is positive
+// upwards from static equilibrium; stroke = x_b - x_w (positive = extension).
+#include <string>
+
+namespace raisc {
+
+struct VehicleParams {
+  double sprung_mass = 342.5;        ///< m_b [kg]
+  double unsprung_mass = 40.0;       ///< m_w [kg]
+  double tire_stiffness = 268000.0;  ///< k_t [N/m]
+  double spring_stiffness = 18000.0; ///< k_s [N/m]
+  /// k_n [N/m^3], cubic spring term of eq (2). Not given by the paper;
+  /// k_s/10 (numerically, in N/m^3) as in published quarter-car work.
+  double spring_cubic = 1800.0;
+  double damping = 1000.0;           ///< c_p [N s/m]
+  double gravity = 9.81;             ///< g [m/s^2], for the static tyre load
+
+  /// Static tyre load F_st = (m_b + m_w) g [N] (denominator of S_c).
+  double static_tire_load() const { return (sprung_mass + unsprung_mass) * gravity; }
+
+  /// Empty when valid; otherwise "vehicle.<field>: <rule>".
+  std::string validate() const;
+};
+
+}  // namespace raisc

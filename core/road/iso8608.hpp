@@ -1,0 +1,28 @@
+#pragma once
+// ISO 8608 road roughness (paper eq 3; READING-NOTES "Road").
+//
+//   G_q(n) = G_q(n0) (n / n0)^-W,  n0 = 0.1 cycles/m
+//
+// with the class geometric means G_q(n0) [m^3]: A 16e-6, B 64e-6, C 256e-6,
+// D 1024e-6, E 4096e-6, F 16384e-6, G 65536e-6, H 262144e-6. At speed v
+// [m/s] the temporal one-sided PSD is G(f) = G_q(f / v) / v [m^2/Hz], which
+// for W = 2 is G_q(n0) n0^2 v / f^2.
+#include <string>
+
+namespace raisc {
+
+inline constexpr double kIsoReferenceSpatialFrequency = 0.1;  ///< n0 [cycles/m]
+
+/// Road class letter 'A'..'H' to G_q(n0) [m^3]; throws ConfigError otherwise.
+double iso8608_gq0(char road_class);
+
+/// True for 'A'..'H'.
+bool is_iso8608_class(const std::string& s);
+
+/// Spatial PSD G_q(n) [m^3] (n in cycles/m).
+double iso8608_spatial_psd(double gq0, double n, double waviness);
+
+/// Temporal one-sided PSD G(f) [m^2/Hz] at speed v [m/s].
+double iso8608_temporal_psd(double gq0, double f, double speed, double waviness);
+
+}  // namespace raisc

@@ -1,0 +1,58 @@
+#pragma once
+// What road a run drives on, as the YAML section `road:` describes it.
+//
+//   type: iso       one ISO 8608 class (road.class), eqs 3-5
+//   type: sequence  a list of (class, duration) segments, e.g. the paper's
+//                   A-B-C validation run (Table 3); each segment is its own
+//                   realisation and consecutive segments are joined by a
+//                   power-preserving cross-fade of road.blend_time seconds
+//   type: profile   a measured profile from CSV (distance m, elevation m),
+//                   read at the vehicle speed
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/road/road_signal.hpp"
+
+namespace raisc {
+
+struct RoadSegment {
+  std::string road_class = "A";  ///< 'A'..'H'
+  double duration = 10.0;        ///< [s]
+};
+
+struct RoadConfig {
+  std::string type = "iso";     ///< iso | sequence | profile
+  std::string road_class = "B"; ///< ISO 8608 class for type iso
+  double speed_kmh = 40.0;      ///< vehicle speed [km/h]
+  double waviness = 2.0;        ///< W of eq (3) [-]
+  double f_min = 0.33;          ///< lower band edge f1 [Hz] (eq 5)
+  double f_max = 28.3;          ///< upper band edge f2 [Hz] (eq 5)
+  int harmonics = 200;          ///< M of eq (5) [-]
+  double sample_rate = 2000.0;  ///< rate of the road table [Hz]
+  std::vector<RoadSegment> sequence;  ///< for type sequence
+  double blend_time = 0.2;      ///< cross-fade between segments [s]
+  std::string profile;          ///< CSV file for type profile
+
+  double speed() const { return speed_kmh / 3.6; }  ///< [m/s]
+  /// Total length of a sequence [s] (0 for other types).
+  double sequence_duration() const;
+  /// Empty when valid; otherwise "road.<field> ...: <rule>".
+  std::string validate() const;
+};
+
+/// Builds the road signal for t in [0, duration] [s]. The phases of
+/// realisation are drawn from `seed` (segment k of a sequence uses
+/// derive_seed(seed, "segment", k)). Throws ConfigError on bad input (a
+/// profile file that cannot be read or is too short for the run).
+RoadSignal make_road(const RoadConfig& cfg, double duration, std::uint64_t seed);
+
+/// A measured profile: rows "distance,elevation" [m], strictly increasing
+/// distance, an optional header line. Errors name the file and line.
+struct RoadProfile {
+  std::vector<double> distance;
+  std::vector<double> elevation;
+};
+RoadProfile read_road_profile_csv(const std::string& path);
+
+}  // namespace raisc

@@ -1,0 +1,68 @@
+#include "core/simulation/run_scenario.hpp"
+
+#include <iomanip>
+#include <sstream>
+
+#include "core/config/config_error.hpp"
+#include "core/road/road_config.hpp"
+
+namespace raisc {
+
+std::uint64_t road_seed_of(std::uint64_t seed) { return derive_seed(seed, "road"); }
+std::uint64_t sensor_seed_of(std::uint64_t seed) { return derive_seed(seed, "sensor"); }
+
+ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace,
+                         const std::optional<DesignModel>& design) {
+  if (auto e = cfg.validate(); !e.empty()) throw ConfigError(e);
+  ScenarioRun run;
+  run.road_seed = road_seed_of(cfg.simulation.seed);
+  run.sensor_seed = sensor_seed_of(cfg.simulation.seed);
+  const QuarterCar plant(cfg.vehicle, cfg.actuator);
+  const RoadSignal road = make_road(cfg.road, cfg.simulation.duration, run.road_seed);
+  const DesignModel model = design ? *design : DesignModel{cfg.vehicle, cfg.actuator};
+  const auto controller = make_controller(cfg.controller, model);
+  SimulationSetup su;
+  su.plant = &plant;
+  su.road = &road;
+  su.controller = controller.get();
+  su.sensor = cfg.sensor;
+  su.sensor_seed = run.sensor_seed;
+  su.sim = cfg.simulation;
+  su.limits = cfg.limits;
+  run.result = simulate(su, trace);
+  return run;
+}
+
+std::string road_label(const RoadConfig& road) {
+  if (road.type == "iso") return road.road_class;
+  if (road.type == "profile") return "profile";
+  std::string s;
+  for (const auto& seg : road.sequence) s += (s.empty() ? "" : "-") + seg.road_class;
+  return s;
+}
+
+std::string metrics_csv_header() {
+  return "controller,road,speed_kmh,duration_s,dt_s,seed,road_seed,status,rms_body_acc,"
+         "rms_body_acc_wk,max_abs_stroke,rms_stroke,max_abs_force,rms_force,"
+         "max_tire_load_ratio,rms_tire_load_ratio,rms_wheel_acc,max_abs_command,"
+         "command_saturation,constraints_ok,message";
+}
+
+std::string metrics_csv_row(const ScenarioConfig& cfg, const ScenarioRun& run) {
+  const Metrics& m = run.result.metrics;
+  std::ostringstream os;
+  os << std::setprecision(9);
+  std::string msg = run.result.message;
+  for (auto& c : msg)
+    if (c == ',' || c == '\n' || c == '"') c = ';';
+  os << cfg.controller.type << ',' << road_label(cfg.road) << ',' << cfg.road.speed_kmh << ','
+     << cfg.simulation.duration << ',' << cfg.simulation.dt << ',' << cfg.simulation.seed << ','
+     << run.road_seed << ',' << to_string(run.result.status) << ',' << m.rms_body_acc << ','
+     << m.rms_body_acc_wk << ',' << m.max_abs_stroke << ',' << m.rms_stroke << ','
+     << m.max_abs_force << ',' << m.rms_force << ',' << m.max_tire_load_ratio << ','
+     << m.rms_tire_load_ratio << ',' << m.rms_wheel_acc << ',' << m.max_abs_command << ','
+     << m.command_saturation << ',' << (m.constraints_ok ? "true" : "false") << ',' << msg;
+  return os.str();
+}
+
+}  // namespace raisc

@@ -1,0 +1,35 @@
+#pragma once
+// The outcome of one closed-loop run: a status and metrics that are always
+// finite. A run that diverges is a result (status diverged, message
+// "diverged at t = ..."), with the metrics of the part that was finite.
+#include <string>
+
+namespace raisc {
+
+enum class SimStatus { ok, diverged };
+const char* to_string(SimStatus s);
+
+struct Metrics {
+  double rms_body_acc = 0.0;         ///< RMS xb_ddot [m/s^2]
+  double rms_body_acc_wk = 0.0;      ///< ISO 2631-1 Wk-weighted RMS xb_ddot [m/s^2]
+  double max_abs_stroke = 0.0;       ///< max |x_b - x_w| [m]
+  double rms_stroke = 0.0;           ///< [m]
+  double max_abs_force = 0.0;        ///< max |F_a| [N]
+  double rms_force = 0.0;            ///< [N]
+  double max_tire_load_ratio = 0.0;  ///< max S_c [-]
+  double rms_tire_load_ratio = 0.0;  ///< [-]
+  double rms_wheel_acc = 0.0;        ///< RMS xw_ddot [m/s^2]
+  double max_abs_command = 0.0;      ///< max |U| applied [m]
+  double command_saturation = 0.0;   ///< fraction of samples at the valve limit [-]
+  bool constraints_ok = false;       ///< stroke, force and S_c limits all met (and status ok)
+};
+
+struct SimResult {
+  SimStatus status = SimStatus::ok;
+  std::string message;   ///< empty when ok
+  double t_end = 0.0;    ///< time reached [s]
+  long steps = 0;        ///< RK4 steps taken
+  Metrics metrics;
+};
+
+}  // namespace raisc

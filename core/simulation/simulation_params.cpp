@@ -1,0 +1,51 @@
+#include "core/simulation/simulation_params.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace raisc {
+namespace {
+std::string fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+}  // namespace
+
+long SimulationParams::steps() const { return std::lround(duration / dt); }
+long SimulationParams::control_every() const { return std::lround(control_period / dt); }
+
+std::string SimulationParams::validate() const {
+  if (!(std::isfinite(duration) && duration > 0.0))
+    return "simulation.duration = " + fmt(duration) + ": must be a finite number > 0 s";
+  if (!(std::isfinite(dt) && dt > 0.0 && dt <= 0.01))
+    return "simulation.dt = " + fmt(dt) + ": must be in (0, 0.01] s";
+  if (duration / dt > 2e9)
+    return "simulation.dt = " + fmt(dt) + ": duration / dt exceeds 2e9 steps";
+  if (!(std::isfinite(control_period) && control_period > 0.0))
+    return "simulation.control_period = " + fmt(control_period) + ": must be a finite number > 0 s";
+  const double r = control_period / dt;
+  if (std::lround(r) < 1 || std::abs(r - std::round(r)) > 1e-9 * r)
+    return "simulation.control_period = " + fmt(control_period) +
+           ": must be an integer multiple of simulation.dt = " + fmt(dt) + " s";
+  if (!(std::isfinite(settle_time) && settle_time >= 0.0 && settle_time < duration))
+    return "simulation.settle_time = " + fmt(settle_time) +
+           ": must be >= 0 and < simulation.duration = " + fmt(duration) + " s";
+  if (!(std::isfinite(initial_stroke) && std::abs(initial_stroke) < 1.0))
+    return "simulation.initial_stroke = " + fmt(initial_stroke) + ": must be finite with |value| < 1 m";
+  if (trace_decimation < 1)
+    return "simulation.trace_decimation = " + std::to_string(trace_decimation) + ": must be >= 1";
+  return {};
+}
+
+std::string ConstraintLimits::validate() const {
+  if (!(std::isfinite(max_stroke) && max_stroke > 0.0))
+    return "limits.max_stroke = " + fmt(max_stroke) + ": must be a finite number > 0 m";
+  if (!(std::isfinite(max_force) && max_force > 0.0))
+    return "limits.max_force = " + fmt(max_force) + ": must be a finite number > 0 N";
+  if (!(std::isfinite(max_tire_load_ratio) && max_tire_load_ratio > 0.0))
+    return "limits.max_tire_load_ratio = " + fmt(max_tire_load_ratio) + ": must be a finite number > 0";
+  return {};
+}
+
+}  // namespace raisc

@@ -1,0 +1,37 @@
+#pragma once
+// The closed loop: road -> plant <-> sensor -> controller -> metrics.
+//
+// The plant is integrated by classical RK4 with step dt; the controller is
+// sampled every control_period (an integer multiple of dt) and its command
+// is held in between (zero-order hold) and limited to the valve's largest
+// opening. The plant starts at rest in static equilibrium over the road
+// (x_b = x_w = x_f(0)), plus simulation.initial_stroke on x_b. After every
+// step the state is checked; a non-finite or runaway state (|x| > 1e3 m or
+// |F_a| > 1e9 N) ends the run with status diverged.
+#include <cstdint>
+
+#include "core/control/controller.hpp"
+#include "core/model/quarter_car.hpp"
+#include "core/road/road_signal.hpp"
+#include "core/sensor/sensor.hpp"
+#include "core/simulation/sim_result.hpp"
+#include "core/simulation/simulation_params.hpp"
+#include "core/simulation/trace.hpp"
+
+namespace raisc {
+
+struct SimulationSetup {
+  const QuarterCar* plant = nullptr;  ///< actuator presence follows the controller
+  const RoadSignal* road = nullptr;   ///< must cover [0, duration]
+  const Controller* controller = nullptr;
+  SensorParams sensor;
+  std::uint64_t sensor_seed = 0;      ///< seed of the sensor noise stream
+  SimulationParams sim;
+  ConstraintLimits limits;
+};
+
+/// Runs one closed loop. Throws ConfigError for an invalid setup (bad
+/// parameters, road too short); numerical failure is a SimResult status.
+SimResult simulate(const SimulationSetup& setup, Trace* trace = nullptr);
+
+}  // namespace raisc

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Builds raisc and runs the benchmarks (not tests): plant steps per second.
+#   scripts/bench.sh [simulated-seconds]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+build="${RAISC_BUILD_DIR:-build}"
+"$build/bench_plant" "${1:-100}"

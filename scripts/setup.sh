@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs what raisc needs from Debian's packages (only what is missing),
+# then configures and builds it in build/ (Release). Safe to run again.
+#
+#   scripts/setup.sh            # install missing packages, configure, build
+#   RAISC_BUILD_DIR=dir scripts/setup.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(g++ cmake make git pkg-config libeigen3-dev libnlopt-cxx-dev libceres-dev
+          catch2 libyaml-cpp-dev libcli11-dev python3 python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "raisc setup: installing ${missing[*]}" >&2
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+build="${RAISC_BUILD_DIR:-build}"
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >&2
+cmake --build "$build" -j"$(nproc)" >&2

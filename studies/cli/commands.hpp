@@ -1,0 +1,17 @@
+#pragma once
+// Subcommands of the `raisc` executable. Each add_* registers its options on
+// the CLI11 app and sets the callback that runs it.
+#include <CLI/CLI.hpp>
+
+namespace raisc::cli {
+
+/// Exit codes: 0 success, 2 bad input (nothing written), 3 a run finished
+/// with a non-ok status (results were written, with the status in them).
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitRunFailed = 3;
+
+void add_simulate(CLI::App& app, int& exit_code);
+void add_keys(CLI::App& app, int& exit_code);
+void add_passive_study(CLI::App& app, int& exit_code);
+
+}  // namespace raisc::cli

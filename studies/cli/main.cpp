@@ -1,0 +1,30 @@
+// raisc: road-adaptive active suspension design studies.
+#include <iostream>
+
+#include "core/config/config_error.hpp"
+#include "studies/cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "raisc: road-adaptive active suspension design studies\n"
+      "(nonlinear quarter car with a hydraulic actuator, ISO 8608 roads, HOSM-NSTSM and\n"
+      "baseline controllers). Units are SI unless an option says otherwise; every\n"
+      "config key is listed by 'raisc keys'."};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  raisc::cli::add_simulate(app, exit_code);
+  raisc::cli::add_keys(app, exit_code);
+  raisc::cli::add_passive_study(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : raisc::cli::kExitBadInput;
+  } catch (const raisc::ConfigError& e) {
+    std::cerr << "raisc: error: " << e.what() << "\n";
+    return raisc::cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "raisc: error: " << e.what() << "\n";
+    return 1;
+  }
+  return exit_code;
+}

@@ -1,0 +1,40 @@
+#include "studies/cli/scenario_options.hpp"
+
+#include "core/road/iso8608.hpp"
+
+namespace raisc::cli {
+
+void ScenarioOptions::add_to(CLI::App& cmd) {
+  cmd.add_option("--config", config_file, "YAML configuration file (sections vehicle, actuator, road, "
+                                          "simulation, controller, sensor, limits; see 'raisc keys')");
+  cmd.add_option("--set", sets, "override one key, dotted.path=value (repeatable), e.g. "
+                                "--set vehicle.sprung_mass=350");
+  cmd.add_option("--road", road, "ISO 8608 road class A..H (sets road.type=iso, road.class)");
+  cmd.add_option("--speed", speed_kmh, "vehicle speed [km/h] (road.speed_kmh, default 40)");
+  cmd.add_option("--duration", duration, "simulated time [s] (simulation.duration, default 10)");
+  cmd.add_option("--seed", seed, "run seed; road and sensor seeds derive from it (simulation.seed)");
+  cmd.add_option("--controller", controller, "controller design (controller.type), e.g. passive");
+}
+
+ScenarioConfig ScenarioOptions::resolve(ConfigSources& src) const {
+  ScenarioConfig cfg;
+  // The controller type decides which controller keys a file may carry, so
+  // it is known before the file is read.
+  if (!controller.empty()) apply_value("controller.type", YAML::Node(controller), {"--controller " + controller, 0, 0}, cfg, src);
+  if (!config_file.empty()) load_yaml_file(config_file, cfg, src);
+  if (!controller.empty()) apply_value("controller.type", YAML::Node(controller), {"--controller " + controller, 0, 0}, cfg, src);
+  if (!road.empty()) {
+    if (!is_iso8608_class(road))
+      throw ConfigError("--road " + road + ": must be one of A, B, C, D, E, F, G, H (ISO 8608)");
+    apply_value("road.type", YAML::Node("iso"), {"--road " + road, 0, 0}, cfg, src);
+    apply_value("road.class", YAML::Node(road), {"--road " + road, 0, 0}, cfg, src);
+  }
+  if (speed_kmh) apply_value("road.speed_kmh", YAML::Node(*speed_kmh), {"--speed", 0, 0}, cfg, src);
+  if (duration) apply_value("simulation.duration", YAML::Node(*duration), {"--duration", 0, 0}, cfg, src);
+  if (seed) apply_value("simulation.seed", YAML::Node(*seed), {"--seed", 0, 0}, cfg, src);
+  for (const auto& s : sets) apply_assignment(s, cfg, src);
+  check_valid(cfg, src);
+  return cfg;
+}
+
+}  // namespace raisc::cli

@@ -1,0 +1,30 @@
+#pragma once
+// Options shared by every command that configures a closed-loop scenario:
+// --config, --set and the shortcuts --road, --speed, --duration, --seed,
+// --controller. They are applied in that order of precedence (later wins):
+// defaults, the config file, the shortcuts, then each --set in order.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "core/config/yaml_config.hpp"
+
+namespace raisc::cli {
+
+struct ScenarioOptions {
+  std::string config_file;
+  std::vector<std::string> sets;
+  std::string road;
+  std::optional<double> speed_kmh;
+  std::optional<double> duration;
+  std::optional<std::uint64_t> seed;
+  std::string controller;
+
+  void add_to(CLI::App& cmd);
+  /// Builds and validates the configuration; throws ConfigError.
+  ScenarioConfig resolve(ConfigSources& src) const;
+};
+
+}  // namespace raisc::cli

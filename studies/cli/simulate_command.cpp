@@ -1,0 +1,85 @@
+// raisc simulate: one closed-loop run, metrics as CSV, optional trace.
+#include <iostream>
+#include <memory>
+
+#include "core/io/atomic_file.hpp"
+#include "core/simulation/run_scenario.hpp"
+#include "studies/cli/commands.hpp"
+#include "studies/cli/scenario_options.hpp"
+
+namespace raisc::cli {
+
+namespace {
+struct SimulateOptions {
+  ScenarioOptions scenario;
+  std::string trace_file;
+  std::string metrics_file = "-";
+  std::string print_config;
+};
+}  // namespace
+
+void add_simulate(CLI::App& app, int& exit_code) {
+  auto opt = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "Run one closed-loop simulation and report its metrics:\n"
+      "  rms_body_acc [m/s^2], rms_body_acc_wk [m/s^2] (ISO 2631-1 Wk), max_abs_stroke and\n"
+      "  rms_stroke [m], max_abs_force and rms_force [N], max_tire_load_ratio and\n"
+      "  rms_tire_load_ratio (S_c = k_t|x_w - x_f|/((m_b+m_w) g)) [-], constraints_ok\n"
+      "  (|stroke| <= 0.08 m, |F_a| <= 1500 N, S_c < 1) and status (ok | diverged).\n"
+      "Exit code 0 when the run is ok, 3 when it diverged (metrics still written),\n"
+      "2 when the input is rejected (nothing written).");
+  opt->scenario.add_to(*cmd);
+  cmd->add_option("--trace", opt->trace_file,
+                  "write the time series (road, states, accelerations, force, command, S_c) to "
+                  "this CSV, every simulation.trace_decimation-th step");
+  cmd->add_option("--metrics", opt->metrics_file, "metrics CSV file, or - for stdout (default)");
+  cmd->add_option("--print-config", opt->print_config,
+                  "also write the fully resolved configuration as YAML to this file (- for stderr)");
+  cmd->callback([opt, &exit_code] {
+    ConfigSources src;
+    ScenarioConfig cfg = opt->scenario.resolve(src);
+    Trace trace;
+    const ScenarioRun run = run_scenario(cfg, opt->trace_file.empty() ? nullptr : &trace);
+    const std::string header = metrics_csv_header();
+    const std::string row = metrics_csv_row(cfg, run);
+    if (!opt->trace_file.empty())
+      write_file_atomically(opt->trace_file, [&](std::ostream& os) { trace.write_csv(os); });
+    if (opt->metrics_file == "-") {
+      std::cout << header << "\n" << row << "\n";
+    } else {
+      write_file_atomically(opt->metrics_file, [&](std::ostream& os) { os << header << "\n" << row << "\n"; });
+    }
+    if (!opt->print_config.empty()) {
+      YAML::Emitter em;
+      em << resolved_yaml(cfg);
+      if (opt->print_config == "-") std::cerr << em.c_str() << "\n";
+      else write_file_atomically(opt->print_config, [&](std::ostream& os) { os << em.c_str() << "\n"; });
+    }
+    if (run.result.status != SimStatus::ok) {
+      std::cerr << "raisc: run " << to_string(run.result.status) << ": " << run.result.message << "\n";
+      exit_code = kExitRunFailed;
+    }
+  });
+}
+
+void add_keys(CLI::App& app, int& /*exit_code*/) {
+  auto type = std::make_shared<std::string>("passive");
+  CLI::App* cmd = app.add_subcommand("keys", "List every configuration key: dotted path, type, unit, "
+                                             "default and meaning (paper equation).");
+  cmd->add_option("--controller", *type, "list the keys of this controller type");
+  cmd->callback([type] {
+    ScenarioConfig cfg;
+    ConfigSources src;
+    apply_value("controller.type", YAML::Node(*type), {"--controller " + *type, 0, 0}, cfg, src);
+    const FieldRegistry reg = cfg.registry();
+    for (const auto& f : reg.fields()) {
+      YAML::Emitter em;
+      em << YAML::Flow << f.get();
+      std::cout << f.path << "  [" << f.type << (f.unit.empty() ? "" : ", " + f.unit) << "]  default "
+                << em.c_str() << "  " << f.doc << "\n";
+    }
+  });
+}
+
+}  // namespace raisc::cli

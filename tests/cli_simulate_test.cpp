@@ -1,0 +1,81 @@
+// `raisc simulate` as a user runs it: output contract, exit codes, nothing
+// written on rejected input.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+struct Run {
+  int code;
+  std::string out;
+};
+Run run(const std::string& args) {
+  const fs::path dir = fs::temp_directory_path() / "raisc_cli_test";
+  fs::create_directories(dir);
+  static int counter = 0;  // CTest runs cases in parallel processes: unique names
+  const std::string out = (dir / ("stdout_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".txt")).string();
+  const std::string cmd = std::string(RAISC_BINARY) + " " + args + " > " + out + " 2>&1";
+  const int st = std::system(cmd.c_str());
+  std::ifstream in(out);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, ss.str()};
+}
+std::string tmp(const std::string& name) {
+  return (fs::temp_directory_path() / "raisc_cli_test" / (std::to_string(::getpid()) + "_" + name)).string();
+}
+}  // namespace
+
+TEST_CASE("metrics to stdout print a header and one row", "[cli]") {
+  const Run r = run("simulate --road A --duration 2 --metrics -");
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::StartsWith("controller,road,speed_kmh,duration_s"));
+  for (const char* col : {"rms_body_acc", "rms_body_acc_wk", "max_abs_stroke", "rms_stroke", "max_abs_force",
+                          "max_tire_load_ratio", "rms_tire_load_ratio", "constraints_ok", "status"})
+    CHECK_THAT(r.out, Catch::Contains(col));
+  CHECK_THAT(r.out, Catch::Contains("\npassive,A,40,2,"));
+}
+
+TEST_CASE("rejected input writes nothing and exits 2", "[cli]") {
+  const std::string cfg = tmp("bad.yaml");
+  std::ofstream(cfg) << "vehicle:\n  sprung_mass: 350\n  dampng: 3\n";
+  const std::string metrics = tmp("never.csv");
+  fs::remove(metrics);
+  const Run r = run("simulate --config " + cfg + " --metrics " + metrics + " --trace " + tmp("never_trace.csv"));
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("bad.yaml:3:3") && Catch::Contains("did you mean 'vehicle.damping'"));
+  CHECK_FALSE(fs::exists(metrics));
+  CHECK_FALSE(fs::exists(tmp("never_trace.csv")));
+  const Run s = run("simulate --set simulation.dt=0 --metrics " + metrics);
+  CHECK(s.code == 2);
+  CHECK_THAT(s.out, Catch::Contains("simulation.dt = 0"));
+  CHECK_FALSE(fs::exists(metrics));
+  CHECK(run("simulate --road Q").code == 2);
+}
+
+TEST_CASE("a diverged run writes its row and exits 3", "[cli]") {
+  const std::string metrics = tmp("diverged.csv");
+  const Run r = run("simulate --controller constant --set simulation.dt=0.01 --set simulation.control_period=0.01 "
+                    "--metrics " + metrics);
+  CHECK(r.code == 3);
+  std::ifstream in(metrics);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  CHECK_THAT(ss.str(), Catch::Contains(",diverged,") && Catch::Contains("diverged at t = "));
+}
+
+TEST_CASE("help explains the options with units", "[cli]") {
+  const Run r = run("simulate --help");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("--speed") && Catch::Contains("km/h") && Catch::Contains("--trace"));
+  const Run k = run("keys");
+  CHECK_THAT(k.out, Catch::Contains("vehicle.sprung_mass  [number, kg]"));
+}
