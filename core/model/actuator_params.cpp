@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "core/model/detail/param_rules.hpp"
+#include "core/config/value_rules.hpp"
 
 namespace raisc {
 
-using detail::non_negative;
-using detail::positive;
+using rules::non_negative;
+using rules::positive;
 
 double ActuatorParams::valve_gain() const {
   return piston_area * discharge_coefficient * valve_width * alpha *

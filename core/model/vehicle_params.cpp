@@ -1,11 +1,11 @@
 #include "core/model/vehicle_params.hpp"
 
-#include "core/model/detail/param_rules.hpp"
+#include "core/config/value_rules.hpp"
 
 namespace raisc {
 
-using detail::non_negative;
-using detail::positive;
+using rules::non_negative;
+using rules::positive;
 
 std::string VehicleParams::validate() const {
   for (auto e : {positive("vehicle.sprung_mass", sprung_mass),

@@ -10,14 +10,12 @@
 #include "core/road/harmonic_road.hpp"
 #include "core/road/iso8608.hpp"
 
-namespace raisc {
-namespace {
+#include "core/config/value_rules.hpp"
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+namespace raisc {
+
+using rules::fmt;
+namespace {
 
 HarmonicRoadSpec spec_for(const RoadConfig& c, const std::string& cls) {
   HarmonicRoadSpec s;

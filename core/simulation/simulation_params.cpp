@@ -3,14 +3,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/config/value_rules.hpp"
+
 namespace raisc {
-namespace {
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-}  // namespace
+
+using rules::fmt;
 
 long SimulationParams::steps() const { return std::lround(duration / dt); }
 long SimulationParams::control_every() const { return std::lround(control_period / dt); }

@@ -1,10 +1,18 @@
 #pragma once
-// Shared rule checks for parameter validate() functions.
+// Rule checks shared by the validate() functions of every config struct:
+// each returns "" when the value is fine, else "path = value: rule".
 #include <cmath>
 #include <sstream>
 #include <string>
 
-namespace raisc::detail {
+namespace raisc::rules {
+
+/// A number as it appears in messages (shortest round-trip-ish form).
+inline std::string fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 
 /// "" when v is finite and > 0, else "path = v: must be a finite number > 0".
 inline std::string positive(const char* path, double v) {
@@ -22,4 +30,4 @@ inline std::string non_negative(const char* path, double v) {
   return os.str();
 }
 
-}  // namespace raisc::detail
+}  // namespace raisc::rules
