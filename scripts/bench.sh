@@ -6,3 +6,4 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 build="${RAISC_BUILD_DIR:-build}"
 "$build/bench_plant" "${1:-100}"
+"$build/bench_controllers" "${1:-100}"

@@ -72,7 +72,7 @@ TEST_CASE("a bad value is rejected with the location and the rule", "[yaml]") {
   const auto r = write_yaml("period.yaml", "simulation:\n  dt: 1e-4\n  control_period: 1.5e-4\n");
   CHECK_THROWS_WITH(load(r), Catch::Contains("period.yaml:3:19") && Catch::Contains("integer multiple"));
   const auto t = write_yaml("choice.yaml", "road:\n  type: bumpy\n");
-  CHECK_THROWS_WITH(load(t), Catch::Contains("choice.yaml:2:9") && Catch::Contains("not one of iso, sequence, profile"));
+  CHECK_THROWS_WITH(load(t), Catch::Contains("choice.yaml:2:9") && Catch::Contains("not one of iso, sequence, profile, flat"));
 }
 
 TEST_CASE("invalid YAML syntax gives the parser's location", "[yaml]") {

@@ -80,7 +80,7 @@ FieldRegistry ScenarioConfig::registry() {
   r.number("actuator.max_valve_opening", a.max_valve_opening, "m", "largest |U|, the valve command limit");
 
   RoadConfig& rd = road;
-  r.text("road.type", rd.type, "road kind", {"iso", "sequence", "profile"});
+  r.text("road.type", rd.type, "road kind", {"iso", "sequence", "profile", "flat"});
   r.text("road.class", rd.road_class, "ISO 8608 class A..H for road.type iso");
   r.number("road.speed_kmh", rd.speed_kmh, "km/h", "vehicle speed v");
   r.number("road.waviness", rd.waviness, "-", "W, ISO 8608 waviness (eq 3)");

@@ -7,7 +7,7 @@
 namespace raisc {
 
 const std::vector<std::string>& controller_types() {
-  static const std::vector<std::string> t = {"passive", "constant"};
+  static const std::vector<std::string> t = {"passive", "constant", "hosm", "ihosm", "ann", "skyhook", "lqr"};
   return t;
 }
 
@@ -24,17 +24,50 @@ void ControllerConfig::describe(FieldRegistry& r) {
   r.text("controller.type", type, "controller design", controller_types());
   const std::string p = "controller.";
   if (type == "constant") constant.describe(r, p);
+  if (type == "hosm") hosm.describe(r, p);
+  if (type == "ihosm") ihosm.describe(r, p);
+  if (type == "ann") ann.describe(r, p);
+  if (type == "skyhook") skyhook.describe(r, p);
+  if (type == "lqr") lqr.describe(r, p);
 }
 
 std::string ControllerConfig::validate() const {
   if (type == "constant") return constant.validate();
+  if (type == "hosm") return hosm.validate();
+  if (type == "ihosm") return ihosm.validate();
+  if (type == "ann") return ann.validate();
+  if (type == "skyhook") return skyhook.validate();
+  if (type == "lqr") return lqr.validate();
   return {};
 }
 
-std::unique_ptr<Controller> make_controller(const ControllerConfig& cfg, const DesignModel&) {
+std::vector<GainRange> ControllerConfig::gain_ranges() const {
+  if (type == "hosm") return HosmParams::gain_ranges();
+  if (type == "ihosm") return IhosmParams::gain_ranges();
+  if (type == "ann") return AnnParams::gain_ranges();
+  if (type == "skyhook") return SkyhookParams::gain_ranges();
+  if (type == "lqr") return LqrParams::gain_ranges();
+  return {};
+}
+
+std::vector<double> ControllerConfig::gains() const {
+  if (type == "hosm") return hosm.gains();
+  if (type == "ihosm") return ihosm.gains();
+  if (type == "ann") return ann.gains();
+  if (type == "skyhook") return skyhook.gains();
+  if (type == "lqr") return lqr.gains();
+  return {};
+}
+
+std::unique_ptr<Controller> make_controller(const ControllerConfig& cfg, const DesignModel& m) {
   if (auto e = cfg.validate(); !e.empty()) throw ConfigError(e);
   if (cfg.type == "passive") return std::make_unique<PassiveController>();
   if (cfg.type == "constant") return std::make_unique<ConstantCommandController>(cfg.constant.valve_command);
+  if (cfg.type == "hosm") return std::make_unique<HosmNstsmController>(cfg.hosm, m.vehicle, m.actuator);
+  if (cfg.type == "ihosm") return std::make_unique<IhosmController>(cfg.ihosm, m.vehicle, m.actuator);
+  if (cfg.type == "ann") return std::make_unique<AnnController>(cfg.ann, m.actuator);
+  if (cfg.type == "skyhook") return std::make_unique<SkyhookController>(cfg.skyhook, m.actuator);
+  if (cfg.type == "lqr") return std::make_unique<LqrController>(cfg.lqr, m.vehicle, m.actuator);
   throw ConfigError("controller.type = " + cfg.type + ": unknown controller");
 }
 

@@ -8,7 +8,12 @@
 #include <vector>
 
 #include "core/config/field_registry.hpp"
+#include "core/control/ann.hpp"
 #include "core/control/controller.hpp"
+#include "core/control/hosm_nstsm.hpp"
+#include "core/control/ihosm.hpp"
+#include "core/control/lqr.hpp"
+#include "core/control/skyhook.hpp"
 #include "core/model/actuator_params.hpp"
 #include "core/model/vehicle_params.hpp"
 
@@ -23,10 +28,20 @@ struct ConstantParams {
 struct ControllerConfig {
   std::string type = "passive";
   ConstantParams constant;
+  HosmParams hosm;
+  IhosmParams ihosm;
+  AnnParams ann;
+  SkyhookParams skyhook;
+  LqrParams lqr;
 
   /// Registers controller.type and the keys of the selected design.
   void describe(FieldRegistry& r);
   std::string validate() const;
+
+  /// The tuned gains of the selected design (keys relative to
+  /// `controller.`), with ranges; empty for passive and constant.
+  std::vector<GainRange> gain_ranges() const;
+  std::vector<double> gains() const;
 };
 
 /// Names of every controller type.

@@ -5,6 +5,9 @@
 //   dF_a/dt = lambda_1(U, F_a) U - C_tp alpha F_a - A_p^2 alpha (xb_dot - xw_dot)
 //   lambda_1 = A_p C_d w alpha / sqrt(rho) * sqrt(|P_s - sign(U) F_a / A_p|)
 //
+// (the plant keeps the sign of the pressure drop under the root, see
+// QuarterCar::lambda1).
+//
 // U is the valve spool opening [m] (w is the orifice area gradient [m]); it
 // is limited to |U| <= max_valve_opening. F_a > 0 pushes the bodies apart
 // (acts +up on m_b, -down on m_w, eq 1).

@@ -6,6 +6,8 @@
 //   m_w xw_ddot =  F_s - k_t (x_w - x_f) + c_p (xb_dot - xw_dot) - F_a  (1)
 //   F_s = k_s (x_b - x_w) + k_n (x_b - x_w)^3                           (2)
 //   dF_a/dt = lambda_1 U - C_tp alpha F_a - A_p^2 alpha (xb_dot - xw_dot) (6-7)
+//   lambda_1 = A_p C_d w alpha / sqrt(rho) sign(dp) sqrt(|dp|),
+//   dp = P_s - sign(U) F_a / A_p                      (35, flow sign kept)
 //
 // Units: m, m/s, N, s. Positive up; stroke = x_b - x_w. x_f is the road
 // elevation under the tyre. With the actuator absent ("passive", Table 4)
@@ -56,10 +58,16 @@ class QuarterCar {
     return std::abs(s.xw - xf) * kt_over_fst_;
   }
   /// lambda_1 of eq (35) in force form [N/(s m)]; U's sign picks the port.
+  /// The pressure drop across the metering edge is dp = P_s - sign(U) F_a/A_p;
+  /// eq (35) writes sqrt(|dp|), which would let the valve push the load
+  /// pressure past the supply pressure. The plant keeps the sign of dp
+  /// (Merritt: the flow reverses when |P_L| > P_s), sign(dp) sqrt(|dp|).
+  /// Controllers, which believe eq (35), use the paper's sqrt(|dp|).
   double lambda1(double fa, double u) const {
     const double sgn = (u > 0.0) - (u < 0.0);
-    return valve_k_ * std::sqrt(std::abs(ps_ - sgn * fa * inv_ap_));
+    return valve_k_ * signed_sqrt(ps_ - sgn * fa * inv_ap_);
   }
+  static double signed_sqrt(double x) { return x >= 0.0 ? std::sqrt(x) : -std::sqrt(-x); }
   /// dF_a/dt [N/s] for valve opening u [m], eq (6)-(7).
   double force_rate(const PlantState& s, double u) const {
     return lambda1(s.fa, u) * u - leak_ * s.fa - hyd_k_ * (s.vb - s.vw);
@@ -79,7 +87,7 @@ class QuarterCar {
     r.vw = (fs - fa - kt_ * (s.xw - xf)) * inv_mw_;
     if constexpr (kActuator) {
       const double sgn = (u > 0.0) - (u < 0.0);
-      r.fa = valve_k_ * std::sqrt(std::abs(ps_ - sgn * s.fa * inv_ap_)) * u -
+      r.fa = valve_k_ * signed_sqrt(ps_ - sgn * s.fa * inv_ap_) * u -
              leak_ * s.fa - hyd_k_ * dv;
     } else {
       r.fa = 0.0;

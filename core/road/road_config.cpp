@@ -43,8 +43,8 @@ double RoadConfig::sequence_duration() const {
 }
 
 std::string RoadConfig::validate() const {
-  if (type != "iso" && type != "sequence" && type != "profile")
-    return "road.type = " + type + ": must be one of iso, sequence, profile";
+  if (type != "iso" && type != "sequence" && type != "profile" && type != "flat")
+    return "road.type = " + type + ": must be one of iso, sequence, profile, flat";
   if (type == "iso" && !is_iso8608_class(road_class))
     return "road.class = " + road_class + ": must be one of A, B, C, D, E, F, G, H (ISO 8608)";
   if (!(std::isfinite(speed_kmh) && speed_kmh > 0.0))
@@ -102,6 +102,9 @@ RoadSignal make_road(const RoadConfig& c, double duration, std::uint64_t seed) {
   if (c.type == "iso") {
     r.x = iso_samples(c, c.road_class, r.dt, n, seed);
     r.label.assign(n, c.road_class[0]);
+  } else if (c.type == "flat") {
+    r.x.assign(n, 0.0);
+    r.label.assign(n, '?');
   } else if (c.type == "sequence") {
     r.x.assign(n, 0.0);
     r.label.assign(n, c.sequence.back().road_class[0]);

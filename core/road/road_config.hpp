@@ -8,6 +8,7 @@
 //                   power-preserving cross-fade of road.blend_time seconds
 //   type: profile   a measured profile from CSV (distance m, elevation m),
 //                   read at the vehicle speed
+//   type: flat      x_f = 0 (regulation tests, initial-condition responses)
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -22,7 +23,7 @@ struct RoadSegment {
 };
 
 struct RoadConfig {
-  std::string type = "iso";     ///< iso | sequence | profile
+  std::string type = "iso";     ///< iso | sequence | profile | flat
   std::string road_class = "B"; ///< ISO 8608 class for type iso
   double speed_kmh = 40.0;      ///< vehicle speed [km/h]
   double waviness = 2.0;        ///< W of eq (3) [-]

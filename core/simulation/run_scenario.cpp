@@ -36,6 +36,7 @@ ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace,
 std::string road_label(const RoadConfig& road) {
   if (road.type == "iso") return road.road_class;
   if (road.type == "profile") return "profile";
+  if (road.type == "flat") return "flat";
   std::string s;
   for (const auto& seg : road.sequence) s += (s.empty() ? "" : "-") + seg.road_class;
   return s;

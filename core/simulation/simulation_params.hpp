@@ -9,8 +9,9 @@ struct SimulationParams {
   double duration = 10.0;        ///< simulated time [s]
   double dt = 1.0e-4;            ///< RK4 step of the plant [s]
   /// Controller sample period [s], an integer multiple of dt; the command
-  /// is held between samples (zero-order hold).
-  double control_period = 1.0e-4;
+  /// is held between samples (zero-order hold). 5 kHz by default, a
+  /// digital suspension controller's rate; the plant step is half of it.
+  double control_period = 2.0e-4;
   double settle_time = 1.0;      ///< initial time excluded from metrics [s]
   std::uint64_t seed = 1;        ///< run seed: road and sensor seeds derive from it
   double initial_stroke = 0.0;   ///< x_b - x_w at t = 0 [m] (regulation tests)

@@ -1,5 +1,6 @@
 #include "studies/cli/scenario_options.hpp"
 
+#include "core/control/controller_database.hpp"
 #include "core/road/iso8608.hpp"
 
 namespace raisc::cli {
@@ -13,7 +14,11 @@ void ScenarioOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--speed", speed_kmh, "vehicle speed [km/h] (road.speed_kmh, default 40)");
   cmd.add_option("--duration", duration, "simulated time [s] (simulation.duration, default 10)");
   cmd.add_option("--seed", seed, "run seed; road and sensor seeds derive from it (simulation.seed)");
-  cmd.add_option("--controller", controller, "controller design (controller.type), e.g. passive");
+  cmd.add_option("--controller", controller,
+                 "controller design (controller.type): passive, hosm, ihosm, ann, skyhook, lqr, constant");
+  cmd.add_option("--gains", gains,
+                 "controller database FILE[:SET] (e.g. studies/gains/paper_table2.yaml:B); without :SET the "
+                 "set named after the road class");
 }
 
 ScenarioConfig ScenarioOptions::resolve(ConfigSources& src) const {
@@ -28,6 +33,22 @@ ScenarioConfig ScenarioOptions::resolve(ConfigSources& src) const {
       throw ConfigError("--road " + road + ": must be one of A, B, C, D, E, F, G, H (ISO 8608)");
     apply_value("road.type", YAML::Node("iso"), {"--road " + road, 0, 0}, cfg, src);
     apply_value("road.class", YAML::Node(road), {"--road " + road, 0, 0}, cfg, src);
+  }
+  if (!gains.empty()) {
+    const auto colon = gains.rfind(':');
+    const std::string file = colon == std::string::npos ? gains : gains.substr(0, colon);
+    const std::string set = colon == std::string::npos ? "" : gains.substr(colon + 1);
+    const ControllerDatabase db = read_controller_database(file);
+    if (!controller.empty() && controller != db.controller)
+      throw ConfigError("--gains " + gains + ": the gains are for controller " + db.controller +
+                        ", but --controller " + controller + " was given");
+    // The set may be chosen by the road class, so the road shortcut applies first.
+    RoadConfig road = cfg.road;
+    if (!this->road.empty()) {
+      road.type = "iso";
+      road.road_class = this->road;
+    }
+    apply_gain_set(db, choose_gain_set(db, set, road), cfg, src);
   }
   if (speed_kmh) apply_value("road.speed_kmh", YAML::Node(*speed_kmh), {"--speed", 0, 0}, cfg, src);
   if (duration) apply_value("simulation.duration", YAML::Node(*duration), {"--duration", 0, 0}, cfg, src);

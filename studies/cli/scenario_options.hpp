@@ -1,8 +1,9 @@
 #pragma once
 // Options shared by every command that configures a closed-loop scenario:
 // --config, --set and the shortcuts --road, --speed, --duration, --seed,
-// --controller. They are applied in that order of precedence (later wins):
-// defaults, the config file, the shortcuts, then each --set in order.
+// --controller, --gains. They are applied in this order (later wins):
+// defaults, the config file, --controller, --gains, the road/time
+// shortcuts, then each --set in order.
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@ struct ScenarioOptions {
   std::optional<double> duration;
   std::optional<std::uint64_t> seed;
   std::string controller;
+  std::string gains;  ///< controller database FILE or FILE:SET
 
   void add_to(CLI::App& cmd);
   /// Builds and validates the configuration; throws ConfigError.

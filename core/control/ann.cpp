@@ -1,0 +1,72 @@
+#include "core/control/ann.hpp"
+
+#include <cmath>
+
+#include "core/config/config_error.hpp"
+#include "core/config/value_rules.hpp"
+
+namespace raisc {
+
+namespace {
+std::vector<GainRange> make_ranges() {
+  std::vector<GainRange> r;
+  for (int i = 0; i < AnnParams::kHidden; ++i)
+    for (int j = 0; j < AnnParams::kInputs; ++j)
+      r.push_back({"w_h" + std::to_string(i) + "_" + std::to_string(j), -5.0, 5.0, "ANN weight range"});
+  for (int i = 0; i < AnnParams::kHidden; ++i) r.push_back({"b_h" + std::to_string(i), -5.0, 5.0, "ANN weight range"});
+  for (int i = 0; i < AnnParams::kHidden; ++i) r.push_back({"w_o" + std::to_string(i), -5.0, 5.0, "ANN weight range"});
+  r.push_back({"b_o", -5.0, 5.0, "ANN weight range"});
+  return r;
+}
+}  // namespace
+
+AnnParams::AnnParams() {
+  // Saturating skyhook: hidden 0 reads body velocity, output negates it.
+  w[0 * kInputs + 2] = 0.5;
+  w[kHidden * kInputs + kHidden + 0] = -2.0;
+}
+
+const std::vector<GainRange>& AnnParams::gain_ranges() {
+  static const std::vector<GainRange> r = make_ranges();
+  return r;
+}
+
+void AnnParams::describe(FieldRegistry& r, const std::string& p) {
+  const auto& g = gain_ranges();
+  for (int k = 0; k < kWeights; ++k)
+    r.number(p + g[static_cast<std::size_t>(k)].key, w[static_cast<std::size_t>(k)], "-", "ANN weight (tuned, [-5, 5])");
+  r.number(p + "force_bandwidth", force_bandwidth, "1/s", "k_f of the inner force loop");
+  r.number(p + "force_limit", force_limit, "N", "output scale and limit of the desired force");
+}
+
+std::string AnnParams::validate() const {
+  if (auto e = check_gain_ranges(gain_ranges(), gains()); !e.empty()) return e;
+  for (auto e : {rules::positive("controller.force_bandwidth", force_bandwidth),
+                 rules::positive("controller.force_limit", force_limit)})
+    if (!e.empty()) return e;
+  return {};
+}
+
+AnnController::AnnController(const AnnParams& p, const ActuatorParams& model)
+    : p_(p), loop_(model, p.force_bandwidth, p.force_limit) {
+  if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
+}
+
+double AnnController::desired_force(const Measurement& m) const {
+  constexpr int I = AnnParams::kInputs, H = AnnParams::kHidden;
+  const double u[I] = {m.stroke / 0.02, m.stroke_rate / 0.2, m.body_vel / 0.2, m.wheel_vel / 0.5};
+  const double* w = p_.w.data();
+  double out = w[H * I + 2 * H];
+  for (int i = 0; i < H; ++i) {
+    double a = w[H * I + i];
+    for (int j = 0; j < I; ++j) a += w[i * I + j] * u[j];
+    out += w[H * I + H + i] * std::tanh(a);
+  }
+  return p_.force_limit * std::tanh(out);
+}
+
+double AnnController::command(const Measurement& m, double, ControllerState&) const {
+  return loop_.command(m, desired_force(m));
+}
+
+}  // namespace raisc

@@ -1,0 +1,53 @@
+#pragma once
+// ANN baseline (the paper's ref [10] family): a fixed-architecture
+// feed-forward network whose weights are tuned by the same optimiser as the
+// other designs (no training data, no back-propagation: the closed-loop
+// objective is the loss).
+//
+//   inputs  u = [x1/0.02 m, x1'/0.2 m/s, xb'/0.2 m/s, xw'/0.5 m/s]
+//   hidden  h_i = tanh(sum_j w_h{i}_{j} u_j + b_h{i}),  i = 0..3
+//   output  F_d = force_limit * tanh(sum_i w_o{i} h_i + b_o)
+//
+// 25 weights, each in [-5, 5]; F_d is realised by the inner force loop.
+// The default weights make the network a saturating skyhook
+// (F_d ~ -1500 tanh(0.5 xb'/0.2)).
+#include <array>
+#include <vector>
+
+#include "core/config/field_registry.hpp"
+#include "core/control/controller.hpp"
+#include "core/control/force_loop.hpp"
+#include "core/control/gain_range.hpp"
+
+namespace raisc {
+
+struct AnnParams {
+  static constexpr int kInputs = 4;
+  static constexpr int kHidden = 4;
+  static constexpr int kWeights = kHidden * kInputs + kHidden + kHidden + 1;
+  /// Layout: w_h (row-major hidden x input), b_h, w_o, b_o.
+  std::array<double, kWeights> w{};
+  double force_bandwidth = 300.0;  ///< k_f of the force loop [1/s]
+  double force_limit = 1500.0;     ///< output scale and |F_d| limit [N]
+
+  AnnParams();
+  static const std::vector<GainRange>& gain_ranges();
+  std::vector<double> gains() const { return {w.begin(), w.end()}; }
+  void describe(FieldRegistry& r, const std::string& prefix);
+  std::string validate() const;
+};
+
+class AnnController final : public Controller {
+ public:
+  AnnController(const AnnParams& p, const ActuatorParams& model);
+  std::string name() const override { return "ann"; }
+  double command(const Measurement& m, double dt, ControllerState& s) const override;
+  /// The network's desired force for a measurement [N].
+  double desired_force(const Measurement& m) const;
+
+ private:
+  AnnParams p_;
+  ForceLoop loop_;
+};
+
+}  // namespace raisc

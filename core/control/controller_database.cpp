@@ -1,0 +1,135 @@
+#include "core/control/controller_database.hpp"
+
+#include <iomanip>
+#include <sstream>
+
+#include "core/io/atomic_file.hpp"
+
+namespace raisc {
+namespace {
+
+SourceMark mark_of(const YAML::Node& n, const std::string& file) {
+  return {file, n.Mark().line + 1, n.Mark().column + 1};
+}
+
+[[noreturn]] void fail(const SourceMark& m, const std::string& msg) { throw ConfigError(m.str() + ": " + msg); }
+
+void only_keys(const YAML::Node& map, const std::string& file, const std::string& where,
+               std::initializer_list<const char*> allowed) {
+  for (const auto& kv : map) {
+    const std::string k = kv.first.as<std::string>();
+    bool ok = false;
+    std::string list;
+    for (const char* a : allowed) {
+      ok = ok || k == a;
+      list += (list.empty() ? "" : ", ") + std::string(a);
+    }
+    if (!ok) fail(mark_of(kv.first, file), "unknown key '" + where + k + "' (allowed: " + list + ")");
+  }
+}
+
+}  // namespace
+
+const GainSet* ControllerDatabase::find(const std::string& name) const {
+  for (const auto& s : sets)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::string ControllerDatabase::set_names() const {
+  std::string out;
+  for (const auto& s : sets) out += (out.empty() ? "" : ", ") + s.name;
+  return out;
+}
+
+ControllerDatabase read_controller_database(const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(file + ": cannot open file for reading");
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(SourceMark{file, e.mark.line + 1, e.mark.column + 1}.str() + ": invalid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) fail(mark_of(root, file), "a controller database must be a mapping");
+  only_keys(root, file, "", {"raisc", "controller", "description", "provenance", "sets"});
+  if (!root["raisc"] || root["raisc"].as<std::string>() != "controller_database")
+    fail(mark_of(root, file), "missing 'raisc: controller_database' (not a raisc controller database)");
+  ControllerDatabase db;
+  db.file = file;
+  if (!root["controller"] || !root["controller"].IsScalar()) fail(mark_of(root, file), "missing 'controller: <type>'");
+  db.controller = root["controller"].Scalar();
+  const auto& types = controller_types();
+  if (std::find(types.begin(), types.end(), db.controller) == types.end())
+    fail(mark_of(root["controller"], file), "controller '" + db.controller + "' is not a controller type");
+  if (root["description"]) db.description = root["description"].as<std::string>();
+  if (root["provenance"]) db.provenance = root["provenance"];
+  const YAML::Node sets = root["sets"];
+  if (!sets || !sets.IsMap() || sets.size() == 0) fail(mark_of(root, file), "'sets' must map set names to {gains: {...}}");
+  for (const auto& kv : sets) {
+    GainSet g;
+    g.name = kv.first.as<std::string>();
+    const YAML::Node s = kv.second;
+    const std::string where = "sets." + g.name + ".";
+    if (!s.IsMap() || !s["gains"] || !s["gains"].IsMap())
+      fail(mark_of(s, file), "sets." + g.name + ": must contain 'gains: {key: value, ...}'");
+    only_keys(s, file, where, {"gains", "metrics", "provenance"});
+    for (const auto& gk : s["gains"]) {
+      const std::string key = gk.first.as<std::string>();
+      double v;
+      try {
+        v = gk.second.as<double>();
+      } catch (const YAML::Exception&) {
+        fail(mark_of(gk.second, file), where + "gains." + key + ": expected a number");
+      }
+      g.gains.emplace_back(key, v);
+      g.marks.push_back(mark_of(gk.second, file));
+    }
+    if (s["metrics"]) g.metrics = s["metrics"];
+    if (s["provenance"]) g.provenance = s["provenance"];
+    db.sets.push_back(std::move(g));
+  }
+  return db;
+}
+
+void write_controller_database(const std::string& file, const ControllerDatabase& db) {
+  YAML::Emitter em;
+  em.SetDoublePrecision(10);
+  em << YAML::BeginMap;
+  em << YAML::Key << "raisc" << YAML::Value << "controller_database";
+  em << YAML::Key << "controller" << YAML::Value << db.controller;
+  if (!db.description.empty()) em << YAML::Key << "description" << YAML::Value << db.description;
+  if (db.provenance && !db.provenance.IsNull()) em << YAML::Key << "provenance" << YAML::Value << db.provenance;
+  em << YAML::Key << "sets" << YAML::Value << YAML::BeginMap;
+  for (const auto& s : db.sets) {
+    em << YAML::Key << s.name << YAML::Value << YAML::BeginMap;
+    em << YAML::Key << "gains" << YAML::Value << YAML::BeginMap;
+    for (const auto& [k, v] : s.gains) em << YAML::Key << k << YAML::Value << v;
+    em << YAML::EndMap;
+    if (s.metrics && !s.metrics.IsNull()) em << YAML::Key << "metrics" << YAML::Value << s.metrics;
+    if (s.provenance && !s.provenance.IsNull()) em << YAML::Key << "provenance" << YAML::Value << s.provenance;
+    em << YAML::EndMap;
+  }
+  em << YAML::EndMap << YAML::EndMap;
+  write_file_atomically(file, [&](std::ostream& os) { os << em.c_str() << "\n"; });
+}
+
+const GainSet& choose_gain_set(const ControllerDatabase& db, const std::string& requested, const RoadConfig& road) {
+  if (!requested.empty()) {
+    if (const GainSet* s = db.find(requested)) return *s;
+    throw ConfigError(db.file + ": no gain set '" + requested + "' (sets: " + db.set_names() + ")");
+  }
+  if (road.type == "iso")
+    if (const GainSet* s = db.find(road.road_class)) return *s;
+  if (db.sets.size() == 1) return db.sets.front();
+  throw ConfigError(db.file + ": several gain sets (" + db.set_names() +
+                    ") and none named after the road class; choose one with FILE:SET");
+}
+
+void apply_gain_set(const ControllerDatabase& db, const GainSet& set, ScenarioConfig& cfg, ConfigSources& src) {
+  apply_value("controller.type", YAML::Node(db.controller), SourceMark{db.file, 0, 0}, cfg, src);
+  for (std::size_t i = 0; i < set.gains.size(); ++i)
+    apply_value("controller." + set.gains[i].first, YAML::Node(set.gains[i].second), set.marks[i], cfg, src);
+}
+
+}  // namespace raisc

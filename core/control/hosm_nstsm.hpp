@@ -1,0 +1,107 @@
+#pragma once
+// HOSM-NSTSM: the paper's recursive non-singular terminal sliding mode
+// controller with the modified super-twisting term (Sect 3.2, eqs 10-22),
+// written as READING-NOTES "Controller" derives it.
+//
+// States (eq 8-9): x1 = x_b - x_w [m], x2 = x1' [m/s], x3 = M F_a [m/s^2],
+// M = (m_b + m_w)/(m_b m_w). With sig(z)^g = |z|^g sign(z):
+//
+//   x1'' = x3 + phi1 + f_u,  phi1 = -M (k_s x1 + k_n x1^3 + c_p x2),
+//                            f_u  = k_t (x_w - x_f)/m_w   (road, unknown)
+//   x3'  = M lambda_u U + phi2,  phi2 = -C_tp alpha x3 - M A_p^2 alpha x2
+//
+//   sigma0 = x1 - x_d                                                  (10)
+//   sigma1 = beta1 sigma0 + sig(sigma0')^gamma1
+//   sigma2 = beta2 sigma1 + sig(sigma1')^gamma2
+//   S      = sigma2 + Theta int sig(sigma2)^(1/gamma3) dt               (11)
+//   S'     = Theta sig(sigma2)^(1/gamma3) + beta1 beta2 s0' + f1 s0''
+//            + f2 s0''^2 + f3 s0'''                                     (12)
+//   f1 = beta2 gamma1 |s0'|^(gamma1-1) + beta1 gamma2 |s1'|^(gamma2-1)
+//   f2 = gamma1 (gamma1-1) gamma2 |s1'|^(gamma2-1) |s0'|^(gamma1-2) sign(s0')
+//   f3 = gamma1 gamma2 |s1'|^(gamma2-1) |s0'|^(gamma1-1)                (13)
+//   Psi = beta1 beta2 g1 + f1 g2 + f2 g2^2 + f3 g3,                      (17)
+//         g1 = x2, g2 = x3 + phi1, g3 = phi2 + phi1'
+//   U   = [-Theta sig(sigma2)^(1/gamma3) - Psi + u_r] / (f3 M lambda_u)  (19)
+//   u_r = -kappa1 sig(S)^beta - kappa2 int sig(S)^theta dt             (20)
+//   f3 is replaced by epsilon where f3 < epsilon                         (22)
+//
+// The road term f_u is the unknown disturbance Delta (16): sigma0'' is
+// estimated by its known part g2 (paper default). With
+// use_tire_deflection the measured tyre deflection gives f_u exactly and
+// sigma0'' = g2 + f_u (only f_u' stays unknown).
+//
+// Units: U [m], S [m/s^(...)]: sigma1 mixes m and (m/s)^gamma1, as in the
+// paper; the gains absorb the units.
+#include <vector>
+
+#include "core/config/field_registry.hpp"
+#include "core/control/controller.hpp"
+#include "core/control/gain_range.hpp"
+#include "core/model/actuator_params.hpp"
+#include "core/model/vehicle_params.hpp"
+
+namespace raisc {
+
+struct HosmParams {
+  // Tuned set C = [kappa1 kappa2 beta1 beta2] (eq 34); default: the
+  // paper's C_B (Table 2).
+  double kappa1 = 440.0;
+  double kappa2 = 512.0;
+  double beta1 = 39.0;
+  double beta2 = 7.8;
+  double beta = 0.6;     ///< super-twisting exponent of eq (20), 0.5 <= beta < 1
+  double theta = 0.2;    ///< integral exponent of eq (20), 1 - 2 beta + theta = 0
+  double gamma1 = 0.33;  ///< eq (10)
+  double gamma2 = 1.66;  ///< eq (10)
+  double gamma3 = 3.0;   ///< eq (11)
+  double Theta = 0.01;   ///< eq (11)
+  /// epsilon of eq (22). The paper sets "zeta = 0.8", defined nowhere; we
+  /// read it as epsilon (docs/controllers.md).
+  double epsilon = 0.8;
+  double x_d = 0.0;      ///< stroke reference [m]
+  bool use_tire_deflection = false;
+  /// |sigma0'| and |sigma1'| are floored here inside the fractional powers
+  /// [same units as the rate]. With the paper's gamma1 = 0.33 < 1, f2 and f3
+  /// grow without bound as sigma0' -> 0 and the guard of eq (22), which only
+  /// bounds f3 from below, cannot stop it; the floor (a rate resolution of
+  /// 1 mm/s) is what makes the law's figures independent of the step
+  /// (docs/controllers.md).
+  double rate_floor = 1e-3;
+
+  static const std::vector<GainRange>& gain_ranges();
+  std::vector<double> gains() const { return {kappa1, kappa2, beta1, beta2}; }
+  void describe(FieldRegistry& r, const std::string& prefix);
+  std::string validate() const;
+};
+
+/// Every intermediate of the law at one sample, for tests and diagnostics.
+struct HosmTerms {
+  double x1, x2, x3, fu;
+  double s0, s0d, s0dd;   ///< sigma0, sigma0', sigma0'' as the law estimates it
+  double s1, s1d, s2, S;
+  double f1, f2, f3, f3_guarded;
+  double phi1, phi1_dot, phi2, psi;
+  double sig_s2;          ///< sig(sigma2)^(1/gamma3)
+  double u_r, numerator;  ///< bracket of eq (19)
+  double lambda_u;        ///< for the sign of U
+  double u;               ///< valve opening of eq (19) [m]
+};
+
+class HosmNstsmController final : public Controller {
+ public:
+  /// The design model is what the controller believes the plant is.
+  HosmNstsmController(const HosmParams& p, const VehicleParams& v, const ActuatorParams& a);
+  std::string name() const override { return "hosm"; }
+  double command(const Measurement& m, double dt, ControllerState& s) const override;
+
+  /// The law at measurement m with integrals I1 = int sig(sigma2)^(1/gamma3)
+  /// and I2 = int sig(S)^theta (state slots 0 and 1).
+  HosmTerms terms(const Measurement& m, double i1, double i2) const;
+  const HosmParams& params() const { return p_; }
+
+ private:
+  HosmParams p_;
+  double M_, ks_, kn_, cp_, kt_over_mw_, leak_, hydM_, valve_k_, ps_, inv_ap_;
+};
+
+}  // namespace raisc

@@ -1,0 +1,54 @@
+#pragma once
+// I-HOSM baseline (the paper's ref [22] family): backstepping with an
+// integral higher-order sliding mode (docs/controllers.md).
+//
+// Step 1, body (comfort) loop: with q = int xb' dt (state) and the integral
+// sliding variable s1 = xb' + c1 q, the virtual control
+//   F_d = -F_p - m_b (c1 xb' + k1 s1) - k_x x1,
+//   F_p = -(k_s x1 + k_n x1^3 + c_p x1')          (passive force on m_b)
+// gives s1' = -k1 s1 - k_x x1 / m_b on the design model: the body is
+// brought to rest in the inertial frame, with a stroke spring k_x that keeps
+// the suspension centred.
+// Step 2, actuator loop: z = F_a - F_d, integral sliding variable
+// sigma = z + k2 int z dt, and a super-twisting law with gains from the
+// Lipschitz bound L (k3 = 1.5 sqrt(L), k4 = 1.1 L):
+//   U = [C_tp alpha F_a + A_p^2 alpha x1' + F_d' - k2 z - k3 sig(sigma)^(1/2)
+//        - k4 int sign(sigma) dt] / lambda_1
+// F_d' is computed from the model with the road term dropped.
+// Tuned: k1, c1, k_x, L.
+#include <vector>
+
+#include "core/config/field_registry.hpp"
+#include "core/control/controller.hpp"
+#include "core/control/gain_range.hpp"
+#include "core/model/actuator_params.hpp"
+#include "core/model/vehicle_params.hpp"
+
+namespace raisc {
+
+struct IhosmParams {
+  double k1 = 5.0;       ///< body loop gain [1/s], tuned [0, 50]
+  double c1 = 1.0;       ///< integral weight of s1 [1/s], tuned [0, 50]
+  double k_x = 5000.0;   ///< stroke centring spring [N/m], tuned [0, 50000]
+  double L = 1e4;        ///< STA Lipschitz bound [N/s^2 ...], tuned [0, 1e6]
+  double k2 = 300.0;     ///< integral sliding weight of the force loop [1/s]
+  double force_limit = 1500.0;  ///< |F_d| limit [N]
+
+  static const std::vector<GainRange>& gain_ranges();
+  std::vector<double> gains() const { return {k1, c1, k_x, L}; }
+  void describe(FieldRegistry& r, const std::string& prefix);
+  std::string validate() const;
+};
+
+class IhosmController final : public Controller {
+ public:
+  IhosmController(const IhosmParams& p, const VehicleParams& v, const ActuatorParams& a);
+  std::string name() const override { return "ihosm"; }
+  double command(const Measurement& m, double dt, ControllerState& s) const override;
+
+ private:
+  IhosmParams p_;
+  double mb_, M_, ks_, kn_, cp_, leak_, hyd_k_, valve_k_, ps_, inv_ap_;
+};
+
+}  // namespace raisc

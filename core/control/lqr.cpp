@@ -1,0 +1,84 @@
+#include "core/control/lqr.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "core/config/config_error.hpp"
+#include "core/config/value_rules.hpp"
+
+namespace raisc {
+
+const std::vector<GainRange>& LqrParams::gain_ranges() {
+  static const std::vector<GainRange> r = {{"w_stroke", 0.0, 1000.0, "LQR stroke weight range"},
+                                           {"w_tire", 0.0, 1000.0, "LQR tyre-load weight range"},
+                                           {"w_force", 1e-3, 1000.0, "LQR force weight range"}};
+  return r;
+}
+
+void LqrParams::describe(FieldRegistry& r, const std::string& p) {
+  r.number(p + "w_stroke", w_stroke, "-", "weight on (stroke/0.08 m)^2 (tuned, [0, 1000])");
+  r.number(p + "w_tire", w_tire, "-", "weight on S_c^2 (tuned, [0, 1000])");
+  r.number(p + "w_force", w_force, "-", "weight on (F/1500 N)^2 (tuned, [1e-3, 1000])");
+  r.number(p + "force_bandwidth", force_bandwidth, "1/s", "k_f of the inner force loop");
+  r.number(p + "force_limit", force_limit, "N", "limit on the desired force");
+}
+
+std::string LqrParams::validate() const {
+  if (auto e = check_gain_ranges(gain_ranges(), gains()); !e.empty()) return e;
+  for (auto e : {rules::positive("controller.force_bandwidth", force_bandwidth),
+                 rules::positive("controller.force_limit", force_limit)})
+    if (!e.empty()) return e;
+  return {};
+}
+
+std::array<double, 4> lqr_gain(const VehicleParams& v, const LqrParams& p) {
+  using Mat = Eigen::Matrix4d;
+  using Vec = Eigen::Vector4d;
+  const double mb = v.sprung_mass, mw = v.unsprung_mass, ks = v.spring_stiffness, cp = v.damping,
+               kt = v.tire_stiffness;
+  Mat A;
+  A << 0, 1, 0, -1,                        // x1' = xb' - xw'
+      -ks / mb, -cp / mb, 0, cp / mb,      // xb''
+      0, 0, 0, 1,                          // (x_w - x_f)' = xw' - xf'
+      ks / mw, cp / mw, -kt / mw, -cp / mw;  // xw''
+  Vec B(0, 1 / mb, 0, -1 / mw);
+  const Vec Ca(-ks / mb, -cp / mb, 0, cp / mb);
+  const double Da = 1 / mb;
+  const double kt_fst = kt / v.static_tire_load();
+  Mat Q = Ca * Ca.transpose();
+  Q(0, 0) += p.w_stroke / (0.08 * 0.08);
+  Q(2, 2) += p.w_tire * kt_fst * kt_fst;
+  const Vec N = Ca * Da;
+  const double R = Da * Da + p.w_force / (1500.0 * 1500.0);
+  // Remove the cross term: Abar = A - B R^-1 N^T, Qbar = Q - N R^-1 N^T.
+  const Mat Ab = A - B * N.transpose() / R;
+  const Mat Qb = Q - N * N.transpose() / R;
+  Eigen::Matrix<double, 8, 8> H;
+  H << Ab, -B * B.transpose() / R, -Qb, -Ab.transpose();
+  Eigen::EigenSolver<Eigen::Matrix<double, 8, 8>> es(H);
+  if (es.info() != Eigen::Success) throw ConfigError("controller (lqr): Hamiltonian eigen-decomposition failed");
+  Eigen::Matrix<std::complex<double>, 8, 4> X;
+  int k = 0;
+  for (int i = 0; i < 8 && k < 4; ++i)
+    if (es.eigenvalues()(i).real() < 0.0) X.col(k++) = es.eigenvectors().col(i);
+  if (k != 4) throw ConfigError("controller (lqr): no stabilising Riccati solution for these weights");
+  const Eigen::Matrix4cd X1 = X.topRows<4>(), X2 = X.bottomRows<4>();
+  const Mat P = (X2 * X1.inverse()).real();
+  const Vec K = (B.transpose() * P + N.transpose()) / R;
+  if (!K.allFinite()) throw ConfigError("controller (lqr): Riccati solution is not finite");
+  return {K(0), K(1), K(2), K(3)};
+}
+
+LqrController::LqrController(const LqrParams& p, const VehicleParams& v, const ActuatorParams& a)
+    : p_(p), loop_(a, p.force_bandwidth, p.force_limit) {
+  if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
+  k_ = lqr_gain(v, p);
+}
+
+double LqrController::command(const Measurement& m, double, ControllerState&) const {
+  const double f = -(k_[0] * m.stroke + k_[1] * m.body_vel + k_[2] * m.tire_deflection + k_[3] * m.wheel_vel);
+  return loop_.command(m, f);
+}
+
+}  // namespace raisc

@@ -1,0 +1,38 @@
+#include "core/control/skyhook.hpp"
+
+#include "core/config/config_error.hpp"
+#include "core/config/value_rules.hpp"
+
+namespace raisc {
+
+const std::vector<GainRange>& SkyhookParams::gain_ranges() {
+  static const std::vector<GainRange> r = {{"c_sky", 0.0, 20000.0, "skyhook damping range"},
+                                           {"c_ground", 0.0, 5000.0, "groundhook damping range"}};
+  return r;
+}
+
+void SkyhookParams::describe(FieldRegistry& r, const std::string& p) {
+  r.number(p + "c_sky", c_sky, "N s/m", "skyhook damping, F_d = -c_sky xb' (tuned, [0, 20000])");
+  r.number(p + "c_ground", c_ground, "N s/m", "groundhook damping, - c_ground xw' (tuned, [0, 5000])");
+  r.number(p + "force_bandwidth", force_bandwidth, "1/s", "k_f of the inner force loop");
+  r.number(p + "force_limit", force_limit, "N", "limit on the desired force");
+}
+
+std::string SkyhookParams::validate() const {
+  if (auto e = check_gain_ranges(gain_ranges(), gains()); !e.empty()) return e;
+  for (auto e : {rules::positive("controller.force_bandwidth", force_bandwidth),
+                 rules::positive("controller.force_limit", force_limit)})
+    if (!e.empty()) return e;
+  return {};
+}
+
+SkyhookController::SkyhookController(const SkyhookParams& p, const ActuatorParams& model)
+    : p_(p), loop_(model, p.force_bandwidth, p.force_limit) {
+  if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
+}
+
+double SkyhookController::command(const Measurement& m, double, ControllerState&) const {
+  return loop_.command(m, -p_.c_sky * m.body_vel - p_.c_ground * m.wheel_vel);
+}
+
+}  // namespace raisc

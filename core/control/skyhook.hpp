@@ -1,0 +1,38 @@
+#pragma once
+// Skyhook (Karnopp): a damper to the inertial "sky" on the body,
+//   F_d = -c_sky xb' - c_ground xw'   (groundhook term optional, default 0)
+// on top of the passive spring and damper, realised by the inner force loop
+// (force_loop.hpp). Needs the body (and wheel) velocity as measurements.
+#include <vector>
+
+#include "core/config/field_registry.hpp"
+#include "core/control/controller.hpp"
+#include "core/control/force_loop.hpp"
+#include "core/control/gain_range.hpp"
+
+namespace raisc {
+
+struct SkyhookParams {
+  double c_sky = 2500.0;      ///< [N s/m], tuned, range [0, 20000]
+  double c_ground = 0.0;      ///< [N s/m], tuned, range [0, 5000]
+  double force_bandwidth = 300.0;  ///< k_f of the force loop [1/s]
+  double force_limit = 1500.0;     ///< |F_d| limit [N]
+
+  static const std::vector<GainRange>& gain_ranges();
+  std::vector<double> gains() const { return {c_sky, c_ground}; }
+  void describe(FieldRegistry& r, const std::string& prefix);
+  std::string validate() const;
+};
+
+class SkyhookController final : public Controller {
+ public:
+  SkyhookController(const SkyhookParams& p, const ActuatorParams& model);
+  std::string name() const override { return "skyhook"; }
+  double command(const Measurement& m, double dt, ControllerState& s) const override;
+
+ private:
+  SkyhookParams p_;
+  ForceLoop loop_;
+};
+
+}  // namespace raisc
