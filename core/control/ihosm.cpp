@@ -35,7 +35,6 @@ std::string IhosmParams::validate() const {
 IhosmController::IhosmController(const IhosmParams& p, const VehicleParams& v, const ActuatorParams& a) : p_(p) {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
   mb_ = v.sprung_mass;
-  M_ = (v.sprung_mass + v.unsprung_mass) / (v.sprung_mass * v.unsprung_mass);
   ks_ = v.spring_stiffness;
   kn_ = v.spring_cubic;
   cp_ = v.damping;
@@ -51,16 +50,14 @@ double IhosmController::command(const Measurement& m, double dt, ControllerState
   const IhosmParams& p = p_;
   const double x1 = m.stroke, x2 = m.stroke_rate, vb = m.body_vel, fa = m.force;
   const double q = s.v[0];
-  const double fp = -(ks_ * x1 + kn_ * x1 * x1 * x1 + cp_ * x2);
-  const double ab = (fp + fa) / mb_;
+  const double fs = ks_ * x1 + kn_ * x1 * x1 * x1;
+  const double ab = (fa - fs - cp_ * x2) / mb_;  // body acceleration on the model
   const double s1 = vb + p.c1 * q;
-  const double fd_raw = -fp - mb_ * (p.c1 * vb + p.k1 * s1) - p.k_x * x1;
+  const double fd_raw = fs - mb_ * (p.c1 * vb + p.k1 * s1) - p.k_x * x1;
   const double fd = std::clamp(fd_raw, -p.force_limit, p.force_limit);
-  // F_d' on the model, road term dropped: x1'' ~ M F_a + phi1.
-  const double x1dd = M_ * fa - M_ * (ks_ * x1 + kn_ * x1 * x1 * x1 + cp_ * x2);
-  const double fp_dot = -(ks_ * x2 + 3.0 * kn_ * x1 * x1 * x2 + cp_ * x1dd);
+  // F_d' on the model: s1' = ab + c1 xb', F_s' = (k_s + 3 k_n x1^2) x1'.
   const double fd_dot = std::abs(fd_raw) < p.force_limit
-                            ? -fp_dot - mb_ * ((p.c1 + p.k1) * ab + p.k1 * p.c1 * vb) - p.k_x * x2
+                            ? (ks_ + 3.0 * kn_ * x1 * x1) * x2 - mb_ * ((p.c1 + p.k1) * ab + p.k1 * p.c1 * vb) - p.k_x * x2
                             : 0.0;
   const double z = fa - fd;
   const double sigma = z + p.k2 * s.v[1];

@@ -4,17 +4,20 @@
 //
 // Step 1, body (comfort) loop: with q = int xb' dt (state) and the integral
 // sliding variable s1 = xb' + c1 q, the virtual control
-//   F_d = -F_p - m_b (c1 xb' + k1 s1) - k_x x1,
-//   F_p = -(k_s x1 + k_n x1^3 + c_p x1')          (passive force on m_b)
-// gives s1' = -k1 s1 - k_x x1 / m_b on the design model: the body is
-// brought to rest in the inertial frame, with a stroke spring k_x that keeps
-// the suspension centred.
+//   F_d = F_s - m_b (c1 xb' + k1 s1) - k_x x1,   F_s = k_s x1 + k_n x1^3
+// cancels the design model's spring and gives, on that model,
+//   s1' = -k1 s1 - (k_x x1 + c_p x1') / m_b:
+// the body is brought to rest in the inertial frame, the tuned spring k_x
+// replaces k_s to keep the suspension centred, and the physical damper c_p
+// is kept (cancelling it too leaves the wheel hop undamped and the tyre
+// leaves the ground on class B).
 // Step 2, actuator loop: z = F_a - F_d, integral sliding variable
 // sigma = z + k2 int z dt, and a super-twisting law with gains from the
 // Lipschitz bound L (k3 = 1.5 sqrt(L), k4 = 1.1 L):
 //   U = [C_tp alpha F_a + A_p^2 alpha x1' + F_d' - k2 z - k3 sig(sigma)^(1/2)
 //        - k4 int sign(sigma) dt] / lambda_1
-// F_d' is computed from the model with the road term dropped.
+// F_d' is computed from the model (s1' as above, x1'' with the road term
+// dropped).
 // Tuned: k1, c1, k_x, L.
 #include <vector>
 
@@ -48,7 +51,7 @@ class IhosmController final : public Controller {
 
  private:
   IhosmParams p_;
-  double mb_, M_, ks_, kn_, cp_, leak_, hyd_k_, valve_k_, ps_, inv_ap_;
+  double mb_, ks_, kn_, cp_, leak_, hyd_k_, valve_k_, ps_, inv_ap_;
 };
 
 }  // namespace raisc
