@@ -13,5 +13,6 @@ inline constexpr int kExitRunFailed = 3;
 void add_simulate(CLI::App& app, int& exit_code);
 void add_keys(CLI::App& app, int& exit_code);
 void add_passive_study(CLI::App& app, int& exit_code);
+void add_tune(CLI::App& app, int& exit_code);
 
 }  // namespace raisc::cli

@@ -3,6 +3,7 @@
 
 #include "core/config/config_error.hpp"
 #include "studies/cli/commands.hpp"
+#include "studies/cli/provenance.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -10,11 +11,13 @@ int main(int argc, char** argv) {
       "(nonlinear quarter car with a hydraulic actuator, ISO 8608 roads, HOSM-NSTSM and\n"
       "baseline controllers). Units are SI unless an option says otherwise; every\n"
       "config key is listed by 'raisc keys'."};
+  raisc::cli::set_command_line(argc, argv);
   app.require_subcommand(1);
   int exit_code = 0;
   raisc::cli::add_simulate(app, exit_code);
   raisc::cli::add_keys(app, exit_code);
   raisc::cli::add_passive_study(app, exit_code);
+  raisc::cli::add_tune(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,42 @@
+#pragma once
+// An optimisation problem as a small value (pagmo2's shape): box bounds, one
+// objective to minimise and inequality constraints g(x) <= 0.
+//
+// evaluate() must be safe to call from several threads at once. A point
+// the model cannot score (a diverged simulation, a design that cannot be
+// built) is not an exception: it comes back as an Evaluation with ok =
+// false, a finite worst-case objective and positive constraint values, so
+// it loses to every feasible point and never wins as a NaN would.
+#include <string>
+#include <vector>
+
+namespace raisc {
+
+struct Evaluation {
+  double objective = 0.0;
+  std::vector<double> constraints;  ///< g_i(x); feasible when all <= 0
+  bool ok = true;                   ///< false: the model failed at x
+  std::string status = "ok";        ///< "ok" or what failed
+
+  /// Sum of max(0, g_i): 0 for a feasible point.
+  double violation() const;
+  bool feasible() const { return violation() == 0.0; }
+};
+
+/// Feasibility rules (Deb): a feasible point beats an infeasible one; two
+/// feasible points compare by objective; two infeasible ones by total
+/// violation. Ties keep the first (strict "better").
+bool better(const Evaluation& a, const Evaluation& b);
+
+class Problem {
+ public:
+  virtual ~Problem() = default;
+  virtual std::size_t dimension() const = 0;
+  virtual std::vector<double> lower_bounds() const = 0;
+  virtual std::vector<double> upper_bounds() const = 0;
+  virtual std::size_t constraint_count() const = 0;
+  virtual std::vector<std::string> variable_names() const;
+  virtual Evaluation evaluate(const std::vector<double>& x) const = 0;
+};
+
+}  // namespace raisc

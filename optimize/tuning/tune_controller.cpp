@@ -1,0 +1,58 @@
+#include "optimize/tuning/tune_controller.hpp"
+
+#include "core/config/config_error.hpp"
+
+namespace raisc {
+
+std::string TuneOptions::validate() const {
+  if (optimizer != "pso" && optimizer.rfind("nlopt:", 0) != 0)
+    return "--optimizer " + optimizer + ": must be pso or nlopt:NAME (e.g. nlopt:GN_ISRES)";
+  if (auto e = pso.validate(); !e.empty()) return e;
+  if (budget < 0) return "--budget: must be >= 0";
+  if (realisations < 1) return "--realisations: must be >= 1";
+  if (held_out < 0) return "--held-out: must be >= 0";
+  if (objective != "rms_body_acc" && objective != "rms_body_acc_wk")
+    return "--objective " + objective + ": must be rms_body_acc or rms_body_acc_wk";
+  return {};
+}
+
+OptimizationResult run_optimizer(const Problem& p, const TuneOptions& o, const IterationCallback& cb) {
+  if (auto e = o.validate(); !e.empty()) throw ConfigError(e);
+  if (o.optimizer == "pso") {
+    PsoOptions po = o.pso;
+    po.seed = o.seed;
+    return pso_optimize(p, po, BatchEvaluator(o.threads), cb);
+  }
+  NloptOptions no;
+  no.algorithm = o.optimizer.substr(6);
+  no.seed = o.seed;
+  no.max_evaluations = o.budget > 0 ? o.budget : static_cast<long>(o.pso.swarm) * o.pso.iterations;
+  no.time_budget_s = o.pso.time_budget_s;
+  return nlopt_optimize(p, no, cb);
+}
+
+TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const IterationCallback& cb) {
+  if (auto e = o.validate(); !e.empty()) throw ConfigError(e);
+  TunedSet t;
+  for (int k = 0; k < o.realisations; ++k) t.tuning_seeds.push_back(tuning_realisation_seed(o.seed, k));
+  for (int k = 0; k < o.held_out; ++k) t.held_out_seeds.push_back(held_out_realisation_seed(o.seed, k));
+  TuningScenario s{base, t.tuning_seeds, o.objective};
+  const TuningProblem problem(s);
+  t.keys = problem.variable_names();
+  t.result = run_optimizer(problem, o, cb);
+  t.gains = t.result.x;
+  t.tuning = problem.score(t.gains);
+  if (!t.held_out_seeds.empty()) {
+    TuningScenario h{base, t.held_out_seeds, o.objective};
+    t.held_out = TuningProblem(h).score(t.gains);
+    ScenarioConfig passive = base;
+    passive.controller.type = "passive";
+    for (std::uint64_t seed : t.held_out_seeds) {
+      passive.simulation.seed = seed;
+      t.passive_held_out.push_back(run_scenario(passive).result.metrics.rms_body_acc);
+    }
+  }
+  return t;
+}
+
+}  // namespace raisc

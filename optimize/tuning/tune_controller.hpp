@@ -1,0 +1,46 @@
+#pragma once
+// One tuning run of the Off-line phase: a controller's gains for one road
+// scenario, by PSO or an NLopt algorithm, scored afterwards on held-out
+// road realisations (different seeds) against the passive car on the same
+// roads.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "optimize/algorithm/nlopt_optimizer.hpp"
+#include "optimize/algorithm/pso.hpp"
+#include "optimize/tuning/tuning_problem.hpp"
+
+namespace raisc {
+
+struct TuneOptions {
+  std::string optimizer = "pso";  ///< pso | nlopt:NAME (e.g. nlopt:GN_ISRES)
+  PsoOptions pso;                 ///< swarm, iterations, ... (seed is taken from `seed`)
+  long budget = 0;                ///< NLopt evaluations; 0: pso.swarm * pso.iterations
+  int realisations = 1;           ///< road realisations in the objective
+  int held_out = 3;               ///< realisations for the held-out check
+  std::uint64_t seed = 1;         ///< tuning seed: optimiser and realisation seeds derive from it
+  int threads = 0;                ///< batch evaluation threads (PSO); 0: all cores
+  std::string objective = "rms_body_acc";
+
+  std::string validate() const;
+};
+
+struct TunedSet {
+  std::vector<std::string> keys;
+  std::vector<double> gains;
+  OptimizationResult result;
+  std::vector<std::uint64_t> tuning_seeds, held_out_seeds;
+  GainScore tuning;    ///< the tuned gains on the tuning realisations
+  GainScore held_out;  ///< ... and on the held-out ones
+  std::vector<double> passive_held_out;  ///< passive RMS body acceleration on the held-out roads
+};
+
+/// Runs the configured optimiser on a problem.
+OptimizationResult run_optimizer(const Problem& p, const TuneOptions& o, const IterationCallback& cb = {});
+
+/// Tunes base.controller.type on base's road. Throws ConfigError for bad
+/// options or configuration.
+TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const IterationCallback& cb = {});
+
+}  // namespace raisc

@@ -1,0 +1,66 @@
+#pragma once
+// The Off-line tuning problem of the paper (Sect 4.2, Table 2): the decision
+// vector is a controller's tuned gains within their ranges; the objective is
+// the mean over road realisations of the RMS body acceleration (or its
+// ISO 2631-1 Wk-weighted version); the constraints, as g(x) <= 0, are
+//   g1 = max|stroke| / limits.max_stroke - 1
+//   g2 = max|F_a|   / limits.max_force - 1
+//   g3 = max S_c    / limits.max_tire_load_ratio - 1
+// with the maxima taken over every realisation. A run that diverges (or a
+// gain set the design cannot be built with, e.g. an LQR without a
+// stabilising solution) is infeasible: objective kFailedObjective and every
+// g = kFailedViolation, with the reason in Evaluation::status.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/config/scenario_config.hpp"
+#include "core/simulation/run_scenario.hpp"
+#include "optimize/problem/problem.hpp"
+
+namespace raisc {
+
+inline constexpr double kFailedObjective = 1e3;  ///< m/s^2, worse than any real run
+inline constexpr double kFailedViolation = 1e3;
+
+/// Seeds of the tuning realisations and of the held-out ones.
+std::uint64_t tuning_realisation_seed(std::uint64_t tune_seed, int k);
+std::uint64_t held_out_realisation_seed(std::uint64_t tune_seed, int k);
+
+struct TuningScenario {
+  ScenarioConfig base;               ///< controller.type selects the gains tuned
+  std::vector<std::uint64_t> seeds;  ///< one run seed per road realisation
+  std::string objective = "rms_body_acc";  ///< rms_body_acc | rms_body_acc_wk
+};
+
+/// Metrics of one gain set over the scenario's realisations.
+struct GainScore {
+  Evaluation evaluation;
+  std::vector<Metrics> runs;  ///< one per realisation (empty when the design failed)
+};
+
+class TuningProblem final : public Problem {
+ public:
+  /// Throws ConfigError when the controller has no tuned gains or the
+  /// scenario is invalid.
+  explicit TuningProblem(TuningScenario s);
+  std::size_t dimension() const override { return ranges_.size(); }
+  std::vector<double> lower_bounds() const override;
+  std::vector<double> upper_bounds() const override;
+  std::size_t constraint_count() const override { return 3; }
+  std::vector<std::string> variable_names() const override;
+  Evaluation evaluate(const std::vector<double>& x) const override { return score(x).evaluation; }
+
+  /// The evaluation with every realisation's metrics.
+  GainScore score(const std::vector<double>& x) const;
+  /// The base configuration with gains x applied.
+  ScenarioConfig with_gains(const std::vector<double>& x) const;
+  const TuningScenario& scenario() const { return s_; }
+  const std::vector<GainRange>& ranges() const { return ranges_; }
+
+ private:
+  TuningScenario s_;
+  std::vector<GainRange> ranges_;
+};
+
+}  // namespace raisc
