@@ -1,14 +1,26 @@
 #!/usr/bin/env bash
 # Builds raisc (installing missing packages) and regenerates the main study
-# into results/.
-#   scripts/run_study.sh            # the full study
+# into results/:
+#   results/passive/passive.csv        passive car, A, B, C, A-B-C (Table 4 passive column)
+#   results/tuning/table2*.csv         PSO-tuned HOSM-NSTSM gains per class (Table 2),
+#   results/tuning/hosm_db.yaml        ... as a controller database, with provenance
+#
+#   scripts/run_study.sh            # the full study (paper budget: 20 particles x 100 iterations)
 #   scripts/run_study.sh --quick    # a short smoke run into results/quick/
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-build="${RAISC_BUILD_DIR:-build}"
+raisc="${RAISC_BUILD_DIR:-build}/raisc"
 if [ "${1:-}" = "--quick" ]; then
-  "$build/raisc" passive-study --out results/quick/passive --realisations 2 --duration 20
+  out=results/quick
+  "$raisc" passive-study --out "$out/passive" --realisations 2 --duration 20
+  "$raisc" tune --controller hosm --road A,B,C --swarm 10 --iterations 10 --duration 5 --held-out 2 \
+    --out "$out/tuning/hosm_db.yaml" --log "$out/tuning/hosm_log.csv" \
+    --table "$out/tuning/table2.csv" --metrics "$out/tuning/table2_metrics.csv"
 else
-  "$build/raisc" passive-study --out results/passive --realisations 8 --duration 60
+  out=results
+  "$raisc" passive-study --out "$out/passive" --realisations 8 --duration 60
+  "$raisc" tune --controller hosm --road A,B,C --swarm 20 --iterations 100 --duration 10 --held-out 5 \
+    --out "$out/tuning/hosm_db.yaml" --log "$out/tuning/hosm_log.csv" \
+    --table "$out/tuning/table2.csv" --metrics "$out/tuning/table2_metrics.csv"
 fi

@@ -100,3 +100,29 @@ TEST_CASE("raisc tune writes a database that simulate --gains reads", "[cli][tun
   CHECK(run("tune --controller hosm --road X --out " + never).code == 2);
   CHECK_FALSE(fs::exists(never));
 }
+
+TEST_CASE("the fitted actuator file plugs into simulate and tune unchanged", "[cli][fit]") {
+  const std::string bench = tmp("bench.csv"), truth = tmp("truth.yaml"), fitted = tmp("fitted.yaml"), rep = tmp("fit.csv");
+  REQUIRE(run("bench-data --out " + bench + " --truth " + truth + " --noise 0.01 --set actuator.alpha=4e13").code == 0);
+  const Run f = run("fit-actuator --data " + bench + " --truth " + truth + " --out " + fitted + " --report " + rep +
+                    " --initial alpha=1e14");
+  REQUIRE(f.code == 0);
+  const Run s = run("simulate --controller hosm --duration 1.5 --config " + fitted);
+  CHECK(s.code == 0);
+  const Run t = run("tune --controller skyhook --road B --swarm 3 --iterations 2 --duration 1.5 --held-out 0 --config " +
+                    fitted + " --out " + tmp("fit_db.yaml"));
+  CHECK(t.code == 0);
+  std::ifstream in(fitted);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  CHECK_THAT(ss.str(), Catch::Contains("# alpha = 4.0"));
+  // Unidentifiable: exit 3, no fitted file.
+  const std::string flat = tmp("flat.csv"), never = tmp("never_fit.yaml");
+  REQUIRE(run("bench-data --out " + flat + " --command-amplitude 0").code == 0);
+  const Run n = run("fit-actuator --data " + flat + " --out " + never);
+  CHECK(n.code == 3);
+  CHECK_THAT(n.out, Catch::Contains("not identifiable"));
+  CHECK_FALSE(fs::exists(never));
+  CHECK(run("fit-actuator --data " + bench + " --fix Q=3").code == 2);
+  CHECK(run("fit-actuator --data " + bench + " --fit alpha --fix alpha=1e13").code == 2);
+}

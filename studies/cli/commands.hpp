@@ -14,5 +14,8 @@ void add_simulate(CLI::App& app, int& exit_code);
 void add_keys(CLI::App& app, int& exit_code);
 void add_passive_study(CLI::App& app, int& exit_code);
 void add_tune(CLI::App& app, int& exit_code);
+void add_compare_optimizers(CLI::App& app, int& exit_code);
+void add_bench_data(CLI::App& app, int& exit_code);
+void add_fit_actuator(CLI::App& app, int& exit_code);
 
 }  // namespace raisc::cli

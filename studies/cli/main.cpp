@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   raisc::cli::add_keys(app, exit_code);
   raisc::cli::add_passive_study(app, exit_code);
   raisc::cli::add_tune(app, exit_code);
+  raisc::cli::add_compare_optimizers(app, exit_code);
+  raisc::cli::add_bench_data(app, exit_code);
+  raisc::cli::add_fit_actuator(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
