@@ -20,7 +20,7 @@ if [ "${1:-}" = "--quick" ]; then
 else
   out=results
   "$raisc" passive-study --out "$out/passive" --realisations 8 --duration 60
-  "$raisc" tune --controller hosm --road A,B,C --swarm 20 --iterations 100 --duration 10 --held-out 5 \
+  "$raisc" tune --controller hosm --road A,B,C --swarm 20 --iterations 100 --duration 10 --realisations 3 --held-out 5 \
     --out "$out/tuning/hosm_db.yaml" --log "$out/tuning/hosm_log.csv" \
     --table "$out/tuning/table2.csv" --metrics "$out/tuning/table2_metrics.csv"
 fi

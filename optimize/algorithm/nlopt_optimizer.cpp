@@ -49,8 +49,16 @@ struct Context {
   std::vector<IterationRecord>* log = nullptr;
   std::chrono::steady_clock::time_point t0;
 
+  nlopt::opt* opt = nullptr;
+
   const Evaluation& at(const std::vector<double>& x) {
     if (count > 0 && x == last_x) return last;  // constraints are asked for the same x
+    if (count >= o->max_evaluations) {
+      // The budget counts distinct closed-loop evaluations (NLopt's own
+      // counter also counts repeated points): stop NLopt here.
+      opt->force_stop();
+      return last;
+    }
     last = p->evaluate(x);
     last_x = x;
     ++count;
@@ -116,6 +124,7 @@ OptimizationResult nlopt_optimize(const Problem& p, const NloptOptions& o, const
   // the global ones minimise the penalised objective.
   const bool auglag = !ctx.native && p.constraint_count() > 0 && o.algorithm.rfind("LN_", 0) == 0;
   nlopt::opt opt(auglag ? nlopt::AUGLAG : static_cast<nlopt::algorithm>(algo), static_cast<unsigned>(n));
+  ctx.opt = &opt;
   if (auglag) {
     nlopt::opt local(static_cast<nlopt::algorithm>(algo), static_cast<unsigned>(n));
     local.set_xtol_rel(1e-10);
@@ -149,7 +158,9 @@ OptimizationResult nlopt_optimize(const Problem& p, const NloptOptions& o, const
       r.stop_reason = "max_evaluations";
       break;
     }
-    opt.set_maxeval(static_cast<int>(left));
+    // NLopt's counter includes repeated points; ours (ctx.count) does not
+    // and stops the run through force_stop. Its limit is only a safety net.
+    opt.set_maxeval(static_cast<int>(std::min<long>(20 * left, 2000000000L)));
     if (o.time_budget_s > 0) {
       const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.t0).count();
       if (used >= o.time_budget_s) {
@@ -173,6 +184,9 @@ OptimizationResult nlopt_optimize(const Problem& p, const NloptOptions& o, const
         break;
       }
       converged = true;
+    } catch (const nlopt::forced_stop&) {
+      r.stop_reason = "max_evaluations";
+      break;
     } catch (const nlopt::roundoff_limited&) {
       converged = true;
     } catch (const std::invalid_argument& e) {
