@@ -8,6 +8,7 @@
 
 #include "core/io/atomic_file.hpp"
 #include "optimize/fitting/actuator_fit.hpp"
+#include "core/config/build_info.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/provenance.hpp"
 #include "studies/cli/scenario_options.hpp"
@@ -186,7 +187,7 @@ void add_fit_actuator(CLI::App& app, int& exit_code) {
       rep << ',' << r.status << '\n';
       head << "# " << p.name << " = " << p.value << " +- " << p.std_error << "\n";
     }
-    head << "# provenance: raisc " << RAISC_VERSION << " (" << RAISC_GIT_COMMIT << "), " << utc_now() << "\n";
+    head << "# provenance: raisc " << raisc_version() << " (" << raisc_git_commit() << "), " << utc_now() << "\n";
     std::cerr << head.str();
     if (r.status == "not_identifiable") {
       std::cerr << "raisc: not identifiable: " << r.message << "\n";

@@ -1,5 +1,7 @@
 #include "studies/cli/provenance.hpp"
 
+#include "core/config/build_info.hpp"
+
 #include <ctime>
 #include <unistd.h>
 
@@ -31,8 +33,8 @@ std::string utc_now() {
 
 YAML::Node provenance_node(int threads) {
   YAML::Node n;
-  n["raisc_version"] = RAISC_VERSION;
-  n["git_commit"] = RAISC_GIT_COMMIT;
+  n["raisc_version"] = raisc_version();
+  n["git_commit"] = raisc_git_commit();
   n["command"] = command_line();
   n["time_utc"] = utc_now();
   char host[256] = {0};

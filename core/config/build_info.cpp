@@ -1,0 +1,6 @@
+#include "core/config/build_info.hpp"
+
+namespace raisc {
+const char* raisc_version() { return RAISC_VERSION; }
+const char* raisc_git_commit() { return RAISC_GIT_COMMIT; }
+}  // namespace raisc
