@@ -126,3 +126,39 @@ TEST_CASE("the fitted actuator file plugs into simulate and tune unchanged", "[c
   CHECK(run("fit-actuator --data " + bench + " --fix Q=3").code == 2);
   CHECK(run("fit-actuator --data " + bench + " --fit alpha --fix alpha=1e13").code == 2);
 }
+
+TEST_CASE("classify and features read a measured signal and reject bad ones", "[cli][classify]") {
+  const std::string model = tmp("cls.yaml");
+  REQUIRE(run("train-classifier --train-duration 12 --test-duration 4 --out " + model).code == 0);
+  // A 3 s signal at 1 kHz (above the classifier's 200 Hz).
+  const std::string sig = tmp("sig.csv");
+  {
+    std::ofstream o(sig);
+    o << "time_s,acceleration_m_s2\n";
+    for (int i = 0; i <= 3000; ++i) o << i * 1e-3 << "," << std::sin(i * 0.031) + 0.3 * std::sin(i * 0.11) << "\n";
+  }
+  const Run c = run("classify --model " + model + " --in " + sig);
+  REQUIRE(c.code == 0);
+  CHECK_THAT(c.out, Catch::StartsWith("t_s,class,p_A,p_B,p_C\n0.5,none,"));
+  CHECK_THAT(c.out, Catch::Contains("\n1,"));
+  const Run f = run("features --model " + model + " --in " + sig);
+  REQUIRE(f.code == 0);
+  CHECK_THAT(f.out, Catch::StartsWith("t_s,VAR(time),SRA(time),RMS(time),VAR("));
+  auto bad = [&](const std::string& name, const std::string& text) {
+    const std::string p = tmp(name);
+    std::ofstream(p) << text;
+    return run("classify --model " + model + " --in " + p);
+  };
+  const Run cols = bad("cols.csv", "t,a,b\n0,1,2\n");
+  CHECK(cols.code == 2);
+  CHECK_THAT(cols.out, Catch::Contains("expected 2"));
+  const Run nan = bad("nan.csv", "t,a\n0,1\n0.001,nan\n");
+  CHECK_THAT(nan.out, Catch::Contains("nan.csv:3:2"));
+  std::string shortsig = "t,a\n";
+  for (int i = 0; i < 100; ++i) shortsig += std::to_string(i * 0.005) + ",0.1\n";
+  CHECK_THAT(bad("short.csv", shortsig).out, Catch::Contains("shorter than one frame"));
+  std::string slow = "t,a\n";
+  for (int i = 0; i < 400; ++i) slow += std::to_string(i * 0.01) + ",0.1\n";
+  CHECK_THAT(bad("slow.csv", slow).out, Catch::Contains("below the classifier"));
+  CHECK_THAT(run("classify --model " + sig + " --in " + sig).out, Catch::Contains("not a raisc road classifier"));
+}

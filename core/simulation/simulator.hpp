@@ -9,6 +9,7 @@
 // step the state is checked; a non-finite or runaway state (|x| > 1e3 m or
 // |F_a| > 1e9 N) ends the run with status diverged.
 #include <cstdint>
+#include <functional>
 
 #include "core/control/controller.hpp"
 #include "core/model/quarter_car.hpp"
@@ -28,6 +29,9 @@ struct SimulationSetup {
   std::uint64_t sensor_seed = 0;      ///< seed of the sensor noise stream
   SimulationParams sim;
   ConstraintLimits limits;
+  /// Optional: called after every plant step with t [s] and the body and
+  /// wheel accelerations [m/s^2] (signal capture for the classifier).
+  std::function<void(double t, double body_acc, double wheel_acc)> on_step;
 };
 
 /// Runs one closed loop. Throws ConfigError for an invalid setup (bad

@@ -17,5 +17,8 @@ void add_tune(CLI::App& app, int& exit_code);
 void add_compare_optimizers(CLI::App& app, int& exit_code);
 void add_bench_data(CLI::App& app, int& exit_code);
 void add_fit_actuator(CLI::App& app, int& exit_code);
+void add_train_classifier(CLI::App& app, int& exit_code);
+void add_classify(CLI::App& app, int& exit_code);
+void add_features(CLI::App& app, int& exit_code);
 
 }  // namespace raisc::cli

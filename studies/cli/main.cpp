@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   raisc::cli::add_compare_optimizers(app, exit_code);
   raisc::cli::add_bench_data(app, exit_code);
   raisc::cli::add_fit_actuator(app, exit_code);
+  raisc::cli::add_train_classifier(app, exit_code);
+  raisc::cli::add_classify(app, exit_code);
+  raisc::cli::add_features(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

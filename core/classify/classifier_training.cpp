@@ -1,0 +1,280 @@
+#include "core/classify/classifier_training.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+
+#include "core/classify/frame_features.hpp"
+#include "core/classify/mrmr.hpp"
+#include "core/config/config_error.hpp"
+#include "core/road/harmonic_road.hpp"
+#include "core/road/iso8608.hpp"
+#include "core/simulation/run_scenario.hpp"
+
+namespace raisc {
+
+namespace {
+
+int class_index(const ClassifierModel& m, char c) {
+  for (std::size_t i = 0; i < m.class_names.size(); ++i)
+    if (m.class_names[i].size() == 1 && m.class_names[i][0] == c) return static_cast<int>(i);
+  return -1;
+}
+
+ScenarioConfig with_gain_set(const ScenarioConfig& base, const ControllerDatabase& db, const std::string& set) {
+  ScenarioConfig c = base;
+  ConfigSources src;
+  const GainSet* g = db.find(set);
+  if (!g) throw ConfigError(db.file + ": no gain set '" + set + "' (sets: " + db.set_names() + ")");
+  apply_gain_set(db, *g, c, src);
+  check_valid(c, src);
+  return c;
+}
+
+template <class F>
+void parallel_for(std::size_t n, int threads, F&& f) {
+  std::vector<std::exception_ptr> err(n);
+  const int t = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(t)
+  for (long i = 0; i < static_cast<long>(n); ++i) {
+    try {
+      f(static_cast<std::size_t>(i));
+    } catch (...) {
+      err[static_cast<std::size_t>(i)] = std::current_exception();
+    }
+  }
+  for (auto& e : err)
+    if (e) std::rethrow_exception(e);
+}
+
+/// Features and labels of every complete frame.
+void frames_of(const ClassifierModel& m, const CapturedSignal& s, std::vector<std::vector<double>>& x,
+               std::vector<int>& y) {
+  const int n = m.frame_samples(), hop = m.hop_samples();
+  for (long end = n; end <= static_cast<long>(s.x.size()); end += hop) {
+    x.push_back(frame_feature_vector(s.x, static_cast<int>(end), m));
+    y.push_back(class_index(m, s.label[static_cast<std::size_t>(end - 1)]));
+  }
+}
+
+}  // namespace
+
+CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& m, const std::string& signal) {
+  if (auto e = cfg.validate(); !e.empty()) throw ConfigError(e);
+  const QuarterCar plant(cfg.vehicle, cfg.actuator);
+  const RoadSignal road = make_road(cfg.road, cfg.simulation.duration, road_seed_of(cfg.simulation.seed));
+  const auto controller = make_controller(cfg.controller, DesignModel{cfg.vehicle, cfg.actuator});
+  const double fs = 1.0 / cfg.simulation.dt;
+  const long ratio = std::lround(fs / m.rate);
+  if (ratio < 1 || std::abs(ratio * m.rate - fs) > 1e-6 * fs)
+    throw ConfigError("classifier rate " + std::to_string(m.rate) + " Hz must divide the simulation rate " +
+                      std::to_string(fs) + " Hz");
+  ButterworthLowpass filter(m.filter_order, m.cutoff, fs);
+  CapturedSignal out;
+  out.rate = m.rate;
+  const bool wheel = signal == "wheel_acc";
+  long k = 0;
+  SimulationSetup su;
+  su.plant = &plant;
+  su.road = &road;
+  su.controller = controller.get();
+  su.sensor = cfg.sensor;
+  su.sensor_seed = sensor_seed_of(cfg.simulation.seed);
+  su.sim = cfg.simulation;
+  su.limits = cfg.limits;
+  su.on_step = [&](double t, double ab, double aw) {
+    const double y = filter.step(wheel ? aw : ab);
+    if (k++ % ratio == 0) {
+      out.x.push_back(y);
+      out.label.push_back(road.label_at(t));
+    }
+  };
+  const SimResult r = simulate(su);
+  if (r.status != SimStatus::ok) throw ConfigError("classifier data run diverged: " + r.message);
+  return out;
+}
+
+DatasetScore evaluate_classifier(const ClassifierModel& m, const CapturedSignal& s, const std::string& name) {
+  DatasetScore d;
+  d.name = name;
+  for (const auto& o : classify_frames(m, s.x)) {
+    const std::size_t idx = std::min(s.label.size() - 1, static_cast<std::size_t>(std::lround(o.t * m.rate)) - 1);
+    d.truth.push_back(class_index(m, s.label[idx]));
+    d.predicted.push_back(o.has_output ? o.cls : -1);
+    d.probabilities.push_back(o.probabilities);
+    d.times.push_back(o.t);
+  }
+  d.score = score_classification(d.truth, d.predicted, static_cast<int>(m.class_names.size()));
+  return d;
+}
+
+ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, ClassifierTrainingReport& rep) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ClassifierModel m = cfg.model;
+  if (auto e = m.validate(); !e.empty()) throw ConfigError(e);
+  if (cfg.gains.controller != "hosm" && cfg.gains.controller != cfg.base.controller.type)
+    throw ConfigError(cfg.gains.file + ": gains for " + cfg.gains.controller);
+  const std::vector<std::string> classes = m.class_names;
+  for (const auto& c : classes)
+    if (!cfg.gains.find(c)) throw ConfigError(cfg.gains.file + ": needs a gain set for class " + c + " (sets: " + cfg.gains.set_names() + ")");
+  const int levels = m.levels;
+  const double width = 0.5 * m.rate / static_cast<double>(1 << levels);
+
+  // 1. Insensitive index (eq 36-39).
+  const int P = cfg.excitation_frequencies;
+  const double f1 = cfg.base.road.f_min, f2 = cfg.base.road.f_max, df = (f2 - f1) / P;
+  struct Job {
+    std::size_t road, ctrl;
+    int p;
+    double wheel = 0, body = 0;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t r = 0; r < classes.size(); ++r)
+    for (std::size_t c = 0; c < classes.size(); ++c)
+      for (int p = 0; p < P; ++p) jobs.push_back({r, c, p});
+  std::vector<ScenarioConfig> ctrl_cfg;
+  for (const auto& c : classes) ctrl_cfg.push_back(with_gain_set(cfg.base, cfg.gains, c));
+  parallel_for(jobs.size(), cfg.threads, [&](std::size_t j) {
+    Job& job = jobs[j];
+    const ScenarioConfig& c = ctrl_cfg[job.ctrl];
+    const double f = f1 + (job.p + 0.5) * df;
+    const double a = std::sqrt(2.0 * iso8608_temporal_psd(iso8608_gq0(classes[job.road][0]), f, c.road.speed(),
+                                                          c.road.waviness) * df);
+    RoadSignal road;
+    road.dt = 1.0 / c.road.sample_rate;
+    const std::size_t n = static_cast<std::size_t>(cfg.excitation_duration * c.road.sample_rate) + 3;
+    road.x = synthesize_harmonics({{f, a, 0.0}}, road.dt, n);
+    const QuarterCar plant(c.vehicle, c.actuator);
+    const auto ctrl = make_controller(c.controller, DesignModel{c.vehicle, c.actuator});
+    SimulationSetup su;
+    su.plant = &plant;
+    su.road = &road;
+    su.controller = ctrl.get();
+    su.sim = c.simulation;
+    su.sim.duration = cfg.excitation_duration;
+    su.sim.settle_time = 0.5 * cfg.excitation_duration;
+    su.limits = c.limits;
+    const SimResult r = simulate(su);
+    job.wheel = r.metrics.rms_wheel_acc;
+    job.body = r.metrics.rms_body_acc;
+  });
+  const int nodes = static_cast<int>(std::floor(f2 / width));
+  auto theta = [&](const std::string& sig, std::size_t road, int k) {
+    double s[3] = {0, 0, 0};
+    int cnt = 0;
+    for (const auto& j : jobs) {
+      if (j.road != road) continue;
+      const double f = f1 + (j.p + 0.5) * df;
+      if (f < k * width || f >= (k + 1) * width) continue;
+      s[j.ctrl] += sig == "wheel_acc" ? j.wheel : j.body;
+      cnt += j.ctrl == 0;
+    }
+    if (cnt == 0 || s[1] <= 0) return -1.0;
+    return std::abs(1.0 - 0.5 * s[0] / s[1] - 0.5 * s[2] / s[1]);
+  };
+  std::map<std::string, std::vector<std::pair<double, int>>> ranking;  // signal -> (mean theta, k)
+  for (const std::string sig : {"wheel_acc", "body_acc"}) {
+    for (int k = 0; k < nodes; ++k) {
+      const std::string path = packet_path_for_frequency_index(k, levels);
+      double mean = 0;
+      bool ok = true;
+      for (std::size_t r = 0; r < classes.size(); ++r) {
+        const double th = theta(sig, r, k);
+        if (th < 0) ok = false;
+        const bool adm = k * width >= 3.0 / m.frame - 1e-9;
+        rep.index.push_back({sig, classes[r], path, k * width, (k + 1) * width, th, adm});
+        mean += th / static_cast<double>(classes.size());
+      }
+      if (ok && k * width >= 3.0 / m.frame - 1e-9) ranking[sig].push_back({mean, k});
+    }
+    auto& v = ranking[sig];
+    std::stable_sort(v.begin(), v.end());
+    if (v.size() < 3) throw ConfigError("insensitive index: fewer than 3 admissible bands (eq 38) for " + sig);
+  }
+  auto gamma_of = [&](const std::string& sig) {
+    const auto& v = ranking[sig];
+    return (v[0].first + v[1].first + v[2].first) / 3.0;
+  };
+  rep.gamma_wheel = gamma_of("wheel_acc");
+  rep.gamma_body = gamma_of("body_acc");
+  m.signal = !cfg.force_signal.empty() ? cfg.force_signal : (rep.gamma_wheel <= rep.gamma_body ? "wheel_acc" : "body_acc");
+  rep.bands.clear();
+  for (int i = 0; i < 3; ++i) rep.bands.push_back(packet_path_for_frequency_index(ranking[m.signal][static_cast<std::size_t>(i)].second, levels));
+
+  // 2. Candidate features for the feature case.
+  if (cfg.feature_case == "insensitive") m.bands = rep.bands;
+  else if (cfg.feature_case == "all") {
+    m.bands.clear();
+    for (int k = 0; k < nodes; ++k) m.bands.push_back(packet_path_for_frequency_index(k, levels));
+  } else if (cfg.feature_case == "time") m.bands.clear();
+  else throw ConfigError("feature case '" + cfg.feature_case + "': must be insensitive, all or time");
+  m.feature_names = feature_names(m.bands);
+
+  // Training set: each class with controller B.
+  const ScenarioConfig ctrl_b = ctrl_cfg[1 < ctrl_cfg.size() ? 1 : 0];
+  std::vector<CapturedSignal> train(classes.size());
+  parallel_for(classes.size(), cfg.threads, [&](std::size_t c) {
+    ScenarioConfig s = ctrl_b;
+    s.road.type = "iso";
+    s.road.road_class = classes[c];
+    s.simulation.duration = cfg.train_duration;
+    s.simulation.seed = derive_seed(cfg.seed, "classifier-train", c);
+    train[c] = capture_signal(s, m, m.signal);
+  });
+  for (std::size_t c = 0; c < classes.size(); ++c)
+    rep.seeds.push_back({"train-" + classes[c], road_seed_of(derive_seed(cfg.seed, "classifier-train", c))});
+  std::vector<std::vector<double>> X;
+  std::vector<int> Y;
+  for (const auto& s : train) frames_of(m, s, X, Y);
+  const int count = std::min<int>(cfg.feature_count, static_cast<int>(m.feature_names.size()));
+  m.selected = mrmr_select(X, Y, count, cfg.mrmr_bins);
+  rep.selected_features.clear();
+  for (int i : m.selected) rep.selected_features.push_back(m.feature_names[static_cast<std::size_t>(i)]);
+  std::vector<std::vector<double>> Xs;
+  for (const auto& row : X) {
+    std::vector<double> r;
+    for (int i : m.selected) r.push_back(row[static_cast<std::size_t>(i)]);
+    Xs.push_back(r);
+  }
+  const double sigma = choose_pnn_sigma(Xs, Y, static_cast<int>(classes.size()), 5, &rep.cv_accuracy);
+  m.pnn = Pnn::train(Xs, Y, static_cast<int>(classes.size()), sigma);
+
+  // 3. Testing: nine road-controller pairs; validation A-B-C with controller B.
+  std::vector<DatasetScore> tests(classes.size() * classes.size());
+  parallel_for(tests.size(), cfg.threads, [&](std::size_t i) {
+    const std::size_t r = i / classes.size(), c = i % classes.size();
+    ScenarioConfig s = ctrl_cfg[c];
+    s.road.type = "iso";
+    s.road.road_class = classes[r];
+    s.simulation.duration = cfg.test_duration;
+    s.simulation.seed = derive_seed(cfg.seed, "classifier-test", i);
+    tests[i] = evaluate_classifier(m, capture_signal(s, m, m.signal), classes[r] + "-" + classes[c]);
+  });
+  for (std::size_t i = 0; i < tests.size(); ++i)
+    rep.seeds.push_back({"test-" + tests[i].name, road_seed_of(derive_seed(cfg.seed, "classifier-test", i))});
+  DatasetScore all;
+  all.name = "all";
+  for (const auto& t : tests) {
+    all.truth.insert(all.truth.end(), t.truth.begin(), t.truth.end());
+    all.predicted.insert(all.predicted.end(), t.predicted.begin(), t.predicted.end());
+    all.probabilities.insert(all.probabilities.end(), t.probabilities.begin(), t.probabilities.end());
+  }
+  all.score = score_classification(all.truth, all.predicted, static_cast<int>(classes.size()));
+  rep.roc = one_vs_rest_roc(all.truth, all.probabilities, static_cast<int>(classes.size()));
+  rep.tests = tests;
+  rep.tests.push_back(all);
+  ScenarioConfig v = ctrl_b;
+  v.road.type = "sequence";
+  v.road.sequence.clear();
+  for (const auto& c : classes) v.road.sequence.push_back({c, cfg.validation_segment});
+  v.simulation.duration = cfg.validation_segment * static_cast<double>(classes.size());
+  v.simulation.seed = derive_seed(cfg.seed, "classifier-validation");
+  rep.validation = evaluate_classifier(m, capture_signal(v, m, m.signal), "validation");
+  rep.seeds.push_back({"validation", road_seed_of(v.simulation.seed)});
+  rep.train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return m;
+}
+
+}  // namespace raisc

@@ -1,0 +1,93 @@
+#pragma once
+// Building the road classifier from simulations (Sect 3.3, 4.2, Table 3):
+//
+// 1. insensitive index (eq 36-39): the closed loop under each controller set
+//    C_A, C_B, C_C is excited by single sines Lambda_p = A_p sin(2 pi f_p t)
+//    at P midpoint frequencies of the road band, A_p = sqrt(2 G(f_p) df) (the
+//    harmonic amplitude of eq 5 for the class); Gamma_i(f_p) is the RMS
+//    response (wheel and body acceleration); for each candidate band eta (the
+//    six-level packet nodes inside the road band),
+//      theta_eta = |1 - sum_{i = A, C} 0.5 sum_{f_p in eta} Gamma_i / sum_{f_p in eta} Gamma_B|,
+//    bands must satisfy eq (38) read as "three periods in a frame",
+//    d_eta >= 3 / lambda; the three lowest mean theta (over A, B, C) are
+//    Omega_1..3 and gamma (eq 39) is their mean; the signal with the smaller
+//    gamma is measured;
+// 2. training set: 150 s of each class with controller B; features (Table 1)
+//    of every complete frame; mRMR picks `feature_count`; the PNN's sigma by
+//    cross-validation on the training set;
+// 3. testing set: 100 s of each of the nine road-controller pairs;
+//    validation: the A-B-C sequence, 10 s each, with controller B.
+// Every road realisation's seed is derived from `seed` and recorded.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/classify/classification_score.hpp"
+#include "core/classify/road_classifier.hpp"
+#include "core/config/scenario_config.hpp"
+#include "core/control/controller_database.hpp"
+
+namespace raisc {
+
+struct ClassifierTrainingConfig {
+  ScenarioConfig base;          ///< vehicle, actuator, speed, dt, controller hosm
+  ControllerDatabase gains;     ///< sets A, B, C
+  ClassifierModel model;        ///< rates, frame, wavelet (bands, features, PNN are filled in)
+  double train_duration = 150;  ///< per class [s]
+  double test_duration = 100;   ///< per road-controller pair [s]
+  double validation_segment = 10;  ///< per class of the A-B-C run [s]
+  int excitation_frequencies = 90; ///< P of eq (36)
+  double excitation_duration = 4;  ///< per sine run [s] (first half settles)
+  int feature_count = 4;
+  int mrmr_bins = 5;
+  /// insensitive (Cs-1: time + the 3 insensitive bands), all (Cs-2: time +
+  /// every candidate band), time (Cs-3: time domain only).
+  std::string feature_case = "insensitive";
+  std::string force_signal;     ///< "" (choose by gamma), wheel_acc or body_acc
+  std::uint64_t seed = 1;
+  int threads = 0;
+};
+
+struct InsensitiveIndexRow {
+  std::string signal, road, node;
+  double f_lo, f_hi, theta;
+  bool admissible;  ///< eq (38)
+};
+
+struct DatasetScore {
+  std::string name;  ///< e.g. "A-B" (road-controller) or "all" or "validation"
+  ClassificationScore score;
+  std::vector<int> truth, predicted;
+  std::vector<std::vector<double>> probabilities;
+  std::vector<double> times;
+};
+
+struct ClassifierTrainingReport {
+  std::vector<InsensitiveIndexRow> index;
+  double gamma_wheel = 0, gamma_body = 0;
+  std::vector<std::string> bands;
+  std::vector<std::string> selected_features;
+  double cv_accuracy = 0;
+  std::vector<DatasetScore> tests;  ///< the nine pairs, then "all"
+  DatasetScore validation;
+  std::vector<RocPoint> roc;        ///< on the whole testing set
+  std::vector<std::pair<std::string, std::uint64_t>> seeds;  ///< dataset -> road seed
+  double train_seconds = 0;
+};
+
+/// Throws ConfigError for invalid configuration (missing gain sets, ...).
+ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, ClassifierTrainingReport& report);
+
+/// The classifier-rate signal (and true class per sample) of one closed-loop
+/// run: `signal` is wheel_acc or body_acc.
+struct CapturedSignal {
+  std::vector<double> x;
+  std::vector<char> label;
+  double rate = 0;
+};
+CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& m, const std::string& signal);
+
+/// Frames scored against the true labels at each output instant.
+DatasetScore evaluate_classifier(const ClassifierModel& m, const CapturedSignal& s, const std::string& name);
+
+}  // namespace raisc

@@ -1,0 +1,142 @@
+// Classifier units: frame statistics, PNN against class-wise kernel sums,
+// mRMR on a set built for it, the F-score of eq (41) on a hand case, the
+// online classifier against the batch one, and a short training run.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/classify/classification_score.hpp"
+#include "core/classify/classifier_training.hpp"
+#include "core/classify/frame_features.hpp"
+#include "core/classify/mrmr.hpp"
+#include "core/classify/pnn.hpp"
+#include "core/simulation/run_scenario.hpp"
+#include "core/random/rng.hpp"
+
+using namespace raisc;
+
+TEST_CASE("VAR, SRA and RMS of a frame", "[classify]") {
+  const BasicStats s = basic_stats({1.0, -4.0, 9.0, 0.0});
+  CHECK(s.rms == Approx(std::sqrt((1 + 16 + 81) / 4.0)));
+  CHECK(s.var == Approx((1 + 16 + 81) / 4.0 - 1.5 * 1.5));
+  CHECK(s.sra == Approx(std::pow((1 + 2 + 3 + 0) / 4.0, 2)));
+}
+
+TEST_CASE("PNN equals the arg-max of class-wise Gaussian kernel means", "[classify][pnn]") {
+  const std::vector<std::vector<double>> x = {{0, 0}, {1, 0}, {0, 1}, {4, 4}, {5, 4}, {10, 0}};
+  const std::vector<int> y = {0, 0, 0, 1, 1, 2};
+  const double sigma = 0.7;
+  const Pnn p = Pnn::train(x, y, 3, sigma);
+  Rng rng(2);
+  for (int t = 0; t < 50; ++t) {
+    const std::vector<double> q = {rng.uniform(-2, 11), rng.uniform(-2, 6)};
+    // Hand computation in the normalised space.
+    std::vector<double> s(3, 0.0), n(3, 0.0);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      double d2 = 0;
+      for (int j = 0; j < 2; ++j) {
+        const double a = (q[j] - p.mean[j]) / p.stddev[j], b = (x[i][j] - p.mean[j]) / p.stddev[j];
+        d2 += (a - b) * (a - b);
+      }
+      s[y[i]] += std::exp(-d2 / (2 * sigma * sigma));
+      n[y[i]] += 1;
+    }
+    for (int c = 0; c < 3; ++c) s[c] /= n[c];
+    const int expected = static_cast<int>(std::max_element(s.begin(), s.end()) - s.begin());
+    const auto pr = p.probabilities(q);
+    const double tot = s[0] + s[1] + s[2];
+    if (tot > 1e-200) {
+      CHECK(p.classify(q) == expected);
+      for (int c = 0; c < 3; ++c) CHECK(pr[c] == Approx(s[c] / tot).margin(1e-9));
+    }
+  }
+}
+
+TEST_CASE("mRMR picks the informative, non-redundant features", "[classify][mrmr]") {
+  Rng rng(3);
+  std::vector<std::vector<double>> x;
+  std::vector<int> y;
+  for (int i = 0; i < 600; ++i) {
+    const int c = i % 3;
+    const double a = c + 0.3 * rng.normal();              // informative
+    const double b = a + 0.01 * rng.normal();              // a copy of a: redundant
+    const double d = (c == 2 ? 1.0 : 0.0) + 0.3 * rng.normal();  // informative about class 2 only
+    const double noise = rng.normal();
+    x.push_back({noise, b, a, d});
+    y.push_back(c);
+  }
+  const auto sel = mrmr_select(x, y, 2, 5);
+  REQUIRE(sel.size() == 2);
+  CHECK((sel[0] == 1 || sel[0] == 2));  // the most relevant
+  CHECK(sel[1] == 3);                   // not the redundant copy, not noise
+  CHECK(mutual_information({0, 0, 1, 1}, {0, 0, 1, 1}) == Approx(std::log(2.0)));
+  CHECK(mutual_information({0, 1, 0, 1}, {0, 0, 1, 1}) == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("F-score of eq (41) on a hand-computed case", "[classify][score]") {
+  // 10 instants: 1 without output (RIN), 7 right, 2 wrong.
+  const std::vector<int> truth = {0, 0, 0, 1, 1, 1, 2, 2, 2, 2};
+  const std::vector<int> pred = {-1, 0, 1, 1, 1, 1, 2, 2, 0, 2};
+  const auto s = score_classification(truth, pred, 3);
+  CHECK(s.rin == 1);
+  CHECK(s.rcc == 7);
+  CHECK(s.irc == 2);
+  const double p = 7.0 / 9.0, r = 7.0 / 8.0;
+  CHECK(s.f_score == Approx(2 * p * r / (p + r)));
+  CHECK(s.confusion[0][1] == 1);
+  CHECK(s.confusion[2][0] == 1);
+  CHECK(s.class_precision[0] == Approx(0.5));   // predicted 0 twice, once right
+  CHECK(s.class_recall[1] == Approx(1.0));
+  CHECK(s.class_recall[2] == Approx(0.75));
+  const auto roc = one_vs_rest_roc({0, 1}, {{0.9, 0.1}, {0.2, 0.8}}, 2);
+  CHECK(roc.front().tpr == 1.0);  // threshold 0: everything positive
+  CHECK(roc.front().fpr == 1.0);
+}
+
+TEST_CASE("training on short records; online equals batch classification", "[classify][training]") {
+  ClassifierTrainingConfig t;
+  t.base.controller.type = "hosm";
+  t.gains = read_controller_database(std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml");
+  t.train_duration = 20;
+  t.test_duration = 8;
+  t.validation_segment = 4;
+  t.excitation_frequencies = 45;
+  t.excitation_duration = 2;
+  ClassifierTrainingReport rep;
+  const ClassifierModel m = train_road_classifier(t, rep);
+  CHECK(m.signal == "wheel_acc");  // the paper's finding: unsprung acceleration is insensitive
+  CHECK(rep.gamma_wheel < rep.gamma_body);
+  REQUIRE(m.bands.size() == 3);
+  for (const auto& b : m.bands) CHECK(packet_band(b, m.rate).first >= 3.0);  // eq (38)
+  CHECK(m.selected.size() == 4);
+  CHECK(m.feature_names.size() == 12);
+  CHECK(rep.tests.size() == 10);
+  CHECK(rep.tests.back().score.f_score > 0.7);
+  CHECK(rep.validation.score.rin == 1);  // no output in the first frame
+  // Save, load, and classify the same signal online at the simulator rate.
+  ScenarioConfig s = t.base;
+  ConfigSources src;
+  apply_gain_set(t.gains, *t.gains.find("B"), s, src);
+  s.simulation.duration = 5;
+  const CapturedSignal c = capture_signal(s, m, m.signal);
+  const auto batch = classify_frames(m, c.x);
+  // Re-run the loop, feeding the online classifier the raw signal.
+  OnlineClassifier online(m, 1.0 / s.simulation.dt);
+  std::vector<int> online_classes;
+  {
+    const QuarterCar plant(s.vehicle, s.actuator);
+    const RoadSignal road = make_road(s.road, s.simulation.duration, road_seed_of(s.simulation.seed));
+    const auto ctrl = make_controller(s.controller, DesignModel{s.vehicle, s.actuator});
+    SimulationSetup su;
+    su.plant = &plant;
+    su.road = &road;
+    su.controller = ctrl.get();
+    su.sim = s.simulation;
+    su.on_step = [&](double, double, double aw) {
+      if (online.push(aw)) online_classes.push_back(online.current_class());
+    };
+    simulate(su);
+  }
+  REQUIRE(online_classes.size() >= batch.size());
+  for (std::size_t i = 0; i < batch.size(); ++i) CHECK(online_classes[i] == batch[i].cls);
+}
