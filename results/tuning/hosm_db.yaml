@@ -3,9 +3,9 @@ controller: hosm
 description: tuned by raisc tune
 provenance:
   raisc_version: 0.1.0
-  git_commit: fe810cec52b6
-  command: ./build/raisc tune --controller hosm --road A,B,C --realisations 1 --held-out 5 --out results/tuning/hosm_db.yaml --log results/tuning/hosm_log.csv --table results/tuning/table2.csv --metrics results/tuning/table2_metrics.csv
-  time_utc: 2026-12-13T18:23:06Z
+  git_commit: bcab7e6b4568
+  command: build/raisc tune --controller hosm --road A,B,C --swarm 20 --iterations 100 --duration 10 --realisations 3 --held-out 5 --out results/tuning/hosm_db.yaml --log results/tuning/hosm_log.csv --table results/tuning/table2.csv --metrics results/tuning/table2_metrics.csv
+  time_utc: 2026-12-13T18:51:36Z
   host: vm
   threads: 0
   optimizer: pso
@@ -13,7 +13,7 @@ provenance:
   swarm: 20
   iterations: 100
   objective: rms_body_acc
-  realisations: 1
+  realisations: 3
   held_out: 5
   scenario:
     speed_kmh: 40
@@ -24,27 +24,29 @@ provenance:
 sets:
   A:
     gains:
-      kappa1: 999.5215236
-      kappa2: 922.6743088
-      beta1: 0.01240365436
-      beta2: 2.617716144
+      kappa1: 999.8716381
+      kappa2: 888.2097841
+      beta1: 0.03543853888
+      beta2: 2.648793789
     metrics:
-      objective: 0.13464210430931484
-      g_stroke: -0.85824138375264236
-      g_force: -0.72949755992456389
-      g_tire_load: -0.68124944377163477
+      objective: 0.1307229199789606
+      g_stroke: -0.85251493112939991
+      g_force: -0.72513641497785253
+      g_tire_load: -0.6642364661632405
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.12438440184512267
+      held_out_rms_body_acc: 0.12437307650039715
       held_out_passive_rms_body_acc: 0.24017597526549847
-      held_out_decrease_pct: 48.211139058507399
+      held_out_decrease_pct: 48.215854494642507
       held_out_constraints_ok: true
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
-      wall_time_s: 15.338307358
+      wall_time_s: 59.140350890999997
       tuning_seeds:
         - 690296751924668864
+        - 17774523560779579303
+        - 5044995207218424819
       held_out_seeds:
         - 4958714411896560015
         - 13253957353215911948
@@ -53,27 +55,29 @@ sets:
         - 8937033426685544544
   B:
     gains:
-      kappa1: 999.9755727
-      kappa2: 789.1936522
-      beta1: 0.06310577631
-      beta2: 3.297633661
+      kappa1: 999.3735047
+      kappa2: 561.1089707
+      beta1: 0.04001853078
+      beta2: 3.438947774
     metrics:
-      objective: 0.28999079854783472
-      g_stroke: -0.72714600947669972
-      g_force: -0.51978384617259121
-      g_tire_load: -0.39643003877064775
+      objective: 0.28244730098478327
+      g_stroke: -0.70394111825540084
+      g_force: -0.51476553587837026
+      g_tire_load: -0.37677657079056925
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.26944353201897481
+      held_out_rms_body_acc: 0.26929791923606688
       held_out_passive_rms_body_acc: 0.48035294329024891
-      held_out_decrease_pct: 43.907175800072906
+      held_out_decrease_pct: 43.937489506888262
       held_out_constraints_ok: true
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
-      wall_time_s: 15.540476786999999
+      wall_time_s: 46.571338009999998
       tuning_seeds:
         - 690296751924668864
+        - 17774523560779579303
+        - 5044995207218424819
       held_out_seeds:
         - 4958714411896560015
         - 13253957353215911948
@@ -82,27 +86,29 @@ sets:
         - 8937033426685544544
   C:
     gains:
-      kappa1: 999.8406377
-      kappa2: 600.4671057
-      beta1: 0.03640134353
-      beta2: 7.792613116
+      kappa1: 999.1243446
+      kappa2: 689.2252857
+      beta1: 3.245953249
+      beta2: 2.206586384
     metrics:
-      objective: 0.63296960339930664
-      g_stroke: -0.53395746022547375
-      g_force: -0.32513247816378166
-      g_tire_load: -0.00054474117204816874
+      objective: 0.62261119780020191
+      g_stroke: -0.50264463363455736
+      g_force: -0.31652853893906563
+      g_tire_load: -0.0012298300869719725
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.59270624401816019
+      held_out_rms_body_acc: 0.5989446431941905
       held_out_passive_rms_body_acc: 0.96071382870287292
-      held_out_decrease_pct: 38.305640419643552
+      held_out_decrease_pct: 37.656290010640561
       held_out_constraints_ok: false
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
-      wall_time_s: 15.43124602
+      wall_time_s: 47.533793719999998
       tuning_seeds:
         - 690296751924668864
+        - 17774523560779579303
+        - 5044995207218424819
       held_out_seeds:
         - 4958714411896560015
         - 13253957353215911948
