@@ -7,7 +7,7 @@ target_link_libraries(raisc_test_main PUBLIC Catch2::Catch2)
 foreach(src ${RAISC_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE raisc_test_main raisc_optimize raisc_core Catch2::Catch2)
+  target_link_libraries(${name} PRIVATE raisc_test_main raisc_studies raisc_optimize raisc_core Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE
     RAISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAISC_BINARY="$<TARGET_FILE:raisc>")
   add_dependencies(${name} raisc)

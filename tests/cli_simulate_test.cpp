@@ -162,3 +162,25 @@ TEST_CASE("classify and features read a measured signal and reject bad ones", "[
   CHECK_THAT(bad("slow.csv", slow).out, Catch::Contains("below the classifier"));
   CHECK_THAT(run("classify --model " + sig + " --in " + sig).out, Catch::Contains("not a raisc road classifier"));
 }
+
+TEST_CASE("shipped studies validate; run and check report errors and failures by exit code", "[cli][study]") {
+  for (const char* s : {"passive_grid", "road_monte_carlo", "tune_then_evaluate"}) {
+    const Run c = run(std::string("check ") + RAISC_SOURCE_DIR + "/studies/examples/" + s + ".yaml");
+    INFO(s << ": " << c.out);
+    CHECK(c.code == 0);
+    CHECK_THAT(c.out, Catch::Contains("closed-loop simulations in all"));
+    CHECK(run(std::string("check ") + RAISC_SOURCE_DIR + "/studies/examples/" + s + ".yaml --profile quick").code == 0);
+  }
+  const std::string out = tmp("study_out");
+  const Run r = run(std::string("run ") + RAISC_SOURCE_DIR + "/studies/examples/passive_grid.yaml --profile quick --out " + out);
+  CHECK(r.code == 0);
+  CHECK(fs::exists(out + "/grid.csv"));
+  CHECK(fs::exists(out + "/grid_summary.csv.json"));
+  const std::string bad = tmp("bad_study.yaml");
+  std::ofstream(bad) << "raisc: study\nstages:\n  - name: a\n    sweep: {grid: {vehicle.dampng: [1]}}\n";
+  const std::string never = tmp("never_study");
+  const Run b = run("run " + bad + " --out " + never);
+  CHECK(b.code == 2);
+  CHECK_THAT(b.out, Catch::Contains("did you mean 'vehicle.damping'"));
+  CHECK_FALSE(fs::exists(never));
+}

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   raisc::cli::add_train_classifier(app, exit_code);
   raisc::cli::add_classify(app, exit_code);
   raisc::cli::add_features(app, exit_code);
+  raisc::cli::add_run(app, exit_code);
+  raisc::cli::add_check(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

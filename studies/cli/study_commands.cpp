@@ -1,0 +1,70 @@
+// raisc run / raisc check: YAML studies (docs/studies.md).
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "studies/cli/commands.hpp"
+#include "studies/cli/progress_line.hpp"
+#include "studies/runner/study_runner.hpp"
+
+namespace raisc::cli {
+
+void add_run(CLI::App& app, int& exit_code) {
+  struct Options {
+    std::string study, out, profile;
+    int threads = 0;
+    bool resume = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "Run a YAML study: stages in dependency order, sweeps, cached stages skipped, finished cases\n"
+      "journaled so that --resume continues an interrupted run with identical tables. Exit code 3\n"
+      "when any case failed (its row says why).");
+  cmd->add_option("study", opt->study, "study YAML file")->required();
+  cmd->add_option("--out", opt->out, "output directory (default results/STUDY_NAME)");
+  cmd->add_option("--threads", opt->threads, "OpenMP threads (default all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_flag("--resume", opt->resume, "skip the cases an interrupted run already finished");
+  cmd->add_option("--profile", opt->profile, "named profile of the study, e.g. quick (default: the full study)");
+  cmd->callback([opt, &exit_code] {
+    const StudySpec s = load_study(opt->study, opt->profile);
+    ProgressLine progress;
+    const auto t0 = std::chrono::steady_clock::now();
+    StudyRunOptions ro;
+    ro.out_dir = opt->out;
+    ro.threads = opt->threads;
+    ro.resume = opt->resume;
+    ro.progress = [&](const std::string& stage, std::size_t done, std::size_t total) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::ostringstream os;
+      os << "[" << s.name << "/" << stage << "] " << done << "/" << total << " cases  elapsed " << format_seconds(el);
+      if (done > 0 && done < total) os << "  remaining " << format_seconds(el * (total - done) / done);
+      progress.show(os.str());
+    };
+    const StudyOutcome r = run_study(s, ro);
+    progress.finish();
+    for (const auto& st : r.stages) {
+      std::cerr << "raisc run: stage " << st.name << " [" << st.kind << "] ";
+      if (st.cached) std::cerr << "unchanged, not recomputed";
+      else
+        std::cerr << st.cases << " cases" << (st.resumed ? " (" + std::to_string(st.resumed) + " from the journal)" : "")
+                  << ", " << st.failed << " failed";
+      for (const auto& f : st.files) std::cerr << "\n  " << f;
+      std::cerr << "\n";
+    }
+    if (r.any_failed) exit_code = kExitRunFailed;
+  });
+}
+
+void add_check(CLI::App& app, int& /*exit_code*/) {
+  auto study = std::make_shared<std::string>();
+  auto profile = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand(
+      "check", "Validate a YAML study without running it and print the plan (stages, cases, simulations).");
+  cmd->add_option("study", *study, "study YAML file")->required();
+  cmd->add_option("--profile", *profile, "named profile");
+  cmd->callback([study, profile] { std::cout << describe_study_plan(load_study(*study, *profile)); });
+}
+
+}  // namespace raisc::cli

@@ -1,0 +1,454 @@
+#include "studies/runner/study_runner.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include "core/config/build_info.hpp"
+#include "core/config/config_error.hpp"
+#include "core/config/yaml_config.hpp"
+#include "core/control/controller_database.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/simulation/run_scenario.hpp"
+#include "core/stats/sample_summary.hpp"
+#include "optimize/fitting/actuator_fit.hpp"
+#include "optimize/tuning/tune_controller.hpp"
+
+namespace raisc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kMetricColumns =
+    "rms_body_acc_m_s2,rms_body_acc_wk_m_s2,max_abs_stroke_m,rms_stroke_m,max_abs_force_N,rms_force_N,"
+    "max_tire_load_ratio,rms_tire_load_ratio,rms_wheel_acc_m_s2,constraints_ok";
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\', o += c;
+    else if (c == '\n') o += "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20) o += ' ';
+    else o += c;
+  }
+  return o + "\"";
+}
+
+std::string yaml_text(const YAML::Node& n) {
+  YAML::Emitter em;
+  em.SetDoublePrecision(12);
+  em << n;
+  return em.c_str();
+}
+
+std::string read_file(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string value_text(const YAML::Node& n) {
+  std::string s = n.IsScalar() ? n.Scalar() : yaml_text(n);
+  for (auto& c : s)
+    if (c == ',' || c == '\n') c = ';';
+  return s;
+}
+
+std::string clean(std::string s) {
+  for (auto& c : s)
+    if (c == ',' || c == '\n' || c == '"') c = ';';
+  return s;
+}
+
+struct Context {
+  const StudySpec& spec;
+  const StudyRunOptions& opt;
+  std::string dir;
+  std::map<std::string, std::string> hashes;  // stage -> content hash
+  std::string study_hash;
+};
+
+void write_sidecar(const Context& cx, const StudyStage& st, const std::string& table, const std::string& hash,
+                   const std::string& start, std::size_t cases, std::size_t failed, const ScenarioConfig& resolved) {
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  ScenarioConfig r = resolved;
+  std::ostringstream j;
+  j << "{\n  \"raisc_version\": " << json_string(raisc_version()) << ",\n  \"git_commit\": "
+    << json_string(raisc_git_commit()) << ",\n  \"study_file\": " << json_string(cx.spec.file)
+    << ",\n  \"study_hash\": " << json_string(cx.study_hash) << ",\n  \"study\": " << json_string(cx.spec.name)
+    << ",\n  \"profile\": " << json_string(cx.spec.profile) << ",\n  \"study_seed\": " << cx.spec.seed
+    << ",\n  \"stage\": " << json_string(st.name) << ",\n  \"kind\": " << json_string(st.kind)
+    << ",\n  \"stage_hash\": " << json_string(hash) << ",\n  \"seeds\": \"per case in the table's seed column, "
+    << "derive_seed(study_seed, stage, case)\",\n  \"threads\": "
+    << (cx.opt.threads > 0 ? cx.opt.threads : omp_get_max_threads()) << ",\n  \"start_utc\": " << json_string(start)
+    << ",\n  \"end_utc\": " << json_string(utc_now()) << ",\n  \"host\": " << json_string(host)
+    << ",\n  \"cases\": " << cases << ",\n  \"failed_cases\": " << failed
+    << ",\n  \"resolved_configuration\": " << json_string(yaml_text(resolved_yaml(r))) << "\n}\n";
+  write_file_atomically(table + ".json", [&](std::ostream& o) { o << j.str(); });
+}
+
+bool cached(const std::string& table, const std::string& hash) {
+  if (!fs::exists(table) || !fs::exists(table + ".json")) return false;
+  return read_file(table + ".json").find("\"stage_hash\": \"" + hash + "\"") != std::string::npos;
+}
+
+/// Base of a stage before its cases: the study base, a fitted actuator, gains.
+ScenarioConfig stage_base(const Context& cx, const StudyStage& st, const std::string& road_class_hint) {
+  ScenarioConfig cfg = cx.spec.base;
+  ConfigSources src;
+  if (!st.actuator_from.empty()) load_yaml_file(cx.dir + "/" + st.actuator_from + "_actuator.yaml", cfg, src);
+  if (!st.gains_from.empty()) {
+    const ControllerDatabase db = read_controller_database(cx.dir + "/" + st.gains_from + ".yaml");
+    RoadConfig road = cfg.road;
+    if (!road_class_hint.empty()) road.road_class = road_class_hint;
+    apply_gain_set(db, choose_gain_set(db, st.gain_set, road), cfg, src);
+  }
+  return cfg;
+}
+
+StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome out{st.name, st.kind};
+  const std::string table = cx.dir + "/" + st.name + ".csv";
+  const std::string start = utc_now();
+  const auto cases = expand_cases(cx.spec, st);
+  out.cases = cases.size();
+  const std::string journal = cx.dir + "/.journal/" + st.name + ".csv";
+  fs::create_directories(cx.dir + "/.journal");
+  std::map<std::size_t, std::string> rows;
+  if (cx.opt.resume && fs::exists(journal)) {
+    std::ifstream in(journal);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (in.eof()) break;  // a line cut by a crash has no newline: redo that case
+      const auto tab = line.find('\t');
+      if (tab == std::string::npos) continue;
+      rows[std::stoul(line.substr(0, tab))] = line.substr(tab + 1);
+    }
+    out.resumed = rows.size();
+  } else {
+    fs::remove(journal);
+  }
+  std::ofstream j(journal, std::ios::app);
+  std::vector<std::size_t> todo;
+  for (const auto& c : cases)
+    if (!rows.count(c.index)) todo.push_back(c.index);
+  std::size_t done = rows.size();
+  std::vector<std::string> new_rows(cases.size());
+  const int threads = cx.opt.threads > 0 ? cx.opt.threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (long t = 0; t < static_cast<long>(todo.size()); ++t) {
+    const StudyCase& c = cases[todo[static_cast<std::size_t>(t)]];
+    std::ostringstream row;
+    row << std::setprecision(9) << c.index << ',' << c.replicate << ',' << c.seed << ',';
+    std::string status, message, metrics;
+    try {
+      // The gain set follows the case's road class, so the case is resolved
+      // once to find it, then built on the stage base with the gains.
+      std::string road_class;
+      if (!st.gains_from.empty()) road_class = case_config(cx.spec, st, c).road.road_class;
+      ScenarioConfig cfg = stage_base(cx, st, road_class);
+      ConfigSources src;
+      for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
+      for (const auto& [k, v] : c.assignments) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
+      cfg.simulation.seed = c.seed;
+      const ScenarioRun r = run_scenario(cfg);
+      const Metrics& m = r.result.metrics;
+      std::ostringstream ms;
+      ms << std::setprecision(9) << m.rms_body_acc << ',' << m.rms_body_acc_wk << ',' << m.max_abs_stroke << ','
+         << m.rms_stroke << ',' << m.max_abs_force << ',' << m.rms_force << ',' << m.max_tire_load_ratio << ','
+         << m.rms_tire_load_ratio << ',' << m.rms_wheel_acc << ',' << (m.constraints_ok ? "true" : "false");
+      metrics = ms.str();
+      status = to_string(r.result.status);
+      message = r.result.message;
+    } catch (const ConfigError& e) {
+      status = "invalid";
+      message = e.what();
+      metrics = ",,,,,,,,,false";
+    }
+    row << status;
+    for (const auto& [k, v] : c.assignments) row << ',' << value_text(v);
+    row << ',' << metrics << ',' << clean(message);
+    new_rows[c.index] = row.str();
+#pragma omp critical(raisc_journal)
+    {
+      j << c.index << '\t' << new_rows[c.index] << '\n';
+      j.flush();
+      ++done;
+      if (cx.opt.progress) cx.opt.progress(st.name, done, cases.size());
+    }
+  }
+  j.close();
+  for (std::size_t i : todo) rows[i] = new_rows[i];
+  std::ostringstream tab;
+  tab << simulate_table_header(st) << '\n';
+  for (const auto& [i, r] : rows) {
+    tab << r << '\n';
+    if (r.find(",ok,") == std::string::npos) ++out.failed;
+  }
+  write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
+  out.files.push_back(table);
+  if (st.summary) {
+    // Groups of replicates: the cases with the same swept values.
+    const std::size_t R = static_cast<std::size_t>(st.replicates);
+    std::ostringstream su;
+    su << std::setprecision(9) << "group";
+    for (const auto& p : st.swept_paths()) su << ',' << p;
+    su << ",replicates,ok";
+    for (const char* m : {"rms_body_acc_m_s2", "rms_body_acc_wk_m_s2", "max_abs_stroke_m", "max_abs_force_N",
+                          "max_tire_load_ratio"})
+      su << ',' << m << "_mean," << m << "_ci95";
+    su << '\n';
+    const std::size_t nsw = st.swept_paths().size();
+    for (std::size_t g = 0; g * R < cases.size(); ++g) {
+      std::vector<std::vector<double>> cols(5);
+      int ok = 0;
+      for (std::size_t r = 0; r < R; ++r) {
+        std::stringstream ss(rows[g * R + r]);
+        std::vector<std::string> f;
+        for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+        if (f[3] != "ok") continue;
+        ++ok;
+        const std::size_t m0 = 4 + nsw;
+        const std::size_t idx[5] = {m0, m0 + 1, m0 + 2, m0 + 4, m0 + 6};
+        for (int k = 0; k < 5; ++k) cols[static_cast<std::size_t>(k)].push_back(std::stod(f[idx[k]]));
+      }
+      su << g;
+      for (const auto& [k, v] : cases[g * R].assignments) su << ',' << value_text(v);
+      su << ',' << R << ',' << ok;
+      for (const auto& c : cols) {
+        const auto s = summarize(c);
+        su << ',' << s.mean << ',' << s.ci95_half;
+      }
+      su << '\n';
+    }
+    const std::string sp = cx.dir + "/" + st.name + "_summary.csv";
+    write_file_atomically(sp, [&](std::ostream& o) { o << su.str(); });
+    write_sidecar(cx, st, sp, hash, start, cases.size(), out.failed, stage_base(cx, st, ""));
+    out.files.push_back(sp);
+  }
+  write_sidecar(cx, st, table, hash, start, cases.size(), out.failed, stage_base(cx, st, ""));
+  fs::remove(journal);
+  return out;
+}
+
+StageOutcome run_tune(Context& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome out{st.name, st.kind};
+  const std::string start = utc_now();
+  TuneOptions t;
+  std::vector<std::string> roads = {"B"};
+  const YAML::Node p = st.params;
+  if (p) {
+    if (p["roads"]) roads = p["roads"].as<std::vector<std::string>>();
+    if (p["optimizer"]) t.optimizer = p["optimizer"].as<std::string>();
+    if (p["swarm"]) t.pso.swarm = p["swarm"].as<int>();
+    if (p["iterations"]) t.pso.iterations = p["iterations"].as<int>();
+    if (p["budget"]) t.budget = p["budget"].as<long>();
+    if (p["realisations"]) t.realisations = p["realisations"].as<int>();
+    if (p["held_out"]) t.held_out = p["held_out"].as<int>();
+    if (p["objective"]) t.objective = p["objective"].as<std::string>();
+  }
+  t.seed = p && p["seed"] ? p["seed"].as<std::uint64_t>() : derive_seed(cx.spec.seed, st.name);
+  t.threads = cx.opt.threads;
+  if (auto e = t.validate(); !e.empty()) throw ConfigError(cx.spec.file + ": stage " + st.name + ": " + e);
+  const std::string jdir = cx.dir + "/.journal/" + st.name;
+  if (!cx.opt.resume) fs::remove_all(jdir);
+  fs::create_directories(jdir);
+  ControllerDatabase db;
+  std::ostringstream tab;
+  tab << std::setprecision(9) << "road,tune_seed,status,objective,feasible,held_out_rms_body_acc,held_out_passive_rms_body_acc";
+  ScenarioConfig base = stage_base(cx, st, "");
+  ConfigSources src;
+  for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, base, src);
+  db.controller = base.controller.type;
+  for (const auto& r : base.controller.gain_ranges()) tab << ',' << r.key;
+  tab << '\n';
+  out.cases = roads.size();
+  std::size_t done = 0;
+  for (const auto& road : roads) {
+    const std::string jf = jdir + "/" + road + ".yaml";
+    if (!fs::exists(jf)) {
+      ScenarioConfig cfg = base;
+      cfg.road.type = "iso";
+      cfg.road.road_class = road;
+      const TunedSet ts = tune_controller(cfg, t);
+      YAML::Node n;
+      n["objective"] = ts.tuning.evaluation.objective;
+      n["feasible"] = ts.tuning.evaluation.feasible();
+      n["status"] = ts.tuning.evaluation.status;
+      double ho = 0, pa = 0;
+      for (const auto& m : ts.held_out.runs) ho += m.rms_body_acc / static_cast<double>(ts.held_out.runs.size());
+      for (double v : ts.passive_held_out) pa += v / static_cast<double>(ts.passive_held_out.size());
+      n["held_out_rms_body_acc"] = ho;
+      n["held_out_passive_rms_body_acc"] = pa;
+      for (std::size_t i = 0; i < ts.keys.size(); ++i) n["gains"][ts.keys[i]] = ts.gains[i];
+      write_file_atomically(jf, [&](std::ostream& o) { o << yaml_text(n) << "\n"; });
+    } else {
+      ++out.resumed;
+    }
+    const YAML::Node n = YAML::LoadFile(jf);
+    GainSet g;
+    g.name = road;
+    tab << road << ',' << t.seed << ',' << clean(n["status"].as<std::string>()) << ',' << n["objective"].as<double>()
+        << ',' << (n["feasible"].as<bool>() ? "true" : "false") << ',' << n["held_out_rms_body_acc"].as<double>() << ','
+        << n["held_out_passive_rms_body_acc"].as<double>();
+    for (const auto& r : base.controller.gain_ranges()) {
+      const double v = n["gains"][r.key].as<double>();
+      g.gains.emplace_back(r.key, v);
+      tab << ',' << v;
+    }
+    tab << '\n';
+    if (!n["feasible"].as<bool>()) ++out.failed;
+    db.sets.push_back(g);
+    if (cx.opt.progress) cx.opt.progress(st.name, ++done, roads.size());
+  }
+  db.description = "tuned by study " + cx.spec.name + ", stage " + st.name;
+  YAML::Node prov;
+  prov["stage_hash"] = hash;
+  prov["tune_seed"] = t.seed;
+  prov["optimizer"] = t.optimizer;
+  db.provenance = prov;
+  const std::string dbf = cx.dir + "/" + st.name + ".yaml", table = cx.dir + "/" + st.name + ".csv";
+  write_controller_database(dbf, db);
+  write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
+  write_sidecar(cx, st, table, hash, start, roads.size(), out.failed, base);
+  fs::remove_all(jdir);
+  out.files = {table, dbf};
+  return out;
+}
+
+StageOutcome run_fit(Context& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome out{st.name, st.kind};
+  out.cases = 1;
+  const std::string start = utc_now();
+  ScenarioConfig base = stage_base(cx, st, "");
+  ConfigSources src;
+  for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, base, src);
+  SyntheticBenchOptions b;
+  double factor = 3.0;
+  ActuatorFitOptions fo;
+  if (st.params) {
+    if (st.params["noise"]) b.noise = st.params["noise"].as<double>();
+    if (st.params["bench_seed"]) b.seed = st.params["bench_seed"].as<std::uint64_t>();
+    if (st.params["record"]) b.duration = st.params["record"].as<double>();
+    if (st.params["initial_factor"]) factor = st.params["initial_factor"].as<double>();
+    if (st.params["fit"]) fo.fit = st.params["fit"].as<std::vector<std::string>>();
+  }
+  const BenchRecord rec = make_synthetic_bench(base.actuator, b);
+  fo.initial = base.actuator;
+  fo.initial.alpha *= factor;
+  fo.initial.leakage /= factor;
+  fo.initial.valve_width *= factor;
+  const ActuatorFitResult r = fit_actuator(rec, fo);
+  std::ostringstream tab;
+  tab << std::setprecision(10) << "parameter,true,fitted,std_error,relative_error,status\n";
+  for (const auto& p : r.parameters) {
+    const double tv = p.name == "alpha" ? base.actuator.alpha : p.name == "C_tp" ? base.actuator.leakage
+                                                                               : base.actuator.discharge_coefficient * base.actuator.valve_width;
+    tab << p.name << ',' << tv << ',' << p.value << ',' << p.std_error << ',' << (p.value - tv) / tv << ',' << r.status << '\n';
+  }
+  if (r.status != "ok") out.failed = 1;
+  const std::string table = cx.dir + "/" + st.name + ".csv", act = cx.dir + "/" + st.name + "_actuator.yaml";
+  ScenarioConfig fitted;
+  fitted.actuator = r.fitted;
+  YAML::Node only;
+  only["actuator"] = resolved_yaml(fitted)["actuator"];
+  write_file_atomically(act, [&](std::ostream& o) { o << "# fitted by study " << cx.spec.name << "\n" << yaml_text(only) << "\n"; });
+  write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
+  write_sidecar(cx, st, table, hash, start, 1, out.failed, base);
+  out.files = {table, act};
+  return out;
+}
+
+}  // namespace
+
+std::string simulate_table_header(const StudyStage& st) {
+  std::string h = "case,replicate,seed,status";
+  for (const auto& p : st.swept_paths()) h += "," + p;
+  return h + "," + kMetricColumns + ",message";
+}
+
+StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
+  Context cx{s, o, o.out_dir.empty() ? "results/" + s.name : o.out_dir, {}, content_hash(read_file(s.file))};
+  fs::create_directories(cx.dir);
+  StudyOutcome out;
+  ScenarioConfig base = s.base;
+  const std::string base_text = yaml_text(resolved_yaml(base));
+  for (const auto& st : s.stages) {
+    std::string key = yaml_text(st.node) + "\n" + base_text + "\n" + s.profile + "\n" + raisc_version();
+    for (const auto& d : st.needs) key += "\n" + cx.hashes[d];
+    const std::string hash = content_hash(key);
+    cx.hashes[st.name] = hash;
+    const std::string table = cx.dir + "/" + st.name + ".csv";
+    if (cached(table, hash)) {
+      StageOutcome c{st.name, st.kind, true};
+      c.files.push_back(table);
+      out.stages.push_back(c);
+      continue;
+    }
+    StageOutcome r = st.kind == "simulate" ? run_simulate(cx, st, hash)
+                     : st.kind == "tune"   ? run_tune(cx, st, hash)
+                                           : run_fit(cx, st, hash);
+    out.any_failed = out.any_failed || r.failed > 0;
+    out.stages.push_back(r);
+  }
+  return out;
+}
+
+std::string describe_study_plan(const StudySpec& s) {
+  std::ostringstream os;
+  os << "study " << s.name << " (" << s.file << ")" << (s.profile.empty() ? "" : ", profile " + s.profile)
+     << ", seed " << s.seed << "\n";
+  std::size_t sims = 0;
+  for (const auto& st : s.stages) {
+    os << "  stage " << st.name << " [" << st.kind << "]";
+    if (!st.needs.empty()) {
+      os << " needs";
+      for (const auto& n : st.needs) os << ' ' << n;
+    }
+    if (st.kind == "simulate") {
+      const auto n = expand_cases(s, st).size();
+      sims += n;
+      os << ": " << n << " cases (" << st.replicates << " replicates each)";
+      const auto sw = st.swept_paths();
+      if (!sw.empty()) {
+        os << ", sweeping";
+        for (const auto& p : sw) os << ' ' << p;
+      }
+    } else if (st.kind == "tune") {
+      std::size_t roads = st.params && st.params["roads"] ? st.params["roads"].size() : 1;
+      const long sw = st.params && st.params["swarm"] ? st.params["swarm"].as<long>() : 20;
+      const long it = st.params && st.params["iterations"] ? st.params["iterations"].as<long>() : 100;
+      const long re = st.params && st.params["realisations"] ? st.params["realisations"].as<long>() : 1;
+      const std::size_t n = roads * static_cast<std::size_t>(sw * it * re);
+      sims += n;
+      os << ": " << roads << " road classes, " << n << " simulations";
+    } else {
+      os << ": 1 fit";
+    }
+    os << "\n";
+  }
+  os << "  about " << sims << " closed-loop simulations in all\n";
+  return os.str();
+}
+
+}  // namespace raisc

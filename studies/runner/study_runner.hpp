@@ -1,0 +1,56 @@
+#pragma once
+// Runs a StudySpec: stages in dependency order, each skipped when its
+// content hash (stage as written, resolved base, profile, the hashes of the
+// stages it needs, raisc version) matches the one recorded beside its
+// table. Simulate stages run their cases in parallel (OpenMP); each finished
+// case is appended to DIR/.journal/STAGE.csv and flushed, so `resume`
+// skips finished cases after Ctrl-C, kill -9 or a crash; final tables are
+// written atomically and are byte-identical whatever the thread count and
+// across resume. A failed case (diverged, invalid parameters) is a row with
+// its status and message; the study goes on.
+//
+// Outputs in DIR (default results/STUDY_NAME):
+//   STAGE.csv        simulate: one row per case with metric columns (wide);
+//                    tune: one row per road class with the gains and metrics;
+//                    fit-actuator: the fit report
+//   STAGE_summary.csv  simulate with summary: mean and 95 % CI over replicates
+//   STAGE.yaml       tune: the controller database
+//   STAGE_actuator.yaml  fit-actuator: the fitted actuator section
+//   *.json           sidecar provenance of every table
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "studies/runner/study_spec.hpp"
+
+namespace raisc {
+
+struct StudyRunOptions {
+  std::string out_dir;  ///< default results/NAME
+  int threads = 0;
+  bool resume = false;
+  /// Called after every case: stage name, cases done, cases total.
+  std::function<void(const std::string&, std::size_t, std::size_t)> progress;
+};
+
+struct StageOutcome {
+  std::string name, kind;
+  bool cached = false;
+  std::size_t cases = 0, failed = 0, resumed = 0;
+  std::vector<std::string> files;
+};
+
+struct StudyOutcome {
+  std::vector<StageOutcome> stages;
+  bool any_failed = false;
+};
+
+StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o);
+
+/// The plan `raisc check` prints: stages, cases, simulations.
+std::string describe_study_plan(const StudySpec& s);
+
+/// Header and metric columns of a simulate stage's table.
+std::string simulate_table_header(const StudyStage& st);
+
+}  // namespace raisc

@@ -1,0 +1,96 @@
+#pragma once
+// A YAML study (docs/studies.md): a base configuration, named profiles, and
+// stages run in dependency order, each with an optional sweep.
+//
+//   raisc: study
+//   name: passive_grid
+//   seed: 7
+//   include: [fitted_actuator.yaml]      # scenario fragments applied to the base first
+//   base: {road: {class: B}, simulation: {duration: 10}}
+//   profiles: {quick: {base: {simulation: {duration: 2}}}}
+//   stages:
+//     - name: grid
+//       kind: simulate                  # simulate | tune | fit-actuator
+//       needs: []                       # stages that must run first
+//       set: {controller.type: skyhook} # stage overrides by dotted path
+//       gains_from: STAGE               # a tune stage's controller database (simulate)
+//       gain_set: B                     # which set (default: the road class)
+//       actuator_from: STAGE            # a fit-actuator stage's actuator (any kind)
+//       sweep:
+//         grid: {vehicle.sprung_mass: [300, 342.5, 400]}
+//         zip: {vehicle.damping: [800, 1200], vehicle.spring_stiffness: [15000, 21000]}
+//         random: {count: 20, seed: 3, params: {vehicle.damping: {relative: 0.1}}}
+//         replicates: 3                 # road realisations per case
+//       summary: true                   # also a table of mean and 95 % CI over replicates
+//       tune: {...}  fit: {...}         # the kind's own parameters
+//
+// Parsing is strict: unknown keys, wrong types, sweeps over paths that do not
+// exist, unknown or cyclic `needs`, consuming an output nobody produces are
+// errors with file:line:column, the key path and a suggestion, before any
+// work starts.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/config/scenario_config.hpp"
+
+namespace raisc {
+
+struct SweepParam {
+  std::string path;
+  std::string kind;            ///< grid | zip | uniform | normal | relative
+  std::vector<YAML::Node> values;  ///< grid, zip
+  double a = 0, b = 0;         ///< uniform [a, b], normal (mean a, sd b), relative (+- a)
+};
+
+struct StudyCase {
+  std::size_t index = 0;       ///< 0-based, stable: the row's case number
+  std::size_t replicate = 0;
+  std::uint64_t seed = 0;      ///< derive_seed(study seed, stage name, index)
+  std::vector<std::pair<std::string, YAML::Node>> assignments;  ///< swept values
+};
+
+struct StudyStage {
+  std::string name, kind;
+  std::vector<std::string> needs;
+  std::vector<std::pair<std::string, YAML::Node>> set;
+  std::string gains_from, gain_set, actuator_from;
+  std::vector<SweepParam> grid, zip, random;
+  int random_count = 0;
+  std::uint64_t random_seed = 0;
+  int replicates = 1;
+  bool summary = false;
+  YAML::Node params;   ///< tune: / fit: section
+  YAML::Node node;     ///< the stage as written (for the content hash)
+  std::vector<std::string> swept_paths() const;
+};
+
+struct StudySpec {
+  std::string file;
+  std::string name;
+  std::uint64_t seed = 1;
+  std::string profile;
+  YAML::Node document;        ///< after the profile merge
+  ScenarioConfig base;
+  std::vector<StudyStage> stages;  ///< in dependency order
+
+  const StudyStage* find(const std::string& name) const;
+};
+
+/// Parses and validates a study file (with a profile merged in). Throws
+/// ConfigError with file:line:column.
+StudySpec load_study(const std::string& file, const std::string& profile = "");
+
+/// The cases of a stage, in index order.
+std::vector<StudyCase> expand_cases(const StudySpec& s, const StudyStage& st);
+
+/// The stage's base configuration (study base + stage set) for a case.
+ScenarioConfig case_config(const StudySpec& s, const StudyStage& st, const StudyCase& c);
+
+/// FNV-1a 64-bit hash as 16 hex digits.
+std::string content_hash(const std::string& text);
+
+}  // namespace raisc
