@@ -176,6 +176,12 @@ TEST_CASE("shipped studies validate; run and check report errors and failures by
   CHECK(r.code == 0);
   CHECK(fs::exists(out + "/grid.csv"));
   CHECK(fs::exists(out + "/grid_summary.csv.json"));
+  // Every stage kind, chained: fit-actuator -> tune -> simulate, tune -> train-classifier.
+  const std::string chain = tmp("chain_out");
+  const Run t = run(std::string("run ") + RAISC_SOURCE_DIR + "/studies/examples/tune_then_evaluate.yaml --profile quick --out " + chain);
+  CHECK(t.code == 0);
+  for (const char* f : {"actuator_actuator.yaml", "tune.yaml", "evaluate_summary.csv", "classifier.yaml", "classifier.csv.json"})
+    CHECK(fs::exists(chain + "/" + f));
   const std::string bad = tmp("bad_study.yaml");
   std::ofstream(bad) << "raisc: study\nstages:\n  - name: a\n    sweep: {grid: {vehicle.dampng: [1]}}\n";
   const std::string never = tmp("never_study");

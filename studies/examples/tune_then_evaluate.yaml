@@ -1,6 +1,8 @@
 # Chained stages: fit the actuator to bench data, tune skyhook on it, then
 # evaluate the tuned database on new roads (the tune stage's output is the
-# simulate stage's input; unchanged stages are not recomputed).
+# simulate stage's input; unchanged stages are not recomputed); and a road
+# classifier trained with HOSM-NSTSM sets tuned for A, B, C (listed after it:
+# stages run in dependency order, not file order).
 raisc: study
 name: tune_then_evaluate
 seed: 3
@@ -12,6 +14,8 @@ profiles:
     stages:
       tune: {tune: {swarm: 4, iterations: 3, held_out: 1}}
       evaluate: {sweep: {replicates: 2}}
+      hosm_sets: {tune: {swarm: 4, iterations: 2}}
+      classifier: {classifier: {train_duration: 10, test_duration: 4}}
 stages:
   - name: actuator
     kind: fit-actuator
@@ -28,3 +32,11 @@ stages:
       grid: {road.class: [A, B]}
       replicates: 5
     summary: true
+  - name: classifier
+    kind: train-classifier
+    gains_from: hosm_sets
+    classifier: {frame: 1.0, overlap: 0.5, train_duration: 30, test_duration: 20}
+  - name: hosm_sets
+    kind: tune
+    set: {controller.type: hosm}
+    tune: {roads: [A, B, C], swarm: 8, iterations: 6, held_out: 1}

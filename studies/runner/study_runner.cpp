@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/classify/classifier_training.hpp"
 #include "core/config/build_info.hpp"
 #include "core/config/config_error.hpp"
 #include "core/config/yaml_config.hpp"
@@ -379,6 +380,57 @@ StageOutcome run_fit(Context& cx, const StudyStage& st, const std::string& hash)
   return out;
 }
 
+StageOutcome run_classifier(Context& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome out{st.name, st.kind};
+  out.cases = 1;
+  const std::string start = utc_now();
+  ClassifierTrainingConfig t;
+  t.base = stage_base(cx, st, "");
+  ConfigSources src;
+  for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, t.base, src);
+  t.gains = read_controller_database(cx.dir + "/" + st.gains_from + ".yaml");
+  t.threads = cx.opt.threads;
+  t.seed = derive_seed(cx.spec.seed, st.name);
+  const YAML::Node p = st.params;
+  if (p) {
+    if (p["frame"]) t.model.frame = p["frame"].as<double>();
+    if (p["overlap"]) t.model.overlap = p["overlap"].as<double>();
+    if (p["rate"]) t.model.rate = p["rate"].as<double>();
+    if (p["cutoff"]) t.model.cutoff = p["cutoff"].as<double>();
+    if (p["wavelet"]) t.model.wavelet = p["wavelet"].as<std::string>();
+    if (p["features"]) t.feature_count = p["features"].as<int>();
+    if (p["feature_case"]) t.feature_case = p["feature_case"].as<std::string>();
+    if (p["train_duration"]) t.train_duration = p["train_duration"].as<double>();
+    if (p["test_duration"]) t.test_duration = p["test_duration"].as<double>();
+    if (p["seed"]) t.seed = p["seed"].as<std::uint64_t>();
+  }
+  ClassifierTrainingReport rep;
+  ClassifierModel m = train_road_classifier(t, rep);
+  YAML::Node prov;
+  prov["stage_hash"] = hash;
+  prov["classifier_seed"] = t.seed;
+  for (const auto& [k, v] : rep.seeds) prov["road_seeds"][k] = v;
+  m.provenance = prov;
+  const std::string model = cx.dir + "/" + st.name + ".yaml", table = cx.dir + "/" + st.name + ".csv";
+  save_classifier(model, m);
+  std::ostringstream tab;
+  tab << std::setprecision(6) << "dataset,outputs,rcc,irc,rin,precision,recall,f_score,macro_f1,signal,bands,selected_features\n";
+  std::string bands, feats;
+  for (const auto& b : rep.bands) bands += (bands.empty() ? "" : " ") + b;
+  for (const auto& f : rep.selected_features) feats += (feats.empty() ? "" : " ") + f;
+  auto row = [&](const DatasetScore& d) {
+    const auto& c = d.score;
+    tab << d.name << ',' << d.truth.size() << ',' << c.rcc << ',' << c.irc << ',' << c.rin << ',' << c.precision << ','
+        << c.recall << ',' << c.f_score << ',' << c.macro_f1 << ',' << m.signal << ',' << bands << ',' << feats << '\n';
+  };
+  for (const auto& d : rep.tests) row(d);
+  row(rep.validation);
+  write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
+  write_sidecar(cx, st, table, hash, start, 1, 0, t.base);
+  out.files = {table, model};
+  return out;
+}
+
 }  // namespace
 
 std::string simulate_table_header(const StudyStage& st) {
@@ -405,9 +457,10 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
       out.stages.push_back(c);
       continue;
     }
-    StageOutcome r = st.kind == "simulate" ? run_simulate(cx, st, hash)
-                     : st.kind == "tune"   ? run_tune(cx, st, hash)
-                                           : run_fit(cx, st, hash);
+    StageOutcome r = st.kind == "simulate"           ? run_simulate(cx, st, hash)
+                     : st.kind == "tune"             ? run_tune(cx, st, hash)
+                     : st.kind == "train-classifier" ? run_classifier(cx, st, hash)
+                                                     : run_fit(cx, st, hash);
     out.any_failed = out.any_failed || r.failed > 0;
     out.stages.push_back(r);
   }
@@ -442,6 +495,8 @@ std::string describe_study_plan(const StudySpec& s) {
       const std::size_t n = roads * static_cast<std::size_t>(sw * it * re);
       sims += n;
       os << ": " << roads << " road classes, " << n << " simulations";
+    } else if (st.kind == "train-classifier") {
+      os << ": insensitive index, training, testing and validation runs";
     } else {
       os << ": 1 fit";
     }

@@ -170,7 +170,7 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
   for (std::size_t si = 0; si < stages.size(); ++si) {
     const YAML::Node n = stages[si];
     check_keys(n, file, "stages[].", {"name", "kind", "needs", "set", "gains_from", "gain_set", "actuator_from",
-                                      "sweep", "summary", "tune", "fit"});
+                                      "sweep", "summary", "tune", "fit", "classifier"});
     StudyStage st;
     st.node = n;
     if (!n["name"]) fail(n, file, "a stage needs a name");
@@ -181,8 +181,9 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
     for (const auto& p : parsed)
       if (p.name == st.name) fail(n["name"], file, "stage name '" + st.name + "' is used twice");
     st.kind = n["kind"] ? n["kind"].as<std::string>() : "simulate";
-    if (st.kind != "simulate" && st.kind != "tune" && st.kind != "fit-actuator")
-      fail(n["kind"], file, "stages[" + st.name + "].kind = " + st.kind + ": must be simulate, tune or fit-actuator");
+    if (st.kind != "simulate" && st.kind != "tune" && st.kind != "fit-actuator" && st.kind != "train-classifier")
+      fail(n["kind"], file, "stages[" + st.name + "].kind = " + st.kind +
+                                ": must be simulate, tune, fit-actuator or train-classifier");
     if (n["needs"]) {
       if (!n["needs"].IsSequence()) fail(n["needs"], file, "needs: expected a list of stage names");
       for (const auto& x : n["needs"]) st.needs.push_back(x.as<std::string>());
@@ -263,6 +264,15 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
       check_keys(n["fit"], file, "fit.", {"noise", "bench_seed", "record", "fit", "initial_factor"});
       st.params = n["fit"];
     }
+    if (n["classifier"]) {
+      if (st.kind != "train-classifier")
+        fail(n["classifier"], file, "classifier: only a stage of kind train-classifier takes it");
+      check_keys(n["classifier"], file, "classifier.", {"frame", "overlap", "rate", "cutoff", "wavelet", "features",
+                                                        "feature_case", "train_duration", "test_duration", "seed"});
+      st.params = n["classifier"];
+    }
+    if (st.kind == "train-classifier" && st.gains_from.empty())
+      fail(n, file, "stage " + st.name + ": a train-classifier stage needs gains_from: <a tune stage with sets A, B, C>");
     if (st.kind == "tune" && probe.controller.gain_ranges().empty())
       fail(n, file, "stage " + st.name + ": a tune stage needs a controller with tuned gains (set controller.type)");
     parsed.push_back(st);

@@ -10,7 +10,7 @@
 //   profiles: {quick: {base: {simulation: {duration: 2}}}}
 //   stages:
 //     - name: grid
-//       kind: simulate                  # simulate | tune | fit-actuator
+//       kind: simulate                  # simulate | tune | fit-actuator | train-classifier
 //       needs: []                       # stages that must run first
 //       set: {controller.type: skyhook} # stage overrides by dotted path
 //       gains_from: STAGE               # a tune stage's controller database (simulate)
@@ -22,7 +22,7 @@
 //         random: {count: 20, seed: 3, params: {vehicle.damping: {relative: 0.1}}}
 //         replicates: 3                 # road realisations per case
 //       summary: true                   # also a table of mean and 95 % CI over replicates
-//       tune: {...}  fit: {...}         # the kind's own parameters
+//       tune: {...}  fit: {...}  classifier: {...}   # the kind's own parameters
 //
 // Parsing is strict: unknown keys, wrong types, sweeps over paths that do not
 // exist, unknown or cyclic `needs`, consuming an output nobody produces are
