@@ -13,18 +13,7 @@
 using namespace raisc;
 
 namespace {
-Measurement measure(const QuarterCar& car, const PlantState& s, double xf) {
-  Measurement m;
-  m.stroke = s.stroke();
-  m.stroke_rate = s.stroke_rate();
-  m.force = s.fa;
-  m.body_vel = s.vb;
-  m.wheel_vel = s.vw;
-  m.body_acc = car.body_acc(s);
-  m.wheel_acc = car.wheel_acc(s, xf);
-  m.tire_deflection = s.xw - xf;
-  return m;
-}
+Measurement measure(const QuarterCar& car, const PlantState& s, double xf) { return measure_plant(car, s, xf, 0.0); }
 PlantState axpy(const PlantState& s, double h, const PlantState& d) {
   return {s.xb + h * d.xb, s.vb + h * d.vb, s.xw + h * d.xw, s.vw + h * d.vw, s.fa + h * d.fa};
 }

@@ -17,9 +17,11 @@ namespace raisc {
 using rules::fmt;
 namespace {
 
-HarmonicRoadSpec spec_for(const RoadConfig& c, const std::string& cls) {
+}  // namespace
+
+HarmonicRoadSpec harmonic_spec(const RoadConfig& c, char cls) {
   HarmonicRoadSpec s;
-  s.gq0 = iso8608_gq0(cls[0]);
+  s.gq0 = iso8608_gq0(cls);
   s.speed = c.speed();
   s.waviness = c.waviness;
   s.f_min = c.f_min;
@@ -28,10 +30,12 @@ HarmonicRoadSpec spec_for(const RoadConfig& c, const std::string& cls) {
   return s;
 }
 
+namespace {
+
 std::vector<double> iso_samples(const RoadConfig& c, const std::string& cls, double dt,
                                 std::size_t n, std::uint64_t seed) {
   Rng rng(seed);
-  return synthesize_harmonics(iso8608_harmonics(spec_for(c, cls), rng), dt, n);
+  return synthesize_harmonics(iso8608_harmonics(harmonic_spec(c, cls[0]), rng), dt, n);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/road/harmonic_road.hpp"
 #include "core/road/road_signal.hpp"
 
 namespace raisc {
@@ -41,6 +42,9 @@ struct RoadConfig {
   /// Empty when valid; otherwise "road.<field> ...: <rule>".
   std::string validate() const;
 };
+
+/// The eq (5) parameters of an ISO road of class `cls` under this config.
+HarmonicRoadSpec harmonic_spec(const RoadConfig& cfg, char cls);
 
 /// Builds the road signal for t in [0, duration] [s]. The phases of
 /// realisation are drawn from `seed` (segment k of a sequence uses

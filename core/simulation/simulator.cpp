@@ -43,7 +43,9 @@ struct Accumulator {
   }
 };
 
-Measurement measure(const QuarterCar& p, const PlantState& s, double xf, double t) {
+}  // namespace
+
+Measurement measure_plant(const QuarterCar& p, const PlantState& s, double xf, double t) {
   Measurement m;
   m.t = t;
   m.stroke = s.stroke();
@@ -56,6 +58,8 @@ Measurement measure(const QuarterCar& p, const PlantState& s, double xf, double 
   m.tire_deflection = s.xw - xf;
   return m;
 }
+
+namespace {
 
 template <bool kActuator>
 SimResult run(const SimulationSetup& su, const RoadSampler& xf, Trace* trace) {
@@ -112,7 +116,7 @@ SimResult run(const SimulationSetup& su, const RoadSampler& xf, Trace* trace) {
     const double t = h * static_cast<double>(n);
     if (n % every == 0) {
       if constexpr (kActuator) {
-        Measurement m = measure(plant, s, xf(2 * n), t);
+        Measurement m = measure_plant(plant, s, xf(2 * n), t);
         if (noisy) m = su.sensor.measure(m, noise);
         const double raw = ctrl.command(m, sp.control_period, cs);
         u = std::isfinite(raw) ? std::clamp(raw, -umax, umax) : 0.0;

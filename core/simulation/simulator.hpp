@@ -34,6 +34,10 @@ struct SimulationSetup {
   std::function<void(double t, double body_acc, double wheel_acc)> on_step;
 };
 
+/// What the sensors would read from plant state s over road elevation xf
+/// at time t (before noise).
+Measurement measure_plant(const QuarterCar& plant, const PlantState& s, double xf, double t);
+
 /// Runs one closed loop. Throws ConfigError for an invalid setup (bad
 /// parameters, road too short); numerical failure is a SimResult status.
 SimResult simulate(const SimulationSetup& setup, Trace* trace = nullptr);

@@ -11,7 +11,8 @@
 
 #include "core/io/atomic_file.hpp"
 #include "core/model/linear_passive_response.hpp"
-#include "core/road/iso8608.hpp"
+#include "core/road/harmonic_road.hpp"
+#include "core/road/road_config.hpp"
 #include "core/simulation/run_scenario.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "studies/cli/commands.hpp"
@@ -73,13 +74,7 @@ void add_passive_study(CLI::App& app, int& exit_code) {
     for (std::size_t i = 0; i < cases.size(); ++i) {
       runs[i] = run_scenario(cases[i]);
       if (cases[i].road.type == "iso") {
-        HarmonicRoadSpec spec;
-        spec.gq0 = iso8608_gq0(cases[i].road.road_class[0]);
-        spec.speed = cases[i].road.speed();
-        spec.waviness = cases[i].road.waviness;
-        spec.f_min = cases[i].road.f_min;
-        spec.f_max = cases[i].road.f_max;
-        spec.harmonics = cases[i].road.harmonics;
+        const HarmonicRoadSpec spec = harmonic_spec(cases[i].road, cases[i].road.road_class[0]);
         Rng rng(runs[i].road_seed);
         VehicleParams lin = cases[i].vehicle;
         lin.spring_cubic = 0.0;

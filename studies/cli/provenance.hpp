@@ -5,14 +5,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/io/run_environment.hpp"
+
 namespace raisc::cli {
 
 /// Set by main() before any command runs.
 void set_command_line(int argc, char** argv);
 const std::string& command_line();
-
-/// UTC time as ISO 8601, e.g. 2026-12-13T18:30:00Z.
-std::string utc_now();
 
 /// version, commit, command, time, host, threads.
 YAML::Node provenance_node(int threads);

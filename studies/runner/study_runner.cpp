@@ -1,11 +1,9 @@
 #include "studies/runner/study_runner.hpp"
 
 #include <omp.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -18,6 +16,7 @@
 #include "core/config/yaml_config.hpp"
 #include "core/control/controller_database.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/run_environment.hpp"
 #include "core/simulation/run_scenario.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "optimize/fitting/actuator_fit.hpp"
@@ -32,15 +31,6 @@ namespace {
 const char* kMetricColumns =
     "rms_body_acc_m_s2,rms_body_acc_wk_m_s2,max_abs_stroke_m,rms_stroke_m,max_abs_force_N,rms_force_N,"
     "max_tire_load_ratio,rms_tire_load_ratio,rms_wheel_acc_m_s2,constraints_ok";
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 std::string json_string(const std::string& s) {
   std::string o = "\"";
@@ -90,8 +80,6 @@ struct Context {
 
 void write_sidecar(const Context& cx, const StudyStage& st, const std::string& table, const std::string& hash,
                    const std::string& start, std::size_t cases, std::size_t failed, const ScenarioConfig& resolved) {
-  char host[256] = {0};
-  gethostname(host, sizeof host - 1);
   ScenarioConfig r = resolved;
   std::ostringstream j;
   j << "{\n  \"raisc_version\": " << json_string(raisc_version()) << ",\n  \"git_commit\": "
@@ -102,7 +90,7 @@ void write_sidecar(const Context& cx, const StudyStage& st, const std::string& t
     << ",\n  \"stage_hash\": " << json_string(hash) << ",\n  \"seeds\": \"per case in the table's seed column, "
     << "derive_seed(study_seed, stage, case)\",\n  \"threads\": "
     << (cx.opt.threads > 0 ? cx.opt.threads : omp_get_max_threads()) << ",\n  \"start_utc\": " << json_string(start)
-    << ",\n  \"end_utc\": " << json_string(utc_now()) << ",\n  \"host\": " << json_string(host)
+    << ",\n  \"end_utc\": " << json_string(utc_now()) << ",\n  \"host\": " << json_string(host_name())
     << ",\n  \"cases\": " << cases << ",\n  \"failed_cases\": " << failed
     << ",\n  \"resolved_configuration\": " << json_string(yaml_text(resolved_yaml(r))) << "\n}\n";
   write_file_atomically(table + ".json", [&](std::ostream& o) { o << j.str(); });

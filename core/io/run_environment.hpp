@@ -1,0 +1,12 @@
+#pragma once
+// Facts about the run recorded in provenance: the UTC time and the host.
+#include <string>
+
+namespace raisc {
+
+/// UTC time as ISO 8601, e.g. 2026-12-13T18:30:00Z.
+std::string utc_now();
+/// This machine's host name.
+std::string host_name();
+
+}  // namespace raisc
