@@ -70,6 +70,13 @@ std::string clean(std::string s) {
   return s;
 }
 
+StageOutcome outcome_of(const StudyStage& st) {
+  StageOutcome o;
+  o.name = st.name;
+  o.kind = st.kind;
+  return o;
+}
+
 struct Context {
   const StudySpec& spec;
   const StudyRunOptions& opt;
@@ -116,7 +123,7 @@ ScenarioConfig stage_base(const Context& cx, const StudyStage& st, const std::st
 }
 
 StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& hash) {
-  StageOutcome out{st.name, st.kind};
+  StageOutcome out = outcome_of(st);
   const std::string table = cx.dir + "/" + st.name + ".csv";
   const std::string start = utc_now();
   const auto cases = expand_cases(cx.spec, st);
@@ -241,7 +248,7 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
 }
 
 StageOutcome run_tune(Context& cx, const StudyStage& st, const std::string& hash) {
-  StageOutcome out{st.name, st.kind};
+  StageOutcome out = outcome_of(st);
   const std::string start = utc_now();
   TuneOptions t;
   std::vector<std::string> roads = {"B"};
@@ -326,7 +333,7 @@ StageOutcome run_tune(Context& cx, const StudyStage& st, const std::string& hash
 }
 
 StageOutcome run_fit(Context& cx, const StudyStage& st, const std::string& hash) {
-  StageOutcome out{st.name, st.kind};
+  StageOutcome out = outcome_of(st);
   out.cases = 1;
   const std::string start = utc_now();
   ScenarioConfig base = stage_base(cx, st, "");
@@ -369,7 +376,7 @@ StageOutcome run_fit(Context& cx, const StudyStage& st, const std::string& hash)
 }
 
 StageOutcome run_classifier(Context& cx, const StudyStage& st, const std::string& hash) {
-  StageOutcome out{st.name, st.kind};
+  StageOutcome out = outcome_of(st);
   out.cases = 1;
   const std::string start = utc_now();
   ClassifierTrainingConfig t;
@@ -440,7 +447,8 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
     cx.hashes[st.name] = hash;
     const std::string table = cx.dir + "/" + st.name + ".csv";
     if (cached(table, hash)) {
-      StageOutcome c{st.name, st.kind, true};
+      StageOutcome c = outcome_of(st);
+      c.cached = true;
       c.files.push_back(table);
       out.stages.push_back(c);
       continue;
