@@ -7,3 +7,4 @@ scripts/setup.sh
 build="${RAISC_BUILD_DIR:-build}"
 "$build/bench_plant" "${1:-100}"
 "$build/bench_controllers" "${1:-100}"
+[ -f results/classifier/classifier.yaml ] && "$build/bench_classifier" results/classifier/classifier.yaml

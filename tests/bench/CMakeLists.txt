@@ -5,3 +5,6 @@ set_target_properties(bench_plant PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_
 add_executable(bench_controllers bench_controllers.cpp)
 target_link_libraries(bench_controllers PRIVATE raisc_core)
 set_target_properties(bench_controllers PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_executable(bench_classifier bench_classifier.cpp)
+target_link_libraries(bench_classifier PRIVATE raisc_core)
+set_target_properties(bench_classifier PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
