@@ -7,6 +7,7 @@
 // Measurement and returns the valve opening U [m]; the simulator holds U
 // until the next sample (zero-order hold) and applies the valve limit.
 #include <array>
+#include <memory>
 #include <string>
 
 #include "core/control/measurement.hpp"
@@ -18,6 +19,9 @@ namespace raisc {
 struct ControllerState {
   static constexpr int kSize = 48;
   std::array<double, kSize> v{};
+  /// Per-run state that does not fit in v (the online classifier's frame
+  /// buffer and filter); owned by the run, never shared between runs.
+  std::shared_ptr<void> ext;
 };
 
 class Controller {
@@ -31,6 +35,8 @@ class Controller {
   virtual void reset(ControllerState& s) const { s = ControllerState{}; }
   /// Valve opening U [m] for measurement m; dt is the sample period [s].
   virtual double command(const Measurement& m, double dt, ControllerState& s) const = 0;
+  /// A design's discrete mode for traces (RAISC: the gain set in use), -1 if none.
+  virtual int mode(const ControllerState&) const { return -1; }
 };
 
 /// Spring and damper alone (Table 4 "Passive"): the actuator is absent.

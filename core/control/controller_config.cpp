@@ -7,7 +7,7 @@
 namespace raisc {
 
 const std::vector<std::string>& controller_types() {
-  static const std::vector<std::string> t = {"passive", "constant", "hosm", "ihosm", "ann", "skyhook", "lqr"};
+  static const std::vector<std::string> t = {"passive", "constant", "hosm", "ihosm", "ann", "skyhook", "lqr", "raisc"};
   return t;
 }
 
@@ -29,6 +29,10 @@ void ControllerConfig::describe(FieldRegistry& r) {
   if (type == "ann") ann.describe(r, p);
   if (type == "skyhook") skyhook.describe(r, p);
   if (type == "lqr") lqr.describe(r, p);
+  if (type == "raisc") {
+    raisc.describe(r, p);
+    hosm.describe(r, p);
+  }
 }
 
 std::string ControllerConfig::validate() const {
@@ -38,6 +42,10 @@ std::string ControllerConfig::validate() const {
   if (type == "ann") return ann.validate();
   if (type == "skyhook") return skyhook.validate();
   if (type == "lqr") return lqr.validate();
+  if (type == "raisc") {
+    if (auto e = raisc.validate(); !e.empty()) return e;
+    return hosm.validate();
+  }
   return {};
 }
 
@@ -68,6 +76,7 @@ std::unique_ptr<Controller> make_controller(const ControllerConfig& cfg, const D
   if (cfg.type == "ann") return std::make_unique<AnnController>(cfg.ann, m.actuator);
   if (cfg.type == "skyhook") return std::make_unique<SkyhookController>(cfg.skyhook, m.actuator);
   if (cfg.type == "lqr") return std::make_unique<LqrController>(cfg.lqr, m.vehicle, m.actuator);
+  if (cfg.type == "raisc") return std::make_unique<RaiscController>(cfg.raisc, cfg.hosm, m.vehicle, m.actuator);
   throw ConfigError("controller.type = " + cfg.type + ": unknown controller");
 }
 

@@ -13,6 +13,7 @@
 #include "core/control/hosm_nstsm.hpp"
 #include "core/control/ihosm.hpp"
 #include "core/control/lqr.hpp"
+#include "core/control/raisc_controller.hpp"
 #include "core/control/skyhook.hpp"
 #include "core/model/actuator_params.hpp"
 #include "core/model/vehicle_params.hpp"
@@ -33,6 +34,7 @@ struct ControllerConfig {
   AnnParams ann;
   SkyhookParams skyhook;
   LqrParams lqr;
+  RaiscParams raisc;  ///< with hosm: the law's exponents (its gains come from the database)
 
   /// Registers controller.type and the keys of the selected design.
   void describe(FieldRegistry& r);

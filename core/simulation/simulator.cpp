@@ -108,7 +108,7 @@ SimResult run(const SimulationSetup& su, const RoadSampler& xf, Trace* trace) {
     if (trace && n % decim == 0) {
       trace->rows.push_back({t, xfn, s.xb, s.vb, s.xw, s.vw, s.fa, s.stroke(), ab,
                              plant.wheel_acc(s, xfn), u, plant.tire_load_ratio(s, xfn),
-                             su.road->label_at(t)});
+                             su.road->label_at(t), ctrl.mode(cs)});
     }
   };
 

@@ -8,6 +8,7 @@ namespace raisc {
 struct TraceRow {
   double t, road, xb, vb, xw, vw, fa, stroke, body_acc, wheel_acc, command, tire_load_ratio;
   char road_class;
+  int controller_mode;  ///< Controller::mode (RAISC: index of the gain set in use), -1 if none
 };
 
 struct Trace {

@@ -1,0 +1,52 @@
+#pragma once
+// RAISC online (Sect 3.4, 4.3): the HOSM-NSTSM law whose gain set
+// C_j = [kappa1 kappa2 beta1 beta2] is chosen from the controller database
+// by the road class the classifier names.
+//
+// The classifier runs inside the loop on the measured signal of its model
+// (wheel or body acceleration), fed at the controller's sample rate (an
+// integer multiple of the classifier rate), filtered and decimated like a
+// recorded signal (OnlineClassifier). At each output instant its class picks
+// the set; until the first frame completes the default set is used
+// (`controller.default_set`, B). Switching is bumpless in the sense that the
+// law's integral states (int sig(sigma2)^(1/gamma3) and int sig(S)^theta) are
+// carried over unchanged; the surfaces are recomputed with the new gains at
+// the same sample. Misclassifications switch the gains exactly as they
+// happen.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/classify/road_classifier.hpp"
+#include "core/config/field_registry.hpp"
+#include "core/control/hosm_nstsm.hpp"
+
+namespace raisc {
+
+struct RaiscParams {
+  std::string database;          ///< controller database of hosm sets per class (A, B, C)
+  std::string classifier;        ///< road classifier model (train-classifier)
+  std::string default_set = "B"; ///< the set before the first frame
+
+  void describe(FieldRegistry& r, const std::string& prefix);
+  std::string validate() const;
+};
+
+class RaiscController final : public Controller {
+ public:
+  /// Loads the database and the classifier; `hosm` gives the law's exponents
+  /// and guards (its gains are replaced by each set's). Throws ConfigError.
+  RaiscController(const RaiscParams& p, const HosmParams& hosm, const VehicleParams& v, const ActuatorParams& a);
+  std::string name() const override { return "raisc"; }
+  void reset(ControllerState& s) const override;
+  double command(const Measurement& m, double dt, ControllerState& s) const override;
+  int mode(const ControllerState& s) const override { return static_cast<int>(s.v[2]); }
+  const ClassifierModel& classifier() const { return model_; }
+
+ private:
+  ClassifierModel model_;
+  std::vector<std::unique_ptr<HosmNstsmController>> laws_;  ///< one per class, in the model's class order
+  int default_ = 1;
+};
+
+}  // namespace raisc

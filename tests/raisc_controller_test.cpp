@@ -1,0 +1,70 @@
+// RAISC online: the classifier inside the loop picks the gain set; the
+// default set before the first frame; bad databases rejected.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/classify/classifier_training.hpp"
+#include "core/config/config_error.hpp"
+#include "core/control/raisc_controller.hpp"
+#include "core/simulation/run_scenario.hpp"
+
+using namespace raisc;
+namespace fs = std::filesystem;
+
+TEST_CASE("the online classifier switches the HOSM-NSTSM gain set with the road", "[raisc]") {
+  const fs::path dir = fs::temp_directory_path() / ("raisc_online_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string db = std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml";
+  ClassifierTrainingConfig t;
+  t.base.controller.type = "hosm";
+  t.gains = read_controller_database(db);
+  t.train_duration = 30;
+  t.test_duration = 4;
+  t.validation_segment = 4;
+  t.excitation_frequencies = 45;
+  t.excitation_duration = 2;
+  ClassifierTrainingReport rep;
+  const std::string model = (dir / "cls.yaml").string();
+  save_classifier(model, train_road_classifier(t, rep));
+
+  ScenarioConfig cfg;
+  cfg.controller.type = "raisc";
+  cfg.controller.raisc.database = db;
+  cfg.controller.raisc.classifier = model;
+  cfg.road.type = "sequence";
+  cfg.road.sequence = {{"A", 10}, {"C", 10}, {"B", 10}};
+  cfg.simulation.duration = 30;
+  cfg.simulation.trace_decimation = 100;
+  Trace tr;
+  const auto r = run_scenario(cfg, &tr);
+  REQUIRE(r.result.status == SimStatus::ok);
+  int agree = 0, counted = 0;
+  for (const auto& row : tr.rows) {
+    if (row.t < 1.0 - 1e-9) {
+      CHECK(row.controller_mode == 1);  // default set B until the first frame completes
+      continue;
+    }
+    ++counted;
+    agree += row.controller_mode == row.road_class - 'A';
+  }
+  INFO("gain set equals the true class in " << agree << " of " << counted << " samples");
+  CHECK(agree > 0.8 * counted);
+  // RAISC beats passive on the same roads.
+  ScenarioConfig passive = cfg;
+  passive.controller.type = "passive";
+  CHECK(r.result.metrics.rms_body_acc < run_scenario(passive).result.metrics.rms_body_acc);
+}
+
+TEST_CASE("RAISC rejects a database or a configuration it cannot use", "[raisc]") {
+  RaiscParams p;
+  CHECK_THAT(p.validate(), Catch::Contains("controller.database"));
+  const fs::path dir = fs::temp_directory_path() / ("raisc_online_bad_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string sky = (dir / "sky.yaml").string();
+  std::ofstream(sky) << "raisc: controller_database\ncontroller: skyhook\nsets: {A: {gains: {c_sky: 1}}}\n";
+  p.database = sky;
+  p.classifier = (dir / "missing.yaml").string();
+  CHECK_THROWS_WITH(RaiscController(p, HosmParams{}, VehicleParams{}, ActuatorParams{}), Catch::Contains("cannot open"));
+}
