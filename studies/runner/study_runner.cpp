@@ -1,5 +1,7 @@
 #include "studies/runner/study_runner.hpp"
 
+#include "studies/runner/paper_tables.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/classify/classifier_training.hpp"
@@ -17,6 +20,7 @@
 #include "core/control/controller_database.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/run_environment.hpp"
+#include "core/signal/welch_psd.hpp"
 #include "core/simulation/run_scenario.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "optimize/fitting/actuator_fit.hpp"
@@ -113,11 +117,18 @@ ScenarioConfig stage_base(const Context& cx, const StudyStage& st, const std::st
   ScenarioConfig cfg = cx.spec.base;
   ConfigSources src;
   if (!st.actuator_from.empty()) load_yaml_file(cx.dir + "/" + st.actuator_from + "_actuator.yaml", cfg, src);
-  if (!st.gains_from.empty()) {
+  if (!st.gains_from.empty() && st.classifier_from.empty()) {
     const ControllerDatabase db = read_controller_database(cx.dir + "/" + st.gains_from + ".yaml");
     RoadConfig road = cfg.road;
     if (!road_class_hint.empty()) road.road_class = road_class_hint;
     apply_gain_set(db, choose_gain_set(db, st.gain_set, road), cfg, src);
+  }
+  if (!st.classifier_from.empty()) {
+    // RAISC: the whole database and the classifier model.
+    apply_value("controller.type", YAML::Node("raisc"), {cx.spec.file, 0, 0}, cfg, src);
+    if (!st.gains_from.empty())
+      apply_value("controller.database", YAML::Node(cx.dir + "/" + st.gains_from + ".yaml"), {cx.spec.file, 0, 0}, cfg, src);
+    apply_value("controller.classifier", YAML::Node(cx.dir + "/" + st.classifier_from + ".yaml"), {cx.spec.file, 0, 0}, cfg, src);
   }
   return cfg;
 }
@@ -150,10 +161,10 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
     if (!rows.count(c.index)) todo.push_back(c.index);
   std::size_t done = rows.size();
   std::vector<std::string> new_rows(cases.size());
+  std::vector<std::string> extras(cases.size());
   const int threads = cx.opt.threads > 0 ? cx.opt.threads : omp_get_max_threads();
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (long t = 0; t < static_cast<long>(todo.size()); ++t) {
-    const StudyCase& c = cases[todo[static_cast<std::size_t>(t)]];
+  // One case: its table row, and the PSD / trace lines of a replicate-0 case.
+  auto run_case = [&](const StudyCase& c, std::string& row_text, std::string& extra_text) {
     std::ostringstream row;
     row << std::setprecision(9) << c.index << ',' << c.replicate << ',' << c.seed << ',';
     std::string status, message, metrics;
@@ -167,7 +178,38 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
       for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
       for (const auto& [k, v] : c.assignments) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
       cfg.simulation.seed = c.seed;
-      const ScenarioRun r = run_scenario(cfg);
+      std::optional<DesignModel> design;
+      if (st.design_nominal) {
+        ScenarioConfig nominal = stage_base(cx, st, road_class);
+        ConfigSources s2;
+        for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, nominal, s2);
+        design = DesignModel{nominal.vehicle, nominal.actuator};
+      }
+      const bool extra = c.replicate == 0 && (st.psd || st.trace);
+      Trace trace;
+      if (extra) cfg.simulation.trace_decimation = std::max(1, static_cast<int>(std::lround(1.0 / (400.0 * cfg.simulation.dt))));
+      const ScenarioRun r = run_scenario(cfg, extra ? &trace : nullptr, design);
+      if (extra) {
+        std::ostringstream ex;
+        ex << std::setprecision(7);
+        if (st.psd) {
+          std::vector<double> acc;
+          const double settle = cfg.simulation.settle_time;
+          for (const auto& tr : trace.rows)
+            if (tr.t >= settle) acc.push_back(tr.body_acc);
+          const double fs = 1.0 / (cfg.simulation.dt * cfg.simulation.trace_decimation);
+          if (acc.size() >= 512) {
+            const Psd psd = welch_psd(acc, fs, 512);
+            for (std::size_t k = 1; k < psd.frequency.size() && psd.frequency[k] <= 50.0; ++k)
+              ex << "psd," << c.index << ',' << psd.frequency[k] << ',' << psd.density[k] << '\n';
+          }
+        }
+        if (st.trace)
+          for (const auto& tr : trace.rows)
+            ex << "trace," << c.index << ',' << tr.t << ',' << tr.road << ',' << tr.road_class << ',' << tr.controller_mode
+               << ',' << tr.body_acc << ',' << tr.stroke << ',' << tr.fa << ',' << tr.tire_load_ratio << '\n';
+        extra_text = ex.str();
+      }
       const Metrics& m = r.result.metrics;
       std::ostringstream ms;
       ms << std::setprecision(9) << m.rms_body_acc << ',' << m.rms_body_acc_wk << ',' << m.max_abs_stroke << ','
@@ -184,7 +226,12 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
     row << status;
     for (const auto& [k, v] : c.assignments) row << ',' << value_text(v);
     row << ',' << metrics << ',' << clean(message);
-    new_rows[c.index] = row.str();
+    row_text = row.str();
+  };
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (long t = 0; t < static_cast<long>(todo.size()); ++t) {
+    const StudyCase& c = cases[todo[static_cast<std::size_t>(t)]];
+    run_case(c, new_rows[c.index], extras[c.index]);
 #pragma omp critical(raisc_journal)
     {
       j << c.index << '\t' << new_rows[c.index] << '\n';
@@ -203,6 +250,35 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
   }
   write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
   out.files.push_back(table);
+  if (st.psd || st.trace) {
+    // Cases finished before a resume have their rows in the journal but not
+    // their extras: rerun those (deterministic) for the PSD and trace files.
+    for (const auto& c : cases)
+      if (c.replicate == 0 && extras[c.index].empty()) {
+        std::string unused;
+        run_case(c, unused, extras[c.index]);
+      }
+    std::ostringstream ps, ts;
+    ps << "case,frequency_hz,psd_m2_s4_per_hz\n";
+    ts << "case,t_s,road_m,true_class,controller_mode,body_acc_m_s2,stroke_m,force_N,tire_load_ratio\n";
+    for (const auto& e : extras) {
+      std::stringstream ss(e);
+      for (std::string line; std::getline(ss, line);) {
+        if (line.rfind("psd,", 0) == 0) ps << line.substr(4) << '\n';
+        else if (line.rfind("trace,", 0) == 0) ts << line.substr(6) << '\n';
+      }
+    }
+    if (st.psd) {
+      const std::string p = cx.dir + "/" + st.name + "_psd.csv";
+      write_file_atomically(p, [&](std::ostream& o) { o << ps.str(); });
+      out.files.push_back(p);
+    }
+    if (st.trace) {
+      const std::string p = cx.dir + "/" + st.name + "_trace.csv";
+      write_file_atomically(p, [&](std::ostream& o) { o << ts.str(); });
+      out.files.push_back(p);
+    }
+  }
   if (st.summary) {
     // Groups of replicates: the cases with the same swept values.
     const std::size_t R = static_cast<std::size_t>(st.replicates);
@@ -397,6 +473,7 @@ StageOutcome run_classifier(Context& cx, const StudyStage& st, const std::string
     if (p["feature_case"]) t.feature_case = p["feature_case"].as<std::string>();
     if (p["train_duration"]) t.train_duration = p["train_duration"].as<double>();
     if (p["test_duration"]) t.test_duration = p["test_duration"].as<double>();
+    if (p["validation_segment"]) t.validation_segment = p["validation_segment"].as<double>();
     if (p["seed"]) t.seed = p["seed"].as<std::uint64_t>();
   }
   ClassifierTrainingReport rep;
@@ -409,20 +486,36 @@ StageOutcome run_classifier(Context& cx, const StudyStage& st, const std::string
   const std::string model = cx.dir + "/" + st.name + ".yaml", table = cx.dir + "/" + st.name + ".csv";
   save_classifier(model, m);
   std::ostringstream tab;
-  tab << std::setprecision(6) << "dataset,outputs,rcc,irc,rin,precision,recall,f_score,macro_f1,signal,bands,selected_features\n";
+  tab << std::setprecision(6)
+      << "dataset,outputs,rcc,irc,rin,precision,recall,f_score,macro_f1,f1_A,f1_B,f1_C,signal,bands,selected_features\n";
   std::string bands, feats;
   for (const auto& b : rep.bands) bands += (bands.empty() ? "" : " ") + b;
   for (const auto& f : rep.selected_features) feats += (feats.empty() ? "" : " ") + f;
   auto row = [&](const DatasetScore& d) {
     const auto& c = d.score;
     tab << d.name << ',' << d.truth.size() << ',' << c.rcc << ',' << c.irc << ',' << c.rin << ',' << c.precision << ','
-        << c.recall << ',' << c.f_score << ',' << c.macro_f1 << ',' << m.signal << ',' << bands << ',' << feats << '\n';
+        << c.recall << ',' << c.f_score << ',' << c.macro_f1;
+    for (std::size_t k = 0; k < 3; ++k) tab << ',' << (k < c.class_f1.size() ? c.class_f1[k] : 0.0);
+    tab << ',' << m.signal << ',' << bands << ',' << feats << '\n';
   };
   for (const auto& d : rep.tests) row(d);
   row(rep.validation);
   write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
   write_sidecar(cx, st, table, hash, start, 1, 0, t.base);
-  out.files = {table, model};
+  std::ostringstream idx, roc;
+  idx << std::setprecision(6) << "signal,road,node,f_lo_hz,f_hi_hz,theta,admissible_eq38,chosen\n";
+  for (const auto& r : rep.index) {
+    const bool chosen = r.signal == m.signal && std::find(rep.bands.begin(), rep.bands.end(), r.node) != rep.bands.end();
+    idx << r.signal << ',' << r.road << ',' << r.node << ',' << r.f_lo << ',' << r.f_hi << ',' << r.theta << ','
+        << (r.admissible ? "true" : "false") << ',' << (chosen ? "true" : "false") << '\n';
+  }
+  roc << "class,threshold,fpr,tpr\n";
+  for (const auto& q : rep.roc)
+    roc << m.class_names[static_cast<std::size_t>(q.cls)] << ',' << q.threshold << ',' << q.fpr << ',' << q.tpr << '\n';
+  const std::string fi = cx.dir + "/" + st.name + "_fig6a.csv", fr = cx.dir + "/" + st.name + "_roc.csv";
+  write_file_atomically(fi, [&](std::ostream& o) { o << idx.str(); });
+  write_file_atomically(fr, [&](std::ostream& o) { o << roc.str(); });
+  out.files = {table, model, fi, fr};
   return out;
 }
 
@@ -451,6 +544,21 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
       c.cached = true;
       c.files.push_back(table);
       out.stages.push_back(c);
+      continue;
+    }
+    if (st.kind == "paper-tables") {
+      StageOutcome r = outcome_of(st);
+      const int r4 = st.params && st.params["t4_replicates"] ? st.params["t4_replicates"].as<int>() : 1;
+      const int r5 = st.params && st.params["t5_replicates"] ? st.params["t5_replicates"].as<int>() : 1;
+      r.files = write_paper_tables(cx.dir, r4, r5);
+      r.cases = 1;
+      const std::string marker = cx.dir + "/" + st.name + ".csv";
+      std::ostringstream m;
+      m << "file\n";
+      for (const auto& f : r.files) m << f << '\n';
+      write_file_atomically(marker, [&](std::ostream& o) { o << m.str(); });
+      write_sidecar(cx, st, marker, hash, utc_now(), 1, 0, cx.spec.base);
+      out.stages.push_back(r);
       continue;
     }
     StageOutcome r = st.kind == "simulate"           ? run_simulate(cx, st, hash)

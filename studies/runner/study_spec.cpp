@@ -170,7 +170,8 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
   for (std::size_t si = 0; si < stages.size(); ++si) {
     const YAML::Node n = stages[si];
     check_keys(n, file, "stages[].", {"name", "kind", "needs", "set", "gains_from", "gain_set", "actuator_from",
-                                      "sweep", "summary", "tune", "fit", "classifier"});
+                                      "sweep", "summary", "tune", "fit", "classifier", "classifier_from",
+                                      "seed_stage", "design", "psd", "trace", "tables"});
     StudyStage st;
     st.node = n;
     if (!n["name"]) fail(n, file, "a stage needs a name");
@@ -181,9 +182,10 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
     for (const auto& p : parsed)
       if (p.name == st.name) fail(n["name"], file, "stage name '" + st.name + "' is used twice");
     st.kind = n["kind"] ? n["kind"].as<std::string>() : "simulate";
-    if (st.kind != "simulate" && st.kind != "tune" && st.kind != "fit-actuator" && st.kind != "train-classifier")
+    if (st.kind != "simulate" && st.kind != "tune" && st.kind != "fit-actuator" && st.kind != "train-classifier" &&
+        st.kind != "paper-tables")
       fail(n["kind"], file, "stages[" + st.name + "].kind = " + st.kind +
-                                ": must be simulate, tune, fit-actuator or train-classifier");
+                                ": must be simulate, tune, fit-actuator, train-classifier or paper-tables");
     if (n["needs"]) {
       if (!n["needs"].IsSequence()) fail(n["needs"], file, "needs: expected a list of stage names");
       for (const auto& x : n["needs"]) st.needs.push_back(x.as<std::string>());
@@ -203,6 +205,15 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
     if (n["gains_from"]) st.gains_from = n["gains_from"].as<std::string>();
     if (n["gain_set"]) st.gain_set = n["gain_set"].as<std::string>();
     if (n["actuator_from"]) st.actuator_from = n["actuator_from"].as<std::string>();
+    if (n["classifier_from"]) st.classifier_from = n["classifier_from"].as<std::string>();
+    if (n["seed_stage"]) st.seed_stage = n["seed_stage"].as<std::string>();
+    if (n["design"]) {
+      const std::string d = n["design"].as<std::string>();
+      if (d != "nominal" && d != "case") fail(n["design"], file, "design: must be nominal or case");
+      st.design_nominal = d == "nominal";
+    }
+    if (n["psd"]) st.psd = scalar<bool>(n["psd"], file, "psd: expected true or false");
+    if (n["trace"]) st.trace = scalar<bool>(n["trace"], file, "trace: expected true or false");
     if (n["summary"]) st.summary = scalar<bool>(n["summary"], file, "summary: expected true or false");
     if (n["sweep"]) {
       const YAML::Node sw = n["sweep"];
@@ -267,9 +278,14 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
     if (n["classifier"]) {
       if (st.kind != "train-classifier")
         fail(n["classifier"], file, "classifier: only a stage of kind train-classifier takes it");
-      check_keys(n["classifier"], file, "classifier.", {"frame", "overlap", "rate", "cutoff", "wavelet", "features",
+      check_keys(n["classifier"], file, "classifier.", {"validation_segment", "frame", "overlap", "rate", "cutoff", "wavelet", "features",
                                                         "feature_case", "train_duration", "test_duration", "seed"});
       st.params = n["classifier"];
+    }
+    if (n["tables"]) {
+      if (st.kind != "paper-tables") fail(n["tables"], file, "tables: only a stage of kind paper-tables takes it");
+      check_keys(n["tables"], file, "tables.", {"t4_replicates", "t5_replicates"});
+      st.params = n["tables"];
     }
     if (st.kind == "train-classifier" && st.gains_from.empty())
       fail(n, file, "stage " + st.name + ": a train-classifier stage needs gains_from: <a tune stage with sets A, B, C>");
@@ -297,12 +313,13 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
       }
       if (!kind.empty() && p->kind != kind)
         fail(n[what], file, what + ": stage '" + name + "' is a " + p->kind + " stage and produces no " +
-                                (kind == "tune" ? "controller database" : "fitted actuator"));
+                                (kind == "tune" ? "controller database" : kind == "fit-actuator" ? "fitted actuator" : "classifier"));
       if (std::find(st.needs.begin(), st.needs.end(), name) == st.needs.end()) st.needs.push_back(name);
     };
     for (const auto& d : std::vector<std::string>(st.needs)) need("needs", d, "");
     if (!st.gains_from.empty()) need("gains_from", st.gains_from, "tune");
     if (!st.actuator_from.empty()) need("actuator_from", st.actuator_from, "fit-actuator");
+    if (!st.classifier_from.empty()) need("classifier_from", st.classifier_from, "train-classifier");
   }
   // Topological order (stable: file order among ready stages); a cycle is an error.
   std::set<std::string> done;
@@ -379,7 +396,7 @@ std::vector<StudyCase> expand_cases(const StudySpec& s, const StudyStage& st) {
       StudyCase c;
       c.index = out.size();
       c.replicate = static_cast<std::size_t>(rep);
-      c.seed = derive_seed(s.seed, st.name, c.index);
+      c.seed = derive_seed(s.seed, st.seed_stage.empty() ? st.name : st.seed_stage, c.index);
       c.assignments = r;
       out.push_back(c);
     }

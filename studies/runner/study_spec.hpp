@@ -16,6 +16,10 @@
 //       gains_from: STAGE               # a tune stage's controller database (simulate)
 //       gain_set: B                     # which set (default: the road class)
 //       actuator_from: STAGE            # a fit-actuator stage's actuator (any kind)
+//       classifier_from: STAGE          # a train-classifier stage's model (controller raisc)
+//       seed_stage: STAGE               # same case seeds as that stage (common random roads)
+//       design: nominal                 # controller designed on the stage's plant, not the case's
+//       psd: true    trace: true        # extra outputs of replicate-0 cases
 //       sweep:
 //         grid: {vehicle.sprung_mass: [300, 342.5, 400]}
 //         zip: {vehicle.damping: [800, 1200], vehicle.spring_stiffness: [15000, 21000]}
@@ -58,6 +62,11 @@ struct StudyStage {
   std::vector<std::string> needs;
   std::vector<std::pair<std::string, YAML::Node>> set;
   std::string gains_from, gain_set, actuator_from;
+  std::string classifier_from;  ///< a train-classifier stage whose model a raisc controller uses
+  std::string seed_stage;       ///< derive case seeds as that stage does (common random roads)
+  bool design_nominal = false;  ///< controllers designed on the stage's nominal plant, not the case's
+  bool psd = false;             ///< simulate: body-acceleration PSD of each replicate-0 case
+  bool trace = false;           ///< simulate: trace of every replicate-0 case
   std::vector<SweepParam> grid, zip, random;
   int random_count = 0;
   std::uint64_t random_seed = 0;

@@ -1,0 +1,20 @@
+#pragma once
+// The `paper-tables` stage of studies/paper.yaml: gathers the outputs of the
+// paper study's stages (named by the conventions below) into the paper's
+// tables and figures, our figure beside the paper's wherever it gives one:
+//   table2.csv  <- tune_hosm               table4.csv <- t4_<controller>
+//   table5.csv  <- t5_raisc, t5_passive    classifier.csv <- classifier_lambda_1, t4_raisc trace
+//   fig6a_insensitive_index.csv, fig6b_roc.csv <- classifier_lambda_1
+//   fig9a_interval.csv <- classifier_lambda_*   fig9b_features.csv <- classifier_lambda_1, classifier_cs2/3
+//   fig10_psd.csv <- t4_*_psd                 fig7_8_traces.csv <- t4_raisc_trace
+// Every "ours" figure with replicates is a mean with a 95 % CI half-width.
+#include <string>
+#include <vector>
+
+namespace raisc {
+
+/// Writes the tables into dir; returns the files written. Throws ConfigError
+/// when an expected stage output is missing.
+std::vector<std::string> write_paper_tables(const std::string& dir, int replicates_t4, int replicates_t5);
+
+}  // namespace raisc
