@@ -1,32 +1,21 @@
 #!/usr/bin/env bash
-# Builds raisc (installing missing packages) and regenerates the main study
-# into results/:
-#   results/passive/passive.csv        passive car, A, B, C, A-B-C (Table 4 passive column)
-#   results/tuning/table2*.csv         PSO-tuned HOSM-NSTSM gains per class (Table 2),
-#   results/tuning/hosm_db.yaml        ... as a controller database, with provenance
-#   results/classifier/                the road classifier trained with those gains (Fig 6a,
-#                                      Fig 6b, testing and validation F-scores, model)
-#
-#   scripts/run_study.sh            # the full study (paper budget: 20 particles x 100 iterations)
-#   scripts/run_study.sh --quick    # a short smoke run into results/quick/
+# The main job: builds raisc (installing missing packages) and reruns the
+# whole paper from nothing, studies/paper.yaml -> results/paper/ (tuning of
+# every design, the classifier, RAISC online, Tables 2, 4, 5, Figs 6, 7-8, 9,
+# 10 as CSV beside the paper's numbers), then renders the figures (PNG).
+#   scripts/run_study.sh            # the full study (about 5 min on 2 cores)
+#   scripts/run_study.sh --quick    # the quick profile into results/quick/paper (under a minute)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 raisc="${RAISC_BUILD_DIR:-build}/raisc"
 if [ "${1:-}" = "--quick" ]; then
-  out=results/quick
-  "$raisc" passive-study --out "$out/passive" --realisations 2 --duration 20
-  "$raisc" tune --controller hosm --road A,B,C --swarm 10 --iterations 10 --duration 5 --held-out 2 \
-    --out "$out/tuning/hosm_db.yaml" --log "$out/tuning/hosm_log.csv" \
-    --table "$out/tuning/table2.csv" --metrics "$out/tuning/table2_metrics.csv"
-  "$raisc" train-classifier --controller-db "$out/tuning/hosm_db.yaml" --train-duration 30 --test-duration 20 \
-    --out "$out/classifier/classifier.yaml" --report-dir "$out/classifier"
+  out=results/quick/paper
+  "$raisc" run studies/paper.yaml --profile quick --out "$out"
 else
-  out=results
-  "$raisc" passive-study --out "$out/passive" --realisations 8 --duration 60
-  "$raisc" tune --controller hosm --road A,B,C --swarm 20 --iterations 100 --duration 10 --realisations 3 --held-out 5 \
-    --out "$out/tuning/hosm_db.yaml" --log "$out/tuning/hosm_log.csv" \
-    --table "$out/tuning/table2.csv" --metrics "$out/tuning/table2_metrics.csv"
-  "$raisc" train-classifier --controller-db "$out/tuning/hosm_db.yaml" \
-    --out "$out/classifier/classifier.yaml" --report-dir "$out/classifier"
+  out=results/paper
+  "$raisc" run studies/paper.yaml --out "$out"
 fi
+# Debian's interpreter, where python3-matplotlib is installed (another python3
+# may come first on PATH).
+/usr/bin/python3 scripts/plot_paper.py "$out"
