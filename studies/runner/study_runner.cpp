@@ -557,7 +557,10 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
       m << "file\n";
       for (const auto& f : r.files) m << f << '\n';
       write_file_atomically(marker, [&](std::ostream& o) { o << m.str(); });
-      write_sidecar(cx, st, marker, hash, utc_now(), 1, 0, cx.spec.base);
+      const std::string start = utc_now();
+      write_sidecar(cx, st, marker, hash, start, 1, 0, cx.spec.base);
+      for (const auto& f : r.files)  // every paper table carries its provenance
+        write_sidecar(cx, st, f, hash, start, 1, 0, cx.spec.base);
       out.stages.push_back(r);
       continue;
     }
