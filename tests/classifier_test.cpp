@@ -123,20 +123,9 @@ TEST_CASE("training on short records; online equals batch classification", "[cla
   // Re-run the loop, feeding the online classifier the raw signal.
   OnlineClassifier online(m, 1.0 / s.simulation.dt);
   std::vector<int> online_classes;
-  {
-    const QuarterCar plant(s.vehicle, s.actuator);
-    const RoadSignal road = make_road(s.road, s.simulation.duration, road_seed_of(s.simulation.seed));
-    const auto ctrl = make_controller(s.controller, DesignModel{s.vehicle, s.actuator});
-    SimulationSetup su;
-    su.plant = &plant;
-    su.road = &road;
-    su.controller = ctrl.get();
-    su.sim = s.simulation;
-    su.on_step = [&](double, double, double aw) {
-      if (online.push(aw)) online_classes.push_back(online.current_class());
-    };
-    simulate(su);
-  }
+  run_scenario(s, nullptr, std::nullopt, [&](double, double, double aw, char) {
+    if (online.push(aw)) online_classes.push_back(online.current_class());
+  });
   REQUIRE(online_classes.size() >= batch.size());
   for (std::size_t i = 0; i < batch.size(); ++i) CHECK(online_classes[i] == batch[i].cls);
 }

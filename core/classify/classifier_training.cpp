@@ -62,10 +62,6 @@ void frames_of(const ClassifierModel& m, const CapturedSignal& s, std::vector<st
 }  // namespace
 
 CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& m, const std::string& signal) {
-  if (auto e = cfg.validate(); !e.empty()) throw ConfigError(e);
-  const QuarterCar plant(cfg.vehicle, cfg.actuator);
-  const RoadSignal road = make_road(cfg.road, cfg.simulation.duration, road_seed_of(cfg.simulation.seed));
-  const auto controller = make_controller(cfg.controller, DesignModel{cfg.vehicle, cfg.actuator});
   const double fs = 1.0 / cfg.simulation.dt;
   const long ratio = std::lround(fs / m.rate);
   if (ratio < 1 || std::abs(ratio * m.rate - fs) > 1e-6 * fs)
@@ -76,23 +72,14 @@ CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& 
   out.rate = m.rate;
   const bool wheel = signal == "wheel_acc";
   long k = 0;
-  SimulationSetup su;
-  su.plant = &plant;
-  su.road = &road;
-  su.controller = controller.get();
-  su.sensor = cfg.sensor;
-  su.sensor_seed = sensor_seed_of(cfg.simulation.seed);
-  su.sim = cfg.simulation;
-  su.limits = cfg.limits;
-  su.on_step = [&](double t, double ab, double aw) {
+  const ScenarioRun r = run_scenario(cfg, nullptr, std::nullopt, [&](double, double ab, double aw, char cls) {
     const double y = filter.step(wheel ? aw : ab);
     if (k++ % ratio == 0) {
       out.x.push_back(y);
-      out.label.push_back(road.label_at(t));
+      out.label.push_back(cls);
     }
-  };
-  const SimResult r = simulate(su);
-  if (r.status != SimStatus::ok) throw ConfigError("classifier data run diverged: " + r.message);
+  });
+  if (r.result.status != SimStatus::ok) throw ConfigError("classifier data run diverged: " + r.result.message);
   return out;
 }
 

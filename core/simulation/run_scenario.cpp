@@ -11,8 +11,8 @@ namespace raisc {
 std::uint64_t road_seed_of(std::uint64_t seed) { return derive_seed(seed, "road"); }
 std::uint64_t sensor_seed_of(std::uint64_t seed) { return derive_seed(seed, "sensor"); }
 
-ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace,
-                         const std::optional<DesignModel>& design) {
+ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace, const std::optional<DesignModel>& design,
+                         const StepObserver& observer) {
   if (auto e = cfg.validate(); !e.empty()) throw ConfigError(e);
   ScenarioRun run;
   run.road_seed = road_seed_of(cfg.simulation.seed);
@@ -29,6 +29,7 @@ ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace,
   su.sensor_seed = run.sensor_seed;
   su.sim = cfg.simulation;
   su.limits = cfg.limits;
+  su.on_step = observer;
   run.result = simulate(su, trace);
   return run;
 }

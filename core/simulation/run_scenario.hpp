@@ -21,9 +21,10 @@ struct ScenarioRun {
 std::uint64_t road_seed_of(std::uint64_t seed);
 std::uint64_t sensor_seed_of(std::uint64_t seed);
 
-/// Throws ConfigError for an invalid configuration.
+/// Throws ConfigError for an invalid configuration. `observer`, when given,
+/// sees every plant step (SimulationSetup::on_step).
 ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace = nullptr,
-                         const std::optional<DesignModel>& design = std::nullopt);
+                         const std::optional<DesignModel>& design = std::nullopt, const StepObserver& observer = {});
 
 /// The label of the road in CSV rows: the class, the sequence ("A-B-C") or
 /// "profile".

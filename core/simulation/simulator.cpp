@@ -89,7 +89,7 @@ SimResult run(const SimulationSetup& su, const RoadSampler& xf, Trace* trace) {
     const double xfn = xf(2 * n);
     const double ab = plant.body_acc(s);
     const double wab = wk.step(ab);
-    if (su.on_step) su.on_step(t, ab, plant.wheel_acc(s, xfn));
+    if (su.on_step) su.on_step(t, ab, plant.wheel_acc(s, xfn), su.road->label_at(t));
     if (n >= settle_step) {
       const double d = s.stroke();
       const double tlr = plant.tire_load_ratio(s, xfn);

@@ -21,6 +21,11 @@
 
 namespace raisc {
 
+/// Called after every plant step with t [s], the body and wheel
+/// accelerations [m/s^2] and the road class under the tyre (signal capture
+/// for the classifier, online monitors).
+using StepObserver = std::function<void(double t, double body_acc, double wheel_acc, char road_class)>;
+
 struct SimulationSetup {
   const QuarterCar* plant = nullptr;  ///< actuator presence follows the controller
   const RoadSignal* road = nullptr;   ///< must cover [0, duration]
@@ -29,9 +34,7 @@ struct SimulationSetup {
   std::uint64_t sensor_seed = 0;      ///< seed of the sensor noise stream
   SimulationParams sim;
   ConstraintLimits limits;
-  /// Optional: called after every plant step with t [s] and the body and
-  /// wheel accelerations [m/s^2] (signal capture for the classifier).
-  std::function<void(double t, double body_acc, double wheel_acc)> on_step;
+  StepObserver on_step;  ///< optional
 };
 
 /// What the sensors would read from plant state s over road elevation xf
