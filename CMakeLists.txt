@@ -32,14 +32,8 @@ find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(Catch2 2 REQUIRED)
 
-# Version and commit recorded in every result's provenance.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  OUTPUT_VARIABLE RAISC_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-  ERROR_QUIET)
-if(NOT RAISC_GIT_COMMIT)
-  set(RAISC_GIT_COMMIT "unknown")
-endif()
+# The version and the git commit recorded in every result's provenance are
+# read at each build (core/config/build_info.cmake).
 
 add_subdirectory(core)
 add_subdirectory(optimize)

@@ -4,7 +4,15 @@ file(GLOB_RECURSE RAISC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_library(raisc_core STATIC ${RAISC_CORE_SOURCES})
 target_include_directories(raisc_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(raisc_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX)
-# The version and commit reach one file only, so a new commit rebuilds one
-# object, not the library.
+# The version and commit reach one file only (build_info.cpp), through a
+# header regenerated at every build, so a new commit rebuilds one object.
+add_custom_target(raisc_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/build_info_generated.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/config/build_info.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info_generated.hpp
+  COMMENT "raisc: recording the git commit")
+add_dependencies(raisc_core raisc_build_info)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/config/build_info.cpp PROPERTIES
-  COMPILE_DEFINITIONS "RAISC_VERSION=\"${PROJECT_VERSION}\";RAISC_GIT_COMMIT=\"${RAISC_GIT_COMMIT}\"")
+  INCLUDE_DIRECTORIES ${CMAKE_CURRENT_BINARY_DIR}/generated
+  OBJECT_DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info_generated.hpp)

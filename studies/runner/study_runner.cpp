@@ -534,7 +534,9 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
   ScenarioConfig base = s.base;
   const std::string base_text = yaml_text(resolved_yaml(base));
   for (const auto& st : s.stages) {
-    std::string key = yaml_text(st.node) + "\n" + base_text + "\n" + s.profile + "\n" + raisc_version();
+    // The build's commit is part of the key: a new commit recomputes every stage.
+    std::string key = yaml_text(st.node) + "\n" + base_text + "\n" + s.profile + "\n" + raisc_version() + "\n" +
+                      raisc_git_commit();
     for (const auto& d : st.needs) key += "\n" + cx.hashes[d];
     const std::string hash = content_hash(key);
     cx.hashes[st.name] = hash;

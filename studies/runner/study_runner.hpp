@@ -1,7 +1,7 @@
 #pragma once
 // Runs a StudySpec: stages in dependency order, each skipped when its
 // content hash (stage as written, resolved base, profile, the hashes of the
-// stages it needs, raisc version) matches the one recorded beside its
+// stages it needs, raisc version and the build's git commit) matches the one recorded beside its
 // table. Simulate stages run their cases in parallel (OpenMP); each finished
 // case is appended to DIR/.journal/STAGE.csv and flushed, so `resume`
 // skips finished cases after Ctrl-C, kill -9 or a crash; final tables are
