@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ann
 description: tuned by study paper, stage tune_ann
 provenance:
-  stage_hash: 97a7c5c0c6584e1b
+  stage_hash: 6c2a247507109827
   tune_seed: 5917054126987476635
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm
 provenance:
-  stage_hash: cbd3045c10c379d3
+  stage_hash: 54d19bb1dd26f75f
   tune_seed: 14798907750049369695
   optimizer: pso
 sets:

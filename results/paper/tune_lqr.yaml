@@ -2,7 +2,7 @@ raisc: controller_database
 controller: lqr
 description: tuned by study paper, stage tune_lqr
 provenance:
-  stage_hash: e907579b872679ef
+  stage_hash: 793aab8f48693273
   tune_seed: 3424094344541981489
   optimizer: pso
 sets:
