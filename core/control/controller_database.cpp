@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/config/allowed_keys.hpp"
 #include "core/io/atomic_file.hpp"
 
 namespace raisc {
@@ -13,20 +14,6 @@ SourceMark mark_of(const YAML::Node& n, const std::string& file) {
 }
 
 [[noreturn]] void fail(const SourceMark& m, const std::string& msg) { throw ConfigError(m.str() + ": " + msg); }
-
-void only_keys(const YAML::Node& map, const std::string& file, const std::string& where,
-               std::initializer_list<const char*> allowed) {
-  for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
-    bool ok = false;
-    std::string list;
-    for (const char* a : allowed) {
-      ok = ok || k == a;
-      list += (list.empty() ? "" : ", ") + std::string(a);
-    }
-    if (!ok) fail(mark_of(kv.first, file), "unknown key '" + where + k + "' (allowed: " + list + ")");
-  }
-}
 
 }  // namespace
 
@@ -52,7 +39,7 @@ ControllerDatabase read_controller_database(const std::string& file) {
     throw ConfigError(SourceMark{file, e.mark.line + 1, e.mark.column + 1}.str() + ": invalid YAML: " + e.msg);
   }
   if (!root.IsMap()) fail(mark_of(root, file), "a controller database must be a mapping");
-  only_keys(root, file, "", {"raisc", "controller", "description", "provenance", "sets"});
+  check_allowed_keys(root, file, "", {"raisc", "controller", "description", "provenance", "sets"});
   if (!root["raisc"] || root["raisc"].as<std::string>() != "controller_database")
     fail(mark_of(root, file), "missing 'raisc: controller_database' (not a raisc controller database)");
   ControllerDatabase db;
@@ -73,7 +60,7 @@ ControllerDatabase read_controller_database(const std::string& file) {
     const std::string where = "sets." + g.name + ".";
     if (!s.IsMap() || !s["gains"] || !s["gains"].IsMap())
       fail(mark_of(s, file), "sets." + g.name + ": must contain 'gains: {key: value, ...}'");
-    only_keys(s, file, where, {"gains", "metrics", "provenance"});
+    check_allowed_keys(s, file, where, {"gains", "metrics", "provenance"});
     for (const auto& gk : s["gains"]) {
       const std::string key = gk.first.as<std::string>();
       double v;

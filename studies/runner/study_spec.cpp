@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/config/allowed_keys.hpp"
 #include "core/config/config_error.hpp"
 #include "core/config/yaml_config.hpp"
 #include "core/random/rng.hpp"
@@ -19,23 +20,6 @@ SourceMark mark(const YAML::Node& n, const std::string& file) { return {file, n.
 
 [[noreturn]] void fail(const YAML::Node& n, const std::string& file, const std::string& msg) {
   throw ConfigError(mark(n, file).str() + ": " + msg);
-}
-
-void check_keys(const YAML::Node& map, const std::string& file, const std::string& where,
-                const std::vector<std::string>& allowed) {
-  if (!map.IsMap()) fail(map, file, where + ": expected a mapping");
-  for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
-    if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
-    std::string best;
-    std::size_t bd = 99;
-    for (const auto& a : allowed)
-      if (edit_distance(k, a) < bd) bd = edit_distance(k, a), best = a;
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    fail(kv.first, file, "unknown key '" + where + k + "'" +
-                             (bd <= 3 ? " (did you mean '" + where + best + "'?)" : " (allowed: " + list + ")"));
-  }
 }
 
 template <class T>
@@ -132,7 +116,7 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
     throw ConfigError(SourceMark{file, e.mark.line + 1, e.mark.column + 1}.str() + ": invalid YAML: " + e.msg);
   }
   if (!doc.IsMap()) throw ConfigError(file + ": a study must be a mapping");
-  check_keys(doc, file, "", {"raisc", "name", "seed", "include", "base", "profiles", "stages"});
+  check_allowed_keys(doc, file, "", {"raisc", "name", "seed", "include", "base", "profiles", "stages"});
   if (!doc["raisc"] || doc["raisc"].as<std::string>() != "study") fail(doc, file, "missing 'raisc: study' (not a raisc study)");
   StudySpec s;
   s.file = file;
@@ -145,7 +129,7 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
       throw ConfigError(file + ": no profile '" + profile + "' (profiles: " + (names.empty() ? "none" : names) + ")");
     }
     const YAML::Node p = doc["profiles"][profile];
-    check_keys(p, file, "profiles." + profile + ".", {"seed", "base", "stages"});
+    check_allowed_keys(p, file, "profiles." + profile + ".", {"seed", "base", "stages"});
     merge(doc, p, file);
   }
   s.document = doc;
@@ -169,7 +153,7 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
   std::vector<StudyStage> parsed;
   for (std::size_t si = 0; si < stages.size(); ++si) {
     const YAML::Node n = stages[si];
-    check_keys(n, file, "stages[].", {"name", "kind", "needs", "set", "gains_from", "gain_set", "actuator_from",
+    check_allowed_keys(n, file, "stages[].", {"name", "kind", "needs", "set", "gains_from", "gain_set", "actuator_from",
                                       "sweep", "summary", "tune", "fit", "classifier", "classifier_from",
                                       "seed_stage", "design", "psd", "trace", "tables"});
     StudyStage st;
@@ -217,7 +201,7 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
     if (n["summary"]) st.summary = scalar<bool>(n["summary"], file, "summary: expected true or false");
     if (n["sweep"]) {
       const YAML::Node sw = n["sweep"];
-      check_keys(sw, file, "sweep.", {"grid", "zip", "random", "replicates"});
+      check_allowed_keys(sw, file, "sweep.", {"grid", "zip", "random", "replicates"});
       if (sw["grid"]) st.grid = parse_list_params(sw["grid"], file, "grid", probe);
       if (sw["zip"]) {
         st.zip = parse_list_params(sw["zip"], file, "zip", probe);
@@ -229,7 +213,7 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
       }
       if (sw["random"]) {
         const YAML::Node r = sw["random"];
-        check_keys(r, file, "sweep.random.", {"count", "seed", "params"});
+        check_allowed_keys(r, file, "sweep.random.", {"count", "seed", "params"});
         st.random_count = r["count"] ? scalar<int>(r["count"], file, "sweep.random.count: expected an integer") : 0;
         if (st.random_count < 1) fail(r, file, "sweep.random.count: must be >= 1");
         st.random_seed = r["seed"] ? scalar<std::uint64_t>(r["seed"], file, "sweep.random.seed: expected an integer") : s.seed;
@@ -238,7 +222,7 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
           SweepParam p;
           p.path = kv.first.as<std::string>();
           const YAML::Node d = kv.second;
-          check_keys(d, file, "sweep.random.params." + p.path + ".", {"uniform", "normal", "relative"});
+          check_allowed_keys(d, file, "sweep.random.params." + p.path + ".", {"uniform", "normal", "relative"});
           if (d.size() != 1) fail(d, file, "sweep.random.params." + p.path + ": give one of uniform, normal, relative");
           p.kind = d.begin()->first.as<std::string>();
           const YAML::Node v = d.begin()->second;
@@ -266,25 +250,25 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
     }
     if (n["tune"]) {
       if (st.kind != "tune") fail(n["tune"], file, "tune: only a stage of kind tune takes it");
-      check_keys(n["tune"], file, "tune.", {"roads", "optimizer", "swarm", "iterations", "budget", "realisations",
+      check_allowed_keys(n["tune"], file, "tune.", {"roads", "optimizer", "swarm", "iterations", "budget", "realisations",
                                             "held_out", "objective", "seed"});
       st.params = n["tune"];
     }
     if (n["fit"]) {
       if (st.kind != "fit-actuator") fail(n["fit"], file, "fit: only a stage of kind fit-actuator takes it");
-      check_keys(n["fit"], file, "fit.", {"noise", "bench_seed", "record", "fit", "initial_factor"});
+      check_allowed_keys(n["fit"], file, "fit.", {"noise", "bench_seed", "record", "fit", "initial_factor"});
       st.params = n["fit"];
     }
     if (n["classifier"]) {
       if (st.kind != "train-classifier")
         fail(n["classifier"], file, "classifier: only a stage of kind train-classifier takes it");
-      check_keys(n["classifier"], file, "classifier.", {"validation_segment", "frame", "overlap", "rate", "cutoff", "wavelet", "features",
+      check_allowed_keys(n["classifier"], file, "classifier.", {"validation_segment", "frame", "overlap", "rate", "cutoff", "wavelet", "features",
                                                         "feature_case", "train_duration", "test_duration", "seed"});
       st.params = n["classifier"];
     }
     if (n["tables"]) {
       if (st.kind != "paper-tables") fail(n["tables"], file, "tables: only a stage of kind paper-tables takes it");
-      check_keys(n["tables"], file, "tables.", {"t4_replicates", "t5_replicates"});
+      check_allowed_keys(n["tables"], file, "tables.", {"t4_replicates", "t5_replicates"});
       st.params = n["tables"];
     }
     if (st.kind == "train-classifier" && st.gains_from.empty())
