@@ -28,11 +28,4 @@ char RoadSignal::label_at(double t) const {
   return label[static_cast<std::size_t>(std::lround(u))];
 }
 
-std::vector<double> RoadSignal::sampled(double dt_new, std::size_t n) const {
-  const RoadSampler at_k(*this, dt_new);
-  std::vector<double> out(n);
-  for (std::size_t k = 0; k < n; ++k) out[k] = at_k(static_cast<long>(k));
-  return out;
-}
-
 }  // namespace raisc

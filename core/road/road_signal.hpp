@@ -23,8 +23,6 @@ struct RoadSignal {
   /// Road class at time t (nearest sample), '?' when unlabelled.
   char label_at(double t) const;
 
-  /// x_f at t = k dt_new for k = 0..n-1.
-  std::vector<double> sampled(double dt_new, std::size_t n) const;
 };
 
 /// Evaluates a RoadSignal on a fine uniform grid t = k dt_new, as the

@@ -112,16 +112,32 @@ bool cached(const std::string& table, const std::string& hash) {
   return read_file(table + ".json").find("\"stage_hash\": \"" + hash + "\"") != std::string::npos;
 }
 
-/// Base of a stage before its cases: the study base, a fitted actuator, gains.
-ScenarioConfig stage_base(const Context& cx, const StudyStage& st, const std::string& road_class_hint) {
-  ScenarioConfig cfg = cx.spec.base;
+/// What a stage consumes from earlier stages, read once per stage: the
+/// study base with the fitted actuator applied, and the controller database.
+struct StageInputs {
+  ScenarioConfig base;
+  std::optional<ControllerDatabase> db;
+};
+
+StageInputs load_stage_inputs(const Context& cx, const StudyStage& st) {
+  StageInputs in{cx.spec.base, std::nullopt};
   ConfigSources src;
-  if (!st.actuator_from.empty()) load_yaml_file(cx.dir + "/" + st.actuator_from + "_actuator.yaml", cfg, src);
-  if (!st.gains_from.empty() && st.classifier_from.empty()) {
-    const ControllerDatabase db = read_controller_database(cx.dir + "/" + st.gains_from + ".yaml");
+  if (!st.actuator_from.empty()) load_yaml_file(cx.dir + "/" + st.actuator_from + "_actuator.yaml", in.base, src);
+  if (!st.gains_from.empty() && st.classifier_from.empty())
+    in.db = read_controller_database(cx.dir + "/" + st.gains_from + ".yaml");
+  return in;
+}
+
+/// Base of a stage before its cases: the study base, a fitted actuator, the
+/// gain set for the road class (or, for RAISC, the database and classifier).
+ScenarioConfig stage_base(const Context& cx, const StudyStage& st, const StageInputs& in,
+                          const std::string& road_class_hint) {
+  ScenarioConfig cfg = in.base;
+  ConfigSources src;
+  if (in.db) {
     RoadConfig road = cfg.road;
     if (!road_class_hint.empty()) road.road_class = road_class_hint;
-    apply_gain_set(db, choose_gain_set(db, st.gain_set, road), cfg, src);
+    apply_gain_set(*in.db, choose_gain_set(*in.db, st.gain_set, road), cfg, src);
   }
   if (!st.classifier_from.empty()) {
     // RAISC: the whole database and the classifier model.
@@ -133,12 +149,17 @@ ScenarioConfig stage_base(const Context& cx, const StudyStage& st, const std::st
   return cfg;
 }
 
+ScenarioConfig stage_base(const Context& cx, const StudyStage& st, const std::string& road_class_hint) {
+  return stage_base(cx, st, load_stage_inputs(cx, st), road_class_hint);
+}
+
 StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& hash) {
   StageOutcome out = outcome_of(st);
   const std::string table = cx.dir + "/" + st.name + ".csv";
   const std::string start = utc_now();
   const auto cases = expand_cases(cx.spec, st);
   out.cases = cases.size();
+  const StageInputs inputs = load_stage_inputs(cx, st);
   const std::string journal = cx.dir + "/.journal/" + st.name + ".csv";
   fs::create_directories(cx.dir + "/.journal");
   std::map<std::size_t, std::string> rows;
@@ -173,14 +194,14 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
       // once to find it, then built on the stage base with the gains.
       std::string road_class;
       if (!st.gains_from.empty()) road_class = case_config(cx.spec, st, c).road.road_class;
-      ScenarioConfig cfg = stage_base(cx, st, road_class);
+      ScenarioConfig cfg = stage_base(cx, st, inputs, road_class);
       ConfigSources src;
       for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
       for (const auto& [k, v] : c.assignments) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
       cfg.simulation.seed = c.seed;
       std::optional<DesignModel> design;
       if (st.design_nominal) {
-        ScenarioConfig nominal = stage_base(cx, st, road_class);
+        ScenarioConfig nominal = stage_base(cx, st, inputs, road_class);
         ConfigSources s2;
         for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, nominal, s2);
         design = DesignModel{nominal.vehicle, nominal.actuator};
@@ -315,10 +336,10 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
     }
     const std::string sp = cx.dir + "/" + st.name + "_summary.csv";
     write_file_atomically(sp, [&](std::ostream& o) { o << su.str(); });
-    write_sidecar(cx, st, sp, hash, start, cases.size(), out.failed, stage_base(cx, st, ""));
+    write_sidecar(cx, st, sp, hash, start, cases.size(), out.failed, stage_base(cx, st, inputs, ""));
     out.files.push_back(sp);
   }
-  write_sidecar(cx, st, table, hash, start, cases.size(), out.failed, stage_base(cx, st, ""));
+  write_sidecar(cx, st, table, hash, start, cases.size(), out.failed, stage_base(cx, st, inputs, ""));
   fs::remove(journal);
   return out;
 }
