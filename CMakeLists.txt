@@ -24,6 +24,14 @@ endif()
 # many, this build or the next, give identical files.
 add_compile_options(-ffp-contract=off)
 
+# Sanitizer builds (docs/hardening.md, scripts/sanitize.sh):
+#   cmake -B build-asan -DRAISC_SANITIZE=address,undefined
+set(RAISC_SANITIZE "" CACHE STRING "comma-separated -fsanitize= list (e.g. address,undefined); empty: none")
+if(RAISC_SANITIZE)
+  add_compile_options(-fsanitize=${RAISC_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${RAISC_SANITIZE})
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

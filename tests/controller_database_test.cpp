@@ -58,11 +58,9 @@ TEST_CASE("bad gain files are rejected with the location, key and range", "[data
   CHECK_THROWS_WITH(check_valid(cfg, src), Catch::Contains("range.yaml:5:21") && Catch::Contains("controller.kappa1 = 1200") &&
                                                Catch::Contains("[0, 1000]"));
   const auto key = write("key.yaml", "raisc: controller_database\ncontroller: hosm\nsets:\n  B:\n    gains: {kapa1: 12}\n");
-  const auto db2 = read_controller_database(key);
-  ScenarioConfig c2;
-  ConfigSources s2;
-  CHECK_THROWS_WITH(apply_gain_set(db2, db2.sets[0], c2, s2),
-                    Catch::Contains("key.yaml:5:20") && Catch::Contains("did you mean 'controller.kappa1'"));
+  // A gain the design does not have is refused when the database is read.
+  CHECK_THROWS_WITH(read_controller_database(key),
+                    Catch::Contains("key.yaml:5:13") && Catch::Contains("did you mean 'kappa1'"));
   CHECK_THROWS_WITH(read_controller_database(write("marker.yaml", "controller: hosm\nsets: {B: {gains: {kappa1: 1}}}\n")),
                     Catch::Contains("raisc: controller_database"));
   CHECK_THROWS_WITH(read_controller_database(write("top.yaml", "raisc: controller_database\ncontroller: hosm\ngainz: 1\nsets: {B: {gains: {kappa1: 1}}}\n")),

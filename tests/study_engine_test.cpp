@@ -178,13 +178,16 @@ TEST_CASE("resume after kill -9 gives the same table as an uninterrupted run, fo
   REQUIRE(WIFSIGNALED(st));
   REQUIRE(fs::exists(journal));
   CHECK_FALSE(fs::exists(cut + "/mc.csv"));  // no half-written table
-  StudyRunOptions r;
-  r.out_dir = cut;
-  r.threads = 1;
-  r.resume = true;
-  const auto out = run_study(load_study(f), r);
-  CHECK(out.stages[0].resumed > 0);
-  CHECK(out.stages[0].resumed < 60);
+  // Resume with the same binary (a journal from another binary is not resumed).
+  const std::string log = cut + ".log";
+  const std::string cmd = std::string(RAISC_BINARY) + " run " + f + " --out " + cut + " --threads 1 --resume 2> " + log;
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const std::string said = slurp(log);
+  const auto at = said.find(" from the journal)");
+  REQUIRE(at != std::string::npos);
+  const int resumed = std::stoi(said.substr(said.rfind('(', at) + 1));
+  CHECK(resumed > 0);
+  CHECK(resumed < 60);
   CHECK(slurp(cut + "/mc.csv") == slurp(ref + "/mc.csv"));
   CHECK(slurp(cut + "/mc_summary.csv") == slurp(ref + "/mc_summary.csv"));
   CHECK_FALSE(fs::exists(journal));

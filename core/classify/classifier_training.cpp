@@ -1,10 +1,13 @@
 #include "core/classify/classifier_training.hpp"
 
+#include "core/config/work_limits.hpp"
+
 #include <omp.h>
 
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <sstream>
 
 #include "core/classify/frame_features.hpp"
 #include "core/classify/mrmr.hpp"
@@ -97,10 +100,38 @@ DatasetScore evaluate_classifier(const ClassifierModel& m, const CapturedSignal&
   return d;
 }
 
+std::string ClassifierTrainingConfig::validate() const {
+  if (auto e = model.validate(); !e.empty()) return e;
+  try {
+    make_wavelet(model.wavelet);
+  } catch (const ConfigError& e) {
+    return std::string("--wavelet (wavelet): ") + e.what();
+  }
+  auto seconds = [&](const char* name, double v) -> std::string {
+    std::ostringstream os;
+    os << name << " = " << v;
+    if (!(std::isfinite(v) && v > 0)) return os.str() + ": must be a finite number > 0 s";
+    if (v < model.frame) return os.str() + ": must be at least one frame (" + std::to_string(model.frame) + " s)";
+    return work_limit_message(name, v, kMaxClassifierSeconds, 0, 1e-4);
+  };
+  if (auto e = seconds("--train-duration (train_duration)", train_duration); !e.empty()) return e;
+  if (auto e = seconds("--test-duration (test_duration)", test_duration); !e.empty()) return e;
+  if (auto e = seconds("validation_segment", validation_segment); !e.empty()) return e;
+  if (feature_count < 1)
+    return "--features (features) = " + std::to_string(feature_count) + ": must be >= 1 (features selected by mRMR)";
+  if (feature_case != "insensitive" && feature_case != "all" && feature_case != "time")
+    return "--feature-case (feature_case) = " + shown_value(feature_case) + ": must be insensitive, all or time";
+  if (!force_signal.empty() && force_signal != "wheel_acc" && force_signal != "body_acc")
+    return "--signal = " + shown_value(force_signal) + ": must be wheel_acc or body_acc";
+  if (threads < 0 || threads > kMaxThreads)
+    return "--threads = " + std::to_string(threads) + ": must lie in [0, " + std::to_string(kMaxThreads) + "] (0: all cores)";
+  return {};
+}
+
 ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, ClassifierTrainingReport& rep) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (auto e = cfg.validate(); !e.empty()) throw ConfigError(e);
   ClassifierModel m = cfg.model;
-  if (auto e = m.validate(); !e.empty()) throw ConfigError(e);
   if (cfg.gains.controller != "hosm" && cfg.gains.controller != cfg.base.controller.type)
     throw ConfigError(cfg.gains.file + ": gains for " + cfg.gains.controller);
   const std::vector<std::string> classes = m.class_names;

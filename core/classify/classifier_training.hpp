@@ -46,6 +46,12 @@ struct ClassifierTrainingConfig {
   std::string force_signal;     ///< "" (choose by gamma), wheel_acc or body_acc
   std::uint64_t seed = 1;
   int threads = 0;
+
+  /// First rule broken by the training options (durations, feature count and
+  /// case, signal, threads, the model's rates and frames), "" if none. Each
+  /// message names the flag of train-classifier and, in brackets, the key of
+  /// a study's classifier: section.
+  std::string validate() const;
 };
 
 struct InsensitiveIndexRow {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "core/config/config_error.hpp"
 
@@ -35,8 +37,42 @@ Pnn Pnn::train(const std::vector<std::vector<double>>& x, const std::vector<int>
   return p;
 }
 
+std::string Pnn::validate() const {
+  if (!(std::isfinite(sigma) && sigma > 0)) return "pnn.sigma: must be a finite number > 0";
+  if (classes < 1) return "classes: the model needs at least one class";
+  const std::size_t m = mean.size();
+  if (m == 0) return "pnn.mean: the network has no features";
+  if (stddev.size() != m)
+    return "pnn.stddev: " + std::to_string(stddev.size()) + " values, but pnn.mean has " + std::to_string(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    if (!std::isfinite(mean[j])) return "pnn.mean[" + std::to_string(j) + "]: must be finite";
+    if (!(std::isfinite(stddev[j]) && stddev[j] > 0)) return "pnn.stddev[" + std::to_string(j) + "]: must be finite and > 0";
+  }
+  if (patterns.empty()) return "pnn.patterns: the network has no patterns";
+  if (labels.size() != patterns.size())
+    return "pnn.labels: " + std::to_string(labels.size()) + " labels for " + std::to_string(patterns.size()) + " patterns";
+  std::vector<int> per_class(static_cast<std::size_t>(classes), 0);
+  for (std::size_t i = 0; i < patterns.size(); ++i) {
+    if (patterns[i].size() != m)
+      return "pnn.patterns[" + std::to_string(i) + "]: " + std::to_string(patterns[i].size()) + " values, expected " +
+             std::to_string(m) + " (one per selected feature)";
+    for (double v : patterns[i])
+      if (!std::isfinite(v)) return "pnn.patterns[" + std::to_string(i) + "]: values must be finite";
+    if (labels[i] < 0 || labels[i] >= classes)
+      return "pnn.labels[" + std::to_string(i) + "] = " + std::to_string(labels[i]) + ": must lie in [0, " +
+             std::to_string(classes - 1) + "] (one of the model's classes)";
+    ++per_class[static_cast<std::size_t>(labels[i])];
+  }
+  for (int c = 0; c < classes; ++c)
+    if (per_class[static_cast<std::size_t>(c)] == 0)
+      return "pnn.labels: class " + std::to_string(c) + " has no training pattern";
+  return {};
+}
+
 std::vector<double> Pnn::probabilities(const std::vector<double>& x) const {
   const std::size_t m = mean.size();
+  if (x.size() != m)
+    throw std::invalid_argument("PNN: " + std::to_string(x.size()) + " features given, the network has " + std::to_string(m));
   std::vector<double> z(m);
   for (std::size_t j = 0; j < m; ++j) z[j] = (x[j] - mean[j]) / stddev[j];
   // Log-sum-exp per class for numerical safety far from every pattern.

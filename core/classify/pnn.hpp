@@ -7,6 +7,7 @@
 // the probabilities are s_c / sum s, and the class is the arg-max. (Eq 40's
 // exp((I_i - 1)/sigma^2) is the same kernel written for normalised vectors,
 // I_i = x . x_i.)
+#include <string>
 #include <vector>
 
 namespace raisc {
@@ -20,6 +21,11 @@ struct Pnn {
 
   /// Stores the normalised patterns. Throws ConfigError on empty or ragged input.
   static Pnn train(const std::vector<std::vector<double>>& x, const std::vector<int>& labels, int classes, double sigma);
+  /// First inconsistency of a loaded network ("" if none): sigma finite and
+  /// > 0; mean, stddev and every pattern of one length; finite values,
+  /// stddev > 0; labels in [0, classes) with at least one pattern per class.
+  std::string validate() const;
+  /// x has mean.size() features (std::invalid_argument otherwise).
   std::vector<double> probabilities(const std::vector<double>& x) const;
   int classify(const std::vector<double>& x) const;
 };

@@ -1,10 +1,13 @@
 #include "core/classify/road_classifier.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
 #include "core/classify/frame_features.hpp"
+#include "core/config/allowed_keys.hpp"
 #include "core/config/config_error.hpp"
+#include "core/config/yaml_input.hpp"
 #include "core/io/atomic_file.hpp"
 
 namespace raisc {
@@ -15,15 +18,51 @@ int ClassifierModel::hop_samples() const {
 }
 
 std::string ClassifierModel::validate() const {
-  if (signal != "wheel_acc" && signal != "body_acc") return "classifier.signal = " + signal + ": must be wheel_acc or body_acc";
-  if (!(rate > 0)) return "classifier.rate: must be > 0 Hz";
-  if (!(cutoff > 0 && cutoff < 0.5 * rate)) return "classifier.cutoff: must lie in (0, rate/2)";
-  if (!(frame > 0)) return "classifier.frame: must be > 0 s";
+  if (signal != "wheel_acc" && signal != "body_acc")
+    return "classifier.signal = " + shown_value(signal) + ": must be wheel_acc or body_acc";
+  if (!(std::isfinite(rate) && rate > 0 && rate <= 1e5)) return "classifier.rate: must lie in (0, 1e5] Hz";
+  if (!(std::isfinite(cutoff) && cutoff > 0 && cutoff < 0.5 * rate)) return "classifier.cutoff: must lie in (0, rate/2)";
+  if (filter_order < 1 || filter_order > 12) return "classifier.filter_order: must lie in [1, 12]";
+  if (!(std::isfinite(frame) && frame > 0 && frame <= 3600)) return "classifier.frame: must lie in (0, 3600] s";
   if (!(overlap >= 0 && overlap < 1)) return "classifier.overlap: must lie in [0, 1)";
-  if (frame_samples() < (1 << levels) / 4)
+  if (levels < 1 || levels > 10) return "classifier.levels: must be in [1, 10]";
+  if (frame_samples() < std::max(2, (1 << levels) / 4))
     return "classifier.frame: " + std::to_string(frame_samples()) + " samples are too few for " +
            std::to_string(levels) + " packet levels";
-  if (levels < 1 || levels > 10) return "classifier.levels: must be in [1, 10]";
+  return {};
+}
+
+std::string ClassifierModel::validate_trained() const {
+  if (auto e = validate(); !e.empty()) return e;
+  try {
+    make_wavelet(wavelet);
+  } catch (const ConfigError& e) {
+    return std::string("wavelet: ") + e.what();
+  }
+  for (const auto& b : bands) {
+    if (static_cast<int>(b.size()) != levels || b.find_first_not_of("ad") != std::string::npos)
+      return "bands: " + shown_value(b) + " is not a level-" + std::to_string(levels) + " packet path of 'a' and 'd'";
+    if (std::count(bands.begin(), bands.end(), b) > 1) return "bands: " + shown_value(b) + " appears twice";
+  }
+  if (feature_names != raisc::feature_names(bands))
+    return "features: the list does not match the bands (expected VAR, SRA, RMS of the time domain and of each band)";
+  if (selected.empty()) return "selected: the model selects no feature";
+  for (std::size_t i = 0; i < selected.size(); ++i) {
+    if (selected[i] < 0 || selected[i] >= static_cast<int>(feature_names.size()))
+      return "selected[" + std::to_string(i) + "] = " + std::to_string(selected[i]) + ": must lie in [0, " +
+             std::to_string(feature_names.size() - 1) + "] (an index into features)";
+    if (std::count(selected.begin(), selected.end(), selected[i]) > 1)
+      return "selected: feature " + std::to_string(selected[i]) + " appears twice";
+  }
+  if (class_names.empty() || class_names.size() > 26) return "classes: the model needs 1 to 26 classes";
+  for (const auto& c : class_names)
+    if (c.empty() || std::count(class_names.begin(), class_names.end(), c) > 1)
+      return "classes: names must be non-empty and distinct";
+  if (pnn.classes != static_cast<int>(class_names.size())) return "pnn: class count does not match classes";
+  if (auto e = pnn.validate(); !e.empty()) return e;
+  if (pnn.mean.size() != selected.size())
+    return "pnn.mean: " + std::to_string(pnn.mean.size()) + " values, but " + std::to_string(selected.size()) +
+           " features are selected";
   return {};
 }
 
@@ -93,50 +132,39 @@ YAML::Node classifier_to_yaml(const ClassifierModel& m) {
 }
 
 ClassifierModel classifier_from_yaml(const YAML::Node& n, const std::string& file) {
-  auto need = [&](const char* key) {
-    if (!n[key]) throw ConfigError(file + ": missing key '" + key + "' (not a raisc road classifier?)");
-    return n[key];
-  };
-  if (!n.IsMap() || !n["raisc"] || n["raisc"].as<std::string>() != "road_classifier")
+  check_yaml_tree(n, file);
+  if (!n.IsMap() || !n["raisc"] || !n["raisc"].IsScalar() || n["raisc"].Scalar() != "road_classifier")
     throw ConfigError(file + ": missing 'raisc: road_classifier' (not a raisc road classifier model)");
-  static const char* known[] = {"raisc", "signal", "rate_hz", "cutoff_hz", "filter_order", "frame_s", "overlap",
-                                "wavelet", "levels", "bands", "features", "selected", "classes", "pnn", "provenance"};
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    if (std::find(std::begin(known), std::end(known), k) == std::end(known))
-      throw ConfigError(file + ":" + std::to_string(kv.first.Mark().line + 1) + ": unknown key '" + k + "'");
-  }
+  check_allowed_keys(n, file, "", {"raisc", "signal", "rate_hz", "cutoff_hz", "filter_order", "frame_s", "overlap",
+                                   "wavelet", "levels", "bands", "features", "selected", "classes", "pnn", "provenance"});
+  auto need = [&](const YAML::Node& map, const char* key, const std::string& where) {
+    if (!map[key]) yaml_fail(map, file, "missing key '" + where + key + "' (not a raisc road classifier?)");
+    return map[key];
+  };
   ClassifierModel m;
-  try {
-    m.signal = need("signal").as<std::string>();
-    m.rate = need("rate_hz").as<double>();
-    m.cutoff = need("cutoff_hz").as<double>();
-    m.filter_order = need("filter_order").as<int>();
-    m.frame = need("frame_s").as<double>();
-    m.overlap = need("overlap").as<double>();
-    m.wavelet = need("wavelet").as<std::string>();
-    m.levels = need("levels").as<int>();
-    m.bands = n["bands"] ? n["bands"].as<std::vector<std::string>>() : std::vector<std::string>{};
-    m.feature_names = need("features").as<std::vector<std::string>>();
-    m.selected = need("selected").as<std::vector<int>>();
-    m.class_names = need("classes").as<std::vector<std::string>>();
-    const YAML::Node p = need("pnn");
-    m.pnn.sigma = p["sigma"].as<double>();
-    m.pnn.mean = p["mean"].as<std::vector<double>>();
-    m.pnn.stddev = p["stddev"].as<std::vector<double>>();
-    m.pnn.labels = p["labels"].as<std::vector<int>>();
-    m.pnn.patterns = p["patterns"].as<std::vector<std::vector<double>>>();
-    m.pnn.classes = static_cast<int>(m.class_names.size());
-    if (n["provenance"]) m.provenance = n["provenance"];
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ": bad value: " + e.msg);
-  }
-  if (auto e = m.validate(); !e.empty()) throw ConfigError(file + ": " + e);
-  make_wavelet(m.wavelet);
-  for (int s : m.selected)
-    if (s < 0 || s >= static_cast<int>(m.feature_names.size())) throw ConfigError(file + ": selected feature out of range");
-  if (m.pnn.patterns.size() != m.pnn.labels.size() || m.pnn.mean.size() != m.selected.size())
-    throw ConfigError(file + ": PNN patterns, labels and features do not agree");
+  m.signal = yaml_as<std::string>(need(n, "signal", ""), file, "signal", "wheel_acc or body_acc");
+  m.rate = yaml_as<double>(need(n, "rate_hz", ""), file, "rate_hz", "a number");
+  m.cutoff = yaml_as<double>(need(n, "cutoff_hz", ""), file, "cutoff_hz", "a number");
+  m.filter_order = yaml_as<int>(need(n, "filter_order", ""), file, "filter_order", "an integer");
+  m.frame = yaml_as<double>(need(n, "frame_s", ""), file, "frame_s", "a number");
+  m.overlap = yaml_as<double>(need(n, "overlap", ""), file, "overlap", "a number");
+  m.wavelet = yaml_as<std::string>(need(n, "wavelet", ""), file, "wavelet", "a wavelet name");
+  m.levels = yaml_as<int>(need(n, "levels", ""), file, "levels", "an integer");
+  if (n["bands"]) m.bands = yaml_as<std::vector<std::string>>(n["bands"], file, "bands", "a list of packet paths");
+  m.feature_names = yaml_as<std::vector<std::string>>(need(n, "features", ""), file, "features", "a list of names");
+  m.selected = yaml_as<std::vector<int>>(need(n, "selected", ""), file, "selected", "a list of integers");
+  m.class_names = yaml_as<std::vector<std::string>>(need(n, "classes", ""), file, "classes", "a list of class names");
+  const YAML::Node p = need(n, "pnn", "");
+  check_allowed_keys(p, file, "pnn.", {"sigma", "mean", "stddev", "labels", "patterns"});
+  m.pnn.sigma = yaml_as<double>(need(p, "sigma", "pnn."), file, "pnn.sigma", "a number");
+  m.pnn.mean = yaml_as<std::vector<double>>(need(p, "mean", "pnn."), file, "pnn.mean", "a list of numbers");
+  m.pnn.stddev = yaml_as<std::vector<double>>(need(p, "stddev", "pnn."), file, "pnn.stddev", "a list of numbers");
+  m.pnn.labels = yaml_as<std::vector<int>>(need(p, "labels", "pnn."), file, "pnn.labels", "a list of integers");
+  m.pnn.patterns = yaml_as<std::vector<std::vector<double>>>(need(p, "patterns", "pnn."), file, "pnn.patterns",
+                                                             "a list of lists of numbers");
+  m.pnn.classes = static_cast<int>(m.class_names.size());
+  if (n["provenance"]) m.provenance = n["provenance"];
+  if (auto e = m.validate_trained(); !e.empty()) throw ConfigError(file + ": " + e);
   return m;
 }
 
@@ -147,17 +175,7 @@ void save_classifier(const std::string& path, const ClassifierModel& m) {
   write_file_atomically(path, [&](std::ostream& os) { os << em.c_str() << "\n"; });
 }
 
-ClassifierModel load_classifier(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open file for reading");
-  YAML::Node n;
-  try {
-    n = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  }
-  return classifier_from_yaml(n, path);
-}
+ClassifierModel load_classifier(const std::string& path) { return classifier_from_yaml(load_yaml_input(path), path); }
 
 OnlineClassifier::OnlineClassifier(const ClassifierModel& m, double input_rate)
     : m_(m), filter_(m.filter_order, m.cutoff, input_rate), ratio_(std::lround(input_rate / m.rate)) {

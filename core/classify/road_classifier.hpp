@@ -38,7 +38,14 @@ struct ClassifierModel {
 
   int frame_samples() const;
   int hop_samples() const;
+  /// The options' rules (signal, rates, filter, frame, overlap, levels), "" if none.
   std::string validate() const;
+  /// validate() and the trained parts cross-checked: bands are level-`levels`
+  /// packet paths, feature_names are those of the bands, selected indices
+  /// in range and distinct, class names distinct, and the PNN consistent
+  /// with both (Pnn::validate, one mean per selected feature, one class per
+  /// name). A model that passes cannot read out of bounds.
+  std::string validate_trained() const;
 };
 
 /// Anti-alias filter at the input rate, then linear resampling to the model rate.

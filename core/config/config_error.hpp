@@ -26,4 +26,11 @@ struct SourceMark {
   }
 };
 
+/// A user's value as quoted in a message: at most 60 characters, so that a
+/// 10 MB field is not echoed back ("'abc...' (10485760 characters)").
+inline std::string shown_value(const std::string& v) {
+  if (v.size() <= 60) return "'" + v + "'";
+  return "'" + v.substr(0, 40) + "...' (" + std::to_string(v.size()) + " characters)";
+}
+
 }  // namespace raisc

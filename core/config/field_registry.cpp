@@ -9,7 +9,7 @@ namespace raisc {
 namespace {
 
 std::string scalar_text(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsScalar()) return shown_value(n.Scalar());
   if (n.IsMap()) return "a mapping";
   if (n.IsSequence()) return "a list";
   return "nothing";
@@ -83,7 +83,7 @@ void FieldRegistry::text(const std::string& path, std::string& ref, const std::s
          if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end()) {
            std::string all;
            for (const auto& c : choices) all += (all.empty() ? "" : ", ") + c;
-           throw ConfigError("'" + v + "' is not one of " + all);
+           throw ConfigError(shown_value(v) + " is not one of " + all);
          }
          ref = v;
        },
@@ -116,6 +116,8 @@ bool FieldRegistry::is_section(const std::string& prefix) const {
 }
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
+  // A name longer than any key is no typo of one (and would cost |a| |b|).
+  if (a.size() > 256 || b.size() > 256) return std::max(a.size(), b.size());
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {

@@ -1,5 +1,7 @@
 #include "core/config/yaml_config.hpp"
 
+#include "core/config/yaml_input.hpp"
+
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -29,7 +31,7 @@ std::string owners_of(const std::string& path) {
 
 std::string unknown_key_message(const std::string& path, const ScenarioConfig& cfg,
                                 const FieldRegistry& reg) {
-  std::string msg = "unknown key '" + path + "'";
+  std::string msg = "unknown key " + shown_value(path);
   if (path.rfind("controller.", 0) == 0) {
     const std::string owners = owners_of(path);
     if (!owners.empty())
@@ -107,16 +109,7 @@ void apply_yaml(const YAML::Node& root, const std::string& file, ScenarioConfig&
 }
 
 void load_yaml_file(const std::string& file, ScenarioConfig& cfg, ConfigSources& src) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file + ": cannot open file for reading");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(SourceMark{file, e.mark.line + 1, e.mark.column + 1}.str() +
-                      ": invalid YAML: " + e.msg);
-  }
-  apply_yaml(root, file, cfg, src);
+  apply_yaml(load_yaml_input(file), file, cfg, src);
 }
 
 void apply_assignment(const std::string& a, ScenarioConfig& cfg, ConfigSources& src,
@@ -128,9 +121,9 @@ void apply_assignment(const std::string& a, ScenarioConfig& cfg, ConfigSources& 
   const std::string path = a.substr(0, eq);
   YAML::Node value;
   try {
-    value = YAML::Load(a.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    fail(where, path + ": value is not valid YAML: " + e.msg);
+    value = parse_yaml_text(a.substr(eq + 1), where.str());
+  } catch (const ConfigError& e) {
+    fail(where, path + ": value is not valid YAML (" + e.what() + ")");
   }
   apply_value(path, value, where, cfg, src);
 }

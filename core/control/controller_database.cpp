@@ -1,9 +1,11 @@
 #include "core/control/controller_database.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
 #include "core/config/allowed_keys.hpp"
+#include "core/config/yaml_input.hpp"
 #include "core/io/atomic_file.hpp"
 
 namespace raisc {
@@ -30,17 +32,10 @@ std::string ControllerDatabase::set_names() const {
 }
 
 ControllerDatabase read_controller_database(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(file + ": cannot open file for reading");
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(SourceMark{file, e.mark.line + 1, e.mark.column + 1}.str() + ": invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = load_yaml_input(file);
   if (!root.IsMap()) fail(mark_of(root, file), "a controller database must be a mapping");
   check_allowed_keys(root, file, "", {"raisc", "controller", "description", "provenance", "sets"});
-  if (!root["raisc"] || root["raisc"].as<std::string>() != "controller_database")
+  if (!root["raisc"] || !root["raisc"].IsScalar() || root["raisc"].Scalar() != "controller_database")
     fail(mark_of(root, file), "missing 'raisc: controller_database' (not a raisc controller database)");
   ControllerDatabase db;
   db.file = file;
@@ -49,26 +44,33 @@ ControllerDatabase read_controller_database(const std::string& file) {
   const auto& types = controller_types();
   if (std::find(types.begin(), types.end(), db.controller) == types.end())
     fail(mark_of(root["controller"], file), "controller '" + db.controller + "' is not a controller type");
-  if (root["description"]) db.description = root["description"].as<std::string>();
+  if (root["description"]) db.description = yaml_as<std::string>(root["description"], file, "description", "a text");
+  ScenarioConfig probe;  // the design's keys, to check each gain's name
+  probe.controller.type = db.controller;
+  const FieldRegistry keys = probe.registry();
   if (root["provenance"]) db.provenance = root["provenance"];
   const YAML::Node sets = root["sets"];
   if (!sets || !sets.IsMap() || sets.size() == 0) fail(mark_of(root, file), "'sets' must map set names to {gains: {...}}");
   for (const auto& kv : sets) {
     GainSet g;
-    g.name = kv.first.as<std::string>();
+    g.name = kv.first.Scalar();
+    if (g.name.empty() || g.name.size() > 64) fail(mark_of(kv.first, file), "sets: a set name must have 1 to 64 characters");
     const YAML::Node s = kv.second;
     const std::string where = "sets." + g.name + ".";
     if (!s.IsMap() || !s["gains"] || !s["gains"].IsMap())
       fail(mark_of(s, file), "sets." + g.name + ": must contain 'gains: {key: value, ...}'");
     check_allowed_keys(s, file, where, {"gains", "metrics", "provenance"});
     for (const auto& gk : s["gains"]) {
-      const std::string key = gk.first.as<std::string>();
-      double v;
-      try {
-        v = gk.second.as<double>();
-      } catch (const YAML::Exception&) {
-        fail(mark_of(gk.second, file), where + "gains." + key + ": expected a number");
+      const std::string key = gk.first.Scalar();
+      const Field* f = keys.find("controller." + key);
+      if (!f || f->type != "number") {
+        std::string near = keys.nearest("controller." + key);
+        if (near.rfind("controller.", 0) == 0) near = near.substr(11);
+        fail(mark_of(gk.first, file), where + "gains." + key + ": not a gain of controller " + db.controller +
+                                          (near.empty() ? "" : " (did you mean '" + near + "'?)"));
       }
+      const double v = yaml_as<double>(gk.second, file, where + "gains." + key, "a number");
+      if (!std::isfinite(v)) fail(mark_of(gk.second, file), where + "gains." + key + ": must be a finite number");
       g.gains.emplace_back(key, v);
       g.marks.push_back(mark_of(gk.second, file));
     }

@@ -1,32 +1,76 @@
 #include "core/io/atomic_file.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <unistd.h>
 
 namespace raisc {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string temporary_of(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
+
+void make_parent(const std::string& path) {
+  const fs::path target(path);
+  if (!target.has_parent_path()) return;
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  if (ec) throw std::runtime_error(path + ": cannot create the directory " + target.parent_path().string() + ": " + ec.message());
+}
+
+void write_temporary(const std::string& path, const std::string& tmp, const std::function<void(std::ostream&)>& write) {
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
+  write(out);
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": write failed: " + std::strerror(errno));
+  out.close();
+  if (!out) throw std::runtime_error(path + ": write failed on close: " + std::strerror(errno));
+}
+
+void rename_into_place(const std::string& tmp, const std::string& path) {
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path + ": cannot replace the file: " + ec.message());
+}
+
+}  // namespace
 
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  make_parent(path);
+  const std::string tmp = temporary_of(path);
   try {
-    {
-      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      if (!out) throw std::runtime_error(path + ": cannot open for writing");
-      write(out);
-      out.flush();
-      if (!out) throw std::runtime_error(path + ": write failed");
-    }
-    fs::rename(tmp, target);
+    write_temporary(path, tmp, write);
+    rename_into_place(tmp, path);
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);
     throw;
   }
+}
+
+AtomicFileSet::~AtomicFileSet() {
+  for (const auto& [tmp, path] : staged_) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+  }
+}
+
+void AtomicFileSet::add(const std::string& path, const std::string& content) {
+  make_parent(path);
+  const std::string tmp = temporary_of(path);
+  staged_.emplace_back(tmp, path);
+  write_temporary(path, tmp, [&](std::ostream& o) { o << content; });
+}
+
+void AtomicFileSet::commit() {
+  for (const auto& [tmp, path] : staged_) rename_into_place(tmp, path);
+  staged_.clear();
 }
 
 }  // namespace raisc

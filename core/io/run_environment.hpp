@@ -8,5 +8,9 @@ namespace raisc {
 std::string utc_now();
 /// This machine's host name.
 std::string host_name();
+/// The running executable's identity: FNV-1a 64 of its bytes
+/// (/proc/self/exe), computed once. Two builds that differ in any byte have
+/// different identities; a journal written by one is not resumed by the other.
+const std::string& binary_identity();
 
 }  // namespace raisc

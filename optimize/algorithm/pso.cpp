@@ -1,5 +1,7 @@
 #include "optimize/algorithm/pso.hpp"
 
+#include "core/config/work_limits.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,7 +13,9 @@ namespace raisc {
 
 std::string PsoOptions::validate() const {
   if (swarm < 2) return "pso.swarm = " + std::to_string(swarm) + ": must be >= 2";
+  if (auto e = work_limit_message("pso.swarm", swarm, kMaxSwarm); !e.empty()) return e;
   if (iterations < 1) return "pso.iterations = " + std::to_string(iterations) + ": must be >= 1";
+  if (auto e = work_limit_message("pso.iterations", iterations, kMaxIterations); !e.empty()) return e;
   if (!(inertia_start >= 0 && inertia_start < 2 && inertia_end >= 0 && inertia_end < 2))
     return "pso.inertia: must lie in [0, 2)";
   if (!(cognitive >= 0 && social >= 0)) return "pso.cognitive, pso.social: must be >= 0";

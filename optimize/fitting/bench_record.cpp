@@ -1,5 +1,10 @@
 #include "optimize/fitting/bench_record.hpp"
 
+#include <cmath>
+#include <sstream>
+
+#include "core/config/work_limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -55,9 +60,28 @@ void write_bench_csv(const std::string& path, const BenchRecord& r) {
   });
 }
 
+std::string SyntheticBenchOptions::validate() const {
+  auto num = [](double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  };
+  if (!(std::isfinite(duration) && duration > 0)) return "--record (record) = " + num(duration) + ": must be a finite number > 0 s";
+  if (!(std::isfinite(sample_rate) && sample_rate > 0))
+    return "--sample-rate = " + num(sample_rate) + ": must be a finite number > 0 Hz";
+  if (!(std::isfinite(command_amplitude) && command_amplitude >= 0))
+    return "--command-amplitude = " + num(command_amplitude) + ": must be a finite number >= 0 m";
+  if (!(std::isfinite(velocity_amplitude) && velocity_amplitude >= 0))
+    return "--velocity-amplitude = " + num(velocity_amplitude) + ": must be a finite number >= 0 m/s";
+  if (!(noise >= 0 && noise <= 1)) return "--noise (noise) = " + num(noise) + ": must lie in [0, 1]";
+  const double samples = duration * sample_rate + 1;
+  if (samples < 50)
+    return "--record x --sample-rate = " + num(samples) + " samples: the fit needs at least 50";
+  return work_limit_message("bench samples (--record x --sample-rate)", samples, kMaxBenchSamples, 112);
+}
+
 BenchRecord make_synthetic_bench(const ActuatorParams& a, const SyntheticBenchOptions& o) {
-  if (!(o.duration > 0 && o.sample_rate > 0 && o.noise >= 0))
-    throw ConfigError("bench-data: duration, sample rate must be > 0 and noise >= 0");
+  if (auto e = o.validate(); !e.empty()) throw ConfigError(e);
   if (auto e = a.validate(); !e.empty()) throw ConfigError(e);
   Rng rng(derive_seed(o.seed, "bench"));
   const double two_pi = 2.0 * std::numbers::pi;

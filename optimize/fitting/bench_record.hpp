@@ -37,6 +37,11 @@ struct SyntheticBenchOptions {
   double velocity_amplitude = 6e-4;  ///< multisine piston velocity amplitude [m/s]
   double noise = 0.0;           ///< force noise std as a fraction of the force range [-]
   std::uint64_t seed = 1;
+
+  /// First rule broken (finite positive duration, rate and amplitudes, noise
+  /// in [0, 1], at least 50 and at most kMaxBenchSamples samples), "" if none.
+  /// Messages name the bench-data flag and, in brackets, the study key.
+  std::string validate() const;
 };
 
 /// A bench test of an actuator with parameters `truth`: multisine valve

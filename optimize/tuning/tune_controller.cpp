@@ -1,5 +1,7 @@
 #include "optimize/tuning/tune_controller.hpp"
 
+#include "core/config/work_limits.hpp"
+
 #include "core/config/config_error.hpp"
 
 namespace raisc {
@@ -7,10 +9,24 @@ namespace raisc {
 std::string TuneOptions::validate() const {
   if (optimizer != "pso" && optimizer.rfind("nlopt:", 0) != 0)
     return "--optimizer " + optimizer + ": must be pso or nlopt:NAME (e.g. nlopt:GN_ISRES)";
+  if (optimizer.rfind("nlopt:", 0) == 0) {
+    NloptOptions no;
+    no.algorithm = optimizer.substr(6);
+    if (auto e = no.validate(); !e.empty()) return "--optimizer " + optimizer + ": " + e;
+  }
   if (auto e = pso.validate(); !e.empty()) return e;
-  if (budget < 0) return "--budget: must be >= 0";
-  if (realisations < 1) return "--realisations: must be >= 1";
-  if (held_out < 0) return "--held-out: must be >= 0";
+  if (budget < 0) return "--budget = " + std::to_string(budget) + ": must be >= 0";
+  if (realisations < 1) return "--realisations = " + std::to_string(realisations) + ": must be >= 1";
+  if (held_out < 0) return "--held-out = " + std::to_string(held_out) + ": must be >= 0";
+  if (auto e = work_limit_message("--realisations", realisations, kMaxRealisations); !e.empty()) return e;
+  if (auto e = work_limit_message("--held-out", held_out, kMaxRealisations); !e.empty()) return e;
+  if (threads < 0 || threads > kMaxThreads)
+    return "--threads = " + std::to_string(threads) + ": must lie in [0, " + std::to_string(kMaxThreads) + "] (0: all cores)";
+  const double evaluations = budget > 0 ? static_cast<double>(budget) : static_cast<double>(pso.swarm) * pso.iterations;
+  if (auto e = work_limit_message("closed-loop runs of the tuning (evaluations x --realisations)",
+                                  evaluations * (realisations + 0.0), kMaxTuneRuns, 0, 0.01);
+      !e.empty())
+    return e;
   if (objective != "rms_body_acc" && objective != "rms_body_acc_wk")
     return "--objective " + objective + ": must be rms_body_acc or rms_body_acc_wk";
   return {};

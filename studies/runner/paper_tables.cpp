@@ -78,6 +78,19 @@ const char* kRoads[] = {"A", "B", "C", "All"};
 
 }  // namespace
 
+const std::vector<std::pair<std::string, std::string>>& paper_tables_inputs() {
+  static const std::vector<std::pair<std::string, std::string>> v = {
+      {"tune_hosm", "tune"},          {"classifier_lambda_1", "train-classifier"},
+      {"classifier_lambda_0_5", "train-classifier"}, {"classifier_lambda_2", "train-classifier"},
+      {"classifier_lambda_5", "train-classifier"},   {"classifier_cs2", "train-classifier"},
+      {"classifier_cs3", "train-classifier"},        {"t4_passive", "simulate"},
+      {"t4_ann", "simulate"},         {"t4_ihosm", "simulate"},
+      {"t4_skyhook", "simulate"},     {"t4_lqr", "simulate"},
+      {"t4_raisc", "simulate"},       {"t5_passive", "simulate"},
+      {"t5_raisc", "simulate"}};
+  return v;
+}
+
 std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int R5) {
   std::vector<std::string> files;
   auto emit = [&](const std::string& name, const std::string& text) {

@@ -9,9 +9,14 @@
 //   fig10_psd.csv <- t4_*_psd                 fig7_8_traces.csv <- t4_raisc_trace
 // Every "ours" figure with replicates is a mean with a 95 % CI half-width.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace raisc {
+
+/// The stages (name, kind) whose outputs write_paper_tables reads; a study
+/// with a paper-tables stage must have each (checked when it is loaded).
+const std::vector<std::pair<std::string, std::string>>& paper_tables_inputs();
 
 /// Writes the tables into dir; returns the files written. Throws ConfigError
 /// when an expected stage output is missing.

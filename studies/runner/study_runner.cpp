@@ -1,11 +1,16 @@
 #include "studies/runner/study_runner.hpp"
 
+#include "studies/runner/output_lock.hpp"
 #include "studies/runner/paper_tables.hpp"
+#include "studies/runner/stage_journal.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <exception>
+#include <iostream>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -68,6 +73,12 @@ std::string value_text(const YAML::Node& n) {
   return s;
 }
 
+bool parse_finite(const std::string& s, double& v) {
+  const char* b = s.data();
+  const auto r = std::from_chars(b, b + s.size(), v);
+  return r.ec == std::errc() && r.ptr == b + s.size() && std::isfinite(v);
+}
+
 std::string clean(std::string s) {
   for (auto& c : s)
     if (c == ',' || c == '\n' || c == '"') c = ';';
@@ -90,7 +101,8 @@ struct Context {
 };
 
 void write_sidecar(const Context& cx, const StudyStage& st, const std::string& table, const std::string& hash,
-                   const std::string& start, std::size_t cases, std::size_t failed, const ScenarioConfig& resolved) {
+                   const std::string& start, std::size_t cases, std::size_t failed, const ScenarioConfig& resolved,
+                   const std::vector<std::string>& files = {}) {
   ScenarioConfig r = resolved;
   std::ostringstream j;
   j << "{\n  \"raisc_version\": " << json_string(raisc_version()) << ",\n  \"git_commit\": "
@@ -102,14 +114,36 @@ void write_sidecar(const Context& cx, const StudyStage& st, const std::string& t
     << "derive_seed(study_seed, stage, case)\",\n  \"threads\": "
     << (cx.opt.threads > 0 ? cx.opt.threads : omp_get_max_threads()) << ",\n  \"start_utc\": " << json_string(start)
     << ",\n  \"end_utc\": " << json_string(utc_now()) << ",\n  \"host\": " << json_string(host_name())
-    << ",\n  \"cases\": " << cases << ",\n  \"failed_cases\": " << failed
+    << ",\n  \"cases\": " << cases << ",\n  \"failed_cases\": " << failed;
+  if (!files.empty()) {
+    // The stage's outputs: a stage counts as cached only when all exist.
+    j << ",\n  \"files\": [";
+    for (std::size_t i = 0; i < files.size(); ++i)
+      j << (i ? ", " : "") << json_string(fs::path(files[i]).filename().string());
+    j << "]";
+  }
+  j
     << ",\n  \"resolved_configuration\": " << json_string(yaml_text(resolved_yaml(r))) << "\n}\n";
   write_file_atomically(table + ".json", [&](std::ostream& o) { o << j.str(); });
 }
 
+/// The stage's sidecar (written last, after every output) names this hash,
+/// and every output file it lists is there.
 bool cached(const std::string& table, const std::string& hash) {
   if (!fs::exists(table) || !fs::exists(table + ".json")) return false;
-  return read_file(table + ".json").find("\"stage_hash\": \"" + hash + "\"") != std::string::npos;
+  const std::string side = read_file(table + ".json");
+  if (side.find("\"stage_hash\": \"" + hash + "\"") == std::string::npos) return false;
+  const auto f = side.find("\"files\": [");
+  if (f == std::string::npos) return true;
+  const auto end = side.find(']', f);
+  const fs::path dir = fs::path(table).parent_path();
+  for (std::size_t q = side.find('"', f + 9); q != std::string::npos && q < end; q = side.find('"', q + 1)) {
+    const auto q2 = side.find('"', q + 1);
+    if (q2 == std::string::npos || q2 > end) return false;
+    if (!fs::exists(dir / side.substr(q + 1, q2 - q - 1))) return false;
+    q = q2;
+  }
+  return true;
 }
 
 /// What a stage consumes from earlier stages, read once per stage: the
@@ -160,23 +194,10 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
   const auto cases = expand_cases(cx.spec, st);
   out.cases = cases.size();
   const StageInputs inputs = load_stage_inputs(cx, st);
-  const std::string journal = cx.dir + "/.journal/" + st.name + ".csv";
-  fs::create_directories(cx.dir + "/.journal");
-  std::map<std::size_t, std::string> rows;
-  if (cx.opt.resume && fs::exists(journal)) {
-    std::ifstream in(journal);
-    std::string line;
-    while (std::getline(in, line)) {
-      if (in.eof()) break;  // a line cut by a crash has no newline: redo that case
-      const auto tab = line.find('\t');
-      if (tab == std::string::npos) continue;
-      rows[std::stoul(line.substr(0, tab))] = line.substr(tab + 1);
-    }
-    out.resumed = rows.size();
-  } else {
-    fs::remove(journal);
-  }
-  std::ofstream j(journal, std::ios::app);
+  StageJournal journal(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, cases.size());
+  if (!journal.notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal.notice() << "\n";
+  std::map<std::size_t, std::string> rows = journal.rows();
+  out.resumed = rows.size();
   std::vector<std::size_t> todo;
   for (const auto& c : cases)
     if (!rows.count(c.index)) todo.push_back(c.index);
@@ -243,25 +264,41 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
       status = "invalid";
       message = e.what();
       metrics = ",,,,,,,,,false";
+    } catch (const std::exception& e) {
+      // Not the input's fault: still a row with a status, never a crash.
+      status = "error";
+      message = e.what();
+      metrics = ",,,,,,,,,false";
     }
     row << status;
     for (const auto& [k, v] : c.assignments) row << ',' << value_text(v);
     row << ',' << metrics << ',' << clean(message);
     row_text = row.str();
   };
+  std::exception_ptr journal_error;  // a failed journal write stops the stage after the loop
+  int stop = 0;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (long t = 0; t < static_cast<long>(todo.size()); ++t) {
+    int stopped;
+#pragma omp atomic read
+    stopped = stop;
+    if (stopped) continue;
     const StudyCase& c = cases[todo[static_cast<std::size_t>(t)]];
     run_case(c, new_rows[c.index], extras[c.index]);
 #pragma omp critical(raisc_journal)
     {
-      j << c.index << '\t' << new_rows[c.index] << '\n';
-      j.flush();
-      ++done;
-      if (cx.opt.progress) cx.opt.progress(st.name, done, cases.size());
+      try {
+        if (!journal_error) journal.append(c.index, new_rows[c.index]);
+        ++done;
+        if (cx.opt.progress) cx.opt.progress(st.name, done, cases.size());
+      } catch (...) {
+        if (!journal_error) journal_error = std::current_exception();
+#pragma omp atomic write
+        stop = 1;
+      }
     }
   }
-  j.close();
+  if (journal_error) std::rethrow_exception(journal_error);
   for (std::size_t i : todo) rows[i] = new_rows[i];
   std::ostringstream tab;
   tab << simulate_table_header(st) << '\n';
@@ -319,11 +356,16 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
         std::stringstream ss(rows[g * R + r]);
         std::vector<std::string> f;
         for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-        if (f[3] != "ok") continue;
-        ++ok;
         const std::size_t m0 = 4 + nsw;
         const std::size_t idx[5] = {m0, m0 + 1, m0 + 2, m0 + 4, m0 + 6};
-        for (int k = 0; k < 5; ++k) cols[static_cast<std::size_t>(k)].push_back(std::stod(f[idx[k]]));
+        // A row that is not ok, or not a complete row of numbers, is not summarised.
+        if (f.size() <= m0 + 6 || f[3] != "ok") continue;
+        double v[5];
+        bool numeric = true;
+        for (int k = 0; k < 5; ++k) numeric = numeric && parse_finite(f[idx[k]], v[k]);
+        if (!numeric) continue;
+        ++ok;
+        for (int k = 0; k < 5; ++k) cols[static_cast<std::size_t>(k)].push_back(v[k]);
       }
       su << g;
       for (const auto& [k, v] : cases[g * R].assignments) su << ',' << value_text(v);
@@ -339,33 +381,21 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
     write_sidecar(cx, st, sp, hash, start, cases.size(), out.failed, stage_base(cx, st, inputs, ""));
     out.files.push_back(sp);
   }
-  write_sidecar(cx, st, table, hash, start, cases.size(), out.failed, stage_base(cx, st, inputs, ""));
-  fs::remove(journal);
+  write_sidecar(cx, st, table, hash, start, cases.size(), out.failed, stage_base(cx, st, inputs, ""), out.files);
+  journal.remove();
   return out;
 }
 
 StageOutcome run_tune(Context& cx, const StudyStage& st, const std::string& hash) {
   StageOutcome out = outcome_of(st);
   const std::string start = utc_now();
-  TuneOptions t;
-  std::vector<std::string> roads = {"B"};
-  const YAML::Node p = st.params;
-  if (p) {
-    if (p["roads"]) roads = p["roads"].as<std::vector<std::string>>();
-    if (p["optimizer"]) t.optimizer = p["optimizer"].as<std::string>();
-    if (p["swarm"]) t.pso.swarm = p["swarm"].as<int>();
-    if (p["iterations"]) t.pso.iterations = p["iterations"].as<int>();
-    if (p["budget"]) t.budget = p["budget"].as<long>();
-    if (p["realisations"]) t.realisations = p["realisations"].as<int>();
-    if (p["held_out"]) t.held_out = p["held_out"].as<int>();
-    if (p["objective"]) t.objective = p["objective"].as<std::string>();
-  }
-  t.seed = p && p["seed"] ? p["seed"].as<std::uint64_t>() : derive_seed(cx.spec.seed, st.name);
+  TuneOptions t = st.tune;  // parsed and checked when the study was loaded
+  const std::vector<std::string>& roads = st.tune_roads;
   t.threads = cx.opt.threads;
   if (auto e = t.validate(); !e.empty()) throw ConfigError(cx.spec.file + ": stage " + st.name + ": " + e);
-  const std::string jdir = cx.dir + "/.journal/" + st.name;
-  if (!cx.opt.resume) fs::remove_all(jdir);
-  fs::create_directories(jdir);
+  // One journal row per tuned road class: the result as one line of flow YAML.
+  StageJournal journal(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, roads.size());
+  if (!journal.notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal.notice() << "\n";
   ControllerDatabase db;
   std::ostringstream tab;
   tab << std::setprecision(9) << "road,tune_seed,status,objective,feasible,held_out_rms_body_acc,held_out_passive_rms_body_acc";
@@ -377,9 +407,13 @@ StageOutcome run_tune(Context& cx, const StudyStage& st, const std::string& hash
   tab << '\n';
   out.cases = roads.size();
   std::size_t done = 0;
-  for (const auto& road : roads) {
-    const std::string jf = jdir + "/" + road + ".yaml";
-    if (!fs::exists(jf)) {
+  for (std::size_t ri = 0; ri < roads.size(); ++ri) {
+    const std::string& road = roads[ri];
+    std::string payload;
+    if (const auto it = journal.rows().find(ri); it != journal.rows().end()) {
+      payload = it->second;
+      ++out.resumed;
+    } else {
       ScenarioConfig cfg = base;
       cfg.road.type = "iso";
       cfg.road.road_class = road;
@@ -394,11 +428,15 @@ StageOutcome run_tune(Context& cx, const StudyStage& st, const std::string& hash
       n["held_out_rms_body_acc"] = ho;
       n["held_out_passive_rms_body_acc"] = pa;
       for (std::size_t i = 0; i < ts.keys.size(); ++i) n["gains"][ts.keys[i]] = ts.gains[i];
-      write_file_atomically(jf, [&](std::ostream& o) { o << yaml_text(n) << "\n"; });
-    } else {
-      ++out.resumed;
+      YAML::Emitter em;
+      em.SetDoublePrecision(12);
+      em << YAML::Flow << n;
+      payload = em.c_str();
+      for (char& c : payload)
+        if (c == '\n') c = ' ';
+      journal.append(ri, payload);
     }
-    const YAML::Node n = YAML::LoadFile(jf);
+    const YAML::Node n = YAML::Load(payload);
     GainSet g;
     g.name = road;
     tab << road << ',' << t.seed << ',' << clean(n["status"].as<std::string>()) << ',' << n["objective"].as<double>()
@@ -423,9 +461,9 @@ StageOutcome run_tune(Context& cx, const StudyStage& st, const std::string& hash
   const std::string dbf = cx.dir + "/" + st.name + ".yaml", table = cx.dir + "/" + st.name + ".csv";
   write_controller_database(dbf, db);
   write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
-  write_sidecar(cx, st, table, hash, start, roads.size(), out.failed, base);
-  fs::remove_all(jdir);
   out.files = {table, dbf};
+  write_sidecar(cx, st, table, hash, start, roads.size(), out.failed, base, out.files);
+  journal.remove();
   return out;
 }
 
@@ -436,16 +474,10 @@ StageOutcome run_fit(Context& cx, const StudyStage& st, const std::string& hash)
   ScenarioConfig base = stage_base(cx, st, "");
   ConfigSources src;
   for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, base, src);
-  SyntheticBenchOptions b;
-  double factor = 3.0;
+  const SyntheticBenchOptions& b = st.bench;  // parsed and checked when the study was loaded
+  const double factor = st.initial_factor;
   ActuatorFitOptions fo;
-  if (st.params) {
-    if (st.params["noise"]) b.noise = st.params["noise"].as<double>();
-    if (st.params["bench_seed"]) b.seed = st.params["bench_seed"].as<std::uint64_t>();
-    if (st.params["record"]) b.duration = st.params["record"].as<double>();
-    if (st.params["initial_factor"]) factor = st.params["initial_factor"].as<double>();
-    if (st.params["fit"]) fo.fit = st.params["fit"].as<std::vector<std::string>>();
-  }
+  fo.fit = st.fit_parameters;
   const BenchRecord rec = make_synthetic_bench(base.actuator, b);
   fo.initial = base.actuator;
   fo.initial.alpha *= factor;
@@ -467,8 +499,8 @@ StageOutcome run_fit(Context& cx, const StudyStage& st, const std::string& hash)
   only["actuator"] = resolved_yaml(fitted)["actuator"];
   write_file_atomically(act, [&](std::ostream& o) { o << "# fitted by study " << cx.spec.name << "\n" << yaml_text(only) << "\n"; });
   write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
-  write_sidecar(cx, st, table, hash, start, 1, out.failed, base);
   out.files = {table, act};
+  write_sidecar(cx, st, table, hash, start, 1, out.failed, base, out.files);
   return out;
 }
 
@@ -476,27 +508,12 @@ StageOutcome run_classifier(Context& cx, const StudyStage& st, const std::string
   StageOutcome out = outcome_of(st);
   out.cases = 1;
   const std::string start = utc_now();
-  ClassifierTrainingConfig t;
+  ClassifierTrainingConfig t = st.classifier;  // parsed and checked when the study was loaded
   t.base = stage_base(cx, st, "");
   ConfigSources src;
   for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, t.base, src);
   t.gains = read_controller_database(cx.dir + "/" + st.gains_from + ".yaml");
   t.threads = cx.opt.threads;
-  t.seed = derive_seed(cx.spec.seed, st.name);
-  const YAML::Node p = st.params;
-  if (p) {
-    if (p["frame"]) t.model.frame = p["frame"].as<double>();
-    if (p["overlap"]) t.model.overlap = p["overlap"].as<double>();
-    if (p["rate"]) t.model.rate = p["rate"].as<double>();
-    if (p["cutoff"]) t.model.cutoff = p["cutoff"].as<double>();
-    if (p["wavelet"]) t.model.wavelet = p["wavelet"].as<std::string>();
-    if (p["features"]) t.feature_count = p["features"].as<int>();
-    if (p["feature_case"]) t.feature_case = p["feature_case"].as<std::string>();
-    if (p["train_duration"]) t.train_duration = p["train_duration"].as<double>();
-    if (p["test_duration"]) t.test_duration = p["test_duration"].as<double>();
-    if (p["validation_segment"]) t.validation_segment = p["validation_segment"].as<double>();
-    if (p["seed"]) t.seed = p["seed"].as<std::uint64_t>();
-  }
   ClassifierTrainingReport rep;
   ClassifierModel m = train_road_classifier(t, rep);
   YAML::Node prov;
@@ -522,7 +539,6 @@ StageOutcome run_classifier(Context& cx, const StudyStage& st, const std::string
   for (const auto& d : rep.tests) row(d);
   row(rep.validation);
   write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
-  write_sidecar(cx, st, table, hash, start, 1, 0, t.base);
   std::ostringstream idx, roc;
   idx << std::setprecision(6) << "signal,road,node,f_lo_hz,f_hi_hz,theta,admissible_eq38,chosen\n";
   for (const auto& r : rep.index) {
@@ -537,6 +553,7 @@ StageOutcome run_classifier(Context& cx, const StudyStage& st, const std::string
   write_file_atomically(fi, [&](std::ostream& o) { o << idx.str(); });
   write_file_atomically(fr, [&](std::ostream& o) { o << roc.str(); });
   out.files = {table, model, fi, fr};
+  write_sidecar(cx, st, table, hash, start, 1, 0, t.base, out.files);  // last: the stage is complete
   return out;
 }
 
@@ -551,6 +568,7 @@ std::string simulate_table_header(const StudyStage& st) {
 StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
   Context cx{s, o, o.out_dir.empty() ? "results/" + s.name : o.out_dir, {}, content_hash(read_file(s.file))};
   fs::create_directories(cx.dir);
+  const OutputLock lock(cx.dir);  // one run per output directory
   StudyOutcome out;
   ScenarioConfig base = s.base;
   const std::string base_text = yaml_text(resolved_yaml(base));
@@ -571,9 +589,7 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
     }
     if (st.kind == "paper-tables") {
       StageOutcome r = outcome_of(st);
-      const int r4 = st.params && st.params["t4_replicates"] ? st.params["t4_replicates"].as<int>() : 1;
-      const int r5 = st.params && st.params["t5_replicates"] ? st.params["t5_replicates"].as<int>() : 1;
-      r.files = write_paper_tables(cx.dir, r4, r5);
+      r.files = write_paper_tables(cx.dir, st.t4_replicates, st.t5_replicates);
       r.cases = 1;
       const std::string marker = cx.dir + "/" + st.name + ".csv";
       std::ostringstream m;
@@ -581,9 +597,9 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
       for (const auto& f : r.files) m << f << '\n';
       write_file_atomically(marker, [&](std::ostream& o) { o << m.str(); });
       const std::string start = utc_now();
-      write_sidecar(cx, st, marker, hash, start, 1, 0, cx.spec.base);
       for (const auto& f : r.files)  // every paper table carries its provenance
         write_sidecar(cx, st, f, hash, start, 1, 0, cx.spec.base);
+      write_sidecar(cx, st, marker, hash, start, 1, 0, cx.spec.base, r.files);  // last: the stage is complete
       out.stages.push_back(r);
       continue;
     }
@@ -618,10 +634,8 @@ std::string describe_study_plan(const StudySpec& s) {
         for (const auto& p : sw) os << ' ' << p;
       }
     } else if (st.kind == "tune") {
-      std::size_t roads = st.params && st.params["roads"] ? st.params["roads"].size() : 1;
-      const long sw = st.params && st.params["swarm"] ? st.params["swarm"].as<long>() : 20;
-      const long it = st.params && st.params["iterations"] ? st.params["iterations"].as<long>() : 100;
-      const long re = st.params && st.params["realisations"] ? st.params["realisations"].as<long>() : 1;
+      const std::size_t roads = st.tune_roads.size();
+      const long sw = st.tune.pso.swarm, it = st.tune.pso.iterations, re = st.tune.realisations;
       const std::size_t n = roads * static_cast<std::size_t>(sw * it * re);
       sims += n;
       os << ": " << roads << " road classes, " << n << " simulations";

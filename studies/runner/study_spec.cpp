@@ -1,6 +1,8 @@
 #include "studies/runner/study_spec.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <type_traits>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -8,6 +10,11 @@
 #include <sstream>
 
 #include "core/config/allowed_keys.hpp"
+#include "core/config/work_limits.hpp"
+#include "core/config/yaml_input.hpp"
+#include "core/road/iso8608.hpp"
+#include "optimize/fitting/actuator_fit.hpp"
+#include "studies/runner/paper_tables.hpp"
 #include "core/config/config_error.hpp"
 #include "core/config/yaml_config.hpp"
 #include "core/random/rng.hpp"
@@ -16,39 +23,129 @@ namespace raisc {
 
 namespace {
 
-SourceMark mark(const YAML::Node& n, const std::string& file) { return {file, n.Mark().line + 1, n.Mark().column + 1}; }
+SourceMark mark(const YAML::Node& n, const std::string& file) { return yaml_mark(n, file); }
 
-[[noreturn]] void fail(const YAML::Node& n, const std::string& file, const std::string& msg) {
-  throw ConfigError(mark(n, file).str() + ": " + msg);
-}
+[[noreturn]] void fail(const YAML::Node& n, const std::string& file, const std::string& msg) { yaml_fail(n, file, msg); }
 
+/// n.as<T>() or "file:line:column: what" (what names the key and the type).
 template <class T>
 T scalar(const YAML::Node& n, const std::string& file, const std::string& what) {
   try {
+    if (!n.IsScalar()) throw YAML::BadConversion(n.Mark());
     return n.as<T>();
   } catch (const YAML::Exception&) {
     fail(n, file, what);
   }
 }
 
+std::string text(const YAML::Node& n, const std::string& file, const std::string& key) {
+  return scalar<std::string>(n, file, key + ": expected a text value");
+}
+
+/// Names that become file names: letters, digits, _ and -, 1 to 64 of them.
+void check_name(const YAML::Node& n, const std::string& file, const std::string& what, const std::string& name) {
+  bool ok = !name.empty() && name.size() <= 64;
+  for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
+  if (!ok) fail(n, file, what + " " + shown_value(name) + ": use 1 to 64 letters, digits, _ and - (it names files)");
+}
+
+/// Sets one option of a kind's section, then runs the options' own
+/// validate(): a rule broken now is this key's, reported at its location.
+template <class T, class Options>
+void option(const YAML::Node& sec, const char* key, const std::string& section, const std::string& file, T& ref,
+            const Options& all, const std::string& expected) {
+  if (!sec[key]) return;
+  const std::string path = section + "." + key;
+  if constexpr (std::is_same_v<T, std::uint64_t>) {
+    if (sec[key].IsScalar() && !sec[key].Scalar().empty() && sec[key].Scalar()[0] == '-')
+      fail(sec[key], file, path + ": expected " + expected);
+  }
+  ref = scalar<T>(sec[key], file, path + ": expected " + expected);
+  if (auto e = all.validate(); !e.empty()) fail(sec[key], file, path + ": " + e);
+}
+
+void parse_tune(const YAML::Node& p, const std::string& file, StudyStage& st) {
+  check_allowed_keys(p, file, "tune.", {"roads", "optimizer", "swarm", "iterations", "budget", "realisations",
+                                        "held_out", "objective", "seed"});
+  if (p["roads"]) {
+    const YAML::Node r = p["roads"];
+    if (!r.IsSequence() || r.size() == 0) fail(r, file, "tune.roads: expected a non-empty list of ISO 8608 classes");
+    st.tune_roads.clear();
+    for (const auto& x : r) {
+      const std::string c = text(x, file, "tune.roads");
+      if (!is_iso8608_class(c)) fail(x, file, "tune.roads: " + shown_value(c) + " is not an ISO 8608 class A..H");
+      if (std::find(st.tune_roads.begin(), st.tune_roads.end(), c) != st.tune_roads.end())
+        fail(x, file, "tune.roads: class " + c + " appears twice");
+      st.tune_roads.push_back(c);
+    }
+  }
+  TuneOptions& t = st.tune;
+  option(p, "optimizer", "tune", file, t.optimizer, t, "pso or nlopt:NAME");
+  option(p, "swarm", "tune", file, t.pso.swarm, t, "an integer");
+  option(p, "iterations", "tune", file, t.pso.iterations, t, "an integer");
+  option(p, "budget", "tune", file, t.budget, t, "an integer");
+  option(p, "realisations", "tune", file, t.realisations, t, "an integer");
+  option(p, "held_out", "tune", file, t.held_out, t, "an integer");
+  option(p, "objective", "tune", file, t.objective, t, "rms_body_acc or rms_body_acc_wk");
+  option(p, "seed", "tune", file, t.seed, t, "a non-negative integer");
+}
+
+void parse_fit(const YAML::Node& p, const std::string& file, StudyStage& st) {
+  check_allowed_keys(p, file, "fit.", {"noise", "bench_seed", "record", "fit", "initial_factor"});
+  option(p, "noise", "fit", file, st.bench.noise, st.bench, "a number");
+  option(p, "bench_seed", "fit", file, st.bench.seed, st.bench, "a non-negative integer");
+  option(p, "record", "fit", file, st.bench.duration, st.bench, "a number of seconds");
+  if (p["fit"]) {
+    st.fit_parameters = yaml_as<std::vector<std::string>>(p["fit"], file, "fit.fit", "a list of alpha, C_tp, Cd_w");
+    ActuatorFitOptions fo;
+    fo.fit = st.fit_parameters;
+    if (auto e = fo.validate(); !e.empty()) fail(p["fit"], file, "fit.fit: " + e);
+  }
+  if (p["initial_factor"]) {
+    st.initial_factor = scalar<double>(p["initial_factor"], file, "fit.initial_factor: expected a number");
+    if (!(std::isfinite(st.initial_factor) && st.initial_factor > 0 && st.initial_factor <= 1e3))
+      fail(p["initial_factor"], file, "fit.initial_factor: must lie in (0, 1000] (start = truth x factor)");
+  }
+}
+
+void parse_classifier(const YAML::Node& p, const std::string& file, StudyStage& st) {
+  check_allowed_keys(p, file, "classifier.", {"validation_segment", "frame", "overlap", "rate", "cutoff", "wavelet",
+                                              "features", "feature_case", "train_duration", "test_duration", "seed"});
+  ClassifierTrainingConfig& c = st.classifier;
+  option(p, "frame", "classifier", file, c.model.frame, c, "a number of seconds");
+  option(p, "overlap", "classifier", file, c.model.overlap, c, "a number");
+  option(p, "rate", "classifier", file, c.model.rate, c, "a number of Hz");
+  option(p, "cutoff", "classifier", file, c.model.cutoff, c, "a number of Hz");
+  option(p, "wavelet", "classifier", file, c.model.wavelet, c, "a wavelet name");
+  option(p, "features", "classifier", file, c.feature_count, c, "an integer");
+  option(p, "feature_case", "classifier", file, c.feature_case, c, "insensitive, all or time");
+  option(p, "train_duration", "classifier", file, c.train_duration, c, "a number of seconds");
+  option(p, "test_duration", "classifier", file, c.test_duration, c, "a number of seconds");
+  option(p, "validation_segment", "classifier", file, c.validation_segment, c, "a number of seconds");
+  option(p, "seed", "classifier", file, c.seed, c, "a non-negative integer");
+}
+
 /// Deep merge of a profile into the study document; stages match by name.
-void merge(YAML::Node dst, const YAML::Node& src, const std::string& file) {
+void merge(YAML::Node dst, const YAML::Node& src, const std::string& file, int depth = 0) {
+  if (depth > kMaxYamlDepth) fail(src, file, "profile: nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+  if (!src.IsMap()) fail(src, file, "profile: expected a mapping");
   for (const auto& kv : src) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = kv.first.Scalar();
     if (k == "stages" && dst["stages"] && dst["stages"].IsSequence()) {
       if (!kv.second.IsMap()) fail(kv.second, file, "profile stages: map stage names to overrides");
       for (const auto& sv : kv.second) {
-        const std::string name = sv.first.as<std::string>();
+        const std::string name = sv.first.Scalar();
         bool found = false;
         for (auto st : dst["stages"])
-          if (st["name"] && st["name"].as<std::string>() == name) {
-            merge(st, sv.second, file);
+          if (st.IsMap() && st["name"] && st["name"].IsScalar() && st["name"].Scalar() == name) {
+            if (!sv.second.IsMap()) fail(sv.second, file, "profile stages." + name + ": expected a mapping of overrides");
+            merge(st, sv.second, file, depth + 1);
             found = true;
           }
         if (!found) fail(sv.first, file, "profile names stage '" + name + "', which the study does not have");
       }
     } else if (kv.second.IsMap() && dst[k] && dst[k].IsMap()) {
-      merge(dst[k], kv.second, file);
+      merge(dst[k], kv.second, file, depth + 1);
     } else {
       dst[k] = YAML::Clone(kv.second);
     }
@@ -66,7 +163,7 @@ std::vector<SweepParam> parse_list_params(const YAML::Node& n, const std::string
   if (!n.IsMap()) fail(n, file, "sweep." + kind + ": map dotted paths to lists of values");
   for (const auto& kv : n) {
     SweepParam p;
-    p.path = kv.first.as<std::string>();
+    p.path = kv.first.Scalar();
     p.kind = kind;
     if (!kv.second.IsSequence() || kv.second.size() == 0)
       fail(kv.second, file, "sweep." + kind + "." + p.path + ": expected a non-empty list of values");
@@ -95,37 +192,35 @@ const StudyStage* StudySpec::find(const std::string& name) const {
   return nullptr;
 }
 
-std::string content_hash(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+namespace {
+StudySpec load_study_checked(const std::string& file, const std::string& profile);
 }
 
 StudySpec load_study(const std::string& file, const std::string& profile) {
-  YAML::Node doc;
   try {
-    doc = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(file + ": cannot open file for reading");
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(SourceMark{file, e.mark.line + 1, e.mark.column + 1}.str() + ": invalid YAML: " + e.msg);
+    return load_study_checked(file, profile);
+  } catch (const YAML::Exception& e) {
+    // Every read is typed with its key; this is the net under them.
+    throw ConfigError(SourceMark{file, e.mark.line + 1, e.mark.column + 1}.str() + ": invalid value: " + e.msg);
   }
+}
+
+namespace {
+
+StudySpec load_study_checked(const std::string& file, const std::string& profile) {
+  YAML::Node doc = load_yaml_input(file);
   if (!doc.IsMap()) throw ConfigError(file + ": a study must be a mapping");
   check_allowed_keys(doc, file, "", {"raisc", "name", "seed", "include", "base", "profiles", "stages"});
-  if (!doc["raisc"] || doc["raisc"].as<std::string>() != "study") fail(doc, file, "missing 'raisc: study' (not a raisc study)");
+  if (!doc["raisc"] || !doc["raisc"].IsScalar() || doc["raisc"].Scalar() != "study")
+    fail(doc, file, "missing 'raisc: study' (not a raisc study)");
   StudySpec s;
   s.file = file;
   s.profile = profile;
   if (!profile.empty()) {
     if (!doc["profiles"] || !doc["profiles"][profile]) {
       std::string names;
-      if (doc["profiles"])
-        for (const auto& kv : doc["profiles"]) names += (names.empty() ? "" : ", ") + kv.first.as<std::string>();
+      if (doc["profiles"] && doc["profiles"].IsMap())
+        for (const auto& kv : doc["profiles"]) names += (names.empty() ? "" : ", ") + kv.first.Scalar();
       throw ConfigError(file + ": no profile '" + profile + "' (profiles: " + (names.empty() ? "none" : names) + ")");
     }
     const YAML::Node p = doc["profiles"][profile];
@@ -133,14 +228,19 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
     merge(doc, p, file);
   }
   s.document = doc;
-  s.name = doc["name"] ? doc["name"].as<std::string>() : std::filesystem::path(file).stem().string();
-  if (doc["seed"]) s.seed = scalar<std::uint64_t>(doc["seed"], file, "seed: expected a non-negative integer");
+  s.name = doc["name"] ? text(doc["name"], file, "name") : std::filesystem::path(file).stem().string();
+  check_name(doc["name"] ? doc["name"] : doc, file, "study name", s.name);
+  if (doc["seed"]) {
+    if (doc["seed"].IsScalar() && !doc["seed"].Scalar().empty() && doc["seed"].Scalar()[0] == '-')
+      fail(doc["seed"], file, "seed: expected a non-negative integer");
+    s.seed = scalar<std::uint64_t>(doc["seed"], file, "seed: expected a non-negative integer");
+  }
   const std::filesystem::path dir = std::filesystem::path(file).parent_path();
   ConfigSources src;
   if (doc["include"]) {
     if (!doc["include"].IsSequence()) fail(doc["include"], file, "include: expected a list of configuration files");
     for (const auto& inc : doc["include"]) {
-      const std::filesystem::path p = dir / inc.as<std::string>();
+      const std::filesystem::path p = dir / text(inc, file, "include");
       if (!std::filesystem::exists(p)) fail(inc, file, "include: " + p.string() + " does not exist");
       load_yaml_file(p.string(), s.base, src);
     }
@@ -153,26 +253,25 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
   std::vector<StudyStage> parsed;
   for (std::size_t si = 0; si < stages.size(); ++si) {
     const YAML::Node n = stages[si];
+    if (!n.IsMap()) fail(n, file, "stages[" + std::to_string(si) + "]: expected a mapping (name, kind, ...)");
     check_allowed_keys(n, file, "stages[].", {"name", "kind", "needs", "set", "gains_from", "gain_set", "actuator_from",
                                       "sweep", "summary", "tune", "fit", "classifier", "classifier_from",
                                       "seed_stage", "design", "psd", "trace", "tables"});
     StudyStage st;
     st.node = n;
     if (!n["name"]) fail(n, file, "a stage needs a name");
-    st.name = n["name"].as<std::string>();
-    for (char c : st.name)
-      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
-        fail(n["name"], file, "stage name '" + st.name + "': use letters, digits, _ and -");
+    st.name = text(n["name"], file, "name");
+    check_name(n["name"], file, "stage name", st.name);
     for (const auto& p : parsed)
       if (p.name == st.name) fail(n["name"], file, "stage name '" + st.name + "' is used twice");
-    st.kind = n["kind"] ? n["kind"].as<std::string>() : "simulate";
+    st.kind = n["kind"] ? text(n["kind"], file, "kind") : "simulate";
     if (st.kind != "simulate" && st.kind != "tune" && st.kind != "fit-actuator" && st.kind != "train-classifier" &&
         st.kind != "paper-tables")
-      fail(n["kind"], file, "stages[" + st.name + "].kind = " + st.kind +
+      fail(n["kind"], file, "stages[" + st.name + "].kind = " + shown_value(st.kind) +
                                 ": must be simulate, tune, fit-actuator, train-classifier or paper-tables");
     if (n["needs"]) {
       if (!n["needs"].IsSequence()) fail(n["needs"], file, "needs: expected a list of stage names");
-      for (const auto& x : n["needs"]) st.needs.push_back(x.as<std::string>());
+      for (const auto& x : n["needs"]) st.needs.push_back(text(x, file, "needs"));
     }
     ScenarioConfig probe = s.base;
     if (n["set"]) {
@@ -180,19 +279,19 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
       // controller.type first: it decides which controller keys exist.
       if (n["set"]["controller.type"]) apply_checked("controller.type", n["set"]["controller.type"], file, probe);
       for (const auto& kv : n["set"]) {
-        const std::string path = kv.first.as<std::string>();
+        const std::string path = kv.first.Scalar();
         apply_checked(path, kv.second, file, probe);
         st.set.emplace_back(path, kv.second);
       }
       std::stable_partition(st.set.begin(), st.set.end(), [](const auto& a) { return a.first == "controller.type"; });
     }
-    if (n["gains_from"]) st.gains_from = n["gains_from"].as<std::string>();
-    if (n["gain_set"]) st.gain_set = n["gain_set"].as<std::string>();
-    if (n["actuator_from"]) st.actuator_from = n["actuator_from"].as<std::string>();
-    if (n["classifier_from"]) st.classifier_from = n["classifier_from"].as<std::string>();
-    if (n["seed_stage"]) st.seed_stage = n["seed_stage"].as<std::string>();
+    if (n["gains_from"]) st.gains_from = text(n["gains_from"], file, "gains_from");
+    if (n["gain_set"]) st.gain_set = text(n["gain_set"], file, "gain_set");
+    if (n["actuator_from"]) st.actuator_from = text(n["actuator_from"], file, "actuator_from");
+    if (n["classifier_from"]) st.classifier_from = text(n["classifier_from"], file, "classifier_from");
+    if (n["seed_stage"]) st.seed_stage = text(n["seed_stage"], file, "seed_stage");
     if (n["design"]) {
-      const std::string d = n["design"].as<std::string>();
+      const std::string d = text(n["design"], file, "design");
       if (d != "nominal" && d != "case") fail(n["design"], file, "design: must be nominal or case");
       st.design_nominal = d == "nominal";
     }
@@ -218,13 +317,14 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
         if (st.random_count < 1) fail(r, file, "sweep.random.count: must be >= 1");
         st.random_seed = r["seed"] ? scalar<std::uint64_t>(r["seed"], file, "sweep.random.seed: expected an integer") : s.seed;
         if (!r["params"] || !r["params"].IsMap()) fail(r, file, "sweep.random.params: map dotted paths to distributions");
+        check_work_limit("sweep.random.count", st.random_count, static_cast<double>(kMaxStageCases), 200);
         for (const auto& kv : r["params"]) {
           SweepParam p;
-          p.path = kv.first.as<std::string>();
+          p.path = kv.first.Scalar();
           const YAML::Node d = kv.second;
           check_allowed_keys(d, file, "sweep.random.params." + p.path + ".", {"uniform", "normal", "relative"});
           if (d.size() != 1) fail(d, file, "sweep.random.params." + p.path + ": give one of uniform, normal, relative");
-          p.kind = d.begin()->first.as<std::string>();
+          p.kind = d.begin()->first.Scalar();
           const YAML::Node v = d.begin()->second;
           if (p.kind == "relative") {
             p.a = scalar<double>(v, file, "relative: expected a fraction, e.g. 0.1 for +-10 %");
@@ -233,13 +333,15 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
             if (!v.IsSequence() || v.size() != 2) fail(v, file, p.kind + ": expected [a, b]");
             p.a = scalar<double>(v[0], file, p.kind + ": expected numbers");
             p.b = scalar<double>(v[1], file, p.kind + ": expected numbers");
+            if (!std::isfinite(p.a) || !std::isfinite(p.b)) fail(v, file, p.kind + ": expected finite numbers");
             if (p.kind == "uniform" && !(p.b > p.a)) fail(v, file, "uniform [a, b]: needs b > a");
             if (p.kind == "normal" && !(p.b >= 0)) fail(v, file, "normal [mean, sd]: needs sd >= 0");
           }
           ScenarioConfig c = probe;
-          apply_checked(p.path, YAML::Node(p.kind == "relative" ? 1.0 : p.a), file, c);  // path exists, is a number
-          const Field* f = c.registry().find(p.path);
-          if (!f || f->type != "number") fail(kv.first, file, "sweep.random.params." + p.path + ": random values need a number key");
+          const FieldRegistry reg = c.registry();  // the Field below points into it: keep it alive
+          const Field* f = reg.find(p.path);
+          if (!f) apply_checked(p.path, YAML::Node(1.0), file, c);  // names the unknown key and the nearest one
+          if (f->type != "number") fail(kv.first, file, "sweep.random.params." + p.path + ": random values need a number key");
           st.random.push_back(p);
         }
       }
@@ -247,29 +349,42 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
         st.replicates = scalar<int>(sw["replicates"], file, "sweep.replicates: expected an integer");
         if (st.replicates < 1) fail(sw["replicates"], file, "sweep.replicates: must be >= 1");
       }
+      // The stage's case count, before anything is expanded.
+      double cases = st.replicates;
+      for (const auto& p : st.grid) cases *= static_cast<double>(p.values.size());
+      if (!st.zip.empty()) cases *= static_cast<double>(st.zip[0].values.size());
+      if (!st.random.empty()) cases *= st.random_count;
+      try {
+        check_work_limit("stage " + st.name + ": cases (grid x zip x random.count x replicates)", cases,
+                         static_cast<double>(kMaxStageCases), 200, 0.01);
+      } catch (const ConfigError& e) {
+        fail(sw, file, e.what());
+      }
     }
+    st.tune.seed = derive_seed(s.seed, st.name);
+    st.classifier.seed = derive_seed(s.seed, st.name);
     if (n["tune"]) {
       if (st.kind != "tune") fail(n["tune"], file, "tune: only a stage of kind tune takes it");
-      check_allowed_keys(n["tune"], file, "tune.", {"roads", "optimizer", "swarm", "iterations", "budget", "realisations",
-                                            "held_out", "objective", "seed"});
-      st.params = n["tune"];
+      parse_tune(n["tune"], file, st);
     }
     if (n["fit"]) {
       if (st.kind != "fit-actuator") fail(n["fit"], file, "fit: only a stage of kind fit-actuator takes it");
-      check_allowed_keys(n["fit"], file, "fit.", {"noise", "bench_seed", "record", "fit", "initial_factor"});
-      st.params = n["fit"];
+      parse_fit(n["fit"], file, st);
     }
     if (n["classifier"]) {
       if (st.kind != "train-classifier")
         fail(n["classifier"], file, "classifier: only a stage of kind train-classifier takes it");
-      check_allowed_keys(n["classifier"], file, "classifier.", {"validation_segment", "frame", "overlap", "rate", "cutoff", "wavelet", "features",
-                                                        "feature_case", "train_duration", "test_duration", "seed"});
-      st.params = n["classifier"];
+      parse_classifier(n["classifier"], file, st);
     }
     if (n["tables"]) {
       if (st.kind != "paper-tables") fail(n["tables"], file, "tables: only a stage of kind paper-tables takes it");
-      check_allowed_keys(n["tables"], file, "tables.", {"t4_replicates", "t5_replicates"});
-      st.params = n["tables"];
+      const YAML::Node t = n["tables"];
+      check_allowed_keys(t, file, "tables.", {"t4_replicates", "t5_replicates"});
+      for (auto [key, ref] : {std::pair<const char*, int*>{"t4_replicates", &st.t4_replicates}, {"t5_replicates", &st.t5_replicates}})
+        if (t[key]) {
+          *ref = scalar<int>(t[key], file, std::string("tables.") + key + ": expected an integer");
+          if (*ref < 1 || *ref > 1000) fail(t[key], file, std::string("tables.") + key + ": must lie in [1, 1000]");
+        }
     }
     if (st.kind == "train-classifier" && st.gains_from.empty())
       fail(n, file, "stage " + st.name + ": a train-classifier stage needs gains_from: <a tune stage with sets A, B, C>");
@@ -304,6 +419,28 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
     if (!st.gains_from.empty()) need("gains_from", st.gains_from, "tune");
     if (!st.actuator_from.empty()) need("actuator_from", st.actuator_from, "fit-actuator");
     if (!st.classifier_from.empty()) need("classifier_from", st.classifier_from, "train-classifier");
+    if (!st.gains_from.empty()) {
+      // The sets a database will hold are the tune stage's roads.
+      const StudyStage* g = find(st.gains_from);
+      std::string list;
+      for (const auto& r : g->tune_roads) list += (list.empty() ? "" : ", ") + r;
+      auto has = [&](const std::string& c) { return std::find(g->tune_roads.begin(), g->tune_roads.end(), c) != g->tune_roads.end(); };
+      if (!st.gain_set.empty() && !has(st.gain_set))
+        fail(n["gain_set"], file, "gain_set: " + shown_value(st.gain_set) + ": stage " + g->name + " tunes the sets " + list + " only");
+      if (st.kind == "train-classifier")
+        for (const auto& c : st.classifier.model.class_names)
+          if (!has(c))
+            fail(n["gains_from"], file, "gains_from: a train-classifier stage needs a gain set per class (A, B, C); stage " +
+                                            g->name + " tunes " + list);
+    }
+    if (st.kind == "paper-tables")
+      for (const auto& [name, kind] : paper_tables_inputs()) {
+        const StudyStage* p = find(name);
+        if (!p || p->kind != kind)
+          fail(n, file, "stage " + st.name + ": a paper-tables stage reads the outputs of a " + kind + " stage named " + name +
+                            (p ? ", but " + name + " is a " + p->kind + " stage" : ", which the study does not have"));
+        if (std::find(st.needs.begin(), st.needs.end(), name) == st.needs.end()) st.needs.push_back(name);
+      }
   }
   // Topological order (stable: file order among ready stages); a cycle is an error.
   std::set<std::string> done;
@@ -326,6 +463,8 @@ StudySpec load_study(const std::string& file, const std::string& profile) {
   }
   return s;
 }
+
+}  // namespace
 
 std::vector<StudyCase> expand_cases(const StudySpec& s, const StudyStage& st) {
   // Grid: cartesian product, last path fastest.

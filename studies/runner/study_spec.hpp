@@ -39,7 +39,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/classify/classifier_training.hpp"
 #include "core/config/scenario_config.hpp"
+#include "core/io/content_hash.hpp"
+#include "optimize/fitting/bench_record.hpp"
+#include "optimize/tuning/tune_controller.hpp"
 
 namespace raisc {
 
@@ -72,7 +76,16 @@ struct StudyStage {
   std::uint64_t random_seed = 0;
   int replicates = 1;
   bool summary = false;
-  YAML::Node params;   ///< tune: / fit: section
+  // The kind's own parameters (tune:, fit:, classifier:, tables:), parsed
+  // and checked against the options' own rules when the study is loaded,
+  // so that `raisc check` refuses what `raisc run` would.
+  std::vector<std::string> tune_roads = {"B"};  ///< tune: roads
+  TuneOptions tune;                             ///< tune: the rest (seed derived from the stage unless given)
+  SyntheticBenchOptions bench;                  ///< fit: noise, bench_seed, record
+  std::vector<std::string> fit_parameters = {"alpha", "C_tp", "Cd_w"};  ///< fit: fit
+  double initial_factor = 3.0;                  ///< fit: initial_factor
+  ClassifierTrainingConfig classifier;          ///< classifier: (base and gains filled in by the runner)
+  int t4_replicates = 1, t5_replicates = 1;     ///< tables:
   YAML::Node node;     ///< the stage as written (for the content hash)
   std::vector<std::string> swept_paths() const;
 };
@@ -99,7 +112,5 @@ std::vector<StudyCase> expand_cases(const StudySpec& s, const StudyStage& st);
 /// The stage's base configuration (study base + stage set) for a case.
 ScenarioConfig case_config(const StudySpec& s, const StudyStage& st, const StudyCase& c);
 
-/// FNV-1a 64-bit hash as 16 hex digits.
-std::string content_hash(const std::string& text);
 
 }  // namespace raisc
