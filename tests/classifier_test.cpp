@@ -93,7 +93,7 @@ TEST_CASE("F-score of eq (41) on a hand-computed case", "[classify][score]") {
   CHECK(roc.front().fpr == 1.0);
 }
 
-TEST_CASE("training on short records; online equals batch classification", "[classify][training]") {
+TEST_CASE("training on short records, online equals batch classification", "[classify][training]") {
   ClassifierTrainingConfig t;
   t.base.controller.type = "hosm";
   t.gains = read_controller_database(std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml");

@@ -163,7 +163,7 @@ TEST_CASE("classify and features read a measured signal and reject bad ones", "[
   CHECK_THAT(run("classify --model " + sig + " --in " + sig).out, Catch::Contains("not a raisc road classifier"));
 }
 
-TEST_CASE("shipped studies validate; run and check report errors and failures by exit code", "[cli][study]") {
+TEST_CASE("shipped studies validate, run and check report errors and failures by exit code", "[cli][study]") {
   for (const char* s : {"passive_grid", "road_monte_carlo", "tune_then_evaluate"}) {
     const Run c = run(std::string("check ") + RAISC_SOURCE_DIR + "/studies/examples/" + s + ".yaml");
     INFO(s << ": " << c.out);

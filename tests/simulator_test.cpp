@@ -77,7 +77,7 @@ TEST_CASE("the controller is sampled at its own period", "[sim]") {
   CHECK(probe.calls == 1000);
 }
 
-TEST_CASE("same seed, same bytes; different seed, different road", "[sim]") {
+TEST_CASE("same seed, same bytes, different seed, different road", "[sim]") {
   ScenarioConfig cfg;
   cfg.simulation.duration = 3.0;
   cfg.sensor.stroke_noise = 1e-3;

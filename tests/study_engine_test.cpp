@@ -137,7 +137,7 @@ TEST_CASE("stages run in dependency order and unchanged stages are not recompute
                        Catch::Contains("\"resolved_configuration\"") && Catch::Contains("\"study_hash\""));
 }
 
-TEST_CASE("a failed case is a row with its status; the study goes on", "[study]") {
+TEST_CASE("a failed case is a row with its status and the study goes on", "[study]") {
   const auto f = write("fail.yaml", std::string(kHead) +
                                         "stages:\n  - name: a\n    set: {controller.type: constant}\n"
                                         "    sweep: {zip: {simulation.dt: [1.0e-4, 0.01], simulation.control_period: [1.0e-4, 0.01]}}\n");

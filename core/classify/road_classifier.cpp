@@ -168,11 +168,16 @@ ClassifierModel classifier_from_yaml(const YAML::Node& n, const std::string& fil
   return m;
 }
 
-void save_classifier(const std::string& path, const ClassifierModel& m) {
+std::string classifier_text(const ClassifierModel& m) {
   YAML::Emitter em;
   em.SetDoublePrecision(12);
   em << classifier_to_yaml(m);
-  write_file_atomically(path, [&](std::ostream& os) { os << em.c_str() << "\n"; });
+  return std::string(em.c_str()) + "\n";
+}
+
+void save_classifier(const std::string& path, const ClassifierModel& m) {
+  const std::string text = classifier_text(m);
+  write_file_atomically(path, [&](std::ostream& os) { os << text; });
 }
 
 ClassifierModel load_classifier(const std::string& path) { return classifier_from_yaml(load_yaml_input(path), path); }

@@ -69,6 +69,8 @@ std::vector<FrameOutput> classify_frames(const ClassifierModel& m, const std::ve
 YAML::Node classifier_to_yaml(const ClassifierModel& m);
 ClassifierModel classifier_from_yaml(const YAML::Node& n, const std::string& file);
 void save_classifier(const std::string& path, const ClassifierModel& m);
+/// The model file's text (for a command that commits several files together).
+std::string classifier_text(const ClassifierModel& m);
 ClassifierModel load_classifier(const std::string& path);
 
 /// Streaming classifier for the closed loop: feed the measured signal at the

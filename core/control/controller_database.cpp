@@ -82,6 +82,11 @@ ControllerDatabase read_controller_database(const std::string& file) {
 }
 
 void write_controller_database(const std::string& file, const ControllerDatabase& db) {
+  const std::string text = controller_database_text(db);
+  write_file_atomically(file, [&](std::ostream& os) { os << text; });
+}
+
+std::string controller_database_text(const ControllerDatabase& db) {
   YAML::Emitter em;
   em.SetDoublePrecision(10);
   em << YAML::BeginMap;
@@ -100,7 +105,7 @@ void write_controller_database(const std::string& file, const ControllerDatabase
     em << YAML::EndMap;
   }
   em << YAML::EndMap << YAML::EndMap;
-  write_file_atomically(file, [&](std::ostream& os) { os << em.c_str() << "\n"; });
+  return std::string(em.c_str()) + "\n";
 }
 
 const GainSet& choose_gain_set(const ControllerDatabase& db, const std::string& requested, const RoadConfig& road) {

@@ -47,6 +47,8 @@ struct ControllerDatabase {
 ControllerDatabase read_controller_database(const std::string& file);
 /// Written atomically.
 void write_controller_database(const std::string& file, const ControllerDatabase& db);
+/// The file's text (for a command that commits several files together).
+std::string controller_database_text(const ControllerDatabase& db);
 
 /// Which set a run uses: `requested` when given; otherwise the set named
 /// after the run's ISO road class, or the only set. Throws ConfigError

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "core/config/config_error.hpp"
+#include "core/config/work_limits.hpp"
+#include "core/io/input_file.hpp"
 
 namespace raisc {
 namespace {
@@ -51,8 +53,7 @@ std::size_t NumericCsv::column(const std::string& name) const {
 }
 
 NumericCsv read_numeric_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open file for reading");
+  std::istringstream in(read_input_file(path, kMaxCsvBytes));
   NumericCsv csv;
   csv.path = path;
   std::string line;
@@ -84,7 +85,7 @@ NumericCsv read_numeric_csv(const std::string& path) {
       double v;
       if (!parse_double(fields[c], v) || !std::isfinite(v)) {
         std::ostringstream os;
-        os << path << ":" << lineno << ":" << (c + 1) << ": '" << fields[c] << "'";
+        os << path << ":" << lineno << ":" << (c + 1) << ": " << shown_value(fields[c]);
         if (!csv.header.empty() && c < csv.header.size()) os << " (column " << csv.header[c] << ")";
         os << ": must be a finite number";
         throw ConfigError(os.str());
@@ -93,7 +94,7 @@ NumericCsv read_numeric_csv(const std::string& path) {
     }
     csv.line_of_row.push_back(lineno);
   }
-  if (ncol == 0) throw ConfigError(path + ": file is empty");
+  if (ncol == 0) throw ConfigError(path + ": no data (the file is empty or holds only comments and blank lines)");
   return csv;
 }
 

@@ -1,5 +1,9 @@
 #include "core/simulation/run_scenario.hpp"
 
+#include <cmath>
+
+#include "core/config/work_limits.hpp"
+
 #include <iomanip>
 #include <sstream>
 
@@ -14,6 +18,10 @@ std::uint64_t sensor_seed_of(std::uint64_t seed) { return derive_seed(seed, "sen
 ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace, const std::optional<DesignModel>& design,
                          const StepObserver& observer) {
   if (auto e = cfg.validate(); !e.empty()) throw ConfigError(e);
+  if (trace)
+    check_work_limit("trace rows (simulation.duration / simulation.dt / simulation.trace_decimation)",
+                     std::floor(cfg.simulation.duration / cfg.simulation.dt / cfg.simulation.trace_decimation),
+                     kMaxTraceRows, 150);
   ScenarioRun run;
   run.road_seed = road_seed_of(cfg.simulation.seed);
   run.sensor_seed = sensor_seed_of(cfg.simulation.seed);

@@ -1,5 +1,7 @@
 #include "core/simulation/simulation_params.hpp"
 
+#include "core/config/work_limits.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -17,8 +19,10 @@ std::string SimulationParams::validate() const {
     return "simulation.duration = " + fmt(duration) + ": must be a finite number > 0 s";
   if (!(std::isfinite(dt) && dt > 0.0 && dt <= 0.01))
     return "simulation.dt = " + fmt(dt) + ": must be in (0, 0.01] s";
-  if (duration / dt > 2e9)
-    return "simulation.dt = " + fmt(dt) + ": duration / dt exceeds 2e9 steps";
+  if (auto e = work_limit_message("steps per run (simulation.duration / simulation.dt)", duration / dt, kMaxStepsPerRun, 0,
+                                  2e-7);
+      !e.empty())
+    return "simulation.duration = " + fmt(duration) + ": " + e;
   if (!(std::isfinite(control_period) && control_period > 0.0))
     return "simulation.control_period = " + fmt(control_period) + ": must be a finite number > 0 s";
   const double r = control_period / dt;

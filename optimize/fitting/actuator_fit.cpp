@@ -110,6 +110,28 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
   so.gradient_tolerance = 1e-16;
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
+  // The model on this record: false when it cannot be evaluated (a force
+  // that leaves the finite numbers, e.g. samples too far apart for the
+  // actuator's time constant), never a read of an empty result.
+  auto evaluate = [&](double* c, std::vector<double>* resid, ceres::CRSMatrix* jac) {
+    if (!problem.Evaluate(ceres::Problem::EvaluateOptions(), c, resid, nullptr, jac) || !std::isfinite(*c)) return false;
+    if (resid && resid->size() != n) return false;
+    if (jac && (jac->num_rows != static_cast<int>(n) || jac->num_cols < static_cast<int>(k))) return false;
+    return true;
+  };
+  auto unusable = [&](const std::string& where) {
+    std::ostringstream os;
+    os << "the actuator model cannot be evaluated on this record (" << where << ": the simulated force is not finite; "
+       << "sample interval " << (r.t.back() - r.t.front()) / static_cast<double>(n - 1)
+       << " s, the force equation needs samples well inside its time constant, about a millisecond)";
+    res.status = "not_identifiable";
+    res.message = os.str();
+    return res;
+  };
+  {
+    double c0;
+    if (!evaluate(&c0, nullptr, nullptr)) return unusable("at the initial parameters");
+  }
   // Huber by IRLS: solve, reweight from the residuals, until the weights settle.
   const int outer = o.huber_scale > 0 ? 30 : 1;
   for (int it = 0; it < outer; ++it) {
@@ -121,7 +143,7 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
     // Unweighted residuals in newtons at the current point.
     std::vector<double> w_save = weights;
     std::fill(weights.begin(), weights.end(), 1.0);
-    problem.Evaluate(ceres::Problem::EvaluateOptions(), &c, &resid, nullptr, nullptr);
+    if (!evaluate(&c, &resid, nullptr)) return unusable("during the robust reweighting");
     double change = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const double rn = std::abs(resid[i]) * functor.scale;
@@ -144,7 +166,7 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
     std::fill(weights.begin(), weights.end(), 1.0);
     std::vector<double> resid;
     double c;
-    problem.Evaluate(ceres::Problem::EvaluateOptions(), &c, &resid, nullptr, nullptr);
+    if (!evaluate(&c, &resid, nullptr)) return unusable("at the fitted parameters");
     double s = 0;
     for (double x : resid) s += x * x * functor.scale * functor.scale;
     res.residual_rms = std::sqrt(s / n);
@@ -161,7 +183,7 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
   // Identifiability: the singular values of the Jacobian in log parameters.
   ceres::CRSMatrix jac;
   double c;
-  problem.Evaluate(ceres::Problem::EvaluateOptions(), &c, nullptr, nullptr, &jac);
+  if (!evaluate(&c, nullptr, &jac)) return unusable("the Jacobian at the fitted parameters");
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(jac.num_rows, jac.num_cols);
   for (int row = 0; row < jac.num_rows; ++row)
     for (int q = jac.rows[row]; q < jac.rows[row + 1]; ++q) J(row, jac.cols[q]) = jac.values[q];

@@ -53,11 +53,16 @@ BenchRecord read_bench_csv(const std::string& path, double piston_area) {
   return r;
 }
 
+std::string bench_csv_text(const BenchRecord& r) {
+  std::ostringstream os;
+  os << "time_s,valve_command_m,piston_velocity_m_s,force_N\n" << std::setprecision(12);
+  for (std::size_t i = 0; i < r.t.size(); ++i) os << r.t[i] << ',' << r.u[i] << ',' << r.v[i] << ',' << r.f[i] << '\n';
+  return os.str();
+}
+
 void write_bench_csv(const std::string& path, const BenchRecord& r) {
-  write_file_atomically(path, [&](std::ostream& os) {
-    os << "time_s,valve_command_m,piston_velocity_m_s,force_N\n" << std::setprecision(12);
-    for (std::size_t i = 0; i < r.t.size(); ++i) os << r.t[i] << ',' << r.u[i] << ',' << r.v[i] << ',' << r.f[i] << '\n';
-  });
+  const std::string text = bench_csv_text(r);
+  write_file_atomically(path, [&](std::ostream& os) { os << text; });
 }
 
 std::string SyntheticBenchOptions::validate() const {

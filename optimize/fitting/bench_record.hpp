@@ -29,6 +29,8 @@ BenchRecord read_bench_csv(const std::string& path, double piston_area);
 
 /// Writes a record as CSV (atomically).
 void write_bench_csv(const std::string& path, const BenchRecord& r);
+/// The CSV text of a record.
+std::string bench_csv_text(const BenchRecord& r);
 
 struct SyntheticBenchOptions {
   double duration = 4.0;        ///< [s]

@@ -51,7 +51,7 @@ void set_actuator_value(ActuatorParams& a, const std::string& flag, const std::s
   if (auto e = a.validate(); !e.empty()) throw ConfigError(flag + " " + name + "=" + text + ": " + e);
 }
 
-void write_actuator_yaml(const std::string& path, const ActuatorParams& a, const std::string& header) {
+std::string actuator_yaml_text(const ActuatorParams& a, const std::string& header) {
   ScenarioConfig cfg;
   cfg.actuator = a;
   YAML::Node root = resolved_yaml(cfg);
@@ -60,7 +60,7 @@ void write_actuator_yaml(const std::string& path, const ActuatorParams& a, const
   YAML::Emitter em;
   em.SetDoublePrecision(12);
   em << only;
-  write_file_atomically(path, [&](std::ostream& os) { os << header << em.c_str() << "\n"; });
+  return header + em.c_str() + "\n";
 }
 
 struct BenchOptions {
@@ -102,12 +102,14 @@ void add_bench_data(CLI::App& app, int& /*exit_code*/) {
   cmd->add_option("--command-amplitude", opt->bench.command_amplitude, "valve command amplitude [m] (default 3e-7)");
   cmd->add_option("--velocity-amplitude", opt->bench.velocity_amplitude, "piston velocity amplitude [m/s] (default 6e-4)");
   cmd->callback([opt] {
+    if (auto e = opt->bench.validate(); !e.empty()) throw ConfigError(e);
     ConfigSources src;
     const ScenarioConfig cfg = opt->scenario.resolve(src);
     const BenchRecord r = make_synthetic_bench(cfg.actuator, opt->bench);
-    write_bench_csv(opt->out, r);
-    if (!opt->truth.empty())
-      write_actuator_yaml(opt->truth, cfg.actuator, "# true actuator of " + opt->out + "\n");
+    AtomicFileSet files;  // the record and its truth, or neither
+    files.add(opt->out, bench_csv_text(r));
+    if (!opt->truth.empty()) files.add(opt->truth, actuator_yaml_text(cfg.actuator, "# true actuator of " + opt->out + "\n"));
+    files.commit();
     std::cerr << "raisc: wrote " << opt->out << " (" << r.t.size() << " samples)\n";
   });
 }
@@ -189,14 +191,17 @@ void add_fit_actuator(CLI::App& app, int& exit_code) {
     }
     head << "# provenance: raisc " << raisc_version() << " (" << raisc_git_commit() << "), " << utc_now() << "\n";
     std::cerr << head.str();
+    AtomicFileSet files;  // the fitted actuator and the report, or neither
     if (r.status == "not_identifiable") {
       std::cerr << "raisc: not identifiable: " << r.message << "\n";
-      if (!opt->report.empty()) write_file_atomically(opt->report, [&](std::ostream& o) { o << rep.str(); });
+      if (!opt->report.empty()) files.add(opt->report, rep.str());
+      files.commit();
       exit_code = kExitRunFailed;
       return;
     }
-    write_actuator_yaml(opt->out, r.fitted, head.str());
-    if (!opt->report.empty()) write_file_atomically(opt->report, [&](std::ostream& o) { o << rep.str(); });
+    files.add(opt->out, actuator_yaml_text(r.fitted, head.str()));
+    if (!opt->report.empty()) files.add(opt->report, rep.str());
+    files.commit();
     if (r.status != "ok") {
       std::cerr << "raisc: " << r.status << ": " << r.message << "\n";
       exit_code = kExitRunFailed;

@@ -8,6 +8,7 @@
 
 #include "core/classify/classifier_training.hpp"
 #include "core/classify/frame_features.hpp"
+#include "core/config/work_limits.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv_reader.hpp"
 #include "studies/cli/commands.hpp"
@@ -88,16 +89,18 @@ void add_train_classifier(CLI::App& app, int& /*exit_code*/) {
   cmd->add_option("--wavelet", opt->t.model.wavelet, "haar, db2, db4 (default), sym4");
   cmd->add_option("--features", opt->t.feature_count, "features selected by mRMR (default 4)");
   cmd->add_option("--feature-case", opt->t.feature_case, "insensitive (Cs-1, default), all (Cs-2), time (Cs-3)");
-  cmd->add_option("--signal", opt->t.force_signal, "force the measured signal (wheel_acc or body_acc)");
+  cmd->add_option("--signal", opt->t.force_signal, "force the measured signal (wheel_acc or body_acc)")
+      ->check(CLI::IsMember({"wheel_acc", "body_acc"}));
   cmd->add_option("--train-duration", opt->t.train_duration, "training record per class [s] (default 150)");
   cmd->add_option("--test-duration", opt->t.test_duration, "testing record per pair [s] (default 100)");
   cmd->add_option("--classifier-seed", opt->t.seed, "seed of every road realisation (default 1)");
-  cmd->add_option("--threads", opt->t.threads, "OpenMP threads (default all cores)");
+  cmd->add_option("--threads", opt->t.threads, "OpenMP threads (default all cores)")->check(CLI::Range(0, kMaxThreads));
   cmd->callback([opt] {
     ConfigSources src;
     ScenarioOptions so = opt->scenario;
     if (so.controller.empty()) so.controller = "hosm";
     ClassifierTrainingConfig t = opt->t;
+    if (auto e = t.validate(); !e.empty()) throw ConfigError(e);  // before any work
     t.base = so.resolve(src);
     t.gains = read_controller_database(opt->gains);
     ClassifierTrainingReport rep;
@@ -118,8 +121,12 @@ void add_train_classifier(CLI::App& app, int& /*exit_code*/) {
               << paper_value({"classifier", "f_score_testing"}).value_or(NAN) << "), macro-F1 " << all.macro_f1
               << ", validation F-score " << rep.validation.score.f_score << " (paper "
               << paper_value({"classifier", "f_score_validation"}).value_or(NAN) << "), " << rep.train_seconds << " s\n";
-    save_classifier(opt->out, m);
-    if (opt->report_dir.empty()) return;
+    AtomicFileSet files;  // the model and every report file, or none of them
+    files.add(opt->out, classifier_text(m));
+    if (opt->report_dir.empty()) {
+      files.commit();
+      return;
+    }
     const std::string d = opt->report_dir + "/";
     std::ostringstream idx, scores, roc, conf, val;
     idx << std::setprecision(6) << "signal,road,node,frequency_index,f_lo_hz,f_hi_hz,theta,admissible_eq38,chosen\n";
@@ -159,11 +166,12 @@ void add_train_classifier(CLI::App& app, int& /*exit_code*/) {
         val << ',' << (rep.validation.probabilities[i].empty() ? NAN : rep.validation.probabilities[i][k]);
       val << '\n';
     }
-    write_file_atomically(d + "fig6a_insensitive_index.csv", [&](std::ostream& o) { o << idx.str(); });
-    write_file_atomically(d + "classifier_scores.csv", [&](std::ostream& o) { o << scores.str(); });
-    write_file_atomically(d + "fig6b_roc.csv", [&](std::ostream& o) { o << roc.str(); });
-    write_file_atomically(d + "confusion.csv", [&](std::ostream& o) { o << conf.str(); });
-    write_file_atomically(d + "validation_frames.csv", [&](std::ostream& o) { o << val.str(); });
+    files.add(d + "fig6a_insensitive_index.csv", idx.str());
+    files.add(d + "classifier_scores.csv", scores.str());
+    files.add(d + "fig6b_roc.csv", roc.str());
+    files.add(d + "confusion.csv", conf.str());
+    files.add(d + "validation_frames.csv", val.str());
+    files.commit();
   });
 }
 

@@ -22,5 +22,6 @@ void add_classify(CLI::App& app, int& exit_code);
 void add_features(CLI::App& app, int& exit_code);
 void add_run(CLI::App& app, int& exit_code);
 void add_check(CLI::App& app, int& exit_code);
+void add_limits(CLI::App& app, int& exit_code);
 
 }  // namespace raisc::cli

@@ -1,5 +1,8 @@
 // raisc: road-adaptive active suspension design studies.
 #include <iostream>
+#include <new>
+
+#include <yaml-cpp/yaml.h>
 
 #include "core/config/config_error.hpp"
 #include "studies/cli/commands.hpp"
@@ -26,6 +29,7 @@ int main(int argc, char** argv) {
   raisc::cli::add_features(app, exit_code);
   raisc::cli::add_run(app, exit_code);
   raisc::cli::add_check(app, exit_code);
+  raisc::cli::add_limits(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -33,6 +37,15 @@ int main(int argc, char** argv) {
   } catch (const raisc::ConfigError& e) {
     std::cerr << "raisc: error: " << e.what() << "\n";
     return raisc::cli::kExitBadInput;
+  } catch (const YAML::Exception& e) {
+    // Every loader reads through typed, located accessors; this is the net
+    // under them, so a YAML value is never a bare crash or exit 1.
+    std::cerr << "raisc: error: line " << e.mark.line + 1 << ", column " << e.mark.column + 1 << ": invalid value: " << e.msg
+              << "\n";
+    return raisc::cli::kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "raisc: error: out of memory ('raisc limits' lists the sizes raisc accepts)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "raisc: error: " << e.what() << "\n";
     return 1;

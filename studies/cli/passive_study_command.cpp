@@ -15,6 +15,7 @@
 #include "core/road/road_config.hpp"
 #include "core/simulation/run_scenario.hpp"
 #include "core/stats/sample_summary.hpp"
+#include "core/config/work_limits.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/paper_reference.hpp"
 #include "studies/cli/scenario_options.hpp"
@@ -43,7 +44,7 @@ void add_passive_study(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", opt->out_dir, "output directory (default results/passive)");
   cmd->add_option("--realisations", opt->realisations, "road realisations per class (default 8)")
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--threads", opt->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--threads", opt->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(0, kMaxThreads));
   cmd->callback([opt, &exit_code] {
     ConfigSources src;
     const ScenarioConfig base = opt->scenario.resolve(src);

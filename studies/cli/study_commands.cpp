@@ -4,6 +4,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/config/work_limits.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/progress_line.hpp"
 #include "studies/runner/study_runner.hpp"
@@ -24,7 +25,7 @@ void add_run(CLI::App& app, int& exit_code) {
       "when any case failed (its row says why).");
   cmd->add_option("study", opt->study, "study YAML file")->required();
   cmd->add_option("--out", opt->out, "output directory (default results/STUDY_NAME)");
-  cmd->add_option("--threads", opt->threads, "OpenMP threads (default all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--threads", opt->threads, "OpenMP threads (default all cores)")->check(CLI::Range(0, kMaxThreads));
   cmd->add_flag("--resume", opt->resume, "skip the cases an interrupted run already finished");
   cmd->add_option("--profile", opt->profile, "named profile of the study, e.g. quick (default: the full study)");
   cmd->callback([opt, &exit_code] {

@@ -9,6 +9,7 @@
 
 #include "core/control/controller_database.hpp"
 #include "core/road/iso8608.hpp"
+#include "core/config/work_limits.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "optimize/tuning/tune_controller.hpp"
@@ -70,15 +71,20 @@ void add_tune(CLI::App& app, int& exit_code) {
   cmd->remove_option(cmd->get_option("--road"));
   cmd->add_option("--road", opt->roads, "road class(es) to tune for, comma-separated, e.g. A,B,C (default B)");
   cmd->add_option("--optimizer", opt->tune.optimizer, "pso (default) or nlopt:NAME, e.g. nlopt:GN_ISRES, nlopt:LN_COBYLA");
-  cmd->add_option("--swarm", opt->tune.pso.swarm, "PSO particles (default 20)");
-  cmd->add_option("--iterations", opt->tune.pso.iterations, "PSO iterations incl. the initial swarm (default 100)");
-  cmd->add_option("--budget", opt->tune.budget, "NLopt evaluations (default swarm x iterations)");
+  cmd->add_option("--swarm", opt->tune.pso.swarm, "PSO particles (default 20)")->check(CLI::Range(2, kMaxSwarm));
+  cmd->add_option("--iterations", opt->tune.pso.iterations, "PSO iterations incl. the initial swarm (default 100)")
+      ->check(CLI::Range(1, kMaxIterations));
+  cmd->add_option("--budget", opt->tune.budget, "NLopt evaluations (default swarm x iterations)")
+      ->check(CLI::Range(0L, static_cast<long>(kMaxTuneRuns)));
   cmd->add_option("--stall", opt->tune.pso.stall_iterations, "PSO: stop after this many iterations without improvement (0: never)");
   cmd->add_option("--time-budget", opt->tune.pso.time_budget_s, "stop after this wall time [s] (0: none)");
-  cmd->add_option("--realisations", opt->tune.realisations, "road realisations in the objective (default 1)");
-  cmd->add_option("--held-out", opt->tune.held_out, "held-out realisations for the check (default 3)");
+  cmd->add_option("--realisations", opt->tune.realisations, "road realisations in the objective (default 1)")
+      ->check(CLI::Range(1, kMaxRealisations));
+  cmd->add_option("--held-out", opt->tune.held_out, "held-out realisations for the check (default 3)")
+      ->check(CLI::Range(0, kMaxRealisations));
   cmd->add_option("--tune-seed", opt->tune.seed, "tuning seed: optimiser and road realisations derive from it (default 1)");
-  cmd->add_option("--threads", opt->tune.threads, "OpenMP threads for the batch evaluation (default all cores)");
+  cmd->add_option("--threads", opt->tune.threads, "OpenMP threads for the batch evaluation (default all cores)")
+      ->check(CLI::Range(0, kMaxThreads));
   cmd->add_option("--objective", opt->tune.objective, "rms_body_acc (default) or rms_body_acc_wk");
   cmd->add_option("--out", opt->out, "controller database to write (default controller_db.yaml)");
   cmd->add_option("--log", opt->log, "iteration log CSV");
@@ -201,10 +207,12 @@ void add_tune(CLI::App& app, int& exit_code) {
                    t.result.best.feasible() ? "feasible" : "INFEASIBLE", hs.mean, ps.mean, dec, t.result.evaluations,
                    format_seconds(t.result.wall_time_s).c_str(), t.result.stop_reason.c_str());
     }
-    write_controller_database(opt->out, db);
-    if (!opt->log.empty()) write_file_atomically(opt->log, [&](std::ostream& o) { o << log.str(); });
-    if (!opt->table.empty()) write_file_atomically(opt->table, [&](std::ostream& o) { o << table.str(); });
-    if (!opt->metrics.empty()) write_file_atomically(opt->metrics, [&](std::ostream& o) { o << metrics.str(); });
+    AtomicFileSet files;  // the database and every table, or none of them
+    files.add(opt->out, controller_database_text(db));
+    if (!opt->log.empty()) files.add(opt->log, log.str());
+    if (!opt->table.empty()) files.add(opt->table, table.str());
+    if (!opt->metrics.empty()) files.add(opt->metrics, metrics.str());
+    files.commit();
     if (!all_feasible) exit_code = kExitRunFailed;
   });
 }

@@ -1,0 +1,239 @@
+// The audit's defects (issue: hardening), one regression each, and the bad-
+// input catalogue: every entry is a command a user could type with a file
+// they could give; each must exit 2 with a message that names where and
+// which rule, write nothing, and never crash.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/classify/road_classifier.hpp"
+#include "core/config/config_error.hpp"
+#include "core/config/yaml_config.hpp"
+#include "core/control/controller_database.hpp"
+#include "studies/runner/study_spec.hpp"
+#include "tests/support/cli_run.hpp"
+
+using namespace raisc;
+using raisc::test::put;
+using raisc::test::raisc_cli;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kModel = std::string(RAISC_SOURCE_DIR) + "/results/paper/classifier_lambda_1.yaml";
+const std::string kHead = "raisc: study\nname: s\nstages:\n";
+std::string slurp_model() { return raisc::test::slurp(kModel); }
+
+std::string emit(const YAML::Node& n) {
+  YAML::Emitter em;
+  em.SetDoublePrecision(17);
+  em << n;
+  return em.c_str();
+}
+
+/// The shipped model with one change.
+std::string damaged_model(const std::function<void(YAML::Node&)>& change) {
+  YAML::Node n = YAML::LoadFile(kModel);
+  change(n);
+  return emit(n);
+}
+
+std::string signal_csv(double rate, double seconds) {
+  std::ostringstream os;
+  os << "t_s,wheel_acc_m_s2\n";
+  for (long i = 0; i <= static_cast<long>(rate * seconds); ++i)
+    os << i / rate << ',' << std::sin(2 * M_PI * 3.0 * i / rate) + 0.3 * std::sin(2 * M_PI * 17.0 * i / rate) << '\n';
+  return os.str();
+}
+
+struct BadInput {
+  std::string command;                        ///< the subcommand, for the count
+  std::string args;                           ///< run in a fresh directory
+  std::map<std::string, std::string> files;   ///< inputs placed there first
+  std::vector<std::string> expect;            ///< substrings of the message
+};
+
+std::vector<BadInput> catalogue() {
+  const std::string deep = "a: " + std::string(300, '[') + std::string(300, ']') + "\n";
+  const std::string big_field(10 << 20, 'x');
+  const std::string sig = signal_csv(1000, 4);
+  std::vector<BadInput> v = {
+      // simulate
+      {"simulate", "simulate --config .", {}, {"is a directory"}},
+      {"simulate", "simulate --config c.yaml", {{"c.yaml", "vehicle:\n  sprung_mass: 300\n  sprung_mass: 400\n"}}, {"c.yaml:3:3", "appears twice"}},
+      {"simulate", "simulate --config c.yaml", {{"c.yaml", deep}}, {"c.yaml:1:", "nested"}},
+      {"simulate", "simulate --config c.yaml", {{"c.yaml", "vehicle: &v {sprung_mass: *v}\n"}}, {"c.yaml:1:", "nested deeper"}},
+      {"simulate", "simulate --config c.yaml", {{"c.yaml", "vehicel: {sprung_mass: 300}\n"}}, {"c.yaml:1:1", "unknown key 'vehicel'"}},
+      {"simulate", "simulate --config c.yaml", {{"c.yaml", "vehicle: {sprung_mass: " + big_field + "}\n"}}, {"c.yaml:1:", "expected a number", "characters)"}},
+      {"simulate", "simulate --set vehicle.sprung_mass=.nan", {}, {"--set", "finite"}},
+      {"simulate", "simulate --set controller.type=hosm --set controller.kappa1=5000", {}, {"controller.kappa1 = 5000", "[0, 1000]"}},
+      {"simulate", "simulate --duration 20000 --trace t.csv", {}, {"trace rows", "5e+06", "GB"}},
+      {"simulate", "simulate --duration 1e9", {}, {"steps per run", "CPU hours"}},
+      {"simulate", "simulate --config missing.yaml", {}, {"missing.yaml", "No such file"}},
+      // tune
+      {"tune", "tune --controller hosm --road B --threads 100000", {}, {"--threads", "0 to 1024"}},
+      {"tune", "tune --controller hosm --road B --threads -1", {}, {"--threads", "0 to 1024"}},
+      {"tune", "tune --controller hosm --road B --held-out -1", {}, {"--held-out", "not in range"}},
+      {"tune", "tune --controller hosm --road B --swarm 200000000", {}, {"--swarm", "not in range"}},
+      {"tune", "tune --controller hosm --road B --optimizer nlopt:NOPE", {}, {"nlopt:NOPE", "not an NLopt algorithm"}},
+      {"tune", "tune --controller hosm --road Z", {}, {"'Z'", "ISO 8608"}},
+      {"tune", "tune --controller passive --road B", {}, {"has no tuned gains"}},
+      // bench-data
+      {"bench-data", "bench-data --sample-rate 1e12 --out b.csv", {}, {"bench samples", "1e+07", "GB"}},
+      {"bench-data", "bench-data --command-amplitude nan --out b.csv", {}, {"--command-amplitude = nan", "finite"}},
+      {"bench-data", "bench-data --record -1 --out b.csv", {}, {"--record"}},
+      {"bench-data", "bench-data --noise 2 --out b.csv", {}, {"--noise"}},
+      // fit-actuator
+      {"fit-actuator", "fit-actuator --data .", {}, {"is a directory"}},
+      {"fit-actuator", "fit-actuator --data e.csv", {{"e.csv", "# nothing\n\n"}}, {"e.csv", "no data"}},
+      {"fit-actuator", "fit-actuator --data f.csv", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0," + big_field + "\n"}}, {"f.csv:2:4", "characters)"}},
+      {"fit-actuator", "fit-actuator --data f.csv --fit alpha,beta", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}}, {"--fit beta"}},
+      // train-classifier
+      {"train-classifier", "train-classifier --signal foo", {}, {"--signal", "wheel_acc"}},
+      {"train-classifier", "train-classifier --features 0", {}, {"--features", ">= 1"}},
+      {"train-classifier", "train-classifier --train-duration 0", {}, {"--train-duration", "> 0 s"}},
+      {"train-classifier", "train-classifier --threads 100000", {}, {"--threads", "0 to 1024"}},
+      {"train-classifier", "train-classifier --controller-db d.yaml", {{"d.yaml", "raisc: controller_database\ncontroller: hosm\nsets: {A: {gains: {kapa1: 1}}}\n"}}, {"d.yaml:3:20", "did you mean 'kappa1'"}},
+      {"train-classifier", "train-classifier --controller-db d.yaml", {{"d.yaml", "raisc: controller_database\ncontroller: hosm\nsets: {A: {gains: {kappa1: .nan}}}\n"}}, {"d.yaml:3:28", "finite"}},
+      // classify: damaged models
+      {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["pnn"]["sigma"] = 0; })}}, {"m.yaml", "pnn.sigma"}},
+      {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["pnn"]["labels"][0] = 7; })}}, {"m.yaml", "pnn.labels[0] = 7"}},
+      {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["pnn"]["patterns"][3] = YAML::Load("[1, 2]"); })}}, {"m.yaml", "pnn.patterns[3]"}},
+      {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["selected"][1] = 40; })}}, {"m.yaml", "selected[1] = 40"}},
+      {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["classes"] = YAML::Load("[A, B]"); })}}, {"m.yaml", "pnn.labels"}},
+      {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["bands"][0] = "aaxada"; })}}, {"m.yaml", "bands"}},
+      {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["features"] = YAML::Load("[VAR(time)]"); })}}, {"m.yaml", "features"}},
+      {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["pnn"]["mean"] = YAML::Load("[1, 2]"); })}}, {"m.yaml", "pnn."}},
+      {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["pnn"]["stddev"][0] = 0; })}}, {"m.yaml", "pnn.stddev[0]"}},
+      {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["levels"] = 40; })}}, {"m.yaml", "levels"}},
+      {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["filter_order"] = 1000; })}}, {"m.yaml", "filter_order"}},
+      {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["pnn"]["sigma"] = YAML::Load("{a: 1}"); })}}, {"m.yaml:", "pnn.sigma: expected a number"}},
+      {"classify", "classify --model m.yaml --in .", {{"m.yaml", slurp_model()}}, {"is a directory"}},
+      // check / run: study files
+      {"check", "check s.yaml", {{"s.yaml", "raisc: study\nname: ../../../x\nstages:\n  - {name: a}\n"}}, {"s.yaml:2:7", "study name"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {swarm: many}}\n"}}, {"s.yaml:4:71", "tune.swarm: expected an integer"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {swarm: 0}}\n"}}, {"s.yaml:4:71", "must be >= 2"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {iterations: -1}}\n"}}, {"s.yaml:4:76", "iterations"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {roads: [Z]}}\n"}}, {"s.yaml:4:72", "ISO 8608"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {seed: -1}}\n"}}, {"s.yaml:4:70", "tune.seed"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: fit-actuator, fit: {record: -1}}\n"}}, {"s.yaml:4:49", "fit.record"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: t, kind: tune, set: {controller.type: hosm}, tune: {roads: [A, B, C]}}\n  - {name: c, kind: train-classifier, gains_from: t, classifier: {frame: 0}}\n"}}, {"s.yaml:5:74", "classifier.frame"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: t, kind: tune, set: {controller.type: hosm}, tune: {roads: [B]}}\n  - {name: c, kind: train-classifier, gains_from: t}\n"}}, {"s.yaml:5:51", "gain set per class"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: paper-tables}\n"}}, {"s.yaml:4:5", "paper-tables stage reads"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, sweep: {replicates: 2000000000}}\n"}}, {"s.yaml:4:22", "cases", "CPU hours"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, sweep: {grid: {vehicle.damping: [1,2,3,4,5,6,7,8,9,10], vehicle.sprung_mass: [1,2,3,4,5,6,7,8,9,10], vehicle.spring_stiffness: [1,2,3,4,5,6,7,8,9,10]}, replicates: 1000000}}\n"}}, {"cases", "must be <= 1e+06"}},
+      {"check", "check s.yaml", {{"s.yaml", "raisc: study\nname: s\nname: t\nstages:\n  - {name: a}\n"}}, {"s.yaml:3:1", "appears twice"}},
+      {"check", "check s.yaml --profile q", {{"s.yaml", "raisc: study\nname: s\nbase: &a {x: *a}\nprofiles: {q: {base: *a}}\nstages:\n  - {name: a}\n"}}, {"s.yaml:3:", "nested deeper"}},
+      {"check", "check s.yaml", {{"s.yaml", "raisc: study\nstages:\n  - " + std::string(200, '[') + std::string(200, ']') + "\n"}}, {"s.yaml:", "nested"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, sweep: {random: {count: 3, params: {vehicle.dampin: {relative: 0.1}}}}}\n"}}, {"s.yaml:", "did you mean 'vehicle.damping'"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - [a, b]\n"}}, {"s.yaml:4:5", "expected a mapping"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: {a: 1}}\n"}}, {"s.yaml:4:12", "name: expected a text value"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: [x]}\n"}}, {"s.yaml:4:21", "kind: expected a text value"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, needs: [{x: 1}]}\n"}}, {"s.yaml:4:", "needs: expected a text value"}},
+      {"check", "check .", {}, {"is a directory"}},
+      {"run", "run s.yaml --out o", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {swarm: 0}}\n"}}, {"s.yaml:4:71", "must be >= 2"}},
+      {"run", "run s.yaml --out o --threads 100000", {{"s.yaml", kHead + "  - {name: a}\n"}}, {"--threads"}},
+  };
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("bad-input catalogue: exit 2, the location and the rule, nothing written, no crash", "[hardening][cli]") {
+  const auto cases = catalogue();
+  std::map<std::string, int> per_command;
+  int n = 0;
+  for (const auto& c : cases) {
+    const fs::path d = raisc::test::scratch("bad") / std::to_string(n++);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    for (const auto& [name, text] : c.files) put((d / name).string(), text);
+    const auto r = raisc_cli(c.args, d.string());
+    INFO("raisc " << c.args << "\n" << r.out.substr(0, 2000));
+    CHECK(r.code == 2);
+    for (const auto& e : c.expect) CHECK_THAT(r.out, Catch::Contains(e));
+    CHECK(r.out.size() < 4000);  // no 10 MB field echoed back
+    std::vector<std::string> extra;
+    for (const auto& entry : fs::recursive_directory_iterator(d))
+      if (!c.files.count(entry.path().filename().string())) extra.push_back(entry.path().string());
+    CHECK(extra.empty());
+    ++per_command[c.command];
+  }
+  std::string counts;
+  for (const auto& [k, v] : per_command) counts += k + " " + std::to_string(v) + ", ";
+  WARN("bad-input catalogue: " << cases.size() << " cases (" << counts << ")");
+}
+
+TEST_CASE("a random sweep keeps the key registry alive while it reads a field (use-after-free)", "[hardening][study]") {
+  // The shipped Monte Carlo example: the field pointer came from a
+  // temporary registry; AddressSanitizer saw the read after free.
+  const StudySpec s = load_study(std::string(RAISC_SOURCE_DIR) + "/studies/examples/road_monte_carlo.yaml");
+  for (const auto& st : s.stages) CHECK_FALSE(expand_cases(s, st).empty());
+}
+
+TEST_CASE("check refuses what run would refuse, before any stage writes", "[hardening][study]") {
+  const fs::path d = raisc::test::scratch("check_run");
+  put((d / "s.yaml").string(), kHead + "  - {name: first, sweep: {replicates: 2}}\n"
+                                       "  - {name: second, kind: tune, set: {controller.type: hosm}, tune: {iterations: -1}}\n");
+  const auto r = raisc_cli("run s.yaml --out o", d.string());
+  CHECK(r.code == 2);
+  CHECK_FALSE(fs::exists(d / "o" / "first.csv"));  // the good first stage did not run either
+}
+
+TEST_CASE("a model that passes loading cannot read out of bounds, and sigma 0 is refused", "[hardening][classify]") {
+  const ClassifierModel m = load_classifier(kModel);
+  CHECK(m.validate_trained().empty());
+  ClassifierModel bad = m;
+  bad.pnn.sigma = 0;
+  CHECK_THAT(bad.validate_trained(), Catch::Contains("pnn.sigma"));
+  bad = m;
+  bad.pnn.labels.pop_back();
+  CHECK_THAT(bad.validate_trained(), Catch::Contains("labels"));
+  CHECK_THROWS_AS(m.pnn.probabilities({1.0}), std::invalid_argument);
+}
+
+TEST_CASE("fit-actuator on a record sampled every 10 s reports, not crashes", "[hardening][fit]") {
+  const fs::path d = raisc::test::scratch("coarse_fit");
+  REQUIRE(raisc_cli("bench-data --sample-rate 0.1 --record 490 --out b.csv", d.string()).code == 0);
+  const auto r = raisc_cli("fit-actuator --data b.csv --out a.yaml --report r.csv", d.string());
+  INFO(r.out);
+  CHECK(r.code == 3);
+  CHECK_THAT(r.out, Catch::Contains("not identifiable"));
+  CHECK_FALSE(fs::exists(d / "a.yaml"));
+}
+
+TEST_CASE("several outputs of one command are all written or none", "[hardening][cli]") {
+  const fs::path d = raisc::test::scratch("all_or_nothing");
+  put((d / "file").string(), "x");
+  // The table's directory is a file: the database must not be written either.
+  const auto r = raisc_cli("tune --controller skyhook --road A --swarm 2 --iterations 1 --held-out 0 --duration 3 "
+                           "--out db.yaml --table file/table.csv",
+                           d.string());
+  INFO(r.out);
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::Contains("file/table.csv"));
+  CHECK_THAT(r.out, Catch::Contains("Not a directory"));  // the reason, not just the path
+  CHECK_FALSE(fs::exists(d / "db.yaml"));
+  const auto b = raisc_cli("bench-data --out b.csv --truth file/t.yaml", d.string());
+  CHECK(b.code == 1);
+  CHECK_FALSE(fs::exists(d / "b.csv"));
+}
+
+TEST_CASE("YAML inputs: duplicate keys, self-referring aliases and deep nesting are refused with a location",
+          "[hardening][yaml]") {
+  ScenarioConfig cfg;
+  ConfigSources src;
+  const fs::path d = raisc::test::scratch("yaml_tree");
+  put((d / "dup.yaml").string(), "road:\n  class: B\n  class: C\n");
+  CHECK_THROWS_WITH(load_yaml_file((d / "dup.yaml").string(), cfg, src),
+                    Catch::Contains("dup.yaml:3:3") && Catch::Contains("appears twice"));
+  put((d / "db.yaml").string(), "raisc: controller_database\ncontroller: hosm\nsets: {A: {gains: {kappa1: 1}}, A: {gains: {kappa1: 2}}}\n");
+  CHECK_THROWS_WITH(read_controller_database((d / "db.yaml").string()), Catch::Contains("appears twice"));
+}

@@ -1,0 +1,44 @@
+#pragma once
+// Running the raisc binary from a test as a user would: exit code and the
+// combined output, in a scratch directory of this test process.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace raisc::test {
+
+/// A directory of this process's own under the system temp dir.
+inline std::filesystem::path scratch(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("raisc_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+inline std::string slurp(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+inline void put(const std::string& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+struct CliRun {
+  int code;         ///< exit code, -1 for a signal (a crash)
+  std::string out;  ///< stdout and stderr
+};
+
+/// Runs `raisc ARGS` in `cwd` (the shell's `cd`), output captured.
+inline CliRun raisc_cli(const std::string& args, const std::string& cwd = ".") {
+  static int counter = 0;
+  const std::string out = (scratch("cli_out") / ("o" + std::to_string(counter++) + ".txt")).string();
+  const std::string cmd = "cd '" + cwd + "' && " + std::string(RAISC_BINARY) + " " + args + " > '" + out + "' 2>&1";
+  const int st = std::system(cmd.c_str());
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out)};
+}
+
+}  // namespace raisc::test
