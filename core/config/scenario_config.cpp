@@ -1,5 +1,10 @@
 #include "core/config/scenario_config.hpp"
 
+#include <algorithm>
+#include <tuple>
+
+#include "core/estimation/estimator.hpp"
+
 #include "core/config/config_error.hpp"
 
 namespace raisc {
@@ -113,6 +118,33 @@ FieldRegistry ScenarioConfig::registry() {
   r.number("sensor.wheel_acc_noise", n.wheel_acc_noise, "m/s^2", "std of noise on xw_ddot");
   r.number("sensor.tire_deflection_noise", n.tire_deflection_noise, "m", "std of noise on x_w - x_f");
 
+  SensorSuite& ss = sensors;
+  r.text("sensors.suite", ss.suite, "ideal: the controller reads the true states (plus sensor.*); realistic: the channels below and the estimator",
+         {"ideal", "realistic"});
+  r.text("sensors.estimator", ss.estimator, "with suite realistic: how the controller's inputs are estimated",
+         {"direct", "kalman", "levant"});
+  for (auto [name, c, unit] : {std::tuple<const char*, SensorChannel*, const char*>{"body_acc", &ss.body_acc, "m/s^2"},
+                               {"wheel_acc", &ss.wheel_acc, "m/s^2"},
+                               {"stroke", &ss.stroke, "m"},
+                               {"load_pressure", &ss.load_pressure, "Pa"}}) {
+    const std::string p = std::string("sensors.") + name + ".";
+    r.flag(p + "fitted", c->fitted, std::string("the car carries the ") + name + " sensor");
+    r.number(p + "noise", c->noise, unit, "white noise standard deviation per sensor sample");
+    r.number(p + "bias", c->bias, unit, "constant offset");
+    r.number(p + "bandwidth_hz", c->bandwidth_hz, "Hz", "first-order low-pass corner (0: none)");
+    r.number(p + "quantisation", c->quantisation, unit, "resolution step (0: none)");
+    r.number(p + "sample_rate_hz", c->sample_rate_hz, "Hz", "the sensor's own sample rate (0: the controller rate)");
+    r.number(p + "delay_s", c->delay_s, "s", "transport delay");
+  }
+  r.number("sensors.kalman.road_intensity_scale", ss.kalman.road_intensity_scale, "-",
+           "multiplies the ISO 8608 road-velocity intensity the Kalman filter assumes");
+  r.text("sensors.kalman.road_class", ss.kalman.road_class, "ISO class the filter's process noise assumes (empty: road.class)",
+         {"", "A", "B", "C", "D", "E", "F", "G", "H"});
+  r.number("sensors.kalman.bias_intensity", ss.kalman.bias_intensity, "(m/s^2)^2/s",
+           "random walk of the filter's accelerometer bias states (0: no bias states)");
+  r.integer("sensors.levant.order", ss.levant.order, "-", "order n of Levant's differentiator (2..5)");
+  r.number("sensors.levant.lipschitz", ss.levant.lipschitz, "m/s^(n+1)", "L, bound on the (n+1)-th stroke derivative");
+
   ConstraintLimits& l = limits;
   r.number("limits.max_stroke", l.max_stroke, "m", "|x_b - x_w| limit (Sect 2)");
   r.number("limits.max_force", l.max_force, "N", "|F_a| limit (Sect 2)");
@@ -124,6 +156,19 @@ std::string ScenarioConfig::validate() const {
   for (auto e : {vehicle.validate(), actuator.validate(), road.validate(), simulation.validate(),
                  controller.validate(), sensor.validate(), limits.validate()})
     if (!e.empty()) return e;
+  if (auto e = sensors.validate(simulation.control_period); !e.empty()) return e;
+  if (!sensors.ideal()) {
+    if (!sensor.noiseless())
+      return "sensors.suite = realistic: the legacy sensor.*_noise keys add noise to true states and apply to suite "
+             "ideal only; give the noise per channel (sensors.stroke.noise, ...)";
+    const auto have = estimator_provides(sensors);
+    for (const auto& need : controller.needs())
+      if (std::find(have.begin(), have.end(), need) == have.end())
+        return "sensors.estimator = " + sensors.estimator + ": controller " + controller.type + " needs " + need +
+               ", which " + sensors.estimator + " cannot provide from the fitted sensors" +
+               (sensors.estimator == "kalman" ? " (fit the stroke or an accelerometer, and load_pressure for the force)"
+                                              : " (use sensors.estimator: kalman)");
+  }
   return {};
 }
 

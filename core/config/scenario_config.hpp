@@ -17,6 +17,7 @@
 #include "core/model/vehicle_params.hpp"
 #include "core/road/road_config.hpp"
 #include "core/sensor/sensor.hpp"
+#include "core/sensor/sensor_suite.hpp"
 #include "core/simulation/simulation_params.hpp"
 
 namespace raisc {
@@ -27,7 +28,8 @@ struct ScenarioConfig {
   RoadConfig road;
   SimulationParams simulation;
   ControllerConfig controller;
-  SensorParams sensor;
+  SensorParams sensor;   ///< suite ideal: additive noise on the true states (legacy, Table 5)
+  SensorSuite sensors;   ///< which sensors the car carries and the estimator (docs/sensors.md)
   ConstraintLimits limits;
 
   /// Every key of this configuration, bound to its members. The

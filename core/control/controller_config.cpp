@@ -49,6 +49,21 @@ std::string ControllerConfig::validate() const {
   return {};
 }
 
+std::vector<std::string> ControllerConfig::needs() const {
+  // Every active design closes the inner force loop on stroke rate and force.
+  if (type == "hosm" || type == "raisc") {
+    std::vector<std::string> v = {"stroke", "stroke_rate", "force"};
+    if (hosm.use_tire_deflection) v.push_back("tire_deflection");
+    if (type == "raisc") v.push_back("wheel_acc");  // the classifier's signal (or body_acc, per model)
+    return v;
+  }
+  if (type == "ihosm") return {"stroke", "stroke_rate", "body_vel", "force"};
+  if (type == "ann") return {"stroke", "stroke_rate", "body_vel", "wheel_vel", "force"};
+  if (type == "skyhook") return {"stroke_rate", "body_vel", "wheel_vel", "force"};
+  if (type == "lqr") return {"stroke", "stroke_rate", "body_vel", "wheel_vel", "tire_deflection", "force"};
+  return {};
+}
+
 std::vector<GainRange> ControllerConfig::gain_ranges() const {
   if (type == "hosm") return HosmParams::gain_ranges();
   if (type == "ihosm") return IhosmParams::gain_ranges();

@@ -44,6 +44,11 @@ struct ControllerConfig {
   /// `controller.`), with ranges; empty for passive and constant.
   std::vector<GainRange> gain_ranges() const;
   std::vector<double> gains() const;
+  /// The Measurement channels the selected design reads (stroke,
+  /// stroke_rate, force, body_vel, wheel_vel, body_acc, wheel_acc,
+  /// tire_deflection); with a realistic sensor suite the estimator must
+  /// provide each (core/estimation/estimator.hpp).
+  std::vector<std::string> needs() const;
 };
 
 /// Names of every controller type.

@@ -34,6 +34,9 @@ ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace, const std::opt
   su.road = &road;
   su.controller = controller.get();
   su.sensor = cfg.sensor;
+  su.sensors = cfg.sensors;
+  su.estimator_model = model.vehicle;
+  su.estimator_road = cfg.road;
   su.sensor_seed = run.sensor_seed;
   su.sim = cfg.simulation;
   su.limits = cfg.limits;

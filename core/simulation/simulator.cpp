@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/config/config_error.hpp"
+#include "core/estimation/estimator.hpp"
 #include "core/signal/wk_weighting.hpp"
 
 namespace raisc {
@@ -73,6 +74,13 @@ SimResult run(const SimulationSetup& su, const RoadSampler& xf, Trace* trace) {
   const double umax = plant.actuator().max_valve_opening;
   const long settle_step = std::lround(std::ceil(sp.settle_time / h - 1e-9));
   const bool noisy = !su.sensor.noiseless();
+  // A realistic suite: the sensors' own state and the estimator, per run.
+  std::unique_ptr<SensorBank> bank;
+  std::unique_ptr<Estimator> estimator;
+  if (kActuator && !su.sensors.ideal()) {
+    bank = std::make_unique<SensorBank>(su.sensors, sp.control_period, plant.actuator().piston_area, su.sensor_seed);
+    estimator = make_estimator(su.sensors, su.estimator_model, su.estimator_road, sp.control_period);
+  }
 
   PlantState s;
   s.xb = xf(0) + sp.initial_stroke;
@@ -117,7 +125,8 @@ SimResult run(const SimulationSetup& su, const RoadSampler& xf, Trace* trace) {
     if (n % every == 0) {
       if constexpr (kActuator) {
         Measurement m = measure_plant(plant, s, xf(2 * n), t);
-        if (noisy) m = su.sensor.measure(m, noise);
+        if (estimator) m = estimator->update(bank->sample(m));  // the controller sees estimates only
+        else if (noisy) m = su.sensor.measure(m, noise);
         const double raw = ctrl.command(m, sp.control_period, cs);
         u = std::isfinite(raw) ? std::clamp(raw, -umax, umax) : 0.0;
         if (!std::isfinite(raw)) {
@@ -169,6 +178,7 @@ SimResult simulate(const SimulationSetup& su, Trace* trace) {
   if (auto e = su.sim.validate(); !e.empty()) throw ConfigError(e);
   if (auto e = su.limits.validate(); !e.empty()) throw ConfigError(e);
   if (auto e = su.sensor.validate(); !e.empty()) throw ConfigError(e);
+  if (auto e = su.sensors.validate(su.sim.control_period); !e.empty()) throw ConfigError(e);
   const long n = su.sim.steps();
   if (su.road->duration() + 1e-9 < su.sim.dt * static_cast<double>(n))
     throw ConfigError("simulate: road covers " + std::to_string(su.road->duration()) +

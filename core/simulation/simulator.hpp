@@ -1,5 +1,5 @@
 #pragma once
-// The closed loop: road -> plant <-> sensor -> controller -> metrics.
+// The closed loop: road -> plant <-> sensors -> estimator -> controller -> metrics.
 //
 // The plant is integrated by classical RK4 with step dt; the controller is
 // sampled every control_period (an integer multiple of dt) and its command
@@ -14,7 +14,9 @@
 #include "core/control/controller.hpp"
 #include "core/model/quarter_car.hpp"
 #include "core/road/road_signal.hpp"
+#include "core/road/road_config.hpp"
 #include "core/sensor/sensor.hpp"
+#include "core/sensor/sensor_suite.hpp"
 #include "core/simulation/sim_result.hpp"
 #include "core/simulation/simulation_params.hpp"
 #include "core/simulation/trace.hpp"
@@ -30,7 +32,10 @@ struct SimulationSetup {
   const QuarterCar* plant = nullptr;  ///< actuator presence follows the controller
   const RoadSignal* road = nullptr;   ///< must cover [0, duration]
   const Controller* controller = nullptr;
-  SensorParams sensor;
+  SensorParams sensor;                ///< suite ideal: additive noise on the true states
+  SensorSuite sensors;                ///< suite realistic: the sensors and the estimator
+  VehicleParams estimator_model;      ///< the car the estimator is designed on (the design model)
+  RoadConfig estimator_road;          ///< the road class and speed its process noise assumes
   std::uint64_t sensor_seed = 0;      ///< seed of the sensor noise stream
   SimulationParams sim;
   ConstraintLimits limits;

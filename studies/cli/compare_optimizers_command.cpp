@@ -51,8 +51,8 @@ void add_compare_optimizers(CLI::App& app, int& exit_code) {
   cmd->add_option("--optimizers", opt->optimizers,
                   "comma-separated list (default pso and every wired NLopt algorithm: nlopt:GN_ISRES, ...)");
   cmd->add_option("--seeds", opt->seeds, "tuning seeds per optimizer (default 3)")->check(CLI::Range(1, 1000));
-  cmd->add_option("--budget", opt->budget, "evaluations per run (default 2000 = 20 x 100)")->check(CLI::Range(2L, 10000000L));
-  cmd->add_option("--swarm", opt->swarm, "PSO swarm size (iterations = budget / swarm)")->check(CLI::Range(2, 100000));
+  cmd->add_option("--budget", opt->budget, "evaluations per run (default 2000 = 20 x 100)")->check(CLI::Range(2L, static_cast<long>(kMaxTuneRuns)));
+  cmd->add_option("--swarm", opt->swarm, "PSO swarm size (iterations = budget / swarm)")->check(CLI::Range(2, kMaxSwarm));
   cmd->add_option("--threads", opt->threads, "runs in parallel (default all cores)")->check(CLI::Range(0, kMaxThreads));
   cmd->add_option("--out", opt->out, "per-run CSV (default optimizers.csv)");
   cmd->callback([opt, &exit_code] {

@@ -43,7 +43,7 @@ void add_passive_study(CLI::App& app, int& exit_code) {
   opt->scenario.add_to(*cmd);
   cmd->add_option("--out", opt->out_dir, "output directory (default results/passive)");
   cmd->add_option("--realisations", opt->realisations, "road realisations per class (default 8)")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, kMaxRealisations));
   cmd->add_option("--threads", opt->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(0, kMaxThreads));
   cmd->callback([opt, &exit_code] {
     ConfigSources src;

@@ -1,0 +1,48 @@
+#pragma once
+// State estimation between the sensors and the controller: every active
+// design reads its inputs (core/control/measurement.hpp) through the
+// configured estimator when the sensor suite is realistic (`sensors.estimator`):
+//
+//   direct  the measured channels as they are: stroke, force (P_L A_p), both
+//           accelerometers; the stroke rate as the backward difference of the
+//           measured stroke (what a design gets without an estimator).
+//   kalman  a steady-state Kalman filter on the linearised quarter car
+//           (kalman_estimator.hpp): every channel, from the accelerometers,
+//           the stroke and the force.
+//   levant  Levant's robust exact differentiator on the measured stroke
+//           (levant_differentiator.hpp): stroke and stroke rate; force and
+//           accelerations as measured.
+//
+// Constraints and metrics are always judged on the true state; only the
+// controller sees estimates. The classifier (RAISC) reads the measured
+// accelerometer, noisy and band-limited.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/control/measurement.hpp"
+#include "core/model/vehicle_params.hpp"
+#include "core/road/road_config.hpp"
+#include "core/sensor/sensor_suite.hpp"
+
+namespace raisc {
+
+class Estimator {
+ public:
+  virtual ~Estimator() = default;
+  virtual std::string name() const = 0;
+  /// The controller's view at this sample, from this sample's readings.
+  virtual Measurement update(const SensorReadings& y) = 0;
+};
+
+/// The Measurement channels (stroke, stroke_rate, force, body_vel,
+/// wheel_vel, body_acc, wheel_acc, tire_deflection) the configured
+/// estimator provides from the fitted sensors.
+std::vector<std::string> estimator_provides(const SensorSuite& s);
+
+/// The estimator of a realistic suite for one run (a fresh state).
+/// Throws ConfigError when the fitted sensors cannot feed it.
+std::unique_ptr<Estimator> make_estimator(const SensorSuite& s, const VehicleParams& v, const RoadConfig& road,
+                                          double control_period);
+
+}  // namespace raisc

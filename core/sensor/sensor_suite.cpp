@@ -1,0 +1,120 @@
+#include "core/sensor/sensor_suite.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace raisc {
+namespace {
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+SensorSuite::SensorSuite() {
+  // Datasheet figures (docs/sensors.md): a MEMS +-16 g accelerometer with
+  // 200 ug/sqrt(Hz) over a 1 kHz band, 16-bit; an LVDT of +-100 mm with a
+  // 12-bit converter; a +-200 bar load-pressure transducer, 0.05 % FS noise,
+  // 12-bit. All sampled at the controller rate with no transport delay
+  // beyond the sampling itself (a datasheet gives none; docs/sensors.md
+  // measures what a 0.2 ms delay does).
+  body_acc = {true, 0.062, 0.05, 1000.0, 4.8e-3, 0.0, 0.0};
+  wheel_acc = {true, 0.062, 0.05, 1000.0, 4.8e-3, 0.0, 0.0};
+  stroke = {true, 5e-5, 1e-4, 500.0, 4.9e-5, 0.0, 0.0};
+  load_pressure = {true, 1e4, 2e4, 1000.0, 1e4, 0.0, 0.0};
+}
+
+std::string SensorChannel::validate(const std::string& path, double T) const {
+  const double nyquist = 0.5 / T;
+  if (!(std::isfinite(noise) && noise >= 0)) return path + ".noise = " + num(noise) + ": must be a finite standard deviation >= 0";
+  if (!std::isfinite(bias)) return path + ".bias = " + num(bias) + ": must be finite";
+  if (!(std::isfinite(bandwidth_hz) && bandwidth_hz >= 0))
+    return path + ".bandwidth_hz = " + num(bandwidth_hz) + ": must be >= 0 (0: no filter)";
+  if (bandwidth_hz > nyquist)
+    return path + ".bandwidth_hz = " + num(bandwidth_hz) + ": above the controller's Nyquist frequency " + num(nyquist) +
+           " Hz (1 / (2 simulation.control_period))";
+  if (!(std::isfinite(quantisation) && quantisation >= 0))
+    return path + ".quantisation = " + num(quantisation) + ": must be >= 0 (0: none)";
+  if (!(std::isfinite(sample_rate_hz) && sample_rate_hz >= 0))
+    return path + ".sample_rate_hz = " + num(sample_rate_hz) + ": must be >= 0 (0: the controller rate)";
+  if (sample_rate_hz > 0 && sample_rate_hz > 1.0 / T * (1 + 1e-9))
+    return path + ".sample_rate_hz = " + num(sample_rate_hz) + ": above the controller rate " + num(1.0 / T) + " Hz";
+  if (sample_rate_hz > 0 && sample_rate_hz < 1.0)
+    return path + ".sample_rate_hz = " + num(sample_rate_hz) + ": must be >= 1 Hz";
+  if (!(std::isfinite(delay_s) && delay_s >= 0 && delay_s <= 0.1))
+    return path + ".delay_s = " + num(delay_s) + ": must lie in [0, 0.1] s";
+  return {};
+}
+
+std::string SensorSuite::validate(double T) const {
+  if (suite != "ideal" && suite != "realistic") return "sensors.suite = " + suite + ": must be ideal or realistic";
+  if (estimator != "direct" && estimator != "kalman" && estimator != "levant")
+    return "sensors.estimator = " + estimator + ": must be direct, kalman or levant";
+  if (ideal()) return {};  // the channels are not used
+  for (const auto& [name, c] : {std::pair<const char*, const SensorChannel*>{"sensors.body_acc", &body_acc},
+                                {"sensors.wheel_acc", &wheel_acc},
+                                {"sensors.stroke", &stroke},
+                                {"sensors.load_pressure", &load_pressure}})
+    if (auto e = c->validate(name, T); !e.empty()) return e;
+  if (!(std::isfinite(kalman.road_intensity_scale) && kalman.road_intensity_scale > 0))
+    return "sensors.kalman.road_intensity_scale = " + num(kalman.road_intensity_scale) + ": must be > 0";
+  if (!(std::isfinite(kalman.bias_intensity) && kalman.bias_intensity >= 0))
+    return "sensors.kalman.bias_intensity = " + num(kalman.bias_intensity) + ": must be >= 0";
+  if (levant.order < 2 || levant.order > 5) return "sensors.levant.order = " + std::to_string(levant.order) + ": must lie in [2, 5]";
+  if (!(std::isfinite(levant.lipschitz) && levant.lipschitz > 0))
+    return "sensors.levant.lipschitz = " + num(levant.lipschitz) + ": must be > 0";
+  return {};
+}
+
+SensorBank::SensorBank(const SensorSuite& s, double T, double piston_area, std::uint64_t seed)
+    : area_(piston_area), rng_(seed) {
+  const SensorChannel* ch[4] = {&s.body_acc, &s.wheel_acc, &s.stroke, &s.load_pressure};
+  for (int i = 0; i < 4; ++i) {
+    Live& l = live_[i];
+    l.c = ch[i];
+    l.delay = static_cast<std::size_t>(std::lround(ch[i]->delay_s / T));
+    l.hold = ch[i]->sample_rate_hz > 0 ? static_cast<std::size_t>(std::max(1L, std::lround(1.0 / (ch[i]->sample_rate_hz * T)))) : 1;
+    l.alpha = ch[i]->bandwidth_hz > 0 ? 1.0 - std::exp(-2.0 * std::numbers::pi * ch[i]->bandwidth_hz * T) : 1.0;
+  }
+}
+
+double SensorBank::Live::step(double x, Rng& rng) {
+  line.push_back(x);
+  const double delayed = line.front();  // x `delay` samples ago (the first value until then)
+  if (line.size() > delay) line.pop_front();
+  if (!primed) {
+    lp = delayed;
+    primed = true;
+  }
+  lp = alpha == 1.0 ? delayed : lp + alpha * (delayed - lp);  // no filter: the value itself
+  if (count++ % hold == 0) {
+    double y = lp + c->bias;
+    if (c->noise > 0) y += c->noise * rng.normal();
+    if (c->quantisation > 0) y = c->quantisation * std::round(y / c->quantisation);
+    held = y;
+  }
+  return held;
+}
+
+SensorReadings SensorBank::sample(const Measurement& m) {
+  SensorReadings r;
+  r.t = m.t;
+  const double truth[4] = {m.body_acc, m.wheel_acc, m.stroke, m.force / area_};
+  double out[4];
+  for (int i = 0; i < 4; ++i) out[i] = live_[i].c->fitted ? live_[i].step(truth[i], rng_) : 0.0;
+  r.body_acc = out[0];
+  r.wheel_acc = out[1];
+  r.stroke = out[2];
+  r.force = out[3] * area_;
+  r.has_body_acc = live_[0].c->fitted;
+  r.has_wheel_acc = live_[1].c->fitted;
+  r.has_stroke = live_[2].c->fitted;
+  r.has_force = live_[3].c->fitted;
+  return r;
+}
+
+}  // namespace raisc

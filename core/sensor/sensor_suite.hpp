@@ -1,0 +1,102 @@
+#pragma once
+// The sensors a car carries (`sensors:` in a configuration) and what they
+// report at each controller sample. Channels a car can carry:
+//
+//   body_acc       sprung-mass accelerometer      xb_ddot     [m/s^2]
+//   wheel_acc      unsprung-mass accelerometer    xw_ddot     [m/s^2]
+//   stroke         LVDT / potentiometer           x_b - x_w   [m]
+//   load_pressure  actuator load pressure         P_L [Pa]; force = P_L A_p [N]
+//
+// Stroke rate, body and wheel velocity and tyre deflection are not sensors:
+// a design that needs them gets them from an estimator (core/estimation).
+//
+// Each channel: y(t) = Q( H( LP( x(t - delay) ) ) + bias + noise ), where
+// LP is a first-order low-pass of the given bandwidth (at the controller
+// rate), noise is white Gaussian with the given standard deviation per
+// sensor sample, Q rounds to the quantisation step, and H holds the value
+// between the sensor's own samples (sample_rate_hz <= the controller rate,
+// rounded to a whole number of controller periods). The delay is rounded
+// to whole controller periods. Draws come from the run's sensor seed.
+//
+// suite: ideal keeps the paper's idealised loop (the controller reads the
+// true states, plus the legacy `sensor.*_noise` additive noise); suite:
+// realistic uses the channels below, whose defaults are the datasheet
+// figures of docs/sensors.md, and the configured estimator.
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "core/control/measurement.hpp"
+#include "core/random/rng.hpp"
+
+namespace raisc {
+
+struct SensorChannel {
+  bool fitted = true;         ///< the car carries this sensor
+  double noise = 0.0;         ///< white noise standard deviation per sample [channel unit]
+  double bias = 0.0;          ///< constant offset [channel unit]
+  double bandwidth_hz = 0.0;  ///< first-order low-pass corner [Hz]; 0: none
+  double quantisation = 0.0;  ///< resolution step [channel unit]; 0: none
+  double sample_rate_hz = 0.0;  ///< the sensor's own rate [Hz]; 0: the controller rate
+  double delay_s = 0.0;       ///< transport delay [s]
+
+  /// First rule broken, naming `path` (e.g. "sensors.stroke"), "" if none.
+  std::string validate(const std::string& path, double control_period) const;
+};
+
+/// Settings of the Kalman estimator (core/estimation/kalman_estimator.hpp).
+struct KalmanSettings {
+  double road_intensity_scale = 1.0;  ///< multiplies the ISO 8608 road-velocity intensity [-]
+  std::string road_class;             ///< class the process noise assumes; "" = road.class (C for non-ISO roads)
+  double bias_intensity = 1e-3;       ///< random walk of the accelerometer bias states [(m/s^2)^2/s]; 0: none
+};
+
+/// Settings of Levant's differentiator (core/estimation/levant_differentiator.hpp).
+struct LevantSettings {
+  int order = 2;            ///< differentiator order n (>= 2): estimates up to the n-th derivative
+  double lipschitz = 2e3;   ///< L, bound on |d^(n+1) stroke / dt^(n+1)| [m/s^(n+1)]
+};
+
+struct SensorSuite {
+  std::string suite = "ideal";      ///< ideal | realistic
+  std::string estimator = "kalman"; ///< direct | kalman | levant (suite realistic)
+  SensorChannel body_acc, wheel_acc, stroke, load_pressure;
+  KalmanSettings kalman;
+  LevantSettings levant;
+
+  SensorSuite();  ///< the realistic channels' datasheet defaults
+  bool ideal() const { return suite == "ideal"; }
+  /// First rule broken ("sensors.<...> = v: rule"), "" if none.
+  std::string validate(double control_period) const;
+};
+
+/// What the fitted sensors report at one controller sample.
+struct SensorReadings {
+  double t = 0.0;
+  double body_acc = 0.0, wheel_acc = 0.0, stroke = 0.0, force = 0.0;  ///< force = P_L A_p [N]
+  bool has_body_acc = false, has_wheel_acc = false, has_stroke = false, has_force = false;
+};
+
+/// The running sensors of one simulation (delay lines, filters, holds).
+class SensorBank {
+ public:
+  SensorBank(const SensorSuite& s, double control_period, double piston_area, std::uint64_t seed);
+  /// The readings at this controller sample, from the true measurement.
+  SensorReadings sample(const Measurement& truth);
+
+ private:
+  struct Live {
+    const SensorChannel* c = nullptr;
+    std::size_t delay = 0, hold = 1, count = 0;
+    double alpha = 1.0, lp = 0.0, held = 0.0;
+    bool primed = false;
+    std::deque<double> line;
+    double step(double x, Rng& rng);
+  };
+  Live live_[4];
+  double area_;
+  Rng rng_;
+};
+
+}  // namespace raisc
