@@ -40,6 +40,10 @@ profiles:
       t4_lqr: *q4
       t5_passive: &q5 {sweep: {replicates: 1}}
       t5_raisc: *q5
+      tune_hosm_kalman: {tune: {swarm: 6, iterations: 4, held_out: 0}}
+      t5n_passive: *q5
+      t5n_raisc_kalman: *q5
+      t5n_raisc_kalman_tuned: *q5
       tables: {tables: {t4_replicates: 2, t5_replicates: 1}}
 
 stages:
@@ -98,8 +102,29 @@ stages:
       replicates: 3
   - {name: t5_raisc, gains_from: tune_hosm, classifier_from: classifier_lambda_1, design: nominal, seed_stage: t5_passive, sweep: *t5}
 
+  # Table 5's noise rows with the sensors a car carries (docs/sensors.md):
+  # the realistic suite (accelerometers, load pressure at datasheet figures)
+  # with the paper's stroke noise, every controller input from the Kalman
+  # estimator; RAISC with the gains tuned on true states (tune_hosm) and
+  # with gains tuned with the estimator in the loop (tune_hosm_kalman).
+  # The rows above (sensor.stroke_noise on the true states, no estimator)
+  # stay, so the reader sees why an estimator is needed.
+  - {name: tune_hosm_kalman, kind: tune, set: {controller.type: hosm, sensors.suite: realistic, sensors.estimator: kalman},
+     tune: {roads: [A, B, C], held_out: 3}}
+  - name: t5n_passive
+    set: {controller.type: passive}
+    sweep: &t5n
+      grid: {road.class: [A, B, C]}
+      zip: {sensors.stroke.noise: [2.5e-3, 5e-3]}
+      replicates: 3
+  - {name: t5n_raisc_kalman, gains_from: tune_hosm, classifier_from: classifier_lambda_1, seed_stage: t5n_passive,
+     set: {sensors.suite: realistic, sensors.estimator: kalman}, sweep: *t5n}
+  - {name: t5n_raisc_kalman_tuned, gains_from: tune_hosm_kalman, classifier_from: classifier_lambda_1, seed_stage: t5n_passive,
+     set: {sensors.suite: realistic, sensors.estimator: kalman}, sweep: *t5n}
+
   - name: tables
     kind: paper-tables
     needs: [tune_hosm, classifier_lambda_1, classifier_lambda_0_5, classifier_lambda_2, classifier_lambda_5, classifier_cs2,
-            classifier_cs3, t4_passive, t4_ann, t4_ihosm, t4_skyhook, t4_lqr, t4_raisc, t5_passive, t5_raisc]
+            classifier_cs3, t4_passive, t4_ann, t4_ihosm, t4_skyhook, t4_lqr, t4_raisc, t5_passive, t5_raisc,
+            tune_hosm_kalman, t5n_passive, t5n_raisc_kalman, t5n_raisc_kalman_tuned]
     tables: {t4_replicates: 5, t5_replicates: 3}

@@ -243,3 +243,18 @@ TEST_CASE("YAML inputs: duplicate keys, self-referring aliases and deep nesting 
   put((d / "db.yaml").string(), "raisc: controller_database\ncontroller: hosm\nsets: {A: {gains: {kappa1: 1}}, A: {gains: {kappa1: 2}}}\n");
   CHECK_THROWS_WITH(read_controller_database((d / "db.yaml").string()), Catch::Contains("appears twice"));
 }
+
+TEST_CASE("a stage's set: keeps every value when controller.type is moved first (yaml-cpp Node assignment)",
+          "[hardening][study]") {
+  // std::stable_partition assigned Nodes in place, which in yaml-cpp rebinds
+  // them: the run then saw sensors.suite = kalman although check passed.
+  const fs::path d = raisc::test::scratch("set_order");
+  put((d / "s.yaml").string(), kHead + "  - {name: a, set: {sensors.suite: realistic, controller.type: skyhook, "
+                                       "sensors.estimator: kalman, vehicle.sprung_mass: 350}}\n");
+  const StudySpec s = load_study((d / "s.yaml").string());
+  const ScenarioConfig c = case_config(s, s.stages[0], expand_cases(s, s.stages[0]).front());
+  CHECK(c.controller.type == "skyhook");
+  CHECK(c.sensors.suite == "realistic");
+  CHECK(c.sensors.estimator == "kalman");
+  CHECK(c.vehicle.sprung_mass == 350.0);
+}

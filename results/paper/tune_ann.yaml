@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ann
 description: tuned by study paper, stage tune_ann
 provenance:
-  stage_hash: 6c2a247507109827
+  stage_hash: ca4c8a1a677c8b56
   tune_seed: 5917054126987476635
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm
 provenance:
-  stage_hash: 54d19bb1dd26f75f
+  stage_hash: f1c28917185632fe
   tune_seed: 14798907750049369695
   optimizer: pso
 sets:

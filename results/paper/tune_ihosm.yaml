@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ihosm
 description: tuned by study paper, stage tune_ihosm
 provenance:
-  stage_hash: 422689973a4b5e8b
+  stage_hash: 762b9bb5c515c16a
   tune_seed: 13967970938237579679
   optimizer: pso
 sets:

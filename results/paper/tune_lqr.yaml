@@ -2,7 +2,7 @@ raisc: controller_database
 controller: lqr
 description: tuned by study paper, stage tune_lqr
 provenance:
-  stage_hash: 793aab8f48693273
+  stage_hash: ca5c5f98121b9d22
   tune_seed: 3424094344541981489
   optimizer: pso
 sets:

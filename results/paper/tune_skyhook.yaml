@@ -2,7 +2,7 @@ raisc: controller_database
 controller: skyhook
 description: tuned by study paper, stage tune_skyhook
 provenance:
-  stage_hash: 6523f00c2faca36b
+  stage_hash: 3eccd16ba9572b0a
   tune_seed: 4053410476078150120
   optimizer: pso
 sets:

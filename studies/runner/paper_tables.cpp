@@ -76,6 +76,29 @@ std::string paper_num(std::initializer_list<std::string> keys) {
 
 const char* kRoads[] = {"A", "B", "C", "All"};
 
+/// Eq (43) per replicate, rows first .. first + R - 1 of a design's table
+/// against the passive table's same rows (same roads): mean and CI of the
+/// decrease over the ok runs, and whether every run was ok and met the
+/// constraints.
+struct Decrease {
+  SampleSummary summary;
+  bool ok = true;
+};
+Decrease decrease_of(const Table& t, const Table& passive, std::size_t first, int R) {
+  std::vector<double> dec;
+  bool ok = true;
+  for (int r = 0; r < R; ++r) {
+    const std::size_t i = first + static_cast<std::size_t>(r);
+    if (t.str(i, "status") != "ok") {
+      ok = false;
+      continue;
+    }
+    dec.push_back(100.0 * (1.0 - t.num(i, "rms_body_acc_m_s2") / passive.num(i, "rms_body_acc_m_s2")));
+    ok = ok && t.str(i, "constraints_ok") == "true";
+  }
+  return {summarize(dec), ok};
+}
+
 }  // namespace
 
 const std::vector<std::pair<std::string, std::string>>& paper_tables_inputs() {
@@ -87,7 +110,9 @@ const std::vector<std::pair<std::string, std::string>>& paper_tables_inputs() {
       {"t4_ann", "simulate"},         {"t4_ihosm", "simulate"},
       {"t4_skyhook", "simulate"},     {"t4_lqr", "simulate"},
       {"t4_raisc", "simulate"},       {"t5_passive", "simulate"},
-      {"t5_raisc", "simulate"}};
+      {"t5_raisc", "simulate"},       {"tune_hosm_kalman", "tune"},
+      {"t5n_passive", "simulate"},    {"t5n_raisc_kalman", "simulate"},
+      {"t5n_raisc_kalman_tuned", "simulate"}};
   return v;
 }
 
@@ -158,18 +183,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
     const int nc = static_cast<int>(conds.size());
     for (int road = 0; road < 3; ++road)
       for (int c = 0; c < nc; ++c) {
-        std::vector<double> dec;
-        bool ok = true;
-        for (int r = 0; r < R5; ++r) {
-          const std::size_t i = static_cast<std::size_t>((road * nc + c) * R5 + r);
-          if (t.str(i, "status") != "ok") {
-            ok = false;
-            continue;
-          }
-          dec.push_back(100.0 * (1.0 - t.num(i, "rms_body_acc_m_s2") / p.num(i, "rms_body_acc_m_s2")));
-          ok = ok && t.str(i, "constraints_ok") == "true";
-        }
-        const auto d = summarize(dec);
+        const auto [d, ok] = decrease_of(t, p, static_cast<std::size_t>((road * nc + c) * R5), R5);
         const auto& [param, unc] = conds[static_cast<std::size_t>(c)];
         const std::string key = param + "_" + unc;
         os << (param == "stroke_noise" ? "sensor noise" : "uncertainty") << ',' << param << ','
@@ -177,6 +191,20 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
            << ',' << d.ci95_half << ',' << (ok ? "true" : "false") << ',' << paper_num({"table5", key, kRoads[road]})
            << '\n';
       }
+    // The noise rows through the Kalman estimator (realistic sensor suite),
+    // appended so that the rows above keep their place.
+    for (const auto& [stage, param] : std::vector<std::pair<std::string, std::string>>{
+             {"t5n_raisc_kalman", "stroke_noise_kalman"}, {"t5n_raisc_kalman_tuned", "stroke_noise_kalman_tuned"}}) {
+      const Table k = read(dir + "/" + stage + ".csv"), kp = read(dir + "/t5n_passive.csv");
+      const char* noise[] = {"2.5e-3", "5e-3"};
+      for (int road = 0; road < 3; ++road)
+        for (int c = 0; c < 2; ++c) {
+          const auto [d, ok] = decrease_of(k, kp, static_cast<std::size_t>((road * 2 + c) * R5), R5);
+          os << "sensor noise," << param << ',' << noise[c] << " m," << kRoads[road] << ',' << d.n << ',' << d.mean << ','
+             << d.ci95_half << ',' << (ok ? "true" : "false") << ','
+             << paper_num({"table5", std::string("stroke_noise_") + noise[c], kRoads[road]}) << '\n';
+        }
+    }
     emit("table5.csv", os.str());
   }
   // Classifier: testing and validation of the classifier stage, and the

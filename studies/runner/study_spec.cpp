@@ -276,14 +276,19 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
     ScenarioConfig probe = s.base;
     if (n["set"]) {
       if (!n["set"].IsMap()) fail(n["set"], file, "set: map dotted paths to values");
-      // controller.type first: it decides which controller keys exist.
-      if (n["set"]["controller.type"]) apply_checked("controller.type", n["set"]["controller.type"], file, probe);
+      // controller.type first: it decides which controller keys exist. (The
+      // list is built in that order: yaml-cpp's Node assignment rebinds the
+      // node it is assigned to, so reordering a vector of Nodes in place, as
+      // std::stable_partition does, corrupts their values.)
+      if (n["set"]["controller.type"]) {
+        apply_checked("controller.type", n["set"]["controller.type"], file, probe);
+        st.set.emplace_back("controller.type", n["set"]["controller.type"]);
+      }
       for (const auto& kv : n["set"]) {
         const std::string path = kv.first.Scalar();
         apply_checked(path, kv.second, file, probe);
-        st.set.emplace_back(path, kv.second);
+        if (path != "controller.type") st.set.emplace_back(path, kv.second);
       }
-      std::stable_partition(st.set.begin(), st.set.end(), [](const auto& a) { return a.first == "controller.type"; });
     }
     if (n["gains_from"]) st.gains_from = text(n["gains_from"], file, "gains_from");
     if (n["gain_set"]) st.gain_set = text(n["gain_set"], file, "gain_set");
@@ -477,7 +482,7 @@ std::vector<StudyCase> expand_cases(const StudySpec& s, const StudyStage& st) {
         x.emplace_back(p.path, v);
         next.push_back(x);
       }
-    rows = next;
+    rows.swap(next);  // never assign Nodes in place (see the set: parsing)
   }
   if (!st.zip.empty()) {
     std::vector<std::vector<std::pair<std::string, YAML::Node>>> next;
@@ -487,7 +492,7 @@ std::vector<StudyCase> expand_cases(const StudySpec& s, const StudyStage& st) {
         for (const auto& p : st.zip) x.emplace_back(p.path, p.values[j]);
         next.push_back(x);
       }
-    rows = next;
+    rows.swap(next);  // never assign Nodes in place (see the set: parsing)
   }
   if (!st.random.empty()) {
     // Draws on one thread, in case order then parameter order.
@@ -511,7 +516,7 @@ std::vector<StudyCase> expand_cases(const StudySpec& s, const StudyStage& st) {
         }
         next.push_back(x);
       }
-    rows = next;
+    rows.swap(next);  // never assign Nodes in place (see the set: parsing)
   }
   std::vector<StudyCase> out;
   for (const auto& r : rows)

@@ -8,3 +8,6 @@ set_target_properties(bench_controllers PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PR
 add_executable(bench_classifier bench_classifier.cpp)
 target_link_libraries(bench_classifier PRIVATE raisc_core)
 set_target_properties(bench_classifier PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_executable(bench_estimators bench_estimators.cpp)
+target_link_libraries(bench_estimators PRIVATE raisc_core)
+set_target_properties(bench_estimators PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

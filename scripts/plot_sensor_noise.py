@@ -1,0 +1,73 @@
+#!/usr/bin/python3
+"""RMS body acceleration decrease against stroke-sensor noise, from the
+tables of studies/examples/sensor_noise.yaml: per design and noise level the
+decrease against the passive car on the same road (eq 43), mean and 95 % CI
+(Student t) over the roads; a failed run (a status other than ok) counts
+as missing. Writes DIR/decrease.csv and DIR/decrease.png.
+  /usr/bin/python3 scripts/plot_sensor_noise.py results/sensor_noise"""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+from scipy import stats
+
+DESIGNS = ["hosm_direct", "hosm_kalman", "hosm_levant", "hosm_kalman_tuned", "skyhook_kalman"]
+NOISE = "sensors.stroke.noise"
+
+
+def rows(d, name):
+    with open(os.path.join(d, name + ".csv"), newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def main(d):
+    passive = {int(r["case"]): r for r in rows(d, "passive")}
+    out = []
+    for design in DESIGNS:
+        by_noise = {}
+        constraints = {}
+        for r in rows(d, design):
+            p = passive[int(r["case"])]
+            n = float(r[NOISE])
+            by_noise.setdefault(n, [])
+            constraints.setdefault(n, True)
+            if r["status"] != "ok" or p["status"] != "ok":
+                constraints[n] = False
+                continue
+            by_noise[n].append(100.0 * (1.0 - float(r["rms_body_acc_m_s2"]) / float(p["rms_body_acc_m_s2"])))
+            constraints[n] = constraints[n] and r["constraints_ok"] == "true"
+        for n in sorted(by_noise):
+            v = by_noise[n]
+            mean = sum(v) / len(v) if v else float("nan")
+            ci = (stats.t.ppf(0.975, len(v) - 1) * math.sqrt(sum((x - mean) ** 2 for x in v) / (len(v) - 1) / len(v))
+                  if len(v) > 1 else float("nan"))
+            out.append({"design": design, "stroke_noise_m": n, "roads": len(v), "decrease_pct": mean,
+                        "decrease_pct_ci95": ci, "constraints_ok": str(constraints[n]).lower()})
+    with open(os.path.join(d, "decrease.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(out[0]))
+        w.writeheader()
+        for r in out:
+            w.writerow({k: ("" if isinstance(v, float) and math.isnan(v) else v) for k, v in r.items()})
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for design in DESIGNS:
+        sel = [r for r in out if r["design"] == design]
+        x = [max(r["stroke_noise_m"], 3e-6) for r in sel]  # 0 drawn at the left edge
+        ax.errorbar(x, [r["decrease_pct"] for r in sel], yerr=[r["decrease_pct_ci95"] for r in sel], marker="o",
+                    capsize=3, label=design)
+    ax.set_xscale("log")
+    ax.set_yscale("symlog", linthresh=100)
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_xlabel("stroke sensor noise, standard deviation [m] (leftmost point: 0)")
+    ax.set_ylabel("RMS body acceleration decrease vs passive [%]")
+    ax.set_title("Class B, 40 km/h, realistic sensors: 5 roads per point, 95 % CI")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "decrease.png"), dpi=120)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "results/sensor_noise")
