@@ -65,7 +65,7 @@ TEST_CASE("Kalman filter on the linear passive car is consistent (NEES in its ch
     for (int k = 1; k <= steps; ++k) {
       const double f = 300.0 * std::sin(2 * std::numbers::pi * 1.7 * k * T + r);
       x = kf.Ad() * x + kf.Bd() * f_prev + Qs * draw(rng);
-      Eigen::VectorXd y = kf.C() * x + kf.D() * f;
+      QuarterCarKalman::YVec y = kf.C() * x + kf.D() * f;
       for (int i = 0; i < y.size(); ++i) y(i) += rs(i) * rng.normal();
       kf.update(y, f);
       f_prev = f;
@@ -125,7 +125,7 @@ TEST_CASE("with every noise near zero the Kalman estimate tracks the true state 
     const double tn = t + T;
     double d[4];
     deriv(tn, s, d);
-    Eigen::VectorXd y(3);
+    QuarterCarKalman::YVec y(3);
     y << d[1], d[3], xb - xw;
     kf.update(y, 0.0);
     if (tn < 5.0) continue;

@@ -101,7 +101,7 @@ class KalmanEstimator final : public Estimator {
  private:
   QuarterCarKalman kf_;
   QuarterCarKalman::Channels ch_;
-  Eigen::VectorXd y_;
+  QuarterCarKalman::YVec y_;
 };
 
 }  // namespace

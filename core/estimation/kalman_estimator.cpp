@@ -94,7 +94,7 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
     Hk = 0.5 * (Hn + Hn.transpose());
   }
   Pm_ = Hk;
-  const Eigen::MatrixXd S = C_ * Pm_ * C_.transpose() + R_;
+  const RMat S = C_ * Pm_ * C_.transpose() + R_;
   K_ = Pm_ * C_.transpose() * S.inverse();
   P_ = (I - K_ * C_) * Pm_;
   P_ = 0.5 * (P_ + P_.transpose());
@@ -104,9 +104,10 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
                       "these sensors");
 }
 
-void QuarterCarKalman::update(const Eigen::VectorXd& y, double force) {
+void QuarterCarKalman::update(const YVec& y, double force) {
   const Vec xm = Ad_ * x_ + Bd_ * last_force_;
-  x_ = xm + K_ * (y - C_ * xm - D_ * force);
+  const YVec innovation = y - C_ * xm - D_ * force;
+  x_ = xm + K_ * innovation;
   last_force_ = force;
 }
 

@@ -41,30 +41,37 @@ class QuarterCarKalman {
   static constexpr int kStates = 6;
   using Vec = Eigen::Matrix<double, kStates, 1>;
   using Mat = Eigen::Matrix<double, kStates, kStates>;
+  /// Up to three measurements, sized at run time without heap allocation.
+  using YVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
+  using CMat = Eigen::Matrix<double, Eigen::Dynamic, kStates, Eigen::RowMajor, 3, kStates>;
+  using KMat = Eigen::Matrix<double, kStates, Eigen::Dynamic, 0, kStates, 3>;
+  using RMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
   /// Throws ConfigError when no channel is fitted or the recursion does not converge.
   QuarterCarKalman(const VehicleParams& v, double period, double road_intensity, const Channels& ch);
 
   /// One step: predict with the previous force, correct with y (entries of
   /// the fitted channels, in the order body_acc, wheel_acc, stroke).
-  void update(const Eigen::VectorXd& y, double force);
+  void update(const YVec& y, double force);
   const Vec& state() const { return x_; }
   const Mat& covariance() const { return P_; }           ///< steady-state a-posteriori
   const Mat& prior_covariance() const { return Pm_; }    ///< steady-state a-priori
-  const Eigen::MatrixXd& gain() const { return K_; }
+  const KMat& gain() const { return K_; }
   const Mat& Ad() const { return Ad_; }
   const Vec& Bd() const { return Bd_; }
   const Mat& Qd() const { return Qd_; }
-  const Eigen::MatrixXd& C() const { return C_; }
-  const Eigen::VectorXd& D() const { return D_; }
-  const Eigen::MatrixXd& R() const { return R_; }
+  const CMat& C() const { return C_; }
+  const YVec& D() const { return D_; }
+  const RMat& R() const { return R_; }
   /// Continuous-time model (for tests).
   static void continuous(const VehicleParams& v, Eigen::Matrix4d& A, Eigen::Vector4d& B, Eigen::Vector4d& G);
 
  private:
   Mat Ad_, Qd_, P_, Pm_;
   Vec Bd_, x_ = Vec::Zero();
-  Eigen::MatrixXd C_, K_, R_;
-  Eigen::VectorXd D_;
+  CMat C_;
+  KMat K_;
+  RMat R_;
+  YVec D_;
   double last_force_ = 0.0;
 };
 

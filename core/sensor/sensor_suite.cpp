@@ -83,9 +83,13 @@ SensorBank::SensorBank(const SensorSuite& s, double T, double piston_area, std::
 }
 
 double SensorBank::Live::step(double x, Rng& rng) {
-  line.push_back(x);
-  const double delayed = line.front();  // x `delay` samples ago (the first value until then)
-  if (line.size() > delay) line.pop_front();
+  double delayed = x;
+  if (delay > 0) {
+    if (line.empty()) line.assign(delay + 1, x);  // the first value until `delay` samples have passed
+    line[head] = x;
+    head = (head + 1) % line.size();
+    delayed = line[head];  // written `delay` samples ago
+  }
   if (!primed) {
     lp = delayed;
     primed = true;

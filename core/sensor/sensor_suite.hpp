@@ -23,7 +23,6 @@
 // realistic uses the channels below, whose defaults are the datasheet
 // figures of docs/sensors.md, and the configured estimator.
 #include <cstdint>
-#include <deque>
 #include <string>
 #include <vector>
 
@@ -88,10 +87,10 @@ class SensorBank {
  private:
   struct Live {
     const SensorChannel* c = nullptr;
-    std::size_t delay = 0, hold = 1, count = 0;
+    std::size_t delay = 0, hold = 1, count = 0, head = 0;
     double alpha = 1.0, lp = 0.0, held = 0.0;
     bool primed = false;
-    std::deque<double> line;
+    std::vector<double> line;  ///< ring of the last delay + 1 true values
     double step(double x, Rng& rng);
   };
   Live live_[4];
