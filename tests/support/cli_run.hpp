@@ -32,11 +32,16 @@ struct CliRun {
   std::string out;  ///< stdout and stderr
 };
 
-/// Runs `raisc ARGS` in `cwd` (the shell's `cd`), output captured.
+/// Runs `raisc ARGS` in `cwd` (the shell's `cd`), output captured. A
+/// command that runs longer than RAISC_TEST_TIMEOUT seconds (default 300)
+/// is killed and reported as exit 124: unbounded work fails the test
+/// instead of hanging the suite.
 inline CliRun raisc_cli(const std::string& args, const std::string& cwd = ".") {
   static int counter = 0;
   const std::string out = (scratch("cli_out") / ("o" + std::to_string(counter++) + ".txt")).string();
-  const std::string cmd = "cd '" + cwd + "' && " + std::string(RAISC_BINARY) + " " + args + " > '" + out + "' 2>&1";
+  const char* limit = std::getenv("RAISC_TEST_TIMEOUT");
+  const std::string cmd = "cd '" + cwd + "' && timeout " + std::string(limit ? limit : "300") + " " +
+                          std::string(RAISC_BINARY) + " " + args + " > '" + out + "' 2>&1";
   const int st = std::system(cmd.c_str());
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out)};
 }
