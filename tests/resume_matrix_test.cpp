@@ -29,22 +29,21 @@ const char* kSimStudy =
     "raisc: study\nname: mc\nseed: 8\nbase: {simulation: {duration: 6}, controller: {type: hosm}}\n"
     "stages:\n  - name: mc\n    sweep: {replicates: REPS}\n    summary: true\n";
 
-std::string sim_study(int reps) {
-  std::string s = kSimStudy;
-  s.replace(s.find("REPS"), 4, std::to_string(reps));
+/// A study template with its one placeholder replaced by a number.
+std::string filled(const std::string& tmpl, const std::string& key, int value) {
+  std::string s = tmpl;
+  s.replace(s.find(key), key.size(), std::to_string(value));
   return s;
 }
+
+std::string sim_study(int reps) { return filled(kSimStudy, "REPS", reps); }
 
 const char* kTuneStudy =
     "raisc: study\nname: tu\nseed: 3\nbase: {simulation: {duration: 3, settle_time: 1}}\n"
     "stages:\n  - {name: tu, kind: tune, set: {controller.type: skyhook}, tune: {roads: [A, B, C], swarm: 6, "
     "iterations: ITER, held_out: 1}}\n";
 
-std::string tune_study(int iterations) {
-  std::string s = kTuneStudy;
-  s.replace(s.find("ITER"), 4, std::to_string(iterations));
-  return s;
-}
+std::string tune_study(int iterations) { return filled(kTuneStudy, "ITER", iterations); }
 
 const char* kFitClassifierStudy =
     "raisc: study\nname: fc\nseed: 5\n"

@@ -123,8 +123,7 @@ std::string ClassifierTrainingConfig::validate() const {
     return "--feature-case (feature_case) = " + shown_value(feature_case) + ": must be insensitive, all or time";
   if (!force_signal.empty() && force_signal != "wheel_acc" && force_signal != "body_acc")
     return "--signal = " + shown_value(force_signal) + ": must be wheel_acc or body_acc";
-  if (threads < 0 || threads > kMaxThreads)
-    return "--threads = " + std::to_string(threads) + ": must lie in [0, " + std::to_string(kMaxThreads) + "] (0: all cores)";
+  if (auto e = threads_rule(threads); !e.empty()) return e;
   return {};
 }
 

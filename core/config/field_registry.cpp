@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/config/config_error.hpp"
+#include "core/config/yaml_input.hpp"
 
 namespace raisc {
 namespace {
@@ -58,12 +59,7 @@ void FieldRegistry::seed(const std::string& path, std::uint64_t& ref, const std:
   add({path, "seed", "", doc,
        [&ref](const YAML::Node& n) {
          require_scalar(n, "a non-negative integer seed");
-         try {
-           if (!n.Scalar().empty() && n.Scalar()[0] == '-') throw YAML::Exception({}, "neg");
-           ref = n.as<std::uint64_t>();
-         } catch (const YAML::Exception&) {
-           throw ConfigError("expected a non-negative integer seed, got " + scalar_text(n));
-         }
+         if (!yaml_convert(n, ref)) throw ConfigError("expected a non-negative integer seed, got " + scalar_text(n));
        },
        [&ref] { return YAML::Node(ref); }});
 }

@@ -27,6 +27,11 @@ const std::vector<WorkLimit>& work_limits() {
   return v;
 }
 
+std::string threads_rule(int threads) {
+  if (threads >= 0 && threads <= kMaxThreads) return {};
+  return "--threads = " + std::to_string(threads) + ": must lie in [0, " + std::to_string(kMaxThreads) + "] (0: all cores)";
+}
+
 void check_work_limit(const std::string& what, double value, double limit, double unit_bytes, double unit_seconds) {
   if (auto e = work_limit_message(what, value, limit, unit_bytes, unit_seconds); !e.empty()) throw ConfigError(e);
 }

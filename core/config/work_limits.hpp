@@ -25,6 +25,10 @@ inline constexpr int kMaxRealisations = 10'000;                ///< road realisa
 inline constexpr double kMaxBenchSamples = 1e7;                ///< samples of a synthetic bench record
 inline constexpr double kMaxClassifierSeconds = 1e5;           ///< simulated seconds of one classifier data set
 
+/// "" when threads lies in [0, kMaxThreads], else "--threads = n: must lie in
+/// [0, 1024] (0: all cores)" (for every options struct with a thread count).
+std::string threads_rule(int threads);
+
 /// One row of `raisc limits`.
 struct WorkLimit {
   std::string name;     ///< what is limited

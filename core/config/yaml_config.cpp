@@ -9,10 +9,6 @@
 namespace raisc {
 namespace {
 
-SourceMark mark_of(const YAML::Node& n, const std::string& file) {
-  const YAML::Mark m = n.Mark();
-  return {file, m.line + 1, m.column + 1};
-}
 
 [[noreturn]] void fail(const SourceMark& where, const std::string& msg) {
   throw ConfigError(where.str() + ": " + msg);
@@ -53,14 +49,14 @@ struct Leaf {
 void collect(const YAML::Node& map, const std::string& prefix, const std::string& file,
              ScenarioConfig& cfg, const FieldRegistry& reg, std::vector<Leaf>& out) {
   for (const auto& kv : map) {
-    const SourceMark km = mark_of(kv.first, file);
+    const SourceMark km = yaml_mark(kv.first, file);
     if (!kv.first.IsScalar()) fail(km, "keys must be plain names");
     const std::string key = kv.first.Scalar();
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     if (reg.find(path)) {
-      out.push_back({path, kv.second, mark_of(kv.second, file)});
+      out.push_back({path, kv.second, yaml_mark(kv.second, file)});
     } else if (reg.is_section(path)) {
-      if (!kv.second.IsMap()) fail(mark_of(kv.second, file), path + ": is a section, expected a mapping of keys");
+      if (!kv.second.IsMap()) fail(yaml_mark(kv.second, file), path + ": is a section, expected a mapping of keys");
       collect(kv.second, path, file, cfg, reg, out);
     } else {
       fail(km, unknown_key_message(path, cfg, reg));
@@ -95,11 +91,11 @@ void apply_value(const std::string& path, const YAML::Node& value, const SourceM
 void apply_yaml(const YAML::Node& root, const std::string& file, ScenarioConfig& cfg,
                 ConfigSources& src) {
   if (!root || root.IsNull()) return;
-  if (!root.IsMap()) fail(mark_of(root, file), "the top level must be a mapping of sections");
+  if (!root.IsMap()) fail(yaml_mark(root, file), "the top level must be a mapping of sections");
   // controller.type first: it decides which controller keys exist.
   if (root["controller"] && root["controller"].IsMap() && root["controller"]["type"]) {
     const YAML::Node t = root["controller"]["type"];
-    apply_value("controller.type", t, mark_of(t, file), cfg, src);
+    apply_value("controller.type", t, yaml_mark(t, file), cfg, src);
   }
   FieldRegistry reg = cfg.registry();
   std::vector<Leaf> leaves;

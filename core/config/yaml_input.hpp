@@ -12,6 +12,7 @@
 // Typed reads (yaml_as) turn yaml-cpp's bare "bad conversion" into a
 // ConfigError with file:line:column, the key and the expected type.
 #include <string>
+#include <type_traits>
 
 #include <yaml-cpp/yaml.h>
 
@@ -34,16 +35,30 @@ SourceMark yaml_mark(const YAML::Node& n, const std::string& file);
 /// Throws ConfigError "file:line:column: msg".
 [[noreturn]] void yaml_fail(const YAML::Node& n, const std::string& file, const std::string& msg);
 
+/// n.as<T>() into `out`; false when n does not convert. An unsigned T
+/// refuses a leading '-' (yaml-cpp would wrap -1 around to 2^64 - 1).
+template <class T>
+bool yaml_convert(const YAML::Node& n, T& out) {
+  if (!n.IsScalar() && !n.IsSequence()) return false;
+  if constexpr (std::is_unsigned_v<T>)
+    if (!n.Scalar().empty() && n.Scalar()[0] == '-') return false;
+  try {
+    out = n.as<T>();
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
 /// n.as<T>(), or ConfigError "file:line:column: key: expected <expected>, got <value>".
 template <class T>
 T yaml_as(const YAML::Node& n, const std::string& file, const std::string& key, const std::string& expected) {
-  try {
-    if (!n.IsScalar() && !n.IsSequence()) throw YAML::BadConversion(n.Mark());
-    return n.as<T>();
-  } catch (const YAML::Exception&) {
+  T v{};
+  if (!yaml_convert(n, v)) {
     const std::string got = n.IsScalar() ? shown_value(n.Scalar()) : n.IsMap() ? "a mapping" : n.IsSequence() ? "a list" : "nothing";
     yaml_fail(n, file, key + ": expected " + expected + ", got " + got);
   }
+  return v;
 }
 
 }  // namespace raisc

@@ -9,15 +9,6 @@
 #include "core/io/atomic_file.hpp"
 
 namespace raisc {
-namespace {
-
-SourceMark mark_of(const YAML::Node& n, const std::string& file) {
-  return {file, n.Mark().line + 1, n.Mark().column + 1};
-}
-
-[[noreturn]] void fail(const SourceMark& m, const std::string& msg) { throw ConfigError(m.str() + ": " + msg); }
-
-}  // namespace
 
 const GainSet* ControllerDatabase::find(const std::string& name) const {
   for (const auto& s : sets)
@@ -33,32 +24,32 @@ std::string ControllerDatabase::set_names() const {
 
 ControllerDatabase read_controller_database(const std::string& file) {
   const YAML::Node root = load_yaml_input(file);
-  if (!root.IsMap()) fail(mark_of(root, file), "a controller database must be a mapping");
+  if (!root.IsMap()) yaml_fail(root, file, "a controller database must be a mapping");
   check_allowed_keys(root, file, "", {"raisc", "controller", "description", "provenance", "sets"});
   if (!root["raisc"] || !root["raisc"].IsScalar() || root["raisc"].Scalar() != "controller_database")
-    fail(mark_of(root, file), "missing 'raisc: controller_database' (not a raisc controller database)");
+    yaml_fail(root, file, "missing 'raisc: controller_database' (not a raisc controller database)");
   ControllerDatabase db;
   db.file = file;
-  if (!root["controller"] || !root["controller"].IsScalar()) fail(mark_of(root, file), "missing 'controller: <type>'");
+  if (!root["controller"] || !root["controller"].IsScalar()) yaml_fail(root, file, "missing 'controller: <type>'");
   db.controller = root["controller"].Scalar();
   const auto& types = controller_types();
   if (std::find(types.begin(), types.end(), db.controller) == types.end())
-    fail(mark_of(root["controller"], file), "controller '" + db.controller + "' is not a controller type");
+    yaml_fail(root["controller"], file, "controller '" + db.controller + "' is not a controller type");
   if (root["description"]) db.description = yaml_as<std::string>(root["description"], file, "description", "a text");
   ScenarioConfig probe;  // the design's keys, to check each gain's name
   probe.controller.type = db.controller;
   const FieldRegistry keys = probe.registry();
   if (root["provenance"]) db.provenance = root["provenance"];
   const YAML::Node sets = root["sets"];
-  if (!sets || !sets.IsMap() || sets.size() == 0) fail(mark_of(root, file), "'sets' must map set names to {gains: {...}}");
+  if (!sets || !sets.IsMap() || sets.size() == 0) yaml_fail(root, file, "'sets' must map set names to {gains: {...}}");
   for (const auto& kv : sets) {
     GainSet g;
     g.name = kv.first.Scalar();
-    if (g.name.empty() || g.name.size() > 64) fail(mark_of(kv.first, file), "sets: a set name must have 1 to 64 characters");
+    if (g.name.empty() || g.name.size() > 64) yaml_fail(kv.first, file, "sets: a set name must have 1 to 64 characters");
     const YAML::Node s = kv.second;
     const std::string where = "sets." + g.name + ".";
     if (!s.IsMap() || !s["gains"] || !s["gains"].IsMap())
-      fail(mark_of(s, file), "sets." + g.name + ": must contain 'gains: {key: value, ...}'");
+      yaml_fail(s, file, "sets." + g.name + ": must contain 'gains: {key: value, ...}'");
     check_allowed_keys(s, file, where, {"gains", "metrics", "provenance"});
     for (const auto& gk : s["gains"]) {
       const std::string key = gk.first.Scalar();
@@ -66,13 +57,13 @@ ControllerDatabase read_controller_database(const std::string& file) {
       if (!f || f->type != "number") {
         std::string near = keys.nearest("controller." + key);
         if (near.rfind("controller.", 0) == 0) near = near.substr(11);
-        fail(mark_of(gk.first, file), where + "gains." + key + ": not a gain of controller " + db.controller +
+        yaml_fail(gk.first, file, where + "gains." + key + ": not a gain of controller " + db.controller +
                                           (near.empty() ? "" : " (did you mean '" + near + "'?)"));
       }
       const double v = yaml_as<double>(gk.second, file, where + "gains." + key, "a number");
-      if (!std::isfinite(v)) fail(mark_of(gk.second, file), where + "gains." + key + ": must be a finite number");
+      if (!std::isfinite(v)) yaml_fail(gk.second, file, where + "gains." + key + ": must be a finite number");
       g.gains.emplace_back(key, v);
-      g.marks.push_back(mark_of(gk.second, file));
+      g.marks.push_back(yaml_mark(gk.second, file));
     }
     if (s["metrics"]) g.metrics = s["metrics"];
     if (s["provenance"]) g.provenance = s["provenance"];

@@ -54,20 +54,17 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
   D_.setZero(m);
   R_.setZero(m, m);
   int i = 0;
-  if (ch.body_acc) {
-    C_.row(i).head<4>() = A4.row(1);
-    if (qb > 0) C_(i, 4) = 1.0;
-    D_(i) = B4(1);
-    R_(i, i) = ch.r_body_acc;
+  // An accelerometer measures the derivative of velocity state `v` (row v
+  // of A, B) plus its bias state `b`.
+  auto accelerometer = [&](int v, int b, double r) {
+    C_.row(i).head<4>() = A4.row(v);
+    if (qb > 0) C_(i, b) = 1.0;
+    D_(i) = B4(v);
+    R_(i, i) = r;
     ++i;
-  }
-  if (ch.wheel_acc) {
-    C_.row(i).head<4>() = A4.row(3);
-    if (qb > 0) C_(i, 5) = 1.0;
-    D_(i) = B4(3);
-    R_(i, i) = ch.r_wheel_acc;
-    ++i;
-  }
+  };
+  if (ch.body_acc) accelerometer(1, 4, ch.r_body_acc);
+  if (ch.wheel_acc) accelerometer(3, 5, ch.r_wheel_acc);
   if (ch.stroke) {
     C_(i, 0) = 1.0;
     R_(i, i) = ch.r_stroke;

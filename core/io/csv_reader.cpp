@@ -32,7 +32,9 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-bool parse_double(const std::string& s, double& v) {
+}  // namespace
+
+bool parse_csv_number(const std::string& s, double& v) {
   if (s.empty()) return false;
   const char* b = s.data();
   const char* e = b + s.size();
@@ -40,8 +42,6 @@ bool parse_double(const std::string& s, double& v) {
   auto r = std::from_chars(b, e, v);
   return r.ec == std::errc() && r.ptr == e;
 }
-
-}  // namespace
 
 std::size_t NumericCsv::column(const std::string& name) const {
   for (std::size_t i = 0; i < header.size(); ++i)
@@ -69,7 +69,7 @@ NumericCsv read_numeric_csv(const std::string& path) {
       csv.columns.assign(ncol, {});
       double v;
       bool numeric = true;
-      for (const auto& f : fields) numeric = numeric && parse_double(f, v);
+      for (const auto& f : fields) numeric = numeric && parse_csv_number(f, v);
       if (!numeric) {
         csv.header = fields;
         continue;
@@ -83,7 +83,7 @@ NumericCsv read_numeric_csv(const std::string& path) {
     }
     for (std::size_t c = 0; c < ncol; ++c) {
       double v;
-      if (!parse_double(fields[c], v) || !std::isfinite(v)) {
+      if (!parse_csv_number(fields[c], v) || !std::isfinite(v)) {
         std::ostringstream os;
         os << path << ":" << lineno << ":" << (c + 1) << ": " << shown_value(fields[c]);
         if (!csv.header.empty() && c < csv.header.size()) os << " (column " << csv.header[c] << ")";

@@ -18,6 +18,11 @@ struct NumericCsv {
   std::size_t column(const std::string& name) const;
 };
 
+/// Parses a whole CSV field as a number (an optional leading '+'); false
+/// when any character is left over. NaN and inf parse: callers that need
+/// finite values check them.
+bool parse_csv_number(const std::string& field, double& v);
+
 /// Reads a CSV of finite numbers. A first line whose fields are not all
 /// numbers is the header. Blank lines and lines starting with '#' are
 /// skipped. Every row must have the same number of fields; NaN, inf and

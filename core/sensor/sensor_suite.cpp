@@ -2,17 +2,12 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
+
+#include "core/config/value_rules.hpp"
 
 namespace raisc {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
+using rules::fmt;
 }  // namespace
 
 SensorSuite::SensorSuite() {
@@ -30,23 +25,23 @@ SensorSuite::SensorSuite() {
 
 std::string SensorChannel::validate(const std::string& path, double T) const {
   const double nyquist = 0.5 / T;
-  if (!(std::isfinite(noise) && noise >= 0)) return path + ".noise = " + num(noise) + ": must be a finite standard deviation >= 0";
-  if (!std::isfinite(bias)) return path + ".bias = " + num(bias) + ": must be finite";
+  if (!(std::isfinite(noise) && noise >= 0)) return path + ".noise = " + fmt(noise) + ": must be a finite standard deviation >= 0";
+  if (!std::isfinite(bias)) return path + ".bias = " + fmt(bias) + ": must be finite";
   if (!(std::isfinite(bandwidth_hz) && bandwidth_hz >= 0))
-    return path + ".bandwidth_hz = " + num(bandwidth_hz) + ": must be >= 0 (0: no filter)";
+    return path + ".bandwidth_hz = " + fmt(bandwidth_hz) + ": must be >= 0 (0: no filter)";
   if (bandwidth_hz > nyquist)
-    return path + ".bandwidth_hz = " + num(bandwidth_hz) + ": above the controller's Nyquist frequency " + num(nyquist) +
+    return path + ".bandwidth_hz = " + fmt(bandwidth_hz) + ": above the controller's Nyquist frequency " + fmt(nyquist) +
            " Hz (1 / (2 simulation.control_period))";
   if (!(std::isfinite(quantisation) && quantisation >= 0))
-    return path + ".quantisation = " + num(quantisation) + ": must be >= 0 (0: none)";
+    return path + ".quantisation = " + fmt(quantisation) + ": must be >= 0 (0: none)";
   if (!(std::isfinite(sample_rate_hz) && sample_rate_hz >= 0))
-    return path + ".sample_rate_hz = " + num(sample_rate_hz) + ": must be >= 0 (0: the controller rate)";
+    return path + ".sample_rate_hz = " + fmt(sample_rate_hz) + ": must be >= 0 (0: the controller rate)";
   if (sample_rate_hz > 0 && sample_rate_hz > 1.0 / T * (1 + 1e-9))
-    return path + ".sample_rate_hz = " + num(sample_rate_hz) + ": above the controller rate " + num(1.0 / T) + " Hz";
+    return path + ".sample_rate_hz = " + fmt(sample_rate_hz) + ": above the controller rate " + fmt(1.0 / T) + " Hz";
   if (sample_rate_hz > 0 && sample_rate_hz < 1.0)
-    return path + ".sample_rate_hz = " + num(sample_rate_hz) + ": must be >= 1 Hz";
+    return path + ".sample_rate_hz = " + fmt(sample_rate_hz) + ": must be >= 1 Hz";
   if (!(std::isfinite(delay_s) && delay_s >= 0 && delay_s <= 0.1))
-    return path + ".delay_s = " + num(delay_s) + ": must lie in [0, 0.1] s";
+    return path + ".delay_s = " + fmt(delay_s) + ": must lie in [0, 0.1] s";
   return {};
 }
 
@@ -61,12 +56,12 @@ std::string SensorSuite::validate(double T) const {
                                 {"sensors.load_pressure", &load_pressure}})
     if (auto e = c->validate(name, T); !e.empty()) return e;
   if (!(std::isfinite(kalman.road_intensity_scale) && kalman.road_intensity_scale > 0))
-    return "sensors.kalman.road_intensity_scale = " + num(kalman.road_intensity_scale) + ": must be > 0";
+    return "sensors.kalman.road_intensity_scale = " + fmt(kalman.road_intensity_scale) + ": must be > 0";
   if (!(std::isfinite(kalman.bias_intensity) && kalman.bias_intensity >= 0))
-    return "sensors.kalman.bias_intensity = " + num(kalman.bias_intensity) + ": must be >= 0";
+    return "sensors.kalman.bias_intensity = " + fmt(kalman.bias_intensity) + ": must be >= 0";
   if (levant.order < 2 || levant.order > 5) return "sensors.levant.order = " + std::to_string(levant.order) + ": must lie in [2, 5]";
   if (!(std::isfinite(levant.lipschitz) && levant.lipschitz > 0))
-    return "sensors.levant.lipschitz = " + num(levant.lipschitz) + ": must be > 0";
+    return "sensors.levant.lipschitz = " + fmt(levant.lipschitz) + ": must be > 0";
   return {};
 }
 

@@ -1,16 +1,14 @@
 #include "optimize/fitting/bench_record.hpp"
 
-#include <cmath>
-#include <sstream>
-
-#include "core/config/work_limits.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <numbers>
+#include <sstream>
 
 #include "core/config/config_error.hpp"
+#include "core/config/value_rules.hpp"
+#include "core/config/work_limits.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv_reader.hpp"
 #include "core/model/actuator_force_model.hpp"
@@ -66,22 +64,18 @@ void write_bench_csv(const std::string& path, const BenchRecord& r) {
 }
 
 std::string SyntheticBenchOptions::validate() const {
-  auto num = [](double v) {
-    std::ostringstream os;
-    os << v;
-    return os.str();
-  };
-  if (!(std::isfinite(duration) && duration > 0)) return "--record (record) = " + num(duration) + ": must be a finite number > 0 s";
+  using rules::fmt;
+  if (!(std::isfinite(duration) && duration > 0)) return "--record (record) = " + fmt(duration) + ": must be a finite number > 0 s";
   if (!(std::isfinite(sample_rate) && sample_rate > 0))
-    return "--sample-rate = " + num(sample_rate) + ": must be a finite number > 0 Hz";
+    return "--sample-rate = " + fmt(sample_rate) + ": must be a finite number > 0 Hz";
   if (!(std::isfinite(command_amplitude) && command_amplitude >= 0))
-    return "--command-amplitude = " + num(command_amplitude) + ": must be a finite number >= 0 m";
+    return "--command-amplitude = " + fmt(command_amplitude) + ": must be a finite number >= 0 m";
   if (!(std::isfinite(velocity_amplitude) && velocity_amplitude >= 0))
-    return "--velocity-amplitude = " + num(velocity_amplitude) + ": must be a finite number >= 0 m/s";
-  if (!(noise >= 0 && noise <= 1)) return "--noise (noise) = " + num(noise) + ": must lie in [0, 1]";
+    return "--velocity-amplitude = " + fmt(velocity_amplitude) + ": must be a finite number >= 0 m/s";
+  if (!(noise >= 0 && noise <= 1)) return "--noise (noise) = " + fmt(noise) + ": must lie in [0, 1]";
   const double samples = duration * sample_rate + 1;
   if (samples < 50)
-    return "--record x --sample-rate = " + num(samples) + " samples: the fit needs at least 50";
+    return "--record x --sample-rate = " + fmt(samples) + " samples: the fit needs at least 50";
   return work_limit_message("bench samples (--record x --sample-rate)", samples, kMaxBenchSamples, 112);
 }
 

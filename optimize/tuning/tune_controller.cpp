@@ -20,8 +20,7 @@ std::string TuneOptions::validate() const {
   if (held_out < 0) return "--held-out = " + std::to_string(held_out) + ": must be >= 0";
   if (auto e = work_limit_message("--realisations", realisations, kMaxRealisations); !e.empty()) return e;
   if (auto e = work_limit_message("--held-out", held_out, kMaxRealisations); !e.empty()) return e;
-  if (threads < 0 || threads > kMaxThreads)
-    return "--threads = " + std::to_string(threads) + ": must lie in [0, " + std::to_string(kMaxThreads) + "] (0: all cores)";
+  if (auto e = threads_rule(threads); !e.empty()) return e;
   const double evaluations = budget > 0 ? static_cast<double>(budget) : static_cast<double>(pso.swarm) * pso.iterations;
   if (auto e = work_limit_message("closed-loop runs of the tuning (evaluations x --realisations)",
                                   evaluations * (realisations + 0.0), kMaxTuneRuns, 0, 0.01);

@@ -7,7 +7,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <exception>
 #include <iostream>
@@ -24,6 +23,7 @@
 #include "core/config/yaml_config.hpp"
 #include "core/control/controller_database.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/csv_reader.hpp"
 #include "core/io/run_environment.hpp"
 #include "core/signal/welch_psd.hpp"
 #include "core/simulation/run_scenario.hpp"
@@ -71,12 +71,6 @@ std::string value_text(const YAML::Node& n) {
   for (auto& c : s)
     if (c == ',' || c == '\n') c = ';';
   return s;
-}
-
-bool parse_finite(const std::string& s, double& v) {
-  const char* b = s.data();
-  const auto r = std::from_chars(b, b + s.size(), v);
-  return r.ec == std::errc() && r.ptr == b + s.size() && std::isfinite(v);
 }
 
 std::string clean(std::string s) {
@@ -362,7 +356,7 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
         if (f.size() <= m0 + 6 || f[3] != "ok") continue;
         double v[5];
         bool numeric = true;
-        for (int k = 0; k < 5; ++k) numeric = numeric && parse_finite(f[idx[k]], v[k]);
+        for (int k = 0; k < 5; ++k) numeric = numeric && parse_csv_number(f[idx[k]], v[k]) && std::isfinite(v[k]);
         if (!numeric) continue;
         ++ok;
         for (int k = 0; k < 5; ++k) cols[static_cast<std::size_t>(k)].push_back(v[k]);

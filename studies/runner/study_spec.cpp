@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -23,19 +22,12 @@ namespace raisc {
 
 namespace {
 
-SourceMark mark(const YAML::Node& n, const std::string& file) { return yaml_mark(n, file); }
-
-[[noreturn]] void fail(const YAML::Node& n, const std::string& file, const std::string& msg) { yaml_fail(n, file, msg); }
-
-/// n.as<T>() or "file:line:column: what" (what names the key and the type).
+/// n.as<T>() of a scalar, or "file:line:column: what" (what names the key and the type).
 template <class T>
 T scalar(const YAML::Node& n, const std::string& file, const std::string& what) {
-  try {
-    if (!n.IsScalar()) throw YAML::BadConversion(n.Mark());
-    return n.as<T>();
-  } catch (const YAML::Exception&) {
-    fail(n, file, what);
-  }
+  T v{};
+  if (!n.IsScalar() || !yaml_convert(n, v)) yaml_fail(n, file, what);
+  return v;
 }
 
 std::string text(const YAML::Node& n, const std::string& file, const std::string& key) {
@@ -46,7 +38,7 @@ std::string text(const YAML::Node& n, const std::string& file, const std::string
 void check_name(const YAML::Node& n, const std::string& file, const std::string& what, const std::string& name) {
   bool ok = !name.empty() && name.size() <= 64;
   for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
-  if (!ok) fail(n, file, what + " " + shown_value(name) + ": use 1 to 64 letters, digits, _ and - (it names files)");
+  if (!ok) yaml_fail(n, file, what + " " + shown_value(name) + ": use 1 to 64 letters, digits, _ and - (it names files)");
 }
 
 /// Sets one option of a kind's section, then runs the options' own
@@ -56,12 +48,8 @@ void option(const YAML::Node& sec, const char* key, const std::string& section, 
             const Options& all, const std::string& expected) {
   if (!sec[key]) return;
   const std::string path = section + "." + key;
-  if constexpr (std::is_same_v<T, std::uint64_t>) {
-    if (sec[key].IsScalar() && !sec[key].Scalar().empty() && sec[key].Scalar()[0] == '-')
-      fail(sec[key], file, path + ": expected " + expected);
-  }
   ref = scalar<T>(sec[key], file, path + ": expected " + expected);
-  if (auto e = all.validate(); !e.empty()) fail(sec[key], file, path + ": " + e);
+  if (auto e = all.validate(); !e.empty()) yaml_fail(sec[key], file, path + ": " + e);
 }
 
 void parse_tune(const YAML::Node& p, const std::string& file, StudyStage& st) {
@@ -69,13 +57,13 @@ void parse_tune(const YAML::Node& p, const std::string& file, StudyStage& st) {
                                         "held_out", "objective", "seed"});
   if (p["roads"]) {
     const YAML::Node r = p["roads"];
-    if (!r.IsSequence() || r.size() == 0) fail(r, file, "tune.roads: expected a non-empty list of ISO 8608 classes");
+    if (!r.IsSequence() || r.size() == 0) yaml_fail(r, file, "tune.roads: expected a non-empty list of ISO 8608 classes");
     st.tune_roads.clear();
     for (const auto& x : r) {
       const std::string c = text(x, file, "tune.roads");
-      if (!is_iso8608_class(c)) fail(x, file, "tune.roads: " + shown_value(c) + " is not an ISO 8608 class A..H");
+      if (!is_iso8608_class(c)) yaml_fail(x, file, "tune.roads: " + shown_value(c) + " is not an ISO 8608 class A..H");
       if (std::find(st.tune_roads.begin(), st.tune_roads.end(), c) != st.tune_roads.end())
-        fail(x, file, "tune.roads: class " + c + " appears twice");
+        yaml_fail(x, file, "tune.roads: class " + c + " appears twice");
       st.tune_roads.push_back(c);
     }
   }
@@ -99,12 +87,12 @@ void parse_fit(const YAML::Node& p, const std::string& file, StudyStage& st) {
     st.fit_parameters = yaml_as<std::vector<std::string>>(p["fit"], file, "fit.fit", "a list of alpha, C_tp, Cd_w");
     ActuatorFitOptions fo;
     fo.fit = st.fit_parameters;
-    if (auto e = fo.validate(); !e.empty()) fail(p["fit"], file, "fit.fit: " + e);
+    if (auto e = fo.validate(); !e.empty()) yaml_fail(p["fit"], file, "fit.fit: " + e);
   }
   if (p["initial_factor"]) {
     st.initial_factor = scalar<double>(p["initial_factor"], file, "fit.initial_factor: expected a number");
     if (!(std::isfinite(st.initial_factor) && st.initial_factor > 0 && st.initial_factor <= 1e3))
-      fail(p["initial_factor"], file, "fit.initial_factor: must lie in (0, 1000] (start = truth x factor)");
+      yaml_fail(p["initial_factor"], file, "fit.initial_factor: must lie in (0, 1000] (start = truth x factor)");
   }
 }
 
@@ -127,22 +115,22 @@ void parse_classifier(const YAML::Node& p, const std::string& file, StudyStage& 
 
 /// Deep merge of a profile into the study document; stages match by name.
 void merge(YAML::Node dst, const YAML::Node& src, const std::string& file, int depth = 0) {
-  if (depth > kMaxYamlDepth) fail(src, file, "profile: nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
-  if (!src.IsMap()) fail(src, file, "profile: expected a mapping");
+  if (depth > kMaxYamlDepth) yaml_fail(src, file, "profile: nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+  if (!src.IsMap()) yaml_fail(src, file, "profile: expected a mapping");
   for (const auto& kv : src) {
     const std::string k = kv.first.Scalar();
     if (k == "stages" && dst["stages"] && dst["stages"].IsSequence()) {
-      if (!kv.second.IsMap()) fail(kv.second, file, "profile stages: map stage names to overrides");
+      if (!kv.second.IsMap()) yaml_fail(kv.second, file, "profile stages: map stage names to overrides");
       for (const auto& sv : kv.second) {
         const std::string name = sv.first.Scalar();
         bool found = false;
         for (auto st : dst["stages"])
           if (st.IsMap() && st["name"] && st["name"].IsScalar() && st["name"].Scalar() == name) {
-            if (!sv.second.IsMap()) fail(sv.second, file, "profile stages." + name + ": expected a mapping of overrides");
+            if (!sv.second.IsMap()) yaml_fail(sv.second, file, "profile stages." + name + ": expected a mapping of overrides");
             merge(st, sv.second, file, depth + 1);
             found = true;
           }
-        if (!found) fail(sv.first, file, "profile names stage '" + name + "', which the study does not have");
+        if (!found) yaml_fail(sv.first, file, "profile names stage '" + name + "', which the study does not have");
       }
     } else if (kv.second.IsMap() && dst[k] && dst[k].IsMap()) {
       merge(dst[k], kv.second, file, depth + 1);
@@ -154,19 +142,19 @@ void merge(YAML::Node dst, const YAML::Node& src, const std::string& file, int d
 
 void apply_checked(const std::string& path, const YAML::Node& v, const std::string& file, ScenarioConfig& cfg) {
   ConfigSources src;
-  apply_value(path, v, mark(v, file), cfg, src);
+  apply_value(path, v, yaml_mark(v, file), cfg, src);
 }
 
 std::vector<SweepParam> parse_list_params(const YAML::Node& n, const std::string& file, const std::string& kind,
                                           const ScenarioConfig& probe) {
   std::vector<SweepParam> out;
-  if (!n.IsMap()) fail(n, file, "sweep." + kind + ": map dotted paths to lists of values");
+  if (!n.IsMap()) yaml_fail(n, file, "sweep." + kind + ": map dotted paths to lists of values");
   for (const auto& kv : n) {
     SweepParam p;
     p.path = kv.first.Scalar();
     p.kind = kind;
     if (!kv.second.IsSequence() || kv.second.size() == 0)
-      fail(kv.second, file, "sweep." + kind + "." + p.path + ": expected a non-empty list of values");
+      yaml_fail(kv.second, file, "sweep." + kind + "." + p.path + ": expected a non-empty list of values");
     for (const auto& v : kv.second) {
       ScenarioConfig c = probe;
       apply_checked(p.path, v, file, c);  // the path exists and the value has its type
@@ -212,7 +200,7 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
   if (!doc.IsMap()) throw ConfigError(file + ": a study must be a mapping");
   check_allowed_keys(doc, file, "", {"raisc", "name", "seed", "include", "base", "profiles", "stages"});
   if (!doc["raisc"] || !doc["raisc"].IsScalar() || doc["raisc"].Scalar() != "study")
-    fail(doc, file, "missing 'raisc: study' (not a raisc study)");
+    yaml_fail(doc, file, "missing 'raisc: study' (not a raisc study)");
   StudySpec s;
   s.file = file;
   s.profile = profile;
@@ -230,18 +218,14 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
   s.document = doc;
   s.name = doc["name"] ? text(doc["name"], file, "name") : std::filesystem::path(file).stem().string();
   check_name(doc["name"] ? doc["name"] : doc, file, "study name", s.name);
-  if (doc["seed"]) {
-    if (doc["seed"].IsScalar() && !doc["seed"].Scalar().empty() && doc["seed"].Scalar()[0] == '-')
-      fail(doc["seed"], file, "seed: expected a non-negative integer");
-    s.seed = scalar<std::uint64_t>(doc["seed"], file, "seed: expected a non-negative integer");
-  }
+  if (doc["seed"]) s.seed = scalar<std::uint64_t>(doc["seed"], file, "seed: expected a non-negative integer");
   const std::filesystem::path dir = std::filesystem::path(file).parent_path();
   ConfigSources src;
   if (doc["include"]) {
-    if (!doc["include"].IsSequence()) fail(doc["include"], file, "include: expected a list of configuration files");
+    if (!doc["include"].IsSequence()) yaml_fail(doc["include"], file, "include: expected a list of configuration files");
     for (const auto& inc : doc["include"]) {
       const std::filesystem::path p = dir / text(inc, file, "include");
-      if (!std::filesystem::exists(p)) fail(inc, file, "include: " + p.string() + " does not exist");
+      if (!std::filesystem::exists(p)) yaml_fail(inc, file, "include: " + p.string() + " does not exist");
       load_yaml_file(p.string(), s.base, src);
     }
   }
@@ -249,33 +233,33 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
   check_valid(s.base, src);
 
   const YAML::Node stages = doc["stages"];
-  if (!stages || !stages.IsSequence() || stages.size() == 0) fail(doc, file, "stages: expected a non-empty list");
+  if (!stages || !stages.IsSequence() || stages.size() == 0) yaml_fail(doc, file, "stages: expected a non-empty list");
   std::vector<StudyStage> parsed;
   for (std::size_t si = 0; si < stages.size(); ++si) {
     const YAML::Node n = stages[si];
-    if (!n.IsMap()) fail(n, file, "stages[" + std::to_string(si) + "]: expected a mapping (name, kind, ...)");
+    if (!n.IsMap()) yaml_fail(n, file, "stages[" + std::to_string(si) + "]: expected a mapping (name, kind, ...)");
     check_allowed_keys(n, file, "stages[].", {"name", "kind", "needs", "set", "gains_from", "gain_set", "actuator_from",
                                       "sweep", "summary", "tune", "fit", "classifier", "classifier_from",
                                       "seed_stage", "design", "psd", "trace", "tables"});
     StudyStage st;
     st.node = n;
-    if (!n["name"]) fail(n, file, "a stage needs a name");
+    if (!n["name"]) yaml_fail(n, file, "a stage needs a name");
     st.name = text(n["name"], file, "name");
     check_name(n["name"], file, "stage name", st.name);
     for (const auto& p : parsed)
-      if (p.name == st.name) fail(n["name"], file, "stage name '" + st.name + "' is used twice");
+      if (p.name == st.name) yaml_fail(n["name"], file, "stage name '" + st.name + "' is used twice");
     st.kind = n["kind"] ? text(n["kind"], file, "kind") : "simulate";
     if (st.kind != "simulate" && st.kind != "tune" && st.kind != "fit-actuator" && st.kind != "train-classifier" &&
         st.kind != "paper-tables")
-      fail(n["kind"], file, "stages[" + st.name + "].kind = " + shown_value(st.kind) +
+      yaml_fail(n["kind"], file, "stages[" + st.name + "].kind = " + shown_value(st.kind) +
                                 ": must be simulate, tune, fit-actuator, train-classifier or paper-tables");
     if (n["needs"]) {
-      if (!n["needs"].IsSequence()) fail(n["needs"], file, "needs: expected a list of stage names");
+      if (!n["needs"].IsSequence()) yaml_fail(n["needs"], file, "needs: expected a list of stage names");
       for (const auto& x : n["needs"]) st.needs.push_back(text(x, file, "needs"));
     }
     ScenarioConfig probe = s.base;
     if (n["set"]) {
-      if (!n["set"].IsMap()) fail(n["set"], file, "set: map dotted paths to values");
+      if (!n["set"].IsMap()) yaml_fail(n["set"], file, "set: map dotted paths to values");
       // controller.type first: it decides which controller keys exist. (The
       // list is built in that order: yaml-cpp's Node assignment rebinds the
       // node it is assigned to, so reordering a vector of Nodes in place, as
@@ -297,7 +281,7 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
     if (n["seed_stage"]) st.seed_stage = text(n["seed_stage"], file, "seed_stage");
     if (n["design"]) {
       const std::string d = text(n["design"], file, "design");
-      if (d != "nominal" && d != "case") fail(n["design"], file, "design: must be nominal or case");
+      if (d != "nominal" && d != "case") yaml_fail(n["design"], file, "design: must be nominal or case");
       st.design_nominal = d == "nominal";
     }
     if (n["psd"]) st.psd = scalar<bool>(n["psd"], file, "psd: expected true or false");
@@ -311,7 +295,7 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
         st.zip = parse_list_params(sw["zip"], file, "zip", probe);
         for (const auto& p : st.zip)
           if (p.values.size() != st.zip[0].values.size())
-            fail(sw["zip"][p.path], file, "sweep.zip." + p.path + ": " + std::to_string(p.values.size()) +
+            yaml_fail(sw["zip"][p.path], file, "sweep.zip." + p.path + ": " + std::to_string(p.values.size()) +
                                               " values, but " + st.zip[0].path + " has " +
                                               std::to_string(st.zip[0].values.size()) + " (zip pairs lists of equal length)");
       }
@@ -319,40 +303,40 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
         const YAML::Node r = sw["random"];
         check_allowed_keys(r, file, "sweep.random.", {"count", "seed", "params"});
         st.random_count = r["count"] ? scalar<int>(r["count"], file, "sweep.random.count: expected an integer") : 0;
-        if (st.random_count < 1) fail(r, file, "sweep.random.count: must be >= 1");
+        if (st.random_count < 1) yaml_fail(r, file, "sweep.random.count: must be >= 1");
         st.random_seed = r["seed"] ? scalar<std::uint64_t>(r["seed"], file, "sweep.random.seed: expected an integer") : s.seed;
-        if (!r["params"] || !r["params"].IsMap()) fail(r, file, "sweep.random.params: map dotted paths to distributions");
+        if (!r["params"] || !r["params"].IsMap()) yaml_fail(r, file, "sweep.random.params: map dotted paths to distributions");
         check_work_limit("sweep.random.count", st.random_count, static_cast<double>(kMaxStageCases), 200);
         for (const auto& kv : r["params"]) {
           SweepParam p;
           p.path = kv.first.Scalar();
           const YAML::Node d = kv.second;
           check_allowed_keys(d, file, "sweep.random.params." + p.path + ".", {"uniform", "normal", "relative"});
-          if (d.size() != 1) fail(d, file, "sweep.random.params." + p.path + ": give one of uniform, normal, relative");
+          if (d.size() != 1) yaml_fail(d, file, "sweep.random.params." + p.path + ": give one of uniform, normal, relative");
           p.kind = d.begin()->first.Scalar();
           const YAML::Node v = d.begin()->second;
           if (p.kind == "relative") {
             p.a = scalar<double>(v, file, "relative: expected a fraction, e.g. 0.1 for +-10 %");
-            if (!(p.a >= 0 && p.a < 1)) fail(v, file, "relative: must lie in [0, 1)");
+            if (!(p.a >= 0 && p.a < 1)) yaml_fail(v, file, "relative: must lie in [0, 1)");
           } else {
-            if (!v.IsSequence() || v.size() != 2) fail(v, file, p.kind + ": expected [a, b]");
+            if (!v.IsSequence() || v.size() != 2) yaml_fail(v, file, p.kind + ": expected [a, b]");
             p.a = scalar<double>(v[0], file, p.kind + ": expected numbers");
             p.b = scalar<double>(v[1], file, p.kind + ": expected numbers");
-            if (!std::isfinite(p.a) || !std::isfinite(p.b)) fail(v, file, p.kind + ": expected finite numbers");
-            if (p.kind == "uniform" && !(p.b > p.a)) fail(v, file, "uniform [a, b]: needs b > a");
-            if (p.kind == "normal" && !(p.b >= 0)) fail(v, file, "normal [mean, sd]: needs sd >= 0");
+            if (!std::isfinite(p.a) || !std::isfinite(p.b)) yaml_fail(v, file, p.kind + ": expected finite numbers");
+            if (p.kind == "uniform" && !(p.b > p.a)) yaml_fail(v, file, "uniform [a, b]: needs b > a");
+            if (p.kind == "normal" && !(p.b >= 0)) yaml_fail(v, file, "normal [mean, sd]: needs sd >= 0");
           }
           ScenarioConfig c = probe;
           const FieldRegistry reg = c.registry();  // the Field below points into it: keep it alive
           const Field* f = reg.find(p.path);
           if (!f) apply_checked(p.path, YAML::Node(1.0), file, c);  // names the unknown key and the nearest one
-          if (f->type != "number") fail(kv.first, file, "sweep.random.params." + p.path + ": random values need a number key");
+          if (f->type != "number") yaml_fail(kv.first, file, "sweep.random.params." + p.path + ": random values need a number key");
           st.random.push_back(p);
         }
       }
       if (sw["replicates"]) {
         st.replicates = scalar<int>(sw["replicates"], file, "sweep.replicates: expected an integer");
-        if (st.replicates < 1) fail(sw["replicates"], file, "sweep.replicates: must be >= 1");
+        if (st.replicates < 1) yaml_fail(sw["replicates"], file, "sweep.replicates: must be >= 1");
       }
       // The stage's case count, before anything is expanded.
       double cases = st.replicates;
@@ -363,38 +347,38 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
         check_work_limit("stage " + st.name + ": cases (grid x zip x random.count x replicates)", cases,
                          static_cast<double>(kMaxStageCases), 200, 0.01);
       } catch (const ConfigError& e) {
-        fail(sw, file, e.what());
+        yaml_fail(sw, file, e.what());
       }
     }
     st.tune.seed = derive_seed(s.seed, st.name);
     st.classifier.seed = derive_seed(s.seed, st.name);
     if (n["tune"]) {
-      if (st.kind != "tune") fail(n["tune"], file, "tune: only a stage of kind tune takes it");
+      if (st.kind != "tune") yaml_fail(n["tune"], file, "tune: only a stage of kind tune takes it");
       parse_tune(n["tune"], file, st);
     }
     if (n["fit"]) {
-      if (st.kind != "fit-actuator") fail(n["fit"], file, "fit: only a stage of kind fit-actuator takes it");
+      if (st.kind != "fit-actuator") yaml_fail(n["fit"], file, "fit: only a stage of kind fit-actuator takes it");
       parse_fit(n["fit"], file, st);
     }
     if (n["classifier"]) {
       if (st.kind != "train-classifier")
-        fail(n["classifier"], file, "classifier: only a stage of kind train-classifier takes it");
+        yaml_fail(n["classifier"], file, "classifier: only a stage of kind train-classifier takes it");
       parse_classifier(n["classifier"], file, st);
     }
     if (n["tables"]) {
-      if (st.kind != "paper-tables") fail(n["tables"], file, "tables: only a stage of kind paper-tables takes it");
+      if (st.kind != "paper-tables") yaml_fail(n["tables"], file, "tables: only a stage of kind paper-tables takes it");
       const YAML::Node t = n["tables"];
       check_allowed_keys(t, file, "tables.", {"t4_replicates", "t5_replicates"});
       for (auto [key, ref] : {std::pair<const char*, int*>{"t4_replicates", &st.t4_replicates}, {"t5_replicates", &st.t5_replicates}})
         if (t[key]) {
           *ref = scalar<int>(t[key], file, std::string("tables.") + key + ": expected an integer");
-          if (*ref < 1 || *ref > 1000) fail(t[key], file, std::string("tables.") + key + ": must lie in [1, 1000]");
+          if (*ref < 1 || *ref > 1000) yaml_fail(t[key], file, std::string("tables.") + key + ": must lie in [1, 1000]");
         }
     }
     if (st.kind == "train-classifier" && st.gains_from.empty())
-      fail(n, file, "stage " + st.name + ": a train-classifier stage needs gains_from: <a tune stage with sets A, B, C>");
+      yaml_fail(n, file, "stage " + st.name + ": a train-classifier stage needs gains_from: <a tune stage with sets A, B, C>");
     if (st.kind == "tune" && probe.controller.gain_ranges().empty())
-      fail(n, file, "stage " + st.name + ": a tune stage needs a controller with tuned gains (set controller.type)");
+      yaml_fail(n, file, "stage " + st.name + ": a tune stage needs a controller with tuned gains (set controller.type)");
     parsed.push_back(st);
   }
   // Consumed outputs and dependencies.
@@ -413,10 +397,10 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
         std::size_t bd = 99;
         for (const auto& q : parsed)
           if (edit_distance(name, q.name) < bd) bd = edit_distance(name, q.name), best = q.name;
-        fail(n[what], file, what + ": no stage named '" + name + "'" + (bd <= 3 ? " (did you mean '" + best + "'?)" : ""));
+        yaml_fail(n[what], file, what + ": no stage named '" + name + "'" + (bd <= 3 ? " (did you mean '" + best + "'?)" : ""));
       }
       if (!kind.empty() && p->kind != kind)
-        fail(n[what], file, what + ": stage '" + name + "' is a " + p->kind + " stage and produces no " +
+        yaml_fail(n[what], file, what + ": stage '" + name + "' is a " + p->kind + " stage and produces no " +
                                 (kind == "tune" ? "controller database" : kind == "fit-actuator" ? "fitted actuator" : "classifier"));
       if (std::find(st.needs.begin(), st.needs.end(), name) == st.needs.end()) st.needs.push_back(name);
     };
@@ -431,18 +415,18 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
       for (const auto& r : g->tune_roads) list += (list.empty() ? "" : ", ") + r;
       auto has = [&](const std::string& c) { return std::find(g->tune_roads.begin(), g->tune_roads.end(), c) != g->tune_roads.end(); };
       if (!st.gain_set.empty() && !has(st.gain_set))
-        fail(n["gain_set"], file, "gain_set: " + shown_value(st.gain_set) + ": stage " + g->name + " tunes the sets " + list + " only");
+        yaml_fail(n["gain_set"], file, "gain_set: " + shown_value(st.gain_set) + ": stage " + g->name + " tunes the sets " + list + " only");
       if (st.kind == "train-classifier")
         for (const auto& c : st.classifier.model.class_names)
           if (!has(c))
-            fail(n["gains_from"], file, "gains_from: a train-classifier stage needs a gain set per class (A, B, C); stage " +
+            yaml_fail(n["gains_from"], file, "gains_from: a train-classifier stage needs a gain set per class (A, B, C); stage " +
                                             g->name + " tunes " + list);
     }
     if (st.kind == "paper-tables")
       for (const auto& [name, kind] : paper_tables_inputs()) {
         const StudyStage* p = find(name);
         if (!p || p->kind != kind)
-          fail(n, file, "stage " + st.name + ": a paper-tables stage reads the outputs of a " + kind + " stage named " + name +
+          yaml_fail(n, file, "stage " + st.name + ": a paper-tables stage reads the outputs of a " + kind + " stage named " + name +
                             (p ? ", but " + name + " is a " + p->kind + " stage" : ", which the study does not have"));
         if (std::find(st.needs.begin(), st.needs.end(), name) == st.needs.end()) st.needs.push_back(name);
       }
