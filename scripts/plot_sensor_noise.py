@@ -47,11 +47,13 @@ def main(d):
                   if len(v) > 1 else float("nan"))
             out.append({"design": design, "stroke_noise_m": n, "roads": len(v), "decrease_pct": mean,
                         "decrease_pct_ci95": ci, "constraints_ok": str(constraints[n]).lower()})
-    with open(os.path.join(d, "decrease.csv"), "w", newline="") as f:
+    table = os.path.join(d, "decrease.csv")
+    with open(table + ".tmp", "w", newline="") as f:  # renamed into place when complete
         w = csv.DictWriter(f, fieldnames=list(out[0]))
         w.writeheader()
         for r in out:
             w.writerow({k: ("" if isinstance(v, float) and math.isnan(v) else v) for k, v in r.items()})
+    os.replace(table + ".tmp", table)
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for design in DESIGNS:
         sel = [r for r in out if r["design"] == design]
@@ -66,7 +68,9 @@ def main(d):
     ax.set_title("Class B, 40 km/h, realistic sensors: 5 roads per point, 95 % CI")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(d, "decrease.png"), dpi=120)
+    png = os.path.join(d, "decrease.png")
+    fig.savefig(png + ".tmp.png", dpi=120)
+    os.replace(png + ".tmp.png", png)
 
 
 if __name__ == "__main__":
