@@ -41,3 +41,6 @@ if(RAISC_FUZZ)
 endif()
 
 add_subdirectory(bench)
+
+# Every include points down the layers (docs/architecture.md).
+add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)

@@ -6,11 +6,11 @@
 #include <cmath>
 
 #include "core/classify/classification_score.hpp"
-#include "core/classify/classifier_training.hpp"
+#include "optimize/classifier/classifier_training.hpp"
 #include "core/classify/frame_features.hpp"
 #include "core/classify/mrmr.hpp"
 #include "core/classify/pnn.hpp"
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/run_scenario.hpp"
 #include "core/random/rng.hpp"
 
 using namespace raisc;

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/control/controller_database.hpp"
+#include "core/scenario/controller_database.hpp"
 
 using namespace raisc;
 

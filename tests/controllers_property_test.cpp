@@ -3,8 +3,8 @@
 // a seed, and out-of-range gains rejected with the key and the range.
 #include <catch2/catch.hpp>
 
-#include "core/config/yaml_config.hpp"
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/yaml_config.hpp"
+#include "core/scenario/run_scenario.hpp"
 
 using namespace raisc;
 

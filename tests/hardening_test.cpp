@@ -15,8 +15,8 @@
 
 #include "core/classify/road_classifier.hpp"
 #include "core/config/config_error.hpp"
-#include "core/config/yaml_config.hpp"
-#include "core/control/controller_database.hpp"
+#include "core/scenario/yaml_config.hpp"
+#include "core/scenario/controller_database.hpp"
 #include "studies/runner/study_spec.hpp"
 #include "tests/support/cli_run.hpp"
 
@@ -86,21 +86,21 @@ std::vector<BadInput> catalogue() {
       // tune
       {"tune", "tune --controller hosm --road B --threads 100000", {}, {"--threads", "0 to 1024"}},
       {"tune", "tune --controller hosm --road B --threads -1", {}, {"--threads", "0 to 1024"}},
-      {"tune", "tune --controller hosm --road B --held-out -1", {}, {"--held-out", "not in range"}},
-      {"tune", "tune --controller hosm --road B --swarm 200000000", {}, {"--swarm", "not in range"}},
+      {"tune", "tune --controller hosm --road B --held-out -1", {}, {"--held-out -1", "must be >= 0"}},
+      {"tune", "tune --controller hosm --road B --swarm 200000000", {}, {"--swarm 200000000", "must be <= 1e+04"}},
       {"tune", "tune --controller hosm --road B --optimizer nlopt:NOPE", {}, {"nlopt:NOPE", "not an NLopt algorithm"}},
       {"tune", "tune --controller hosm --road Z", {}, {"'Z'", "ISO 8608"}},
       {"tune", "tune --controller passive --road B", {}, {"has no tuned gains"}},
       // bench-data
       {"bench-data", "bench-data --sample-rate 1e12 --out b.csv", {}, {"bench samples", "1e+07", "GB"}},
-      {"bench-data", "bench-data --command-amplitude nan --out b.csv", {}, {"--command-amplitude = nan", "finite"}},
+      {"bench-data", "bench-data --command-amplitude nan --out b.csv", {}, {"--command-amplitude nan", "expected a number"}},
       {"bench-data", "bench-data --record -1 --out b.csv", {}, {"--record"}},
       {"bench-data", "bench-data --noise 2 --out b.csv", {}, {"--noise"}},
       // fit-actuator
       {"fit-actuator", "fit-actuator --data .", {}, {"is a directory"}},
       {"fit-actuator", "fit-actuator --data e.csv", {{"e.csv", "# nothing\n\n"}}, {"e.csv", "no data"}},
       {"fit-actuator", "fit-actuator --data f.csv", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0," + big_field + "\n"}}, {"f.csv:2:4", "characters)"}},
-      {"fit-actuator", "fit-actuator --data f.csv --fit alpha,beta", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}}, {"--fit beta"}},
+      {"fit-actuator", "fit-actuator --data f.csv --fit alpha,beta", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}}, {"--fit alpha,beta", "'beta' is not one of"}},
       // train-classifier
       {"train-classifier", "train-classifier --signal foo", {}, {"--signal", "wheel_acc"}},
       {"train-classifier", "train-classifier --features 0", {}, {"--features", ">= 1"}},
@@ -127,7 +127,10 @@ std::vector<BadInput> catalogue() {
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {swarm: many}}\n"}}, {"s.yaml:4:71", "tune.swarm: expected an integer"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {swarm: 0}}\n"}}, {"s.yaml:4:71", "must be >= 2"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {iterations: -1}}\n"}}, {"s.yaml:4:76", "iterations"}},
-      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {roads: [Z]}}\n"}}, {"s.yaml:4:72", "ISO 8608"}},
+            {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, set: {controller.type: hosm, controller.kappa1: 5000}}\n"}}, {"s.yaml:4:20", "controller.kappa1 = 5000", "must be in [0, 1000]"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, set: {controller.type: hosm}, sweep: {grid: {controller.kappa1: [400, 5000]}}}\n"}}, {"sweep, case 1", "controller.kappa1 = 5000"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {swarm: many}}\n"}}, {"s.yaml:4:71", "tune.swarm", "expected an integer"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {roads: [Z]}}\n"}}, {"s.yaml:4:71", "ISO 8608"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {seed: -1}}\n"}}, {"s.yaml:4:70", "tune.seed"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: fit-actuator, fit: {record: -1}}\n"}}, {"s.yaml:4:49", "fit.record"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: t, kind: tune, set: {controller.type: hosm}, tune: {roads: [A, B, C]}}\n  - {name: c, kind: train-classifier, gains_from: t, classifier: {frame: 0}}\n"}}, {"s.yaml:5:74", "classifier.frame"}},

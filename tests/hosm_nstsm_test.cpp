@@ -8,7 +8,7 @@
 #include "core/config/config_error.hpp"
 #include "core/control/hosm_nstsm.hpp"
 #include "core/model/quarter_car.hpp"
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/run_scenario.hpp"
 
 using namespace raisc;
 

@@ -3,10 +3,10 @@
 // load ratio under the same harmonic road, classes A, B, C, within 2 %.
 #include <catch2/catch.hpp>
 
-#include "core/config/scenario_config.hpp"
+#include "core/scenario/scenario_config.hpp"
 #include "core/model/linear_passive_response.hpp"
 #include "core/road/iso8608.hpp"
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/run_scenario.hpp"
 
 using namespace raisc;
 

@@ -6,7 +6,7 @@
 #include <Eigen/Dense>
 
 #include "core/control/lqr.hpp"
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/run_scenario.hpp"
 
 using namespace raisc;
 

@@ -5,10 +5,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/classify/classifier_training.hpp"
+#include "optimize/classifier/classifier_training.hpp"
 #include "core/config/config_error.hpp"
 #include "core/control/raisc_controller.hpp"
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/controller_data.hpp"
+#include "core/scenario/run_scenario.hpp"
 
 using namespace raisc;
 namespace fs = std::filesystem;
@@ -66,5 +67,8 @@ TEST_CASE("RAISC rejects a database or a configuration it cannot use", "[raisc]"
   std::ofstream(sky) << "raisc: controller_database\ncontroller: skyhook\nsets: {A: {gains: {c_sky: 1}}}\n";
   p.database = sky;
   p.classifier = (dir / "missing.yaml").string();
-  CHECK_THROWS_WITH(RaiscController(p, HosmParams{}, VehicleParams{}, ActuatorParams{}), Catch::Contains("cannot open"));
+  ControllerConfig c;
+  c.type = "raisc";
+  c.raisc = p;
+  CHECK_THROWS_WITH(make_scenario_controller(c, DesignModel{}), Catch::Contains("cannot open"));
 }

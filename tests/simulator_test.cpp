@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "core/config/config_error.hpp"
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/run_scenario.hpp"
 
 using namespace raisc;
 

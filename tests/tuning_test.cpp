@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "core/control/controller_database.hpp"
+#include "core/scenario/controller_database.hpp"
 #include "optimize/tuning/tune_controller.hpp"
 
 using namespace raisc;

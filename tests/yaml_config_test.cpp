@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/config/yaml_config.hpp"
+#include "core/scenario/yaml_config.hpp"
 
 using namespace raisc;
 

@@ -99,6 +99,60 @@ void FieldRegistry::flag(const std::string& path, bool& ref, const std::string& 
        [&ref] { return YAML::Node(ref); }});
 }
 
+void FieldRegistry::count(const std::string& path, long& ref, const std::string& unit, const std::string& doc) {
+  add({path, "integer", unit, doc,
+       [&ref](const YAML::Node& n) {
+         require_scalar(n, "an integer");
+         if (!yaml_convert(n, ref)) throw ConfigError("expected an integer, got " + scalar_text(n));
+       },
+       [&ref] { return YAML::Node(ref); }});
+}
+
+void FieldRegistry::list(const std::string& path, std::vector<std::string>& ref, const std::string& doc,
+                         std::vector<std::string> choices) {
+  std::string d = doc;
+  if (!choices.empty()) {
+    d += " (each one of";
+    for (const auto& c : choices) d += " " + c;
+    d += ")";
+  }
+  add({path, "list", "", d,
+       [&ref, choices](const YAML::Node& n) {
+         if (!n.IsSequence() || n.size() == 0) throw ConfigError("expected a non-empty list, got " + scalar_text(n));
+         std::vector<std::string> v;
+         for (const auto& x : n) {
+           require_scalar(x, "a text value in the list");
+           const std::string e = x.Scalar();
+           if (!choices.empty() && std::find(choices.begin(), choices.end(), e) == choices.end()) {
+             std::string all;
+             for (const auto& c : choices) all += (all.empty() ? "" : ", ") + c;
+             throw ConfigError(shown_value(e) + " is not one of " + all);
+           }
+           if (std::find(v.begin(), v.end(), e) != v.end()) throw ConfigError(shown_value(e) + " appears twice");
+           v.push_back(e);
+         }
+         ref = v;
+       },
+       [&ref] {
+         YAML::Node n(YAML::NodeType::Sequence);
+         for (const auto& e : ref) n.push_back(e);
+         return n;
+       }});
+}
+
+FieldRegistry& FieldRegistry::flag_name(const std::string& cli) {
+  if (!fields_.empty()) fields_.back().cli = cli;
+  return *this;
+}
+
+std::string cli_flag(const Field& f) {
+  if (!f.cli.empty()) return f.cli;
+  std::string leaf = f.path.substr(f.path.rfind('.') + 1);
+  for (auto& c : leaf)
+    if (c == '_') c = '-';
+  return "--" + leaf;
+}
+
 const Field* FieldRegistry::find(const std::string& path) const {
   for (const auto& f : fields_)
     if (f.path == path) return &f;

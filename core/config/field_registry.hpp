@@ -26,7 +26,14 @@ struct Field {
   /// rule (no location: the caller adds it).
   std::function<void(const YAML::Node&)> set;
   std::function<YAML::Node()> get;
+  /// The command-line flag of an option key ("" for configuration keys;
+  /// see cli_flag()).
+  std::string cli = {};
 };
+
+/// The flag a front end gives a key: f.cli, else "--" + the last path
+/// component with '_' as '-'.
+std::string cli_flag(const Field& f);
 
 class FieldRegistry {
  public:
@@ -36,7 +43,15 @@ class FieldRegistry {
   void text(const std::string& path, std::string& ref, const std::string& doc,
             std::vector<std::string> choices = {});
   void flag(const std::string& path, bool& ref, const std::string& doc);
+  /// A long integer (evaluation budgets).
+  void count(const std::string& path, long& ref, const std::string& unit, const std::string& doc);
+  /// A non-empty list of text values (a YAML sequence; on a command line,
+  /// comma-separated), each one of `choices` when given, none twice.
+  void list(const std::string& path, std::vector<std::string>& ref, const std::string& doc,
+            std::vector<std::string> choices = {});
   void add(Field f);
+  /// Sets the command-line flag of the last key added.
+  FieldRegistry& flag_name(const std::string& cli);
 
   const Field* find(const std::string& path) const;
   /// True when some key lives under prefix + ".".

@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "core/control/measurement.hpp"
+#include "core/sensor/measurement.hpp"
 
 namespace raisc {
 

@@ -61,8 +61,12 @@ struct DesignModel {
   ActuatorParams actuator;
 };
 
-/// Builds the configured controller. Throws ConfigError for invalid
+struct ControllerData;
+
+/// Builds the configured controller (controller_registry.hpp); `data` holds
+/// what a design reads from files (RAISC), loaded by the scenario layer
+/// (core/scenario/controller_data.hpp). Throws ConfigError for invalid
 /// parameters.
-std::unique_ptr<Controller> make_controller(const ControllerConfig& cfg, const DesignModel& model);
+std::unique_ptr<Controller> make_controller(const ControllerConfig& cfg, const DesignModel& model, const ControllerData& data);
 
 }  // namespace raisc

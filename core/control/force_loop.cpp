@@ -8,7 +8,7 @@ namespace raisc {
 ForceLoop::ForceLoop(const ActuatorParams& a, double bandwidth, double force_limit)
     : kf_(bandwidth),
       fmax_(force_limit),
-      valve_k_(a.piston_area * a.discharge_coefficient * a.valve_width * a.alpha / std::sqrt(a.fluid_density)),
+      valve_k_(a.valve_coefficient()),
       ps_(a.supply_pressure),
       inv_ap_(1.0 / a.piston_area),
       leak_(a.leakage * a.alpha),

@@ -10,7 +10,7 @@
 // linearisation of the valve; Alleyne & Hedrick's force-tracking loop).
 // lambda_1 is evaluated for the sign of U, which is the sign of the bracket.
 // F_d is first limited to +-force_limit.
-#include "core/control/measurement.hpp"
+#include "core/sensor/measurement.hpp"
 #include "core/model/actuator_params.hpp"
 
 namespace raisc {

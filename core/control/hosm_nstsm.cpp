@@ -64,7 +64,7 @@ HosmNstsmController::HosmNstsmController(const HosmParams& p, const VehicleParam
   kt_over_mw_ = v.tire_stiffness / v.unsprung_mass;
   leak_ = a.leakage * a.alpha;
   hydM_ = M_ * a.piston_area * a.piston_area * a.alpha;
-  valve_k_ = a.piston_area * a.discharge_coefficient * a.valve_width * a.alpha / std::sqrt(a.fluid_density);
+  valve_k_ = a.valve_coefficient();
   ps_ = a.supply_pressure;
   inv_ap_ = 1.0 / a.piston_area;
 }

@@ -40,7 +40,7 @@ IhosmController::IhosmController(const IhosmParams& p, const VehicleParams& v, c
   cp_ = v.damping;
   leak_ = a.leakage * a.alpha;
   hyd_k_ = a.piston_area * a.piston_area * a.alpha;
-  valve_k_ = a.piston_area * a.discharge_coefficient * a.valve_width * a.alpha / std::sqrt(a.fluid_density);
+  valve_k_ = a.valve_coefficient();
   ps_ = a.supply_pressure;
   inv_ap_ = 1.0 / a.piston_area;
 }

@@ -1,7 +1,7 @@
 #include "core/control/raisc_controller.hpp"
 
 #include "core/config/config_error.hpp"
-#include "core/control/controller_database.hpp"
+#include <algorithm>
 
 namespace raisc {
 
@@ -18,10 +18,9 @@ std::string RaiscParams::validate() const {
 }
 
 RaiscController::RaiscController(const RaiscParams& p, const HosmParams& hosm, const VehicleParams& v,
-                                 const ActuatorParams& a) {
+                                 const ActuatorParams& a, const ClassifierModel& model, const ControllerDatabase& db)
+    : model_(model) {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
-  model_ = load_classifier(p.classifier);
-  const ControllerDatabase db = read_controller_database(p.database);
   if (db.controller != "hosm")
     throw ConfigError(p.database + ": RAISC switches HOSM-NSTSM gains, but the database holds " + db.controller + " gains");
   for (const auto& cls : model_.class_names) {
@@ -29,13 +28,15 @@ RaiscController::RaiscController(const RaiscParams& p, const HosmParams& hosm, c
     if (!g)
       throw ConfigError(p.database + ": no gain set for class " + cls + " that the classifier names (sets: " +
                         db.set_names() + ")");
+    // Each gain through the law's own keys (the one list of its gains).
     HosmParams h = hosm;
+    FieldRegistry keys;
+    h.describe(keys, "");
     for (const auto& [k, val] : g->gains) {
-      if (k == "kappa1") h.kappa1 = val;
-      else if (k == "kappa2") h.kappa2 = val;
-      else if (k == "beta1") h.beta1 = val;
-      else if (k == "beta2") h.beta2 = val;
-      else throw ConfigError(p.database + ": set " + cls + ": '" + k + "' is not a HOSM-NSTSM gain");
+      const auto ranges = HosmParams::gain_ranges();
+      const bool tuned = std::any_of(ranges.begin(), ranges.end(), [&](const GainRange& r) { return r.key == k; });
+      if (!tuned) throw ConfigError(p.database + ": set " + cls + ": '" + k + "' is not a HOSM-NSTSM gain");
+      keys.find(k)->set(YAML::Node(val));
     }
     laws_.push_back(std::make_unique<HosmNstsmController>(h, v, a));
   }

@@ -19,6 +19,7 @@
 
 #include "core/classify/road_classifier.hpp"
 #include "core/config/field_registry.hpp"
+#include "core/control/gain_set.hpp"
 #include "core/control/hosm_nstsm.hpp"
 
 namespace raisc {
@@ -34,9 +35,13 @@ struct RaiscParams {
 
 class RaiscController final : public Controller {
  public:
-  /// Loads the database and the classifier; `hosm` gives the law's exponents
-  /// and guards (its gains are replaced by each set's). Throws ConfigError.
-  RaiscController(const RaiscParams& p, const HosmParams& hosm, const VehicleParams& v, const ActuatorParams& a);
+  /// One HOSM-NSTSM law per class of `model`, with that class's gain set
+  /// of `db` (a hosm database); `hosm` gives the law's exponents and guards.
+  /// The files are read by the scenario layer (core/scenario/controller_data.hpp).
+  /// Throws ConfigError when a class has no set or a set holds a key that
+  /// is not a HOSM-NSTSM gain.
+  RaiscController(const RaiscParams& p, const HosmParams& hosm, const VehicleParams& v, const ActuatorParams& a,
+                  const ClassifierModel& model, const ControllerDatabase& db);
   std::string name() const override { return "raisc"; }
   void reset(ControllerState& s) const override;
   double command(const Measurement& m, double dt, ControllerState& s) const override;

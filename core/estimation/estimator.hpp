@@ -1,6 +1,6 @@
 #pragma once
 // State estimation between the sensors and the controller: every active
-// design reads its inputs (core/control/measurement.hpp) through the
+// design reads its inputs (core/sensor/measurement.hpp) through the
 // configured estimator when the sensor suite is realistic (`sensors.estimator`):
 //
 //   direct  the measured channels as they are: stroke, force (P_L A_p), both
@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "core/control/measurement.hpp"
+#include "core/sensor/measurement.hpp"
 #include "core/model/vehicle_params.hpp"
 #include "core/road/road_config.hpp"
 #include "core/sensor/sensor_suite.hpp"

@@ -9,11 +9,6 @@ namespace raisc {
 using rules::non_negative;
 using rules::positive;
 
-double ActuatorParams::valve_gain() const {
-  return piston_area * discharge_coefficient * valve_width * alpha *
-         std::sqrt(supply_pressure / fluid_density);
-}
-
 std::string ActuatorParams::validate() const {
   for (auto e : {positive("actuator.alpha", alpha),
                  non_negative("actuator.leakage", leakage),

@@ -11,6 +11,7 @@
 // U is the valve spool opening [m] (w is the orifice area gradient [m]); it
 // is limited to |U| <= max_valve_opening. F_a > 0 pushes the bodies apart
 // (acts +up on m_b, -down on m_w, eq 1).
+#include <cmath>
 #include <string>
 
 namespace raisc {
@@ -33,8 +34,14 @@ struct ActuatorParams {
   /// paper's w gives ~58 L/min at full pressure drop, a servo-valve size.
   double max_valve_opening = 1.0e-3;
 
-  /// Valve gain at zero load: A_p C_d w alpha sqrt(P_s/rho) [N/(s m)].
-  double valve_gain() const;
+  /// The valve's force coefficient of eq (6)-(7) and (35), A_p C_d w alpha
+  /// / sqrt(rho) [N/(s m) per sqrt(Pa)]: lambda_1 = valve_coefficient()
+  /// sqrt(dp). The one home of this product (plant, force loop, controllers).
+  double valve_coefficient() const {
+    return piston_area * discharge_coefficient * valve_width * alpha / std::sqrt(fluid_density);
+  }
+  /// C_d w [m], the orifice's fitted product (the fit's Cd_w).
+  double orifice_coefficient() const { return discharge_coefficient * valve_width; }
 
   /// Empty when valid; otherwise "actuator.<field>: <rule>".
   std::string validate() const;

@@ -15,8 +15,7 @@ QuarterCar::QuarterCar(const VehicleParams& vehicle, const ActuatorParams& actua
   inv_mb_ = 1.0 / v_.sprung_mass;
   inv_mw_ = 1.0 / v_.unsprung_mass;
   kt_over_fst_ = kt_ / v_.static_tire_load();
-  valve_k_ = a_.piston_area * a_.discharge_coefficient * a_.valve_width * a_.alpha /
-             std::sqrt(a_.fluid_density);
+  valve_k_ = a_.valve_coefficient();
   ps_ = a_.supply_pressure;
   inv_ap_ = 1.0 / a_.piston_area;
   leak_ = a_.leakage * a_.alpha;

@@ -68,10 +68,6 @@ class QuarterCar {
     return valve_k_ * signed_sqrt(ps_ - sgn * fa * inv_ap_);
   }
   static double signed_sqrt(double x) { return x >= 0.0 ? std::sqrt(x) : -std::sqrt(-x); }
-  /// dF_a/dt [N/s] for valve opening u [m], eq (6)-(7).
-  double force_rate(const PlantState& s, double u) const {
-    return lambda1(s.fa, u) * u - leak_ * s.fa - hyd_k_ * (s.vb - s.vw);
-  }
 
   /// Time derivative of the state for road elevation xf and valve opening u.
   template <bool kActuator>

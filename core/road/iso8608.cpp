@@ -6,16 +6,34 @@
 
 namespace raisc {
 
-double iso8608_gq0(char road_class) {
-  if (road_class < 'A' || road_class > 'H')
-    throw ConfigError(std::string("road class '") + road_class +
-                      "': must be one of A, B, C, D, E, F, G, H (ISO 8608)");
-  return 16e-6 * std::pow(4.0, road_class - 'A');
+std::optional<RoadClass> RoadClass::parse(const std::string& s) {
+  if (s.size() == 1 && s[0] >= 'A' && s[0] <= 'H') return RoadClass(s[0]);
+  return std::nullopt;
 }
 
-bool is_iso8608_class(const std::string& s) {
-  return s.size() == 1 && s[0] >= 'A' && s[0] <= 'H';
+RoadClass RoadClass::from_index(int i) {
+  if (i < 0 || i > 7) throw ConfigError("road class index " + std::to_string(i) + ": must lie in [0, 7] (A..H)");
+  return RoadClass(static_cast<char>('A' + i));
 }
+
+const std::vector<std::string>& RoadClass::names() {
+  static const std::vector<std::string> v = {"A", "B", "C", "D", "E", "F", "G", "H"};
+  return v;
+}
+
+double RoadClass::gq0() const { return 16e-6 * std::pow(4.0, index()); }
+
+double iso8608_gq0(char road_class) {
+  const auto c = RoadClass::parse(std::string(1, road_class));
+  if (!c)
+    throw ConfigError(std::string("road class '") + road_class +
+                      "': must be one of A, B, C, D, E, F, G, H (ISO 8608)");
+  return c->gq0();
+}
+
+bool is_iso8608_class(const std::string& s) { return RoadClass::parse(s).has_value(); }
+
+const std::vector<std::string>& iso8608_classes() { return RoadClass::names(); }
 
 double iso8608_spatial_psd(double gq0, double n, double waviness) {
   return gq0 * std::pow(n / kIsoReferenceSpatialFrequency, -waviness);

@@ -7,17 +7,47 @@
 // D 1024e-6, E 4096e-6, F 16384e-6, G 65536e-6, H 262144e-6. At speed v
 // [m/s] the temporal one-sided PSD is G(f) = G_q(f / v) / v [m^2/Hz], which
 // for W = 2 is G_q(n0) n0^2 v / f^2.
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace raisc {
 
 inline constexpr double kIsoReferenceSpatialFrequency = 0.1;  ///< n0 [cycles/m]
 
+/// An ISO 8608 road class, A (smoothest) .. H: the one type for a class
+/// wherever it appears (road.class, class labels of the classifier and its
+/// traces, gain-set names of a controller database, tune roads). Written
+/// and read as its letter.
+class RoadClass {
+ public:
+  /// "A".."H"; nullopt for anything else.
+  static std::optional<RoadClass> parse(const std::string& s);
+  /// Index 0..7 (A = 0); throws ConfigError outside.
+  static RoadClass from_index(int i);
+  /// "A", "B", ..., "H".
+  static const std::vector<std::string>& names();
+
+  char letter() const { return letter_; }
+  int index() const { return letter_ - 'A'; }
+  std::string name() const { return std::string(1, letter_); }
+  /// G_q(n0) [m^3] = 16e-6 * 4^index (eq 3).
+  double gq0() const;
+  bool operator==(const RoadClass& o) const { return letter_ == o.letter_; }
+
+ private:
+  explicit RoadClass(char c) : letter_(c) {}
+  char letter_;
+};
+
 /// Road class letter 'A'..'H' to G_q(n0) [m^3]; throws ConfigError otherwise.
 double iso8608_gq0(char road_class);
 
-/// True for 'A'..'H'.
+/// True for "A".."H" (RoadClass::parse succeeds).
 bool is_iso8608_class(const std::string& s);
+
+/// "A".."H" (RoadClass::names()).
+const std::vector<std::string>& iso8608_classes();
 
 /// Spatial PSD G_q(n) [m^3] (n in cycles/m).
 double iso8608_spatial_psd(double gq0, double n, double waviness);

@@ -4,7 +4,7 @@
 // each controller sample from a seeded Rng.
 #include <string>
 
-#include "core/control/measurement.hpp"
+#include "core/sensor/measurement.hpp"
 #include "core/random/rng.hpp"
 
 namespace raisc {

@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "core/control/measurement.hpp"
+#include "core/sensor/measurement.hpp"
 #include "core/random/rng.hpp"
 
 namespace raisc {

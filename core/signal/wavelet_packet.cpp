@@ -46,23 +46,6 @@ Wavelet make_wavelet(const std::string& name) {
   throw ConfigError("wavelet '" + name + "': must be one of haar, db2, db4, sym4");
 }
 
-std::vector<PacketNode> wavelet_packet_decompose(const std::vector<double>& x, const Wavelet& w, int levels) {
-  std::vector<PacketNode> all{{"", x}};
-  std::vector<PacketNode> level{{"", x}};
-  for (int l = 0; l < levels; ++l) {
-    std::vector<PacketNode> next;
-    for (const auto& node : level) {
-      PacketNode a{node.path + "a", {}}, d{node.path + "d", {}};
-      analysis(node.coeffs, w, a.coeffs, d.coeffs);
-      next.push_back(std::move(a));
-      next.push_back(std::move(d));
-    }
-    for (const auto& n : next) all.push_back(n);
-    level = std::move(next);
-  }
-  return all;
-}
-
 std::vector<PacketNode> wavelet_packet_level(const std::vector<double>& x, const Wavelet& w, int levels) {
   std::vector<PacketNode> level{{"", x}};
   for (int l = 0; l < levels; ++l) {

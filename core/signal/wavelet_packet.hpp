@@ -31,10 +31,6 @@ struct PacketNode {
   std::vector<double> coeffs;
 };
 
-/// All nodes of `levels` levels (levels 0..L, 2^(L+1) - 1 nodes), by level in
-/// natural order.
-std::vector<PacketNode> wavelet_packet_decompose(const std::vector<double>& x, const Wavelet& w, int levels);
-
 /// The nodes of the deepest level only, in natural order.
 std::vector<PacketNode> wavelet_packet_level(const std::vector<double>& x, const Wavelet& w, int level);
 

@@ -26,7 +26,7 @@ namespace {
 double nominal(const ActuatorParams& a, const std::string& name) {
   if (name == "alpha") return a.alpha;
   if (name == "C_tp") return a.leakage;
-  return a.discharge_coefficient * a.valve_width;
+  return a.orifice_coefficient();
 }
 
 struct ForceResidual {
@@ -42,7 +42,7 @@ struct ForceResidual {
     const T* lp = params[0];
     ActuatorForceParams<T> p{idx_alpha >= 0 ? exp(lp[idx_alpha]) : T(fixed.alpha),
                              idx_ctp >= 0 ? exp(lp[idx_ctp]) : T(fixed.leakage),
-                             idx_cdw >= 0 ? exp(lp[idx_cdw]) : T(fixed.discharge_coefficient * fixed.valve_width),
+                             idx_cdw >= 0 ? exp(lp[idx_cdw]) : T(fixed.orifice_coefficient()),
                              fixed.supply_pressure, fixed.piston_area, fixed.fluid_density};
     std::vector<T> sim;
     simulate_actuator_force(p, rec->t, rec->u, rec->v, params[1][0], sim);

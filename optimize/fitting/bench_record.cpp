@@ -100,7 +100,7 @@ BenchRecord make_synthetic_bench(const ActuatorParams& a, const SyntheticBenchOp
     r.u.push_back(o.command_amplitude * u);
     r.v.push_back(o.velocity_amplitude * v);
   }
-  const ActuatorForceParams<double> p{a.alpha, a.leakage, a.discharge_coefficient * a.valve_width,
+  const ActuatorForceParams<double> p{a.alpha, a.leakage, a.orifice_coefficient(),
                                       a.supply_pressure, a.piston_area, a.fluid_density};
   simulate_actuator_force(p, r.t, r.u, r.v, 0.0, r.f);
   const auto [lo, hi] = std::minmax_element(r.f.begin(), r.f.end());

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "core/config/scenario_config.hpp"
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/scenario_config.hpp"
+#include "core/scenario/run_scenario.hpp"
 #include "optimize/problem/problem.hpp"
 
 namespace raisc {

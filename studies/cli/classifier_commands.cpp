@@ -6,15 +6,17 @@
 #include <memory>
 #include <sstream>
 
-#include "core/classify/classifier_training.hpp"
 #include "core/classify/frame_features.hpp"
 #include "core/config/work_limits.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv_reader.hpp"
+#include "core/scenario/controller_database.hpp"
+#include "core/signal/wavelet_packet.hpp"
 #include "studies/cli/commands.hpp"
-#include "studies/cli/paper_reference.hpp"
+#include "studies/cli/option_flags.hpp"
 #include "studies/cli/provenance.hpp"
 #include "studies/cli/scenario_options.hpp"
+#include "studies/workflow/classifier_workflow.hpp"
 
 namespace raisc::cli {
 
@@ -60,11 +62,6 @@ Recorded read_signal_csv(const std::string& path, double min_rate, int min_sampl
   return r;
 }
 
-std::string fmt_list(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : " ") + x;
-  return s;
-}
 
 }  // namespace
 
@@ -75,102 +72,42 @@ void add_train_classifier(CLI::App& app, int& /*exit_code*/) {
       "Build the road classifier (Sect 3.3, Table 3): insensitive index of wheel and body\n"
       "acceleration under controller sets C_A, C_B, C_C (eq 36-39), the three insensitive packet\n"
       "bands, 12 features (Table 1), mRMR selection, a PNN with sigma by cross-validation; then\n"
-      "the testing set (nine road-controller pairs) and the A-B-C validation run.");
+      "the testing set (nine road-controller pairs) and the A-B-C validation run. The same keys\n"
+      "are a study's classifier: section (docs/studies.md).");
   opt->scenario.add_to(*cmd);
+  FieldRegistry reg;
+  describe_classifier_training(opt->t, reg);
+  auto flags = OptionFlags::add(*cmd, reg, [opt] { return opt->t.validate(); });
   cmd->add_option("--controller-db", opt->gains, "controller database with sets A, B, C (default the paper's Table 2)");
   cmd->add_option("--out", opt->out, "classifier model YAML (default classifier.yaml)");
   cmd->add_option("--report-dir", opt->report_dir,
-                  "write fig6a_insensitive_index.csv, classifier_scores.csv, fig6b_roc.csv, confusion.csv, "
+                  "write classifier_scores.csv, fig6a_insensitive_index.csv, fig6b_roc.csv, confusion.csv, "
                   "validation_frames.csv here");
-  cmd->add_option("--frame", opt->t.model.frame, "classification interval lambda [s] (default 1)");
-  cmd->add_option("--overlap", opt->t.model.overlap, "frame overlap fraction (default 0.5)");
-  cmd->add_option("--rate", opt->t.model.rate, "classifier sample rate [Hz] (default 200)");
-  cmd->add_option("--cutoff", opt->t.model.cutoff, "anti-alias cut-off [Hz] (default 50)");
-  cmd->add_option("--wavelet", opt->t.model.wavelet, "haar, db2, db4 (default), sym4");
-  cmd->add_option("--features", opt->t.feature_count, "features selected by mRMR (default 4)");
-  cmd->add_option("--feature-case", opt->t.feature_case, "insensitive (Cs-1, default), all (Cs-2), time (Cs-3)");
-  cmd->add_option("--signal", opt->t.force_signal, "force the measured signal (wheel_acc or body_acc)")
-      ->check(CLI::IsMember({"wheel_acc", "body_acc"}));
-  cmd->add_option("--train-duration", opt->t.train_duration, "training record per class [s] (default 150)");
-  cmd->add_option("--test-duration", opt->t.test_duration, "testing record per pair [s] (default 100)");
-  cmd->add_option("--classifier-seed", opt->t.seed, "seed of every road realisation (default 1)");
   cmd->add_option("--threads", opt->t.threads, "OpenMP threads (default all cores)")->check(CLI::Range(0, kMaxThreads));
-  cmd->callback([opt] {
+  cmd->callback([opt, flags] {
+    flags->apply();  // before any work
     ConfigSources src;
     ScenarioOptions so = opt->scenario;
     if (so.controller.empty()) so.controller = "hosm";
     ClassifierTrainingConfig t = opt->t;
-    if (auto e = t.validate(); !e.empty()) throw ConfigError(e);  // before any work
     t.base = so.resolve(src);
     t.gains = read_controller_database(opt->gains);
-    ClassifierTrainingReport rep;
-    ClassifierModel m = train_road_classifier(t, rep);
     YAML::Node prov = provenance_node(t.threads);
     prov["controller_db"] = opt->gains;
-    prov["classifier_seed"] = t.seed;
-    for (const auto& [k, v] : rep.seeds) prov["road_seeds"][k] = v;
-    prov["cv_accuracy"] = rep.cv_accuracy;
-    prov["gamma_wheel_acc"] = rep.gamma_wheel;
-    prov["gamma_body_acc"] = rep.gamma_body;
-    m.provenance = prov;
-    const auto& all = rep.tests.back().score;
-    std::cerr << std::setprecision(4) << "raisc train-classifier: signal " << m.signal << " (gamma wheel "
-              << rep.gamma_wheel << ", body " << rep.gamma_body << "), bands " << fmt_list(rep.bands)
-              << ", selected " << fmt_list(rep.selected_features) << ", sigma " << m.pnn.sigma << " (CV accuracy "
-              << rep.cv_accuracy << ")\n  testing F-score " << all.f_score << " (paper "
-              << paper_value({"classifier", "f_score_testing"}).value_or(NAN) << "), macro-F1 " << all.macro_f1
-              << ", validation F-score " << rep.validation.score.f_score << " (paper "
-              << paper_value({"classifier", "f_score_validation"}).value_or(NAN) << "), " << rep.train_seconds << " s\n";
+    const TrainedClassifier c = train_classifier(t, prov);
+    std::cerr << "raisc train-classifier: " << classifier_summary(c) << "\n";
+    ClassifierFiles paths;
+    paths.model = opt->out;
+    if (!opt->report_dir.empty()) {
+      const std::string d = opt->report_dir + "/";
+      paths.scores = d + "classifier_scores.csv";
+      paths.fig6a = d + "fig6a_insensitive_index.csv";
+      paths.roc = d + "fig6b_roc.csv";
+      paths.confusion = d + "confusion.csv";
+      paths.validation = d + "validation_frames.csv";
+    }
     AtomicFileSet files;  // the model and every report file, or none of them
-    files.add(opt->out, classifier_text(m));
-    if (opt->report_dir.empty()) {
-      files.commit();
-      return;
-    }
-    const std::string d = opt->report_dir + "/";
-    std::ostringstream idx, scores, roc, conf, val;
-    idx << std::setprecision(6) << "signal,road,node,frequency_index,f_lo_hz,f_hi_hz,theta,admissible_eq38,chosen\n";
-    for (const auto& r : rep.index) {
-      const bool chosen = r.signal == m.signal && std::find(rep.bands.begin(), rep.bands.end(), r.node) != rep.bands.end();
-      idx << r.signal << ',' << r.road << ',' << r.node << ',' << frequency_index_of_path(r.node) << ',' << r.f_lo << ','
-          << r.f_hi << ',' << r.theta << ',' << (r.admissible ? "true" : "false") << ',' << (chosen ? "true" : "false")
-          << '\n';
-    }
-    scores << std::setprecision(6)
-           << "dataset,outputs,rcc,irc,rin,precision,recall,f_score,macro_f1,paper_f_score,precision_A,recall_A,"
-              "precision_B,recall_B,precision_C,recall_C\n";
-    auto row = [&](const DatasetScore& s, std::optional<double> paper) {
-      const auto& c = s.score;
-      scores << s.name << ',' << s.truth.size() << ',' << c.rcc << ',' << c.irc << ',' << c.rin << ',' << c.precision
-             << ',' << c.recall << ',' << c.f_score << ',' << c.macro_f1 << ',';
-      if (paper) scores << *paper;
-      for (std::size_t k = 0; k < c.class_precision.size(); ++k)
-        scores << ',' << c.class_precision[k] << ',' << c.class_recall[k];
-      scores << '\n';
-    };
-    for (const auto& s : rep.tests) row(s, s.name == "all" ? paper_value({"classifier", "f_score_testing"}) : std::nullopt);
-    row(rep.validation, paper_value({"classifier", "f_score_validation"}));
-    roc << "class,threshold,fpr,tpr\n";
-    for (const auto& p : rep.roc)
-      roc << m.class_names[static_cast<std::size_t>(p.cls)] << ',' << p.threshold << ',' << p.fpr << ',' << p.tpr << '\n';
-    conf << "dataset,true_class,predicted_class,count\n";
-    for (const DatasetScore* s : {&rep.tests.back(), &rep.validation})
-      for (std::size_t i = 0; i < s->score.confusion.size(); ++i)
-        for (std::size_t j = 0; j < s->score.confusion.size(); ++j)
-          conf << s->name << ',' << m.class_names[i] << ',' << m.class_names[j] << ',' << s->score.confusion[i][j] << '\n';
-    val << "t_s,true_class,estimated_class,p_A,p_B,p_C\n";
-    for (std::size_t i = 0; i < rep.validation.times.size(); ++i) {
-      val << rep.validation.times[i] << ',' << m.class_names[static_cast<std::size_t>(rep.validation.truth[i])] << ','
-          << (rep.validation.predicted[i] >= 0 ? m.class_names[static_cast<std::size_t>(rep.validation.predicted[i])] : "none");
-      for (std::size_t k = 0; k < 3; ++k)
-        val << ',' << (rep.validation.probabilities[i].empty() ? NAN : rep.validation.probabilities[i][k]);
-      val << '\n';
-    }
-    files.add(d + "fig6a_insensitive_index.csv", idx.str());
-    files.add(d + "classifier_scores.csv", scores.str());
-    files.add(d + "fig6b_roc.csv", roc.str());
-    files.add(d + "confusion.csv", conf.str());
-    files.add(d + "validation_frames.csv", val.str());
+    add_classifier_files(files, paths, c);
     files.commit();
   });
 }

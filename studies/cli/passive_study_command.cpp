@@ -13,11 +13,11 @@
 #include "core/model/linear_passive_response.hpp"
 #include "core/road/harmonic_road.hpp"
 #include "core/road/road_config.hpp"
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/run_scenario.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "core/config/work_limits.hpp"
 #include "studies/cli/commands.hpp"
-#include "studies/cli/paper_reference.hpp"
+#include "studies/workflow/paper_reference.hpp"
 #include "studies/cli/scenario_options.hpp"
 
 namespace raisc::cli {

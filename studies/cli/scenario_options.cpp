@@ -1,6 +1,6 @@
 #include "studies/cli/scenario_options.hpp"
 
-#include "core/control/controller_database.hpp"
+#include "core/scenario/controller_database.hpp"
 #include "core/road/iso8608.hpp"
 
 namespace raisc::cli {

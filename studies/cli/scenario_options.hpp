@@ -10,7 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/config/yaml_config.hpp"
+#include "core/scenario/yaml_config.hpp"
 
 namespace raisc::cli {
 

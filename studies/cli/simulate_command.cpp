@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "core/io/atomic_file.hpp"
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/run_scenario.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/scenario_options.hpp"
 

@@ -1,8 +1,8 @@
 #include "studies/runner/study_runner.hpp"
 
 #include "studies/runner/output_lock.hpp"
-#include "studies/runner/paper_tables.hpp"
 #include "studies/runner/stage_journal.hpp"
+#include "studies/workflow/paper_tables.hpp"
 
 #include <omp.h>
 
@@ -17,29 +17,28 @@
 #include <optional>
 #include <sstream>
 
-#include "core/classify/classifier_training.hpp"
 #include "core/config/build_info.hpp"
 #include "core/config/config_error.hpp"
-#include "core/config/yaml_config.hpp"
-#include "core/control/controller_database.hpp"
+#include "core/scenario/yaml_config.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv_reader.hpp"
+#include "core/io/csv_row.hpp"
+#include "core/scenario/controller_database.hpp"
+#include "core/scenario/metric_columns.hpp"
 #include "core/io/run_environment.hpp"
 #include "core/signal/welch_psd.hpp"
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/run_scenario.hpp"
 #include "core/stats/sample_summary.hpp"
-#include "optimize/fitting/actuator_fit.hpp"
-#include "optimize/tuning/tune_controller.hpp"
+#include "studies/runner/stage_kinds.hpp"
+#include "studies/workflow/classifier_workflow.hpp"
+#include "studies/workflow/fit_workflow.hpp"
+#include "studies/workflow/tune_workflow.hpp"
 
 namespace raisc {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-const char* kMetricColumns =
-    "rms_body_acc_m_s2,rms_body_acc_wk_m_s2,max_abs_stroke_m,rms_stroke_m,max_abs_force_N,rms_force_N,"
-    "max_tire_load_ratio,rms_tire_load_ratio,rms_wheel_acc_m_s2,constraints_ok";
 
 std::string json_string(const std::string& s) {
   std::string o = "\"";
@@ -73,12 +72,6 @@ std::string value_text(const YAML::Node& n) {
   return s;
 }
 
-std::string clean(std::string s) {
-  for (auto& c : s)
-    if (c == ',' || c == '\n' || c == '"') c = ';';
-  return s;
-}
-
 StageOutcome outcome_of(const StudyStage& st) {
   StageOutcome o;
   o.name = st.name;
@@ -86,13 +79,19 @@ StageOutcome outcome_of(const StudyStage& st) {
   return o;
 }
 
-struct Context {
+}  // namespace
+
+struct StageContext {
   const StudySpec& spec;
   const StudyRunOptions& opt;
   std::string dir;
   std::map<std::string, std::string> hashes;  // stage -> content hash
   std::string study_hash;
 };
+
+namespace {
+
+using Context = StageContext;
 
 void write_sidecar(const Context& cx, const StudyStage& st, const std::string& table, const std::string& hash,
                    const std::string& start, std::size_t cases, std::size_t failed, const ScenarioConfig& resolved,
@@ -246,27 +245,22 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
                << ',' << tr.body_acc << ',' << tr.stroke << ',' << tr.fa << ',' << tr.tire_load_ratio << '\n';
         extra_text = ex.str();
       }
-      const Metrics& m = r.result.metrics;
-      std::ostringstream ms;
-      ms << std::setprecision(9) << m.rms_body_acc << ',' << m.rms_body_acc_wk << ',' << m.max_abs_stroke << ','
-         << m.rms_stroke << ',' << m.max_abs_force << ',' << m.rms_force << ',' << m.max_tire_load_ratio << ','
-         << m.rms_tire_load_ratio << ',' << m.rms_wheel_acc << ',' << (m.constraints_ok ? "true" : "false");
-      metrics = ms.str();
+      metrics = metric_columns_row(r.result.metrics);
       status = to_string(r.result.status);
       message = r.result.message;
     } catch (const ConfigError& e) {
       status = "invalid";
       message = e.what();
-      metrics = ",,,,,,,,,false";
+      metrics = metric_columns_blank();
     } catch (const std::exception& e) {
       // Not the input's fault: still a row with a status, never a crash.
       status = "error";
       message = e.what();
-      metrics = ",,,,,,,,,false";
+      metrics = metric_columns_blank();
     }
     row << status;
     for (const auto& [k, v] : c.assignments) row << ',' << value_text(v);
-    row << ',' << metrics << ',' << clean(message);
+    row << ',' << metrics << ',' << csv_field(message);
     row_text = row.str();
   };
   std::exception_ptr journal_error;  // a failed journal write stops the stage after the loop
@@ -338,28 +332,32 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
     su << std::setprecision(9) << "group";
     for (const auto& p : st.swept_paths()) su << ',' << p;
     su << ",replicates,ok";
-    for (const char* m : {"rms_body_acc_m_s2", "rms_body_acc_wk_m_s2", "max_abs_stroke_m", "max_abs_force_N",
-                          "max_tire_load_ratio"})
-      su << ',' << m << "_mean," << m << "_ci95";
+    const auto& names = summary_metrics();
+    for (const auto& m : names) su << ',' << m << "_mean," << m << "_ci95";
     su << '\n';
-    const std::size_t nsw = st.swept_paths().size();
+    // The summarised metrics' places in a row: after case, replicate, seed,
+    // status and the swept values, in metric_columns() order.
+    const std::size_t m0 = 4 + st.swept_paths().size();
+    std::vector<std::size_t> idx;
+    for (const auto& name : names)
+      for (std::size_t k = 0; k < metric_columns().size(); ++k)
+        if (name == metric_columns()[k].name) idx.push_back(m0 + k);
+    const std::size_t nm = idx.size(), last = idx.empty() ? m0 : *std::max_element(idx.begin(), idx.end());
     for (std::size_t g = 0; g * R < cases.size(); ++g) {
-      std::vector<std::vector<double>> cols(5);
+      std::vector<std::vector<double>> cols(nm);
       int ok = 0;
       for (std::size_t r = 0; r < R; ++r) {
         std::stringstream ss(rows[g * R + r]);
         std::vector<std::string> f;
         for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-        const std::size_t m0 = 4 + nsw;
-        const std::size_t idx[5] = {m0, m0 + 1, m0 + 2, m0 + 4, m0 + 6};
         // A row that is not ok, or not a complete row of numbers, is not summarised.
-        if (f.size() <= m0 + 6 || f[3] != "ok") continue;
-        double v[5];
+        if (f.size() <= last || f[3] != "ok") continue;
+        std::vector<double> v(nm);
         bool numeric = true;
-        for (int k = 0; k < 5; ++k) numeric = numeric && parse_csv_number(f[idx[k]], v[k]) && std::isfinite(v[k]);
+        for (std::size_t k = 0; k < nm; ++k) numeric = numeric && parse_csv_number(f[idx[k]], v[k]) && std::isfinite(v[k]);
         if (!numeric) continue;
         ++ok;
-        for (int k = 0; k < 5; ++k) cols[static_cast<std::size_t>(k)].push_back(v[k]);
+        for (std::size_t k = 0; k < nm; ++k) cols[k].push_back(v[k]);
       }
       su << g;
       for (const auto& [k, v] : cases[g * R].assignments) su << ',' << value_text(v);
@@ -380,83 +378,53 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
   return out;
 }
 
-StageOutcome run_tune(Context& cx, const StudyStage& st, const std::string& hash) {
-  StageOutcome out = outcome_of(st);
-  const std::string start = utc_now();
-  TuneOptions t = st.tune;  // parsed and checked when the study was loaded
-  const std::vector<std::string>& roads = st.tune_roads;
-  t.threads = cx.opt.threads;
-  if (auto e = t.validate(); !e.empty()) throw ConfigError(cx.spec.file + ": stage " + st.name + ": " + e);
-  // One journal row per tuned road class: the result as one line of flow YAML.
-  StageJournal journal(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, roads.size());
-  if (!journal.notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal.notice() << "\n";
-  ControllerDatabase db;
-  std::ostringstream tab;
-  tab << std::setprecision(9) << "road,tune_seed,status,objective,feasible,held_out_rms_body_acc,held_out_passive_rms_body_acc";
+/// A stage's base with its set: applied.
+ScenarioConfig stage_config(const Context& cx, const StudyStage& st) {
   ScenarioConfig base = stage_base(cx, st, "");
   ConfigSources src;
   for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, base, src);
-  db.controller = base.controller.type;
-  for (const auto& r : base.controller.gain_ranges()) tab << ',' << r.key;
-  tab << '\n';
+  return base;
+}
+
+StageOutcome run_tune(Context& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome out = outcome_of(st);
+  const std::string start = utc_now();
+  TuneOptions t = st.tune.tune;  // read and checked when the study was loaded
+  const std::vector<std::string>& roads = st.tune.roads;
+  t.threads = cx.opt.threads;
+  if (auto e = t.validate(); !e.empty()) throw ConfigError(cx.spec.file + ": stage " + st.name + ": " + e);
+  // One journal row per tuned road class: its rows of every file.
+  StageJournal journal(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, roads.size());
+  if (!journal.notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal.notice() << "\n";
+  const ScenarioConfig base = stage_config(cx, st);
   out.cases = roads.size();
-  std::size_t done = 0;
+  std::vector<TunedRoad> tuned;
   for (std::size_t ri = 0; ri < roads.size(); ++ri) {
-    const std::string& road = roads[ri];
-    std::string payload;
     if (const auto it = journal.rows().find(ri); it != journal.rows().end()) {
-      payload = it->second;
+      tuned.push_back(TunedRoad::from_payload(it->second));
       ++out.resumed;
     } else {
-      ScenarioConfig cfg = base;
-      cfg.road.type = "iso";
-      cfg.road.road_class = road;
-      const TunedSet ts = tune_controller(cfg, t);
-      YAML::Node n;
-      n["objective"] = ts.tuning.evaluation.objective;
-      n["feasible"] = ts.tuning.evaluation.feasible();
-      n["status"] = ts.tuning.evaluation.status;
-      double ho = 0, pa = 0;
-      for (const auto& m : ts.held_out.runs) ho += m.rms_body_acc / static_cast<double>(ts.held_out.runs.size());
-      for (double v : ts.passive_held_out) pa += v / static_cast<double>(ts.passive_held_out.size());
-      n["held_out_rms_body_acc"] = ho;
-      n["held_out_passive_rms_body_acc"] = pa;
-      for (std::size_t i = 0; i < ts.keys.size(); ++i) n["gains"][ts.keys[i]] = ts.gains[i];
-      YAML::Emitter em;
-      em.SetDoublePrecision(12);
-      em << YAML::Flow << n;
-      payload = em.c_str();
-      for (char& c : payload)
-        if (c == '\n') c = ' ';
-      journal.append(ri, payload);
+      tuned.push_back(tune_road(base, roads[ri], t));
+      journal.append(ri, tuned.back().payload());
     }
-    const YAML::Node n = YAML::Load(payload);
-    GainSet g;
-    g.name = road;
-    tab << road << ',' << t.seed << ',' << clean(n["status"].as<std::string>()) << ',' << n["objective"].as<double>()
-        << ',' << (n["feasible"].as<bool>() ? "true" : "false") << ',' << n["held_out_rms_body_acc"].as<double>() << ','
-        << n["held_out_passive_rms_body_acc"].as<double>();
-    for (const auto& r : base.controller.gain_ranges()) {
-      const double v = n["gains"][r.key].as<double>();
-      g.gains.emplace_back(r.key, v);
-      tab << ',' << v;
-    }
-    tab << '\n';
-    if (!n["feasible"].as<bool>()) ++out.failed;
-    db.sets.push_back(g);
-    if (cx.opt.progress) cx.opt.progress(st.name, ++done, roads.size());
+    if (!tuned.back().feasible) ++out.failed;
+    if (cx.opt.progress) cx.opt.progress(st.name, ri + 1, roads.size());
   }
+  ControllerDatabase db;
+  db.controller = base.controller.type;
   db.description = "tuned by study " + cx.spec.name + ", stage " + st.name;
   YAML::Node prov;
   prov["stage_hash"] = hash;
   prov["tune_seed"] = t.seed;
   prov["optimizer"] = t.optimizer;
   db.provenance = prov;
-  const std::string dbf = cx.dir + "/" + st.name + ".yaml", table = cx.dir + "/" + st.name + ".csv";
-  write_controller_database(dbf, db);
-  write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
-  out.files = {table, dbf};
-  write_sidecar(cx, st, table, hash, start, roads.size(), out.failed, base, out.files);
+  const std::string stem = cx.dir + "/" + st.name;
+  const TuneFiles paths{stem + ".csv", stem + ".yaml", stem + "_log.csv", stem + "_gains.csv"};
+  AtomicFileSet files;
+  add_tune_files(files, paths, db, tuned, base.controller.gain_ranges());
+  files.commit();
+  out.files = {paths.table, paths.database, paths.log, paths.gains};
+  write_sidecar(cx, st, paths.table, hash, start, roads.size(), out.failed, base, out.files);
   journal.remove();
   return out;
 }
@@ -465,36 +433,21 @@ StageOutcome run_fit(Context& cx, const StudyStage& st, const std::string& hash)
   StageOutcome out = outcome_of(st);
   out.cases = 1;
   const std::string start = utc_now();
-  ScenarioConfig base = stage_base(cx, st, "");
-  ConfigSources src;
-  for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, base, src);
-  const SyntheticBenchOptions& b = st.bench;  // parsed and checked when the study was loaded
-  const double factor = st.initial_factor;
-  ActuatorFitOptions fo;
-  fo.fit = st.fit_parameters;
-  const BenchRecord rec = make_synthetic_bench(base.actuator, b);
-  fo.initial = base.actuator;
-  fo.initial.alpha *= factor;
-  fo.initial.leakage /= factor;
-  fo.initial.valve_width *= factor;
-  const ActuatorFitResult r = fit_actuator(rec, fo);
-  std::ostringstream tab;
-  tab << std::setprecision(10) << "parameter,true,fitted,std_error,relative_error,status\n";
-  for (const auto& p : r.parameters) {
-    const double tv = p.name == "alpha" ? base.actuator.alpha : p.name == "C_tp" ? base.actuator.leakage
-                                                                               : base.actuator.discharge_coefficient * base.actuator.valve_width;
-    tab << p.name << ',' << tv << ',' << p.value << ',' << p.std_error << ',' << (p.value - tv) / tv << ',' << r.status << '\n';
-  }
-  if (r.status != "ok") out.failed = 1;
-  const std::string table = cx.dir + "/" + st.name + ".csv", act = cx.dir + "/" + st.name + "_actuator.yaml";
-  ScenarioConfig fitted;
-  fitted.actuator = r.fitted;
-  YAML::Node only;
-  only["actuator"] = resolved_yaml(fitted)["actuator"];
-  write_file_atomically(act, [&](std::ostream& o) { o << "# fitted by study " << cx.spec.name << "\n" << yaml_text(only) << "\n"; });
-  write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
-  out.files = {table, act};
-  write_sidecar(cx, st, table, hash, start, 1, out.failed, base, out.files);
+  const ScenarioConfig base = stage_config(cx, st);
+  // A synthetic bench test of the stage's actuator, fitted from a start off
+  // by the stage's factor (read and checked when the study was loaded).
+  const BenchRecord rec = make_synthetic_bench(base.actuator, st.fit.bench);
+  const FittedActuator f = fit_actuator_record(rec, st.fit.fit_options(base.actuator), "a synthetic bench test of study " +
+                                               cx.spec.name + ", stage " + st.name, base.actuator);
+  if (f.result.status != "ok") out.failed = 1;
+  const std::string stem = cx.dir + "/" + st.name;
+  const FitFiles paths{stem + ".csv", stem + "_actuator.yaml"};
+  AtomicFileSet files;
+  add_fit_files(files, paths, f);
+  files.commit();
+  out.files = {paths.report};
+  if (f.result.status != "not_identifiable") out.files.push_back(paths.actuator);
+  write_sidecar(cx, st, paths.report, hash, start, 1, out.failed, base, out.files);
   return out;
 }
 
@@ -502,61 +455,105 @@ StageOutcome run_classifier(Context& cx, const StudyStage& st, const std::string
   StageOutcome out = outcome_of(st);
   out.cases = 1;
   const std::string start = utc_now();
-  ClassifierTrainingConfig t = st.classifier;  // parsed and checked when the study was loaded
-  t.base = stage_base(cx, st, "");
-  ConfigSources src;
-  for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, t.base, src);
+  ClassifierTrainingConfig t = st.classifier;  // read and checked when the study was loaded
+  t.base = stage_config(cx, st);
   t.gains = read_controller_database(cx.dir + "/" + st.gains_from + ".yaml");
   t.threads = cx.opt.threads;
-  ClassifierTrainingReport rep;
-  ClassifierModel m = train_road_classifier(t, rep);
   YAML::Node prov;
   prov["stage_hash"] = hash;
-  prov["classifier_seed"] = t.seed;
-  for (const auto& [k, v] : rep.seeds) prov["road_seeds"][k] = v;
-  m.provenance = prov;
-  const std::string model = cx.dir + "/" + st.name + ".yaml", table = cx.dir + "/" + st.name + ".csv";
-  save_classifier(model, m);
-  std::ostringstream tab;
-  tab << std::setprecision(6)
-      << "dataset,outputs,rcc,irc,rin,precision,recall,f_score,macro_f1,f1_A,f1_B,f1_C,signal,bands,selected_features\n";
-  std::string bands, feats;
-  for (const auto& b : rep.bands) bands += (bands.empty() ? "" : " ") + b;
-  for (const auto& f : rep.selected_features) feats += (feats.empty() ? "" : " ") + f;
-  auto row = [&](const DatasetScore& d) {
-    const auto& c = d.score;
-    tab << d.name << ',' << d.truth.size() << ',' << c.rcc << ',' << c.irc << ',' << c.rin << ',' << c.precision << ','
-        << c.recall << ',' << c.f_score << ',' << c.macro_f1;
-    for (std::size_t k = 0; k < 3; ++k) tab << ',' << (k < c.class_f1.size() ? c.class_f1[k] : 0.0);
-    tab << ',' << m.signal << ',' << bands << ',' << feats << '\n';
-  };
-  for (const auto& d : rep.tests) row(d);
-  row(rep.validation);
-  write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
-  std::ostringstream idx, roc;
-  idx << std::setprecision(6) << "signal,road,node,f_lo_hz,f_hi_hz,theta,admissible_eq38,chosen\n";
-  for (const auto& r : rep.index) {
-    const bool chosen = r.signal == m.signal && std::find(rep.bands.begin(), rep.bands.end(), r.node) != rep.bands.end();
-    idx << r.signal << ',' << r.road << ',' << r.node << ',' << r.f_lo << ',' << r.f_hi << ',' << r.theta << ','
-        << (r.admissible ? "true" : "false") << ',' << (chosen ? "true" : "false") << '\n';
-  }
-  roc << "class,threshold,fpr,tpr\n";
-  for (const auto& q : rep.roc)
-    roc << m.class_names[static_cast<std::size_t>(q.cls)] << ',' << q.threshold << ',' << q.fpr << ',' << q.tpr << '\n';
-  const std::string fi = cx.dir + "/" + st.name + "_fig6a.csv", fr = cx.dir + "/" + st.name + "_roc.csv";
-  write_file_atomically(fi, [&](std::ostream& o) { o << idx.str(); });
-  write_file_atomically(fr, [&](std::ostream& o) { o << roc.str(); });
-  out.files = {table, model, fi, fr};
-  write_sidecar(cx, st, table, hash, start, 1, 0, t.base, out.files);  // last: the stage is complete
+  const TrainedClassifier c = train_classifier(t, prov);
+  const std::string stem = cx.dir + "/" + st.name;
+  const ClassifierFiles paths{stem + ".yaml",     stem + ".csv",           stem + "_fig6a.csv",
+                              stem + "_roc.csv",  stem + "_confusion.csv", stem + "_validation.csv"};
+  AtomicFileSet files;
+  add_classifier_files(files, paths, c);
+  files.commit();
+  out.files = {paths.scores, paths.model, paths.fig6a, paths.roc, paths.confusion, paths.validation};
+  write_sidecar(cx, st, paths.scores, hash, start, 1, 0, t.base, out.files);  // last: the stage is complete
   return out;
+}
+
+StageOutcome run_paper_tables(Context& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome r = outcome_of(st);
+  r.files = write_paper_tables(cx.dir, st.tables.t4_replicates, st.tables.t5_replicates);
+  r.cases = 1;
+  const std::string marker = cx.dir + "/" + st.name + ".csv";
+  std::ostringstream m;
+  m << "file\n";
+  for (const auto& f : r.files) m << f << '\n';
+  write_file_atomically(marker, [&](std::ostream& o) { o << m.str(); });
+  const std::string start = utc_now();
+  for (const auto& f : r.files)  // every paper table carries its provenance
+    write_sidecar(cx, st, f, hash, start, 1, 0, cx.spec.base);
+  write_sidecar(cx, st, marker, hash, start, 1, 0, cx.spec.base, r.files);  // last: the stage is complete
+  return r;
+}
+
+std::string plan_simulate(const StudySpec& s, const StudyStage& st, std::size_t& sims) {
+  const auto n = expand_cases(s, st).size();
+  sims += n;
+  std::string line = ": " + std::to_string(n) + " cases (" + std::to_string(st.replicates) + " replicates each)";
+  const auto sw = st.swept_paths();
+  if (!sw.empty()) {
+    line += ", sweeping";
+    for (const auto& p : sw) line += " " + p;
+  }
+  return line;
+}
+
+std::string plan_tune(const StudySpec&, const StudyStage& st, std::size_t& sims) {
+  const std::size_t roads = st.tune.roads.size();
+  const TuneOptions& t = st.tune.tune;
+  const long per_road = t.optimizer == "pso" || t.budget == 0 ? static_cast<long>(t.pso.swarm) * t.pso.iterations : t.budget;
+  const std::size_t n = roads * static_cast<std::size_t>(per_road * t.realisations);
+  sims += n;
+  return ": " + std::to_string(roads) + " road classes, " + std::to_string(n) + " simulations";
+}
+
+std::vector<StageKind> build_stage_kinds() {
+  std::vector<StageKind> v;
+  v.push_back({"simulate", "", "closed-loop runs, one per case of the sweep", "",
+               [](StudyStage&, FieldRegistry&) {}, [](const StudyStage&) { return std::string(); }, plan_simulate,
+               run_simulate});
+  v.push_back({"tune", "tune", "a controller's gains per road class (studies/workflow/tune_workflow.hpp)",
+               "controller database", [](StudyStage& st, FieldRegistry& r) { st.tune.describe(r); },
+               [](const StudyStage& st) { return st.tune.validate(); }, plan_tune, run_tune});
+  v.push_back({"fit-actuator", "fit", "the actuator fitted to a synthetic bench test (studies/workflow/fit_workflow.hpp)",
+               "fitted actuator", [](StudyStage& st, FieldRegistry& r) { st.fit.describe(r); },
+               [](const StudyStage& st) { return st.fit.validate(); },
+               [](const StudySpec&, const StudyStage&, std::size_t&) { return std::string(": 1 fit"); }, run_fit});
+  v.push_back({"train-classifier", "classifier", "the road classifier (studies/workflow/classifier_workflow.hpp)",
+               "classifier", [](StudyStage& st, FieldRegistry& r) { describe_classifier_training(st.classifier, r); },
+               [](const StudyStage& st) { return st.classifier.validate(); },
+               [](const StudySpec&, const StudyStage&, std::size_t&) {
+                 return std::string(": insensitive index, training, testing and validation runs");
+               },
+               run_classifier});
+  v.push_back({"paper-tables", "tables", "the paper's tables from the paper study's stages (studies/workflow/paper_tables.hpp)",
+               "", [](StudyStage& st, FieldRegistry& r) { st.tables.describe(r); },
+               [](const StudyStage& st) { return st.tables.validate(); },
+               [](const StudySpec&, const StudyStage&, std::size_t&) { return std::string(": tables and figures"); },
+               run_paper_tables});
+  return v;
 }
 
 }  // namespace
 
+const std::vector<StageKind>& stage_kinds() {
+  static const std::vector<StageKind> v = build_stage_kinds();
+  return v;
+}
+
+const StageKind* find_stage_kind(const std::string& name) {
+  for (const auto& k : stage_kinds())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
 std::string simulate_table_header(const StudyStage& st) {
   std::string h = "case,replicate,seed,status";
   for (const auto& p : st.swept_paths()) h += "," + p;
-  return h + "," + kMetricColumns + ",message";
+  return h + "," + metric_columns_header() + ",message";
 }
 
 StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
@@ -581,26 +578,7 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
       out.stages.push_back(c);
       continue;
     }
-    if (st.kind == "paper-tables") {
-      StageOutcome r = outcome_of(st);
-      r.files = write_paper_tables(cx.dir, st.t4_replicates, st.t5_replicates);
-      r.cases = 1;
-      const std::string marker = cx.dir + "/" + st.name + ".csv";
-      std::ostringstream m;
-      m << "file\n";
-      for (const auto& f : r.files) m << f << '\n';
-      write_file_atomically(marker, [&](std::ostream& o) { o << m.str(); });
-      const std::string start = utc_now();
-      for (const auto& f : r.files)  // every paper table carries its provenance
-        write_sidecar(cx, st, f, hash, start, 1, 0, cx.spec.base);
-      write_sidecar(cx, st, marker, hash, start, 1, 0, cx.spec.base, r.files);  // last: the stage is complete
-      out.stages.push_back(r);
-      continue;
-    }
-    StageOutcome r = st.kind == "simulate"           ? run_simulate(cx, st, hash)
-                     : st.kind == "tune"             ? run_tune(cx, st, hash)
-                     : st.kind == "train-classifier" ? run_classifier(cx, st, hash)
-                                                     : run_fit(cx, st, hash);
+    StageOutcome r = find_stage_kind(st.kind)->run(cx, st, hash);
     out.any_failed = out.any_failed || r.failed > 0;
     out.stages.push_back(r);
   }
@@ -618,26 +596,7 @@ std::string describe_study_plan(const StudySpec& s) {
       os << " needs";
       for (const auto& n : st.needs) os << ' ' << n;
     }
-    if (st.kind == "simulate") {
-      const auto n = expand_cases(s, st).size();
-      sims += n;
-      os << ": " << n << " cases (" << st.replicates << " replicates each)";
-      const auto sw = st.swept_paths();
-      if (!sw.empty()) {
-        os << ", sweeping";
-        for (const auto& p : sw) os << ' ' << p;
-      }
-    } else if (st.kind == "tune") {
-      const std::size_t roads = st.tune_roads.size();
-      const long sw = st.tune.pso.swarm, it = st.tune.pso.iterations, re = st.tune.realisations;
-      const std::size_t n = roads * static_cast<std::size_t>(sw * it * re);
-      sims += n;
-      os << ": " << roads << " road classes, " << n << " simulations";
-    } else if (st.kind == "train-classifier") {
-      os << ": insensitive index, training, testing and validation runs";
-    } else {
-      os << ": 1 fit";
-    }
+    os << find_stage_kind(st.kind)->plan(s, st, sims);
     os << "\n";
   }
   os << "  about " << sims << " closed-loop simulations in all\n";

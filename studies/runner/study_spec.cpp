@@ -12,10 +12,10 @@
 #include "core/config/work_limits.hpp"
 #include "core/config/yaml_input.hpp"
 #include "core/road/iso8608.hpp"
-#include "optimize/fitting/actuator_fit.hpp"
-#include "studies/runner/paper_tables.hpp"
+#include "core/config/option_section.hpp"
+#include "studies/runner/stage_kinds.hpp"
 #include "core/config/config_error.hpp"
-#include "core/config/yaml_config.hpp"
+#include "core/scenario/yaml_config.hpp"
 #include "core/random/rng.hpp"
 
 namespace raisc {
@@ -39,78 +39,6 @@ void check_name(const YAML::Node& n, const std::string& file, const std::string&
   bool ok = !name.empty() && name.size() <= 64;
   for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
   if (!ok) yaml_fail(n, file, what + " " + shown_value(name) + ": use 1 to 64 letters, digits, _ and - (it names files)");
-}
-
-/// Sets one option of a kind's section, then runs the options' own
-/// validate(): a rule broken now is this key's, reported at its location.
-template <class T, class Options>
-void option(const YAML::Node& sec, const char* key, const std::string& section, const std::string& file, T& ref,
-            const Options& all, const std::string& expected) {
-  if (!sec[key]) return;
-  const std::string path = section + "." + key;
-  ref = scalar<T>(sec[key], file, path + ": expected " + expected);
-  if (auto e = all.validate(); !e.empty()) yaml_fail(sec[key], file, path + ": " + e);
-}
-
-void parse_tune(const YAML::Node& p, const std::string& file, StudyStage& st) {
-  check_allowed_keys(p, file, "tune.", {"roads", "optimizer", "swarm", "iterations", "budget", "realisations",
-                                        "held_out", "objective", "seed"});
-  if (p["roads"]) {
-    const YAML::Node r = p["roads"];
-    if (!r.IsSequence() || r.size() == 0) yaml_fail(r, file, "tune.roads: expected a non-empty list of ISO 8608 classes");
-    st.tune_roads.clear();
-    for (const auto& x : r) {
-      const std::string c = text(x, file, "tune.roads");
-      if (!is_iso8608_class(c)) yaml_fail(x, file, "tune.roads: " + shown_value(c) + " is not an ISO 8608 class A..H");
-      if (std::find(st.tune_roads.begin(), st.tune_roads.end(), c) != st.tune_roads.end())
-        yaml_fail(x, file, "tune.roads: class " + c + " appears twice");
-      st.tune_roads.push_back(c);
-    }
-  }
-  TuneOptions& t = st.tune;
-  option(p, "optimizer", "tune", file, t.optimizer, t, "pso or nlopt:NAME");
-  option(p, "swarm", "tune", file, t.pso.swarm, t, "an integer");
-  option(p, "iterations", "tune", file, t.pso.iterations, t, "an integer");
-  option(p, "budget", "tune", file, t.budget, t, "an integer");
-  option(p, "realisations", "tune", file, t.realisations, t, "an integer");
-  option(p, "held_out", "tune", file, t.held_out, t, "an integer");
-  option(p, "objective", "tune", file, t.objective, t, "rms_body_acc or rms_body_acc_wk");
-  option(p, "seed", "tune", file, t.seed, t, "a non-negative integer");
-}
-
-void parse_fit(const YAML::Node& p, const std::string& file, StudyStage& st) {
-  check_allowed_keys(p, file, "fit.", {"noise", "bench_seed", "record", "fit", "initial_factor"});
-  option(p, "noise", "fit", file, st.bench.noise, st.bench, "a number");
-  option(p, "bench_seed", "fit", file, st.bench.seed, st.bench, "a non-negative integer");
-  option(p, "record", "fit", file, st.bench.duration, st.bench, "a number of seconds");
-  if (p["fit"]) {
-    st.fit_parameters = yaml_as<std::vector<std::string>>(p["fit"], file, "fit.fit", "a list of alpha, C_tp, Cd_w");
-    ActuatorFitOptions fo;
-    fo.fit = st.fit_parameters;
-    if (auto e = fo.validate(); !e.empty()) yaml_fail(p["fit"], file, "fit.fit: " + e);
-  }
-  if (p["initial_factor"]) {
-    st.initial_factor = scalar<double>(p["initial_factor"], file, "fit.initial_factor: expected a number");
-    if (!(std::isfinite(st.initial_factor) && st.initial_factor > 0 && st.initial_factor <= 1e3))
-      yaml_fail(p["initial_factor"], file, "fit.initial_factor: must lie in (0, 1000] (start = truth x factor)");
-  }
-}
-
-void parse_classifier(const YAML::Node& p, const std::string& file, StudyStage& st) {
-  check_allowed_keys(p, file, "classifier.", {"validation_segment", "frame", "overlap", "rate", "cutoff", "wavelet",
-                                              "features", "feature_case", "train_duration", "test_duration", "seed"});
-  ClassifierTrainingConfig& c = st.classifier;
-  option(p, "frame", "classifier", file, c.model.frame, c, "a number of seconds");
-  option(p, "overlap", "classifier", file, c.model.overlap, c, "a number");
-  option(p, "rate", "classifier", file, c.model.rate, c, "a number of Hz");
-  option(p, "cutoff", "classifier", file, c.model.cutoff, c, "a number of Hz");
-  option(p, "wavelet", "classifier", file, c.model.wavelet, c, "a wavelet name");
-  option(p, "features", "classifier", file, c.feature_count, c, "an integer");
-  option(p, "feature_case", "classifier", file, c.feature_case, c, "insensitive, all or time");
-  option(p, "train_duration", "classifier", file, c.train_duration, c, "a number of seconds");
-  option(p, "test_duration", "classifier", file, c.test_duration, c, "a number of seconds");
-  option(p, "validation_segment", "classifier", file, c.validation_segment, c, "a number of seconds");
-  option(p, "seed", "classifier", file, c.seed, c, "a non-negative integer");
 }
 
 /// Deep merge of a profile into the study document; stages match by name.
@@ -249,10 +177,12 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
     for (const auto& p : parsed)
       if (p.name == st.name) yaml_fail(n["name"], file, "stage name '" + st.name + "' is used twice");
     st.kind = n["kind"] ? text(n["kind"], file, "kind") : "simulate";
-    if (st.kind != "simulate" && st.kind != "tune" && st.kind != "fit-actuator" && st.kind != "train-classifier" &&
-        st.kind != "paper-tables")
-      yaml_fail(n["kind"], file, "stages[" + st.name + "].kind = " + shown_value(st.kind) +
-                                ": must be simulate, tune, fit-actuator, train-classifier or paper-tables");
+    const StageKind* kind = find_stage_kind(st.kind);
+    if (!kind) {
+      std::string all;
+      for (const auto& k : stage_kinds()) all += (all.empty() ? "" : ", ") + k.name;
+      yaml_fail(n["kind"], file, "stages[" + st.name + "].kind = " + shown_value(st.kind) + ": must be one of " + all);
+    }
     if (n["needs"]) {
       if (!n["needs"].IsSequence()) yaml_fail(n["needs"], file, "needs: expected a list of stage names");
       for (const auto& x : n["needs"]) st.needs.push_back(text(x, file, "needs"));
@@ -350,30 +280,35 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
         yaml_fail(sw, file, e.what());
       }
     }
-    st.tune.seed = derive_seed(s.seed, st.name);
-    st.classifier.seed = derive_seed(s.seed, st.name);
-    if (n["tune"]) {
-      if (st.kind != "tune") yaml_fail(n["tune"], file, "tune: only a stage of kind tune takes it");
-      parse_tune(n["tune"], file, st);
-    }
-    if (n["fit"]) {
-      if (st.kind != "fit-actuator") yaml_fail(n["fit"], file, "fit: only a stage of kind fit-actuator takes it");
-      parse_fit(n["fit"], file, st);
-    }
-    if (n["classifier"]) {
-      if (st.kind != "train-classifier")
-        yaml_fail(n["classifier"], file, "classifier: only a stage of kind train-classifier takes it");
-      parse_classifier(n["classifier"], file, st);
-    }
-    if (n["tables"]) {
-      if (st.kind != "paper-tables") yaml_fail(n["tables"], file, "tables: only a stage of kind paper-tables takes it");
-      const YAML::Node t = n["tables"];
-      check_allowed_keys(t, file, "tables.", {"t4_replicates", "t5_replicates"});
-      for (auto [key, ref] : {std::pair<const char*, int*>{"t4_replicates", &st.t4_replicates}, {"t5_replicates", &st.t5_replicates}})
-        if (t[key]) {
-          *ref = scalar<int>(t[key], file, std::string("tables.") + key + ": expected an integer");
-          if (*ref < 1 || *ref > 1000) yaml_fail(t[key], file, std::string("tables.") + key + ": must lie in [1, 1000]");
+    // The configuration rules hold for every case of the stage (its set and
+    // swept values together): `raisc check` refuses what `simulate --set`
+    // refuses. A RAISC stage's files come from earlier stages, so they are
+    // not checked here.
+    if (n["set"] || n["sweep"])
+      for (const auto& c : expand_cases(s, st)) {
+        ScenarioConfig q = case_config(s, st, c);
+        if (!st.classifier_from.empty()) {
+          q.controller.type = "raisc";
+          q.controller.raisc.database = q.controller.raisc.classifier = "(an earlier stage's output)";
         }
+        if (auto e = q.validate(); !e.empty()) {
+          std::string values;
+          for (const auto& [k, v] : c.assignments) values += (values.empty() ? "" : ", ") + k + " = " + (v.IsScalar() ? v.Scalar() : "...");
+          yaml_fail(n["sweep"] ? n["sweep"] : n["set"], file,
+                    (n["sweep"] ? "sweep, case " + std::to_string(c.index) + (values.empty() ? "" : " (" + values + ")") : std::string("set")) +
+                        ": " + e);
+        }
+      }
+    st.tune.tune.seed = derive_seed(s.seed, st.name);
+    st.classifier.seed = derive_seed(s.seed, st.name);
+    // Each kind's section is its own; another kind's is an error at its key.
+    for (const auto& k : stage_kinds()) {
+      if (k.section.empty() || !n[k.section]) continue;
+      if (&k != kind)
+        yaml_fail(n[k.section], file, k.section + ": only a stage of kind " + k.name + " takes it");
+      FieldRegistry reg;
+      k.describe(st, reg);
+      read_option_section(n[k.section], file, k.section, reg, [&] { return k.validate(st); });
     }
     if (st.kind == "train-classifier" && st.gains_from.empty())
       yaml_fail(n, file, "stage " + st.name + ": a train-classifier stage needs gains_from: <a tune stage with sets A, B, C>");
@@ -401,7 +336,7 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
       }
       if (!kind.empty() && p->kind != kind)
         yaml_fail(n[what], file, what + ": stage '" + name + "' is a " + p->kind + " stage and produces no " +
-                                (kind == "tune" ? "controller database" : kind == "fit-actuator" ? "fitted actuator" : "classifier"));
+                                find_stage_kind(kind)->produces);
       if (std::find(st.needs.begin(), st.needs.end(), name) == st.needs.end()) st.needs.push_back(name);
     };
     for (const auto& d : std::vector<std::string>(st.needs)) need("needs", d, "");
@@ -412,8 +347,9 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
       // The sets a database will hold are the tune stage's roads.
       const StudyStage* g = find(st.gains_from);
       std::string list;
-      for (const auto& r : g->tune_roads) list += (list.empty() ? "" : ", ") + r;
-      auto has = [&](const std::string& c) { return std::find(g->tune_roads.begin(), g->tune_roads.end(), c) != g->tune_roads.end(); };
+      const auto& roads = g->tune.roads;
+      for (const auto& r : roads) list += (list.empty() ? "" : ", ") + r;
+      auto has = [&](const std::string& c) { return std::find(roads.begin(), roads.end(), c) != roads.end(); };
       if (!st.gain_set.empty() && !has(st.gain_set))
         yaml_fail(n["gain_set"], file, "gain_set: " + shown_value(st.gain_set) + ": stage " + g->name + " tunes the sets " + list + " only");
       if (st.kind == "train-classifier")

@@ -10,7 +10,7 @@
 //   profiles: {quick: {base: {simulation: {duration: 2}}}}
 //   stages:
 //     - name: grid
-//       kind: simulate                  # simulate | tune | fit-actuator | train-classifier
+//       kind: simulate                  # simulate | tune | fit-actuator | train-classifier | paper-tables
 //       needs: []                       # stages that must run first
 //       set: {controller.type: skyhook} # stage overrides by dotted path
 //       gains_from: STAGE               # a tune stage's controller database (simulate)
@@ -39,11 +39,12 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "core/classify/classifier_training.hpp"
-#include "core/config/scenario_config.hpp"
 #include "core/io/content_hash.hpp"
-#include "optimize/fitting/bench_record.hpp"
-#include "optimize/tuning/tune_controller.hpp"
+#include "core/scenario/scenario_config.hpp"
+#include "optimize/classifier/classifier_training.hpp"
+#include "studies/workflow/fit_workflow.hpp"
+#include "studies/workflow/paper_tables.hpp"
+#include "studies/workflow/tune_workflow.hpp"
 
 namespace raisc {
 
@@ -76,16 +77,14 @@ struct StudyStage {
   std::uint64_t random_seed = 0;
   int replicates = 1;
   bool summary = false;
-  // The kind's own parameters (tune:, fit:, classifier:, tables:), parsed
-  // and checked against the options' own rules when the study is loaded,
-  // so that `raisc check` refuses what `raisc run` would.
-  std::vector<std::string> tune_roads = {"B"};  ///< tune: roads
-  TuneOptions tune;                             ///< tune: the rest (seed derived from the stage unless given)
-  SyntheticBenchOptions bench;                  ///< fit: noise, bench_seed, record
-  std::vector<std::string> fit_parameters = {"alpha", "C_tp", "Cd_w"};  ///< fit: fit
-  double initial_factor = 3.0;                  ///< fit: initial_factor
-  ClassifierTrainingConfig classifier;          ///< classifier: (base and gains filled in by the runner)
-  int t4_replicates = 1, t5_replicates = 1;     ///< tables:
+  // The kind's own options (its section: tune:, fit:, classifier:,
+  // tables:; stage_kinds.hpp), read through the workflow's registry and
+  // checked against its rules when the study is loaded, so that `raisc
+  // check` refuses what `raisc run` would.
+  TuneWorkflowOptions tune;             ///< seed derived from the stage unless given
+  FitStageOptions fit;
+  ClassifierTrainingConfig classifier;  ///< base and gains filled in by the runner
+  PaperTablesOptions tables;
   YAML::Node node;     ///< the stage as written (for the content hash)
   std::vector<std::string> swept_paths() const;
 };

@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/run_scenario.hpp"
 
 using namespace raisc;
 

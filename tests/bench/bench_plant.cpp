@@ -14,7 +14,7 @@
 #include "core/control/controller.hpp"
 #include "core/model/quarter_car.hpp"
 #include "core/road/road_config.hpp"
-#include "core/simulation/simulator.hpp"
+#include "core/scenario/simulator.hpp"
 
 using namespace raisc;
 using Clock = std::chrono::steady_clock;

@@ -7,8 +7,8 @@
 
 #include "core/classify/road_classifier.hpp"
 #include "core/config/config_error.hpp"
-#include "core/config/yaml_config.hpp"
-#include "core/control/controller_database.hpp"
+#include "core/scenario/yaml_config.hpp"
+#include "core/scenario/controller_database.hpp"
 #include "core/io/csv_reader.hpp"
 #include "core/random/rng.hpp"
 #include "optimize/fitting/bench_record.hpp"

@@ -11,7 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/config/config_error.hpp"
-#include "core/config/scenario_config.hpp"
+#include "core/scenario/scenario_config.hpp"
 
 namespace raisc {
 

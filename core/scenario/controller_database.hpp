@@ -21,28 +21,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/config/config_error.hpp"
-#include "core/config/yaml_config.hpp"
+#include "core/control/gain_set.hpp"
+#include "core/scenario/yaml_config.hpp"
 
 namespace raisc {
-
-struct GainSet {
-  std::string name;
-  std::vector<std::pair<std::string, double>> gains;  ///< key (relative to controller.), value
-  std::vector<SourceMark> marks;                      ///< where each gain was read
-  YAML::Node metrics;                                 ///< optional
-  YAML::Node provenance;                              ///< optional
-};
-
-struct ControllerDatabase {
-  std::string file;
-  std::string controller;
-  std::string description;
-  YAML::Node provenance;
-  std::vector<GainSet> sets;
-
-  const GainSet* find(const std::string& name) const;
-  std::string set_names() const;  ///< "A, B, C"
-};
 
 ControllerDatabase read_controller_database(const std::string& file);
 /// Written atomically.

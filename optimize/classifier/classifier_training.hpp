@@ -24,8 +24,8 @@
 
 #include "core/classify/classification_score.hpp"
 #include "core/classify/road_classifier.hpp"
-#include "core/config/scenario_config.hpp"
-#include "core/control/controller_database.hpp"
+#include "core/scenario/scenario_config.hpp"
+#include "core/scenario/controller_database.hpp"
 
 namespace raisc {
 

@@ -1,4 +1,4 @@
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/run_scenario.hpp"
 
 #include <cmath>
 
@@ -9,6 +9,9 @@
 
 #include "core/config/config_error.hpp"
 #include "core/road/road_config.hpp"
+#include "core/io/csv_row.hpp"
+#include "core/scenario/controller_data.hpp"
+#include "core/scenario/metric_columns.hpp"
 
 namespace raisc {
 
@@ -28,7 +31,7 @@ ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace, const std::opt
   const QuarterCar plant(cfg.vehicle, cfg.actuator);
   const RoadSignal road = make_road(cfg.road, cfg.simulation.duration, run.road_seed);
   const DesignModel model = design ? *design : DesignModel{cfg.vehicle, cfg.actuator};
-  const auto controller = make_controller(cfg.controller, model);
+  const auto controller = make_scenario_controller(cfg.controller, model);
   SimulationSetup su;
   su.plant = &plant;
   su.road = &road;
@@ -55,27 +58,14 @@ std::string road_label(const RoadConfig& road) {
 }
 
 std::string metrics_csv_header() {
-  return "controller,road,speed_kmh,duration_s,dt_s,seed,road_seed,status,rms_body_acc,"
-         "rms_body_acc_wk,max_abs_stroke,rms_stroke,max_abs_force,rms_force,"
-         "max_tire_load_ratio,rms_tire_load_ratio,rms_wheel_acc,max_abs_command,"
-         "command_saturation,constraints_ok,message";
+  return "controller,road,speed_kmh,duration_s,dt_s,seed,road_seed,status," + metric_columns_header() + ",message";
 }
 
 std::string metrics_csv_row(const ScenarioConfig& cfg, const ScenarioRun& run) {
-  const Metrics& m = run.result.metrics;
-  std::ostringstream os;
-  os << std::setprecision(9);
-  std::string msg = run.result.message;
-  for (auto& c : msg)
-    if (c == ',' || c == '\n' || c == '"') c = ';';
-  os << cfg.controller.type << ',' << road_label(cfg.road) << ',' << cfg.road.speed_kmh << ','
-     << cfg.simulation.duration << ',' << cfg.simulation.dt << ',' << cfg.simulation.seed << ','
-     << run.road_seed << ',' << to_string(run.result.status) << ',' << m.rms_body_acc << ','
-     << m.rms_body_acc_wk << ',' << m.max_abs_stroke << ',' << m.rms_stroke << ','
-     << m.max_abs_force << ',' << m.rms_force << ',' << m.max_tire_load_ratio << ','
-     << m.rms_tire_load_ratio << ',' << m.rms_wheel_acc << ',' << m.max_abs_command << ','
-     << m.command_saturation << ',' << (m.constraints_ok ? "true" : "false") << ',' << msg;
-  return os.str();
+  CsvRow r(9);
+  r << cfg.controller.type << road_label(cfg.road) << cfg.road.speed_kmh << cfg.simulation.duration << cfg.simulation.dt
+    << cfg.simulation.seed << run.road_seed << to_string(run.result.status);
+  return r.str() + "," + metric_columns_row(run.result.metrics) + "," + csv_field(run.result.message);
 }
 
 }  // namespace raisc

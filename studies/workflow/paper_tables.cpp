@@ -1,4 +1,4 @@
-#include "studies/runner/paper_tables.hpp"
+#include "studies/workflow/paper_tables.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +14,7 @@
 #include "core/control/hosm_nstsm.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/stats/sample_summary.hpp"
+#include "studies/workflow/paper_reference.hpp"
 
 namespace raisc {
 
@@ -59,21 +60,6 @@ Table read(const std::string& path) {
   return t;
 }
 
-YAML::Node paper() {
-  static const YAML::Node n = YAML::LoadFile(RAISC_SOURCE_DIR "/studies/reference/paper_tables.yaml");
-  return n;
-}
-
-std::string paper_num(std::initializer_list<std::string> keys) {
-  YAML::Node n = paper();
-  for (const auto& k : keys) {
-    if (!n.IsMap() || !n[k]) return "";
-    YAML::Node next = n[k];
-    n.reset(next);
-  }
-  return n.IsScalar() ? n.Scalar() : "";
-}
-
 const char* kRoads[] = {"A", "B", "C", "All"};
 
 /// Eq (43) per replicate, rows first .. first + R - 1 of a design's table
@@ -100,6 +86,17 @@ Decrease decrease_of(const Table& t, const Table& passive, std::size_t first, in
 }
 
 }  // namespace
+
+void PaperTablesOptions::describe(FieldRegistry& r) {
+  r.integer("t4_replicates", t4_replicates, "-", "replicates per road of the t4_* stages");
+  r.integer("t5_replicates", t5_replicates, "-", "replicates per road and condition of the t5* stages");
+}
+
+std::string PaperTablesOptions::validate() const {
+  for (int v : {t4_replicates, t5_replicates})
+    if (v < 1 || v > 1000) return "must lie in [1, 1000]";
+  return {};
+}
 
 const std::vector<std::pair<std::string, std::string>>& paper_tables_inputs() {
   static const std::vector<std::pair<std::string, std::string>> v = {
@@ -131,7 +128,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
     for (std::size_t r = 0; r < t.rows.size(); ++r)
       for (const auto& g : HosmParams::gain_ranges())
         os << t.str(r, "road") << ',' << g.key << ',' << g.lo << ',' << g.hi << ',' << t.num(r, g.key) << ','
-           << paper_num({"table2", t.str(r, "road"), g.key}) << '\n';
+           << paper_text({"table2", t.str(r, "road"), g.key}) << '\n';
     emit("table2.csv", os.str());
   }
   // Table 4: per replicate against passive on the same roads (common seeds).
@@ -165,7 +162,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
         const std::string road = kRoads[g];
         os << ctrl << ',' << road << ',' << s.n << ',' << s.mean << ',' << s.ci95_half << ',' << d.mean << ','
            << d.ci95_half << ',' << stroke << ',' << force << ',' << sc << ',' << (ok ? "true" : "false") << ','
-           << paper_num({"table4", ctrl, road}) << ',' << paper_num({"table4", "decrease_pct", ctrl, road}) << '\n';
+           << paper_text({"table4", ctrl, road}) << ',' << paper_text({"table4", "decrease_pct", ctrl, road}) << '\n';
       }
     }
     emit("table4.csv", os.str());
@@ -188,7 +185,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
         const std::string key = param + "_" + unc;
         os << (param == "stroke_noise" ? "sensor noise" : "uncertainty") << ',' << param << ','
            << (param == "stroke_noise" ? unc + " m" : unc + " %") << ',' << kRoads[road] << ',' << d.n << ',' << d.mean
-           << ',' << d.ci95_half << ',' << (ok ? "true" : "false") << ',' << paper_num({"table5", key, kRoads[road]})
+           << ',' << d.ci95_half << ',' << (ok ? "true" : "false") << ',' << paper_text({"table5", key, kRoads[road]})
            << '\n';
       }
     // The noise rows through the Kalman estimator (realistic sensor suite),
@@ -202,7 +199,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
           const auto [d, ok] = decrease_of(k, kp, static_cast<std::size_t>((road * 2 + c) * R5), R5);
           os << "sensor noise," << param << ',' << noise[c] << " m," << kRoads[road] << ',' << d.n << ',' << d.mean << ','
              << d.ci95_half << ',' << (ok ? "true" : "false") << ','
-             << paper_num({"table5", std::string("stroke_noise_") + noise[c], kRoads[road]}) << '\n';
+             << paper_text({"table5", std::string("stroke_noise_") + noise[c], kRoads[road]}) << '\n';
         }
     }
     emit("table5.csv", os.str());
@@ -217,7 +214,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
       const std::string d = c.str(r, "dataset");
       if (d == "all")
         os << "testing," << c.str(r, "f_score") << ',' << c.str(r, "macro_f1") << ','
-           << paper_num({"classifier", "f_score_testing"}) << ",nine road-controller pairs\n";
+           << paper_text({"classifier", "f_score_testing"}) << ",nine road-controller pairs\n";
       if (d == "validation")
         os << "validation_fixed_controller_B," << c.str(r, "f_score") << ',' << c.str(r, "macro_f1")
            << ",,A-B-C with controller B\n";
@@ -237,7 +234,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
     }
     const auto s = score_classification(truth, pred, 3);
     os << "validation_online_raisc," << s.f_score << ',' << s.macro_f1 << ','
-       << paper_num({"classifier", "f_score_validation"}) << ",A-B-C run of RAISC: gain set in use vs true class\n";
+       << paper_text({"classifier", "f_score_validation"}) << ",A-B-C run of RAISC: gain set in use vs true class\n";
     emit("classifier.csv", os.str());
     std::filesystem::copy_file(dir + "/classifier_lambda_1_fig6a.csv", dir + "/fig6a_insensitive_index.csv",
                                std::filesystem::copy_options::overwrite_existing);
@@ -258,7 +255,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
         if (c.str(r, "dataset") == "all") test = c.str(r, "f_score");
         if (c.str(r, "dataset") == "validation") val = c.str(r, "f_score");
       }
-      a << lam << ',' << test << ',' << val << ',' << (lam == "1" ? paper_num({"classifier", "f_score_interval_1s"}) : "")
+      a << lam << ',' << test << ',' << val << ',' << (lam == "1" ? paper_text({"classifier", "f_score_interval_1s"}) : "")
         << '\n';
     }
     emit("fig9a_interval.csv", a.str());

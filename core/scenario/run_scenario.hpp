@@ -6,8 +6,8 @@
 #include <optional>
 #include <ostream>
 
-#include "core/config/scenario_config.hpp"
-#include "core/simulation/simulator.hpp"
+#include "core/scenario/scenario_config.hpp"
+#include "core/scenario/simulator.hpp"
 
 namespace raisc {
 

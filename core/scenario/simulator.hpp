@@ -17,9 +17,9 @@
 #include "core/road/road_config.hpp"
 #include "core/sensor/sensor.hpp"
 #include "core/sensor/sensor_suite.hpp"
-#include "core/simulation/sim_result.hpp"
-#include "core/simulation/simulation_params.hpp"
-#include "core/simulation/trace.hpp"
+#include "core/scenario/sim_result.hpp"
+#include "core/scenario/simulation_params.hpp"
+#include "core/scenario/trace.hpp"
 
 namespace raisc {
 

@@ -1,4 +1,4 @@
-#include "core/config/yaml_config.hpp"
+#include "core/scenario/yaml_config.hpp"
 
 #include "core/config/yaml_input.hpp"
 

@@ -1,4 +1,4 @@
-#include "core/simulation/simulator.hpp"
+#include "core/scenario/simulator.hpp"
 
 #include <algorithm>
 #include <cmath>

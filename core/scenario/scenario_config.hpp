@@ -18,7 +18,7 @@
 #include "core/road/road_config.hpp"
 #include "core/sensor/sensor.hpp"
 #include "core/sensor/sensor_suite.hpp"
-#include "core/simulation/simulation_params.hpp"
+#include "core/scenario/simulation_params.hpp"
 
 namespace raisc {
 

@@ -12,7 +12,18 @@
 #include <utility>
 #include <vector>
 
+#include "core/config/field_registry.hpp"
+
 namespace raisc {
+
+/// A paper-tables stage's `tables:` section: the replicates per road of
+/// the Table 4 and Table 5 stages it reads (rows are grouped by them).
+struct PaperTablesOptions {
+  int t4_replicates = 1;
+  int t5_replicates = 1;
+  void describe(FieldRegistry& r);
+  std::string validate() const;
+};
 
 /// The stages (name, kind) whose outputs write_paper_tables reads; a study
 /// with a paper-tables stage must have each (checked when it is loaded).

@@ -1,4 +1,4 @@
-#include "core/control/controller_database.hpp"
+#include "core/scenario/controller_database.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -9,18 +9,6 @@
 #include "core/io/atomic_file.hpp"
 
 namespace raisc {
-
-const GainSet* ControllerDatabase::find(const std::string& name) const {
-  for (const auto& s : sets)
-    if (s.name == name) return &s;
-  return nullptr;
-}
-
-std::string ControllerDatabase::set_names() const {
-  std::string out;
-  for (const auto& s : sets) out += (out.empty() ? "" : ", ") + s.name;
-  return out;
-}
 
 ControllerDatabase read_controller_database(const std::string& file) {
   const YAML::Node root = load_yaml_input(file);

@@ -1,4 +1,4 @@
-#include "core/simulation/simulation_params.hpp"
+#include "core/scenario/simulation_params.hpp"
 
 #include "core/config/work_limits.hpp"
 

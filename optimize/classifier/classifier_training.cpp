@@ -1,6 +1,7 @@
-#include "core/classify/classifier_training.hpp"
+#include "optimize/classifier/classifier_training.hpp"
 
 #include "core/config/work_limits.hpp"
+#include "core/scenario/controller_data.hpp"
 
 #include <omp.h>
 
@@ -14,7 +15,7 @@
 #include "core/config/config_error.hpp"
 #include "core/road/harmonic_road.hpp"
 #include "core/road/iso8608.hpp"
-#include "core/simulation/run_scenario.hpp"
+#include "core/scenario/run_scenario.hpp"
 
 namespace raisc {
 
@@ -164,7 +165,7 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
     const std::size_t n = static_cast<std::size_t>(cfg.excitation_duration * c.road.sample_rate) + 3;
     road.x = synthesize_harmonics({{f, a, 0.0}}, road.dt, n);
     const QuarterCar plant(c.vehicle, c.actuator);
-    const auto ctrl = make_controller(c.controller, DesignModel{c.vehicle, c.actuator});
+    const auto ctrl = make_scenario_controller(c.controller, DesignModel{c.vehicle, c.actuator});
     SimulationSetup su;
     su.plant = &plant;
     su.road = &road;

@@ -1,4 +1,4 @@
-#include "core/config/scenario_config.hpp"
+#include "core/scenario/scenario_config.hpp"
 
 #include <algorithm>
 #include <tuple>

@@ -1,4 +1,4 @@
-#include "core/simulation/trace.hpp"
+#include "core/scenario/trace.hpp"
 
 #include <iomanip>
 

@@ -1,0 +1,29 @@
+#pragma once
+// The metric columns of every table that reports closed-loop runs (raisc
+// simulate, a simulate stage's rows, its summary): one list of name with
+// unit, meaning and accessor, so each metric is spelled once.
+#include <string>
+#include <vector>
+
+#include "core/scenario/sim_result.hpp"
+
+namespace raisc {
+
+struct MetricColumn {
+  const char* name;  ///< column name, the unit as its suffix (_m_s2, _m, _N; ratios bare)
+  const char* doc;
+  double (*get)(const Metrics&);
+};
+
+/// The numeric metrics, in table order; `constraints_ok` follows them.
+const std::vector<MetricColumn>& metric_columns();
+/// "rms_body_acc_m_s2,...,constraints_ok".
+std::string metric_columns_header();
+/// The values of m (9 significant digits) and constraints_ok.
+std::string metric_columns_row(const Metrics& m);
+/// The row of a run that produced no metrics: empty fields, constraints_ok false.
+std::string metric_columns_blank();
+/// The metrics a summary reports (mean and 95 % CI over replicates).
+const std::vector<std::string>& summary_metrics();
+
+}  // namespace raisc

@@ -1,0 +1,196 @@
+#include "studies/workflow/tune_workflow.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "core/road/iso8608.hpp"
+#include "core/stats/sample_summary.hpp"
+#include "studies/workflow/paper_reference.hpp"
+#include "core/io/csv_row.hpp"
+
+namespace raisc {
+
+void TuneWorkflowOptions::describe(FieldRegistry& r) {
+  r.list("roads", roads, "ISO 8608 road classes (A..H) to tune for, one gain set each");
+  r.flag_name("--road");
+  r.text("optimizer", tune.optimizer, "pso, or nlopt:NAME (e.g. nlopt:GN_ISRES, nlopt:LN_COBYLA)");
+  r.integer("swarm", tune.pso.swarm, "-", "PSO particles");
+  r.integer("iterations", tune.pso.iterations, "-", "PSO iterations incl. the initial swarm");
+  r.count("budget", tune.budget, "-", "NLopt evaluations (0: swarm x iterations)");
+  r.integer("stall", tune.pso.stall_iterations, "-", "PSO: stop after this many iterations without improvement (0: never)");
+  r.number("time_budget", tune.pso.time_budget_s, "s", "stop after this wall time (0: none; makes the result depend on the machine)");
+  r.integer("realisations", tune.realisations, "-", "road realisations in the objective (their mean)");
+  r.integer("held_out", tune.held_out, "-", "held-out realisations for the check against passive");
+  r.text("objective", tune.objective, "what is minimised", {"rms_body_acc", "rms_body_acc_wk"});
+  r.seed("seed", tune.seed, "tuning seed: the optimiser and the road realisations derive from it "
+                            "(a study stage: derived from the study seed and the stage name)");
+  r.flag_name("--tune-seed");
+}
+
+std::string TuneWorkflowOptions::validate() const {
+  for (const auto& c : roads)
+    if (!is_iso8608_class(c)) return "roads: " + shown_value(c) + " is not an ISO 8608 class A..H";
+  return tune.validate();
+}
+
+TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const TuneOptions& o, const IterationCallback& cb) {
+  ScenarioConfig cfg = base;
+  cfg.road.type = "iso";
+  cfg.road.road_class = road;
+  const TunedSet t = tune_controller(cfg, o, cb);
+  const std::string controller = cfg.controller.type;
+  const auto ranges = cfg.controller.gain_ranges();
+  TunedRoad out;
+  out.road = road;
+  out.feasible = t.result.best.feasible();
+  // Held-out statistics: mean and CI of the RMS, worst case of each constraint.
+  std::vector<double> ho;
+  double ho_stroke = 0, ho_force = 0, ho_sc = 0;
+  bool ho_ok = t.held_out.evaluation.ok;
+  for (const auto& m : t.held_out.runs) {
+    ho.push_back(m.rms_body_acc);
+    ho_stroke = std::max(ho_stroke, m.max_abs_stroke);
+    ho_force = std::max(ho_force, m.max_abs_force);
+    ho_sc = std::max(ho_sc, m.max_tire_load_ratio);
+    ho_ok = ho_ok && m.constraints_ok;
+  }
+  const auto hs = summarize(ho);
+  const auto ps = summarize(t.passive_held_out);
+  const double dec = ps.mean > 0 ? 100.0 * (1.0 - hs.mean / ps.mean) : 0.0;
+  double t_stroke = 0, t_force = 0, t_sc = 0;
+  for (const auto& m : t.tuning.runs) {
+    t_stroke = std::max(t_stroke, m.max_abs_stroke);
+    t_force = std::max(t_force, m.max_abs_force);
+    t_sc = std::max(t_sc, m.max_tire_load_ratio);
+  }
+  CsvRow row(9);
+  row << controller << road << o.optimizer << o.seed << t.tuning.evaluation.status << t.result.evaluations
+      << t.result.iterations << t.result.stop_reason << t.tuning.evaluation.objective << t.tuning.evaluation.feasible()
+      << t_stroke << t_force << t_sc << hs.mean << hs.ci95_half << ps.mean << dec << ho_stroke << ho_force << ho_sc
+      << ho_ok;
+  for (double g : t.gains) row << g;
+  out.table_row = row.str();
+  for (const auto& r : t.result.log) {
+    CsvRow l(9);
+    l << road << r.iteration << r.evaluations << r.best << r.best_violation << r.mean << r.feasible_fraction << r.stall;
+    out.log_rows.push_back(l.str());
+  }
+  for (std::size_t i = 0; i < t.keys.size(); ++i) {
+    CsvRow g(6);
+    g << controller << road << t.keys[i] << ranges[i].lo << ranges[i].hi << t.gains[i]
+      << (controller == "hosm" ? paper_text({"table2", road, t.keys[i]}) : std::string());
+    out.gains_rows.push_back(g.str());
+  }
+  YAML::Node set;
+  for (std::size_t i = 0; i < t.keys.size(); ++i) set["gains"][t.keys[i]] = t.gains[i];
+  YAML::Node m;
+  m["objective"] = t.tuning.evaluation.objective;
+  const auto& g = t.tuning.evaluation.constraints;
+  m["g_stroke"] = g.empty() ? 0.0 : g[0];
+  m["g_force"] = g.size() > 1 ? g[1] : 0.0;
+  m["g_tire_load"] = g.size() > 2 ? g[2] : 0.0;
+  m["feasible"] = t.tuning.evaluation.feasible();
+  m["status"] = t.tuning.evaluation.status;
+  m["held_out_rms_body_acc"] = hs.mean;
+  m["held_out_passive_rms_body_acc"] = ps.mean;
+  m["held_out_decrease_pct"] = dec;
+  m["held_out_constraints_ok"] = ho_ok;
+  set["metrics"] = m;
+  YAML::Node p;
+  p["stop_reason"] = t.result.stop_reason;
+  p["evaluations"] = t.result.evaluations;
+  for (auto s : t.tuning_seeds) p["tuning_seeds"].push_back(s);
+  for (auto s : t.held_out_seeds) p["held_out_seeds"].push_back(s);
+  set["provenance"] = p;
+  out.set = set;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s %s: objective %.5g m/s^2 (%s), held-out %.5g vs passive %.5g (%.1f %%), %ld evaluations, %.1f s, "
+                "stop: %s",
+                controller.c_str(), road.c_str(), t.tuning.evaluation.objective, out.feasible ? "feasible" : "INFEASIBLE",
+                hs.mean, ps.mean, dec, t.result.evaluations, t.result.wall_time_s, t.result.stop_reason.c_str());
+  out.summary = line;
+  return out;
+}
+
+std::string TunedRoad::payload() const {
+  YAML::Node n;
+  n["road"] = road;
+  n["feasible"] = feasible;
+  n["table"] = table_row;
+  for (const auto& l : log_rows) n["log"].push_back(l);
+  for (const auto& g : gains_rows) n["gains"].push_back(g);
+  n["set"] = set;
+  YAML::Emitter em;
+  em.SetDoublePrecision(17);
+  em << YAML::Flow << n;
+  std::string s = em.c_str();
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s;
+}
+
+namespace {
+
+/// A node read from a flow line, written back as a fresh one would be
+/// (yaml-cpp keeps the style a node was read in).
+void block_style(YAML::Node n) {
+  if (!n.IsMap() && !n.IsSequence()) return;
+  n.SetStyle(YAML::EmitterStyle::Block);
+  if (n.IsMap())
+    for (auto kv : n) block_style(kv.second);
+  else
+    for (auto x : n) block_style(x);
+}
+
+}  // namespace
+
+TunedRoad TunedRoad::from_payload(const std::string& line) {
+  const YAML::Node n = YAML::Load(line);
+  TunedRoad t;
+  t.road = n["road"].as<std::string>();
+  t.feasible = n["feasible"].as<bool>();
+  t.table_row = n["table"].as<std::string>();
+  if (n["log"]) t.log_rows = n["log"].as<std::vector<std::string>>();
+  if (n["gains"]) t.gains_rows = n["gains"].as<std::vector<std::string>>();
+  t.set = n["set"];
+  block_style(t.set);
+  t.summary = t.road + ": resumed";
+  return t;
+}
+
+std::string tune_table_header(const std::vector<GainRange>& ranges) {
+  std::string h =
+      "controller,road,optimizer,tune_seed,status,evaluations,iterations,stop_reason,objective,feasible,"
+      "tuning_max_abs_stroke_m,tuning_max_abs_force_N,tuning_max_tire_load_ratio,held_out_rms_body_acc_m_s2,"
+      "held_out_rms_body_acc_ci95,held_out_passive_rms_body_acc_m_s2,held_out_decrease_pct,held_out_max_abs_stroke_m,"
+      "held_out_max_abs_force_N,held_out_max_tire_load_ratio,held_out_constraints_ok";
+  for (const auto& r : ranges) h += "," + r.key;
+  return h;
+}
+
+void add_tune_files(AtomicFileSet& files, const TuneFiles& paths, ControllerDatabase db,
+                    const std::vector<TunedRoad>& roads, const std::vector<GainRange>& ranges) {
+  std::ostringstream table, log, gains;
+  table << tune_table_header(ranges) << '\n';
+  log << "road,iteration,evaluations,best_objective,best_violation,mean_objective,feasible_fraction,stall\n";
+  gains << "controller,road,parameter,range_lo,range_hi,ours,paper\n";
+  db.sets.clear();
+  for (const auto& r : roads) {
+    table << r.table_row << '\n';
+    for (const auto& l : r.log_rows) log << l << '\n';
+    for (const auto& g : r.gains_rows) gains << g << '\n';
+    GainSet s;
+    s.name = r.road;
+    for (const auto& kv : r.set["gains"]) s.gains.emplace_back(kv.first.as<std::string>(), kv.second.as<double>());
+    s.metrics = r.set["metrics"];
+    s.provenance = r.set["provenance"];
+    db.sets.push_back(s);
+  }
+  if (!paths.database.empty()) files.add(paths.database, controller_database_text(db));
+  if (!paths.table.empty()) files.add(paths.table, table.str());
+  if (!paths.log.empty()) files.add(paths.log, log.str());
+  if (!paths.gains.empty()) files.add(paths.gains, gains.str());
+}
+
+}  // namespace raisc
