@@ -36,7 +36,7 @@ TEST_CASE("noise-free bench data: parameters recovered to 1e-6 from a factor of 
   const ActuatorParams truth;
   const BenchRecord r = make_synthetic_bench(truth, SyntheticBenchOptions{});
   const ActuatorFitResult f = fit_actuator(r, off_by_three());
-  REQUIRE(f.status == "ok");
+  REQUIRE(f.status == FitStatus::ok);
   for (const auto& p : f.parameters) {
     INFO(p.name << " fitted " << p.value << " true " << truth_of(p.name, truth));
     CHECK(std::abs(p.value / truth_of(p.name, truth) - 1.0) < 1e-6);
@@ -52,7 +52,7 @@ TEST_CASE("1 % force noise: within 2 % and within 3 standard errors", "[fit]") {
     b.seed = seed;
     const BenchRecord r = make_synthetic_bench(truth, b);
     const ActuatorFitResult f = fit_actuator(r, off_by_three());
-    REQUIRE(f.status == "ok");
+    REQUIRE(f.status == FitStatus::ok);
     for (const auto& p : f.parameters) {
       const double t = truth_of(p.name, truth);
       INFO("seed " << seed << " " << p.name << " fitted " << p.value << " +- " << p.std_error << " true " << t);
@@ -74,7 +74,7 @@ TEST_CASE("a Huber loss resists outliers that bias least squares", "[fit]") {
   ActuatorFitOptions hub = off_by_three();
   hub.huber_scale = 5.0;
   const ActuatorFitResult robust = fit_actuator(r, hub);
-  REQUIRE(robust.status == "ok");
+  REQUIRE(robust.status == FitStatus::ok);
   double err_plain = 0, err_robust = 0;
   for (std::size_t i = 0; i < 3; ++i) {
     const double t = truth_of(robust.parameters[i].name, truth);
@@ -91,17 +91,17 @@ TEST_CASE("records that cannot identify the parameters say so", "[fit]") {
   SyntheticBenchOptions b;
   b.command_amplitude = 0.0;
   const ActuatorFitResult c = fit_actuator(make_synthetic_bench(truth, b), ActuatorFitOptions{});
-  CHECK(c.status == "not_identifiable");
+  CHECK(c.status == FitStatus::not_identifiable);
   CHECK_THAT(c.message, Catch::Contains("valve command is constant"));
   b = SyntheticBenchOptions{};
   b.velocity_amplitude = 0.0;  // without piston motion alpha only appears in products
   const ActuatorFitResult v = fit_actuator(make_synthetic_bench(truth, b), ActuatorFitOptions{});
-  CHECK(v.status == "not_identifiable");
+  CHECK(v.status == FitStatus::not_identifiable);
   CHECK_THAT(v.message, Catch::Contains("alpha"));
   // The same record is fine once alpha is fixed.
   ActuatorFitOptions fixed;
   fixed.fit = {"C_tp", "Cd_w"};
-  CHECK(fit_actuator(make_synthetic_bench(truth, b), fixed).status == "ok");
+  CHECK(fit_actuator(make_synthetic_bench(truth, b), fixed).status == FitStatus::ok);
 }
 
 TEST_CASE("bad bench files are rejected with the file, line and rule", "[fit][csv]") {

@@ -75,9 +75,9 @@ TEST_CASE("every optimiser respects bounds, repeats under a seed and solves a co
     CHECK(a.best.objective == b.best.objective);
     CHECK(a.best.violation() <= 1e-6);
     INFO("best " << a.best.objective << " at " << a.x[0] << ", " << a.x[1] << ", " << a.x[2] << " after "
-                 << a.evaluations << " evaluations, stop: " << a.stop_reason);
+                 << a.evaluations << " evaluations, stop: " << a.stop_text());
     CHECK(a.best.objective == Approx(ConstrainedSphere::optimum()).margin(2e-2));
-    CHECK_FALSE(a.stop_reason.empty());
+    CHECK_FALSE(a.stop_text().empty());
     CHECK_FALSE(a.log.empty());
   }
 }
@@ -89,18 +89,18 @@ TEST_CASE("PSO stops for the named reasons", "[optimizers][pso]") {
   o.stall_iterations = 5;
   o.stall_tolerance = 1e-3;
   const auto r = pso_optimize(p, o, BatchEvaluator(1));
-  CHECK(r.stop_reason == "stall");
+  CHECK(r.stop_reason == StopReason::stall);
   CHECK(r.iterations < 1000);
   CHECK(r.evaluations == static_cast<long>(r.iterations) * o.swarm);
   o.stall_iterations = 0;
   o.iterations = 7;
   const auto s = pso_optimize(p, o, BatchEvaluator(1));
-  CHECK(s.stop_reason == "max_iterations");
+  CHECK(s.stop_reason == StopReason::max_iterations);
   CHECK(s.evaluations == 7 * 20);
   CHECK(s.log.size() == 7);
   o.iterations = 100000;
   o.time_budget_s = 0.05;
-  CHECK(pso_optimize(p, o, BatchEvaluator(1)).stop_reason == "time_budget");
+  CHECK(pso_optimize(p, o, BatchEvaluator(1)).stop_reason == StopReason::time_budget);
 }
 
 TEST_CASE("bad optimiser options are rejected", "[optimizers]") {

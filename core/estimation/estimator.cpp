@@ -106,28 +106,66 @@ class KalmanEstimator final : public Estimator {
 
 }  // namespace
 
+const std::vector<EstimatorKind>& estimator_kinds() {
+  static const std::vector<EstimatorKind> v = {
+      {"direct", "the readings as they are; stroke rate by backward difference",
+       [](const SensorSuite& s) {
+         return s.stroke.fitted ? std::vector<std::string>{"stroke_rate"} : std::vector<std::string>{};
+       },
+       [](const SensorSuite&, const VehicleParams&, const RoadConfig&, double T) -> std::unique_ptr<Estimator> {
+         return std::make_unique<DirectEstimator>(T);
+       }},
+      {"kalman", "steady-state Kalman filter on the linear quarter car with accelerometer bias states",
+       [](const SensorSuite& s) {
+         std::vector<std::string> out;
+         if (s.stroke.fitted || s.body_acc.fitted || s.wheel_acc.fitted)
+           for (const char* c : {"stroke_rate", "body_vel", "wheel_vel", "tire_deflection"}) out.push_back(c);
+         if (!s.stroke.fitted && (s.body_acc.fitted || s.wheel_acc.fitted)) out.push_back("stroke");
+         return out;
+       },
+       [](const SensorSuite& s, const VehicleParams& v, const RoadConfig& road, double T) -> std::unique_ptr<Estimator> {
+         return std::make_unique<KalmanEstimator>(s, v, road, T);
+       }},
+      {"levant", "Levant's robust exact differentiator on the stroke (stroke rate = z_1)",
+       [](const SensorSuite& s) {
+         return s.stroke.fitted ? std::vector<std::string>{"stroke_rate"} : std::vector<std::string>{};
+       },
+       [](const SensorSuite& s, const VehicleParams&, const RoadConfig&, double T) -> std::unique_ptr<Estimator> {
+         return std::make_unique<LevantEstimator>(s.levant, T);
+       }},
+  };
+  return v;
+}
+
+const EstimatorKind* find_estimator_kind(const std::string& name) {
+  for (const auto& k : estimator_kinds())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+std::vector<std::string> estimator_names() {
+  std::vector<std::string> v;
+  for (const auto& k : estimator_kinds()) v.push_back(k.name);
+  return v;
+}
+
 std::vector<std::string> estimator_provides(const SensorSuite& s) {
   std::vector<std::string> out;
   if (s.stroke.fitted) out.push_back("stroke");
   if (s.load_pressure.fitted) out.push_back("force");
   if (s.body_acc.fitted) out.push_back("body_acc");
   if (s.wheel_acc.fitted) out.push_back("wheel_acc");
-  if (s.estimator == "kalman") {
-    if (s.stroke.fitted || s.body_acc.fitted || s.wheel_acc.fitted)
-      for (const char* c : {"stroke_rate", "body_vel", "wheel_vel", "tire_deflection"}) out.push_back(c);
-    if (!s.stroke.fitted && (s.body_acc.fitted || s.wheel_acc.fitted)) out.push_back("stroke");
-  } else if (s.stroke.fitted) {
-    out.push_back("stroke_rate");  // direct: backward difference; levant: z_1
-  }
+  if (const EstimatorKind* k = find_estimator_kind(s.estimator))
+    for (const auto& c : k->derived(s)) out.push_back(c);
   return out;
 }
 
 std::unique_ptr<Estimator> make_estimator(const SensorSuite& s, const VehicleParams& v, const RoadConfig& road,
                                           double T) {
-  if (s.estimator == "direct") return std::make_unique<DirectEstimator>(T);
-  if (s.estimator == "levant") return std::make_unique<LevantEstimator>(s.levant, T);
-  if (s.estimator == "kalman") return std::make_unique<KalmanEstimator>(s, v, road, T);
-  throw ConfigError("sensors.estimator = " + s.estimator + ": must be direct, kalman or levant");
+  if (const EstimatorKind* k = find_estimator_kind(s.estimator)) return k->make(s, v, road, T);
+  std::string all;
+  for (const auto& n : estimator_names()) all += (all.empty() ? "" : ", ") + n;
+  throw ConfigError("sensors.estimator = " + s.estimator + ": must be one of " + all);
 }
 
 }  // namespace raisc

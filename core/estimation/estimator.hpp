@@ -17,6 +17,8 @@
 // controller sees estimates. The classifier (RAISC) reads the measured
 // accelerometer, noisy and band-limited.
 #include <memory>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,18 @@ class Estimator {
   /// The controller's view at this sample, from this sample's readings.
   virtual Measurement update(const SensorReadings& y) = 0;
 };
+
+/// The estimators by name: the one list `sensors.estimator` accepts. A new
+/// estimator is a class here and one entry in estimator_kinds().
+struct EstimatorKind {
+  std::string name, doc;
+  /// The channels it derives beyond the fitted sensors' own readings.
+  std::function<std::vector<std::string>(const SensorSuite&)> derived;
+  std::function<std::unique_ptr<Estimator>(const SensorSuite&, const VehicleParams&, const RoadConfig&, double)> make;
+};
+const std::vector<EstimatorKind>& estimator_kinds();
+const EstimatorKind* find_estimator_kind(const std::string& name);
+std::vector<std::string> estimator_names();
 
 /// The Measurement channels (stroke, stroke_rate, force, body_vel,
 /// wheel_vel, body_acc, wheel_acc, tire_deflection) the configured

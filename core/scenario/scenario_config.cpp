@@ -122,7 +122,7 @@ FieldRegistry ScenarioConfig::registry() {
   r.text("sensors.suite", ss.suite, "ideal: the controller reads the true states (plus sensor.*); realistic: the channels below and the estimator",
          {"ideal", "realistic"});
   r.text("sensors.estimator", ss.estimator, "with suite realistic: how the controller's inputs are estimated",
-         {"direct", "kalman", "levant"});
+         estimator_names());
   for (auto [name, c, unit] : {std::tuple<const char*, SensorChannel*, const char*>{"body_acc", &ss.body_acc, "m/s^2"},
                                {"wheel_acc", &ss.wheel_acc, "m/s^2"},
                                {"stroke", &ss.stroke, "m"},
@@ -157,6 +157,11 @@ std::string ScenarioConfig::validate() const {
                  controller.validate(), sensor.validate(), limits.validate()})
     if (!e.empty()) return e;
   if (auto e = sensors.validate(simulation.control_period); !e.empty()) return e;
+  if (!find_estimator_kind(sensors.estimator)) {
+    std::string all;
+    for (const auto& n : estimator_names()) all += (all.empty() ? "" : ", ") + n;
+    return "sensors.estimator = " + sensors.estimator + ": must be one of " + all;
+  }
   if (!sensors.ideal()) {
     if (!sensor.noiseless())
       return "sensors.suite = realistic: the legacy sensor.*_noise keys add noise to true states and apply to suite "

@@ -6,7 +6,10 @@
 
 namespace raisc {
 
-enum class SimStatus { ok, diverged };
+/// A run's outcome, printed by name (to_string): ok; diverged (the plant
+/// left its valid range); invalid (a configuration rule broken: the run did
+/// not start); error (anything else that stopped it).
+enum class SimStatus { ok, diverged, invalid, error };
 const char* to_string(SimStatus s);
 
 struct Metrics {

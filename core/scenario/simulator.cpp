@@ -14,6 +14,8 @@ const char* to_string(SimStatus s) {
   switch (s) {
     case SimStatus::ok: return "ok";
     case SimStatus::diverged: return "diverged";
+    case SimStatus::invalid: return "invalid";
+    case SimStatus::error: return "error";
   }
   return "unknown";
 }

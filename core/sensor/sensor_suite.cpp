@@ -47,8 +47,6 @@ std::string SensorChannel::validate(const std::string& path, double T) const {
 
 std::string SensorSuite::validate(double T) const {
   if (suite != "ideal" && suite != "realistic") return "sensors.suite = " + suite + ": must be ideal or realistic";
-  if (estimator != "direct" && estimator != "kalman" && estimator != "levant")
-    return "sensors.estimator = " + estimator + ": must be direct, kalman or levant";
   if (ideal()) return {};  // the channels are not used
   for (const auto& [name, c] : {std::pair<const char*, const SensorChannel*>{"sensors.body_acc", &body_acc},
                                 {"sensors.wheel_acc", &wheel_acc},

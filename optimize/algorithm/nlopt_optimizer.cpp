@@ -155,7 +155,7 @@ OptimizationResult nlopt_optimize(const Problem& p, const NloptOptions& o, const
   for (;;) {
     const long left = o.max_evaluations - ctx.count;
     if (left <= 0) {
-      r.stop_reason = "max_evaluations";
+      r.stop_reason = StopReason::max_evaluations;
       break;
     }
     // NLopt's counter includes repeated points; ours (ctx.count) does not
@@ -164,7 +164,7 @@ OptimizationResult nlopt_optimize(const Problem& p, const NloptOptions& o, const
     if (o.time_budget_s > 0) {
       const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.t0).count();
       if (used >= o.time_budget_s) {
-        r.stop_reason = "time_budget";
+        r.stop_reason = StopReason::time_budget;
         break;
       }
       opt.set_maxtime(o.time_budget_s - used);
@@ -176,34 +176,35 @@ OptimizationResult nlopt_optimize(const Problem& p, const NloptOptions& o, const
     try {
       const nlopt::result res = opt.optimize(x, f);
       if (res == nlopt::MAXEVAL_REACHED) {
-        r.stop_reason = "max_evaluations";
+        r.stop_reason = StopReason::max_evaluations;
         break;
       }
       if (res == nlopt::MAXTIME_REACHED) {
-        r.stop_reason = "time_budget";
+        r.stop_reason = StopReason::time_budget;
         break;
       }
       converged = true;
     } catch (const nlopt::forced_stop&) {
-      r.stop_reason = "max_evaluations";
+      r.stop_reason = StopReason::max_evaluations;
       break;
     } catch (const nlopt::roundoff_limited&) {
       converged = true;
     } catch (const std::invalid_argument& e) {
       throw ConfigError("nlopt " + o.algorithm + ": " + e.what());
     } catch (const std::runtime_error& e) {
-      r.stop_reason = std::string("nlopt: failure (") + e.what() + ")";
+      r.stop_reason = StopReason::failure;
+      r.stop_detail = e.what();
       break;
     }
     if (converged && ctx.count == before) {  // nothing more to learn
-      r.stop_reason = "nlopt: converged";
+      r.stop_reason = StopReason::converged;
       break;
     }
     ++restarts;
     x = ctx.best_x;
     for (auto& st : step) st *= 0.5;
   }
-  if (restarts > 0) r.stop_reason += " (" + std::to_string(restarts) + " restarts)";
+  r.restarts = restarts;
   ctx.flush();
   r.x = ctx.best_x;
   r.best = ctx.best;

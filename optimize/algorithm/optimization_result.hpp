@@ -20,13 +20,21 @@ struct IterationRecord {
   double elapsed_s = 0.0;
 };
 
+/// Why an optimiser stopped, printed by name (to_string).
+enum class StopReason { max_iterations, stall, time_budget, max_evaluations, converged, failure };
+const char* to_string(StopReason r);
+
 struct OptimizationResult {
   std::vector<double> x;   ///< best point found
   Evaluation best;         ///< its evaluation
   long evaluations = 0;
   int iterations = 0;
   std::string algorithm;   ///< "pso" or "nlopt:NAME"
-  std::string stop_reason; ///< max_iterations | stall | time_budget | max_evaluations | nlopt: ...
+  StopReason stop_reason = StopReason::max_iterations;
+  std::string stop_detail; ///< what the algorithm said (a failure's message), "" if nothing
+  int restarts = 0;        ///< NLopt local algorithms: restarts from the best point
+  /// to_string(stop_reason), with the detail and restarts in brackets.
+  std::string stop_text() const;
   double wall_time_s = 0.0;
   std::vector<IterationRecord> log;
 };

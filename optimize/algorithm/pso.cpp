@@ -91,11 +91,11 @@ OptimizationResult pso_optimize(const Problem& p, const PsoOptions& o, const Bat
     if (on_iteration) on_iteration(rec, o.iterations);
   };
   record(1, evals);
-  r.stop_reason = "max_iterations";
+  r.stop_reason = StopReason::max_iterations;
   int k = 1;
   for (k = 2; k <= o.iterations; ++k) {
     if (o.time_budget_s > 0 && elapsed() >= o.time_budget_s) {
-      r.stop_reason = "time_budget";
+      r.stop_reason = StopReason::time_budget;
       --k;
       break;
     }
@@ -139,7 +139,7 @@ OptimizationResult pso_optimize(const Problem& p, const PsoOptions& o, const Bat
     stall = improved(gbest_eval, before, o.stall_tolerance) ? 0 : stall + 1;
     record(k, evals);
     if (o.stall_iterations > 0 && stall >= o.stall_iterations) {
-      r.stop_reason = "stall";
+      r.stop_reason = StopReason::stall;
       break;
     }
   }

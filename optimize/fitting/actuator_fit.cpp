@@ -10,6 +10,15 @@
 
 namespace raisc {
 
+const char* to_string(FitStatus s) {
+  switch (s) {
+    case FitStatus::ok: return "ok";
+    case FitStatus::not_identifiable: return "not_identifiable";
+    case FitStatus::no_convergence: return "no_convergence";
+  }
+  return "unknown";
+}
+
 std::string ActuatorFitOptions::validate() const {
   if (fit.empty()) return "--fit: name at least one of alpha, C_tp, Cd_w";
   for (const auto& f : fit)
@@ -67,7 +76,7 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
   };
   const bool fit_cdw = std::find(o.fit.begin(), o.fit.end(), "Cd_w") != o.fit.end();
   if (fit_cdw && spread(r.u) == 0.0) {
-    res.status = "not_identifiable";
+    res.status = FitStatus::not_identifiable;
     res.message = "the valve command is constant (" + std::to_string(r.u[0]) +
                   " m): the valve gain Cd_w is not identifiable from this record (vary the command, or --fix it)";
     return res;
@@ -124,7 +133,7 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
     os << "the actuator model cannot be evaluated on this record (" << where << ": the simulated force is not finite; "
        << "sample interval " << (r.t.back() - r.t.front()) / static_cast<double>(n - 1)
        << " s, the force equation needs samples well inside its time constant, about a millisecond)";
-    res.status = "not_identifiable";
+    res.status = FitStatus::not_identifiable;
     res.message = os.str();
     return res;
   };
@@ -157,7 +166,7 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
   res.final_cost = summary.final_cost;
   res.initial_force = f0;
   if (summary.termination_type == ceres::NO_CONVERGENCE || summary.termination_type == ceres::FAILURE) {
-    res.status = "no_convergence";
+    res.status = FitStatus::no_convergence;
     res.message = "Ceres did not converge: " + summary.message;
   }
   // Residual RMS in newtons (unweighted).
@@ -198,7 +207,7 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
     std::ostringstream os;
     os << "the record does not separate " << who << " (Jacobian condition number " << cond
        << "): fix one of them with --fix, or record a test that excites it (valve command and piston motion)";
-    res.status = "not_identifiable";
+    res.status = FitStatus::not_identifiable;
     res.message = os.str();
     return res;
   }
@@ -207,7 +216,7 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
   ceres::Covariance cov(co);
   std::vector<std::pair<const double*, const double*>> blocks = {{logp.data(), logp.data()}};
   if (!cov.Compute(blocks, &problem)) {
-    res.status = "not_identifiable";
+    res.status = FitStatus::not_identifiable;
     res.message = "ceres::Covariance: the covariance of the fitted parameters is rank deficient";
     return res;
   }

@@ -38,8 +38,12 @@ struct FittedParameter {
   double initial = 0.0;
 };
 
+/// A fit's outcome, printed by name (to_string).
+enum class FitStatus { ok, not_identifiable, no_convergence };
+const char* to_string(FitStatus s);
+
 struct ActuatorFitResult {
-  std::string status = "ok";  ///< ok | not_identifiable | no_convergence
+  FitStatus status = FitStatus::ok;
   std::string message;
   std::vector<FittedParameter> parameters;
   double initial_force = 0.0;  ///< fitted F(t0) [N]

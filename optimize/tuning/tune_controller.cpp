@@ -1,19 +1,16 @@
 #include "optimize/tuning/tune_controller.hpp"
 
 #include "core/config/work_limits.hpp"
+#include "optimize/tuning/optimizer_registry.hpp"
 
 #include "core/config/config_error.hpp"
 
 namespace raisc {
 
 std::string TuneOptions::validate() const {
-  if (optimizer != "pso" && optimizer.rfind("nlopt:", 0) != 0)
-    return "--optimizer " + optimizer + ": must be pso or nlopt:NAME (e.g. nlopt:GN_ISRES)";
-  if (optimizer.rfind("nlopt:", 0) == 0) {
-    NloptOptions no;
-    no.algorithm = optimizer.substr(6);
-    if (auto e = no.validate(); !e.empty()) return "--optimizer " + optimizer + ": " + e;
-  }
+  const OptimizerKind* kind = find_optimizer_kind(optimizer);
+  if (!kind) return "--optimizer " + optimizer + ": must be " + optimizer_choices() + " (e.g. nlopt:GN_ISRES)";
+  if (auto e = kind->validate(optimizer); !e.empty()) return "--optimizer " + optimizer + ": " + e;
   if (auto e = pso.validate(); !e.empty()) return e;
   if (budget < 0) return "--budget = " + std::to_string(budget) + ": must be >= 0";
   if (realisations < 1) return "--realisations = " + std::to_string(realisations) + ": must be >= 1";
@@ -33,17 +30,7 @@ std::string TuneOptions::validate() const {
 
 OptimizationResult run_optimizer(const Problem& p, const TuneOptions& o, const IterationCallback& cb) {
   if (auto e = o.validate(); !e.empty()) throw ConfigError(e);
-  if (o.optimizer == "pso") {
-    PsoOptions po = o.pso;
-    po.seed = o.seed;
-    return pso_optimize(p, po, BatchEvaluator(o.threads), cb);
-  }
-  NloptOptions no;
-  no.algorithm = o.optimizer.substr(6);
-  no.seed = o.seed;
-  no.max_evaluations = o.budget > 0 ? o.budget : static_cast<long>(o.pso.swarm) * o.pso.iterations;
-  no.time_budget_s = o.pso.time_budget_s;
-  return nlopt_optimize(p, no, cb);
+  return find_optimizer_kind(o.optimizer)->run(p, o, cb);
 }
 
 TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const IterationCallback& cb) {

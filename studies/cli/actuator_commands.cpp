@@ -159,8 +159,8 @@ void add_fit_actuator(CLI::App& app, int& exit_code) {
     AtomicFileSet files;  // the fitted actuator and the report, or neither
     add_fit_files(files, {opt->report, opt->out}, f);
     files.commit();
-    if (f.result.status != "ok") {
-      std::cerr << "raisc: " << (f.result.status == "not_identifiable" ? "not identifiable" : f.result.status) << ": "
+    if (f.result.status != FitStatus::ok) {
+      std::cerr << "raisc: " << (f.result.status == FitStatus::not_identifiable ? "not identifiable" : to_string(f.result.status)) << ": "
                 << f.result.message << "\n";
       exit_code = kExitRunFailed;
     }

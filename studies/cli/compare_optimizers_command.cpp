@@ -120,7 +120,7 @@ void add_compare_optimizers(CLI::App& app, int& exit_code) {
       for (const auto& j : jobs) {
         if (j.optimizer != n) continue;
         const auto& r = j.result;
-        std::string stop = r.result.stop_reason;
+        std::string stop = r.result.stop_text();
         for (auto& c : stop)
           if (c == ',') c = ';';
         runs << base.controller.type << ',' << base.road.road_class << ',' << n << ',' << j.seed << ','

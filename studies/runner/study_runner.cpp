@@ -249,12 +249,12 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
       status = to_string(r.result.status);
       message = r.result.message;
     } catch (const ConfigError& e) {
-      status = "invalid";
+      status = to_string(SimStatus::invalid);
       message = e.what();
       metrics = metric_columns_blank();
     } catch (const std::exception& e) {
       // Not the input's fault: still a row with a status, never a crash.
-      status = "error";
+      status = to_string(SimStatus::error);
       message = e.what();
       metrics = metric_columns_blank();
     }
@@ -439,14 +439,14 @@ StageOutcome run_fit(Context& cx, const StudyStage& st, const std::string& hash)
   const BenchRecord rec = make_synthetic_bench(base.actuator, st.fit.bench);
   const FittedActuator f = fit_actuator_record(rec, st.fit.fit_options(base.actuator), "a synthetic bench test of study " +
                                                cx.spec.name + ", stage " + st.name, base.actuator);
-  if (f.result.status != "ok") out.failed = 1;
+  if (f.result.status != FitStatus::ok) out.failed = 1;
   const std::string stem = cx.dir + "/" + st.name;
   const FitFiles paths{stem + ".csv", stem + "_actuator.yaml"};
   AtomicFileSet files;
   add_fit_files(files, paths, f);
   files.commit();
   out.files = {paths.report};
-  if (f.result.status != "not_identifiable") out.files.push_back(paths.actuator);
+  if (f.result.status != FitStatus::not_identifiable) out.files.push_back(paths.actuator);
   write_sidecar(cx, st, paths.report, hash, start, 1, out.failed, base, out.files);
   return out;
 }

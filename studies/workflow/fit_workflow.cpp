@@ -81,7 +81,7 @@ std::string fit_summary(const FittedActuator& f) {
   const ActuatorFitResult& r = f.result;
   std::ostringstream head;
   head << std::setprecision(10) << "# fitted by raisc from " << f.source << " (" << f.samples << " samples, "
-       << f.force_source << ")\n# status " << r.status << ", termination " << r.termination << ", cost "
+       << f.force_source << ")\n# status " << to_string(r.status) << ", termination " << r.termination << ", cost "
        << r.final_cost << ", residual RMS " << r.residual_rms << " N\n";
   for (const auto& p : r.parameters) head << "# " << p.name << " = " << p.value << " +- " << p.std_error << "\n";
   return head.str();
@@ -89,7 +89,7 @@ std::string fit_summary(const FittedActuator& f) {
 
 void add_fit_files(AtomicFileSet& files, const FitFiles& paths, const FittedActuator& f) {
   const ActuatorFitResult& r = f.result;
-  const bool identified = r.status != "not_identifiable";
+  const bool identified = r.status != FitStatus::not_identifiable;
   if (!paths.report.empty()) {
     std::ostringstream rep;
     rep << "parameter,initial,fitted,std_error,true,relative_error,status\n";
@@ -105,7 +105,7 @@ void add_fit_files(AtomicFileSet& files, const FitFiles& paths, const FittedActu
       } else {
         row.blank().blank();
       }
-      row << r.status;
+      row << to_string(r.status);
       rep << row.str() << '\n';
     }
     files.add(paths.report, rep.str());

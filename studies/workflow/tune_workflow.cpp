@@ -66,7 +66,7 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
   }
   CsvRow row(9);
   row << controller << road << o.optimizer << o.seed << t.tuning.evaluation.status << t.result.evaluations
-      << t.result.iterations << t.result.stop_reason << t.tuning.evaluation.objective << t.tuning.evaluation.feasible()
+      << t.result.iterations << t.result.stop_text() << t.tuning.evaluation.objective << t.tuning.evaluation.feasible()
       << t_stroke << t_force << t_sc << hs.mean << hs.ci95_half << ps.mean << dec << ho_stroke << ho_force << ho_sc
       << ho_ok;
   for (double g : t.gains) row << g;
@@ -98,7 +98,7 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
   m["held_out_constraints_ok"] = ho_ok;
   set["metrics"] = m;
   YAML::Node p;
-  p["stop_reason"] = t.result.stop_reason;
+  p["stop_reason"] = t.result.stop_text();
   p["evaluations"] = t.result.evaluations;
   for (auto s : t.tuning_seeds) p["tuning_seeds"].push_back(s);
   for (auto s : t.held_out_seeds) p["held_out_seeds"].push_back(s);
@@ -109,7 +109,7 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
                 "%s %s: objective %.5g m/s^2 (%s), held-out %.5g vs passive %.5g (%.1f %%), %ld evaluations, %.1f s, "
                 "stop: %s",
                 controller.c_str(), road.c_str(), t.tuning.evaluation.objective, out.feasible ? "feasible" : "INFEASIBLE",
-                hs.mean, ps.mean, dec, t.result.evaluations, t.result.wall_time_s, t.result.stop_reason.c_str());
+                hs.mean, ps.mean, dec, t.result.evaluations, t.result.wall_time_s, t.result.stop_text().c_str());
   out.summary = line;
   return out;
 }
