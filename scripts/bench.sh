@@ -8,4 +8,4 @@ build="${RAISC_BUILD_DIR:-build}"
 "$build/bench_plant" "${1:-100}"
 "$build/bench_controllers" "${1:-100}"
 "$build/bench_estimators" "${1:-50}"
-[ -f results/classifier/classifier.yaml ] && "$build/bench_classifier" results/classifier/classifier.yaml
+[ -f results/components/classifier.yaml ] && "$build/bench_classifier" results/components/classifier.yaml

@@ -22,12 +22,12 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=cl
   -DRAISC_SANITIZE=address,undefined,fuzzer-no-link -DRAISC_FUZZ=ON >&2
 cmake --build "$build" -j"$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}") >&2
 declare -A seeds=(
-  [config]="results/actuator/actuator_fitted.yaml results/actuator/actuator_true.yaml"
+  [config]="results/actuator/bench_fit_actuator.yaml"
   [study]="studies/paper.yaml studies/examples/*.yaml"
   [controller_database]="studies/gains/paper_table2.yaml"
   [classifier_model]="results/paper/classifier_lambda_1.yaml"
   [numeric_csv]="results/paper/t4_ann_psd.csv results/paper/t4_lqr_psd.csv"
-  [bench_csv]="results/actuator/bench.csv")
+  [bench_csv]="results/actuator/bench_fit_bench.csv")
 status=0
 for t in "${targets[@]}"; do
   corpus="$build/fuzz/corpus/$t"; findings="$build/fuzz/findings/$t"

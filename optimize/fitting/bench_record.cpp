@@ -53,7 +53,7 @@ BenchRecord read_bench_csv(const std::string& path, double piston_area) {
 
 std::string bench_csv_text(const BenchRecord& r) {
   std::ostringstream os;
-  os << "time_s,valve_command_m,piston_velocity_m_s,force_N\n" << std::setprecision(12);
+  os << "time_s,valve_command_m,piston_velocity_m_s,force_N\n" << std::setprecision(17);
   for (std::size_t i = 0; i < r.t.size(); ++i) os << r.t[i] << ',' << r.u[i] << ',' << r.v[i] << ',' << r.f[i] << '\n';
   return os.str();
 }

@@ -63,6 +63,7 @@ struct FitOptions {
   ScenarioOptions scenario;
   std::string data;
   std::vector<std::string> fit = {"alpha", "C_tp", "Cd_w"};
+  double initial_factor = 1.0;
   std::string fix;
   std::string initial;
   std::string loss;
@@ -112,7 +113,12 @@ void add_fit_actuator(CLI::App& app, int& exit_code) {
                                        "load_pressure_Pa)")->required();
   FieldRegistry reg;
   describe_fitted(opt->fit, reg);
-  auto flags = OptionFlags::add(*cmd, reg, [] { return std::string(); });
+  describe_initial_factor(opt->initial_factor, reg);
+  auto flags = OptionFlags::add(*cmd, reg, [opt] {
+    return std::isfinite(opt->initial_factor) && opt->initial_factor > 0 && opt->initial_factor <= 1e3
+               ? std::string()
+               : std::string("initial_factor: must lie in (0, 1000] (start = config x factor)");
+  });
   cmd->add_option("--fix", opt->fix, "known values, e.g. P_s=1.034e7,A_p=3.35e-4 (also rho, C_d, alpha, C_tp, Cd_w)");
   cmd->add_option("--initial", opt->initial, "start values of fitted parameters, e.g. alpha=1e13 (default: the config)");
   cmd->add_option("--loss", opt->loss, "robust loss: huber:SCALE with SCALE in N");
@@ -124,7 +130,7 @@ void add_fit_actuator(CLI::App& app, int& exit_code) {
     ConfigSources src;
     const ScenarioConfig cfg = opt->scenario.resolve(src);
     ActuatorFitOptions fo;
-    fo.initial = cfg.actuator;
+    fo.initial = scaled_start(cfg.actuator, opt->initial_factor);  // then --fix, --initial
     fo.fit = opt->fit;
     if (!opt->fix.empty())
       for (const auto& [k, v] : parse_assignments("--fix", opt->fix)) {

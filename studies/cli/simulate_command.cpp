@@ -5,6 +5,8 @@
 #include "core/io/atomic_file.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "studies/cli/commands.hpp"
+#include "studies/runner/stage_kinds.hpp"
+#include "studies/runner/study_spec.hpp"
 #include "studies/cli/scenario_options.hpp"
 
 namespace raisc::cli {
@@ -65,10 +67,31 @@ void add_simulate(CLI::App& app, int& exit_code) {
 
 void add_keys(CLI::App& app, int& /*exit_code*/) {
   auto type = std::make_shared<std::string>("passive");
+  auto stage = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("keys", "List every configuration key: dotted path, type, unit, "
-                                             "default and meaning (paper equation).");
+                                             "default and meaning (paper equation); with --stage, the keys of "
+                                             "a study stage kind's section, which are also its subcommand's flags.");
   cmd->add_option("--controller", *type, "list the keys of this controller type");
-  cmd->callback([type] {
+  std::vector<std::string> kinds = {"all"};
+  for (const auto& k : stage_kinds())
+    if (!k.section.empty()) kinds.push_back(k.name);
+  cmd->add_option("--stage", *stage, "list the section keys of this stage kind (or all)")->check(CLI::IsMember(kinds));
+  cmd->callback([type, stage] {
+    if (!stage->empty()) {
+      for (const auto& k : stage_kinds()) {
+        if (k.section.empty() || (*stage != "all" && *stage != k.name)) continue;
+        StudyStage st;
+        FieldRegistry reg;
+        k.describe(st, reg);
+        for (const auto& f : reg.fields()) {
+          YAML::Emitter em;
+          em << YAML::Flow << f.get();
+          std::cout << k.section << "." << f.path << "  [" << f.type << (f.unit.empty() || f.unit == "-" ? "" : ", " + f.unit)
+                    << "]  default " << em.c_str() << "  flag " << cli_flag(f) << "  " << f.doc << "\n";
+        }
+      }
+      return;
+    }
     ScenarioConfig cfg;
     ConfigSources src;
     apply_value("controller.type", YAML::Node(*type), {"--controller " + *type, 0, 0}, cfg, src);

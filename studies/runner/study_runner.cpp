@@ -150,8 +150,7 @@ StageInputs load_stage_inputs(const Context& cx, const StudyStage& st) {
   StageInputs in{cx.spec.base, std::nullopt};
   ConfigSources src;
   if (!st.actuator_from.empty()) load_yaml_file(cx.dir + "/" + st.actuator_from + "_actuator.yaml", in.base, src);
-  if (!st.gains_from.empty() && st.classifier_from.empty())
-    in.db = read_controller_database(cx.dir + "/" + st.gains_from + ".yaml");
+  if (!st.database(cx.dir).empty() && st.classifier_from.empty()) in.db = read_controller_database(st.database(cx.dir));
   return in;
 }
 
@@ -169,8 +168,8 @@ ScenarioConfig stage_base(const Context& cx, const StudyStage& st, const StageIn
   if (!st.classifier_from.empty()) {
     // RAISC: the whole database and the classifier model.
     apply_value("controller.type", YAML::Node("raisc"), {cx.spec.file, 0, 0}, cfg, src);
-    if (!st.gains_from.empty())
-      apply_value("controller.database", YAML::Node(cx.dir + "/" + st.gains_from + ".yaml"), {cx.spec.file, 0, 0}, cfg, src);
+    if (!st.database(cx.dir).empty())
+      apply_value("controller.database", YAML::Node(st.database(cx.dir)), {cx.spec.file, 0, 0}, cfg, src);
     apply_value("controller.classifier", YAML::Node(cx.dir + "/" + st.classifier_from + ".yaml"), {cx.spec.file, 0, 0}, cfg, src);
   }
   return cfg;
@@ -207,7 +206,7 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
       // The gain set follows the case's road class, so the case is resolved
       // once to find it, then built on the stage base with the gains.
       std::string road_class;
-      if (!st.gains_from.empty()) road_class = case_config(cx.spec, st, c).road.road_class;
+      if (!st.database(cx.dir).empty()) road_class = case_config(cx.spec, st, c).road.road_class;
       ScenarioConfig cfg = stage_base(cx, st, inputs, road_class);
       ConfigSources src;
       for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
@@ -288,6 +287,43 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
   }
   if (journal_error) std::rethrow_exception(journal_error);
   for (std::size_t i : todo) rows[i] = new_rows[i];
+  if (!st.compare_to.empty()) {
+    // Eq (43) per case against the same case of the reference stage (same
+    // road): a column before the message; empty when either run failed.
+    std::ifstream in(cx.dir + "/" + st.compare_to + ".csv");
+    std::string line;
+    std::getline(in, line);
+    const auto split = [](const std::string& l) {
+      std::vector<std::string> f;
+      std::stringstream ss(l);
+      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      return f;
+    };
+    const auto head = split(line);
+    const auto col = [&](const std::string& name) {
+      const auto it = std::find(head.begin(), head.end(), name);
+      if (it == head.end()) throw ConfigError(cx.dir + "/" + st.compare_to + ".csv: no column " + name);
+      return static_cast<std::size_t>(it - head.begin());
+    };
+    const std::size_t ci = col("case"), si = col("status"), ri = col("rms_body_acc_m_s2");
+    std::map<std::size_t, double> ref;
+    while (std::getline(in, line)) {
+      const auto f = split(line);
+      double v, c;
+      if (f.size() > ri && f[si] == "ok" && parse_csv_number(f[ci], c) && parse_csv_number(f[ri], v) && v > 0)
+        ref[static_cast<std::size_t>(c)] = v;
+    }
+    const std::size_t ours = 4 + st.swept_paths().size();
+    for (auto& [i, r] : rows) {
+      const auto f = split(r);
+      double a;
+      CsvRow d(9);
+      if (f.size() > ours && f[3] == "ok" && ref.count(i) && parse_csv_number(f[ours], a)) d << 100.0 * (1.0 - a / ref[i]);
+      else d.blank();
+      const auto last = r.rfind(',');
+      r = r.substr(0, last) + "," + d.str() + r.substr(last);
+    }
+  }
   std::ostringstream tab;
   tab << simulate_table_header(st) << '\n';
   for (const auto& [i, r] : rows) {
@@ -444,8 +480,9 @@ StageOutcome run_fit(Context& cx, const StudyStage& st, const std::string& hash)
   const FitFiles paths{stem + ".csv", stem + "_actuator.yaml"};
   AtomicFileSet files;
   add_fit_files(files, paths, f);
+  files.add(stem + "_bench.csv", bench_csv_text(rec));  // the record fitted, as raisc bench-data writes it
   files.commit();
-  out.files = {paths.report};
+  out.files = {paths.report, stem + "_bench.csv"};
   if (f.result.status != FitStatus::not_identifiable) out.files.push_back(paths.actuator);
   write_sidecar(cx, st, paths.report, hash, start, 1, out.failed, base, out.files);
   return out;
@@ -457,7 +494,7 @@ StageOutcome run_classifier(Context& cx, const StudyStage& st, const std::string
   const std::string start = utc_now();
   ClassifierTrainingConfig t = st.classifier;  // read and checked when the study was loaded
   t.base = stage_config(cx, st);
-  t.gains = read_controller_database(cx.dir + "/" + st.gains_from + ".yaml");
+  t.gains = read_controller_database(st.database(cx.dir));
   t.threads = cx.opt.threads;
   YAML::Node prov;
   prov["stage_hash"] = hash;
@@ -553,7 +590,9 @@ const StageKind* find_stage_kind(const std::string& name) {
 std::string simulate_table_header(const StudyStage& st) {
   std::string h = "case,replicate,seed,status";
   for (const auto& p : st.swept_paths()) h += "," + p;
-  return h + "," + metric_columns_header() + ",message";
+  h += "," + metric_columns_header();
+  if (!st.compare_to.empty()) h += ",rms_body_acc_decrease_pct";
+  return h + ",message";
 }
 
 StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
@@ -568,6 +607,7 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
     std::string key = yaml_text(st.node) + "\n" + base_text + "\n" + s.profile + "\n" + raisc_version() + "\n" +
                       raisc_git_commit();
     for (const auto& d : st.needs) key += "\n" + cx.hashes[d];
+    if (!st.gains_file.empty()) key += "\n" + content_hash(read_file(st.gains_file));  // an edited database recomputes
     const std::string hash = content_hash(key);
     cx.hashes[st.name] = hash;
     const std::string table = cx.dir + "/" + st.name + ".csv";

@@ -13,6 +13,7 @@
 #include "core/config/yaml_input.hpp"
 #include "core/road/iso8608.hpp"
 #include "core/config/option_section.hpp"
+#include "core/scenario/controller_database.hpp"
 #include "studies/runner/stage_kinds.hpp"
 #include "core/config/config_error.hpp"
 #include "core/scenario/yaml_config.hpp"
@@ -95,6 +96,11 @@ std::vector<SweepParam> parse_list_params(const YAML::Node& n, const std::string
 
 }  // namespace
 
+std::string StudyStage::database(const std::string& dir) const {
+  if (!gains_file.empty()) return gains_file;
+  return gains_from.empty() ? "" : dir + "/" + gains_from + ".yaml";
+}
+
 std::vector<std::string> StudyStage::swept_paths() const {
   std::vector<std::string> v;
   for (const auto* list : {&grid, &zip, &random})
@@ -166,9 +172,9 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
   for (std::size_t si = 0; si < stages.size(); ++si) {
     const YAML::Node n = stages[si];
     if (!n.IsMap()) yaml_fail(n, file, "stages[" + std::to_string(si) + "]: expected a mapping (name, kind, ...)");
-    check_allowed_keys(n, file, "stages[].", {"name", "kind", "needs", "set", "gains_from", "gain_set", "actuator_from",
+    check_allowed_keys(n, file, "stages[].", {"name", "kind", "needs", "set", "gains_from", "gains_file", "gain_set", "actuator_from",
                                       "sweep", "summary", "tune", "fit", "classifier", "classifier_from",
-                                      "seed_stage", "design", "psd", "trace", "tables"});
+                                      "seed_stage", "compare_to", "design", "psd", "trace", "tables"});
     StudyStage st;
     st.node = n;
     if (!n["name"]) yaml_fail(n, file, "a stage needs a name");
@@ -205,10 +211,27 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
       }
     }
     if (n["gains_from"]) st.gains_from = text(n["gains_from"], file, "gains_from");
+    if (n["gains_file"]) {
+      if (n["gains_from"]) yaml_fail(n["gains_file"], file, "gains_file: give gains_from (a stage) or gains_file (a file), not both");
+      const std::string g = text(n["gains_file"], file, "gains_file");
+      // Relative to the study file; read now, so that a bad database is an
+      // error before any work (with its own file:line:column).
+      const std::filesystem::path p = std::filesystem::path(g).is_absolute() ? std::filesystem::path(g)
+                                                                              : std::filesystem::path(file).parent_path() / g;
+      st.gains_file = p.lexically_normal().string();
+      const ControllerDatabase db = read_controller_database(st.gains_file);
+      if (n["gain_set"] && !db.find(n["gain_set"].Scalar()))
+        yaml_fail(n["gain_set"], file, "gain_set: " + shown_value(n["gain_set"].Scalar()) + ": " + st.gains_file +
+                                           " holds the sets " + db.set_names() + " only");
+    }
     if (n["gain_set"]) st.gain_set = text(n["gain_set"], file, "gain_set");
     if (n["actuator_from"]) st.actuator_from = text(n["actuator_from"], file, "actuator_from");
     if (n["classifier_from"]) st.classifier_from = text(n["classifier_from"], file, "classifier_from");
     if (n["seed_stage"]) st.seed_stage = text(n["seed_stage"], file, "seed_stage");
+    if (n["compare_to"]) {
+      if (st.kind != "simulate") yaml_fail(n["compare_to"], file, "compare_to: only a simulate stage takes it");
+      st.compare_to = text(n["compare_to"], file, "compare_to");
+    }
     if (n["design"]) {
       const std::string d = text(n["design"], file, "design");
       if (d != "nominal" && d != "case") yaml_fail(n["design"], file, "design: must be nominal or case");
@@ -310,7 +333,7 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
       k.describe(st, reg);
       read_option_section(n[k.section], file, k.section, reg, [&] { return k.validate(st); });
     }
-    if (st.kind == "train-classifier" && st.gains_from.empty())
+    if (st.kind == "train-classifier" && st.gains_from.empty() && st.gains_file.empty())
       yaml_fail(n, file, "stage " + st.name + ": a train-classifier stage needs gains_from: <a tune stage with sets A, B, C>");
     if (st.kind == "tune" && probe.controller.gain_ranges().empty())
       yaml_fail(n, file, "stage " + st.name + ": a tune stage needs a controller with tuned gains (set controller.type)");
@@ -343,6 +366,15 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
     if (!st.gains_from.empty()) need("gains_from", st.gains_from, "tune");
     if (!st.actuator_from.empty()) need("actuator_from", st.actuator_from, "fit-actuator");
     if (!st.classifier_from.empty()) need("classifier_from", st.classifier_from, "train-classifier");
+    if (!st.compare_to.empty()) {
+      need("compare_to", st.compare_to, "simulate");
+      const StudyStage* r = find(st.compare_to);
+      const std::string ours = st.seed_stage.empty() ? st.name : st.seed_stage;
+      const std::string theirs = r->seed_stage.empty() ? r->name : r->seed_stage;
+      if (ours != theirs)
+        yaml_fail(n["compare_to"], file, "compare_to: stage " + r->name + " runs other roads; give both the same seed_stage (" +
+                                             theirs + ") so that each case is compared on its own road");
+    }
     if (!st.gains_from.empty()) {
       // The sets a database will hold are the tune stage's roads.
       const StudyStage* g = find(st.gains_from);

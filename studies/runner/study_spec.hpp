@@ -14,10 +14,12 @@
 //       needs: []                       # stages that must run first
 //       set: {controller.type: skyhook} # stage overrides by dotted path
 //       gains_from: STAGE               # a tune stage's controller database (simulate)
+//       gains_file: FILE                # ... or a controller database file (relative to the study)
 //       gain_set: B                     # which set (default: the road class)
 //       actuator_from: STAGE            # a fit-actuator stage's actuator (any kind)
 //       classifier_from: STAGE          # a train-classifier stage's model (controller raisc)
 //       seed_stage: STAGE               # same case seeds as that stage (common random roads)
+//       compare_to: STAGE               # eq (43) per case against that stage (same seeds), a column
 //       design: nominal                 # controller designed on the stage's plant, not the case's
 //       psd: true    trace: true        # extra outputs of replicate-0 cases
 //       sweep:
@@ -67,8 +69,12 @@ struct StudyStage {
   std::vector<std::string> needs;
   std::vector<std::pair<std::string, YAML::Node>> set;
   std::string gains_from, gain_set, actuator_from;
+  std::string gains_file;       ///< a controller database file instead of a tune stage's (resolved path)
+  /// The controller database the stage uses: gains_file, or DIR/gains_from.yaml; "" if none.
+  std::string database(const std::string& dir) const;
   std::string classifier_from;  ///< a train-classifier stage whose model a raisc controller uses
   std::string seed_stage;       ///< derive case seeds as that stage does (common random roads)
+  std::string compare_to;       ///< simulate: a simulate stage on the same roads; adds eq (43)'s decrease against it
   bool design_nominal = false;  ///< controllers designed on the stage's nominal plant, not the case's
   bool psd = false;             ///< simulate: body-acceleration PSD of each replicate-0 case
   bool trace = false;           ///< simulate: trace of every replicate-0 case

@@ -23,10 +23,22 @@ void describe_fitted(std::vector<std::string>& fit, FieldRegistry& r) {
   r.list("fit", fit, "actuator parameters to fit", {"alpha", "C_tp", "Cd_w"});
 }
 
+void describe_initial_factor(double& factor, FieldRegistry& r) {
+  r.number("initial_factor", factor, "-", "start = truth x factor (alpha, Cd_w) and truth / factor (C_tp)");
+}
+
+ActuatorParams scaled_start(const ActuatorParams& a, double factor) {
+  ActuatorParams s = a;
+  s.alpha *= factor;
+  s.leakage /= factor;
+  s.valve_width *= factor;
+  return s;
+}
+
 void FitStageOptions::describe(FieldRegistry& r) {
   describe_bench(bench, r);
   describe_fitted(fit, r);
-  r.number("initial_factor", initial_factor, "-", "start = truth x factor (alpha, Cd_w) and truth / factor (C_tp)");
+  describe_initial_factor(initial_factor, r);
 }
 
 std::string FitStageOptions::validate() const {
@@ -41,10 +53,7 @@ std::string FitStageOptions::validate() const {
 ActuatorFitOptions FitStageOptions::fit_options(const ActuatorParams& truth) const {
   ActuatorFitOptions fo;
   fo.fit = fit;
-  fo.initial = truth;
-  fo.initial.alpha *= initial_factor;
-  fo.initial.leakage /= initial_factor;
-  fo.initial.valve_width *= initial_factor;
+  fo.initial = scaled_start(truth, initial_factor);
   return fo;
 }
 

@@ -19,7 +19,7 @@ namespace raisc::fuzz {
 
 const std::vector<TargetInfo>& targets() {
   static const std::vector<TargetInfo> v = {
-      {Target::config, "config", {"results/actuator/actuator_fitted.yaml", "results/actuator/actuator_true.yaml"}},
+      {Target::config, "config", {"results/actuator/bench_fit_actuator.yaml"}},
       {Target::study,
        "study",
        {"studies/paper.yaml", "studies/examples/passive_grid.yaml", "studies/examples/road_monte_carlo.yaml",
@@ -27,7 +27,7 @@ const std::vector<TargetInfo>& targets() {
       {Target::controller_database, "controller_database", {"studies/gains/paper_table2.yaml"}},
       {Target::classifier_model, "classifier_model", {"results/paper/classifier_lambda_1.yaml"}},
       {Target::numeric_csv, "numeric_csv", {"results/paper/t4_ann_psd.csv", "results/paper/t4_lqr_psd.csv"}},
-      {Target::bench_csv, "bench_csv", {"results/actuator/bench.csv"}},
+      {Target::bench_csv, "bench_csv", {"results/actuator/bench_fit_bench.csv"}},
   };
   return v;
 }

@@ -1,0 +1,98 @@
+raisc: controller_database
+controller: hosm
+description: tuned by study components, stage tune_hosm
+provenance:
+  stage_hash: b807ddde3e034798
+  tune_seed: 13177145772247189594
+  optimizer: pso
+sets:
+  A:
+    gains:
+      kappa1: 999.927529
+      kappa2: 52.64605281
+      beta1: 0.003385172746
+      beta2: 2.757259424
+    metrics:
+      objective: 0.13437456547396984
+      g_stroke: -0.85997937984943063
+      g_force: -0.74307050489472926
+      g_tire_load: -0.66967310232092103
+      feasible: true
+      status: ok
+      held_out_rms_body_acc: 0.12827878478276405
+      held_out_passive_rms_body_acc: 0.24268037383067301
+      held_out_decrease_pct: 47.140849192745662
+      held_out_constraints_ok: true
+    provenance:
+      stop_reason: max_iterations
+      evaluations: 2000
+      tuning_seeds:
+        - 15004706102348261006
+        - 1811926863420237909
+        - 2245775351753485174
+      held_out_seeds:
+        - 17444687237044466640
+        - 16404784656660215053
+        - 3011525006845324695
+        - 16689319941418908170
+        - 915729132624724960
+  B:
+    gains:
+      kappa1: 999.1393416
+      kappa2: 614.2352035
+      beta1: 0.1281148057
+      beta2: 3.393166438
+    metrics:
+      objective: 0.28866887013068304
+      g_stroke: -0.65212361303852706
+      g_force: -0.44451426582659481
+      g_tire_load: -0.36039486062972459
+      feasible: true
+      status: ok
+      held_out_rms_body_acc: 0.27697500232546152
+      held_out_passive_rms_body_acc: 0.48536151453797316
+      held_out_decrease_pct: 42.934288354295994
+      held_out_constraints_ok: true
+    provenance:
+      stop_reason: max_iterations
+      evaluations: 2000
+      tuning_seeds:
+        - 15004706102348261006
+        - 1811926863420237909
+        - 2245775351753485174
+      held_out_seeds:
+        - 17444687237044466640
+        - 16404784656660215053
+        - 3011525006845324695
+        - 16689319941418908170
+        - 915729132624724960
+  C:
+    gains:
+      kappa1: 850.2356742
+      kappa2: 577.4861875
+      beta1: 1.97025399
+      beta2: 14.05315598
+    metrics:
+      objective: 0.73610883684633299
+      g_stroke: -0.6193302066447357
+      g_force: -0.53875978923011869
+      g_tire_load: -1.6908854641450866e-05
+      feasible: true
+      status: ok
+      held_out_rms_body_acc: 0.70902248633714604
+      held_out_passive_rms_body_acc: 0.97072916409918208
+      held_out_decrease_pct: 26.95980376822147
+      held_out_constraints_ok: true
+    provenance:
+      stop_reason: max_iterations
+      evaluations: 2000
+      tuning_seeds:
+        - 15004706102348261006
+        - 1811926863420237909
+        - 2245775351753485174
+      held_out_seeds:
+        - 17444687237044466640
+        - 16404784656660215053
+        - 3011525006845324695
+        - 16689319941418908170
+        - 915729132624724960
