@@ -19,6 +19,9 @@ namespace raisc {
 struct ControllerState {
   static constexpr int kSize = 48;
   std::array<double, kSize> v{};
+  /// A discrete mode (RAISC: the index of the gain set in use, in the
+  /// classifier's class order), -1 for none.
+  int mode = -1;
   /// Per-run state that does not fit in v (the online classifier's frame
   /// buffer and filter); owned by the run, never shared between runs.
   std::shared_ptr<void> ext;

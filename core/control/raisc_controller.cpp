@@ -48,16 +48,16 @@ RaiscController::RaiscController(const RaiscParams& p, const HosmParams& hosm, c
 
 void RaiscController::reset(ControllerState& s) const {
   s = ControllerState{};
-  s.v[2] = default_;
+  s.mode = default_;
 }
 
 double RaiscController::command(const Measurement& m, double dt, ControllerState& s) const {
   if (!s.ext) s.ext = std::make_shared<OnlineClassifier>(model_, 1.0 / dt);
   auto& online = *static_cast<OnlineClassifier*>(s.ext.get());
   if (online.push(model_.signal == "wheel_acc" ? m.wheel_acc : m.body_acc) && online.current_class() >= 0)
-    s.v[2] = online.current_class();
+    s.mode = online.current_class();
   // The law of the current set; integrals v[0], v[1] are shared by every set.
-  return laws_[static_cast<std::size_t>(s.v[2])]->command(m, dt, s);
+  return laws_[static_cast<std::size_t>(s.mode)]->command(m, dt, s);
 }
 
 }  // namespace raisc

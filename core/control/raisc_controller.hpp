@@ -45,7 +45,7 @@ class RaiscController final : public Controller {
   std::string name() const override { return "raisc"; }
   void reset(ControllerState& s) const override;
   double command(const Measurement& m, double dt, ControllerState& s) const override;
-  int mode(const ControllerState& s) const override { return static_cast<int>(s.v[2]); }
+  int mode(const ControllerState& s) const override { return s.mode; }
   const ClassifierModel& classifier() const { return model_; }
 
  private:

@@ -11,6 +11,11 @@ std::optional<RoadClass> RoadClass::parse(const std::string& s) {
   return std::nullopt;
 }
 
+RoadClass RoadClass::of(const std::string& s) {
+  if (auto c = parse(s)) return *c;
+  throw ConfigError("road class " + shown_value(s) + ": must be one of A, B, C, D, E, F, G, H (ISO 8608)");
+}
+
 RoadClass RoadClass::from_index(int i) {
   if (i < 0 || i > 7) throw ConfigError("road class index " + std::to_string(i) + ": must lie in [0, 7] (A..H)");
   return RoadClass(static_cast<char>('A' + i));

@@ -23,6 +23,8 @@ class RoadClass {
  public:
   /// "A".."H"; nullopt for anything else.
   static std::optional<RoadClass> parse(const std::string& s);
+  /// parse(s), or ConfigError naming s.
+  static RoadClass of(const std::string& s);
   /// Index 0..7 (A = 0); throws ConfigError outside.
   static RoadClass from_index(int i);
   /// "A", "B", ..., "H".

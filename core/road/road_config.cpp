@@ -105,13 +105,13 @@ RoadSignal make_road(const RoadConfig& c, double duration, std::uint64_t seed) {
   const std::size_t n = static_cast<std::size_t>(std::ceil(duration / r.dt)) + 3;
   if (c.type == "iso") {
     r.x = iso_samples(c, c.road_class, r.dt, n, seed);
-    r.label.assign(n, c.road_class[0]);
+    r.label.assign(n, RoadClass::of(c.road_class).letter());
   } else if (c.type == "flat") {
     r.x.assign(n, 0.0);
     r.label.assign(n, '?');
   } else if (c.type == "sequence") {
     r.x.assign(n, 0.0);
-    r.label.assign(n, c.sequence.back().road_class[0]);
+    r.label.assign(n, RoadClass::of(c.sequence.back().road_class).letter());
     double t0 = 0.0;
     std::vector<double> prev;  // previous segment's realisation
     for (std::size_t k = 0; k < c.sequence.size(); ++k) {
@@ -122,7 +122,7 @@ RoadSignal make_road(const RoadConfig& c, double duration, std::uint64_t seed) {
       for (std::size_t i = 0; i < n; ++i) {
         const double t = r.dt * static_cast<double>(i);
         if (t < t0 || t >= t1) continue;
-        r.label[i] = seg.road_class[0];
+        r.label[i] = RoadClass::of(seg.road_class).letter();
         double v = cur[i];
         // Power-preserving cross-fade from the previous segment: the
         // weights cos and sin keep the variance of two independent

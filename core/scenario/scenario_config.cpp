@@ -4,6 +4,7 @@
 #include <tuple>
 
 #include "core/estimation/estimator.hpp"
+#include "core/road/iso8608.hpp"
 
 #include "core/config/config_error.hpp"
 
@@ -139,7 +140,11 @@ FieldRegistry ScenarioConfig::registry() {
   r.number("sensors.kalman.road_intensity_scale", ss.kalman.road_intensity_scale, "-",
            "multiplies the ISO 8608 road-velocity intensity the Kalman filter assumes");
   r.text("sensors.kalman.road_class", ss.kalman.road_class, "ISO class the filter's process noise assumes (empty: road.class)",
-         {"", "A", "B", "C", "D", "E", "F", "G", "H"});
+         [] {
+           std::vector<std::string> v = {""};
+           for (const auto& c : RoadClass::names()) v.push_back(c);
+           return v;
+         }());
   r.number("sensors.kalman.bias_intensity", ss.kalman.bias_intensity, "(m/s^2)^2/s",
            "random walk of the filter's accelerometer bias states (0: no bias states)");
   r.integer("sensors.levant.order", ss.levant.order, "-", "order n of Levant's differentiator (2..5)");

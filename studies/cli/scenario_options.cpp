@@ -14,8 +14,9 @@ void ScenarioOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--speed", speed_kmh, "vehicle speed [km/h] (road.speed_kmh, default 40)");
   cmd.add_option("--duration", duration, "simulated time [s] (simulation.duration, default 10)");
   cmd.add_option("--seed", seed, "run seed; road and sensor seeds derive from it (simulation.seed)");
-  cmd.add_option("--controller", controller,
-                 "controller design (controller.type): passive, hosm, ihosm, ann, skyhook, lqr, constant");
+  std::string designs;
+  for (const auto& t : controller_types()) designs += (designs.empty() ? "" : ", ") + t;
+  cmd.add_option("--controller", controller, "controller design (controller.type): " + designs);
   cmd.add_option("--gains", gains,
                  "controller database FILE[:SET] (e.g. studies/gains/paper_table2.yaml:B); without :SET the "
                  "set named after the road class");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/config/work_limits.hpp"
+#include "core/control/controller_registry.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/option_flags.hpp"
 #include "studies/cli/progress_line.hpp"
@@ -53,8 +54,12 @@ void add_tune(CLI::App& app, int& exit_code) {
     ScenarioOptions so = opt->scenario;
     so.road.clear();
     const ScenarioConfig base = so.resolve(src);
-    if (base.controller.gain_ranges().empty())
-      throw ConfigError("--controller " + base.controller.type + ": has no tuned gains (choose hosm, ihosm, ann, skyhook or lqr)");
+    if (base.controller.gain_ranges().empty()) {
+      std::string tuned;
+      for (const auto& k : controller_kinds())
+        if (!k.gain_ranges().empty()) tuned += (tuned.empty() ? "" : ", ") + k.name;
+      throw ConfigError("--controller " + base.controller.type + ": has no tuned gains (choose one of " + tuned + ")");
+    }
     const TuneOptions& t = opt->workflow.tune;
     ControllerDatabase db;
     db.controller = base.controller.type;

@@ -13,6 +13,7 @@
 #include "core/config/config_error.hpp"
 #include "core/control/hosm_nstsm.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/road/iso8608.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "studies/workflow/paper_reference.hpp"
 
@@ -61,6 +62,7 @@ Table read(const std::string& path) {
 }
 
 const char* kRoads[] = {"A", "B", "C", "All"};
+
 
 /// Eq (43) per replicate, rows first .. first + R - 1 of a design's table
 /// against the passive table's same rows (same roads): mean and CI of the
@@ -229,7 +231,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
       const double t = tr.num(r, "t_s");
       if (t + 1e-9 < next) continue;
       next += 0.5;
-      truth.push_back(tr.str(r, "true_class")[0] - 'A');
+      truth.push_back(RoadClass::of(tr.str(r, "true_class")).index());
       pred.push_back(t < 1.0 - 1e-9 ? -1 : static_cast<int>(tr.num(r, "controller_mode")));
     }
     const auto s = score_classification(truth, pred, 3);
@@ -292,7 +294,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
       if (tr.str(r, "case") != all_case) continue;
       const int mode = static_cast<int>(tr.num(r, "controller_mode"));
       ts << tr.str(r, "t_s") << ',' << tr.str(r, "road_m") << ',' << tr.str(r, "true_class") << ','
-         << static_cast<char>('A' + mode) << ',' << tr.str(r, "body_acc_m_s2") << ',' << tr.str(r, "stroke_m") << ','
+         << RoadClass::from_index(mode).letter() << ',' << tr.str(r, "body_acc_m_s2") << ',' << tr.str(r, "stroke_m") << ','
          << tr.str(r, "force_N") << ',' << tr.str(r, "tire_load_ratio") << '\n';
     }
     emit("fig7_8_traces.csv", ts.str());
