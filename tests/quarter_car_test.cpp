@@ -41,7 +41,7 @@ TEST_CASE("valve flow follows the load-pressure square root of eq (35)", "[plant
   const double f = 1000.0;
   CHECK(car.lambda1(f, 1e-5) == Approx(k * std::sqrt(a.supply_pressure - f / a.piston_area)));
   CHECK(car.lambda1(f, -1e-5) == Approx(k * std::sqrt(a.supply_pressure + f / a.piston_area)));
-  // Paper scale (READING-NOTES): a force rate of 1e5 N/s needs |U| ~ 1e-5 m.
+  // Paper scale (docs/derivations.md "Plant"): a force rate of 1e5 N/s needs |U| ~ 1e-5 m.
   CHECK(car.lambda1(0.0, 1e-5) * 1e-5 == Approx(1.45e5).epsilon(0.05));
   // Leakage time constant alpha C_tp = 1 1/s.
   CHECK(a.alpha * a.leakage == Approx(1.0).epsilon(1e-3));

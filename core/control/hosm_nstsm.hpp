@@ -1,7 +1,7 @@
 #pragma once
 // HOSM-NSTSM: the paper's recursive non-singular terminal sliding mode
 // controller with the modified super-twisting term (Sect 3.2, eqs 10-22),
-// written as READING-NOTES "Controller" derives it.
+// written as docs/derivations.md "Controller" derives it.
 //
 // States (eq 8-9): x1 = x_b - x_w [m], x2 = x1' [m/s], x3 = M F_a [m/s^2],
 // M = (m_b + m_w)/(m_b m_w). With sig(z)^g = |z|^g sign(z):

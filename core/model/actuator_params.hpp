@@ -1,6 +1,6 @@
 #pragma once
 // Four-way-valve hydraulic actuator (paper eqs 6-7, 35), written for the
-// actuator force F_a = A_p P_L as in READING-NOTES (Merritt's model):
+// actuator force F_a = A_p P_L as in docs/derivations.md "Plant" (Merritt's model):
 //
 //   dF_a/dt = lambda_1(U, F_a) U - C_tp alpha F_a - A_p^2 alpha (xb_dot - xw_dot)
 //   lambda_1 = A_p C_d w alpha / sqrt(rho) * sqrt(|P_s - sign(U) F_a / A_p|)

@@ -7,7 +7,7 @@
 //
 // and the long-run RMS of an output under the harmonic road of eq (5):
 // sqrt( sum_K |H(f_K)|^2 A_K^2 / 2 ). This is the reference the simulator is
-// held to (READING-NOTES "A check that needs no simulation").
+// held to (docs/derivations.md "Road", the linear check).
 #include <complex>
 #include <vector>
 

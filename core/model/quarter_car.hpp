@@ -1,6 +1,6 @@
 #pragma once
 // Nonlinear quarter car with a four-way-valve hydraulic actuator
-// (paper eqs 1, 2, 6, 7; READING-NOTES "Plant").
+// (paper eqs 1, 2, 6, 7; docs/derivations.md "Plant").
 //
 //   m_b xb_ddot = -F_s - c_p (xb_dot - xw_dot) + F_a                    (1)
 //   m_w xw_ddot =  F_s - k_t (x_w - x_f) + c_p (xb_dot - xw_dot) - F_a  (1)

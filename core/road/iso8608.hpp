@@ -1,5 +1,5 @@
 #pragma once
-// ISO 8608 road roughness (paper eq 3; READING-NOTES "Road").
+// ISO 8608 road roughness (paper eq 3; docs/derivations.md "Road").
 //
 //   G_q(n) = G_q(n0) (n / n0)^-W,  n0 = 0.1 cycles/m
 //

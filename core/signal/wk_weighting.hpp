@@ -1,6 +1,6 @@
 #pragma once
 // ISO 2631-1 frequency weighting Wk (vertical whole-body vibration), as the
-// product of four analog sections (READING-NOTES "Beyond the paper"):
+// product of four analog sections (docs/derivations.md "Comfort weighting"):
 //   band limit   high-pass f1 = 0.4 Hz, low-pass f2 = 100 Hz, Q1 = Q2 = 1/sqrt 2
 //   transition   (1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2), f3 = f4 = 12.5 Hz, Q4 = 0.63
 //   upward step  (1 + s/(Q5 w5) + s^2/w5^2) / (1 + s/(Q6 w6) + s^2/w6^2) * (w5/w6)^2,
