@@ -101,7 +101,7 @@ TEST_CASE("trace has every column and respects the decimation", "[sim]") {
   CHECK(tr.rows[1].t == Approx(0.01));
   std::ostringstream os;
   tr.write_csv(os);
-  CHECK_THAT(os.str(), Catch::StartsWith("t_s,road_m,road_class,xb_m"));
+  CHECK_THAT(os.str(), Catch::StartsWith("t_s,road_m,true_class,xb_m"));
   CHECK(tr.rows[50].road_class == 'B');
 }
 

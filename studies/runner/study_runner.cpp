@@ -239,9 +239,7 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
           }
         }
         if (st.trace)
-          for (const auto& tr : trace.rows)
-            ex << "trace," << c.index << ',' << tr.t << ',' << tr.road << ',' << tr.road_class << ',' << tr.controller_mode
-               << ',' << tr.body_acc << ',' << tr.stroke << ',' << tr.fa << ',' << tr.tire_load_ratio << '\n';
+          for (const auto& tr : trace.rows) ex << "trace," << c.index << ',' << trace_csv_row(tr, 7) << '\n';
         extra_text = ex.str();
       }
       metrics = metric_columns_row(r.result.metrics);
@@ -342,7 +340,7 @@ StageOutcome run_simulate(Context& cx, const StudyStage& st, const std::string& 
       }
     std::ostringstream ps, ts;
     ps << "case,frequency_hz,psd_m2_s4_per_hz\n";
-    ts << "case,t_s,road_m,true_class,controller_mode,body_acc_m_s2,stroke_m,force_N,tire_load_ratio\n";
+    ts << "case," << trace_csv_header() << '\n';
     for (const auto& e : extras) {
       std::stringstream ss(e);
       for (std::string line; std::getline(ss, line);) {
