@@ -3,9 +3,10 @@
 // options section is called, its keys (the workflow's own registry, the
 // same as the subcommand's flags), what its outputs are to the stages that
 // consume them, how `raisc check` describes it and how `raisc run` runs it.
-// One table, in study_runner.cpp; the loader (study_spec.cpp), the runner,
+// One table, in stage_kinds.cpp; the loader (study_spec.cpp), the runner,
 // the plan printer and `raisc keys --stage` read it. A new kind is an entry
-// there and a workflow under studies/workflow/ (docs/architecture.md).
+// there, its run function (workflow_stages.cpp) and a workflow under
+// studies/workflow/ (docs/architecture.md).
 #include <functional>
 #include <string>
 #include <vector>

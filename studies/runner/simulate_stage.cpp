@@ -1,0 +1,288 @@
+// The simulate stage kind: one closed-loop run per case, in parallel, each
+// journalled; the table, PSD, trace and summary files; eq (43) against a
+// compare_to stage.
+#include "studies/runner/stage_context.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "core/config/build_info.hpp"
+#include "core/config/config_error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/io/csv_row.hpp"
+#include "core/io/run_environment.hpp"
+#include "core/scenario/metric_columns.hpp"
+#include "core/scenario/run_scenario.hpp"
+#include "core/scenario/yaml_config.hpp"
+#include "core/signal/welch_psd.hpp"
+#include "core/stats/sample_summary.hpp"
+#include "studies/runner/stage_journal.hpp"
+
+namespace raisc {
+
+namespace fs = std::filesystem;
+
+StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome out = outcome_of(st);
+  const std::string table = cx.dir + "/" + st.name + ".csv";
+  const std::string start = utc_now();
+  const auto cases = expand_cases(cx.spec, st);
+  out.cases = cases.size();
+  const StageInputs inputs = load_stage_inputs(cx, st);
+  StageJournal journal(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, cases.size());
+  if (!journal.notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal.notice() << "\n";
+  std::map<std::size_t, std::string> rows = journal.rows();
+  out.resumed = rows.size();
+  std::vector<std::size_t> todo;
+  for (const auto& c : cases)
+    if (!rows.count(c.index)) todo.push_back(c.index);
+  std::size_t done = rows.size();
+  std::vector<std::string> new_rows(cases.size());
+  std::vector<std::string> extras(cases.size());
+  const int threads = cx.opt.threads > 0 ? cx.opt.threads : omp_get_max_threads();
+  // One case: its table row, and the PSD / trace lines of a replicate-0 case.
+  auto run_case = [&](const StudyCase& c, std::string& row_text, std::string& extra_text) {
+    std::ostringstream row;
+    row << std::setprecision(9) << c.index << ',' << c.replicate << ',' << c.seed << ',';
+    std::string status, message, metrics;
+    try {
+      // The gain set follows the case's road class, so the case is resolved
+      // once to find it, then built on the stage base with the gains.
+      std::string road_class;
+      if (!st.database(cx.dir).empty()) road_class = case_config(cx.spec, st, c).road.road_class;
+      ScenarioConfig cfg = stage_base(cx, st, inputs, road_class);
+      ConfigSources src;
+      for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
+      for (const auto& [k, v] : c.assignments) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
+      cfg.simulation.seed = c.seed;
+      std::optional<DesignModel> design;
+      if (st.design_nominal) {
+        ScenarioConfig nominal = stage_base(cx, st, inputs, road_class);
+        ConfigSources s2;
+        for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, nominal, s2);
+        design = DesignModel{nominal.vehicle, nominal.actuator};
+      }
+      const bool extra = c.replicate == 0 && (st.psd || st.trace);
+      Trace trace;
+      if (extra) cfg.simulation.trace_decimation = std::max(1, static_cast<int>(std::lround(1.0 / (400.0 * cfg.simulation.dt))));
+      const ScenarioRun r = run_scenario(cfg, extra ? &trace : nullptr, design);
+      if (extra) {
+        std::ostringstream ex;
+        ex << std::setprecision(7);
+        if (st.psd) {
+          std::vector<double> acc;
+          const double settle = cfg.simulation.settle_time;
+          for (const auto& tr : trace.rows)
+            if (tr.t >= settle) acc.push_back(tr.body_acc);
+          const double fs = 1.0 / (cfg.simulation.dt * cfg.simulation.trace_decimation);
+          if (acc.size() >= 512) {
+            const Psd psd = welch_psd(acc, fs, 512);
+            for (std::size_t k = 1; k < psd.frequency.size() && psd.frequency[k] <= 50.0; ++k)
+              ex << "psd," << c.index << ',' << psd.frequency[k] << ',' << psd.density[k] << '\n';
+          }
+        }
+        if (st.trace)
+          for (const auto& tr : trace.rows) ex << "trace," << c.index << ',' << trace_csv_row(tr, 7) << '\n';
+        extra_text = ex.str();
+      }
+      metrics = metric_columns_row(r.result.metrics);
+      status = to_string(r.result.status);
+      message = r.result.message;
+    } catch (const ConfigError& e) {
+      status = to_string(SimStatus::invalid);
+      message = e.what();
+      metrics = metric_columns_blank();
+    } catch (const std::exception& e) {
+      // Not the input's fault: still a row with a status, never a crash.
+      status = to_string(SimStatus::error);
+      message = e.what();
+      metrics = metric_columns_blank();
+    }
+    row << status;
+    for (const auto& [k, v] : c.assignments) row << ',' << value_text(v);
+    row << ',' << metrics << ',' << csv_field(message);
+    row_text = row.str();
+  };
+  std::exception_ptr journal_error;  // a failed journal write stops the stage after the loop
+  int stop = 0;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (long t = 0; t < static_cast<long>(todo.size()); ++t) {
+    int stopped;
+#pragma omp atomic read
+    stopped = stop;
+    if (stopped) continue;
+    const StudyCase& c = cases[todo[static_cast<std::size_t>(t)]];
+    run_case(c, new_rows[c.index], extras[c.index]);
+#pragma omp critical(raisc_journal)
+    {
+      try {
+        if (!journal_error) journal.append(c.index, new_rows[c.index]);
+        ++done;
+        if (cx.opt.progress) cx.opt.progress(st.name, done, cases.size());
+      } catch (...) {
+        if (!journal_error) journal_error = std::current_exception();
+#pragma omp atomic write
+        stop = 1;
+      }
+    }
+  }
+  if (journal_error) std::rethrow_exception(journal_error);
+  for (std::size_t i : todo) rows[i] = new_rows[i];
+  if (!st.compare_to.empty()) {
+    // Eq (43) per case against the same case of the reference stage (same
+    // road): a column before the message; empty when either run failed.
+    std::ifstream in(cx.dir + "/" + st.compare_to + ".csv");
+    std::string line;
+    std::getline(in, line);
+    const auto split = [](const std::string& l) {
+      std::vector<std::string> f;
+      std::stringstream ss(l);
+      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      return f;
+    };
+    const auto head = split(line);
+    const auto col = [&](const std::string& name) {
+      const auto it = std::find(head.begin(), head.end(), name);
+      if (it == head.end()) throw ConfigError(cx.dir + "/" + st.compare_to + ".csv: no column " + name);
+      return static_cast<std::size_t>(it - head.begin());
+    };
+    const std::size_t ci = col("case"), si = col("status"), ri = col("rms_body_acc_m_s2");
+    std::map<std::size_t, double> ref;
+    while (std::getline(in, line)) {
+      const auto f = split(line);
+      double v, c;
+      if (f.size() > ri && f[si] == "ok" && parse_csv_number(f[ci], c) && parse_csv_number(f[ri], v) && v > 0)
+        ref[static_cast<std::size_t>(c)] = v;
+    }
+    const std::size_t ours = 4 + st.swept_paths().size();
+    for (auto& [i, r] : rows) {
+      const auto f = split(r);
+      double a;
+      CsvRow d(9);
+      if (f.size() > ours && f[3] == "ok" && ref.count(i) && parse_csv_number(f[ours], a)) d << 100.0 * (1.0 - a / ref[i]);
+      else d.blank();
+      const auto last = r.rfind(',');
+      r = r.substr(0, last) + "," + d.str() + r.substr(last);
+    }
+  }
+  std::ostringstream tab;
+  tab << simulate_table_header(st) << '\n';
+  for (const auto& [i, r] : rows) {
+    tab << r << '\n';
+    if (r.find(",ok,") == std::string::npos) ++out.failed;
+  }
+  write_file_atomically(table, [&](std::ostream& o) { o << tab.str(); });
+  out.files.push_back(table);
+  if (st.psd || st.trace) {
+    // Cases finished before a resume have their rows in the journal but not
+    // their extras: rerun those (deterministic) for the PSD and trace files.
+    for (const auto& c : cases)
+      if (c.replicate == 0 && extras[c.index].empty()) {
+        std::string unused;
+        run_case(c, unused, extras[c.index]);
+      }
+    std::ostringstream ps, ts;
+    ps << "case,frequency_hz,psd_m2_s4_per_hz\n";
+    ts << "case," << trace_csv_header() << '\n';
+    for (const auto& e : extras) {
+      std::stringstream ss(e);
+      for (std::string line; std::getline(ss, line);) {
+        if (line.rfind("psd,", 0) == 0) ps << line.substr(4) << '\n';
+        else if (line.rfind("trace,", 0) == 0) ts << line.substr(6) << '\n';
+      }
+    }
+    if (st.psd) {
+      const std::string p = cx.dir + "/" + st.name + "_psd.csv";
+      write_file_atomically(p, [&](std::ostream& o) { o << ps.str(); });
+      out.files.push_back(p);
+    }
+    if (st.trace) {
+      const std::string p = cx.dir + "/" + st.name + "_trace.csv";
+      write_file_atomically(p, [&](std::ostream& o) { o << ts.str(); });
+      out.files.push_back(p);
+    }
+  }
+  if (st.summary) {
+    // Groups of replicates: the cases with the same swept values.
+    const std::size_t R = static_cast<std::size_t>(st.replicates);
+    std::ostringstream su;
+    su << std::setprecision(9) << "group";
+    for (const auto& p : st.swept_paths()) su << ',' << p;
+    su << ",replicates,ok";
+    const auto& names = summary_metrics();
+    for (const auto& m : names) su << ',' << m << "_mean," << m << "_ci95";
+    su << '\n';
+    // The summarised metrics' places in a row: after case, replicate, seed,
+    // status and the swept values, in metric_columns() order.
+    const std::size_t m0 = 4 + st.swept_paths().size();
+    std::vector<std::size_t> idx;
+    for (const auto& name : names)
+      for (std::size_t k = 0; k < metric_columns().size(); ++k)
+        if (name == metric_columns()[k].name) idx.push_back(m0 + k);
+    const std::size_t nm = idx.size(), last = idx.empty() ? m0 : *std::max_element(idx.begin(), idx.end());
+    for (std::size_t g = 0; g * R < cases.size(); ++g) {
+      std::vector<std::vector<double>> cols(nm);
+      int ok = 0;
+      for (std::size_t r = 0; r < R; ++r) {
+        std::stringstream ss(rows[g * R + r]);
+        std::vector<std::string> f;
+        for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+        // A row that is not ok, or not a complete row of numbers, is not summarised.
+        if (f.size() <= last || f[3] != "ok") continue;
+        std::vector<double> v(nm);
+        bool numeric = true;
+        for (std::size_t k = 0; k < nm; ++k) numeric = numeric && parse_csv_number(f[idx[k]], v[k]) && std::isfinite(v[k]);
+        if (!numeric) continue;
+        ++ok;
+        for (std::size_t k = 0; k < nm; ++k) cols[k].push_back(v[k]);
+      }
+      su << g;
+      for (const auto& [k, v] : cases[g * R].assignments) su << ',' << value_text(v);
+      su << ',' << R << ',' << ok;
+      for (const auto& c : cols) {
+        const auto s = summarize(c);
+        su << ',' << s.mean << ',' << s.ci95_half;
+      }
+      su << '\n';
+    }
+    const std::string sp = cx.dir + "/" + st.name + "_summary.csv";
+    write_file_atomically(sp, [&](std::ostream& o) { o << su.str(); });
+    write_sidecar(cx, st, sp, hash, start, cases.size(), out.failed, stage_base(cx, st, inputs, ""));
+    out.files.push_back(sp);
+  }
+  write_sidecar(cx, st, table, hash, start, cases.size(), out.failed, stage_base(cx, st, inputs, ""), out.files);
+  journal.remove();
+  return out;
+}
+
+std::string plan_simulate(const StudySpec& s, const StudyStage& st, std::size_t& sims) {
+  const auto n = expand_cases(s, st).size();
+  sims += n;
+  std::string line = ": " + std::to_string(n) + " cases (" + std::to_string(st.replicates) + " replicates each)";
+  const auto sw = st.swept_paths();
+  if (!sw.empty()) {
+    line += ", sweeping";
+    for (const auto& p : sw) line += " " + p;
+  }
+  return line;
+}
+
+std::string simulate_table_header(const StudyStage& st) {
+  std::string h = "case,replicate,seed,status";
+  for (const auto& p : st.swept_paths()) h += "," + p;
+  h += "," + metric_columns_header();
+  if (!st.compare_to.empty()) h += ",rms_body_acc_decrease_pct";
+  return h + ",message";
+}
+
+}  // namespace raisc

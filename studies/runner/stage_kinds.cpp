@@ -1,0 +1,50 @@
+#include "studies/runner/stage_kinds.hpp"
+
+#include "studies/runner/stage_context.hpp"
+#include "studies/workflow/classifier_workflow.hpp"
+
+namespace raisc {
+
+namespace {
+
+std::vector<StageKind> build_stage_kinds() {
+  std::vector<StageKind> v;
+  v.push_back({"simulate", "", "closed-loop runs, one per case of the sweep", "",
+               [](StudyStage&, FieldRegistry&) {}, [](const StudyStage&) { return std::string(); }, plan_simulate,
+               run_simulate});
+  v.push_back({"tune", "tune", "a controller's gains per road class (studies/workflow/tune_workflow.hpp)",
+               "controller database", [](StudyStage& st, FieldRegistry& r) { st.tune.describe(r); },
+               [](const StudyStage& st) { return st.tune.validate(); }, plan_tune, run_tune});
+  v.push_back({"fit-actuator", "fit", "the actuator fitted to a synthetic bench test (studies/workflow/fit_workflow.hpp)",
+               "fitted actuator", [](StudyStage& st, FieldRegistry& r) { st.fit.describe(r); },
+               [](const StudyStage& st) { return st.fit.validate(); },
+               [](const StudySpec&, const StudyStage&, std::size_t&) { return std::string(": 1 fit"); }, run_fit});
+  v.push_back({"train-classifier", "classifier", "the road classifier (studies/workflow/classifier_workflow.hpp)",
+               "classifier", [](StudyStage& st, FieldRegistry& r) { describe_classifier_training(st.classifier, r); },
+               [](const StudyStage& st) { return st.classifier.validate(); },
+               [](const StudySpec&, const StudyStage&, std::size_t&) {
+                 return std::string(": insensitive index, training, testing and validation runs");
+               },
+               run_classifier});
+  v.push_back({"paper-tables", "tables", "the paper's tables from the paper study's stages (studies/workflow/paper_tables.hpp)",
+               "", [](StudyStage& st, FieldRegistry& r) { st.tables.describe(r); },
+               [](const StudyStage& st) { return st.tables.validate(); },
+               [](const StudySpec&, const StudyStage&, std::size_t&) { return std::string(": tables and figures"); },
+               run_paper_tables});
+  return v;
+}
+
+}  // namespace
+
+const std::vector<StageKind>& stage_kinds() {
+  static const std::vector<StageKind> v = build_stage_kinds();
+  return v;
+}
+
+const StageKind* find_stage_kind(const std::string& name) {
+  for (const auto& k : stage_kinds())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+}  // namespace raisc

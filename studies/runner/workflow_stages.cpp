@@ -1,0 +1,150 @@
+// The stage kinds that run a workflow (studies/workflow/): tune,
+// fit-actuator, train-classifier, paper-tables. Each is an adapter: the
+// stage's typed options, where its files go, its sidecar.
+#include "studies/runner/stage_context.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "core/config/build_info.hpp"
+#include "core/config/config_error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/io/csv_row.hpp"
+#include "core/io/run_environment.hpp"
+#include "core/scenario/metric_columns.hpp"
+#include "core/scenario/run_scenario.hpp"
+#include "core/scenario/yaml_config.hpp"
+#include "core/signal/welch_psd.hpp"
+#include "core/stats/sample_summary.hpp"
+#include "studies/runner/stage_journal.hpp"
+#include "studies/workflow/classifier_workflow.hpp"
+#include "studies/workflow/fit_workflow.hpp"
+#include "studies/workflow/paper_tables.hpp"
+#include "studies/workflow/tune_workflow.hpp"
+
+namespace raisc {
+
+StageOutcome run_tune(StageContext& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome out = outcome_of(st);
+  const std::string start = utc_now();
+  TuneOptions t = st.tune.tune;  // read and checked when the study was loaded
+  const std::vector<std::string>& roads = st.tune.roads;
+  t.threads = cx.opt.threads;
+  if (auto e = t.validate(); !e.empty()) throw ConfigError(cx.spec.file + ": stage " + st.name + ": " + e);
+  // One journal row per tuned road class: its rows of every file.
+  StageJournal journal(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, roads.size());
+  if (!journal.notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal.notice() << "\n";
+  const ScenarioConfig base = stage_config(cx, st);
+  out.cases = roads.size();
+  std::vector<TunedRoad> tuned;
+  for (std::size_t ri = 0; ri < roads.size(); ++ri) {
+    if (const auto it = journal.rows().find(ri); it != journal.rows().end()) {
+      tuned.push_back(TunedRoad::from_payload(it->second));
+      ++out.resumed;
+    } else {
+      tuned.push_back(tune_road(base, roads[ri], t));
+      journal.append(ri, tuned.back().payload());
+    }
+    if (!tuned.back().feasible) ++out.failed;
+    if (cx.opt.progress) cx.opt.progress(st.name, ri + 1, roads.size());
+  }
+  ControllerDatabase db;
+  db.controller = base.controller.type;
+  db.description = "tuned by study " + cx.spec.name + ", stage " + st.name;
+  YAML::Node prov;
+  prov["stage_hash"] = hash;
+  prov["tune_seed"] = t.seed;
+  prov["optimizer"] = t.optimizer;
+  db.provenance = prov;
+  const std::string stem = cx.dir + "/" + st.name;
+  const TuneFiles paths{stem + ".csv", stem + ".yaml", stem + "_log.csv", stem + "_gains.csv"};
+  AtomicFileSet files;
+  add_tune_files(files, paths, db, tuned, base.controller.gain_ranges());
+  files.commit();
+  out.files = {paths.table, paths.database, paths.log, paths.gains};
+  write_sidecar(cx, st, paths.table, hash, start, roads.size(), out.failed, base, out.files);
+  journal.remove();
+  return out;
+}
+
+StageOutcome run_fit(StageContext& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome out = outcome_of(st);
+  out.cases = 1;
+  const std::string start = utc_now();
+  const ScenarioConfig base = stage_config(cx, st);
+  // A synthetic bench test of the stage's actuator, fitted from a start off
+  // by the stage's factor (read and checked when the study was loaded).
+  const BenchRecord rec = make_synthetic_bench(base.actuator, st.fit.bench);
+  const FittedActuator f = fit_actuator_record(rec, st.fit.fit_options(base.actuator), "a synthetic bench test of study " +
+                                               cx.spec.name + ", stage " + st.name, base.actuator);
+  if (f.result.status != FitStatus::ok) out.failed = 1;
+  const std::string stem = cx.dir + "/" + st.name;
+  const FitFiles paths{stem + ".csv", stem + "_actuator.yaml"};
+  AtomicFileSet files;
+  add_fit_files(files, paths, f);
+  files.add(stem + "_bench.csv", bench_csv_text(rec));  // the record fitted, as raisc bench-data writes it
+  files.commit();
+  out.files = {paths.report, stem + "_bench.csv"};
+  if (f.result.status != FitStatus::not_identifiable) out.files.push_back(paths.actuator);
+  write_sidecar(cx, st, paths.report, hash, start, 1, out.failed, base, out.files);
+  return out;
+}
+
+StageOutcome run_classifier(StageContext& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome out = outcome_of(st);
+  out.cases = 1;
+  const std::string start = utc_now();
+  ClassifierTrainingConfig t = st.classifier;  // read and checked when the study was loaded
+  t.base = stage_config(cx, st);
+  t.gains = read_controller_database(st.database(cx.dir));
+  t.threads = cx.opt.threads;
+  YAML::Node prov;
+  prov["stage_hash"] = hash;
+  const TrainedClassifier c = train_classifier(t, prov);
+  const std::string stem = cx.dir + "/" + st.name;
+  const ClassifierFiles paths{stem + ".yaml",     stem + ".csv",           stem + "_fig6a.csv",
+                              stem + "_roc.csv",  stem + "_confusion.csv", stem + "_validation.csv"};
+  AtomicFileSet files;
+  add_classifier_files(files, paths, c);
+  files.commit();
+  out.files = {paths.scores, paths.model, paths.fig6a, paths.roc, paths.confusion, paths.validation};
+  write_sidecar(cx, st, paths.scores, hash, start, 1, 0, t.base, out.files);  // last: the stage is complete
+  return out;
+}
+
+StageOutcome run_paper_tables(StageContext& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome r = outcome_of(st);
+  r.files = write_paper_tables(cx.dir, st.tables.t4_replicates, st.tables.t5_replicates);
+  r.cases = 1;
+  const std::string marker = cx.dir + "/" + st.name + ".csv";
+  std::ostringstream m;
+  m << "file\n";
+  for (const auto& f : r.files) m << f << '\n';
+  write_file_atomically(marker, [&](std::ostream& o) { o << m.str(); });
+  const std::string start = utc_now();
+  for (const auto& f : r.files)  // every paper table carries its provenance
+    write_sidecar(cx, st, f, hash, start, 1, 0, cx.spec.base);
+  write_sidecar(cx, st, marker, hash, start, 1, 0, cx.spec.base, r.files);  // last: the stage is complete
+  return r;
+}
+
+std::string plan_tune(const StudySpec&, const StudyStage& st, std::size_t& sims) {
+  const std::size_t roads = st.tune.roads.size();
+  const TuneOptions& t = st.tune.tune;
+  const long per_road = t.optimizer == "pso" || t.budget == 0 ? static_cast<long>(t.pso.swarm) * t.pso.iterations : t.budget;
+  const std::size_t n = roads * static_cast<std::size_t>(per_road * t.realisations);
+  sims += n;
+  return ": " + std::to_string(roads) + " road classes, " + std::to_string(n) + " simulations";
+}
+
+}  // namespace raisc
