@@ -12,7 +12,10 @@
 namespace raisc {
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
+
+}  // namespace
+
+std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;
   std::string cur;
   for (char c : line) {
@@ -32,7 +35,6 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-}  // namespace
 
 bool parse_csv_number(const std::string& s, double& v) {
   if (s.empty()) return false;
@@ -63,7 +65,7 @@ NumericCsv read_numeric_csv(const std::string& path) {
     ++lineno;
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
-    auto fields = split(line);
+    auto fields = split_csv_line(line);
     if (ncol == 0) {
       ncol = fields.size();
       csv.columns.assign(ncol, {});

@@ -6,6 +6,9 @@
 
 namespace raisc {
 
+/// The fields of one CSV line (split at every ','; a '\r' is dropped).
+std::vector<std::string> split_csv_line(const std::string& line);
+
 struct NumericCsv {
   std::string path;
   std::vector<std::string> header;         ///< empty when the file has none

@@ -4,6 +4,7 @@
 
 #include "core/io/atomic_file.hpp"
 #include "core/scenario/run_scenario.hpp"
+#include "core/scenario/metric_columns.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/runner/stage_kinds.hpp"
 #include "studies/runner/study_spec.hpp"
@@ -22,15 +23,16 @@ struct SimulateOptions {
 
 void add_simulate(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<SimulateOptions>();
+  std::string columns;
+  for (const auto& c : metric_columns()) columns += std::string("  ") + c.name + ": " + c.doc + "\n";
   CLI::App* cmd = app.add_subcommand(
       "simulate",
-      "Run one closed-loop simulation and report its metrics:\n"
-      "  rms_body_acc [m/s^2], rms_body_acc_wk [m/s^2] (ISO 2631-1 Wk), max_abs_stroke and\n"
-      "  rms_stroke [m], max_abs_force and rms_force [N], max_tire_load_ratio and\n"
-      "  rms_tire_load_ratio (S_c = k_t|x_w - x_f|/((m_b+m_w) g)) [-], constraints_ok\n"
-      "  (|stroke| <= 0.08 m, |F_a| <= 1500 N, S_c < 1) and status (ok | diverged).\n"
-      "Exit code 0 when the run is ok, 3 when it diverged (metrics still written),\n"
-      "2 when the input is rejected (nothing written).");
+      "Run one closed-loop simulation and report its metrics (the metric columns of every\n"
+      "run table; the unit is each name's suffix):\n" +
+          columns +
+          "  constraints_ok: |stroke| <= 0.08 m, |F_a| <= 1500 N, S_c < 1, and status ok\n"
+          "Exit code 0 when the run is ok, 3 when it diverged (metrics still written),\n"
+          "2 when the input is rejected (nothing written).");
   opt->scenario.add_to(*cmd);
   cmd->add_option("--trace", opt->trace_file,
                   "write the time series (road, states, accelerations, force, command, S_c) to "

@@ -144,13 +144,7 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
     std::ifstream in(cx.dir + "/" + st.compare_to + ".csv");
     std::string line;
     std::getline(in, line);
-    const auto split = [](const std::string& l) {
-      std::vector<std::string> f;
-      std::stringstream ss(l);
-      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-      return f;
-    };
-    const auto head = split(line);
+    const auto head = split_csv_line(line);
     const auto col = [&](const std::string& name) {
       const auto it = std::find(head.begin(), head.end(), name);
       if (it == head.end()) throw ConfigError(cx.dir + "/" + st.compare_to + ".csv: no column " + name);
@@ -159,14 +153,14 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
     const std::size_t ci = col("case"), si = col("status"), ri = col("rms_body_acc_m_s2");
     std::map<std::size_t, double> ref;
     while (std::getline(in, line)) {
-      const auto f = split(line);
+      const auto f = split_csv_line(line);
       double v, c;
       if (f.size() > ri && f[si] == "ok" && parse_csv_number(f[ci], c) && parse_csv_number(f[ri], v) && v > 0)
         ref[static_cast<std::size_t>(c)] = v;
     }
     const std::size_t ours = 4 + st.swept_paths().size();
     for (auto& [i, r] : rows) {
-      const auto f = split(r);
+      const auto f = split_csv_line(r);
       double a;
       CsvRow d(9);
       if (f.size() > ours && f[3] == "ok" && ref.count(i) && parse_csv_number(f[ours], a)) d << 100.0 * (1.0 - a / ref[i]);

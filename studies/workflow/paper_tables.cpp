@@ -13,6 +13,7 @@
 #include "core/config/config_error.hpp"
 #include "core/control/hosm_nstsm.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/csv_reader.hpp"
 #include "core/road/iso8608.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "studies/workflow/paper_reference.hpp"
@@ -34,20 +35,6 @@ struct Table {
   const std::string& str(std::size_t r, const std::string& name) const { return rows[r][col(name)]; }
 };
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> f;
-  std::string cur;
-  for (char c : line) {
-    if (c == ',') {
-      f.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  f.push_back(cur);
-  return f;
-}
 
 Table read(const std::string& path) {
   std::ifstream in(path);
@@ -55,9 +42,9 @@ Table read(const std::string& path) {
   Table t{path, {}, {}};
   std::string line;
   std::getline(in, line);
-  t.header = split(line);
+  t.header = split_csv_line(line);
   while (std::getline(in, line))
-    if (!line.empty()) t.rows.push_back(split(line));
+    if (!line.empty()) t.rows.push_back(split_csv_line(line));
   return t;
 }
 
