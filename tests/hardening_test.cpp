@@ -149,6 +149,15 @@ std::vector<BadInput> catalogue() {
       {"check", "check .", {}, {"is a directory"}},
       {"run", "run s.yaml --out o", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {swarm: 0}}\n"}}, {"s.yaml:4:71", "must be >= 2"}},
       {"run", "run s.yaml --out o --threads 100000", {{"s.yaml", kHead + "  - {name: a}\n"}}, {"--threads"}},
+      {"run", "run s.yaml --out o --only b", {{"s.yaml", kHead + "  - {name: a}\n"}}, {"--only b", "no stage of that name", "stages: a"}},
+      // the command line itself (issue 19)
+      {"cli", "simulat --road B", {}, {"'simulat' is not a raisc subcommand", "did you mean 'simulate'"}},
+      {"cli", "tune --road B", {}, {"--controller is required"}},
+      {"cli", "bench-data --road C --out b.csv", {}, {"--road"}},
+      {"cli", "fit-actuator --data f.csv --controller hosm", {}, {"--controller"}},
+      {"cli", "train-classifier --gains studies/gains/paper_table2.yaml", {}, {"--gains"}},
+      {"cli", "passive-study --controller hosm --out p", {}, {"--controller"}},
+      {"cli", "simulate --duration 0.5", {}, {"simulation.settle_time = 1", "--set simulation.settle_time=0.125"}},
   };
   return v;
 }

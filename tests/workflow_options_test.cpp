@@ -114,3 +114,27 @@ TEST_CASE("raisc fit-actuator and a fit-actuator stage write the same report", "
   REQUIRE(r.code == 0);
   CHECK(slurp((d / "report.csv").string()) == slurp((d / "out" / "fa.csv").string()));
 }
+
+TEST_CASE("raisc run --only runs a stage and what it needs, --force recomputes what is up to date", "[workflow][cli]") {
+  const fs::path d = raisc::test::scratch("workflow_only");
+  put((d / "s.yaml").string(), "raisc: study\nname: s\nbase: {simulation: {duration: 1, settle_time: 0.2}}\nstages:\n"
+                               "  - {name: a, sweep: {replicates: 2}}\n"
+                               "  - {name: b, compare_to: a, seed_stage: a, set: {controller.type: skyhook}, sweep: {replicates: 2}}\n"
+                               "  - {name: c, sweep: {replicates: 1}}\n");
+  fs::remove_all(d / "o");
+  const auto r1 = raisc_cli("run s.yaml --out o --only b", d.string());
+  INFO(r1.out);
+  REQUIRE(r1.code == 0);
+  CHECK(fs::exists(d / "o" / "a.csv"));  // b needs a (compare_to)
+  CHECK(fs::exists(d / "o" / "b.csv"));
+  CHECK_FALSE(fs::exists(d / "o" / "c.csv"));
+  CHECK_THAT(r1.out, Catch::Contains("stage c [simulate] not asked for (--only), not run"));
+  CHECK_THAT(slurp((d / "o" / "b.csv").string()), Catch::Contains("rms_body_acc_decrease_pct"));
+  const auto r2 = raisc_cli("run s.yaml --out o", d.string());
+  CHECK_THAT(r2.out, Catch::Contains("stage a [simulate] unchanged, not recomputed"));
+  CHECK_THAT(r2.out, Catch::Contains("stage c [simulate] 1 cases"));
+  const std::string before = slurp((d / "o" / "a.csv").string());
+  const auto r3 = raisc_cli("run s.yaml --out o --force --only a", d.string());
+  CHECK_THAT(r3.out, Catch::Contains("stage a [simulate] 2 cases, 0 failed"));
+  CHECK(slurp((d / "o" / "a.csv").string()) == before);  // recomputed, the same
+}

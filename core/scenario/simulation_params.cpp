@@ -31,7 +31,9 @@ std::string SimulationParams::validate() const {
            ": must be an integer multiple of simulation.dt = " + fmt(dt) + " s";
   if (!(std::isfinite(settle_time) && settle_time >= 0.0 && settle_time < duration))
     return "simulation.settle_time = " + fmt(settle_time) +
-           ": must be >= 0 and < simulation.duration = " + fmt(duration) + " s";
+           ": must be >= 0 and < simulation.duration = " + fmt(duration) + " s (the first settle_time seconds are "
+           "left out of the metrics: set simulation.settle_time below the duration, e.g. --set simulation.settle_time=" +
+           fmt(std::isfinite(duration) && duration > 0 ? duration / 4 : 0.0) + ")";
   if (!(std::isfinite(initial_stroke) && std::abs(initial_stroke) < 1.0))
     return "simulation.initial_stroke = " + fmt(initial_stroke) + ": must be finite with |value| < 1 m";
   if (trace_decimation < 1)

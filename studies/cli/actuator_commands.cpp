@@ -81,7 +81,7 @@ void add_bench_data(CLI::App& app, int& /*exit_code*/) {
       "Write a synthetic actuator bench test: multisine valve command [m] and piston velocity [m/s],\n"
       "the force [N] of the actuator model (eq 6-7) with the configured (true) actuator parameters,\n"
       "plus Gaussian force noise. Columns: time_s, valve_command_m, piston_velocity_m_s, force_N.");
-  opt->scenario.add_to(*cmd);
+  opt->scenario.add_to(*cmd, 0);  // the actuator section only: --config, --set
   cmd->add_option("--out", opt->out, "bench CSV to write (default bench.csv)");
   cmd->add_option("--truth", opt->truth, "also write the true actuator section as YAML");
   FieldRegistry reg;
@@ -108,7 +108,7 @@ void add_fit_actuator(CLI::App& app, int& exit_code) {
       "record with Ceres (single shooting over eq 6-7, log-scale parameters, optional Huber loss).\n"
       "Writes the fitted actuator section as YAML, usable by --config in simulate and tune.\n"
       "Exit code 3 when the parameters are not identifiable from the record.");
-  opt->scenario.add_to(*cmd);
+  opt->scenario.add_to(*cmd, 0);  // the actuator section only: --config, --set
   cmd->add_option("--data", opt->data, "bench CSV (time_s, valve_command_m, piston_velocity_m_s, force_N or "
                                        "load_pressure_Pa)")->required();
   FieldRegistry reg;

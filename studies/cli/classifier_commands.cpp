@@ -74,7 +74,7 @@ void add_train_classifier(CLI::App& app, int& /*exit_code*/) {
       "bands, 12 features (Table 1), mRMR selection, a PNN with sigma by cross-validation; then\n"
       "the testing set (nine road-controller pairs) and the A-B-C validation run. The same keys\n"
       "are a study's classifier: section (docs/studies.md).");
-  opt->scenario.add_to(*cmd);
+  opt->scenario.add_to(*cmd, ScenarioOptions::kSpeed);  // roads, durations, seeds and gains are the training's own
   FieldRegistry reg;
   describe_classifier_training(opt->t, reg);
   auto flags = OptionFlags::add(*cmd, reg, [opt] { return opt->t.validate(); });

@@ -4,7 +4,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/config/build_info.hpp"
 #include "core/config/config_error.hpp"
+#include "core/config/field_registry.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/provenance.hpp"
 
@@ -15,6 +17,7 @@ int main(int argc, char** argv) {
       "baseline controllers). Units are SI unless an option says otherwise; every\n"
       "config key is listed by 'raisc keys'."};
   raisc::cli::set_command_line(argc, argv);
+  app.set_version_flag("--version", std::string("raisc ") + raisc::raisc_version() + " (" + raisc::raisc_git_commit() + ")");
   app.require_subcommand(1);
   int exit_code = 0;
   raisc::cli::add_simulate(app, exit_code);
@@ -30,6 +33,23 @@ int main(int argc, char** argv) {
   raisc::cli::add_run(app, exit_code);
   raisc::cli::add_check(app, exit_code);
   raisc::cli::add_limits(app, exit_code);
+  // An unknown subcommand is named, with the nearest one.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string given = argv[1];
+    std::string best;
+    std::size_t bd = std::string::npos;
+    bool known = false;
+    for (const auto* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == given;
+      const std::size_t d = raisc::edit_distance(given, sub->get_name());
+      if (d < bd) bd = d, best = sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "raisc: error: '" << given << "' is not a raisc subcommand"
+                << (bd <= 3 ? " (did you mean '" + best + "'?)" : "") << "; 'raisc --help' lists them\n";
+      return raisc::cli::kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

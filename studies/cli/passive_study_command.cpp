@@ -36,11 +36,12 @@ void add_passive_study(CLI::App& app, int& exit_code) {
   opt->scenario.duration = 60.0;
   CLI::App* cmd = app.add_subcommand(
       "passive-study",
-      "Passive car on ISO 8608 classes A, B, C and the A-B-C sequence (10 s each):\n"
+      "Passive car on ISO 8608 classes A, B, C (--duration each, default 60 s) and the A-B-C\n"
+      "sequence (10 s per class):\n"
       "mean and 95 % CI over road realisations of RMS body acceleration [m/s^2],\n"
       "stroke [m], S_c [-], beside the exact linear (k_n = 0) RMS and the paper's\n"
       "Table 4 passive column. Writes OUT/passive.csv.");
-  opt->scenario.add_to(*cmd);
+  opt->scenario.add_to(*cmd, ScenarioOptions::kSpeed | ScenarioOptions::kDuration | ScenarioOptions::kSeed);
   cmd->add_option("--out", opt->out_dir, "output directory (default results/passive)");
   cmd->add_option("--realisations", opt->realisations, "road realisations per class (default 8)")
       ->check(CLI::Range(1, kMaxRealisations));

@@ -1,25 +1,31 @@
 #include "studies/cli/scenario_options.hpp"
 
 #include "core/scenario/controller_database.hpp"
+#include "core/config/value_rules.hpp"
 #include "core/road/iso8608.hpp"
 
 namespace raisc::cli {
 
-void ScenarioOptions::add_to(CLI::App& cmd) {
+void ScenarioOptions::add_to(CLI::App& cmd, unsigned shortcuts) {
   cmd.add_option("--config", config_file, "YAML configuration file (sections vehicle, actuator, road, "
                                           "simulation, controller, sensor, limits; see 'raisc keys')");
   cmd.add_option("--set", sets, "override one key, dotted.path=value (repeatable), e.g. "
                                 "--set vehicle.sprung_mass=350");
-  cmd.add_option("--road", road, "ISO 8608 road class A..H (sets road.type=iso, road.class)");
-  cmd.add_option("--speed", speed_kmh, "vehicle speed [km/h] (road.speed_kmh, default 40)");
-  cmd.add_option("--duration", duration, "simulated time [s] (simulation.duration, default 10)");
-  cmd.add_option("--seed", seed, "run seed; road and sensor seeds derive from it (simulation.seed)");
-  std::string designs;
-  for (const auto& t : controller_types()) designs += (designs.empty() ? "" : ", ") + t;
-  cmd.add_option("--controller", controller, "controller design (controller.type): " + designs);
-  cmd.add_option("--gains", gains,
-                 "controller database FILE[:SET] (e.g. studies/gains/paper_table2.yaml:B); without :SET the "
-                 "set named after the road class");
+  if (shortcuts & kRoad) cmd.add_option("--road", road, "ISO 8608 road class A..H (sets road.type=iso, road.class)");
+  if (shortcuts & kSpeed) cmd.add_option("--speed", speed_kmh, "vehicle speed [km/h] (road.speed_kmh, default 40)");
+  if (shortcuts & kDuration)
+    cmd.add_option("--duration", duration,
+                   "simulated time [s] (simulation.duration, default " + (duration ? rules::fmt(*duration) : std::string("10")) + ")");
+  if (shortcuts & kSeed) cmd.add_option("--seed", seed, "run seed; road and sensor seeds derive from it (simulation.seed)");
+  if (shortcuts & kController) {
+    std::string designs;
+    for (const auto& t : controller_types()) designs += (designs.empty() ? "" : ", ") + t;
+    cmd.add_option("--controller", controller, "controller design (controller.type): " + designs);
+  }
+  if (shortcuts & kGains)
+    cmd.add_option("--gains", gains,
+                   "controller database FILE[:SET] (e.g. studies/gains/paper_table2.yaml:B); without :SET the "
+                   "set named after the road class");
 }
 
 ScenarioConfig ScenarioOptions::resolve(ConfigSources& src) const {

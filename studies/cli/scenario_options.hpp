@@ -24,7 +24,10 @@ struct ScenarioOptions {
   std::string controller;
   std::string gains;  ///< controller database FILE or FILE:SET
 
-  void add_to(CLI::App& cmd);
+  /// Which shortcuts a command takes (--config and --set always): a
+  /// command offers only the flags it uses, so none is silently ignored.
+  enum Shortcut : unsigned { kRoad = 1, kSpeed = 2, kDuration = 4, kSeed = 8, kController = 16, kGains = 32, kAll = 63 };
+  void add_to(CLI::App& cmd, unsigned shortcuts = kAll);
   /// Builds and validates the configuration; throws ConfigError.
   ScenarioConfig resolve(ConfigSources& src) const;
 };

@@ -16,6 +16,8 @@ void add_run(CLI::App& app, int& exit_code) {
     std::string study, out, profile;
     int threads = 0;
     bool resume = false;
+    bool force = false;
+    std::vector<std::string> only;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -28,15 +30,25 @@ void add_run(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", opt->threads, "OpenMP threads (default all cores)")->check(CLI::Range(0, kMaxThreads));
   cmd->add_flag("--resume", opt->resume, "skip the cases an interrupted run already finished");
   cmd->add_option("--profile", opt->profile, "named profile of the study, e.g. quick (default: the full study)");
+  cmd->add_flag("--force", opt->force, "recompute every stage that runs, even when its outputs are up to date");
+  cmd->add_option("--only", opt->only, "run these stages (comma-separated or repeated) and the stages they need")
+      ->delimiter(',');
   cmd->callback([opt, &exit_code] {
     const StudySpec s = load_study(opt->study, opt->profile);
     ProgressLine progress;
-    const auto t0 = std::chrono::steady_clock::now();
+    auto t0 = std::chrono::steady_clock::now();  // the current stage's start
+    std::string current;
     StudyRunOptions ro;
     ro.out_dir = opt->out;
     ro.threads = opt->threads;
     ro.resume = opt->resume;
+    ro.force = opt->force;
+    if (!opt->only.empty()) ro.only = stages_with_needs(s, opt->only);
     ro.progress = [&](const std::string& stage, std::size_t done, std::size_t total) {
+      if (stage != current) {
+        current = stage;
+        t0 = std::chrono::steady_clock::now();
+      }
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::ostringstream os;
       os << "[" << s.name << "/" << stage << "] " << done << "/" << total << " cases  elapsed " << format_seconds(el);
@@ -47,7 +59,8 @@ void add_run(CLI::App& app, int& exit_code) {
     progress.finish();
     for (const auto& st : r.stages) {
       std::cerr << "raisc run: stage " << st.name << " [" << st.kind << "] ";
-      if (st.cached) std::cerr << "unchanged, not recomputed";
+      if (st.skipped) std::cerr << "not asked for (--only), not run";
+      else if (st.cached) std::cerr << "unchanged, not recomputed";
       else
         std::cerr << st.cases << " cases" << (st.resumed ? " (" + std::to_string(st.resumed) + " from the journal)" : "")
                   << ", " << st.failed << " failed";

@@ -47,6 +47,7 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
   for (const auto& c : cases)
     if (!rows.count(c.index)) todo.push_back(c.index);
   std::size_t done = rows.size();
+  if (cx.opt.progress) cx.opt.progress(st.name, done, cases.size());  // the stage starts: its clock starts
   std::vector<std::string> new_rows(cases.size());
   std::vector<std::string> extras(cases.size());
   const int threads = cx.opt.threads > 0 ? cx.opt.threads : omp_get_max_threads();

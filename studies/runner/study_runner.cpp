@@ -1,10 +1,13 @@
 #include "studies/runner/study_runner.hpp"
 
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "core/config/build_info.hpp"
+#include "core/config/config_error.hpp"
 #include "core/io/content_hash.hpp"
+#include "core/io/run_environment.hpp"
 #include "core/scenario/yaml_config.hpp"
 #include "studies/runner/output_lock.hpp"
 #include "studies/runner/stage_context.hpp"
@@ -22,15 +25,22 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
   ScenarioConfig base = s.base;
   const std::string base_text = yaml_text(resolved_yaml(base));
   for (const auto& st : s.stages) {
-    // The build's commit is part of the key: a new commit recomputes every stage.
+    // The binary is part of the key (FNV-1a of its bytes): any change of
+    // the code that computes a stage, committed or not, recomputes it.
     std::string key = yaml_text(st.node) + "\n" + base_text + "\n" + s.profile + "\n" + raisc_version() + "\n" +
-                      raisc_git_commit();
+                      binary_identity();
     for (const auto& d : st.needs) key += "\n" + cx.hashes[d];
     if (!st.gains_file.empty()) key += "\n" + content_hash(read_file(st.gains_file));  // an edited database recomputes
     const std::string hash = content_hash(key);
     cx.hashes[st.name] = hash;
     const std::string table = cx.dir + "/" + st.name + ".csv";
-    if (cached(table, hash)) {
+    if (!o.only.empty() && !o.only.count(st.name)) {
+      StageOutcome c = outcome_of(st);
+      c.skipped = true;
+      out.stages.push_back(c);
+      continue;
+    }
+    if (!o.force && cached(table, hash)) {
       StageOutcome c = outcome_of(st);
       c.cached = true;
       c.files.push_back(table);
@@ -40,6 +50,24 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
     StageOutcome r = find_stage_kind(st.kind)->run(cx, st, hash);
     out.any_failed = out.any_failed || r.failed > 0;
     out.stages.push_back(r);
+  }
+  return out;
+}
+
+std::set<std::string> stages_with_needs(const StudySpec& s, const std::vector<std::string>& names) {
+  std::set<std::string> out;
+  std::vector<std::string> todo = names;
+  while (!todo.empty()) {
+    const std::string n = todo.back();
+    todo.pop_back();
+    const StudyStage* st = s.find(n);
+    if (!st) {
+      std::string all;
+      for (const auto& x : s.stages) all += (all.empty() ? "" : ", ") + x.name;
+      throw ConfigError(s.file + ": --only " + n + ": no stage of that name (stages: " + all + ")");
+    }
+    if (out.insert(n).second)
+      for (const auto& d : st->needs) todo.push_back(d);
   }
   return out;
 }

@@ -1,8 +1,8 @@
 #pragma once
 // Runs a StudySpec: stages in dependency order, each skipped when its
 // content hash (stage as written, resolved base, profile, the hashes of the
-// stages it needs, raisc version and the build's git commit) matches the one recorded beside its
-// table. Simulate stages run their cases in parallel (OpenMP); each finished
+// stages it needs, a gains_file's content, raisc version and the binary's
+// identity, FNV-1a of its bytes) matches the one recorded beside its table. Simulate stages run their cases in parallel (OpenMP); each finished
 // case is appended to DIR/.journal/STAGE.csv and flushed, so `resume`
 // skips finished cases after Ctrl-C, kill -9 or a crash; final tables are
 // written atomically and are byte-identical whatever the thread count and
@@ -18,6 +18,7 @@
 //   STAGE_actuator.yaml  fit-actuator: the fitted actuator section
 //   *.json           sidecar provenance of every table
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ struct StudyRunOptions {
   std::string out_dir;  ///< default results/NAME
   int threads = 0;
   bool resume = false;
+  bool force = false;               ///< recompute every stage run, cached or not
+  std::set<std::string> only;       ///< run these stages only (stages_with_needs); empty: all
   /// Called after every case: stage name, cases done, cases total.
   std::function<void(const std::string&, std::size_t, std::size_t)> progress;
 };
@@ -36,6 +39,7 @@ struct StudyRunOptions {
 struct StageOutcome {
   std::string name, kind;
   bool cached = false;
+  bool skipped = false;  ///< not asked for (--only)
   std::size_t cases = 0, failed = 0, resumed = 0;
   std::vector<std::string> files;
 };
@@ -46,6 +50,10 @@ struct StudyOutcome {
 };
 
 StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o);
+
+/// `names` and every stage they need, directly or not (raisc run --only).
+/// Throws ConfigError naming a stage the study does not have.
+std::set<std::string> stages_with_needs(const StudySpec& s, const std::vector<std::string>& names);
 
 /// The plan `raisc check` prints: stages, cases, simulations.
 std::string describe_study_plan(const StudySpec& s);

@@ -46,6 +46,7 @@ StageOutcome run_tune(StageContext& cx, const StudyStage& st, const std::string&
   if (!journal.notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal.notice() << "\n";
   const ScenarioConfig base = stage_config(cx, st);
   out.cases = roads.size();
+  if (cx.opt.progress) cx.opt.progress(st.name, 0, roads.size());
   std::vector<TunedRoad> tuned;
   for (std::size_t ri = 0; ri < roads.size(); ++ri) {
     if (const auto it = journal.rows().find(ri); it != journal.rows().end()) {
