@@ -39,6 +39,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(Catch2 2 REQUIRED)
+find_package(Boost 1.74 REQUIRED)            # Boost.Math (header-only): Student t quantiles
+find_package(nlohmann_json 3 REQUIRED)       # provenance sidecars
 
 # The version and the git commit recorded in every result's provenance are
 # read at each build (core/config/build_info.cmake).

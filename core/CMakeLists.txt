@@ -3,7 +3,7 @@
 file(GLOB_RECURSE RAISC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(raisc_core STATIC ${RAISC_CORE_SOURCES})
 target_include_directories(raisc_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(raisc_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX)
+target_link_libraries(raisc_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX Boost::headers)
 # The version and commit reach one file only (build_info.cpp), through a
 # header regenerated at every build, so a new commit rebuilds one object.
 add_custom_target(raisc_build_info

@@ -3,7 +3,7 @@
 file(GLOB_RECURSE RAISC_RUNNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/workflow/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/runner/*.cpp)
 add_library(raisc_studies STATIC ${RAISC_RUNNER_SOURCES})
-target_link_libraries(raisc_studies PUBLIC raisc_optimize raisc_core)
+target_link_libraries(raisc_studies PUBLIC raisc_optimize raisc_core nlohmann_json::nlohmann_json)
 target_compile_definitions(raisc_studies PRIVATE RAISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB_RECURSE RAISC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -1,7 +1,9 @@
 #pragma once
 // One CSV row, written the one way every table of raisc writes it: numbers
 // with a fixed number of significant digits, flags as true/false, text with
-// the characters that would break a row (',', '"', newline) replaced by ';'.
+// the characters that would break a row (',', '"', newline) replaced by ';',
+// an undefined number (NaN) as an empty field.
+#include <cmath>
 #include <cstdint>
 #include <iomanip>
 #include <sstream>
@@ -16,12 +18,28 @@ inline std::string csv_field(std::string s) {
   return s;
 }
 
+/// A number as a field with `digits` significant digits; "" when it is not
+/// defined (NaN, infinite).
+inline std::string csv_number(double v, int digits) {
+  if (!std::isfinite(v)) return {};
+  std::ostringstream os;
+  os << std::setprecision(digits) << v;
+  return os.str();
+}
+
 class CsvRow {
  public:
   explicit CsvRow(int digits = 9) { os_ << std::setprecision(digits); }
   CsvRow& operator<<(const std::string& s) { return put(csv_field(s)); }
   CsvRow& operator<<(const char* s) { return put(csv_field(s)); }
   CsvRow& operator<<(bool b) { return put(b ? "true" : "false"); }
+  /// A number that is not defined (NaN, infinite) is an empty field.
+  CsvRow& operator<<(double v) {
+    if (!std::isfinite(v)) return blank();
+    sep();
+    os_ << v;
+    return *this;
+  }
   template <class T>
   CsvRow& operator<<(T v) {
     sep();

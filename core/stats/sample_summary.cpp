@@ -2,24 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include <boost/math/distributions/students_t.hpp>
 
 namespace raisc {
 
 double student_t975(int dof) {
-  static const double t[] = {0,      12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                             2.201,  2.179,  2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                             2.080,  2.074,  2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
-  if (dof < 1) return 0.0;
-  if (dof <= 30) return t[dof];
-  // Cornish-Fisher expansion around the normal quantile 1.959964.
-  const double z = 1.959963985, g1 = (z * z * z + z) / 4.0,
-               g2 = (5 * std::pow(z, 5) + 16 * z * z * z + 3 * z) / 96.0;
-  return z + g1 / dof + g2 / (static_cast<double>(dof) * dof);
+  if (dof < 1) return std::numeric_limits<double>::quiet_NaN();
+  return boost::math::quantile(boost::math::students_t_distribution<double>(dof), 0.975);
 }
 
 SampleSummary summarize(const std::vector<double>& x) {
-  SampleSummary s;
-  s.n = static_cast<int>(x.size());
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  SampleSummary s{static_cast<int>(x.size()), nan, nan, nan, nan, nan};
   if (x.empty()) return s;
   double sum = 0.0;
   for (double v : x) sum += v;

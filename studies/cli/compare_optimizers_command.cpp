@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/csv_row.hpp"
 #include "core/road/iso8608.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "optimize/tuning/tune_controller.hpp"
@@ -134,7 +135,7 @@ void add_compare_optimizers(CLI::App& app, int& exit_code) {
       }
       const auto b = summarize(best);
       summary << base.controller.type << ',' << base.road.road_class << ',' << n << ',' << b.n << ',' << b.mean << ','
-              << b.stddev << ',' << b.min << ',' << b.max << ',' << feasible << ',' << summarize(evals).mean << ','
+              << csv_number(b.stddev, 6) << ',' << csv_number(b.min, 6) << ',' << csv_number(b.max, 6) << ',' << feasible << ',' << summarize(evals).mean << ','
               << summarize(wall).mean << ',' << opt->budget << '\n';
     }
     std::string sum_path = opt->out;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/csv_row.hpp"
 #include "core/model/linear_passive_response.hpp"
 #include "core/road/harmonic_road.hpp"
 #include "core/road/road_config.hpp"
@@ -107,7 +108,7 @@ void add_passive_study(CLI::App& app, int& exit_code) {
       const auto s = summarize(acc);
       const auto paper = paper_value({"table4", "passive", roads[r]});
       os << "passive," << roads[r] << ',' << k << ',' << cases[r * k].simulation.duration << ','
-         << base.road.speed_kmh << ',' << s.mean << ',' << s.ci95_half << ',' << summarize(wk).mean << ','
+         << base.road.speed_kmh << ',' << csv_number(s.mean, 6) << ',' << csv_number(s.ci95_half, 6) << ',' << summarize(wk).mean << ','
          << max_stroke << ',' << max_tlr << ',' << (ok ? "true" : "false") << ','
          << (statuses_ok ? "ok" : "failed") << ',';
       if (roads[r] != "All") os << summarize(ex).mean;

@@ -246,7 +246,7 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
       su << ',' << R << ',' << ok;
       for (const auto& c : cols) {
         const auto s = summarize(c);
-        su << ',' << s.mean << ',' << s.ci95_half;
+        su << ',' << csv_number(s.mean, 9) << ',' << csv_number(s.ci95_half, 9);
       }
       su << '\n';
     }

@@ -14,6 +14,7 @@
 #include "core/control/hosm_nstsm.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv_reader.hpp"
+#include "core/io/csv_row.hpp"
 #include "core/road/iso8608.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "studies/workflow/paper_reference.hpp"
@@ -149,8 +150,8 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
         }
         const auto s = summarize(rms), d = summarize(dec);
         const std::string road = kRoads[g];
-        os << ctrl << ',' << road << ',' << s.n << ',' << s.mean << ',' << s.ci95_half << ',' << d.mean << ','
-           << d.ci95_half << ',' << stroke << ',' << force << ',' << sc << ',' << (ok ? "true" : "false") << ','
+        os << ctrl << ',' << road << ',' << s.n << ',' << csv_number(s.mean, 6) << ',' << csv_number(s.ci95_half, 6) << ',' << csv_number(d.mean, 6) << ','
+           << csv_number(d.ci95_half, 6) << ',' << stroke << ',' << force << ',' << sc << ',' << (ok ? "true" : "false") << ','
            << paper_text({"table4", ctrl, road}) << ',' << paper_text({"table4", "decrease_pct", ctrl, road}) << '\n';
       }
     }
@@ -173,8 +174,8 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
         const auto& [param, unc] = conds[static_cast<std::size_t>(c)];
         const std::string key = param + "_" + unc;
         os << (param == "stroke_noise" ? "sensor noise" : "uncertainty") << ',' << param << ','
-           << (param == "stroke_noise" ? unc + " m" : unc + " %") << ',' << kRoads[road] << ',' << d.n << ',' << d.mean
-           << ',' << d.ci95_half << ',' << (ok ? "true" : "false") << ',' << paper_text({"table5", key, kRoads[road]})
+           << (param == "stroke_noise" ? unc + " m" : unc + " %") << ',' << kRoads[road] << ',' << d.n << ',' << csv_number(d.mean, 6)
+           << ',' << csv_number(d.ci95_half, 6) << ',' << (ok ? "true" : "false") << ',' << paper_text({"table5", key, kRoads[road]})
            << '\n';
       }
     // The noise rows through the Kalman estimator (realistic sensor suite),
@@ -186,8 +187,8 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
       for (int road = 0; road < 3; ++road)
         for (int c = 0; c < 2; ++c) {
           const auto [d, ok] = decrease_of(k, kp, static_cast<std::size_t>((road * 2 + c) * R5), R5);
-          os << "sensor noise," << param << ',' << noise[c] << " m," << kRoads[road] << ',' << d.n << ',' << d.mean << ','
-             << d.ci95_half << ',' << (ok ? "true" : "false") << ','
+          os << "sensor noise," << param << ',' << noise[c] << " m," << kRoads[road] << ',' << d.n << ',' << csv_number(d.mean, 6) << ','
+             << csv_number(d.ci95_half, 6) << ',' << (ok ? "true" : "false") << ','
              << paper_text({"table5", std::string("stroke_noise_") + noise[c], kRoads[road]}) << '\n';
         }
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "core/road/iso8608.hpp"
@@ -57,7 +58,8 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
   }
   const auto hs = summarize(ho);
   const auto ps = summarize(t.passive_held_out);
-  const double dec = ps.mean > 0 ? 100.0 * (1.0 - hs.mean / ps.mean) : 0.0;
+  // Eq (43) on the held-out roads; undefined (empty) when none were held out.
+  const double dec = ps.mean > 0 ? 100.0 * (1.0 - hs.mean / ps.mean) : std::numeric_limits<double>::quiet_NaN();
   double t_stroke = 0, t_force = 0, t_sc = 0;
   for (const auto& m : t.tuning.runs) {
     t_stroke = std::max(t_stroke, m.max_abs_stroke);
@@ -92,10 +94,12 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
   m["g_tire_load"] = g.size() > 2 ? g[2] : 0.0;
   m["feasible"] = t.tuning.evaluation.feasible();
   m["status"] = t.tuning.evaluation.status;
-  m["held_out_rms_body_acc"] = hs.mean;
-  m["held_out_passive_rms_body_acc"] = ps.mean;
-  m["held_out_decrease_pct"] = dec;
-  m["held_out_constraints_ok"] = ho_ok;
+  if (hs.n > 0) {  // nothing held out: no held-out figures (never NaN)
+    m["held_out_rms_body_acc"] = hs.mean;
+    m["held_out_passive_rms_body_acc"] = ps.mean;
+    m["held_out_decrease_pct"] = dec;
+    m["held_out_constraints_ok"] = ho_ok;
+  }
   set["metrics"] = m;
   YAML::Node p;
   p["stop_reason"] = t.result.stop_text();
