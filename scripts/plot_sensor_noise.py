@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt
 from scipy import stats
 
 DESIGNS = ["hosm_direct", "hosm_kalman", "hosm_levant", "hosm_kalman_tuned", "skyhook_kalman"]
-NOISE = "sensors.stroke.noise"
+NOISE = "sensors_stroke_noise"
 
 
 def rows(d, name):

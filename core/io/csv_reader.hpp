@@ -6,7 +6,8 @@
 
 namespace raisc {
 
-/// The fields of one CSV line (split at every ','; a '\r' is dropped).
+/// The fields of one CSV line (RFC 4180: a field in double quotes may hold
+/// commas, "" inside it is a quote; a '\r' is dropped; fields are trimmed).
 std::vector<std::string> split_csv_line(const std::string& line);
 
 struct NumericCsv {

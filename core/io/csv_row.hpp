@@ -1,21 +1,46 @@
 #pragma once
 // One CSV row, written the one way every table of raisc writes it: numbers
 // with a fixed number of significant digits, flags as true/false, text with
-// the characters that would break a row (',', '"', newline) replaced by ';',
-// an undefined number (NaN) as an empty field.
+// quoted by RFC 4180 where it holds ',' or '"', seeds as hex text, an
+// undefined number (NaN) as an empty field.
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <iomanip>
 #include <sstream>
 #include <string>
 
 namespace raisc {
 
-/// Text made safe for one CSV field.
+/// Text as one CSV field (RFC 4180): quoted, with quotes doubled, when it
+/// holds a comma or a quote; a line break becomes a space (every row is one
+/// line: journals and readers are line based).
 inline std::string csv_field(std::string s) {
   for (auto& c : s)
-    if (c == ',' || c == '\n' || c == '"' || c == '\r') c = ';';
-  return s;
+    if (c == '\n' || c == '\r') c = ' ';
+  if (s.find_first_of(",\"") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  return q + "\"";
+}
+
+/// A 64-bit seed as text that every CSV reader keeps exact (pandas and
+/// MATLAB read 0x... as text, not as a rounded double): 0x and 16 hex digits.
+inline std::string seed_text(std::uint64_t s) {
+  char b[19];
+  std::snprintf(b, sizeof b, "0x%016llx", static_cast<unsigned long long>(s));
+  return b;
+}
+
+/// A dotted key path as a column name (pandas and MATLAB want no dots):
+/// "road.class" -> "road_class".
+inline std::string column_name(std::string path) {
+  for (auto& c : path)
+    if (c == '.') c = '_';
+  return path;
 }
 
 /// A number as a field with `digits` significant digits; "" when it is not

@@ -64,7 +64,7 @@ std::string metrics_csv_header() {
 std::string metrics_csv_row(const ScenarioConfig& cfg, const ScenarioRun& run) {
   CsvRow r(9);
   r << cfg.controller.type << road_label(cfg.road) << cfg.road.speed_kmh << cfg.simulation.duration << cfg.simulation.dt
-    << cfg.simulation.seed << run.road_seed << to_string(run.result.status);
+    << seed_text(cfg.simulation.seed) << seed_text(run.road_seed) << to_string(run.result.status);
   return r.str() + "," + metric_columns_row(run.result.metrics) + "," + csv_field(run.result.message);
 }
 

@@ -124,7 +124,7 @@ void add_compare_optimizers(CLI::App& app, int& exit_code) {
         std::string stop = r.result.stop_text();
         for (auto& c : stop)
           if (c == ',') c = ';';
-        runs << base.controller.type << ',' << base.road.road_class << ',' << n << ',' << j.seed << ','
+        runs << base.controller.type << ',' << base.road.road_class << ',' << n << ',' << seed_text(j.seed) << ','
              << r.tuning.evaluation.objective << ',' << (r.tuning.evaluation.feasible() ? "true" : "false") << ','
              << r.tuning.evaluation.violation() << ',' << r.result.evaluations << ',' << r.result.wall_time_s << ','
              << stop << '\n';

@@ -114,7 +114,7 @@ void add_passive_study(CLI::App& app, int& exit_code) {
       if (roads[r] != "All") os << summarize(ex).mean;
       os << ',';
       if (paper) os << *paper;
-      os << ',' << base.simulation.seed << '\n';
+      os << ',' << seed_text(base.simulation.seed) << '\n';
     }
     const std::string path = opt->out_dir + "/passive.csv";
     write_file_atomically(path, [&](std::ostream& o) { o << os.str(); });

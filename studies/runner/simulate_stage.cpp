@@ -54,7 +54,7 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
   // One case: its table row, and the PSD / trace lines of a replicate-0 case.
   auto run_case = [&](const StudyCase& c, std::string& row_text, std::string& extra_text) {
     std::ostringstream row;
-    row << std::setprecision(9) << c.index << ',' << c.replicate << ',' << c.seed << ',';
+    row << std::setprecision(9) << c.index << ',' << c.replicate << ',' << seed_text(c.seed) << ',';
     std::string status, message, metrics;
     try {
       // The gain set follows the case's road class, so the case is resolved
@@ -212,7 +212,7 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
     const std::size_t R = static_cast<std::size_t>(st.replicates);
     std::ostringstream su;
     su << std::setprecision(9) << "group";
-    for (const auto& p : st.swept_paths()) su << ',' << p;
+    for (const auto& p : st.swept_paths()) su << ',' << column_name(p);
     su << ",replicates,ok";
     const auto& names = summary_metrics();
     for (const auto& m : names) su << ',' << m << "_mean," << m << "_ci95";
@@ -229,9 +229,7 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
       std::vector<std::vector<double>> cols(nm);
       int ok = 0;
       for (std::size_t r = 0; r < R; ++r) {
-        std::stringstream ss(rows[g * R + r]);
-        std::vector<std::string> f;
-        for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+        const std::vector<std::string> f = split_csv_line(rows[g * R + r]);
         // A row that is not ok, or not a complete row of numbers, is not summarised.
         if (f.size() <= last || f[3] != "ok") continue;
         std::vector<double> v(nm);
@@ -274,7 +272,7 @@ std::string plan_simulate(const StudySpec& s, const StudyStage& st, std::size_t&
 
 std::string simulate_table_header(const StudyStage& st) {
   std::string h = "case,replicate,seed,status";
-  for (const auto& p : st.swept_paths()) h += "," + p;
+  for (const auto& p : st.swept_paths()) h += "," + column_name(p);
   h += "," + metric_columns_header();
   if (!st.compare_to.empty()) h += ",rms_body_acc_decrease_pct";
   return h + ",message";

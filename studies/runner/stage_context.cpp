@@ -54,12 +54,7 @@ std::string read_file(const std::string& p) {
   return ss.str();
 }
 
-std::string value_text(const YAML::Node& n) {
-  std::string s = n.IsScalar() ? n.Scalar() : yaml_text(n);
-  for (auto& c : s)
-    if (c == ',' || c == '\n') c = ';';
-  return s;
-}
+std::string value_text(const YAML::Node& n) { return csv_field(n.IsScalar() ? n.Scalar() : yaml_text(n)); }
 
 StageOutcome outcome_of(const StudyStage& st) {
   StageOutcome o;

@@ -130,7 +130,7 @@ StageOutcome run_paper_tables(StageContext& cx, const StudyStage& st, const std:
   const std::string marker = cx.dir + "/" + st.name + ".csv";
   std::ostringstream m;
   m << "file\n";
-  for (const auto& f : r.files) m << f << '\n';
+  for (const auto& f : r.files) m << std::filesystem::path(f).filename().string() << '\n';  // relative to the table
   write_file_atomically(marker, [&](std::ostream& o) { o << m.str(); });
   const std::string start = utc_now();
   for (const auto& f : r.files)  // every paper table carries its provenance

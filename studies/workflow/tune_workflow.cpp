@@ -67,7 +67,7 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
     t_sc = std::max(t_sc, m.max_tire_load_ratio);
   }
   CsvRow row(9);
-  row << controller << road << o.optimizer << o.seed << t.tuning.evaluation.status << t.result.evaluations
+  row << controller << road << o.optimizer << seed_text(o.seed) << t.tuning.evaluation.status << t.result.evaluations
       << t.result.iterations << t.result.stop_text() << t.tuning.evaluation.objective << t.tuning.evaluation.feasible()
       << t_stroke << t_force << t_sc << hs.mean << hs.ci95_half << ps.mean << dec << ho_stroke << ho_force << ho_sc
       << ho_ok;
