@@ -170,7 +170,7 @@ ClassifierModel classifier_from_yaml(const YAML::Node& n, const std::string& fil
 
 std::string classifier_text(const ClassifierModel& m) {
   YAML::Emitter em;
-  em.SetDoublePrecision(12);
+  em.SetDoublePrecision(17);  // exact: the model run online is the model trained
   em << classifier_to_yaml(m);
   return std::string(em.c_str()) + "\n";
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/config/config_error.hpp"
+#include "core/config/value_rules.hpp"
 #include "core/config/yaml_input.hpp"
 
 namespace raisc {
@@ -38,7 +39,7 @@ void FieldRegistry::number(const std::string& path, double& ref, const std::stri
          if (!std::isfinite(v)) throw ConfigError("expected a finite number, got " + scalar_text(n));
          ref = v;
        },
-       [&ref] { return YAML::Node(ref); }});
+       [&ref] { return YAML::Node(rules::shortest(ref)); }});
 }
 
 void FieldRegistry::integer(const std::string& path, int& ref, const std::string& unit,

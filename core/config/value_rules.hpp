@@ -1,11 +1,20 @@
 #pragma once
 // Rule checks shared by the validate() functions of every config struct:
 // each returns "" when the value is fine, else "path = value: rule".
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <string>
 
 namespace raisc::rules {
+
+/// The shortest decimal text that reads back as exactly v (std::to_chars):
+/// 9.81, not 9.8100000000000005. How raisc writes a number in YAML.
+inline std::string shortest(double v) {
+  char b[32];
+  const auto r = std::to_chars(b, b + sizeof b, v);
+  return std::string(b, r.ptr);
+}
 
 /// A number as it appears in messages (shortest round-trip-ish form).
 inline std::string fmt(double v) {

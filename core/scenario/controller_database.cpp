@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/config/allowed_keys.hpp"
+#include "core/config/value_rules.hpp"
 #include "core/config/yaml_input.hpp"
 #include "core/io/atomic_file.hpp"
 
@@ -67,7 +68,7 @@ void write_controller_database(const std::string& file, const ControllerDatabase
 
 std::string controller_database_text(const ControllerDatabase& db) {
   YAML::Emitter em;
-  em.SetDoublePrecision(10);
+  em.SetDoublePrecision(17);  // exact: the database holds the tuned gains, not a rounding of them
   em << YAML::BeginMap;
   em << YAML::Key << "raisc" << YAML::Value << "controller_database";
   em << YAML::Key << "controller" << YAML::Value << db.controller;
@@ -77,7 +78,7 @@ std::string controller_database_text(const ControllerDatabase& db) {
   for (const auto& s : db.sets) {
     em << YAML::Key << s.name << YAML::Value << YAML::BeginMap;
     em << YAML::Key << "gains" << YAML::Value << YAML::BeginMap;
-    for (const auto& [k, v] : s.gains) em << YAML::Key << k << YAML::Value << v;
+    for (const auto& [k, v] : s.gains) em << YAML::Key << k << YAML::Value << rules::shortest(v);
     em << YAML::EndMap;
     if (s.metrics && !s.metrics.IsNull()) em << YAML::Key << "metrics" << YAML::Value << s.metrics;
     if (s.provenance && !s.provenance.IsNull()) em << YAML::Key << "provenance" << YAML::Value << s.provenance;

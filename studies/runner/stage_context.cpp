@@ -2,6 +2,10 @@
 
 #include <omp.h>
 
+#include <charconv>
+
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -29,16 +33,6 @@ namespace raisc {
 
 namespace fs = std::filesystem;
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (c == '\n') o += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) o += ' ';
-    else o += c;
-  }
-  return o + "\"";
-}
 
 std::string yaml_text(const YAML::Node& n) {
   YAML::Emitter em;
@@ -63,52 +57,82 @@ StageOutcome outcome_of(const StudyStage& st) {
   return o;
 }
 
+namespace {
+
+/// A YAML tree as JSON: maps and lists as objects and arrays, scalars as
+/// numbers, true/false or text (what they read as).
+nlohmann::json to_json(const YAML::Node& n) {
+  if (n.IsMap()) {
+    nlohmann::json o = nlohmann::json::object();
+    for (const auto& kv : n) o[kv.first.Scalar()] = to_json(kv.second);
+    return o;
+  }
+  if (n.IsSequence()) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& x : n) a.push_back(to_json(x));
+    return a;
+  }
+  if (!n.IsScalar()) return nullptr;
+  const std::string& t = n.Scalar();
+  if (t == "true" || t == "false") return t == "true";
+  if (n.Tag() != "!") {  // a plain scalar: a number when it reads as one
+    long long i;
+    const auto ri = std::from_chars(t.data(), t.data() + t.size(), i);
+    if (ri.ec == std::errc() && ri.ptr == t.data() + t.size()) return i;
+    double d;
+    const auto rd = std::from_chars(t.data(), t.data() + t.size(), d);
+    if (rd.ec == std::errc() && rd.ptr == t.data() + t.size() && std::isfinite(d)) return d;
+  }
+  return t;
+}
+
+}  // namespace
+
 void write_sidecar(const StageContext& cx, const StudyStage& st, const std::string& table, const std::string& hash,
                    const std::string& start, std::size_t cases, std::size_t failed, const ScenarioConfig& resolved,
                    const std::vector<std::string>& files) {
   ScenarioConfig r = resolved;
-  std::ostringstream j;
-  j << "{\n  \"raisc_version\": " << json_string(raisc_version()) << ",\n  \"git_commit\": "
-    << json_string(raisc_git_commit()) << ",\n  \"study_file\": " << json_string(cx.spec.file)
-    << ",\n  \"study_hash\": " << json_string(cx.study_hash) << ",\n  \"study\": " << json_string(cx.spec.name)
-    << ",\n  \"profile\": " << json_string(cx.spec.profile) << ",\n  \"study_seed\": " << cx.spec.seed
-    << ",\n  \"stage\": " << json_string(st.name) << ",\n  \"kind\": " << json_string(st.kind)
-    << ",\n  \"stage_hash\": " << json_string(hash) << ",\n  \"seeds\": \"per case in the table's seed column, "
-    << "derive_seed(study_seed, stage, case)\",\n  \"threads\": "
-    << (cx.opt.threads > 0 ? cx.opt.threads : omp_get_max_threads()) << ",\n  \"start_utc\": " << json_string(start)
-    << ",\n  \"end_utc\": " << json_string(utc_now()) << ",\n  \"host\": " << json_string(host_name())
-    << ",\n  \"cases\": " << cases << ",\n  \"failed_cases\": " << failed;
+  nlohmann::ordered_json j;
+  j["raisc_version"] = raisc_version();
+  j["git_commit"] = raisc_git_commit();
+  j["binary"] = binary_identity();
+  j["study_file"] = cx.spec.file;
+  j["study_hash"] = cx.study_hash;
+  j["study"] = cx.spec.name;
+  j["profile"] = cx.spec.profile;
+  j["study_seed"] = std::to_string(cx.spec.seed);  // text: 64 bits survive every JSON reader
+  j["stage"] = st.name;
+  j["kind"] = st.kind;
+  j["stage_hash"] = hash;
+  j["seeds"] = "per case in the table's seed column (hex), derive_seed(study_seed, stage, case)";
+  j["threads"] = cx.opt.threads > 0 ? cx.opt.threads : omp_get_max_threads();
+  j["start_utc"] = start;
+  j["end_utc"] = utc_now();
+  j["host"] = host_name();
+  j["cases"] = cases;
+  j["failed_cases"] = failed;
   if (!files.empty()) {
     // The stage's outputs: a stage counts as cached only when all exist.
-    j << ",\n  \"files\": [";
-    for (std::size_t i = 0; i < files.size(); ++i)
-      j << (i ? ", " : "") << json_string(fs::path(files[i]).filename().string());
-    j << "]";
+    nlohmann::json f = nlohmann::json::array();
+    for (const auto& x : files) f.push_back(fs::path(x).filename().string());
+    j["files"] = f;
   }
-  j
-    << ",\n  \"resolved_configuration\": " << json_string(yaml_text(resolved_yaml(r))) << "\n}\n";
-  write_file_atomically(table + ".json", [&](std::ostream& o) { o << j.str(); });
+  j["resolved_configuration"] = to_json(resolved_yaml(r));
+  const std::string text = j.dump(2) + "\n";
+  write_file_atomically(table + ".json", [&](std::ostream& o) { o << text; });
 }
 
-/// The stage's sidecar (written last, after every output) names this hash,
-/// and every output file it lists is there.
 bool cached(const std::string& table, const std::string& hash) {
   if (!fs::exists(table) || !fs::exists(table + ".json")) return false;
-  const std::string side = read_file(table + ".json");
-  if (side.find("\"stage_hash\": \"" + hash + "\"") == std::string::npos) return false;
-  const auto f = side.find("\"files\": [");
-  if (f == std::string::npos) return true;
-  const auto end = side.find(']', f);
+  const auto side = nlohmann::json::parse(read_file(table + ".json"), nullptr, false);
+  if (side.is_discarded() || !side.is_object() || side.value("stage_hash", std::string()) != hash) return false;
+  if (!side.contains("files")) return true;
+  if (!side["files"].is_array()) return false;
   const fs::path dir = fs::path(table).parent_path();
-  for (std::size_t q = side.find('"', f + 9); q != std::string::npos && q < end; q = side.find('"', q + 1)) {
-    const auto q2 = side.find('"', q + 1);
-    if (q2 == std::string::npos || q2 > end) return false;
-    if (!fs::exists(dir / side.substr(q + 1, q2 - q - 1))) return false;
-    q = q2;
-  }
+  for (const auto& f : side["files"])
+    if (!f.is_string() || !fs::exists(dir / f.get<std::string>())) return false;
   return true;
 }
-
 
 StageInputs load_stage_inputs(const StageContext& cx, const StudyStage& st) {
   StageInputs in{cx.spec.base, std::nullopt};

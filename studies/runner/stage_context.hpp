@@ -24,8 +24,6 @@ struct StageContext {
   std::string study_hash;
 };
 
-/// JSON string literal of s.
-std::string json_string(const std::string& s);
 /// A node as YAML text (12 digits).
 std::string yaml_text(const YAML::Node& n);
 std::string read_file(const std::string& p);

@@ -10,6 +10,7 @@
 
 #include "core/config/allowed_keys.hpp"
 #include "core/config/work_limits.hpp"
+#include "core/config/value_rules.hpp"
 #include "core/config/yaml_input.hpp"
 #include "core/road/iso8608.hpp"
 #include "core/config/option_section.hpp"
@@ -464,7 +465,7 @@ std::vector<StudyCase> expand_cases(const StudySpec& s, const StudyStage& st) {
             const double nominal = probe.registry().find(p.path)->get().as<double>();
             v = nominal * (1.0 + rng.uniform(-p.a, p.a));
           }
-          x.emplace_back(p.path, YAML::Node(v));
+          x.emplace_back(p.path, YAML::Node(rules::shortest(v)));  // the same double, written shortest
         }
         next.push_back(x);
       }
