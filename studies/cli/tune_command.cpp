@@ -1,9 +1,12 @@
 // raisc tune: an adapter over the tune workflow (studies/workflow/tune_workflow.hpp):
 // the scenario flags, the workflow's keys as flags, and where its files go.
+#include <cstdio>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "core/config/work_limits.hpp"
 #include "core/control/controller_registry.hpp"
@@ -22,6 +25,7 @@ struct TuneCliOptions {
   ScenarioOptions scenario;
   TuneWorkflowOptions workflow;
   TuneFiles files{"", "controller_db.yaml", "", ""};
+  std::string display = "auto";
 };
 
 }  // namespace
@@ -43,6 +47,11 @@ void add_tune(CLI::App& app, int& exit_code) {
   auto flags = OptionFlags::add(*cmd, reg, [opt] { return opt->workflow.validate(); });
   cmd->add_option("--threads", opt->workflow.tune.threads, "OpenMP threads for the batch evaluation (default all cores)")
       ->check(CLI::Range(0, kMaxThreads));
+  cmd->add_option("--display", opt->display,
+                  "off; final (one line per road class); iter (a MATLAB particleswarm-like table per iteration: "
+                  "iteration, f-count, best, mean, stall, feasible %); auto (default): a live line on a terminal, "
+                  "final otherwise")
+      ->check(CLI::IsMember({"auto", "off", "final", "iter"}));
   cmd->add_option("--out", opt->files.database, "controller database to write (default controller_db.yaml)");
   cmd->add_option("--metrics", opt->files.table, "per-class table CSV: tuning and held-out metrics, gains");
   cmd->add_option("--log", opt->files.log, "iteration log CSV");
@@ -87,7 +96,17 @@ void add_tune(CLI::App& app, int& exit_code) {
     bool all_feasible = true;
     for (const auto& road : opt->workflow.roads) {
       ProgressLine progress;
+      const std::string display = opt->display == "auto" ? (isatty(2) ? "live" : "final") : opt->display;
+      if (display == "iter")
+        std::fprintf(stderr, "[tune %s %s]\n %9s %9s %14s %14s %6s %10s\n", db.controller.c_str(), road.c_str(), "Iteration",
+                     "f-count", "Best f(x)", "Mean f(x)", "Stall", "Feasible %");
       const IterationCallback cb = [&](const IterationRecord& r, int max_it) {
+        if (display == "iter") {
+          std::fprintf(stderr, " %9d %9ld %14.6g %14.6g %6d %10.1f%s\n", r.iteration, r.evaluations, r.best, r.mean, r.stall,
+                       100.0 * r.feasible_fraction, r.best_violation > 0 ? "  (best infeasible)" : "");
+          return;
+        }
+        if (display != "live") return;
         const double remaining = r.iteration > 0 ? r.elapsed_s * (max_it - r.iteration) / r.iteration : 0.0;
         std::ostringstream os;
         os << "[tune " << db.controller << " " << road << "] iter " << r.iteration << "/" << max_it << "  best "
@@ -99,7 +118,7 @@ void add_tune(CLI::App& app, int& exit_code) {
       roads.push_back(tune_road(base, road, t, cb));
       progress.finish();
       all_feasible = all_feasible && roads.back().feasible;
-      std::cerr << "raisc tune " << roads.back().summary << "\n";
+      if (display != "off") std::cerr << "raisc tune " << roads.back().summary << "\n";
     }
     AtomicFileSet files;  // the database and every table, or none of them
     add_tune_files(files, opt->files, db, roads, base.controller.gain_ranges());

@@ -19,7 +19,18 @@ void TuneWorkflowOptions::describe(FieldRegistry& r) {
   r.integer("swarm", tune.pso.swarm, "-", "PSO particles");
   r.integer("iterations", tune.pso.iterations, "-", "PSO iterations incl. the initial swarm");
   r.count("budget", tune.budget, "-", "NLopt evaluations (0: swarm x iterations)");
-  r.integer("stall", tune.pso.stall_iterations, "-", "PSO: stop after this many iterations without improvement (0: never)");
+  r.integer("stall", tune.pso.stall_iterations, "-",
+            "PSO: stop after this many iterations without improvement (0: never, the paper's full budget; "
+            "MATLAB particleswarm's default is 20)");
+  r.number("stall_tolerance", tune.pso.stall_tolerance, "-", "PSO: relative improvement of the best that resets the stall count");
+  r.number("inertia_start", tune.pso.inertia_start, "-", "PSO inertia w at the first iteration (linear to inertia_end)");
+  r.number("inertia_end", tune.pso.inertia_end, "-", "PSO inertia w at the last iteration");
+  r.number("cognitive", tune.pso.cognitive, "-", "PSO c1, pull towards each particle's best");
+  r.flag_name("--c1");
+  r.number("social", tune.pso.social, "-", "PSO c2, pull towards the swarm's best");
+  r.flag_name("--c2");
+  r.number("velocity_clamp", tune.pso.velocity_clamp, "-", "PSO largest velocity as a fraction of each gain's range");
+  r.text("boundary", tune.pso.boundary, "PSO: what a particle leaving the ranges does", {"clamp", "reflect", "random"});
   r.number("time_budget", tune.pso.time_budget_s, "s", "stop after this wall time (0: none; makes the result depend on the machine)");
   r.integer("realisations", tune.realisations, "-", "road realisations in the objective (their mean)");
   r.integer("held_out", tune.held_out, "-", "held-out realisations for the check against passive");
