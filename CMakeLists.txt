@@ -49,5 +49,25 @@ add_subdirectory(core)
 add_subdirectory(optimize)
 add_subdirectory(studies)
 
+# cmake --install: the raisc binary, the libraries, the headers under
+# include/raisc/ (core/, optimize/, studies/ as in the tree) and
+# lib/cmake/raisc/raiscConfig.cmake, so that another project says
+#   find_package(raisc REQUIRED)
+#   target_link_libraries(app PRIVATE raisc::raisc_studies)
+# (tests/install checks this on every run of the suite).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS raisc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS raisc_core raisc_optimize raisc_studies EXPORT raiscTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY core optimize studies DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/raisc
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "examples" EXCLUDE PATTERN "gains" EXCLUDE PATTERN "reference" EXCLUDE)
+install(EXPORT raiscTargets NAMESPACE raisc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/raisc)
+configure_package_config_file(cmake/raiscConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/raiscConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/raisc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/raiscConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/raiscConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/raiscConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/raisc)
+
 enable_testing()
 add_subdirectory(tests)

@@ -2,7 +2,7 @@
 # simulator and its metrics, signal processing, configuration.
 file(GLOB_RECURSE RAISC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(raisc_core STATIC ${RAISC_CORE_SOURCES})
-target_include_directories(raisc_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(raisc_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/raisc>)
 target_link_libraries(raisc_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX Boost::headers)
 # The version and commit reach one file only (build_info.cpp), through a
 # header regenerated at every build, so a new commit rebuilds one object.
