@@ -138,3 +138,23 @@ TEST_CASE("raisc run --only runs a stage and what it needs, --force recomputes w
   CHECK_THAT(r3.out, Catch::Contains("stage a [simulate] 2 cases, 0 failed"));
   CHECK(slurp((d / "o" / "a.csv").string()) == before);  // recomputed, the same
 }
+
+TEST_CASE("a summary groups by the group_by paths and pools the random draws", "[workflow][summary]") {
+  const fs::path d = raisc::test::scratch("workflow_group_by");
+  put((d / "g.yaml").string(),
+      "raisc: study\nname: g\nbase: {simulation: {duration: 1, settle_time: 0.2}}\nstages:\n"
+      "  - name: mc\n    summary: true\n    group_by: [vehicle.damping]\n"
+      "    sweep: {grid: {vehicle.damping: [800, 1200]}, random: {count: 3, seed: 2, params: {vehicle.sprung_mass: {relative: 0.1}}}}\n");
+  fs::remove_all(d / "o");
+  const auto r = raisc_cli("run g.yaml --out o", d.string());
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  const std::string s = slurp((d / "o" / "mc_summary.csv").string());
+  CHECK_THAT(s, Catch::StartsWith("group,vehicle_damping,cases,ok,rms_body_acc_m_s2_mean,"));
+  CHECK_THAT(s, Catch::Contains("\n0,800,3,3,") && Catch::Contains("\n1,1200,3,3,"));
+  // A path that is not swept is refused at load.
+  put((d / "bad.yaml").string(), "raisc: study\nname: b\nstages:\n  - {name: a, summary: true, group_by: [vehicle.gravity], sweep: {replicates: 2}}\n");
+  const auto b = raisc_cli("check bad.yaml", d.string());
+  CHECK(b.code == 2);
+  CHECK_THAT(b.out, Catch::Contains("bad.yaml:4:") && Catch::Contains("'vehicle.gravity' is not a swept path"));
+}

@@ -208,12 +208,23 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
     }
   }
   if (st.summary) {
-    // Groups of replicates: the cases with the same swept values.
-    const std::size_t R = static_cast<std::size_t>(st.replicates);
+    // Groups: the cases with the same values of the grouping paths (every
+    // swept path unless group_by says), in order of first appearance.
+    const std::vector<std::string> keys = st.group_by ? *st.group_by : st.swept_paths();
+    std::vector<std::pair<std::vector<std::string>, std::vector<std::size_t>>> groups;
+    for (const auto& c : cases) {
+      std::vector<std::string> key;
+      for (const auto& k : keys)
+        for (const auto& [path, v] : c.assignments)
+          if (path == k) key.push_back(value_text(v));
+      auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == key; });
+      if (it == groups.end()) groups.push_back({key, {c.index}});
+      else it->second.push_back(c.index);
+    }
     std::ostringstream su;
-    su << std::setprecision(9) << "group";
-    for (const auto& p : st.swept_paths()) su << ',' << column_name(p);
-    su << ",replicates,ok";
+    su << "group";
+    for (const auto& p : keys) su << ',' << column_name(p);
+    su << ",cases,ok";
     const auto& names = summary_metrics();
     for (const auto& m : names) su << ',' << m << "_mean," << m << "_ci95";
     su << '\n';
@@ -225,11 +236,11 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
       for (std::size_t k = 0; k < metric_columns().size(); ++k)
         if (name == metric_columns()[k].name) idx.push_back(m0 + k);
     const std::size_t nm = idx.size(), last = idx.empty() ? m0 : *std::max_element(idx.begin(), idx.end());
-    for (std::size_t g = 0; g * R < cases.size(); ++g) {
+    for (std::size_t g = 0; g < groups.size(); ++g) {
       std::vector<std::vector<double>> cols(nm);
       int ok = 0;
-      for (std::size_t r = 0; r < R; ++r) {
-        const std::vector<std::string> f = split_csv_line(rows[g * R + r]);
+      for (std::size_t i : groups[g].second) {
+        const std::vector<std::string> f = split_csv_line(rows[i]);
         // A row that is not ok, or not a complete row of numbers, is not summarised.
         if (f.size() <= last || f[3] != "ok") continue;
         std::vector<double> v(nm);
@@ -240,8 +251,8 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
         for (std::size_t k = 0; k < nm; ++k) cols[k].push_back(v[k]);
       }
       su << g;
-      for (const auto& [k, v] : cases[g * R].assignments) su << ',' << value_text(v);
-      su << ',' << R << ',' << ok;
+      for (const auto& v : groups[g].first) su << ',' << v;
+      su << ',' << groups[g].second.size() << ',' << ok;
       for (const auto& c : cols) {
         const auto s = summarize(c);
         su << ',' << csv_number(s.mean, 9) << ',' << csv_number(s.ci95_half, 9);

@@ -174,7 +174,7 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
     const YAML::Node n = stages[si];
     if (!n.IsMap()) yaml_fail(n, file, "stages[" + std::to_string(si) + "]: expected a mapping (name, kind, ...)");
     check_allowed_keys(n, file, "stages[].", {"name", "kind", "needs", "set", "gains_from", "gains_file", "gain_set", "actuator_from",
-                                      "sweep", "summary", "tune", "fit", "classifier", "classifier_from",
+                                      "sweep", "summary", "group_by", "tune", "fit", "classifier", "classifier_from",
                                       "seed_stage", "compare_to", "design", "psd", "trace", "tables"});
     StudyStage st;
     st.node = n;
@@ -241,6 +241,10 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
     if (n["psd"]) st.psd = scalar<bool>(n["psd"], file, "psd: expected true or false");
     if (n["trace"]) st.trace = scalar<bool>(n["trace"], file, "trace: expected true or false");
     if (n["summary"]) st.summary = scalar<bool>(n["summary"], file, "summary: expected true or false");
+    if (n["group_by"]) {
+      if (!st.summary) yaml_fail(n["group_by"], file, "group_by: groups the summary; give summary: true");
+      st.group_by = yaml_as<std::vector<std::string>>(n["group_by"], file, "group_by", "a list of swept key paths");
+    }
     if (n["sweep"]) {
       const YAML::Node sw = n["sweep"];
       check_allowed_keys(sw, file, "sweep.", {"grid", "zip", "random", "replicates"});
@@ -304,6 +308,12 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
         yaml_fail(sw, file, e.what());
       }
     }
+    if (st.group_by)
+      for (const auto& g : *st.group_by) {
+        const auto sw = st.swept_paths();
+        if (std::find(sw.begin(), sw.end(), g) == sw.end())
+          yaml_fail(n["group_by"], file, "group_by: " + shown_value(g) + " is not a swept path of this stage");
+      }
     // The configuration rules hold for every case of the stage (its set and
     // swept values together): `raisc check` refuses what `simulate --set`
     // refuses. A RAISC stage's files come from earlier stages, so they are

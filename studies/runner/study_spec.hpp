@@ -28,6 +28,7 @@
 //         random: {count: 20, seed: 3, params: {vehicle.damping: {relative: 0.1}}}
 //         replicates: 3                 # road realisations per case
 //       summary: true                   # also a table of mean and 95 % CI over replicates
+//       group_by: [vehicle.damping]     # summary groups by these swept paths ([]: one group)
 //       tune: {...}  fit: {...}  classifier: {...}   # the kind's own parameters
 //
 // Parsing is strict: unknown keys, wrong types, sweeps over paths that do not
@@ -36,6 +37,7 @@
 // work starts.
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,6 +85,10 @@ struct StudyStage {
   std::uint64_t random_seed = 0;
   int replicates = 1;
   bool summary = false;
+  /// summary: group the cases by these swept paths (the rest, random draws
+  /// and replicates, pooled); unset: by every swept value (the replicates of
+  /// each point); [] : all cases in one group.
+  std::optional<std::vector<std::string>> group_by;
   // The kind's own options (its section: tune:, fit:, classifier:,
   // tables:; stage_kinds.hpp), read through the workflow's registry and
   // checked against its rules when the study is loaded, so that `raisc
