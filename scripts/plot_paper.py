@@ -37,10 +37,10 @@ def table4(d):
     fig, ax = plt.subplots(figsize=(9, 4))
     w = 0.8 / len(ctrls)
     for i, c in enumerate(ctrls):
-        vals = [num(next(x for x in r if x["controller"] == c and x["road"] == rd)["rms_body_acc"]) for rd in roads]
-        err = [num(next(x for x in r if x["controller"] == c and x["road"] == rd)["rms_body_acc_ci95"]) for rd in roads]
+        vals = [num(next(x for x in r if x["controller"] == c and x["road"] == rd)["rms_body_acc_m_s2"]) for rd in roads]
+        err = [num(next(x for x in r if x["controller"] == c and x["road"] == rd)["rms_body_acc_m_s2_ci95"]) for rd in roads]
         ax.bar([k + i * w for k in range(4)], vals, w, yerr=err, label=c, capsize=2)
-        paper = [num(next(x for x in r if x["controller"] == c and x["road"] == rd)["paper_rms_body_acc"]) for rd in roads]
+        paper = [num(next(x for x in r if x["controller"] == c and x["road"] == rd)["paper_rms_body_acc_m_s2"]) for rd in roads]
         ax.plot([k + i * w for k in range(4)], paper, "k_", markersize=12)
     ax.set_xticks([k + 0.4 - w / 2 for k in range(4)], roads)
     ax.set_ylabel("RMS body acceleration [m/s$^2$]")

@@ -38,8 +38,8 @@ TEST_CASE("metrics to stdout print a header and one row", "[cli]") {
   const Run r = run("simulate --road A --duration 2 --metrics -");
   REQUIRE(r.code == 0);
   CHECK_THAT(r.out, Catch::StartsWith("controller,road,speed_kmh,duration_s"));
-  for (const char* col : {"rms_body_acc", "rms_body_acc_wk", "max_abs_stroke", "rms_stroke", "max_abs_force",
-                          "max_tire_load_ratio", "rms_tire_load_ratio", "constraints_ok", "status"})
+  for (const char* col : {",rms_body_acc_m_s2,", ",rms_body_acc_wk_m_s2,", ",max_abs_stroke_m,", ",rms_stroke_m,",
+                          ",max_abs_force_N,", ",max_tire_load_ratio,", ",rms_tire_load_ratio,", ",constraints_ok,", ",status,"})
     CHECK_THAT(r.out, Catch::Contains(col));
   CHECK_THAT(r.out, Catch::Contains("\npassive,A,40,2,"));
 }

@@ -26,9 +26,10 @@ TEST_CASE("studies/paper.yaml --profile quick writes every table and figure", "[
     return line;
   };
   CHECK(head("table2.csv") == "road,parameter,range_lo,range_hi,ours,paper");
-  CHECK_THAT(head("table4.csv"), Catch::StartsWith("controller,road,replicates,rms_body_acc,rms_body_acc_ci95,decrease_pct") &&
-                                     Catch::Contains("max_abs_stroke,max_abs_force,max_tire_load_ratio,constraints_ok,"
-                                                     "paper_rms_body_acc,paper_decrease_pct"));
+  CHECK_THAT(head("table4.csv"),
+             Catch::StartsWith("controller,road,replicates,rms_body_acc_m_s2,rms_body_acc_m_s2_ci95,decrease_pct") &&
+                 Catch::Contains("max_abs_stroke_m,max_abs_force_N,max_tire_load_ratio,constraints_ok,"
+                                 "paper_rms_body_acc_m_s2,paper_decrease_pct"));
   CHECK_THAT(head("table5.csv"), Catch::Contains("decrease_pct_ci95") && Catch::Contains("paper_decrease_pct"));
   for (const char* f : {"classifier.csv", "fig6a_insensitive_index.csv", "fig6b_roc.csv", "fig9a_interval.csv",
                         "fig9b_features.csv", "fig10_psd.csv", "fig7_8_traces.csv", "table4.csv.json"})

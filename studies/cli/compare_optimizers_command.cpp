@@ -112,9 +112,9 @@ void add_compare_optimizers(CLI::App& app, int& exit_code) {
     std::ostringstream runs, summary;
     runs << std::setprecision(8);
     summary << std::setprecision(8);
-    runs << "controller,road,optimizer,tune_seed,best_objective,feasible,violation,evaluations,wall_time_s,stop_reason\n";
-    summary << "controller,road,optimizer,runs,best_objective_mean,best_objective_sd,best_objective_min,"
-               "best_objective_max,feasible_runs,evaluations_mean,wall_time_s_mean,budget\n";
+    runs << "controller,road,optimizer,tune_seed,best_objective_m_s2,feasible,violation,evaluations,wall_time_s,stop_reason\n";
+    summary << "controller,road,optimizer,runs,best_objective_m_s2_mean,best_objective_m_s2_sd,best_objective_m_s2_min,"
+               "best_objective_m_s2_max,feasible_runs,evaluations_mean,wall_time_s_mean,budget\n";
     for (const auto& n : names) {
       std::vector<double> best, evals, wall;
       int feasible = 0;

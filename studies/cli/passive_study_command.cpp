@@ -86,9 +86,9 @@ void add_passive_study(CLI::App& app, int& exit_code) {
     }
     std::ostringstream os;
     os << std::setprecision(6);
-    os << "controller,road,realisations,duration_s,speed_kmh,rms_body_acc,rms_body_acc_ci95,"
-          "rms_body_acc_wk,max_abs_stroke,max_tire_load_ratio,constraints_ok,status,"
-          "linear_exact_rms_body_acc,paper_rms_body_acc,base_seed\n";
+    os << "controller,road,realisations,duration_s,speed_kmh,rms_body_acc_m_s2,rms_body_acc_m_s2_ci95,"
+          "rms_body_acc_wk_m_s2,max_abs_stroke_m,max_tire_load_ratio,constraints_ok,status,"
+          "linear_exact_rms_body_acc_m_s2,paper_rms_body_acc_m_s2,base_seed\n";
     bool all_ok = true;
     for (std::size_t r = 0; r < roads.size(); ++r) {
       std::vector<double> acc, wk, ex;

@@ -1,8 +1,14 @@
 // raisc run / raisc check: YAML studies (docs/studies.md).
 #include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "core/config/work_limits.hpp"
 #include "studies/cli/commands.hpp"
@@ -10,6 +16,20 @@
 #include "studies/runner/study_runner.hpp"
 
 namespace raisc::cli {
+
+namespace {
+
+/// Ctrl-C during raisc run: the journal already holds every finished case
+/// (each is flushed as it ends); say so and how to go on, then stop.
+char interrupt_message[1024] = "raisc run: interrupted\n";
+
+extern "C" void on_interrupt(int) {
+  const ssize_t n = ::write(2, interrupt_message, std::strlen(interrupt_message));
+  (void)n;
+  std::_Exit(130);
+}
+
+}  // namespace
 
 void add_run(CLI::App& app, int& exit_code) {
   struct Options {
@@ -35,6 +55,16 @@ void add_run(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   cmd->callback([opt, &exit_code] {
     const StudySpec s = load_study(opt->study, opt->profile);
+    {
+      const std::string dir = opt->out.empty() ? "results/" + s.name : opt->out;
+      std::string again = "raisc run " + opt->study + (opt->out.empty() ? "" : " --out " + opt->out) +
+                          (opt->profile.empty() ? "" : " --profile " + opt->profile) + " --resume";
+      const std::string m = "\nraisc run: interrupted; the cases finished so far are kept in " + dir +
+                            "/.journal; continue with\n  " + again + "\n";
+      std::snprintf(interrupt_message, sizeof interrupt_message, "%s", m.c_str());
+      std::signal(SIGINT, on_interrupt);
+      std::signal(SIGTERM, on_interrupt);
+    }
     ProgressLine progress;
     auto t0 = std::chrono::steady_clock::now();  // the current stage's start
     std::string current;

@@ -126,8 +126,8 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
     const Table passive = read(dir + "/t4_passive.csv");
     std::ostringstream os;
     os << std::setprecision(6)
-       << "controller,road,replicates,rms_body_acc,rms_body_acc_ci95,decrease_pct,decrease_pct_ci95,max_abs_stroke,"
-          "max_abs_force,max_tire_load_ratio,constraints_ok,paper_rms_body_acc,paper_decrease_pct\n";
+       << "controller,road,replicates,rms_body_acc_m_s2,rms_body_acc_m_s2_ci95,decrease_pct,decrease_pct_ci95,"
+          "max_abs_stroke_m,max_abs_force_N,max_tire_load_ratio,constraints_ok,paper_rms_body_acc_m_s2,paper_decrease_pct\n";
     for (const char* ctrl : {"passive", "ann", "ihosm", "raisc", "skyhook", "lqr"}) {
       const Table t = read(dir + "/t4_" + std::string(ctrl) + ".csv");
       for (int g = 0; g < 4; ++g) {
