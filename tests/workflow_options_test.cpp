@@ -113,6 +113,13 @@ TEST_CASE("raisc fit-actuator and a fit-actuator stage write the same report", "
   INFO(r.out);
   REQUIRE(r.code == 0);
   CHECK(slurp((d / "report.csv").string()) == slurp((d / "out" / "fa.csv").string()));
+  // Every file a command writes has its provenance beside it, as JSON.
+  for (const char* f : {"b.csv", "truth.yaml", "report.csv", "fitted.yaml"}) {
+    INFO(f);
+    const std::string side = slurp((d / (std::string(f) + ".json")).string());
+    CHECK_THAT(side, Catch::StartsWith("{") && Catch::Contains("\"command\":") && Catch::Contains("\"binary\":") &&
+                         Catch::Contains(std::string("\"file\": \"") + f + "\""));
+  }
 }
 
 TEST_CASE("raisc run --only runs a stage and what it needs, --force recomputes what is up to date", "[workflow][cli]") {

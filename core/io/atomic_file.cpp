@@ -61,6 +61,12 @@ AtomicFileSet::~AtomicFileSet() {
   }
 }
 
+std::vector<std::string> AtomicFileSet::targets() const {
+  std::vector<std::string> v;
+  for (const auto& [tmp, path] : staged_) v.push_back(path);
+  return v;
+}
+
 void AtomicFileSet::add(const std::string& path, const std::string& content) {
   make_parent(path);
   const std::string tmp = temporary_of(path);

@@ -29,6 +29,8 @@ class AtomicFileSet {
   AtomicFileSet& operator=(const AtomicFileSet&) = delete;
 
   void add(const std::string& path, const std::string& content);
+  /// The target paths added so far, in order.
+  std::vector<std::string> targets() const;
   void commit();
 
  private:

@@ -37,8 +37,21 @@ ScenarioConfig with_gain_set(const ScenarioConfig& base, const ControllerDatabas
   return c;
 }
 
+/// Runs done of the whole training, reported through cfg.progress.
+struct RunCounter {
+  const std::function<void(std::size_t, std::size_t)>* report;
+  std::size_t done = 0, total = 0;
+  void tick() {
+#pragma omp critical(raisc_classifier_progress)
+    {
+      ++done;
+      if (report && *report) (*report)(done, total);
+    }
+  }
+};
+
 template <class F>
-void parallel_for(std::size_t n, int threads, F&& f) {
+void parallel_for(std::size_t n, int threads, F&& f, RunCounter* runs = nullptr) {
   std::vector<std::exception_ptr> err(n);
   const int t = threads > 0 ? threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(t)
@@ -48,6 +61,7 @@ void parallel_for(std::size_t n, int threads, F&& f) {
     } catch (...) {
       err[static_cast<std::size_t>(i)] = std::current_exception();
     }
+    if (runs) runs->tick();
   }
   for (auto& e : err)
     if (e) std::rethrow_exception(e);
@@ -154,6 +168,9 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
       for (int p = 0; p < P; ++p) jobs.push_back({r, c, p});
   std::vector<ScenarioConfig> ctrl_cfg;
   for (const auto& c : classes) ctrl_cfg.push_back(with_gain_set(cfg.base, cfg.gains, c));
+  // Runs: the excitations, one training record per class, the test pairs
+  // and the validation run.
+  RunCounter runs{&cfg.progress, 0, jobs.size() + classes.size() + classes.size() * classes.size() + 1};
   parallel_for(jobs.size(), cfg.threads, [&](std::size_t j) {
     Job& job = jobs[j];
     const ScenarioConfig& c = ctrl_cfg[job.ctrl];
@@ -177,7 +194,7 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
     const SimResult r = simulate(su);
     job.wheel = r.metrics.rms_wheel_acc;
     job.body = r.metrics.rms_body_acc;
-  });
+  }, &runs);
   const int nodes = static_cast<int>(std::floor(f2 / width));
   auto theta = [&](const std::string& sig, std::size_t road, int k) {
     double s[3] = {0, 0, 0};
@@ -240,7 +257,7 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
     s.simulation.duration = cfg.train_duration;
     s.simulation.seed = derive_seed(cfg.seed, "classifier-train", c);
     train[c] = capture_signal(s, m, m.signal);
-  });
+  }, &runs);
   for (std::size_t c = 0; c < classes.size(); ++c)
     rep.seeds.push_back({"train-" + classes[c], road_seed_of(derive_seed(cfg.seed, "classifier-train", c))});
   std::vector<std::vector<double>> X;
@@ -269,7 +286,7 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
     s.simulation.duration = cfg.test_duration;
     s.simulation.seed = derive_seed(cfg.seed, "classifier-test", i);
     tests[i] = evaluate_classifier(m, capture_signal(s, m, m.signal), classes[r] + "-" + classes[c]);
-  });
+  }, &runs);
   for (std::size_t i = 0; i < tests.size(); ++i)
     rep.seeds.push_back({"test-" + tests[i].name, road_seed_of(derive_seed(cfg.seed, "classifier-test", i))});
   DatasetScore all;
@@ -290,6 +307,7 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
   v.simulation.duration = cfg.validation_segment * static_cast<double>(classes.size());
   v.simulation.seed = derive_seed(cfg.seed, "classifier-validation");
   rep.validation = evaluate_classifier(m, capture_signal(v, m, m.signal), "validation");
+  runs.tick();
   rep.seeds.push_back({"validation", road_seed_of(v.simulation.seed)});
   rep.train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return m;

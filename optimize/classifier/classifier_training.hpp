@@ -19,6 +19,7 @@
 //    validation: the A-B-C sequence, 10 s each, with controller B.
 // Every road realisation's seed is derived from `seed` and recorded.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct ClassifierTrainingConfig {
   std::string force_signal;     ///< "" (choose by gamma), wheel_acc or body_acc
   std::uint64_t seed = 1;
   int threads = 0;
+  /// Called after every closed-loop run (runs done, runs in all), from one
+  /// thread at a time; may be empty.
+  std::function<void(std::size_t, std::size_t)> progress;
 
   /// First rule broken by the training options (durations, feature count and
   /// case, signal, threads, the model's rates and frames), "" if none. Each

@@ -4,11 +4,11 @@
 # C_tp = 2.211270074e-14 +- 5.079463085e-17
 # Cd_w = 0.008750271802 +- 9.227366435e-06
 actuator:
-  alpha: 45197945626484.492
+  alpha: 45197945626484.49
   leakage: 2.2112700737567474e-14
   supply_pressure: 10340000
-  piston_area: 0.00033500000000000001
-  discharge_coefficient: 0.60999999999999999
+  piston_area: 0.000335
+  discharge_coefficient: 0.61
   valve_width: 0.014344707871993831
   fluid_density: 858
   max_valve_opening: 0.001

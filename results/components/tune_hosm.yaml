@@ -2,16 +2,16 @@ raisc: controller_database
 controller: hosm
 description: tuned by study components, stage tune_hosm
 provenance:
-  stage_hash: b807ddde3e034798
+  stage_hash: 3af8f3951d32c6e0
   tune_seed: 13177145772247189594
   optimizer: pso
 sets:
   A:
     gains:
-      kappa1: 999.927529
-      kappa2: 52.64605281
-      beta1: 0.003385172746
-      beta2: 2.757259424
+      kappa1: 999.9275289806008
+      kappa2: 52.64605280638685
+      beta1: 0.0033851727462549663
+      beta2: 2.757259424115471
     metrics:
       objective: 0.13437456547396984
       g_stroke: -0.85997937984943063
@@ -38,10 +38,10 @@ sets:
         - 915729132624724960
   B:
     gains:
-      kappa1: 999.1393416
-      kappa2: 614.2352035
-      beta1: 0.1281148057
-      beta2: 3.393166438
+      kappa1: 999.1393416184737
+      kappa2: 614.2352034558867
+      beta1: 0.1281148057449162
+      beta2: 3.393166437609332
     metrics:
       objective: 0.28866887013068304
       g_stroke: -0.65212361303852706
@@ -68,10 +68,10 @@ sets:
         - 915729132624724960
   C:
     gains:
-      kappa1: 850.2356742
-      kappa2: 577.4861875
-      beta1: 1.97025399
-      beta2: 14.05315598
+      kappa1: 850.2356741670366
+      kappa2: 577.4861875422937
+      beta1: 1.9702539904508394
+      beta2: 14.053155975767316
     metrics:
       objective: 0.73610883684633299
       g_stroke: -0.6193302066447357

@@ -2,25 +2,85 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_kalman
 provenance:
-  stage_hash: c2e9a97b71f8ae83
+  stage_hash: b46bf51b23d8a56c
   tune_seed: 15069181346411525248
   optimizer: pso
 sets:
   A:
     gains:
-      kappa1: 998.7386963
-      kappa2: 214.7863695
-      beta1: 2.029156488
-      beta2: 2.836475905
+      kappa1: 998.738696301976
+      kappa2: 214.78636946838893
+      beta1: 2.0291564882235873
+      beta2: 2.836475905098941
+    metrics:
+      objective: 0.15822890373500051
+      g_stroke: -0.088527311920454488
+      g_force: -0.07324758020716593
+      g_tire_load: -0.71344682454717634
+      feasible: true
+      status: ok
+      held_out_rms_body_acc: 6.1950322279849308
+      held_out_passive_rms_body_acc: 0.24485298005634978
+      held_out_decrease_pct: -2430.1028505183899
+      held_out_constraints_ok: false
+    provenance:
+      stop_reason: max_iterations
+      evaluations: 2000
+      tuning_seeds:
+        - 11718771345687598747
+      held_out_seeds:
+        - 17852147541511986565
+        - 13947761275682978445
+        - 15927841599521335689
   B:
     gains:
-      kappa1: 997.5563491
-      kappa2: 954.9731653
-      beta1: 1.632352564
-      beta2: 3.899613155
+      kappa1: 997.5563491455545
+      kappa2: 954.9731653057939
+      beta1: 1.6323525638245775
+      beta2: 3.8996131551505324
+    metrics:
+      objective: 0.35656561608924614
+      g_stroke: -0.084550591670691899
+      g_force: -0.030493966562032404
+      g_tire_load: -0.50133844993803112
+      feasible: true
+      status: ok
+      held_out_rms_body_acc: 5.1064237990934709
+      held_out_passive_rms_body_acc: 0.48970721293295133
+      held_out_decrease_pct: -942.75037496591278
+      held_out_constraints_ok: false
+    provenance:
+      stop_reason: max_iterations
+      evaluations: 2000
+      tuning_seeds:
+        - 11718771345687598747
+      held_out_seeds:
+        - 17852147541511986565
+        - 13947761275682978445
+        - 15927841599521335689
   C:
     gains:
-      kappa1: 999.6132612
-      kappa2: 772.5286136
-      beta1: 2.497115427
-      beta2: 5.604624662
+      kappa1: 999.6132612268318
+      kappa2: 772.5286136245334
+      beta1: 2.497115426865271
+      beta2: 5.604624661804352
+    metrics:
+      objective: 0.79201720132650832
+      g_stroke: -0.40769096231695701
+      g_force: -0.29645432256248949
+      g_tire_load: -0.12538976198283858
+      feasible: true
+      status: ok
+      held_out_rms_body_acc: 1.936736299940452
+      held_out_passive_rms_body_acc: 0.97942444869603429
+      held_out_decrease_pct: -97.742286556042558
+      held_out_constraints_ok: false
+    provenance:
+      stop_reason: max_iterations
+      evaluations: 2000
+      tuning_seeds:
+        - 11718771345687598747
+      held_out_seeds:
+        - 17852147541511986565
+        - 13947761275682978445
+        - 15927841599521335689

@@ -2,25 +2,85 @@ raisc: controller_database
 controller: ihosm
 description: tuned by study paper, stage tune_ihosm
 provenance:
-  stage_hash: 762b9bb5c515c16a
+  stage_hash: be3d3e801a3f5339
   tune_seed: 13967970938237579679
   optimizer: pso
 sets:
   A:
     gains:
-      k1: 49.99999234
-      c1: 1.966329234e-06
-      k_x: 22791.76269
-      L: 130429.2693
+      k1: 49.99999233571962
+      c1: 1.96632923371166e-06
+      k_x: 22791.762687744515
+      L: 130429.2693215134
+    metrics:
+      objective: 0.17968451723415935
+      g_stroke: -0.90929861110201371
+      g_force: -0.86560205493179943
+      g_tire_load: -0.70258200388979608
+      feasible: true
+      status: ok
+      held_out_rms_body_acc: 0.17855829713477775
+      held_out_passive_rms_body_acc: 0.23785270690646518
+      held_out_decrease_pct: 24.929045602581589
+      held_out_constraints_ok: true
+    provenance:
+      stop_reason: max_iterations
+      evaluations: 2000
+      tuning_seeds:
+        - 2655343224886651471
+      held_out_seeds:
+        - 6263716308905910802
+        - 16521741420140131487
+        - 10434798138052892901
   B:
     gains:
-      k1: 49.99985041
-      c1: 4.747038161e-05
-      k_x: 23197.76578
-      L: 260828.689
+      k1: 49.99985041373002
+      c1: 4.747038161410614e-05
+      k_x: 23197.765780947717
+      L: 260828.6890403232
+    metrics:
+      objective: 0.35945053631515872
+      g_stroke: -0.81885224886400765
+      g_force: -0.73268496321631726
+      g_tire_load: -0.40666892356370177
+      feasible: true
+      status: ok
+      held_out_rms_body_acc: 0.35715721680689866
+      held_out_passive_rms_body_acc: 0.47570652867141305
+      held_out_decrease_pct: 24.92068212635369
+      held_out_constraints_ok: true
+    provenance:
+      stop_reason: max_iterations
+      evaluations: 2000
+      tuning_seeds:
+        - 2655343224886651471
+      held_out_seeds:
+        - 6263716308905910802
+        - 16521741420140131487
+        - 10434798138052892901
   C:
     gains:
-      k1: 0.003970360482
-      c1: 28.12566505
-      k_x: 27173.38543
-      L: 439461.2243
+      k1: 0.003970360482196286
+      c1: 28.125665047301233
+      k_x: 27173.385429755763
+      L: 439461.2243114167
+    metrics:
+      objective: 0.76145289172242847
+      g_stroke: -0.67186912852659153
+      g_force: -0.66193728651975348
+      g_tire_load: -1.9212758876063774e-06
+      feasible: true
+      status: ok
+      held_out_rms_body_acc: 0.75010800576831438
+      held_out_passive_rms_body_acc: 0.9514219764112305
+      held_out_decrease_pct: 21.159272713278455
+      held_out_constraints_ok: true
+    provenance:
+      stop_reason: max_iterations
+      evaluations: 2000
+      tuning_seeds:
+        - 2655343224886651471
+      held_out_seeds:
+        - 6263716308905910802
+        - 16521741420140131487
+        - 10434798138052892901

@@ -2,19 +2,79 @@ raisc: controller_database
 controller: skyhook
 description: tuned by study paper, stage tune_skyhook
 provenance:
-  stage_hash: 3eccd16ba9572b0a
+  stage_hash: 34579b9b75a8ab59
   tune_seed: 4053410476078150120
   optimizer: pso
 sets:
   A:
     gains:
-      c_sky: 5151.064117
-      c_ground: 891.8945291
+      c_sky: 5151.064116923337
+      c_ground: 891.8945291074763
+    metrics:
+      objective: 0.11722140097352132
+      g_stroke: -0.86793039078472256
+      g_force: -0.66174759462455723
+      g_tire_load: -0.56723795615742456
+      feasible: true
+      status: ok
+      held_out_rms_body_acc: 0.11817781389755368
+      held_out_passive_rms_body_acc: 0.24168624150487472
+      held_out_decrease_pct: 51.102796269364767
+      held_out_constraints_ok: true
+    provenance:
+      stop_reason: max_iterations
+      evaluations: 2000
+      tuning_seeds:
+        - 29373480234878759
+      held_out_seeds:
+        - 8751825445358634875
+        - 8911666135585194688
+        - 503318439160072446
   B:
     gains:
-      c_sky: 5106.169757
-      c_ground: 890.5398019
+      c_sky: 5106.169756900811
+      c_ground: 890.5398018771378
+    metrics:
+      objective: 0.23572670668334328
+      g_stroke: -0.73722153194175177
+      g_force: -0.33092404665867847
+      g_tire_load: -0.14153964523986862
+      feasible: true
+      status: ok
+      held_out_rms_body_acc: 0.23783907849281075
+      held_out_passive_rms_body_acc: 0.48337348869266844
+      held_out_decrease_pct: 50.796002665336459
+      held_out_constraints_ok: false
+    provenance:
+      stop_reason: max_iterations
+      evaluations: 2000
+      tuning_seeds:
+        - 29373480234878759
+      held_out_seeds:
+        - 8751825445358634875
+        - 8911666135585194688
+        - 503318439160072446
   C:
     gains:
-      c_sky: 3360.445218
-      c_ground: 95.13247501
+      c_sky: 3360.445218259246
+      c_ground: 95.13247501390094
+    metrics:
+      objective: 0.78598427446399466
+      g_stroke: -0.69928116931568285
+      g_force: -0.74042633027932081
+      g_tire_load: -1.4168163686711921e-07
+      feasible: true
+      status: ok
+      held_out_rms_body_acc: 0.79548292679611554
+      held_out_passive_rms_body_acc: 0.96675502292600013
+      held_out_decrease_pct: 17.716183735100653
+      held_out_constraints_ok: true
+    provenance:
+      stop_reason: max_iterations
+      evaluations: 2000
+      tuning_seeds:
+        - 29373480234878759
+      held_out_seeds:
+        - 8751825445358634875
+        - 8911666135585194688
+        - 503318439160072446

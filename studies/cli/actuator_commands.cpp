@@ -95,7 +95,7 @@ void add_bench_data(CLI::App& app, int& /*exit_code*/) {
     AtomicFileSet files;  // the record and its truth, or neither
     files.add(opt->out, bench_csv_text(r));
     if (!opt->truth.empty()) files.add(opt->truth, "# true actuator of " + opt->out + "\n" + actuator_section_text(cfg.actuator));
-    files.commit();
+    commit_with_provenance(files, 1);
     std::cerr << "raisc: wrote " << opt->out << " (" << r.t.size() << " samples)\n";
   });
 }
@@ -164,7 +164,7 @@ void add_fit_actuator(CLI::App& app, int& exit_code) {
     std::cerr << fit_summary(f);
     AtomicFileSet files;  // the fitted actuator and the report, or neither
     add_fit_files(files, {opt->report, opt->out}, f);
-    files.commit();
+    commit_with_provenance(files, 1);
     if (f.result.status != FitStatus::ok) {
       std::cerr << "raisc: " << (f.result.status == FitStatus::not_identifiable ? "not identifiable" : to_string(f.result.status)) << ": "
                 << f.result.message << "\n";

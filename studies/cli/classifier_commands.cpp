@@ -14,6 +14,7 @@
 #include "core/signal/wavelet_packet.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/option_flags.hpp"
+#include "studies/cli/progress_line.hpp"
 #include "studies/cli/provenance.hpp"
 #include "studies/cli/scenario_options.hpp"
 #include "studies/workflow/classifier_workflow.hpp"
@@ -94,7 +95,12 @@ void add_train_classifier(CLI::App& app, int& /*exit_code*/) {
     t.gains = read_controller_database(opt->gains);
     YAML::Node prov = provenance_node(t.threads);
     prov["controller_db"] = opt->gains;
+    ProgressLine line;
+    t.progress = [&](std::size_t done, std::size_t total) {
+      line.show("[train-classifier] " + std::to_string(done) + "/" + std::to_string(total) + " closed-loop runs");
+    };
     const TrainedClassifier c = train_classifier(t, prov);
+    line.finish();
     std::cerr << "raisc train-classifier: " << classifier_summary(c) << "\n";
     ClassifierFiles paths;
     paths.model = opt->out;
@@ -108,7 +114,7 @@ void add_train_classifier(CLI::App& app, int& /*exit_code*/) {
     }
     AtomicFileSet files;  // the model and every report file, or none of them
     add_classifier_files(files, paths, c);
-    files.commit();
+    commit_with_provenance(files, t.threads);
   });
 }
 
@@ -138,7 +144,11 @@ void add_classify(CLI::App& app, int& /*exit_code*/) {
       os << '\n';
     }
     if (*out == "-") std::cout << os.str();
-    else write_file_atomically(*out, [&](std::ostream& o) { o << os.str(); });
+    else {
+      AtomicFileSet files;
+      files.add(*out, os.str());
+      commit_with_provenance(files, 1);
+    }
   });
 }
 
@@ -173,7 +183,11 @@ void add_features(CLI::App& app, int& /*exit_code*/) {
       os << '\n';
     }
     if (*out == "-") std::cout << os.str();
-    else write_file_atomically(*out, [&](std::ostream& o) { o << os.str(); });
+    else {
+      AtomicFileSet files;
+      files.add(*out, os.str());
+      commit_with_provenance(files, 1);
+    }
   });
 }
 

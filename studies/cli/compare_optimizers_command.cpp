@@ -14,6 +14,7 @@
 #include "optimize/tuning/tune_controller.hpp"
 #include "core/config/work_limits.hpp"
 #include "studies/cli/commands.hpp"
+#include "studies/cli/provenance.hpp"
 #include "studies/cli/scenario_options.hpp"
 
 namespace raisc::cli {
@@ -141,8 +142,10 @@ void add_compare_optimizers(CLI::App& app, int& exit_code) {
     std::string sum_path = opt->out;
     const auto dot = sum_path.rfind(".csv");
     sum_path = (dot == std::string::npos ? sum_path : sum_path.substr(0, dot)) + "_summary.csv";
-    write_file_atomically(opt->out, [&](std::ostream& o) { o << runs.str(); });
-    write_file_atomically(sum_path, [&](std::ostream& o) { o << summary.str(); });
+    AtomicFileSet files;  // the runs and their summary, or neither
+    files.add(opt->out, runs.str());
+    files.add(sum_path, summary.str());
+    commit_with_provenance(files, opt->threads);
     std::cerr << summary.str();
     (void)exit_code;
   });

@@ -18,6 +18,7 @@
 #include "core/stats/sample_summary.hpp"
 #include "core/config/work_limits.hpp"
 #include "studies/cli/commands.hpp"
+#include "studies/cli/provenance.hpp"
 #include "studies/workflow/paper_reference.hpp"
 #include "studies/cli/scenario_options.hpp"
 
@@ -117,7 +118,9 @@ void add_passive_study(CLI::App& app, int& exit_code) {
       os << ',' << seed_text(base.simulation.seed) << '\n';
     }
     const std::string path = opt->out_dir + "/passive.csv";
-    write_file_atomically(path, [&](std::ostream& o) { o << os.str(); });
+    AtomicFileSet files;
+    files.add(path, os.str());
+    commit_with_provenance(files, opt->threads);
     std::cerr << "raisc: wrote " << path << "\n" << os.str();
     if (!all_ok) exit_code = kExitRunFailed;
   });

@@ -3,6 +3,10 @@
 #include "core/config/build_info.hpp"
 #include "core/io/run_environment.hpp"
 
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
 
 namespace raisc::cli {
 
@@ -30,6 +34,22 @@ YAML::Node provenance_node(int threads) {
   n["host"] = host_name();
   n["threads"] = threads;
   return n;
+}
+
+void commit_with_provenance(AtomicFileSet& files, int threads) {
+  for (const auto& path : files.targets()) {
+    nlohmann::ordered_json j;
+    j["raisc_version"] = raisc_version();
+    j["git_commit"] = raisc_git_commit();
+    j["binary"] = binary_identity();
+    j["command"] = command_line();
+    j["time_utc"] = utc_now();
+    j["host"] = host_name();
+    j["threads"] = threads;
+    j["file"] = std::filesystem::path(path).filename().string();
+    files.add(path + ".json", j.dump(2) + "\n");
+  }
+  files.commit();
 }
 
 }  // namespace raisc::cli

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/io/atomic_file.hpp"
 #include "core/io/run_environment.hpp"
 
 namespace raisc::cli {
@@ -15,5 +16,10 @@ const std::string& command_line();
 
 /// version, commit, command, time, host, threads.
 YAML::Node provenance_node(int threads);
+
+/// Adds FILE.json beside every file of the set (a JSON object: version,
+/// commit, binary identity, command line, time, host, threads, the file),
+/// then commits them all: every file a command writes has its provenance.
+void commit_with_provenance(AtomicFileSet& files, int threads);
 
 }  // namespace raisc::cli

@@ -1,11 +1,13 @@
 // raisc simulate: one closed-loop run, metrics as CSV, optional trace.
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "core/io/atomic_file.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/scenario/metric_columns.hpp"
 #include "studies/cli/commands.hpp"
+#include "studies/cli/provenance.hpp"
 #include "studies/runner/stage_kinds.hpp"
 #include "studies/runner/study_spec.hpp"
 #include "studies/cli/scenario_options.hpp"
@@ -47,19 +49,21 @@ void add_simulate(CLI::App& app, int& exit_code) {
     const ScenarioRun run = run_scenario(cfg, opt->trace_file.empty() ? nullptr : &trace);
     const std::string header = metrics_csv_header();
     const std::string row = metrics_csv_row(cfg, run);
-    if (!opt->trace_file.empty())
-      write_file_atomically(opt->trace_file, [&](std::ostream& os) { trace.write_csv(os); });
-    if (opt->metrics_file == "-") {
-      std::cout << header << "\n" << row << "\n";
-    } else {
-      write_file_atomically(opt->metrics_file, [&](std::ostream& os) { os << header << "\n" << row << "\n"; });
+    AtomicFileSet files;  // the trace, the metrics and the configuration, or none of them
+    if (!opt->trace_file.empty()) {
+      std::ostringstream os;
+      trace.write_csv(os);
+      files.add(opt->trace_file, os.str());
     }
+    if (opt->metrics_file == "-") std::cout << header << "\n" << row << "\n";
+    else files.add(opt->metrics_file, header + "\n" + row + "\n");
     if (!opt->print_config.empty()) {
       YAML::Emitter em;
       em << resolved_yaml(cfg);
       if (opt->print_config == "-") std::cerr << em.c_str() << "\n";
-      else write_file_atomically(opt->print_config, [&](std::ostream& os) { os << em.c_str() << "\n"; });
+      else files.add(opt->print_config, std::string(em.c_str()) + "\n");
     }
+    commit_with_provenance(files, 1);
     if (run.result.status != SimStatus::ok) {
       std::cerr << "raisc: run " << to_string(run.result.status) << ": " << run.result.message << "\n";
       exit_code = kExitRunFailed;

@@ -122,7 +122,7 @@ void add_tune(CLI::App& app, int& exit_code) {
     }
     AtomicFileSet files;  // the database and every table, or none of them
     add_tune_files(files, opt->files, db, roads, base.controller.gain_ranges());
-    files.commit();
+    commit_with_provenance(files, opt->workflow.tune.threads);
     if (!all_feasible) exit_code = kExitRunFailed;
   });
 }

@@ -109,6 +109,7 @@ StageOutcome run_classifier(StageContext& cx, const StudyStage& st, const std::s
   t.base = stage_config(cx, st);
   t.gains = read_controller_database(st.database(cx.dir));
   t.threads = cx.opt.threads;
+  if (cx.opt.progress) t.progress = [&](std::size_t done, std::size_t total) { cx.opt.progress(st.name, done, total); };
   YAML::Node prov;
   prov["stage_hash"] = hash;
   const TrainedClassifier c = train_classifier(t, prov);
