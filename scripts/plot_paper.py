@@ -2,6 +2,7 @@
 """Render the paper study's tables (results/paper/*.csv) as figures like the
 paper's: PNG files in DIR/figures/. Usage: scripts/plot_paper.py [DIR]"""
 import csv
+import json
 import os
 import sys
 
@@ -23,8 +24,20 @@ def num(x):
         return float("nan")
 
 
+def profile(d):
+    """The study profile that wrote d ("" for the full study), from a sidecar."""
+    try:
+        with open(os.path.join(d, "table4.csv.json")) as f:
+            return json.load(f).get("profile", "")
+    except (OSError, ValueError):
+        return ""
+
+
 def save(fig, d, name):
     os.makedirs(os.path.join(d, "figures"), exist_ok=True)
+    p = profile(d)
+    if p:  # a quick profile's figures are not the paper study's
+        fig.text(0.99, 0.01, f"profile {p}: not the full study", ha="right", va="bottom", fontsize=9, color="r")
     fig.tight_layout()
     fig.savefig(os.path.join(d, "figures", name), dpi=120)
     plt.close(fig)
@@ -53,16 +66,19 @@ def table5(d):
     r = rows(d, "table5.csv")
     labels = sorted({(x["parameter"], x["uncertainty"]) for x in r}, key=lambda t: [x for x in r].index(
         next(y for y in r if (y["parameter"], y["uncertainty"]) == t)))
-    fig, ax = plt.subplots(figsize=(10, 4))
+    fig, ax = plt.subplots(figsize=(12, 5))
     for i, road in enumerate("ABC"):
-        ours = [num(next(x for x in r if (x["parameter"], x["uncertainty"]) == l and x["road"] == road)["decrease_pct"])
-                for l in labels]
-        paper = [num(next(x for x in r if (x["parameter"], x["uncertainty"]) == l and x["road"] == road)["paper_decrease_pct"])
-                 for l in labels]
-        ax.bar([k + i * 0.27 for k in range(len(labels))], ours, 0.27, label=f"ours {road}")
+        sel = [next(x for x in r if (x["parameter"], x["uncertainty"]) == l and x["road"] == road) for l in labels]
+        ours = [num(x["decrease_pct"]) for x in sel]
+        err = [num(x["decrease_pct_ci95"]) for x in sel]
+        paper = [num(x["paper_decrease_pct"]) for x in sel]
+        ax.bar([k + i * 0.27 for k in range(len(labels))], ours, 0.27, yerr=err, capsize=1.5, label=f"ours {road}")
         ax.plot([k + i * 0.27 for k in range(len(labels))], paper, "k_", markersize=8)
-    ax.set_xticks([k + 0.27 for k in range(len(labels))], [f"{p}\n{u}" for p, u in labels], fontsize=7)
-    ax.set_ylabel("% decrease of RMS body acceleration")
+    # The noise rows reach -3000 %: a symmetric log axis keeps the +-50 % rows readable.
+    ax.set_yscale("symlog", linthresh=50, linscale=3)
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_xticks([k + 0.27 for k in range(len(labels))], [f"{p}\n{u}" for p, u in labels], fontsize=6, rotation=90)
+    ax.set_ylabel("% decrease of RMS body acceleration\n(symlog, linear within +-50 %)")
     ax.set_title("Table 5: RAISC under uncertainty and sensor noise (black: paper)")
     ax.legend(fontsize=8)
     save(fig, d, "table5.png")
@@ -97,8 +113,11 @@ def fig6(d):
     roc = rows(d, "fig6b_roc.csv")
     fig, ax = plt.subplots(figsize=(4, 4))
     for c in "ABC":
-        sel = sorted([x for x in roc if x["class"] == c], key=lambda x: num(x["fpr"]))
-        ax.plot([num(x["fpr"]) for x in sel], [num(x["tpr"]) for x in sel], "o-", markersize=3, label=c)
+        sel = sorted([x for x in roc if x["class"] == c], key=lambda x: (num(x["fpr"]), num(x["tpr"])))
+        fpr = [0.0] + [num(x["fpr"]) for x in sel] + [1.0]
+        tpr = [0.0] + [num(x["tpr"]) for x in sel] + [1.0]
+        auc = sum((fpr[k + 1] - fpr[k]) * (tpr[k + 1] + tpr[k]) / 2 for k in range(len(fpr) - 1))  # trapezoids
+        ax.plot(fpr[1:-1], tpr[1:-1], "o-", markersize=3, label=f"{c} (AUC {auc:.3f})")
     ax.plot([0, 1], [0, 1], "k:")
     ax.set_xlabel("false positive rate")
     ax.set_ylabel("true positive rate")
@@ -124,9 +143,10 @@ def fig9(d):
         sel = [x for x in b if x["feature_case"] == cs]
         ax.bar([k + i * 0.27 for k in range(len(sel))], [num(x["f1"]) for x in sel], 0.27, label=cs)
     ax.set_xticks([k + 0.27 for k in range(3)], ["A", "B", "C"])
+    ax.set_xlabel("road class")
     ax.set_ylabel("F1 (testing)")
     ax.set_title("Fig 9b: feature cases")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # off the bars
     save(fig, d, "fig9b.png")
 
 
