@@ -39,13 +39,9 @@ YAML::Node provenance_node(int threads) {
 void commit_with_provenance(AtomicFileSet& files, int threads) {
   for (const auto& path : files.targets()) {
     nlohmann::ordered_json j;
-    j["raisc_version"] = raisc_version();
-    j["git_commit"] = raisc_git_commit();
-    j["binary"] = binary_identity();
-    j["command"] = command_line();
-    j["time_utc"] = utc_now();
-    j["host"] = host_name();
+    for (const auto& kv : provenance_node(threads)) j[kv.first.Scalar()] = kv.second.Scalar();  // one list of fields
     j["threads"] = threads;
+    j["binary"] = binary_identity();
     j["file"] = std::filesystem::path(path).filename().string();
     files.add(path + ".json", j.dump(2) + "\n");
   }
