@@ -48,6 +48,14 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
       continue;
     }
     StageOutcome r = find_stage_kind(st.kind)->run(cx, st, hash);
+    // Every file of the stage has its provenance: the stage's sidecar beside
+    // each of its other files too (the cache check reads the table's only).
+    if (fs::exists(table + ".json"))
+      for (const auto& f : r.files) {
+        const bool own = fs::exists(f + ".json") &&
+                         read_file(f + ".json").find("\"stage_hash\": \"" + hash + "\"") != std::string::npos;
+        if (f != table && !own) fs::copy_file(table + ".json", f + ".json", fs::copy_options::overwrite_existing);
+      }
     out.any_failed = out.any_failed || r.failed > 0;
     out.stages.push_back(r);
   }

@@ -8,6 +8,7 @@
 #include "core/road/iso8608.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "studies/workflow/paper_reference.hpp"
+#include "core/config/value_rules.hpp"
 #include "core/io/csv_row.hpp"
 
 namespace raisc {
@@ -96,19 +97,19 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
     out.gains_rows.push_back(g.str());
   }
   YAML::Node set;
-  for (std::size_t i = 0; i < t.keys.size(); ++i) set["gains"][t.keys[i]] = t.gains[i];
+  for (std::size_t i = 0; i < t.keys.size(); ++i) set["gains"][t.keys[i]] = rules::shortest(t.gains[i]);
   YAML::Node m;
-  m["objective"] = t.tuning.evaluation.objective;
+  m["objective"] = rules::shortest(t.tuning.evaluation.objective);
   const auto& g = t.tuning.evaluation.constraints;
-  m["g_stroke"] = g.empty() ? 0.0 : g[0];
-  m["g_force"] = g.size() > 1 ? g[1] : 0.0;
-  m["g_tire_load"] = g.size() > 2 ? g[2] : 0.0;
+  m["g_stroke"] = rules::shortest(g.empty() ? 0.0 : g[0]);
+  m["g_force"] = rules::shortest(g.size() > 1 ? g[1] : 0.0);
+  m["g_tire_load"] = rules::shortest(g.size() > 2 ? g[2] : 0.0);
   m["feasible"] = t.tuning.evaluation.feasible();
   m["status"] = t.tuning.evaluation.status;
   if (hs.n > 0) {  // nothing held out: no held-out figures (never NaN)
-    m["held_out_rms_body_acc"] = hs.mean;
-    m["held_out_passive_rms_body_acc"] = ps.mean;
-    m["held_out_decrease_pct"] = dec;
+    m["held_out_rms_body_acc"] = rules::shortest(hs.mean);
+    m["held_out_passive_rms_body_acc"] = rules::shortest(ps.mean);
+    m["held_out_decrease_pct"] = rules::shortest(dec);
     m["held_out_constraints_ok"] = ho_ok;
   }
   set["metrics"] = m;
