@@ -49,7 +49,7 @@ void add_compare_optimizers(CLI::App& app, int& exit_code) {
       "with the same evaluation budget and several tuning seeds each. Writes one row per run to\n"
       "--out and the per-optimizer summary (best objective mean and spread, feasible runs,\n"
       "evaluations, wall time) to the same name with _summary.");
-  opt->scenario.add_to(*cmd);
+  opt->scenario.add_to(*cmd, ScenarioOptions::kAll & ~ScenarioOptions::kGains);  // the gains are what it tunes
   cmd->add_option("--optimizers", opt->optimizers,
                   "comma-separated list (default pso and every wired NLopt algorithm: nlopt:GN_ISRES, ...)");
   cmd->add_option("--seeds", opt->seeds, "tuning seeds per optimizer (default 3)")->check(CLI::Range(1, 1000));

@@ -41,7 +41,7 @@ void add_tune(CLI::App& app, int& exit_code) {
       "Writes the controller database (--out) with provenance; the gains are then checked on\n"
       "--held-out new realisations against the passive car on the same roads. The same keys\n"
       "are a study's tune: section (docs/studies.md).");
-  opt->scenario.add_to(*cmd, ScenarioOptions::kAll & ~ScenarioOptions::kRoad);  // --road is the workflow's roads
+  opt->scenario.add_to(*cmd, ScenarioOptions::kAll & ~ScenarioOptions::kRoad & ~ScenarioOptions::kGains);  // --road: the workflow's roads; the gains are what it tunes
   FieldRegistry reg;
   opt->workflow.describe(reg);
   auto flags = OptionFlags::add(*cmd, reg, [opt] { return opt->workflow.validate(); });
@@ -58,7 +58,7 @@ void add_tune(CLI::App& app, int& exit_code) {
   cmd->add_option("--table", opt->files.gains, "gains table CSV (parameter, range, ours, paper)");
   cmd->callback([opt, flags, &exit_code] {
     flags->apply();
-    if (opt->scenario.controller.empty() && opt->scenario.gains.empty() && opt->scenario.config_file.empty()) {
+    if (opt->scenario.controller.empty() && opt->scenario.config_file.empty()) {
       std::string tuned;
       for (const auto& k : controller_kinds())
         if (!k.gain_ranges().empty()) tuned += (tuned.empty() ? "" : ", ") + k.name;
