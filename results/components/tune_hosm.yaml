@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study components, stage tune_hosm
 provenance:
-  stage_hash: 3af8f3951d32c6e0
+  stage_hash: 69e1e484cd17eb35
   tune_seed: 13177145772247189594
   optimizer: pso
 sets:
@@ -14,14 +14,14 @@ sets:
       beta2: 2.757259424115471
     metrics:
       objective: 0.13437456547396984
-      g_stroke: -0.85997937984943063
-      g_force: -0.74307050489472926
-      g_tire_load: -0.66967310232092103
+      g_stroke: -0.8599793798494306
+      g_force: -0.7430705048947293
+      g_tire_load: -0.669673102320921
       feasible: true
       status: ok
       held_out_rms_body_acc: 0.12827878478276405
-      held_out_passive_rms_body_acc: 0.24268037383067301
-      held_out_decrease_pct: 47.140849192745662
+      held_out_passive_rms_body_acc: 0.242680373830673
+      held_out_decrease_pct: 47.14084919274566
       held_out_constraints_ok: true
     provenance:
       stop_reason: max_iterations
@@ -44,12 +44,12 @@ sets:
       beta2: 3.393166437609332
     metrics:
       objective: 0.28866887013068304
-      g_stroke: -0.65212361303852706
-      g_force: -0.44451426582659481
-      g_tire_load: -0.36039486062972459
+      g_stroke: -0.6521236130385271
+      g_force: -0.4445142658265948
+      g_tire_load: -0.3603948606297246
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.27697500232546152
+      held_out_rms_body_acc: 0.2769750023254615
       held_out_passive_rms_body_acc: 0.48536151453797316
       held_out_decrease_pct: 42.934288354295994
       held_out_constraints_ok: true
@@ -73,14 +73,14 @@ sets:
       beta1: 1.9702539904508394
       beta2: 14.053155975767316
     metrics:
-      objective: 0.73610883684633299
+      objective: 0.736108836846333
       g_stroke: -0.6193302066447357
-      g_force: -0.53875978923011869
+      g_force: -0.5387597892301187
       g_tire_load: -1.6908854641450866e-05
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.70902248633714604
-      held_out_passive_rms_body_acc: 0.97072916409918208
+      held_out_rms_body_acc: 0.709022486337146
+      held_out_passive_rms_body_acc: 0.9707291640991821
       held_out_decrease_pct: 26.95980376822147
       held_out_constraints_ok: true
     provenance:

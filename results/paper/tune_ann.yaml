@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ann
 description: tuned by study paper, stage tune_ann
 provenance:
-  stage_hash: ecdd107d55cbc9dd
+  stage_hash: fd1cfd2886302d1c
   tune_seed: 5917054126987476635
   optimizer: pso
 sets:
@@ -35,13 +35,13 @@ sets:
       b_o: 2.5522938539882802
     metrics:
       objective: 0.10526998740489463
-      g_stroke: -0.14917111776530689
-      g_force: -0.055757095307875759
-      g_tire_load: -0.56763314858332614
+      g_stroke: -0.1491711177653069
+      g_force: -0.05575709530787576
+      g_tire_load: -0.5676331485833261
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.097032983816130514
-      held_out_passive_rms_body_acc: 0.24080970897218471
+      held_out_rms_body_acc: 0.09703298381613051
+      held_out_passive_rms_body_acc: 0.2408097089721847
       held_out_decrease_pct: 59.705535034163205
       held_out_constraints_ok: true
     provenance:
@@ -84,12 +84,12 @@ sets:
       objective: 0.32551678468317047
       g_stroke: -0.0069631142831079185
       g_force: -0.01653739783430308
-      g_tire_load: -0.40891056009772719
+      g_tire_load: -0.4089105600977272
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.31025180450956741
-      held_out_passive_rms_body_acc: 0.48162022393446963
-      held_out_decrease_pct: 35.581649380284119
+      held_out_rms_body_acc: 0.3102518045095674
+      held_out_passive_rms_body_acc: 0.4816202239344696
+      held_out_decrease_pct: 35.58164938028412
       held_out_constraints_ok: false
     provenance:
       stop_reason: max_iterations
@@ -128,15 +128,15 @@ sets:
       w_o3: 3.3584774205710994
       b_o: 3.5591079298245063
     metrics:
-      objective: 0.76158105409175081
+      objective: 0.7615810540917508
       g_stroke: -0.42944803493307204
       g_force: -0.11840518986015713
-      g_tire_load: -0.0062219849570417374
+      g_tire_load: -0.006221984957041737
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.78102810424622104
-      held_out_passive_rms_body_acc: 0.96324689583103107
-      held_out_decrease_pct: 18.917142881379611
+      held_out_rms_body_acc: 0.781028104246221
+      held_out_passive_rms_body_acc: 0.9632468958310311
+      held_out_decrease_pct: 18.91714288137961
       held_out_constraints_ok: false
     provenance:
       stop_reason: max_iterations

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm
 provenance:
-  stage_hash: 97ccb6d01c9909a5
+  stage_hash: 9a5f2346ba5010a4
   tune_seed: 14798907750049369695
   optimizer: pso
 sets:
@@ -14,14 +14,14 @@ sets:
       beta2: 2.3370463376691273
     metrics:
       objective: 0.13177985423275035
-      g_stroke: -0.77604458990746839
+      g_stroke: -0.7760445899074684
       g_force: -0.6402641068249233
-      g_tire_load: -0.63849408472996827
+      g_tire_load: -0.6384940847299683
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.12683598938278859
+      held_out_rms_body_acc: 0.1268359893827886
       held_out_passive_rms_body_acc: 0.24170679780460222
-      held_out_decrease_pct: 47.524856340480817
+      held_out_decrease_pct: 47.52485634048082
       held_out_constraints_ok: true
     provenance:
       stop_reason: max_iterations
@@ -39,15 +39,15 @@ sets:
       beta1: 0.012210857796939936
       beta2: 3.3077193416192685
     metrics:
-      objective: 0.28378678934332408
-      g_stroke: -0.55823576518950357
+      objective: 0.2837867893433241
+      g_stroke: -0.5582357651895036
       g_force: -0.3121236684500045
-      g_tire_load: -0.31693721810718589
+      g_tire_load: -0.3169372181071859
       feasible: true
       status: ok
       held_out_rms_body_acc: 0.2760133225687571
-      held_out_passive_rms_body_acc: 0.48341438927961128
-      held_out_decrease_pct: 42.903370547145947
+      held_out_passive_rms_body_acc: 0.4834143892796113
+      held_out_decrease_pct: 42.90337054714595
       held_out_constraints_ok: true
     provenance:
       stop_reason: max_iterations
@@ -65,15 +65,15 @@ sets:
       beta1: 5.5399554033213105
       beta2: 0.9101456551416987
     metrics:
-      objective: 0.66966566804015115
-      g_stroke: -0.61127649728889311
-      g_force: -0.48981135372297879
-      g_tire_load: -0.00042237053328220142
+      objective: 0.6696656680401512
+      g_stroke: -0.6112764972888931
+      g_force: -0.4898113537229788
+      g_tire_load: -0.0004223705332822014
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.64547115983206738
-      held_out_passive_rms_body_acc: 0.96683512800726701
-      held_out_decrease_pct: 33.238755902214614
+      held_out_rms_body_acc: 0.6454711598320674
+      held_out_passive_rms_body_acc: 0.966835128007267
+      held_out_decrease_pct: 33.23875590221461
       held_out_constraints_ok: false
     provenance:
       stop_reason: max_iterations

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_kalman
 provenance:
-  stage_hash: b46bf51b23d8a56c
+  stage_hash: 2a43de7ccb540609
   tune_seed: 15069181346411525248
   optimizer: pso
 sets:
@@ -13,15 +13,15 @@ sets:
       beta1: 2.0291564882235873
       beta2: 2.836475905098941
     metrics:
-      objective: 0.15822890373500051
-      g_stroke: -0.088527311920454488
+      objective: 0.1582289037350005
+      g_stroke: -0.08852731192045449
       g_force: -0.07324758020716593
-      g_tire_load: -0.71344682454717634
+      g_tire_load: -0.7134468245471763
       feasible: true
       status: ok
-      held_out_rms_body_acc: 6.1950322279849308
+      held_out_rms_body_acc: 6.195032227984931
       held_out_passive_rms_body_acc: 0.24485298005634978
-      held_out_decrease_pct: -2430.1028505183899
+      held_out_decrease_pct: -2430.10285051839
       held_out_constraints_ok: false
     provenance:
       stop_reason: max_iterations
@@ -40,14 +40,14 @@ sets:
       beta2: 3.8996131551505324
     metrics:
       objective: 0.35656561608924614
-      g_stroke: -0.084550591670691899
+      g_stroke: -0.0845505916706919
       g_force: -0.030493966562032404
-      g_tire_load: -0.50133844993803112
+      g_tire_load: -0.5013384499380311
       feasible: true
       status: ok
-      held_out_rms_body_acc: 5.1064237990934709
+      held_out_rms_body_acc: 5.106423799093471
       held_out_passive_rms_body_acc: 0.48970721293295133
-      held_out_decrease_pct: -942.75037496591278
+      held_out_decrease_pct: -942.7503749659128
       held_out_constraints_ok: false
     provenance:
       stop_reason: max_iterations
@@ -65,15 +65,15 @@ sets:
       beta1: 2.497115426865271
       beta2: 5.604624661804352
     metrics:
-      objective: 0.79201720132650832
-      g_stroke: -0.40769096231695701
-      g_force: -0.29645432256248949
+      objective: 0.7920172013265083
+      g_stroke: -0.407690962316957
+      g_force: -0.2964543225624895
       g_tire_load: -0.12538976198283858
       feasible: true
       status: ok
       held_out_rms_body_acc: 1.936736299940452
-      held_out_passive_rms_body_acc: 0.97942444869603429
-      held_out_decrease_pct: -97.742286556042558
+      held_out_passive_rms_body_acc: 0.9794244486960343
+      held_out_decrease_pct: -97.74228655604256
       held_out_constraints_ok: false
     provenance:
       stop_reason: max_iterations

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ihosm
 description: tuned by study paper, stage tune_ihosm
 provenance:
-  stage_hash: be3d3e801a3f5339
+  stage_hash: 3145145b2f1309f0
   tune_seed: 13967970938237579679
   optimizer: pso
 sets:
@@ -14,14 +14,14 @@ sets:
       L: 130429.2693215134
     metrics:
       objective: 0.17968451723415935
-      g_stroke: -0.90929861110201371
-      g_force: -0.86560205493179943
-      g_tire_load: -0.70258200388979608
+      g_stroke: -0.9092986111020137
+      g_force: -0.8656020549317994
+      g_tire_load: -0.7025820038897961
       feasible: true
       status: ok
       held_out_rms_body_acc: 0.17855829713477775
       held_out_passive_rms_body_acc: 0.23785270690646518
-      held_out_decrease_pct: 24.929045602581589
+      held_out_decrease_pct: 24.92904560258159
       held_out_constraints_ok: true
     provenance:
       stop_reason: max_iterations
@@ -39,9 +39,9 @@ sets:
       k_x: 23197.765780947717
       L: 260828.6890403232
     metrics:
-      objective: 0.35945053631515872
-      g_stroke: -0.81885224886400765
-      g_force: -0.73268496321631726
+      objective: 0.3594505363151587
+      g_stroke: -0.8188522488640076
+      g_force: -0.7326849632163173
       g_tire_load: -0.40666892356370177
       feasible: true
       status: ok
@@ -65,13 +65,13 @@ sets:
       k_x: 27173.385429755763
       L: 439461.2243114167
     metrics:
-      objective: 0.76145289172242847
-      g_stroke: -0.67186912852659153
-      g_force: -0.66193728651975348
+      objective: 0.7614528917224285
+      g_stroke: -0.6718691285265915
+      g_force: -0.6619372865197535
       g_tire_load: -1.9212758876063774e-06
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.75010800576831438
+      held_out_rms_body_acc: 0.7501080057683144
       held_out_passive_rms_body_acc: 0.9514219764112305
       held_out_decrease_pct: 21.159272713278455
       held_out_constraints_ok: true

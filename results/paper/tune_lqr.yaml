@@ -2,7 +2,7 @@ raisc: controller_database
 controller: lqr
 description: tuned by study paper, stage tune_lqr
 provenance:
-  stage_hash: f2c00dad23ecc8f1
+  stage_hash: b81865c00872f4e8
   tune_seed: 3424094344541981489
   optimizer: pso
 sets:
@@ -13,12 +13,12 @@ sets:
       w_force: 0.0010001896924476158
     metrics:
       objective: 0.15083039833274156
-      g_stroke: -0.89447333805033868
-      g_force: -0.78528635170429884
-      g_tire_load: -0.68355527977352182
+      g_stroke: -0.8944733380503387
+      g_force: -0.7852863517042988
+      g_tire_load: -0.6835552797735218
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.15527943927696039
+      held_out_rms_body_acc: 0.1552794392769604
       held_out_passive_rms_body_acc: 0.24327093425246563
       held_out_decrease_pct: 36.17016362677672
       held_out_constraints_ok: true
@@ -37,14 +37,14 @@ sets:
       w_tire: 0.7528562904778565
       w_force: 0.0010118106857574794
     metrics:
-      objective: 0.30219410170242672
-      g_stroke: -0.78931346306488526
-      g_force: -0.57236494777287461
-      g_tire_load: -0.36770895236496559
+      objective: 0.3021941017024267
+      g_stroke: -0.7893134630648853
+      g_force: -0.5723649477728746
+      g_tire_load: -0.3677089523649656
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.31107246518088721
-      held_out_passive_rms_body_acc: 0.48654268300501241
+      held_out_rms_body_acc: 0.3110724651808872
+      held_out_passive_rms_body_acc: 0.4865426830050124
       held_out_decrease_pct: 36.06471209070007
       held_out_constraints_ok: true
     provenance:
@@ -62,14 +62,14 @@ sets:
       w_tire: 13.208699003238783
       w_force: 0.008850408757422422
     metrics:
-      objective: 0.82389935773997891
-      g_stroke: -0.64577878348554685
-      g_force: -0.71212624212613784
+      objective: 0.8238993577399789
+      g_stroke: -0.6457787834855468
+      g_force: -0.7121262421261378
       g_tire_load: -0.00036669410612166775
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.81787286650595048
-      held_out_passive_rms_body_acc: 0.97309188212205389
+      held_out_rms_body_acc: 0.8178728665059505
+      held_out_passive_rms_body_acc: 0.9730918821220539
       held_out_decrease_pct: 15.951116073192606
       held_out_constraints_ok: true
     provenance:

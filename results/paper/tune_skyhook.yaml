@@ -2,7 +2,7 @@ raisc: controller_database
 controller: skyhook
 description: tuned by study paper, stage tune_skyhook
 provenance:
-  stage_hash: 34579b9b75a8ab59
+  stage_hash: 53ef9d7c7c01e910
   tune_seed: 4053410476078150120
   optimizer: pso
 sets:
@@ -12,14 +12,14 @@ sets:
       c_ground: 891.8945291074763
     metrics:
       objective: 0.11722140097352132
-      g_stroke: -0.86793039078472256
-      g_force: -0.66174759462455723
-      g_tire_load: -0.56723795615742456
+      g_stroke: -0.8679303907847226
+      g_force: -0.6617475946245572
+      g_tire_load: -0.5672379561574246
       feasible: true
       status: ok
       held_out_rms_body_acc: 0.11817781389755368
       held_out_passive_rms_body_acc: 0.24168624150487472
-      held_out_decrease_pct: 51.102796269364767
+      held_out_decrease_pct: 51.10279626936477
       held_out_constraints_ok: true
     provenance:
       stop_reason: max_iterations
@@ -36,14 +36,14 @@ sets:
       c_ground: 890.5398018771378
     metrics:
       objective: 0.23572670668334328
-      g_stroke: -0.73722153194175177
-      g_force: -0.33092404665867847
+      g_stroke: -0.7372215319417518
+      g_force: -0.3309240466586785
       g_tire_load: -0.14153964523986862
       feasible: true
       status: ok
       held_out_rms_body_acc: 0.23783907849281075
       held_out_passive_rms_body_acc: 0.48337348869266844
-      held_out_decrease_pct: 50.796002665336459
+      held_out_decrease_pct: 50.79600266533646
       held_out_constraints_ok: false
     provenance:
       stop_reason: max_iterations
@@ -59,14 +59,14 @@ sets:
       c_sky: 3360.445218259246
       c_ground: 95.13247501390094
     metrics:
-      objective: 0.78598427446399466
-      g_stroke: -0.69928116931568285
-      g_force: -0.74042633027932081
-      g_tire_load: -1.4168163686711921e-07
+      objective: 0.7859842744639947
+      g_stroke: -0.6992811693156828
+      g_force: -0.7404263302793208
+      g_tire_load: -1.416816368671192e-07
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.79548292679611554
-      held_out_passive_rms_body_acc: 0.96675502292600013
+      held_out_rms_body_acc: 0.7954829267961155
+      held_out_passive_rms_body_acc: 0.9667550229260001
       held_out_decrease_pct: 17.716183735100653
       held_out_constraints_ok: true
     provenance:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study sensor_noise, stage tune_ideal
 provenance:
-  stage_hash: edeca383d8c7d692
+  stage_hash: 5d11c1856ebdb43b
   tune_seed: 15827324744475299884
   optimizer: pso
 sets:
@@ -13,10 +13,10 @@ sets:
       beta1: 0.730238220715196
       beta2: 2.263407890808824
     metrics:
-      objective: 0.27633432418327358
-      g_stroke: -0.75202289154619939
-      g_force: -0.50932250980496607
-      g_tire_load: -0.32993454079912909
+      objective: 0.2763343241832736
+      g_stroke: -0.7520228915461994
+      g_force: -0.5093225098049661
+      g_tire_load: -0.3299345407991291
       feasible: true
       status: ok
     provenance:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study sensor_noise, stage tune_kalman
 provenance:
-  stage_hash: dd6a3956d7087630
+  stage_hash: 6f92b97cc9b84105
   tune_seed: 3302480278229645670
   optimizer: pso
 sets:
@@ -13,10 +13,10 @@ sets:
       beta1: 5.4486573459289955
       beta2: 15.576824662657188
     metrics:
-      objective: 0.40743609126783781
-      g_stroke: -0.76442876184075248
-      g_force: -0.73570056856038746
-      g_tire_load: -0.46922817112064619
+      objective: 0.4074360912678378
+      g_stroke: -0.7644287618407525
+      g_force: -0.7357005685603875
+      g_tire_load: -0.4692281711206462
       feasible: true
       status: ok
     provenance:
