@@ -10,7 +10,7 @@ using namespace raisc;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_classifier MODEL.yaml (e.g. results/classifier/classifier.yaml)\n");
+    std::fprintf(stderr, "usage: bench_classifier MODEL.yaml (e.g. results/components/classifier.yaml)\n");
     return 2;
   }
   const ClassifierModel m = load_classifier(argv[1]);
