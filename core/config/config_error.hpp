@@ -6,6 +6,7 @@
 // the input without reading the source.
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace raisc {
 
@@ -31,6 +32,13 @@ struct SourceMark {
 inline std::string shown_value(const std::string& v) {
   if (v.size() <= 60) return "'" + v + "'";
   return "'" + v.substr(0, 40) + "...' (" + std::to_string(v.size()) + " characters)";
+}
+
+/// Names as a message lists them: "a, b, c".
+inline std::string joined(const std::vector<std::string>& names, const std::string& sep = ", ") {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : sep) + n;
+  return s;
 }
 
 }  // namespace raisc

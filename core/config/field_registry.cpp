@@ -78,9 +78,7 @@ void FieldRegistry::text(const std::string& path, std::string& ref, const std::s
          require_scalar(n, "a text value");
          const std::string v = n.Scalar();
          if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end()) {
-           std::string all;
-           for (const auto& c : choices) all += (all.empty() ? "" : ", ") + c;
-           throw ConfigError(shown_value(v) + " is not one of " + all);
+           throw ConfigError(shown_value(v) + " is not one of " + joined(choices));
          }
          ref = v;
        },
@@ -125,9 +123,7 @@ void FieldRegistry::list(const std::string& path, std::vector<std::string>& ref,
            require_scalar(x, "a text value in the list");
            const std::string e = x.Scalar();
            if (!choices.empty() && std::find(choices.begin(), choices.end(), e) == choices.end()) {
-             std::string all;
-             for (const auto& c : choices) all += (all.empty() ? "" : ", ") + c;
-             throw ConfigError(shown_value(e) + " is not one of " + all);
+             throw ConfigError(shown_value(e) + " is not one of " + joined(choices));
            }
            if (std::find(v.begin(), v.end(), e) != v.end()) throw ConfigError(shown_value(e) + " appears twice");
            v.push_back(e);

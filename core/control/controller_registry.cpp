@@ -125,6 +125,13 @@ const std::vector<ControllerKind>& controller_kinds() {
   return v;
 }
 
+std::vector<std::string> tuned_controller_types() {
+  std::vector<std::string> v;
+  for (const auto& k : controller_kinds())
+    if (!k.gain_ranges().empty()) v.push_back(k.name);
+  return v;
+}
+
 const ControllerKind* find_controller_kind(const std::string& name) {
   for (const auto& k : controller_kinds())
     if (k.name == name) return &k;
@@ -133,9 +140,7 @@ const ControllerKind* find_controller_kind(const std::string& name) {
 
 const ControllerKind& controller_kind(const std::string& name) {
   if (const ControllerKind* k = find_controller_kind(name)) return *k;
-  std::string all;
-  for (const auto& k : controller_kinds()) all += (all.empty() ? "" : ", ") + k.name;
-  throw ConfigError("controller.type = " + name + ": unknown controller (one of " + all + ")");
+  throw ConfigError("controller.type = " + name + ": unknown controller (one of " + joined(controller_types()) + ")");
 }
 
 }  // namespace raisc

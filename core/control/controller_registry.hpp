@@ -37,6 +37,8 @@ struct ControllerKind {
 
 /// Every design, in the order `raisc keys` lists them.
 const std::vector<ControllerKind>& controller_kinds();
+/// The designs with tuned gains (what `tune` accepts).
+std::vector<std::string> tuned_controller_types();
 /// The design named `name`, nullptr if none.
 const ControllerKind* find_controller_kind(const std::string& name);
 /// The design named `name`; throws ConfigError naming the designs.

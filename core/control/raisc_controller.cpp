@@ -23,6 +23,7 @@ RaiscController::RaiscController(const RaiscParams& p, const HosmParams& hosm, c
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
   if (db.controller != "hosm")
     throw ConfigError(p.database + ": RAISC switches HOSM-NSTSM gains, but the database holds " + db.controller + " gains");
+  const auto ranges = HosmParams::gain_ranges();
   for (const auto& cls : model_.class_names) {
     const GainSet* g = db.find(cls);
     if (!g)
@@ -33,7 +34,6 @@ RaiscController::RaiscController(const RaiscParams& p, const HosmParams& hosm, c
     FieldRegistry keys;
     h.describe(keys, "");
     for (const auto& [k, val] : g->gains) {
-      const auto ranges = HosmParams::gain_ranges();
       const bool tuned = std::any_of(ranges.begin(), ranges.end(), [&](const GainRange& r) { return r.key == k; });
       if (!tuned) throw ConfigError(p.database + ": set " + cls + ": '" + k + "' is not a HOSM-NSTSM gain");
       keys.find(k)->set(YAML::Node(val));

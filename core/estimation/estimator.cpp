@@ -163,9 +163,7 @@ std::vector<std::string> estimator_provides(const SensorSuite& s) {
 std::unique_ptr<Estimator> make_estimator(const SensorSuite& s, const VehicleParams& v, const RoadConfig& road,
                                           double T) {
   if (const EstimatorKind* k = find_estimator_kind(s.estimator)) return k->make(s, v, road, T);
-  std::string all;
-  for (const auto& n : estimator_names()) all += (all.empty() ? "" : ", ") + n;
-  throw ConfigError("sensors.estimator = " + s.estimator + ": must be one of " + all);
+  throw ConfigError("sensors.estimator = " + s.estimator + ": must be one of " + joined(estimator_names()));
 }
 
 }  // namespace raisc

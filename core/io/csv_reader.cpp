@@ -53,13 +53,57 @@ bool parse_csv_number(const std::string& s, double& v) {
   return r.ec == std::errc() && r.ptr == e;
 }
 
-std::size_t NumericCsv::column(const std::string& name) const {
+namespace {
+
+std::size_t column_of(const std::string& path, const std::vector<std::string>& header, const std::string& name) {
   for (std::size_t i = 0; i < header.size(); ++i)
     if (header[i] == name) return i;
   std::string have;
   for (const auto& h : header) have += (have.empty() ? "" : ", ") + h;
   throw ConfigError(path + ": missing column '" + name + "' (columns present: " +
                     (have.empty() ? "none, the file has no header" : have) + ")");
+}
+
+}  // namespace
+
+std::size_t NumericCsv::column(const std::string& name) const { return column_of(path, header, name); }
+
+std::size_t TextCsv::column(const std::string& name) const { return column_of(path, header, name); }
+
+const std::string& TextCsv::text(std::size_t r, const std::string& name) const {
+  const std::size_t c = column(name);
+  if (r >= rows.size() || c >= rows[r].size())
+    throw ConfigError(path + (r < line_of_row.size() ? ":" + std::to_string(line_of_row[r]) : std::string()) +
+                      ": no field for column '" + name + "' (the row is shorter than the header)");
+  return rows[r][c];
+}
+
+double TextCsv::number(std::size_t r, const std::string& name) const {
+  const std::string& f = text(r, name);
+  double v;
+  if (!parse_csv_number(f, v))
+    throw ConfigError(path + ":" + std::to_string(line_of_row[r]) + ": column " + name + ": " + shown_value(f) +
+                      " is not a number");
+  return v;
+}
+
+TextCsv read_text_csv(const std::string& path) {
+  std::istringstream in(read_input_file(path, kMaxCsvBytes));
+  TextCsv t;
+  t.path = path;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (t.header.empty()) t.header = split_csv_line(line);
+    else {
+      t.rows.push_back(split_csv_line(line));
+      t.line_of_row.push_back(lineno);
+    }
+  }
+  if (t.header.empty()) throw ConfigError(path + ": no header line (the file is empty)");
+  return t;
 }
 
 NumericCsv read_numeric_csv(const std::string& path) {

@@ -22,6 +22,27 @@ struct NumericCsv {
   std::size_t column(const std::string& name) const;
 };
 
+/// A CSV of text fields under a header line: a table raisc wrote, read back
+/// by the columns' names (a stage's rows for the paper tables, a compare_to
+/// reference). Blank lines are skipped.
+struct TextCsv {
+  std::string path;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<int> line_of_row;  ///< 1-based file line of each row
+
+  /// Index of a header column; ConfigError naming the file and the columns present.
+  std::size_t column(const std::string& name) const;
+  /// Row r's field of a column; ConfigError when the row is shorter.
+  const std::string& text(std::size_t r, const std::string& name) const;
+  /// The same as a number; ConfigError "file:line: column: 'x' is not a number".
+  double number(std::size_t r, const std::string& name) const;
+};
+
+/// Reads a header and its rows; ConfigError when the file cannot be read or
+/// has no header line.
+TextCsv read_text_csv(const std::string& path);
+
 /// Parses a whole CSV field as a number (an optional leading '+'); false
 /// when any character is left over. NaN and inf parse: callers that need
 /// finite values check them.

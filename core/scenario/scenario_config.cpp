@@ -163,9 +163,7 @@ std::string ScenarioConfig::validate() const {
     if (!e.empty()) return e;
   if (auto e = sensors.validate(simulation.control_period); !e.empty()) return e;
   if (!find_estimator_kind(sensors.estimator)) {
-    std::string all;
-    for (const auto& n : estimator_names()) all += (all.empty() ? "" : ", ") + n;
-    return "sensors.estimator = " + sensors.estimator + ": must be one of " + all;
+    return "sensors.estimator = " + sensors.estimator + ": must be one of " + joined(estimator_names());
   }
   if (!sensors.ideal()) {
     if (!sensor.noiseless())

@@ -18,9 +18,7 @@ void ScenarioOptions::add_to(CLI::App& cmd, unsigned shortcuts) {
                    "simulated time [s] (simulation.duration, default " + (duration ? rules::fmt(*duration) : std::string("10")) + ")");
   if (shortcuts & kSeed) cmd.add_option("--seed", seed, "run seed; road and sensor seeds derive from it (simulation.seed)");
   if (shortcuts & kController) {
-    std::string designs;
-    for (const auto& t : controller_types()) designs += (designs.empty() ? "" : ", ") + t;
-    cmd.add_option("--controller", controller, "controller design (controller.type): " + designs);
+    cmd.add_option("--controller", controller, "controller design (controller.type): " + joined(controller_types()));
   }
   if (shortcuts & kGains)
     cmd.add_option("--gains", gains,

@@ -58,22 +58,16 @@ void add_tune(CLI::App& app, int& exit_code) {
   cmd->add_option("--table", opt->files.gains, "gains table CSV (parameter, range, ours, paper)");
   cmd->callback([opt, flags, &exit_code] {
     flags->apply();
-    if (opt->scenario.controller.empty() && opt->scenario.config_file.empty()) {
-      std::string tuned;
-      for (const auto& k : controller_kinds())
-        if (!k.gain_ranges().empty()) tuned += (tuned.empty() ? "" : ", ") + k.name;
-      throw ConfigError("--controller is required: the design whose gains are tuned (one of " + tuned + ")");
-    }
+    if (opt->scenario.controller.empty() && opt->scenario.config_file.empty())
+      throw ConfigError("--controller is required: the design whose gains are tuned (one of " +
+                        joined(tuned_controller_types()) + ")");
     ConfigSources src;
     ScenarioOptions so = opt->scenario;
     so.road.clear();
     const ScenarioConfig base = so.resolve(src);
-    if (base.controller.gain_ranges().empty()) {
-      std::string tuned;
-      for (const auto& k : controller_kinds())
-        if (!k.gain_ranges().empty()) tuned += (tuned.empty() ? "" : ", ") + k.name;
-      throw ConfigError("--controller " + base.controller.type + ": has no tuned gains (choose one of " + tuned + ")");
-    }
+    if (base.controller.gain_ranges().empty())
+      throw ConfigError("--controller " + base.controller.type + ": has no tuned gains (choose one of " +
+                        joined(tuned_controller_types()) + ")");
     const TuneOptions& t = opt->workflow.tune;
     ControllerDatabase db;
     db.controller = base.controller.type;

@@ -9,13 +9,11 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
 
-#include "core/config/build_info.hpp"
 #include "core/config/config_error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv_reader.hpp"
@@ -64,15 +62,11 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
       ScenarioConfig cfg = stage_base(cx, st, inputs, road_class);
       ConfigSources src;
       for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
+      // design: nominal: the controller is designed on the stage's plant, before the case's values.
+      std::optional<DesignModel> design;
+      if (st.design_nominal) design = DesignModel{cfg.vehicle, cfg.actuator};
       for (const auto& [k, v] : c.assignments) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
       cfg.simulation.seed = c.seed;
-      std::optional<DesignModel> design;
-      if (st.design_nominal) {
-        ScenarioConfig nominal = stage_base(cx, st, inputs, road_class);
-        ConfigSources s2;
-        for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, nominal, s2);
-        design = DesignModel{nominal.vehicle, nominal.actuator};
-      }
       const bool extra = c.replicate == 0 && (st.psd || st.trace);
       Trace trace;
       if (extra) cfg.simulation.trace_decimation = std::max(1, static_cast<int>(std::lround(1.0 / (400.0 * cfg.simulation.dt))));
@@ -142,21 +136,12 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
   if (!st.compare_to.empty()) {
     // Eq (43) per case against the same case of the reference stage (same
     // road): a column before the message; empty when either run failed.
-    std::ifstream in(cx.dir + "/" + st.compare_to + ".csv");
-    std::string line;
-    std::getline(in, line);
-    const auto head = split_csv_line(line);
-    const auto col = [&](const std::string& name) {
-      const auto it = std::find(head.begin(), head.end(), name);
-      if (it == head.end()) throw ConfigError(cx.dir + "/" + st.compare_to + ".csv: no column " + name);
-      return static_cast<std::size_t>(it - head.begin());
-    };
-    const std::size_t ci = col("case"), si = col("status"), ri = col("rms_body_acc_m_s2");
+    const TextCsv reference = read_text_csv(cx.dir + "/" + st.compare_to + ".csv");
     std::map<std::size_t, double> ref;
-    while (std::getline(in, line)) {
-      const auto f = split_csv_line(line);
+    for (std::size_t r = 0; r < reference.rows.size(); ++r) {
       double v, c;
-      if (f.size() > ri && f[si] == "ok" && parse_csv_number(f[ci], c) && parse_csv_number(f[ri], v) && v > 0)
+      if (reference.text(r, "status") == "ok" && parse_csv_number(reference.text(r, "case"), c) &&
+          parse_csv_number(reference.text(r, "rms_body_acc_m_s2"), v) && v > 0)
         ref[static_cast<std::size_t>(c)] = v;
     }
     const std::size_t ours = 4 + st.swept_paths().size();

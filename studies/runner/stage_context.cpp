@@ -3,36 +3,23 @@
 #include <omp.h>
 
 #include <charconv>
-
-#include <nlohmann/json.hpp>
-
-#include <algorithm>
 #include <cmath>
-#include <exception>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
-#include <iostream>
-#include <map>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "core/config/build_info.hpp"
 #include "core/config/config_error.hpp"
 #include "core/io/atomic_file.hpp"
-#include "core/io/csv_reader.hpp"
 #include "core/io/csv_row.hpp"
 #include "core/io/run_environment.hpp"
-#include "core/scenario/metric_columns.hpp"
-#include "core/scenario/run_scenario.hpp"
 #include "core/scenario/yaml_config.hpp"
-#include "core/signal/welch_psd.hpp"
-#include "core/stats/sample_summary.hpp"
-#include "studies/runner/stage_journal.hpp"
 
 namespace raisc {
 
 namespace fs = std::filesystem;
-
 
 std::string yaml_text(const YAML::Node& n) {
   YAML::Emitter em;

@@ -3,29 +3,13 @@
 // stage's typed options, where its files go, its sidecar.
 #include "studies/runner/stage_context.hpp"
 
-#include <omp.h>
-
-#include <algorithm>
-#include <cmath>
-#include <exception>
 #include <filesystem>
-#include <fstream>
-#include <iomanip>
 #include <iostream>
-#include <map>
 #include <sstream>
 
-#include "core/config/build_info.hpp"
 #include "core/config/config_error.hpp"
 #include "core/io/atomic_file.hpp"
-#include "core/io/csv_reader.hpp"
-#include "core/io/csv_row.hpp"
 #include "core/io/run_environment.hpp"
-#include "core/scenario/metric_columns.hpp"
-#include "core/scenario/run_scenario.hpp"
-#include "core/scenario/yaml_config.hpp"
-#include "core/signal/welch_psd.hpp"
-#include "core/stats/sample_summary.hpp"
 #include "studies/runner/stage_journal.hpp"
 #include "studies/workflow/classifier_workflow.hpp"
 #include "studies/workflow/fit_workflow.hpp"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/config/config_error.hpp"
 #include "core/io/csv_row.hpp"
 #include "core/signal/wavelet_packet.hpp"
 #include "studies/workflow/paper_reference.hpp"
@@ -40,15 +41,6 @@ TrainedClassifier train_classifier(const ClassifierTrainingConfig& t, YAML::Node
   return c;
 }
 
-namespace {
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : " ") + x;
-  return s;
-}
-
-}  // namespace
 
 void add_classifier_files(AtomicFileSet& files, const ClassifierFiles& paths, const TrainedClassifier& c) {
   const ClassifierModel& m = c.model;
@@ -67,7 +59,7 @@ void add_classifier_files(AtomicFileSet& files, const ClassifierFiles& paths, co
       for (std::size_t k = 0; k < K; ++k)
         r << (k < s.class_precision.size() ? s.class_precision[k] : 0.0) << (k < s.class_recall.size() ? s.class_recall[k] : 0.0)
           << (k < s.class_f1.size() ? s.class_f1[k] : 0.0);
-      r << m.signal << joined(rep.bands) << joined(rep.selected_features);
+      r << m.signal << joined(rep.bands, " ") << joined(rep.selected_features, " ");
       os << r.str() << '\n';
     };
     for (const auto& d : rep.tests) row(d);
@@ -135,7 +127,7 @@ std::string classifier_summary(const TrainedClassifier& c) {
     return t.empty() ? std::string("none") : t;
   };
   os << "signal " << c.model.signal << " (gamma wheel " << rep.gamma_wheel << ", body " << rep.gamma_body << "), bands "
-     << joined(rep.bands) << ", selected " << joined(rep.selected_features) << ", sigma " << c.model.pnn.sigma
+     << joined(rep.bands, " ") << ", selected " << joined(rep.selected_features, " ") << ", sigma " << c.model.pnn.sigma
      << " (CV accuracy " << rep.cv_accuracy << ")\n  testing F-score " << all.f_score << " (paper "
      << paper("f_score_testing") << "), macro-F1 " << all.macro_f1 << ", validation F-score "
      << rep.validation.score.f_score << " (paper " << paper("f_score_validation") << "), " << rep.train_seconds << " s";

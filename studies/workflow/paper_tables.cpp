@@ -2,12 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <map>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 #include "core/classify/classification_score.hpp"
 #include "core/config/config_error.hpp"
@@ -23,30 +20,10 @@ namespace raisc {
 
 namespace {
 
-struct Table {
-  std::string path;
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  std::size_t col(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == name) return i;
-    throw ConfigError(path + ": no column " + name);
-  }
-  double num(std::size_t r, const std::string& name) const { return std::stod(rows[r][col(name)]); }
-  const std::string& str(std::size_t r, const std::string& name) const { return rows[r][col(name)]; }
-};
-
-
-Table read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError("paper tables: missing " + path + " (did its stage run?)");
-  Table t{path, {}, {}};
-  std::string line;
-  std::getline(in, line);
-  t.header = split_csv_line(line);
-  while (std::getline(in, line))
-    if (!line.empty()) t.rows.push_back(split_csv_line(line));
-  return t;
+/// A stage's table; a missing one names the stage that should have written it.
+TextCsv read(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw ConfigError("paper tables: missing " + path + " (did its stage run?)");
+  return read_text_csv(path);
 }
 
 const char* kRoads[] = {"A", "B", "C", "All"};
@@ -60,17 +37,17 @@ struct Decrease {
   SampleSummary summary;
   bool ok = true;
 };
-Decrease decrease_of(const Table& t, const Table& passive, std::size_t first, int R) {
+Decrease decrease_of(const TextCsv& t, const TextCsv& passive, std::size_t first, int R) {
   std::vector<double> dec;
   bool ok = true;
   for (int r = 0; r < R; ++r) {
     const std::size_t i = first + static_cast<std::size_t>(r);
-    if (t.str(i, "status") != "ok") {
+    if (t.text(i, "status") != "ok") {
       ok = false;
       continue;
     }
-    dec.push_back(100.0 * (1.0 - t.num(i, "rms_body_acc_m_s2") / passive.num(i, "rms_body_acc_m_s2")));
-    ok = ok && t.str(i, "constraints_ok") == "true";
+    dec.push_back(100.0 * (1.0 - t.number(i, "rms_body_acc_m_s2") / passive.number(i, "rms_body_acc_m_s2")));
+    ok = ok && t.text(i, "constraints_ok") == "true";
   }
   return {summarize(dec), ok};
 }
@@ -112,41 +89,41 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
   };
   // Table 2.
   {
-    const Table t = read(dir + "/tune_hosm.csv");
+    const TextCsv t = read(dir + "/tune_hosm.csv");
     std::ostringstream os;
     os << std::setprecision(6) << "road,parameter,range_lo,range_hi,ours,paper\n";
     for (std::size_t r = 0; r < t.rows.size(); ++r)
       for (const auto& g : HosmParams::gain_ranges())
-        os << t.str(r, "road") << ',' << g.key << ',' << g.lo << ',' << g.hi << ',' << t.num(r, g.key) << ','
-           << paper_text({"table2", t.str(r, "road"), g.key}) << '\n';
+        os << t.text(r, "road") << ',' << g.key << ',' << g.lo << ',' << g.hi << ',' << t.number(r, g.key) << ','
+           << paper_text({"table2", t.text(r, "road"), g.key}) << '\n';
     emit("table2.csv", os.str());
   }
   // Table 4: per replicate against passive on the same roads (common seeds).
   {
-    const Table passive = read(dir + "/t4_passive.csv");
+    const TextCsv passive = read(dir + "/t4_passive.csv");
     std::ostringstream os;
     os << std::setprecision(6)
        << "controller,road,replicates,rms_body_acc_m_s2,rms_body_acc_m_s2_ci95,decrease_pct,decrease_pct_ci95,"
           "max_abs_stroke_m,max_abs_force_N,max_tire_load_ratio,constraints_ok,paper_rms_body_acc_m_s2,paper_decrease_pct\n";
     for (const char* ctrl : {"passive", "ann", "ihosm", "raisc", "skyhook", "lqr"}) {
-      const Table t = read(dir + "/t4_" + std::string(ctrl) + ".csv");
+      const TextCsv t = read(dir + "/t4_" + std::string(ctrl) + ".csv");
       for (int g = 0; g < 4; ++g) {
         std::vector<double> rms, dec;
         double stroke = 0, force = 0, sc = 0;
         bool ok = true;
         for (int r = 0; r < R4; ++r) {
           const std::size_t i = static_cast<std::size_t>(g * R4 + r);
-          if (t.str(i, "status") != "ok") {
+          if (t.text(i, "status") != "ok") {
             ok = false;
             continue;
           }
-          const double a = t.num(i, "rms_body_acc_m_s2"), p = passive.num(i, "rms_body_acc_m_s2");
+          const double a = t.number(i, "rms_body_acc_m_s2"), p = passive.number(i, "rms_body_acc_m_s2");
           rms.push_back(a);
           dec.push_back(100.0 * (1.0 - a / p));
-          stroke = std::max(stroke, t.num(i, "max_abs_stroke_m"));
-          force = std::max(force, t.num(i, "max_abs_force_N"));
-          sc = std::max(sc, t.num(i, "max_tire_load_ratio"));
-          ok = ok && t.str(i, "constraints_ok") == "true";
+          stroke = std::max(stroke, t.number(i, "max_abs_stroke_m"));
+          force = std::max(force, t.number(i, "max_abs_force_N"));
+          sc = std::max(sc, t.number(i, "max_tire_load_ratio"));
+          ok = ok && t.text(i, "constraints_ok") == "true";
         }
         const auto s = summarize(rms), d = summarize(dec);
         const std::string road = kRoads[g];
@@ -159,7 +136,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
   }
   // Table 5: RAISC against passive under the same perturbed plant and roads.
   {
-    const Table t = read(dir + "/t5_raisc.csv"), p = read(dir + "/t5_passive.csv");
+    const TextCsv t = read(dir + "/t5_raisc.csv"), p = read(dir + "/t5_passive.csv");
     const std::vector<std::pair<std::string, std::string>> conds = {
         {"m_b", "5"},          {"m_b", "7.5"},         {"k_s", "10"},          {"k_s", "20"},
         {"c_p", "10"},         {"c_p", "20"},          {"beta_e_C_tp", "5"},   {"beta_e_C_tp", "7.5"},
@@ -182,7 +159,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
     // appended so that the rows above keep their place.
     for (const auto& [stage, param] : std::vector<std::pair<std::string, std::string>>{
              {"t5n_raisc_kalman", "stroke_noise_kalman"}, {"t5n_raisc_kalman_tuned", "stroke_noise_kalman_tuned"}}) {
-      const Table k = read(dir + "/" + stage + ".csv"), kp = read(dir + "/t5n_passive.csv");
+      const TextCsv k = read(dir + "/" + stage + ".csv"), kp = read(dir + "/t5n_passive.csv");
       const char* noise[] = {"2.5e-3", "5e-3"};
       for (int road = 0; road < 3; ++road)
         for (int c = 0; c < 2; ++c) {
@@ -197,30 +174,30 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
   // Classifier: testing and validation of the classifier stage, and the
   // online validation of RAISC on the A-B-C run (its trace).
   {
-    const Table c = read(dir + "/classifier_lambda_1.csv");
+    const TextCsv c = read(dir + "/classifier_lambda_1.csv");
     std::ostringstream os;
     os << std::setprecision(6) << "dataset,f_score,macro_f1,paper_f_score,note\n";
     for (std::size_t r = 0; r < c.rows.size(); ++r) {
-      const std::string d = c.str(r, "dataset");
+      const std::string d = c.text(r, "dataset");
       if (d == "all")
-        os << "testing," << c.str(r, "f_score") << ',' << c.str(r, "macro_f1") << ','
+        os << "testing," << c.text(r, "f_score") << ',' << c.text(r, "macro_f1") << ','
            << paper_text({"classifier", "f_score_testing"}) << ",nine road-controller pairs\n";
       if (d == "validation")
-        os << "validation_fixed_controller_B," << c.str(r, "f_score") << ',' << c.str(r, "macro_f1")
+        os << "validation_fixed_controller_B," << c.text(r, "f_score") << ',' << c.text(r, "macro_f1")
            << ",,A-B-C with controller B\n";
     }
     // Online: the gain set in use against the true class at every 0.5 s.
-    const Table tr = read(dir + "/t4_raisc_trace.csv");
+    const TextCsv tr = read(dir + "/t4_raisc_trace.csv");
     std::vector<int> truth, pred;
     const std::string all_case = std::to_string(3 * R4);
     double next = 0.5;
     for (std::size_t r = 0; r < tr.rows.size(); ++r) {
-      if (tr.str(r, "case") != all_case) continue;
-      const double t = tr.num(r, "t_s");
+      if (tr.text(r, "case") != all_case) continue;
+      const double t = tr.number(r, "t_s");
       if (t + 1e-9 < next) continue;
       next += 0.5;
-      truth.push_back(RoadClass::of(tr.str(r, "true_class")).index());
-      pred.push_back(t < 1.0 - 1e-9 ? -1 : static_cast<int>(tr.num(r, "controller_mode")));
+      truth.push_back(RoadClass::of(tr.text(r, "true_class")).index());
+      pred.push_back(t < 1.0 - 1e-9 ? -1 : static_cast<int>(tr.number(r, "controller_mode")));
     }
     const auto s = score_classification(truth, pred, 3);
     os << "validation_online_raisc," << s.f_score << ',' << s.macro_f1 << ','
@@ -239,11 +216,11 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
     a << std::setprecision(6) << "lambda_s,f_score_testing,f_score_validation,paper_f_score\n";
     for (const auto& [lam, stage] : std::vector<std::pair<std::string, std::string>>{
              {"0.5", "classifier_lambda_0_5"}, {"1", "classifier_lambda_1"}, {"2", "classifier_lambda_2"}, {"5", "classifier_lambda_5"}}) {
-      const Table c = read(dir + "/" + stage + ".csv");
+      const TextCsv c = read(dir + "/" + stage + ".csv");
       std::string test, val;
       for (std::size_t r = 0; r < c.rows.size(); ++r) {
-        if (c.str(r, "dataset") == "all") test = c.str(r, "f_score");
-        if (c.str(r, "dataset") == "validation") val = c.str(r, "f_score");
+        if (c.text(r, "dataset") == "all") test = c.text(r, "f_score");
+        if (c.text(r, "dataset") == "validation") val = c.text(r, "f_score");
       }
       a << lam << ',' << test << ',' << val << ',' << (lam == "1" ? paper_text({"classifier", "f_score_interval_1s"}) : "")
         << '\n';
@@ -253,12 +230,12 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
     b << std::setprecision(6) << "feature_case,road,f1,f_score_all,selected_features\n";
     for (const auto& [cs, stage] : std::vector<std::pair<std::string, std::string>>{
              {"Cs-1", "classifier_lambda_1"}, {"Cs-2", "classifier_cs2"}, {"Cs-3", "classifier_cs3"}}) {
-      const Table c = read(dir + "/" + stage + ".csv");
+      const TextCsv c = read(dir + "/" + stage + ".csv");
       for (std::size_t r = 0; r < c.rows.size(); ++r)
-        if (c.str(r, "dataset") == "all")
+        if (c.text(r, "dataset") == "all")
           for (const char* k : {"A", "B", "C"})
-            b << cs << ',' << k << ',' << c.str(r, std::string("f1_") + k) << ',' << c.str(r, "f_score") << ','
-              << c.str(r, "selected_features") << '\n';
+            b << cs << ',' << k << ',' << c.text(r, std::string("f1_") + k) << ',' << c.text(r, "f_score") << ','
+              << c.text(r, "selected_features") << '\n';
     }
     emit("fig9b_features.csv", b.str());
   }
@@ -267,23 +244,23 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
     std::ostringstream os;
     os << "controller,road,frequency_hz,psd_m2_s4_per_hz\n";
     for (const char* ctrl : {"passive", "ann", "ihosm", "raisc", "skyhook", "lqr"}) {
-      const Table t = read(dir + "/t4_" + std::string(ctrl) + "_psd.csv");
+      const TextCsv t = read(dir + "/t4_" + std::string(ctrl) + "_psd.csv");
       for (std::size_t r = 0; r < t.rows.size(); ++r) {
-        const int g = std::stoi(t.str(r, "case")) / R4;
-        os << ctrl << ',' << kRoads[g] << ',' << t.str(r, "frequency_hz") << ',' << t.str(r, "psd_m2_s4_per_hz") << '\n';
+        const int g = std::stoi(t.text(r, "case")) / R4;
+        os << ctrl << ',' << kRoads[g] << ',' << t.text(r, "frequency_hz") << ',' << t.text(r, "psd_m2_s4_per_hz") << '\n';
       }
     }
     emit("fig10_psd.csv", os.str());
-    const Table tr = read(dir + "/t4_raisc_trace.csv");
+    const TextCsv tr = read(dir + "/t4_raisc_trace.csv");
     std::ostringstream ts;
     ts << "t_s,road_m,true_class,estimated_class,body_acc_m_s2,stroke_m,force_N,tire_load_ratio\n";
     const std::string all_case = std::to_string(3 * R4);
     for (std::size_t r = 0; r < tr.rows.size(); ++r) {
-      if (tr.str(r, "case") != all_case) continue;
-      const int mode = static_cast<int>(tr.num(r, "controller_mode"));
-      ts << tr.str(r, "t_s") << ',' << tr.str(r, "road_m") << ',' << tr.str(r, "true_class") << ','
-         << RoadClass::from_index(mode).letter() << ',' << tr.str(r, "body_acc_m_s2") << ',' << tr.str(r, "stroke_m") << ','
-         << tr.str(r, "force_N") << ',' << tr.str(r, "tire_load_ratio") << '\n';
+      if (tr.text(r, "case") != all_case) continue;
+      const int mode = static_cast<int>(tr.number(r, "controller_mode"));
+      ts << tr.text(r, "t_s") << ',' << tr.text(r, "road_m") << ',' << tr.text(r, "true_class") << ','
+         << RoadClass::from_index(mode).letter() << ',' << tr.text(r, "body_acc_m_s2") << ',' << tr.text(r, "stroke_m") << ','
+         << tr.text(r, "force_N") << ',' << tr.text(r, "tire_load_ratio") << '\n';
     }
     emit("fig7_8_traces.csv", ts.str());
   }
