@@ -41,6 +41,18 @@ find_package(Ceres REQUIRED)
 find_package(Catch2 2 REQUIRED)
 find_package(Boost 1.74 REQUIRED)            # Boost.Math (header-only): Student t quantiles
 find_package(nlohmann_json 3 REQUIRED)       # provenance sidecars
+# Open MPI (Debian libopenmpi-dev, openmpi-bin) is optional: with it,
+# `mpirun -n R raisc run|tune` spreads the work over R ranks (docs/scaling.md);
+# without it (or with -DRAISC_WITH_MPI=OFF) everything works on one process.
+option(RAISC_WITH_MPI "use MPI when it is found" ON)
+set(RAISC_MPI OFF)
+if(RAISC_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(RAISC_MPI ON)
+  endif()
+endif()
+message(STATUS "raisc: MPI ${RAISC_MPI}")
 
 # The version and the git commit recorded in every result's provenance are
 # read at each build (core/config/build_info.cmake).

@@ -4,6 +4,10 @@ file(GLOB_RECURSE RAISC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_library(raisc_core STATIC ${RAISC_CORE_SOURCES})
 target_include_directories(raisc_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/raisc>)
 target_link_libraries(raisc_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX Boost::headers)
+if(RAISC_MPI)  # only core/parallel/ranks.cpp includes mpi.h
+  target_link_libraries(raisc_core PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/parallel/ranks.cpp PROPERTIES COMPILE_DEFINITIONS RAISC_WITH_MPI)
+endif()
 if(RAISC_SANITIZE)  # a project linking a sanitized raisc needs the sanitizer runtime too
   target_link_options(raisc_core PUBLIC -fsanitize=${RAISC_SANITIZE})
 endif()

@@ -49,6 +49,7 @@ struct Context {
   std::vector<IterationRecord>* log = nullptr;
   std::chrono::steady_clock::time_point t0;
 
+  const BatchEvaluator* eval = nullptr;
   nlopt::opt* opt = nullptr;
 
   const Evaluation& at(const std::vector<double>& x) {
@@ -59,7 +60,7 @@ struct Context {
       opt->force_stop();
       return last;
     }
-    last = p->evaluate(x);
+    last = eval->evaluate(*p, {x}).front();
     last_x = x;
     ++count;
     if (!have_best || better(last, best)) {
@@ -104,14 +105,20 @@ void constraints_fn(unsigned m, double* result, unsigned n, const double* x, dou
 
 }  // namespace
 
-OptimizationResult nlopt_optimize(const Problem& p, const NloptOptions& o, const IterationCallback& on_iteration) {
+OptimizationResult nlopt_optimize(const Problem& p, const NloptOptions& o, const IterationCallback& on_iteration,
+                                  const BatchEvaluator& eval) {
   if (auto e = o.validate(); !e.empty()) throw ConfigError(e);
+  if (o.time_budget_s > 0 && eval.distributed())
+    throw ConfigError("--time-budget " + std::to_string(o.time_budget_s) + " with nlopt:" + o.algorithm +
+                      ": not on several MPI ranks (NLopt's clock runs on each rank apart, so the ranks would stop at "
+                      "different points); give a --budget of evaluations instead");
   const auto algo = nlopt_algorithm_from_string(o.algorithm.c_str());
   const std::size_t n = p.dimension();
   OptimizationResult r;
   r.algorithm = "nlopt:" + o.algorithm;
   Context ctx;
   ctx.p = &p;
+  ctx.eval = &eval;
   ctx.o = &o;
   ctx.cb = &on_iteration;
   ctx.native = nlopt_supports_constraints(o.algorithm) && p.constraint_count() > 0;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "optimize/algorithm/optimization_result.hpp"
+#include "optimize/evaluation/batch_evaluator.hpp"
 #include "optimize/problem/problem.hpp"
 
 namespace raisc {
@@ -38,6 +39,10 @@ const std::vector<std::string>& nlopt_wired_algorithms();
 /// True when the algorithm takes inequality constraints natively.
 bool nlopt_supports_constraints(const std::string& name);
 
-OptimizationResult nlopt_optimize(const Problem& p, const NloptOptions& o, const IterationCallback& on_iteration = {});
+/// Each point is evaluated through `eval` (its pieces over threads and
+/// ranks). NLopt's own clock cannot be shared by ranks: a time budget on
+/// several MPI ranks is refused (ConfigError).
+OptimizationResult nlopt_optimize(const Problem& p, const NloptOptions& o, const IterationCallback& on_iteration = {},
+                                  const BatchEvaluator& eval = BatchEvaluator(1));
 
 }  // namespace raisc

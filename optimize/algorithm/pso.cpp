@@ -94,7 +94,7 @@ OptimizationResult pso_optimize(const Problem& p, const PsoOptions& o, const Bat
   r.stop_reason = StopReason::max_iterations;
   int k = 1;
   for (k = 2; k <= o.iterations; ++k) {
-    if (o.time_budget_s > 0 && elapsed() >= o.time_budget_s) {
+    if (o.time_budget_s > 0 && eval.agree(elapsed() >= o.time_budget_s)) {
       r.stop_reason = StopReason::time_budget;
       --k;
       break;

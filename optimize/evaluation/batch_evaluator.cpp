@@ -1,6 +1,5 @@
 #include "optimize/evaluation/batch_evaluator.hpp"
 
-#include <exception>
 #include <omp.h>
 
 namespace raisc {
@@ -8,19 +7,14 @@ namespace raisc {
 int BatchEvaluator::threads() const { return threads_ > 0 ? threads_ : omp_get_max_threads(); }
 
 std::vector<Evaluation> BatchEvaluator::evaluate(const Problem& p, const std::vector<std::vector<double>>& xs) const {
-  std::vector<Evaluation> out(xs.size());
-  std::vector<std::exception_ptr> errors(xs.size());
-  const long n = static_cast<long>(xs.size());
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads())
-  for (long i = 0; i < n; ++i) {
-    try {
-      out[static_cast<std::size_t>(i)] = p.evaluate(xs[static_cast<std::size_t>(i)]);
-    } catch (...) {
-      errors[static_cast<std::size_t>(i)] = std::current_exception();
-    }
-  }
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  const std::size_t k = p.pieces();
+  const auto pieces = map_tasks(ranks_ ? *ranks_ : Ranks::self(), xs.size() * k, threads(),
+                                [&](std::size_t t) { return p.evaluate_piece(xs[t / k], t % k); }, load_);
+  std::vector<Evaluation> out;
+  out.reserve(xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i)
+    out.push_back(p.combine(xs[i], std::vector<std::string>(pieces.begin() + static_cast<long>(i * k),
+                                                            pieces.begin() + static_cast<long>((i + 1) * k))));
   return out;
 }
 

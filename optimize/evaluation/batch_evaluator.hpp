@@ -1,23 +1,38 @@
 #pragma once
-// Evaluates N decision vectors of one Problem in parallel (OpenMP). The
-// results are stored by index, so they do not depend on the thread count or
-// the schedule. No exception escapes the parallel region: the first one (by
-// index) is captured and rethrown after the loop.
+// Evaluates N decision vectors of one Problem in parallel: every piece of
+// every evaluation (Problem::pieces, e.g. one road realisation each) is a
+// task of core/parallel's pool, over this process's OpenMP threads or,
+// given the MPI ranks, over every rank's threads. The results are stored by
+// index, so they do not depend on the thread count, the rank count or the
+// schedule. The first exception (by index) is rethrown after the loop, on
+// every rank.
 #include <vector>
 
+#include "core/parallel/ranks.hpp"
+#include "core/parallel/task_pool.hpp"
 #include "optimize/problem/problem.hpp"
 
 namespace raisc {
 
 class BatchEvaluator {
  public:
-  /// threads <= 0: OpenMP's default (all cores).
-  explicit BatchEvaluator(int threads = 0) : threads_(threads) {}
+  /// threads <= 0: OpenMP's default (all cores). `ranks`: spread each batch
+  /// over these ranks (every rank must then evaluate the same batches in the
+  /// same order); nullptr: this process alone. `load`, when given, adds up
+  /// where the work went.
+  explicit BatchEvaluator(int threads = 0, const Ranks* ranks = nullptr, LoadReport* load = nullptr)
+      : threads_(threads), ranks_(ranks), load_(load) {}
   std::vector<Evaluation> evaluate(const Problem& p, const std::vector<std::vector<double>>& xs) const;
   int threads() const;
+  /// The root's value on every rank: a decision that reads a clock (a time
+  /// budget) must be the same everywhere or the ranks' batches part ways.
+  bool agree(bool root_value) const { return ranks_ ? ranks_->broadcast_flag(root_value) : root_value; }
+  bool distributed() const { return ranks_ && ranks_->distributed(); }
 
  private:
   int threads_;
+  const Ranks* ranks_;
+  LoadReport* load_;
 };
 
 }  // namespace raisc

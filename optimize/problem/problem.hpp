@@ -37,6 +37,18 @@ class Problem {
   virtual std::size_t constraint_count() const = 0;
   virtual std::vector<std::string> variable_names() const;
   virtual Evaluation evaluate(const std::vector<double>& x) const = 0;
+
+  /// The independent pieces of one evaluation (a tuning problem: one road
+  /// realisation each), which the batch evaluator runs apart, on any thread
+  /// or MPI rank, as bytes: combine(x, {evaluate_piece(x, 0), ...}) must
+  /// equal evaluate(x) exactly. Default: one piece, evaluate(x) itself.
+  virtual std::size_t pieces() const { return 1; }
+  virtual std::string evaluate_piece(const std::vector<double>& x, std::size_t k) const;
+  virtual Evaluation combine(const std::vector<double>& x, const std::vector<std::string>& pieces) const;
 };
+
+/// An evaluation as bytes (exact doubles) and back.
+std::string evaluation_bytes(const Evaluation& e);
+Evaluation evaluation_from_bytes(const std::string& b);
 
 }  // namespace raisc

@@ -1,6 +1,9 @@
 #include "optimize/tuning/tune_controller.hpp"
 
 #include "core/config/work_limits.hpp"
+#include "core/parallel/bytes.hpp"
+#include "core/parallel/task_pool.hpp"
+#include "optimize/evaluation/batch_evaluator.hpp"
 #include "optimize/tuning/optimizer_registry.hpp"
 
 #include "core/config/config_error.hpp"
@@ -43,16 +46,25 @@ TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const
   t.keys = problem.variable_names();
   t.result = run_optimizer(problem, o, cb);
   t.gains = t.result.x;
-  t.tuning = problem.score(t.gains);
+  // The final scores, realisations in parallel (threads and ranks).
+  const Ranks& ranks = o.ranks ? *o.ranks : Ranks::self();
+  const BatchEvaluator eval(o.threads);
+  auto score = [&](const TuningProblem& pr) {
+    return pr.score_of(map_tasks(ranks, pr.pieces(), eval.threads(),
+                                 [&](std::size_t k) { return pr.evaluate_piece(t.gains, k); }, o.load));
+  };
+  t.tuning = score(problem);
   if (!t.held_out_seeds.empty()) {
     TuningScenario h{base, t.held_out_seeds, o.objective};
-    t.held_out = TuningProblem(h).score(t.gains);
+    t.held_out = score(TuningProblem(h));
     ScenarioConfig passive = base;
     passive.controller.type = "passive";
-    for (std::uint64_t seed : t.held_out_seeds) {
-      passive.simulation.seed = seed;
-      t.passive_held_out.push_back(run_scenario(passive).result.metrics.rms_body_acc);
-    }
+    const auto runs = map_tasks(ranks, t.held_out_seeds.size(), eval.threads(), [&](std::size_t k) {
+      ScenarioConfig c = passive;
+      c.simulation.seed = t.held_out_seeds[k];
+      return ByteWriter().put<double>(run_scenario(c).result.metrics.rms_body_acc).take();
+    }, o.load);
+    for (const auto& b : runs) t.passive_held_out.push_back(ByteReader(b).get<double>());
   }
   return t;
 }

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/parallel/ranks.hpp"
+#include "core/parallel/task_pool.hpp"
 #include "optimize/algorithm/nlopt_optimizer.hpp"
 #include "optimize/algorithm/pso.hpp"
 #include "optimize/tuning/tuning_problem.hpp"
@@ -22,6 +24,11 @@ struct TuneOptions {
   std::uint64_t seed = 1;         ///< tuning seed: optimiser and realisation seeds derive from it
   int threads = 0;                ///< batch evaluation threads (PSO); 0: all cores
   std::string objective = "rms_body_acc";
+  // Not keys: where the evaluations run. `ranks`: spread them over these MPI
+  // ranks (every rank then runs the same tuning; nullptr: this process);
+  // `load`: add up where the work went.
+  const Ranks* ranks = nullptr;
+  LoadReport* load = nullptr;
 
   std::string validate() const;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/config/config_error.hpp"
+#include "core/parallel/bytes.hpp"
 
 namespace raisc {
 
@@ -50,7 +51,32 @@ ScenarioConfig TuningProblem::with_gains(const std::vector<double>& x) const {
   return cfg;
 }
 
+namespace {
+// A realisation's piece: whether the design could be built and run, then
+// the run's status, message and metrics.
+enum class PieceKind : std::uint8_t { config_error = 0, ran = 1 };
+}  // namespace
+
+std::string TuningProblem::evaluate_piece(const std::vector<double>& x, std::size_t k) const {
+  ByteWriter w;
+  try {
+    ScenarioConfig cfg = with_gains(x);
+    cfg.simulation.seed = s_.seeds.at(k);
+    const ScenarioRun run = run_scenario(cfg);
+    w.put(PieceKind::ran).put(run.result.status).put_text(run.result.message).put(run.result.metrics);
+  } catch (const ConfigError& err) {
+    w.put(PieceKind::config_error).put_text(err.what());
+  }
+  return w.take();
+}
+
 GainScore TuningProblem::score(const std::vector<double>& x) const {
+  std::vector<std::string> pieces;
+  for (std::size_t k = 0; k < s_.seeds.size(); ++k) pieces.push_back(evaluate_piece(x, k));
+  return score_of(pieces);
+}
+
+GainScore TuningProblem::score_of(const std::vector<std::string>& pieces) const {
   GainScore out;
   Evaluation& e = out.evaluation;
   auto fail = [&](const std::string& why) {
@@ -60,33 +86,21 @@ GainScore TuningProblem::score(const std::vector<double>& x) const {
     e.constraints.assign(3, kFailedViolation);
     return out;
   };
-  ScenarioConfig cfg;
-  try {
-    cfg = with_gains(x);
-  } catch (const ConfigError& err) {
-    return fail(err.what());
-  }
   double sum = 0.0, stroke = 0.0, force = 0.0, sc = 0.0;
-  for (std::uint64_t seed : s_.seeds) {
-    cfg.simulation.seed = seed;
-    ScenarioRun run;
-    try {
-      run = run_scenario(cfg);
-    } catch (const ConfigError& err) {
-      return fail(err.what());
-    }
-    if (run.result.status != SimStatus::ok) {
-      out.runs.push_back(run.result.metrics);
-      return fail(run.result.message);
-    }
-    const Metrics& m = run.result.metrics;
+  for (const std::string& piece : pieces) {
+    ByteReader r(piece);
+    if (r.get<PieceKind>() == PieceKind::config_error) return fail(r.get_text());
+    const auto status = r.get<SimStatus>();
+    const std::string message = r.get_text();
+    const auto m = r.get<Metrics>();
     out.runs.push_back(m);
+    if (status != SimStatus::ok) return fail(message);
     sum += s_.objective == "rms_body_acc" ? m.rms_body_acc : m.rms_body_acc_wk;
     stroke = std::max(stroke, m.max_abs_stroke);
     force = std::max(force, m.max_abs_force);
     sc = std::max(sc, m.max_tire_load_ratio);
   }
-  const ConstraintLimits& l = cfg.limits;
+  const ConstraintLimits& l = s_.base.limits;
   e.objective = sum / static_cast<double>(s_.seeds.size());
   e.constraints = {stroke / l.max_stroke - 1.0, force / l.max_force - 1.0, sc / l.max_tire_load_ratio - 1.0};
   return out;

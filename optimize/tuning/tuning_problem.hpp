@@ -50,9 +50,18 @@ class TuningProblem final : public Problem {
   std::size_t constraint_count() const override { return 3; }
   std::vector<std::string> variable_names() const override;
   Evaluation evaluate(const std::vector<double>& x) const override { return score(x).evaluation; }
+  /// One piece per road realisation: its run (status, message, metrics).
+  std::size_t pieces() const override { return s_.seeds.size(); }
+  std::string evaluate_piece(const std::vector<double>& x, std::size_t k) const override;
+  Evaluation combine(const std::vector<double>&, const std::vector<std::string>& pieces) const override {
+    return score_of(pieces).evaluation;
+  }
 
-  /// The evaluation with every realisation's metrics.
+  /// The evaluation with every realisation's metrics (the realisations'
+  /// runs, in order, up to the first that failed).
   GainScore score(const std::vector<double>& x) const;
+  /// The same from the realisations' pieces (evaluate_piece, k = 0, 1, ...).
+  GainScore score_of(const std::vector<std::string>& pieces) const;
   /// The base configuration with gains x applied.
   ScenarioConfig with_gains(const std::vector<double>& x) const;
   const TuningScenario& scenario() const { return s_; }

@@ -2,6 +2,7 @@
 
 #include "core/config/build_info.hpp"
 #include "core/io/run_environment.hpp"
+#include "core/parallel/ranks.hpp"
 
 #include <filesystem>
 
@@ -33,6 +34,7 @@ YAML::Node provenance_node(int threads) {
   n["time_utc"] = utc_now();
   n["host"] = host_name();
   n["threads"] = threads;
+  n["mpi_ranks"] = Ranks::world().size();
   return n;
 }
 

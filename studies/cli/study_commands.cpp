@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -11,6 +12,8 @@
 #include <unistd.h>
 
 #include "core/config/work_limits.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/parallel/ranks.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/progress_line.hpp"
 #include "studies/runner/study_runner.hpp"
@@ -33,7 +36,7 @@ extern "C" void on_interrupt(int) {
 
 void add_run(CLI::App& app, int& exit_code) {
   struct Options {
-    std::string study, out, profile;
+    std::string study, out, profile, timings;
     int threads = 0;
     bool resume = false;
     bool force = false;
@@ -51,11 +54,15 @@ void add_run(CLI::App& app, int& exit_code) {
   cmd->add_flag("--resume", opt->resume, "skip the cases an interrupted run already finished");
   cmd->add_option("--profile", opt->profile, "named profile of the study, e.g. quick (default: the full study)");
   cmd->add_flag("--force", opt->force, "recompute every stage that runs, even when its outputs are up to date");
+  cmd->add_option("--timings", opt->timings,
+                  "write every task's time (stage, batch, task, rank, seconds) to this CSV, for "
+                  "scripts/scaling/predict_scaling.py (docs/scaling.md)");
   cmd->add_option("--only", opt->only, "run these stages (comma-separated or repeated) and the stages they need")
       ->delimiter(',');
   cmd->callback([opt, &exit_code] {
     const StudySpec s = load_study(opt->study, opt->profile);
-    {
+    const Ranks& world = Ranks::world();
+    if (world.root()) {
       const std::string dir = opt->out.empty() ? "results/" + s.name : opt->out;
       std::string again = "raisc run " + opt->study + (opt->out.empty() ? "" : " --out " + opt->out) +
                           (opt->profile.empty() ? "" : " --profile " + opt->profile) + " --resume";
@@ -73,8 +80,9 @@ void add_run(CLI::App& app, int& exit_code) {
     ro.threads = opt->threads;
     ro.resume = opt->resume;
     ro.force = opt->force;
+    ro.ranks = &world;
     if (!opt->only.empty()) ro.only = stages_with_needs(s, opt->only);
-    ro.progress = [&](const std::string& stage, std::size_t done, std::size_t total) {
+    if (world.root()) ro.progress = [&](const std::string& stage, std::size_t done, std::size_t total) {
       if (stage != current) {
         current = stage;
         t0 = std::chrono::steady_clock::now();
@@ -87,6 +95,15 @@ void add_run(CLI::App& app, int& exit_code) {
     };
     const StudyOutcome r = run_study(s, ro);
     progress.finish();
+    if (r.any_failed) exit_code = kExitRunFailed;
+    if (!world.root()) return;
+    if (!opt->timings.empty()) {
+      std::ostringstream t;
+      t << "stage,batch,task,rank,seconds\n" << std::setprecision(9);
+      for (const auto& st : r.stages)
+        for (const auto& x : st.load.tasks) t << st.name << ',' << x.batch << ',' << x.task << ',' << x.rank << ',' << x.seconds << '\n';
+      write_file_atomically(opt->timings, [&](std::ostream& o) { o << t.str(); });
+    }
     for (const auto& st : r.stages) {
       std::cerr << "raisc run: stage " << st.name << " [" << st.kind << "] ";
       if (st.skipped) std::cerr << "not asked for (--only), not run";
@@ -97,7 +114,6 @@ void add_run(CLI::App& app, int& exit_code) {
       for (const auto& f : st.files) std::cerr << "\n  " << f;
       std::cerr << "\n";
     }
-    if (r.any_failed) exit_code = kExitRunFailed;
   });
 }
 

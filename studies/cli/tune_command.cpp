@@ -10,6 +10,8 @@
 
 #include "core/config/work_limits.hpp"
 #include "core/control/controller_registry.hpp"
+#include "core/parallel/ranks.hpp"
+#include "core/parallel/task_pool.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/option_flags.hpp"
 #include "studies/cli/progress_line.hpp"
@@ -68,7 +70,13 @@ void add_tune(CLI::App& app, int& exit_code) {
     if (base.controller.gain_ranges().empty())
       throw ConfigError("--controller " + base.controller.type + ": has no tuned gains (choose one of " +
                         joined(tuned_controller_types()) + ")");
-    const TuneOptions& t = opt->workflow.tune;
+    // Under mpirun every rank runs this same tuning, each generation's runs
+    // spread over them; the root alone prints and writes.
+    const Ranks& world = Ranks::world();
+    LoadReport load;
+    TuneOptions t = opt->workflow.tune;
+    t.ranks = &world;
+    t.load = &load;
     ControllerDatabase db;
     db.controller = base.controller.type;
     db.description = "tuned by raisc tune";
@@ -90,7 +98,8 @@ void add_tune(CLI::App& app, int& exit_code) {
     bool all_feasible = true;
     for (const auto& road : opt->workflow.roads) {
       ProgressLine progress;
-      const std::string display = opt->display == "auto" ? (isatty(2) ? "live" : "final") : opt->display;
+      const std::string display =
+          !world.root() ? "off" : opt->display == "auto" ? (isatty(2) ? "live" : "final") : opt->display;
       if (display == "iter")
         std::fprintf(stderr, "[tune %s %s]\n %9s %9s %14s %14s %6s %10s\n", db.controller.c_str(), road.c_str(), "Iteration",
                      "f-count", "Best f(x)", "Mean f(x)", "Stall", "Feasible %");
@@ -113,6 +122,14 @@ void add_tune(CLI::App& app, int& exit_code) {
       progress.finish();
       all_feasible = all_feasible && roads.back().feasible;
       if (display != "off") std::cerr << "raisc tune " << roads.back().summary << "\n";
+    }
+    if (!world.root()) return;
+    if (world.distributed()) {  // where the work went (docs/scaling.md)
+      for (const auto& r : load.ranks) {
+        db.provenance["load"]["busy_s_per_rank"].push_back(r.busy_s);
+        db.provenance["load"]["tasks_per_rank"].push_back(r.tasks);
+      }
+      db.provenance["load"]["imbalance_max_over_mean"] = load.imbalance();
     }
     AtomicFileSet files;  // the database and every table, or none of them
     add_tune_files(files, opt->files, db, roads, base.controller.gain_ranges());

@@ -12,6 +12,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/config/config_error.hpp"
@@ -19,6 +20,8 @@
 #include "core/io/csv_reader.hpp"
 #include "core/io/csv_row.hpp"
 #include "core/io/run_environment.hpp"
+#include "core/parallel/bytes.hpp"
+#include "core/parallel/task_pool.hpp"
 #include "core/scenario/metric_columns.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/scenario/yaml_config.hpp"
@@ -37,14 +40,27 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
   const auto cases = expand_cases(cx.spec, st);
   out.cases = cases.size();
   const StageInputs inputs = load_stage_inputs(cx, st);
-  StageJournal journal(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, cases.size());
-  if (!journal.notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal.notice() << "\n";
-  std::map<std::size_t, std::string> rows = journal.rows();
-  out.resumed = rows.size();
+  // The root keeps the journal and tells every rank which cases are left.
+  std::optional<StageJournal> journal;
+  std::map<std::size_t, std::string> rows;
+  std::string left;
+  if (cx.ranks.root()) {
+    journal.emplace(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, cases.size());
+    if (!journal->notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal->notice() << "\n";
+    rows = journal->rows();
+    ByteWriter w;
+    for (const auto& c : cases)
+      if (!rows.count(c.index)) w.put<std::uint64_t>(c.index);
+    left = w.take();
+  }
+  cx.ranks.broadcast(left);
   std::vector<std::size_t> todo;
-  for (const auto& c : cases)
-    if (!rows.count(c.index)) todo.push_back(c.index);
-  std::size_t done = rows.size();
+  for (ByteReader r(left); !r.done();) todo.push_back(r.get<std::uint64_t>());
+  out.resumed = cases.size() - todo.size();
+  if (cx.ranks.root() && cx.ranks.distributed() && todo.size() < static_cast<std::size_t>(cx.ranks.size()))
+    std::cerr << "raisc run: stage " << st.name << ": " << todo.size() << " cases to run on " << cx.ranks.size()
+              << " MPI ranks: " << cx.ranks.size() - static_cast<int>(todo.size()) << " of them will have nothing to do\n";
+  std::size_t done = out.resumed;
   if (cx.opt.progress) cx.opt.progress(st.name, done, cases.size());  // the stage starts: its clock starts
   std::vector<std::string> new_rows(cases.size());
   std::vector<std::string> extras(cases.size());
@@ -108,30 +124,26 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
     row << ',' << metrics << ',' << csv_field(message);
     row_text = row.str();
   };
-  std::exception_ptr journal_error;  // a failed journal write stops the stage after the loop
-  int stop = 0;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (long t = 0; t < static_cast<long>(todo.size()); ++t) {
-    int stopped;
-#pragma omp atomic read
-    stopped = stop;
-    if (stopped) continue;
-    const StudyCase& c = cases[todo[static_cast<std::size_t>(t)]];
-    run_case(c, new_rows[c.index], extras[c.index]);
-#pragma omp critical(raisc_journal)
-    {
-      try {
-        if (!journal_error) journal.append(c.index, new_rows[c.index]);
+  // The cases over every rank's threads (core/parallel/task_pool.hpp); the
+  // root journals each row as it arrives. A failed journal write stops the
+  // hand-out and is rethrown after the loop.
+  cx.load.merge(run_tasks(
+      cx.ranks, todo.size(), threads,
+      [&](std::size_t t) {
+        std::string row, extra;
+        run_case(cases[todo[t]], row, extra);
+        return ByteWriter().put_text(row).put_text(extra).take();
+      },
+      [&](std::size_t t, const std::string& bytes) {
+        const std::size_t i = todo[t];
+        ByteReader r(bytes);
+        new_rows[i] = r.get_text();
+        extras[i] = r.get_text();
+        journal->append(i, new_rows[i]);
         ++done;
         if (cx.opt.progress) cx.opt.progress(st.name, done, cases.size());
-      } catch (...) {
-        if (!journal_error) journal_error = std::current_exception();
-#pragma omp atomic write
-        stop = 1;
-      }
-    }
-  }
-  if (journal_error) std::rethrow_exception(journal_error);
+      }));
+  if (!cx.ranks.root()) return out;  // the root writes the stage's files
   for (std::size_t i : todo) rows[i] = new_rows[i];
   if (!st.compare_to.empty()) {
     // Eq (43) per case against the same case of the reference stage (same
@@ -250,7 +262,7 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
     out.files.push_back(sp);
   }
   write_sidecar(cx, st, table, hash, start, cases.size(), out.failed, stage_base(cx, st, inputs, ""), out.files);
-  journal.remove();
+  journal->remove();
   return out;
 }
 

@@ -93,6 +93,21 @@ void write_sidecar(const StageContext& cx, const StudyStage& st, const std::stri
   j["stage_hash"] = hash;
   j["seeds"] = "per case in the table's seed column (hex), derive_seed(study_seed, stage, case)";
   j["threads"] = cx.opt.threads > 0 ? cx.opt.threads : omp_get_max_threads();
+  j["mpi_ranks"] = cx.ranks.size();
+  if (cx.load.batches > 0) {
+    // Where the stage's tasks ran (docs/scaling.md): per rank, the seconds
+    // spent in tasks (summed over its threads) and the tasks it ran.
+    nlohmann::ordered_json l;
+    l["batches"] = cx.load.batches;
+    l["tasks"] = cx.load.tasks.size();
+    l["wall_s"] = cx.load.wall_s;
+    nlohmann::json busy = nlohmann::json::array(), count = nlohmann::json::array();
+    for (const auto& r : cx.load.ranks) busy.push_back(r.busy_s), count.push_back(r.tasks);
+    l["busy_s_per_rank"] = busy;
+    l["tasks_per_rank"] = count;
+    l["imbalance_max_over_mean"] = cx.load.imbalance();
+    j["load"] = l;
+  }
   j["start_utc"] = start;
   j["end_utc"] = utc_now();
   j["host"] = host_name();

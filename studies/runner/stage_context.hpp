@@ -22,6 +22,8 @@ struct StageContext {
   std::string dir;
   std::map<std::string, std::string> hashes;  // stage -> content hash
   std::string study_hash;
+  const Ranks& ranks;  ///< the ranks running the study (only the root writes)
+  LoadReport load;     ///< the current stage's distributed work, for its sidecar
 };
 
 /// A node as YAML text (12 digits).

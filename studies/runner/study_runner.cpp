@@ -1,6 +1,7 @@
 #include "studies/runner/study_runner.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -18,9 +19,22 @@ namespace raisc {
 namespace fs = std::filesystem;
 
 StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
-  StageContext cx{s, o, o.out_dir.empty() ? "results/" + s.name : o.out_dir, {}, content_hash(read_file(s.file))};
-  fs::create_directories(cx.dir);
-  const OutputLock lock(cx.dir);  // one run per output directory
+  const Ranks& ranks = o.ranks ? *o.ranks : Ranks::self();
+  StageContext cx{s, o, o.out_dir.empty() ? "results/" + s.name : o.out_dir, {}, content_hash(read_file(s.file)), ranks, {}};
+  // One rank writes: the root makes the directory and holds its lock; the
+  // others read only what the root has committed (a barrier ends a stage).
+  std::optional<OutputLock> lock;
+  std::string refused;  // the root's reason, so that every rank stops with it
+  if (ranks.root()) try {
+      fs::create_directories(cx.dir);
+      lock.emplace(cx.dir);  // one run per output directory
+    } catch (const ConfigError& e) {
+      if (!ranks.distributed()) throw;
+      refused = e.what();
+    }
+  ranks.broadcast(refused);
+  if (!refused.empty()) throw ConfigError(refused);
+  begin_collective_work();
   StudyOutcome out;
   ScenarioConfig base = s.base;
   const std::string base_text = yaml_text(resolved_yaml(base));
@@ -40,23 +54,26 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
       out.stages.push_back(c);
       continue;
     }
-    if (!o.force && cached(table, hash)) {
+    if (!o.force && ranks.broadcast_flag(ranks.root() && cached(table, hash))) {
       StageOutcome c = outcome_of(st);
       c.cached = true;
       c.files.push_back(table);
       out.stages.push_back(c);
       continue;
     }
+    cx.load = LoadReport();
     StageOutcome r = find_stage_kind(st.kind)->run(cx, st, hash);
+    r.load = cx.load;
     // Every file of the stage has its provenance: the stage's sidecar beside
     // each of its other files too (the cache check reads the table's only).
-    if (fs::exists(table + ".json"))
+    if (ranks.root() && fs::exists(table + ".json"))
       for (const auto& f : r.files) {
         const bool own = fs::exists(f + ".json") &&
                          read_file(f + ".json").find("\"stage_hash\": \"" + hash + "\"") != std::string::npos;
         if (f != table && !own) fs::copy_file(table + ".json", f + ".json", fs::copy_options::overwrite_existing);
       }
-    out.any_failed = out.any_failed || r.failed > 0;
+    ranks.barrier();  // the stage's files are committed before any rank reads them
+    out.any_failed = ranks.broadcast_flag(out.any_failed || r.failed > 0);
     out.stages.push_back(r);
   }
   return out;

@@ -2,7 +2,9 @@
 // Runs a StudySpec: stages in dependency order, each skipped when its
 // content hash (stage as written, resolved base, profile, the hashes of the
 // stages it needs, a gains_file's content, raisc version and the binary's
-// identity, FNV-1a of its bytes) matches the one recorded beside its table. Simulate stages run their cases in parallel (OpenMP); each finished
+// identity, FNV-1a of its bytes) matches the one recorded beside its table.
+// Simulate stages run their cases in parallel (OpenMP threads, and MPI
+// ranks when given; core/parallel/task_pool.hpp); each finished
 // case is appended to DIR/.journal/STAGE.csv and flushed, so `resume`
 // skips finished cases after Ctrl-C, kill -9 or a crash; final tables are
 // written atomically and are byte-identical whatever the thread count and
@@ -22,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "core/parallel/ranks.hpp"
+#include "core/parallel/task_pool.hpp"
 #include "studies/runner/study_spec.hpp"
 
 namespace raisc {
@@ -32,6 +36,10 @@ struct StudyRunOptions {
   bool resume = false;
   bool force = false;               ///< recompute every stage run, cached or not
   std::set<std::string> only;       ///< run these stages only (stages_with_needs); empty: all
+  /// The MPI ranks running this study together (SPMD: every rank calls
+  /// run_study with the same spec and options; docs/scaling.md); nullptr:
+  /// this process alone. Only the root touches the output directory.
+  const Ranks* ranks = nullptr;
   /// Called after every case: stage name, cases done, cases total.
   std::function<void(const std::string&, std::size_t, std::size_t)> progress;
 };
@@ -42,6 +50,7 @@ struct StageOutcome {
   bool skipped = false;  ///< not asked for (--only)
   std::size_t cases = 0, failed = 0, resumed = 0;
   std::vector<std::string> files;
+  LoadReport load;  ///< where the stage's distributed work went (complete on the root)
 };
 
 struct StudyOutcome {

@@ -4,12 +4,15 @@
 #include "studies/runner/stage_context.hpp"
 
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
 #include "core/config/config_error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/run_environment.hpp"
+#include "core/parallel/bytes.hpp"
 #include "studies/runner/stage_journal.hpp"
 #include "studies/workflow/classifier_workflow.hpp"
 #include "studies/workflow/fit_workflow.hpp"
@@ -24,25 +27,42 @@ StageOutcome run_tune(StageContext& cx, const StudyStage& st, const std::string&
   TuneOptions t = st.tune.tune;  // read and checked when the study was loaded
   const std::vector<std::string>& roads = st.tune.roads;
   t.threads = cx.opt.threads;
+  t.ranks = &cx.ranks;  // every rank tunes together, each generation's runs spread over them
+  t.load = &cx.load;
   if (auto e = t.validate(); !e.empty()) throw ConfigError(cx.spec.file + ": stage " + st.name + ": " + e);
-  // One journal row per tuned road class: its rows of every file.
-  StageJournal journal(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, roads.size());
-  if (!journal.notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal.notice() << "\n";
+  // One journal row per tuned road class: its rows of every file. The root
+  // keeps it and gives every rank the finished classes.
+  std::optional<StageJournal> journal;
+  std::string finished;
+  if (cx.ranks.root()) {
+    journal.emplace(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, roads.size());
+    if (!journal->notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal->notice() << "\n";
+    ByteWriter w;
+    for (const auto& [i, payload] : journal->rows()) w.put<std::uint64_t>(i).put_text(payload);
+    finished = w.take();
+  }
+  cx.ranks.broadcast(finished);
+  std::map<std::size_t, std::string> rows;
+  for (ByteReader r(finished); !r.done();) {
+    const auto i = r.get<std::uint64_t>();
+    rows[i] = r.get_text();
+  }
   const ScenarioConfig base = stage_config(cx, st);
   out.cases = roads.size();
   if (cx.opt.progress) cx.opt.progress(st.name, 0, roads.size());
   std::vector<TunedRoad> tuned;
   for (std::size_t ri = 0; ri < roads.size(); ++ri) {
-    if (const auto it = journal.rows().find(ri); it != journal.rows().end()) {
+    if (const auto it = rows.find(ri); it != rows.end()) {
       tuned.push_back(TunedRoad::from_payload(it->second));
       ++out.resumed;
     } else {
       tuned.push_back(tune_road(base, roads[ri], t));
-      journal.append(ri, tuned.back().payload());
+      if (journal) journal->append(ri, tuned.back().payload());
     }
     if (!tuned.back().feasible) ++out.failed;
     if (cx.opt.progress) cx.opt.progress(st.name, ri + 1, roads.size());
   }
+  if (!cx.ranks.root()) return out;  // the root writes the stage's files
   ControllerDatabase db;
   db.controller = base.controller.type;
   db.description = "tuned by study " + cx.spec.name + ", stage " + st.name;
@@ -58,13 +78,14 @@ StageOutcome run_tune(StageContext& cx, const StudyStage& st, const std::string&
   files.commit();
   out.files = {paths.table, paths.database, paths.log, paths.gains};
   write_sidecar(cx, st, paths.table, hash, start, roads.size(), out.failed, base, out.files);
-  journal.remove();
+  journal->remove();
   return out;
 }
 
 StageOutcome run_fit(StageContext& cx, const StudyStage& st, const std::string& hash) {
   StageOutcome out = outcome_of(st);
   out.cases = 1;
+  if (!cx.ranks.root()) return out;  // one fit, on the root (docs/scaling.md); the others wait at the stage's end
   const std::string start = utc_now();
   const ScenarioConfig base = stage_config(cx, st);
   // A synthetic bench test of the stage's actuator, fitted from a start off
@@ -88,6 +109,7 @@ StageOutcome run_fit(StageContext& cx, const StudyStage& st, const std::string& 
 StageOutcome run_classifier(StageContext& cx, const StudyStage& st, const std::string& hash) {
   StageOutcome out = outcome_of(st);
   out.cases = 1;
+  if (!cx.ranks.root()) return out;  // trained on the root's threads (docs/scaling.md)
   const std::string start = utc_now();
   ClassifierTrainingConfig t = st.classifier;  // read and checked when the study was loaded
   t.base = stage_config(cx, st);
@@ -110,6 +132,7 @@ StageOutcome run_classifier(StageContext& cx, const StudyStage& st, const std::s
 
 StageOutcome run_paper_tables(StageContext& cx, const StudyStage& st, const std::string& hash) {
   StageOutcome r = outcome_of(st);
+  if (!cx.ranks.root()) return r;  // reads and writes files: the root's
   r.files = write_paper_tables(cx.dir, st.tables.t4_replicates, st.tables.t5_replicates);
   r.cases = 1;
   const std::string marker = cx.dir + "/" + st.name + ".csv";

@@ -1,0 +1,213 @@
+#include "core/parallel/ranks.hpp"
+
+#include <chrono>
+#include <climits>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#ifdef RAISC_WITH_MPI
+#include <mpi.h>
+#endif
+
+namespace raisc {
+namespace {
+
+Ranks& mutable_world() {
+  static Ranks w;
+  return w;
+}
+bool collective_started = false;
+
+#ifdef RAISC_WITH_MPI
+std::mutex mpi_lock;  // MPI_THREAD_SERIALIZED: one MPI call at a time
+bool mpi_started = false;
+
+/// Tests the request until it completes, without holding the lock between tests.
+void wait_for(MPI_Request& r) {
+  Backoff b;
+  for (;;) {
+    int done = 0;
+    {
+      std::lock_guard<std::mutex> g(mpi_lock);
+      MPI_Test(&r, &done, MPI_STATUS_IGNORE);
+    }
+    if (done) return;
+    b.pause();
+  }
+}
+constexpr std::size_t kChunk = std::size_t(1) << 30;  // MPI counts are int
+#endif
+
+int positive_int(const char* v) {
+  if (!v || !*v) return 0;
+  char* end = nullptr;
+  const long n = std::strtol(v, &end, 10);
+  return (*end == '\0' && n > 0 && n <= INT_MAX) ? static_cast<int>(n) : 0;
+}
+
+}  // namespace
+
+bool mpi_built() {
+#ifdef RAISC_WITH_MPI
+  return true;
+#else
+  return false;
+#endif
+}
+
+const Ranks& Ranks::world() { return mutable_world(); }
+const Ranks& Ranks::self() {
+  static const Ranks alone;
+  return alone;
+}
+
+void Backoff::pause() {
+  // A reply usually takes tens of microseconds: yield for a while, then
+  // sleep in 50 us steps so an idle rank costs next to nothing.
+  if (++tries_ < 64) std::this_thread::yield();
+  else std::this_thread::sleep_for(std::chrono::microseconds(50));
+}
+
+int launcher_ranks(const std::function<const char*(const char*)>& env) {
+  for (const char* key : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MPI_LOCALNRANKS"})
+    if (int n = positive_int(env(key)); n > 0) return n;
+  return 1;
+}
+
+void begin_collective_work() { collective_started = true; }
+bool collective_work_begun() { return collective_started; }
+
+void end_run_after_error(int code) {
+#ifdef RAISC_WITH_MPI
+  if (mpi_started && Ranks::world().distributed() && collective_started) MPI_Abort(MPI_COMM_WORLD, code);
+  if (mpi_started) MPI_Finalize();
+#endif
+  std::exit(code);
+}
+
+ParallelSession::ParallelSession(int& argc, char**& argv) {
+#ifdef RAISC_WITH_MPI
+  // Started only under a launcher: a plain `raisc ...` stays a plain process
+  // (MPI_Init would otherwise start a singleton runtime for nothing).
+  if (launcher_ranks([](const char* k) { return std::getenv(k); }) <= 1 && !std::getenv("RAISC_MPI")) return;
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+  mpi_started = true;
+  if (provided < MPI_THREAD_SERIALIZED) {
+    MPI_Finalize();
+    mpi_started = false;
+    throw ParallelLaunchError("this MPI library does not offer MPI_THREAD_SERIALIZED (it offers level " +
+                              std::to_string(provided) + "); raisc's threads need it");
+  }
+  MPI_Comm_rank(MPI_COMM_WORLD, &mutable_world().rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &mutable_world().size_);
+#else
+  (void)argc;
+  (void)argv;
+  const int n = launcher_ranks([](const char* k) { return std::getenv(k); });
+  if (n > 1)
+    throw ParallelLaunchError("launched as one of " + std::to_string(n) +
+                              " MPI ranks, but this raisc was built without MPI: each rank would run the whole job "
+                              "alone and write the same files. Install libopenmpi-dev and rebuild (scripts/setup.sh "
+                              "finds it), or run raisc without mpirun");
+#endif
+}
+
+ParallelSession::~ParallelSession() {
+#ifdef RAISC_WITH_MPI
+  if (mpi_started) {
+    MPI_Finalize();
+    mpi_started = false;
+  }
+#endif
+}
+
+void Ranks::barrier() const {
+  if (!distributed()) return;
+#ifdef RAISC_WITH_MPI
+  MPI_Request r;
+  {
+    std::lock_guard<std::mutex> g(mpi_lock);
+    MPI_Ibarrier(MPI_COMM_WORLD, &r);
+  }
+  wait_for(r);
+#endif
+}
+
+void Ranks::broadcast(std::string& bytes) const {
+  if (!distributed()) return;
+#ifdef RAISC_WITH_MPI
+  unsigned long long n = bytes.size();
+  MPI_Request r;
+  {
+    std::lock_guard<std::mutex> g(mpi_lock);
+    MPI_Ibcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD, &r);
+  }
+  wait_for(r);
+  bytes.resize(n);
+  for (std::size_t at = 0; at < n; at += kChunk) {
+    const int len = static_cast<int>(std::min<std::size_t>(kChunk, n - at));
+    {
+      std::lock_guard<std::mutex> g(mpi_lock);
+      MPI_Ibcast(bytes.data() + at, len, MPI_BYTE, 0, MPI_COMM_WORLD, &r);
+    }
+    wait_for(r);
+  }
+#endif
+}
+
+bool Ranks::broadcast_flag(bool root_value) const {
+  std::string b(1, root_value ? '1' : '0');
+  broadcast(b);
+  return b == "1";
+}
+
+void Ranks::send(int to, int tag, const std::string& bytes) const {
+#ifdef RAISC_WITH_MPI
+  if (bytes.size() > static_cast<std::size_t>(INT_MAX))
+    throw std::runtime_error("raisc: a result of " + std::to_string(bytes.size()) +
+                             " bytes is too large for one MPI message (2 GiB)");
+  MPI_Request r;
+  {
+    std::lock_guard<std::mutex> g(mpi_lock);
+    MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &r);
+  }
+  wait_for(r);
+#else
+  (void)to, (void)tag, (void)bytes;
+  throw std::logic_error("Ranks::send without MPI");
+#endif
+}
+
+bool Ranks::try_receive(int from, int tag, int& sender, std::string& bytes) const {
+#ifdef RAISC_WITH_MPI
+  std::lock_guard<std::mutex> g(mpi_lock);
+  int flag = 0;
+  MPI_Status st;
+  MPI_Iprobe(from < 0 ? MPI_ANY_SOURCE : from, tag, MPI_COMM_WORLD, &flag, &st);
+  if (!flag) return false;
+  int count = 0;
+  MPI_Get_count(&st, MPI_BYTE, &count);
+  bytes.resize(static_cast<std::size_t>(count));
+  // The message is matched by its source and tag, and MPI keeps the order
+  // of messages between two ranks: this receive takes the probed one.
+  MPI_Recv(bytes.data(), count, MPI_BYTE, st.MPI_SOURCE, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  sender = st.MPI_SOURCE;
+  return true;
+#else
+  (void)from, (void)tag, (void)sender, (void)bytes;
+  throw std::logic_error("Ranks::try_receive without MPI");
+#endif
+}
+
+std::string Ranks::receive(int from, int tag) const {
+  Backoff b;
+  std::string bytes;
+  int sender = 0;
+  while (!try_receive(from, tag, sender, bytes)) b.pause();
+  return bytes;
+}
+
+}  // namespace raisc

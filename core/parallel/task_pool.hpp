@@ -1,0 +1,62 @@
+#pragma once
+// Tasks 0..n-1 over every rank's OpenMP threads, handed out one at a time
+// (dynamic: a long task never holds up the others). Collective: every rank
+// calls with the same n and the same function. A task's result is bytes,
+// computed where it ran and shipped to the root, so which rank or thread ran
+// a task never changes what it gives: results are stored by index.
+//
+// One rank (the root, rank 0) hands out the tasks from a dispatcher thread
+// and computes tasks with its own threads as well; a worker thread asks for
+// its next task with the result of its last one in the same message.
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/parallel/ranks.hpp"
+
+namespace raisc {
+
+struct RankLoad {
+  double busy_s = 0.0;     ///< seconds spent in tasks, summed over the rank's threads
+  std::size_t tasks = 0;   ///< tasks the rank ran
+};
+struct TaskTime {
+  std::size_t batch = 0;   ///< which call of the pool (LoadReport::merge numbers them)
+  std::size_t task = 0;
+  int rank = 0;
+  double seconds = 0.0;
+};
+
+/// Where the work went: per rank busy time and count, every task's time.
+/// Complete on the root; a worker knows only its own line.
+struct LoadReport {
+  int threads = 1;                   ///< OpenMP threads per rank
+  std::vector<RankLoad> ranks;       ///< one per rank
+  std::vector<TaskTime> tasks;       ///< in order of completion
+  std::size_t batches = 0;
+  double wall_s = 0.0;
+  /// Adds another report (a later batch) to this one.
+  void merge(const LoadReport& other);
+  /// max over ranks of busy time / mean over ranks (1 = perfect balance).
+  double imbalance() const;
+};
+
+using TaskFunction = std::function<std::string(std::size_t task)>;
+using ResultFunction = std::function<void(std::size_t task, const std::string& result)>;
+
+/// Runs every task once; on the root, `on_result` sees each result once
+/// (one call at a time, in order of completion). An exception from a task
+/// or from on_result stops the hand-out; after the loop the root rethrows
+/// the first (by task index, or on_result's), workers return.
+LoadReport run_tasks(const Ranks& ranks, std::size_t n, int threads, const TaskFunction& run,
+                     const ResultFunction& on_result);
+
+/// Every result on every rank, by index. An exception from a task is
+/// rethrown on every rank (the lowest index's; a task that failed on
+/// another rank comes back as std::runtime_error with its message).
+std::vector<std::string> map_tasks(const Ranks& ranks, std::size_t n, int threads, const TaskFunction& run,
+                                   LoadReport* load = nullptr);
+
+}  // namespace raisc
