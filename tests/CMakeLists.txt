@@ -48,3 +48,31 @@ add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
 # cmake --install and find_package(raisc) from another project.
 add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                                        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+
+# MPI (docs/scaling.md): the task pool on 1-3 ranks and whole runs against
+# the single-process files. Built without MPI, they are skipped and say why.
+if(RAISC_MPI)
+  add_executable(task_pool_check mpi/task_pool_check.cpp)
+  target_link_libraries(task_pool_check PRIVATE raisc_core)
+  foreach(n 1 2 3)
+    add_test(NAME mpi_task_pool_${n}_ranks
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} --oversubscribe $<TARGET_FILE:task_pool_check>)
+    set_tests_properties(mpi_task_pool_${n}_ranks PROPERTIES
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+  endforeach()
+  foreach(mode study tune resume more-ranks)
+    add_test(NAME mpi_${mode} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_mpi.sh $<TARGET_FILE:raisc> ${MPIEXEC_EXECUTABLE}
+                                      ${CMAKE_CURRENT_BINARY_DIR}/mpi_${mode} ${mode})
+    set_tests_properties(mpi_${mode} PROPERTIES TIMEOUT 300)
+  endforeach()
+else()
+  foreach(t task_pool study tune resume more-ranks)
+    add_test(NAME mpi_${t} COMMAND ${CMAKE_COMMAND} -E echo "skipped: this build was configured without MPI (install libopenmpi-dev openmpi-bin, or scripts/setup.sh, and reconfigure)")
+    set_tests_properties(mpi_${t} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+  endforeach()
+  # A launcher starting several copies of a build without MPI: exit 2 and why.
+  add_test(NAME mpi_launch_without_mpi
+           COMMAND ${CMAKE_COMMAND} -E env OMPI_COMM_WORLD_SIZE=2 $<TARGET_FILE:raisc> limits)
+  set_tests_properties(mpi_launch_without_mpi PROPERTIES WILL_FAIL TRUE
+                       PASS_REGULAR_EXPRESSION "built without MPI")
+endif()

@@ -137,6 +137,7 @@ void Ranks::barrier() const {
 }
 
 void Ranks::broadcast(std::string& bytes) const {
+  (void)bytes;
   if (!distributed()) return;
 #ifdef RAISC_WITH_MPI
   unsigned long long n = bytes.size();

@@ -16,8 +16,20 @@ namespace raisc {
 namespace {
 
 // Tags: a worker's request (with its last result), a worker rank's end of
-// batch, and the root's reply to thread t of a rank (kReply + t).
-constexpr int kRequest = 1, kDone = 2, kReply = 1000;
+// batch, and the root's reply to thread t of a rank (reply + t). A worker
+// that has finished batch k may ask for batch k+1's work while the root
+// still waits for batch k's last rank, so consecutive batches use two tag
+// sets (by parity): batch k+2 cannot start before the root has closed k+1.
+struct Tags {
+  int request, done, reply;
+};
+Tags tags_of_batch(std::uint64_t batch) {
+  const int odd = static_cast<int>(batch % 2);
+  return {1 + 2 * odd, 2 + 2 * odd, 1000 + 1100 * odd};  // reply + thread (< 1024 threads) stays apart
+}
+/// Distributed batches so far: every rank makes the same collective calls,
+/// so every rank counts the same.
+std::uint64_t distributed_batches = 0;
 constexpr std::int64_t kNoMore = -1;
 
 using Clock = std::chrono::steady_clock;
@@ -56,6 +68,7 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
   load.batches = 1;
   load.ranks.assign(static_cast<std::size_t>(ranks.size()), {});
   std::mutex m;  // the root's deliveries and its load counts
+  const Tags tag = tags_of_batch(ranks.distributed() ? distributed_batches++ : 0);
   if (ranks.root()) {
     std::atomic<std::size_t> next{0};
     auto take = [&]() -> std::int64_t {
@@ -78,7 +91,7 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
         while (done_ranks < ranks.size() - 1) {
           int from = 0;
           std::string msg;
-          if (ranks.try_receive(-1, kRequest, from, msg)) {
+          if (ranks.try_receive(-1, tag.request, from, msg)) {
             ByteReader r(msg);
             const int thread = r.get<std::int32_t>();
             if (r.get<std::uint8_t>()) {
@@ -89,9 +102,9 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
               o.bytes = r.get_text();
               record(i, from, s, std::move(o));
             }
-            ranks.send(from, kReply + thread, ByteWriter().put<std::int64_t>(take()).take());
+            ranks.send(from, tag.reply + thread, ByteWriter().put<std::int64_t>(take()).take());
             idle = Backoff();
-          } else if (ranks.try_receive(-1, kDone, from, msg)) {
+          } else if (ranks.try_receive(-1, tag.done, from, msg)) {
             ++done_ranks;  // the rank's load is known from its results
           } else {
             idle.pause();
@@ -116,8 +129,8 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
       ByteWriter first;
       std::string msg = first.put<std::int32_t>(thread).put<std::uint8_t>(0).take();
       for (;;) {
-        ranks.send(0, kRequest, msg);
-        const std::string reply = ranks.receive(0, kReply + thread);
+        ranks.send(0, tag.request, msg);
+        const std::string reply = ranks.receive(0, tag.reply + thread);
         ByteReader reply_reader(reply);
         const auto i = reply_reader.get<std::int64_t>();
         if (i == kNoMore) break;
@@ -133,7 +146,7 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
       }
     }
     load.ranks[static_cast<std::size_t>(ranks.rank())] = {busy, count};
-    ranks.send(0, kDone, std::string());
+    ranks.send(0, tag.done, std::string());
   }
   load.wall_s = seconds_since(t0);
   return load;

@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# MPI runs against the single-process run, byte for byte (docs/scaling.md):
+#   check_mpi.sh RAISC MPIEXEC WORK MODE
+# MODE study:  tests/mpi/mpi_study.yaml on 1 process, then on 2 and 3 ranks
+#              (--oversubscribe: more ranks than this machine's cores);
+#              every output file (sidecars aside) identical.
+# MODE tune:   raisc tune on 1, 2 and 3 ranks: identical tables, log, gains.
+# MODE resume: 3 ranks, one rank killed (SIGKILL) once the journal holds
+#              cases, then --resume on 2 ranks: no finished case lost, the
+#              files identical to the single-process run.
+# MODE more-ranks: 4 ranks on a stage of 2 cases: the message, and the files.
+# Running as root needs Open MPI's consent: OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM).
+set -euo pipefail
+raisc=$1 mpiexec=$2 work=$3 mode=$4
+here=$(cd "$(dirname "$0")" && pwd)
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# Containers often forbid the cross-memory attach Open MPI's shared-memory
+# transport uses for large messages: fall back to copies (same results).
+export OMPI_MCA_btl_vader_single_copy_mechanism=none
+mpi() { local n=$1; shift; "$mpiexec" -n "$n" --oversubscribe "$@"; }
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+
+same_files() {  # every file of $1 (sidecars and the lock aside) equal in $2
+  local a=$1 b=$2 n=0
+  for f in $(cd "$a" && ls | grep -v '\.json$'); do
+    cmp -s "$a/$f" "$b/$f" || { echo "FAIL: $b/$f differs from $a/$f"; exit 1; }
+    n=$((n + 1))
+  done
+  [ "$n" -gt 0 ] || { echo "FAIL: $a has no files"; exit 1; }
+  echo "$b: $n files identical to $a"
+}
+
+case "$mode" in
+study)
+  "$raisc" run "$here/mpi_study.yaml" --out one --threads 2 2> one.log
+  for n in 2 3; do
+    mpi "$n" "$raisc" run "$here/mpi_study.yaml" --out "r$n" --threads 1 2> "r$n.log"
+    same_files one "r$n"
+    grep -q '"mpi_ranks": '"$n" "r$n/evaluate.csv.json" || { echo "FAIL: r$n sidecar does not say $n ranks"; exit 1; }
+    grep -q '"busy_s_per_rank"' "r$n/evaluate.csv.json" || { echo "FAIL: r$n sidecar has no load"; exit 1; }
+  done
+  ;;
+tune)
+  for n in 1 2 3; do
+    mkdir "t$n"
+    (cd "t$n" && mpi "$n" "$raisc" tune --controller skyhook --road B,C --swarm 6 --iterations 4 --duration 2 \
+       --realisations 2 --held-out 2 --threads 1 --out db.yaml --metrics metrics.csv --log log.csv --table gains.csv 2> tune.log)
+  done
+  for n in 2 3; do
+    for f in metrics.csv log.csv gains.csv; do
+      cmp -s "t1/$f" "t$n/$f" || { echo "FAIL: t$n/$f differs from 1 rank's"; exit 1; }
+    done
+    # The database differs in its provenance only (time, ranks, load).
+    diff <(sed -n '/provenance:/q;p' t1/db.yaml) <(sed -n '/provenance:/q;p' "t$n/db.yaml") > /dev/null ||
+      { echo "FAIL: t$n/db.yaml's sets differ"; exit 1; }
+    echo "tune on $n ranks: identical gains, tables and log"
+  done
+  ;;
+resume)
+  "$raisc" run "$here/mpi_study.yaml" --profile long --out one --threads 2 2> one.log
+  mpi 3 "$raisc" run "$here/mpi_study.yaml" --profile long --out killed --threads 1 2> killed.log &
+  launcher=$!
+  journal=killed/.journal/evaluate.csv
+  for _ in $(seq 1 1200); do  # up to 120 s for 6 journaled cases of the second stage
+    [ -f "$journal" ] && [ "$(wc -l < "$journal")" -ge 7 ] && break
+    sleep 0.1
+  done
+  [ -f "$journal" ] || { echo "FAIL: no journal appeared"; kill "$launcher" || true; exit 1; }
+  victim=""
+  for p in $(pgrep -f "raisc run $here/mpi_study.yaml --profile long --out killed"); do
+    tr '\0' '\n' < "/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' && victim=$p
+  done
+  [ -n "$victim" ] || { echo "FAIL: rank 1 not found"; kill "$launcher" || true; exit 1; }
+  kill -9 "$victim"
+  wait "$launcher" && { echo "FAIL: the job went on after a rank was killed"; exit 1; }
+  kept=$(($(wc -l < "$journal") - 1))
+  echo "rank 1 killed; the journal kept $kept cases"
+  mpi 2 "$raisc" run "$here/mpi_study.yaml" --profile long --out killed --threads 1 --resume 2> resumed.log
+  grep -q "from the journal" resumed.log || { echo "FAIL: the resumed run took nothing from the journal"; cat resumed.log; exit 1; }
+  same_files one killed
+  ;;
+more-ranks)
+  cat > small.yaml <<'YAML'
+raisc: study
+name: small
+seed: 5
+base: {simulation: {duration: 1, settle_time: 0.2}}
+stages:
+  - {name: two, sweep: {grid: {road.class: [A, B]}}}
+YAML
+  "$raisc" run small.yaml --out one 2> one.log
+  mpi 4 "$raisc" run small.yaml --out four --threads 1 2> four.log
+  grep -q "2 cases to run on 4 MPI ranks: 2 of them will have nothing to do" four.log ||
+    { echo "FAIL: no message about idle ranks"; cat four.log; exit 1; }
+  same_files one four
+  ;;
+*) echo "unknown mode $mode"; exit 2 ;;
+esac
+echo "PASS $mode"
