@@ -149,6 +149,7 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
     ranks.send(0, tag.done, std::string());
   }
   load.wall_s = seconds_since(t0);
+  load.batch_wall_s = {load.wall_s};
   return load;
 }
 
@@ -170,6 +171,7 @@ void LoadReport::merge(const LoadReport& o) {
     tasks.push_back(t);
   }
   threads = o.threads;
+  batch_wall_s.insert(batch_wall_s.end(), o.batch_wall_s.begin(), o.batch_wall_s.end());
   batches += o.batches;
   wall_s += o.wall_s;
 }

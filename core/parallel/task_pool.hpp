@@ -36,7 +36,8 @@ struct LoadReport {
   std::vector<RankLoad> ranks;       ///< one per rank
   std::vector<TaskTime> tasks;       ///< in order of completion
   std::size_t batches = 0;
-  double wall_s = 0.0;
+  double wall_s = 0.0;               ///< summed over batches
+  std::vector<double> batch_wall_s;  ///< one per batch
   /// Adds another report (a later batch) to this one.
   void merge(const LoadReport& other);
   /// max over ranks of busy time / mean over ranks (1 = perfect balance).

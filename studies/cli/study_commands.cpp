@@ -55,8 +55,8 @@ void add_run(CLI::App& app, int& exit_code) {
   cmd->add_option("--profile", opt->profile, "named profile of the study, e.g. quick (default: the full study)");
   cmd->add_flag("--force", opt->force, "recompute every stage that runs, even when its outputs are up to date");
   cmd->add_option("--timings", opt->timings,
-                  "write every task's time (stage, batch, task, rank, seconds) to this CSV, for "
-                  "scripts/scaling/predict_scaling.py (docs/scaling.md)");
+                  "write each stage's wall time and every distributed task's time (rank, seconds) to this "
+                  "CSV, for scripts/scaling/predict_scaling.py (docs/scaling.md)");
   cmd->add_option("--only", opt->only, "run these stages (comma-separated or repeated) and the stages they need")
       ->delimiter(',');
   cmd->callback([opt, &exit_code] {
@@ -99,9 +99,18 @@ void add_run(CLI::App& app, int& exit_code) {
     if (!world.root()) return;
     if (!opt->timings.empty()) {
       std::ostringstream t;
-      t << "stage,batch,task,rank,seconds\n" << std::setprecision(9);
-      for (const auto& st : r.stages)
-        for (const auto& x : st.load.tasks) t << st.name << ',' << x.batch << ',' << x.task << ',' << x.rank << ',' << x.seconds << '\n';
+      // record "stage": the stage's wall time (batch, task, rank empty);
+      // "batch": one batch's wall time (task, rank empty); "task": one task
+      // of a batch, where it ran.
+      t << "stage,kind,record,batch,task,rank,seconds\n" << std::setprecision(9);
+      for (const auto& st : r.stages) {
+        if (st.cached || st.skipped) continue;
+        t << st.name << ',' << st.kind << ",stage,,,," << st.wall_s << '\n';
+        for (std::size_t b = 0; b < st.load.batch_wall_s.size(); ++b)
+          t << st.name << ',' << st.kind << ",batch," << b << ",,," << st.load.batch_wall_s[b] << '\n';
+        for (const auto& x : st.load.tasks)
+          t << st.name << ',' << st.kind << ",task," << x.batch << ',' << x.task << ',' << x.rank << ',' << x.seconds << '\n';
+      }
       write_file_atomically(opt->timings, [&](std::ostream& o) { o << t.str(); });
     }
     for (const auto& st : r.stages) {

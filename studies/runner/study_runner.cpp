@@ -1,5 +1,6 @@
 #include "studies/runner/study_runner.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -62,8 +63,10 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
       continue;
     }
     cx.load = LoadReport();
+    const auto t0 = std::chrono::steady_clock::now();
     StageOutcome r = find_stage_kind(st.kind)->run(cx, st, hash);
     r.load = cx.load;
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // Every file of the stage has its provenance: the stage's sidecar beside
     // each of its other files too (the cache check reads the table's only).
     if (ranks.root() && fs::exists(table + ".json"))

@@ -51,6 +51,7 @@ struct StageOutcome {
   std::size_t cases = 0, failed = 0, resumed = 0;
   std::vector<std::string> files;
   LoadReport load;  ///< where the stage's distributed work went (complete on the root)
+  double wall_s = 0.0;  ///< the stage's wall time on this rank (0 when cached or skipped)
 };
 
 struct StudyOutcome {
