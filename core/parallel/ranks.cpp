@@ -7,6 +7,8 @@
 #include <thread>
 #include <vector>
 
+#include <sys/prctl.h>
+
 #ifdef RAISC_WITH_MPI
 #include <mpi.h>
 #endif
@@ -64,10 +66,23 @@ const Ranks& Ranks::self() {
 }
 
 void Backoff::pause() {
-  // A reply usually takes tens of microseconds: yield for a while, then
-  // sleep in 50 us steps so an idle rank costs next to nothing.
-  if (++tries_ < 64) std::this_thread::yield();
-  else std::this_thread::sleep_for(std::chrono::microseconds(50));
+  // A reply usually takes a few microseconds: test again at once for a
+  // while (spin_), then sleep in short steps (timer slack 1 us, or Linux rounds a
+  // 10 us sleep up to 60), and after 2 ms in 100 us steps, so an idle rank
+  // costs next to nothing. Never sched_yield: the root's dispatcher shares a
+  // core with the root's computing thread when ranks are bound to cores, and
+  // a yield hands that thread a whole time slice (measured: 3.8 ms per task
+  // on another rank), while a sleeping thread is woken ahead of it.
+  using namespace std::chrono;
+  if (tries_++ == 0) start_ = steady_clock::now();
+  const auto waited = steady_clock::now() - start_;
+  if (waited < spin_) return;
+  thread_local bool slack_set = false;
+  if (!slack_set) {
+    prctl(PR_SET_TIMERSLACK, 1000UL, 0, 0, 0);  // this thread's sleeps: +1 us, not +50 us
+    slack_set = true;
+  }
+  std::this_thread::sleep_for(microseconds(waited < milliseconds(2) ? 10 : 100));
 }
 
 int launcher_ranks(const std::function<const char*(const char*)>& env) {

@@ -8,6 +8,7 @@
 // threads of a rank may each talk to the root. Waiting never spins a core:
 // a pending request is tested, then the thread yields or sleeps briefly,
 // so a rank with nothing to do leaves the machine to the ranks that work.
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -83,10 +84,14 @@ bool collective_work_begun();
 /// Waits a little while for another rank (yield first, then sleep).
 class Backoff {
  public:
+  /// Tests again at once for `spin` before the first sleep.
+  explicit Backoff(std::chrono::microseconds spin = std::chrono::microseconds(200)) : spin_(spin) {}
   void pause();
 
  private:
+  std::chrono::microseconds spin_;
   int tries_ = 0;
+  std::chrono::steady_clock::time_point start_;
 };
 
 }  // namespace raisc

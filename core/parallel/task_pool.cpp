@@ -86,9 +86,16 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
     std::thread dispatcher;
     if (ranks.distributed())
       dispatcher = std::thread([&] {
+        // Done when every other rank has said so and every task handed to
+        // them has come back (a rank's last result and its end-of-batch
+        // message travel under different tags, which MPI need not order).
         int done_ranks = 0;
-        Backoff idle;
-        while (done_ranks < ranks.size() - 1) {
+        std::size_t handed = 0, returned = 0;
+        // The dispatcher shares a core with the root's computing thread when
+        // ranks are bound to cores: it barely spins before it sleeps.
+        const Backoff polite(std::chrono::microseconds(5));
+        Backoff idle = polite;
+        while (done_ranks < ranks.size() - 1 || returned < handed) {
           int from = 0;
           std::string msg;
           if (ranks.try_receive(-1, tag.request, from, msg)) {
@@ -101,9 +108,14 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
               const double s = r.get<double>();
               o.bytes = r.get_text();
               record(i, from, s, std::move(o));
+              ++returned;
             }
-            ranks.send(from, tag.reply + thread, ByteWriter().put<std::int64_t>(take()).take());
-            idle = Backoff();
+            if (r.get<std::uint8_t>()) {  // it wants a task
+              const std::int64_t next = take();
+              handed += next != kNoMore;
+              ranks.send(from, tag.reply + thread, ByteWriter().put<std::int64_t>(next).take());
+            }
+            idle = polite;
           } else if (ranks.try_receive(-1, tag.done, from, msg)) {
             ++done_ranks;  // the rank's load is known from its results
           } else {
@@ -126,23 +138,32 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
 #pragma omp parallel num_threads(load.threads) reduction(+ : busy, count)
     {
       const auto thread = static_cast<std::int32_t>(omp_get_thread_num());
-      ByteWriter first;
-      std::string msg = first.put<std::int32_t>(thread).put<std::uint8_t>(0).take();
-      for (;;) {
-        ranks.send(0, tag.request, msg);
+      // Each thread asks for its next task as it starts one (prefetch), so
+      // the round trip to the root overlaps the work: one message per task,
+      // the result of the last one with the request for the one after next.
+      auto ask = [&](const Outcome* o, std::size_t i, double s, bool want) {
+        ByteWriter w;
+        w.put<std::int32_t>(thread).put<std::uint8_t>(o ? 1 : 0);
+        if (o) w.put<std::uint64_t>(i).put<std::uint8_t>(o->ok ? 1 : 0).put<double>(s).put_text(o->bytes);
+        w.put<std::uint8_t>(want ? 1 : 0);
+        ranks.send(0, tag.request, w.take());
+      };
+      auto answer = [&] {
         const std::string reply = ranks.receive(0, tag.reply + thread);
-        ByteReader reply_reader(reply);
-        const auto i = reply_reader.get<std::int64_t>();
-        if (i == kNoMore) break;
+        return ByteReader(reply).get<std::int64_t>();
+      };
+      ask(nullptr, 0, 0.0, true);
+      std::int64_t cur = answer();
+      if (cur != kNoMore) ask(nullptr, 0, 0.0, true);  // the next one, while this one runs
+      while (cur != kNoMore) {
         const auto t = Clock::now();
-        const Outcome o = run_one(run, static_cast<std::size_t>(i));
+        const Outcome o = run_one(run, static_cast<std::size_t>(cur));
         const double s = seconds_since(t);
         busy += s;
         ++count;
-        ByteWriter w;
-        w.put<std::int32_t>(thread).put<std::uint8_t>(1).put<std::uint64_t>(static_cast<std::uint64_t>(i));
-        w.put<std::uint8_t>(o.ok ? 1 : 0).put<double>(s).put_text(o.bytes);
-        msg = w.take();
+        const std::int64_t next = answer();
+        ask(&o, static_cast<std::size_t>(cur), s, next != kNoMore);
+        cur = next;
       }
     }
     load.ranks[static_cast<std::size_t>(ranks.rank())] = {busy, count};

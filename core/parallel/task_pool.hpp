@@ -7,7 +7,8 @@
 //
 // One rank (the root, rank 0) hands out the tasks from a dispatcher thread
 // and computes tasks with its own threads as well; a worker thread asks for
-// its next task with the result of its last one in the same message.
+// its next task as it starts one (prefetch), with the result of its last
+// one in the same message.
 #include <cstddef>
 #include <exception>
 #include <functional>
