@@ -1,5 +1,6 @@
 #include "core/parallel/ranks.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <climits>
 #include <cstdlib>
@@ -22,9 +23,12 @@ Ranks& mutable_world() {
 }
 bool collective_started = false;
 
+std::atomic<std::int64_t> local_counter{0};
+
 #ifdef RAISC_WITH_MPI
 std::mutex mpi_lock;  // MPI_THREAD_SERIALIZED: one MPI call at a time
 bool mpi_started = false;
+MPI_Win counter_window = MPI_WIN_NULL;  // the root's 64-bit counter
 
 /// Tests the request until it completes, without holding the lock between tests.
 void wait_for(MPI_Request& r) {
@@ -67,9 +71,9 @@ const Ranks& Ranks::self() {
 
 void Backoff::pause() {
   // A reply usually takes a few microseconds: test again at once for a
-  // while (spin_), then sleep in short steps (timer slack 1 us, or Linux rounds a
-  // 10 us sleep up to 60), and after 2 ms in 100 us steps, so an idle rank
-  // costs next to nothing. Never sched_yield: the root's dispatcher shares a
+  // while (spin_), then sleep in short steps (nap_; timer slack 1 us, or
+  // Linux rounds a 10 us sleep up to 60), and after 2 ms in longer ones
+  // (sleep_), so an idle rank costs next to nothing. Never sched_yield: the root's dispatcher shares a
   // core with the root's computing thread when ranks are bound to cores, and
   // a yield hands that thread a whole time slice (measured: 3.8 ms per task
   // on another rank), while a sleeping thread is woken ahead of it.
@@ -82,7 +86,7 @@ void Backoff::pause() {
     prctl(PR_SET_TIMERSLACK, 1000UL, 0, 0, 0);  // this thread's sleeps: +1 us, not +50 us
     slack_set = true;
   }
-  std::this_thread::sleep_for(microseconds(waited < milliseconds(2) ? 10 : 100));
+  std::this_thread::sleep_for(waited < milliseconds(2) ? nap_ : sleep_);
 }
 
 int launcher_ranks(const std::function<const char*(const char*)>& env) {
@@ -118,6 +122,14 @@ ParallelSession::ParallelSession(int& argc, char**& argv) {
   }
   MPI_Comm_rank(MPI_COMM_WORLD, &mutable_world().rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &mutable_world().size_);
+  // The counter: 8 bytes on the root, one passive-target epoch for the
+  // whole run (lock_all now, unlock_all at the end).
+  void* base = nullptr;
+  MPI_Win_allocate(mutable_world().rank_ == 0 ? sizeof(std::int64_t) : 0, sizeof(std::int64_t), MPI_INFO_NULL,
+                   MPI_COMM_WORLD, &base, &counter_window);
+  if (mutable_world().rank_ == 0) *static_cast<std::int64_t*>(base) = 0;
+  MPI_Barrier(MPI_COMM_WORLD);
+  MPI_Win_lock_all(MPI_MODE_NOCHECK, counter_window);
 #else
   (void)argc;
   (void)argv;
@@ -133,6 +145,10 @@ ParallelSession::ParallelSession(int& argc, char**& argv) {
 ParallelSession::~ParallelSession() {
 #ifdef RAISC_WITH_MPI
   if (mpi_started) {
+    if (counter_window != MPI_WIN_NULL) {
+      MPI_Win_unlock_all(counter_window);
+      MPI_Win_free(&counter_window);
+    }
     MPI_Finalize();
     mpi_started = false;
   }
@@ -216,6 +232,68 @@ bool Ranks::try_receive(int from, int tag, int& sender, std::string& bytes) cons
   (void)from, (void)tag, (void)sender, (void)bytes;
   throw std::logic_error("Ranks::try_receive without MPI");
 #endif
+}
+
+struct Ranks::Pending {
+  std::string bytes;
+#ifdef RAISC_WITH_MPI
+  MPI_Request request;
+#endif
+};
+
+Ranks::Pending* Ranks::send_later(int to, int tag, std::string bytes) const {
+#ifdef RAISC_WITH_MPI
+  if (bytes.size() > static_cast<std::size_t>(INT_MAX))
+    throw std::runtime_error("raisc: a result of " + std::to_string(bytes.size()) +
+                             " bytes is too large for one MPI message (2 GiB)");
+  auto* p = new Pending{std::move(bytes), MPI_REQUEST_NULL};
+  std::lock_guard<std::mutex> g(mpi_lock);
+  MPI_Isend(p->bytes.data(), static_cast<int>(p->bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &p->request);
+  return p;
+#else
+  (void)to, (void)tag, (void)bytes;
+  throw std::logic_error("Ranks::send_later without MPI");
+#endif
+}
+
+bool Ranks::send_done(Pending* p) const {
+#ifdef RAISC_WITH_MPI
+  int done = 0;
+  {
+    std::lock_guard<std::mutex> g(mpi_lock);
+    MPI_Test(&p->request, &done, MPI_STATUS_IGNORE);
+  }
+  if (done) delete p;
+  return done != 0;
+#else
+  (void)p;
+  return true;
+#endif
+}
+
+std::int64_t Ranks::counter_fetch_add(std::int64_t d) const {
+#ifdef RAISC_WITH_MPI
+  if (distributed()) {
+    std::int64_t old = 0;
+    std::lock_guard<std::mutex> g(mpi_lock);
+    MPI_Fetch_and_op(&d, &old, MPI_INT64_T, 0, 0, MPI_SUM, counter_window);
+    MPI_Win_flush(0, counter_window);
+    return old;
+  }
+#endif
+  return local_counter.fetch_add(d);
+}
+
+void Ranks::counter_store(std::int64_t v) const {
+#ifdef RAISC_WITH_MPI
+  if (distributed()) {
+    std::lock_guard<std::mutex> g(mpi_lock);
+    MPI_Accumulate(&v, 1, MPI_INT64_T, 0, 0, 1, MPI_INT64_T, MPI_REPLACE, counter_window);
+    MPI_Win_flush(0, counter_window);
+    return;
+  }
+#endif
+  local_counter.store(v);
 }
 
 std::string Ranks::receive(int from, int tag) const {

@@ -45,6 +45,19 @@ class Ranks {
   bool try_receive(int from, int tag, int& sender, std::string& bytes) const;
   /// Waits (politely) for a message with this tag from `from`.
   std::string receive(int from, int tag) const;
+  /// Starts sending; the bytes must stay alive until send_done() is true.
+  struct Pending;
+  Pending* send_later(int to, int tag, std::string bytes) const;
+  /// true (and `p` freed) once the send has completed.
+  bool send_done(Pending* p) const;
+
+  /// The run's counter, a 64-bit integer in the root's memory that every
+  /// thread of every rank adds to without the root's CPU (MPI one-sided
+  /// fetch-and-add on a window made when MPI starts). Without MPI: a plain
+  /// atomic.
+  std::int64_t counter_fetch_add(std::int64_t d) const;
+  /// Sets it (atomically with respect to counter_fetch_add).
+  void counter_store(std::int64_t v) const;
 
  private:
   friend class ParallelSession;
@@ -84,12 +97,16 @@ bool collective_work_begun();
 /// Waits a little while for another rank (yield first, then sleep).
 class Backoff {
  public:
-  /// Tests again at once for `spin` before the first sleep.
-  explicit Backoff(std::chrono::microseconds spin = std::chrono::microseconds(200)) : spin_(spin) {}
+  /// Tests again at once for `spin`, then sleeps `nap` at a time, and
+  /// `sleep` at a time after 2 ms.
+  explicit Backoff(std::chrono::microseconds spin = std::chrono::microseconds(200),
+                   std::chrono::microseconds nap = std::chrono::microseconds(10),
+                   std::chrono::microseconds sleep = std::chrono::microseconds(100))
+      : spin_(spin), nap_(nap), sleep_(sleep) {}
   void pause();
 
  private:
-  std::chrono::microseconds spin_;
+  std::chrono::microseconds spin_, nap_, sleep_;
   int tries_ = 0;
   std::chrono::steady_clock::time_point start_;
 };

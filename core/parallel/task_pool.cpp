@@ -15,22 +15,18 @@
 namespace raisc {
 namespace {
 
-// Tags: a worker's request (with its last result), a worker rank's end of
-// batch, and the root's reply to thread t of a rank (reply + t). A worker
-// that has finished batch k may ask for batch k+1's work while the root
-// still waits for batch k's last rank, so consecutive batches use two tag
-// sets (by parity): batch k+2 cannot start before the root has closed k+1.
-struct Tags {
-  int request, done, reply;
-};
-Tags tags_of_batch(std::uint64_t batch) {
-  const int odd = static_cast<int>(batch % 2);
-  return {1 + 2 * odd, 2 + 2 * odd, 1000 + 1100 * odd};  // reply + thread (< 1024 threads) stays apart
-}
+// Tags of a worker's result and of a worker rank's end of batch. A batch's
+// messages are all received before the root arms the next one, and a
+// worker cannot take a task of the next batch before it is armed, so one
+// pair of tags serves every batch.
+constexpr int kResult = 1, kDone = 2;
+constexpr std::int64_t kNoMore = -1;
+// The shared counter holds (batch << 40) | next task.
+constexpr int kBatchShift = 40;
+constexpr std::int64_t kTaskMask = (std::int64_t(1) << kBatchShift) - 1;
 /// Distributed batches so far: every rank makes the same collective calls,
 /// so every rank counts the same.
-std::uint64_t distributed_batches = 0;
-constexpr std::int64_t kNoMore = -1;
+std::int64_t distributed_batches = 0;
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -62,112 +58,113 @@ using Deliver = std::function<void(std::size_t, Outcome&&)>;
 
 LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFunction& run, const Deliver& deliver,
                     std::atomic<bool>& stop) {
+  if (n > static_cast<std::size_t>(kTaskMask)) throw std::length_error("raisc: a batch of more than 2^40 tasks");
   const auto t0 = Clock::now();
   LoadReport load;
   load.threads = std::max(1, threads);
   load.batches = 1;
   load.ranks.assign(static_cast<std::size_t>(ranks.size()), {});
   std::mutex m;  // the root's deliveries and its load counts
-  const Tags tag = tags_of_batch(ranks.distributed() ? distributed_batches++ : 0);
-  if (ranks.root()) {
+  auto record = [&](std::size_t i, int rank, double s, Outcome&& o) {
+    std::lock_guard<std::mutex> g(m);
+    load.ranks[static_cast<std::size_t>(rank)].tasks += 1;
+    load.ranks[static_cast<std::size_t>(rank)].busy_s += s;
+    load.tasks.push_back({0, i, rank, s});
+    deliver(i, std::move(o));
+  };
+  if (!ranks.distributed()) {
     std::atomic<std::size_t> next{0};
-    auto take = [&]() -> std::int64_t {
-      if (stop.load()) return kNoMore;
-      const std::size_t i = next.fetch_add(1);
-      return i < n ? static_cast<std::int64_t>(i) : kNoMore;
-    };
-    auto record = [&](std::size_t i, int rank, double s, Outcome&& o) {
-      std::lock_guard<std::mutex> g(m);
-      load.ranks[static_cast<std::size_t>(rank)].tasks += 1;
-      load.ranks[static_cast<std::size_t>(rank)].busy_s += s;
-      load.tasks.push_back({0, i, rank, s});
-      deliver(i, std::move(o));
-    };
-    std::thread dispatcher;
-    if (ranks.distributed())
-      dispatcher = std::thread([&] {
-        // Done when every other rank has said so and every task handed to
-        // them has come back (a rank's last result and its end-of-batch
-        // message travel under different tags, which MPI need not order).
-        int done_ranks = 0;
-        std::size_t handed = 0, returned = 0;
-        // The dispatcher shares a core with the root's computing thread when
-        // ranks are bound to cores: it barely spins before it sleeps.
-        const Backoff polite(std::chrono::microseconds(5));
-        Backoff idle = polite;
-        while (done_ranks < ranks.size() - 1 || returned < handed) {
-          int from = 0;
-          std::string msg;
-          if (ranks.try_receive(-1, tag.request, from, msg)) {
-            ByteReader r(msg);
-            const int thread = r.get<std::int32_t>();
-            if (r.get<std::uint8_t>()) {
-              Outcome o;
-              const auto i = r.get<std::uint64_t>();
-              o.ok = r.get<std::uint8_t>() != 0;
-              const double s = r.get<double>();
-              o.bytes = r.get_text();
-              record(i, from, s, std::move(o));
-              ++returned;
-            }
-            if (r.get<std::uint8_t>()) {  // it wants a task
-              const std::int64_t next = take();
-              handed += next != kNoMore;
-              ranks.send(from, tag.reply + thread, ByteWriter().put<std::int64_t>(next).take());
-            }
-            idle = polite;
-          } else if (ranks.try_receive(-1, tag.done, from, msg)) {
-            ++done_ranks;  // the rank's load is known from its results
-          } else {
-            idle.pause();
-          }
-        }
-      });
 #pragma omp parallel num_threads(load.threads)
-    {
-      for (std::int64_t i = take(); i != kNoMore; i = take()) {
-        const auto t = Clock::now();
-        Outcome o = run_one(run, static_cast<std::size_t>(i));
-        record(static_cast<std::size_t>(i), 0, seconds_since(t), std::move(o));
-      }
+    for (;;) {
+      const std::size_t i = stop.load() ? n : next.fetch_add(1);
+      if (i >= n) break;
+      const auto t = Clock::now();
+      Outcome o = run_one(run, i);
+      record(i, 0, seconds_since(t), std::move(o));
     }
-    if (dispatcher.joinable()) dispatcher.join();
+    load.wall_s = seconds_since(t0);
+    load.batch_wall_s = {load.wall_s};
+    return load;
+  }
+  // Several ranks: every thread of every rank takes the next task from the
+  // counter in the root's memory (one-sided fetch-and-add: no message to
+  // the root, no wait for its CPU); the root arms the batch, workers send
+  // each result as it is ready and their task count at the end.
+  const std::int64_t batch = ++distributed_batches;
+  const std::int64_t armed = batch << kBatchShift;
+  if (ranks.root()) ranks.counter_store(armed);
+  std::atomic<bool> closed{false};  // root: the hand-out was ended early (stop)
+  auto take = [&]() -> std::int64_t {
+    Backoff wait;
+    for (;;) {
+      if (ranks.root() && stop.load()) {
+        if (!closed.exchange(true)) ranks.counter_store(armed | static_cast<std::int64_t>(n));
+        return kNoMore;
+      }
+      const std::int64_t v = ranks.counter_fetch_add(1);
+      if ((v >> kBatchShift) == batch) {
+        const std::int64_t i = v & kTaskMask;
+        return i < static_cast<std::int64_t>(n) ? i : kNoMore;
+      }
+      wait.pause();  // not armed yet: the root is still closing the last batch
+    }
+  };
+  if (ranks.root()) {
+    int done_ranks = 0;
+    std::size_t remote_total = 0, returned = 0;
+    std::mutex drain_m;
+    // Takes in what the other ranks sent; true when all of it is in.
+    auto drain = [&]() {
+      std::lock_guard<std::mutex> g(drain_m);
+      int from = 0;
+      std::string msg;
+      while (ranks.try_receive(-1, kResult, from, msg)) {
+        ByteReader r(msg);
+        Outcome o;
+        const auto i = r.get<std::uint64_t>();
+        o.ok = r.get<std::uint8_t>() != 0;
+        const double s = r.get<double>();
+        o.bytes = r.get_text();
+        record(i, from, s, std::move(o));
+        ++returned;
+      }
+      while (ranks.try_receive(-1, kDone, from, msg)) {
+        remote_total += ByteReader(msg).get<std::uint64_t>();
+        ++done_ranks;
+      }
+      return done_ranks == ranks.size() - 1 && returned == remote_total;
+    };
+#pragma omp parallel num_threads(load.threads)
+    for (std::int64_t i = take(); i != kNoMore; i = take()) {
+      const auto t = Clock::now();
+      Outcome o = run_one(run, static_cast<std::size_t>(i));
+      record(static_cast<std::size_t>(i), 0, seconds_since(t), std::move(o));
+      drain();  // results wait in MPI's buffers while the root computes
+    }
+    const Backoff polite(std::chrono::microseconds(200), std::chrono::microseconds(20), std::chrono::microseconds(100));
+    for (Backoff b = polite; !drain();) b.pause();
   } else {
-    double busy = 0.0;
     std::size_t count = 0;
+    double busy = 0.0;
 #pragma omp parallel num_threads(load.threads) reduction(+ : busy, count)
     {
-      const auto thread = static_cast<std::int32_t>(omp_get_thread_num());
-      // Each thread asks for its next task as it starts one (prefetch), so
-      // the round trip to the root overlaps the work: one message per task,
-      // the result of the last one with the request for the one after next.
-      auto ask = [&](const Outcome* o, std::size_t i, double s, bool want) {
-        ByteWriter w;
-        w.put<std::int32_t>(thread).put<std::uint8_t>(o ? 1 : 0);
-        if (o) w.put<std::uint64_t>(i).put<std::uint8_t>(o->ok ? 1 : 0).put<double>(s).put_text(o->bytes);
-        w.put<std::uint8_t>(want ? 1 : 0);
-        ranks.send(0, tag.request, w.take());
-      };
-      auto answer = [&] {
-        const std::string reply = ranks.receive(0, tag.reply + thread);
-        return ByteReader(reply).get<std::int64_t>();
-      };
-      ask(nullptr, 0, 0.0, true);
-      std::int64_t cur = answer();
-      if (cur != kNoMore) ask(nullptr, 0, 0.0, true);  // the next one, while this one runs
-      while (cur != kNoMore) {
+      std::vector<Ranks::Pending*> sending;  // results on their way (a large one waits for the root)
+      for (std::int64_t i = take(); i != kNoMore; i = take()) {
         const auto t = Clock::now();
-        const Outcome o = run_one(run, static_cast<std::size_t>(cur));
+        const Outcome o = run_one(run, static_cast<std::size_t>(i));
         const double s = seconds_since(t);
         busy += s;
         ++count;
-        const std::int64_t next = answer();
-        ask(&o, static_cast<std::size_t>(cur), s, next != kNoMore);
-        cur = next;
+        ByteWriter w;
+        w.put<std::uint64_t>(static_cast<std::uint64_t>(i)).put<std::uint8_t>(o.ok ? 1 : 0).put<double>(s).put_text(o.bytes);
+        sending.push_back(ranks.send_later(0, kResult, w.take()));
+        std::erase_if(sending, [&](Ranks::Pending* p) { return ranks.send_done(p); });
       }
+      for (Backoff b; !sending.empty(); b.pause())
+        std::erase_if(sending, [&](Ranks::Pending* p) { return ranks.send_done(p); });
     }
     load.ranks[static_cast<std::size_t>(ranks.rank())] = {busy, count};
-    ranks.send(0, tag.done, std::string());
+    ranks.send(0, kDone, ByteWriter().put<std::uint64_t>(count).take());
   }
   load.wall_s = seconds_since(t0);
   load.batch_wall_s = {load.wall_s};

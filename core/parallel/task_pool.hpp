@@ -5,10 +5,11 @@
 // computed where it ran and shipped to the root, so which rank or thread ran
 // a task never changes what it gives: results are stored by index.
 //
-// One rank (the root, rank 0) hands out the tasks from a dispatcher thread
-// and computes tasks with its own threads as well; a worker thread asks for
-// its next task as it starts one (prefetch), with the result of its last
-// one in the same message.
+// The next task is a counter in the root's memory that every thread of
+// every rank increments with MPI one-sided fetch-and-add (Ranks::
+// counter_fetch_add), so no rank waits for the root's CPU to get work; each
+// result is sent to the root as it is ready, and the root takes them in
+// between its own tasks and at the end of the batch.
 #include <cstddef>
 #include <exception>
 #include <functional>

@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -13,6 +14,7 @@
 #include "core/classify/frame_features.hpp"
 #include "core/classify/mrmr.hpp"
 #include "core/config/config_error.hpp"
+#include "core/parallel/bytes.hpp"
 #include "core/road/harmonic_road.hpp"
 #include "core/road/iso8608.hpp"
 #include "core/scenario/run_scenario.hpp"
@@ -50,21 +52,40 @@ struct RunCounter {
   }
 };
 
+/// Runs f(0..n-1) (each a closed-loop run giving bytes) over the threads
+/// and, when configured, the MPI ranks; every rank gets every result.
+/// Progress counts this process's runs as they end and the rest at the end.
 template <class F>
-void parallel_for(std::size_t n, int threads, F&& f, RunCounter* runs = nullptr) {
-  std::vector<std::exception_ptr> err(n);
-  const int t = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel for schedule(dynamic, 1) num_threads(t)
-  for (long i = 0; i < static_cast<long>(n); ++i) {
-    try {
-      f(static_cast<std::size_t>(i));
-    } catch (...) {
-      err[static_cast<std::size_t>(i)] = std::current_exception();
-    }
-    if (runs) runs->tick();
-  }
-  for (auto& e : err)
-    if (e) std::rethrow_exception(e);
+std::vector<std::string> spread(std::size_t n, const ClassifierTrainingConfig& cfg, F&& f, RunCounter& runs) {
+  std::atomic<std::size_t> local{0};
+  const int t = cfg.threads > 0 ? cfg.threads : omp_get_max_threads();
+  auto out = map_tasks(cfg.ranks ? *cfg.ranks : Ranks::self(), n, t, [&](std::size_t i) {
+    std::string b = f(i);
+    ++local;
+    runs.tick();
+    return b;
+  }, cfg.load);
+  for (std::size_t k = local; k < n; ++k) runs.tick();
+  return out;
+}
+
+std::string signal_bytes(const CapturedSignal& s) {
+  ByteWriter w;
+  w.put<double>(s.rate).put<std::uint64_t>(s.x.size());
+  for (double v : s.x) w.put<double>(v);
+  w.put_text(std::string(s.label.begin(), s.label.end()));
+  return w.take();
+}
+
+CapturedSignal signal_from_bytes(const std::string& b) {
+  ByteReader r(b);
+  CapturedSignal s;
+  s.rate = r.get<double>();
+  s.x.resize(r.get<std::uint64_t>());
+  for (double& v : s.x) v = r.get<double>();
+  const std::string l = r.get_text();
+  s.label.assign(l.begin(), l.end());
+  return s;
 }
 
 /// Features and labels of every complete frame.
@@ -171,8 +192,8 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
   // Runs: the excitations, one training record per class, the test pairs
   // and the validation run.
   RunCounter runs{&cfg.progress, 0, jobs.size() + classes.size() + classes.size() * classes.size() + 1};
-  parallel_for(jobs.size(), cfg.threads, [&](std::size_t j) {
-    Job& job = jobs[j];
+  const auto excitation = spread(jobs.size(), cfg, [&](std::size_t j) {
+    const Job& job = jobs[j];
     const ScenarioConfig& c = ctrl_cfg[job.ctrl];
     const double f = f1 + (job.p + 0.5) * df;
     const double a = std::sqrt(2.0 * iso8608_temporal_psd(iso8608_gq0(classes[job.road][0]), f, c.road.speed(),
@@ -192,9 +213,13 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
     su.sim.settle_time = 0.5 * cfg.excitation_duration;
     su.limits = c.limits;
     const SimResult r = simulate(su);
-    job.wheel = r.metrics.rms_wheel_acc;
-    job.body = r.metrics.rms_body_acc;
-  }, &runs);
+    return ByteWriter().put<double>(r.metrics.rms_wheel_acc).put<double>(r.metrics.rms_body_acc).take();
+  }, runs);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    ByteReader r(excitation[j]);
+    jobs[j].wheel = r.get<double>();
+    jobs[j].body = r.get<double>();
+  }
   const int nodes = static_cast<int>(std::floor(f2 / width));
   auto theta = [&](const std::string& sig, std::size_t road, int k) {
     double s[3] = {0, 0, 0};
@@ -249,15 +274,16 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
 
   // Training set: each class with controller B.
   const ScenarioConfig ctrl_b = ctrl_cfg[1 < ctrl_cfg.size() ? 1 : 0];
-  std::vector<CapturedSignal> train(classes.size());
-  parallel_for(classes.size(), cfg.threads, [&](std::size_t c) {
-    ScenarioConfig s = ctrl_b;
-    s.road.type = "iso";
-    s.road.road_class = classes[c];
-    s.simulation.duration = cfg.train_duration;
-    s.simulation.seed = derive_seed(cfg.seed, "classifier-train", c);
-    train[c] = capture_signal(s, m, m.signal);
-  }, &runs);
+  std::vector<CapturedSignal> train;
+  for (const auto& b : spread(classes.size(), cfg, [&](std::size_t c) {
+         ScenarioConfig s = ctrl_b;
+         s.road.type = "iso";
+         s.road.road_class = classes[c];
+         s.simulation.duration = cfg.train_duration;
+         s.simulation.seed = derive_seed(cfg.seed, "classifier-train", c);
+         return signal_bytes(capture_signal(s, m, m.signal));
+       }, runs))
+    train.push_back(signal_from_bytes(b));
   for (std::size_t c = 0; c < classes.size(); ++c)
     rep.seeds.push_back({"train-" + classes[c], road_seed_of(derive_seed(cfg.seed, "classifier-train", c))});
   std::vector<std::vector<double>> X;
@@ -277,16 +303,22 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
   m.pnn = Pnn::train(Xs, Y, static_cast<int>(classes.size()), sigma);
 
   // 3. Testing: nine road-controller pairs; validation A-B-C with controller B.
-  std::vector<DatasetScore> tests(classes.size() * classes.size());
-  parallel_for(tests.size(), cfg.threads, [&](std::size_t i) {
+  // The runs spread; their scoring (cheap: features and the PNN per frame) here.
+  const auto test_signals = spread(classes.size() * classes.size(), cfg, [&](std::size_t i) {
     const std::size_t r = i / classes.size(), c = i % classes.size();
     ScenarioConfig s = ctrl_cfg[c];
     s.road.type = "iso";
     s.road.road_class = classes[r];
     s.simulation.duration = cfg.test_duration;
     s.simulation.seed = derive_seed(cfg.seed, "classifier-test", i);
-    tests[i] = evaluate_classifier(m, capture_signal(s, m, m.signal), classes[r] + "-" + classes[c]);
-  }, &runs);
+    return signal_bytes(capture_signal(s, m, m.signal));
+  }, runs);
+  std::vector<DatasetScore> tests(test_signals.size());
+  map_tasks(Ranks::self(), tests.size(), cfg.threads > 0 ? cfg.threads : omp_get_max_threads(), [&](std::size_t i) {
+    tests[i] = evaluate_classifier(m, signal_from_bytes(test_signals[i]),
+                                   classes[i / classes.size()] + "-" + classes[i % classes.size()]);
+    return std::string();
+  });
   for (std::size_t i = 0; i < tests.size(); ++i)
     rep.seeds.push_back({"test-" + tests[i].name, road_seed_of(derive_seed(cfg.seed, "classifier-test", i))});
   DatasetScore all;

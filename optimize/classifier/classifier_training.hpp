@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "core/parallel/ranks.hpp"
+#include "core/parallel/task_pool.hpp"
 #include "core/classify/classification_score.hpp"
 #include "core/classify/road_classifier.hpp"
 #include "core/scenario/scenario_config.hpp"
@@ -47,6 +49,11 @@ struct ClassifierTrainingConfig {
   std::string force_signal;     ///< "" (choose by gamma), wheel_acc or body_acc
   std::uint64_t seed = 1;
   int threads = 0;
+  // Not keys: the training's closed-loop runs spread over these MPI ranks
+  // (every rank then trains the same model; nullptr: this process), and
+  // where that work went.
+  const Ranks* ranks = nullptr;
+  LoadReport* load = nullptr;
   /// Called after every closed-loop run (runs done, runs in all), from one
   /// thread at a time; may be empty.
   std::function<void(std::size_t, std::size_t)> progress;

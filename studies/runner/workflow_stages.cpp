@@ -109,16 +109,18 @@ StageOutcome run_fit(StageContext& cx, const StudyStage& st, const std::string& 
 StageOutcome run_classifier(StageContext& cx, const StudyStage& st, const std::string& hash) {
   StageOutcome out = outcome_of(st);
   out.cases = 1;
-  if (!cx.ranks.root()) return out;  // trained on the root's threads (docs/scaling.md)
   const std::string start = utc_now();
   ClassifierTrainingConfig t = st.classifier;  // read and checked when the study was loaded
   t.base = stage_config(cx, st);
   t.gains = read_controller_database(st.database(cx.dir));
   t.threads = cx.opt.threads;
+  t.ranks = &cx.ranks;  // every rank trains the same model, the runs spread over them
+  t.load = &cx.load;
   if (cx.opt.progress) t.progress = [&](std::size_t done, std::size_t total) { cx.opt.progress(st.name, done, total); };
   YAML::Node prov;
   prov["stage_hash"] = hash;
   const TrainedClassifier c = train_classifier(t, prov);
+  if (!cx.ranks.root()) return out;  // the root writes the stage's files
   const std::string stem = cx.dir + "/" + st.name;
   const ClassifierFiles paths{stem + ".yaml",     stem + ".csv",           stem + "_fig6a.csv",
                               stem + "_roc.csv",  stem + "_confusion.csv", stem + "_validation.csv"};

@@ -5,8 +5,8 @@
 //   pingpong_us      half the round trip of a 64-byte message (Ranks::send/receive)
 //   task_round_us    what one task on another rank costs the pool beyond its
 //                    own work (request with the last result, the root's
-//                    dispatch, the reply): tasks of 200 us each, rank 1's
-//                    time per task minus 200 us
+//                    dispatch, the reply): tasks of 2 ms each, rank 1's
+//                    time per task minus 2 ms
 //   broadcast_us     broadcast of 64 KiB (a generation's results) to every rank
 //   barrier_us       one barrier
 #include <chrono>
@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   const double pingpong = us(t0, rounds) / 2.0;
   w.barrier();
   // Tasks of 200 us (spun, not slept: a sleep's granularity would swamp it).
-  constexpr double kTaskUs = 200.0;
+  constexpr double kTaskUs = 2000.0;
   auto spin = [](std::size_t) {
     const auto t = Clock::now();
     while (std::chrono::duration<double, std::micro>(Clock::now() - t).count() < kTaskUs) {
