@@ -5,12 +5,16 @@
 # realisations, 10 s) on 1 rank x 1 thread, 1 rank x 2 threads and 2 ranks x
 # 1 thread; the MPI costs (bench_mpi); the prediction for 8, 64 and 512
 # ranks from the 2-rank run's timings. Writes OUT_DIR/strong_scaling.csv and
-# OUT_DIR/predicted_*.csv (default results/scaling).
+# OUT_DIR/predicted_*.csv (default results/scaling). This machine's timings
+# vary by 10-20 % from one minute to the next (a shared VM): each
+# configuration runs ROUNDS times (default 2), interleaved, and the fastest
+# counts (wall times include mpirun's start-up).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 build="${RAISC_BUILD_DIR:-build}"
 out="${1:-results/scaling}"
+rounds="${ROUNDS:-2}"
 [ -x "$build/bench_mpi" ] || { echo "bench_mpi.sh: this build has no MPI (install libopenmpi-dev openmpi-bin, rerun scripts/setup.sh)" >&2; exit 2; }
 mkdir -p "$out"
 work=$(mktemp -d)
@@ -30,18 +34,26 @@ run() {  # job config ranks threads command...
   echo "$job,$config,$ranks,$threads,$(echo "$t1 - $t0" | bc -l)" >> "$work/scaling.csv"
   echo "bench_mpi.sh: $job $config: $(echo "$t1 - $t0" | bc -l | cut -c1-6) s" >&2
 }
+for round in $(seq 1 "$rounds"); do
 for config in "1x1 1 1" "1x2 1 2" "2x1 2 1"; do
   set -- $config
+  rm -rf "$work/paper_$1" "$work/tune_$1"
   timings=$work/quick_$1.csv
   run paper_quick "$1" "$2" "$3" "$raisc" run studies/paper.yaml --profile quick --out "$work/paper_$1" --timings "$timings"
   mkdir -p "$work/tune_$1"
   (cd "$work/tune_$1" && run tune_hosm_B "$1" "$2" "$3" "$raisc" tune --controller hosm --road B --swarm 20 \
      --iterations 30 --realisations 2 --held-out 2 --duration 10 --out db.yaml --metrics metrics.csv --display off)
 done
+done
 cmp -s "$work/tune_1x1/metrics.csv" "$work/tune_2x1/metrics.csv" || { echo "bench_mpi.sh: tune on 2 ranks differs" >&2; exit 1; }
 python3 - "$work/scaling.csv" "$out/strong_scaling.csv" <<'PY'
 import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
+best = {}
+for r in csv.DictReader(open(sys.argv[1])):  # the fastest of the rounds
+    k = (r["job"], r["config"])
+    if k not in best or float(r["wall_s"]) < float(best[k]["wall_s"]):
+        best[k] = r
+rows = list(best.values())
 base = {r["job"]: float(r["wall_s"]) for r in rows if r["config"] == "1x1"}
 with open(sys.argv[2], "w", newline="") as f:
     w = csv.writer(f)
