@@ -1,6 +1,7 @@
 # The MPI tests' study (tests/mpi/check_mpi.sh): every stage kind, cases of
-# uneven length (sequences of 2 and 6 s), a tune stage whose database the
-# next stage reads, and enough cases (48) that a rank can be killed midway.
+# uneven length (2 and 6 s), a tune stage whose database the simulate and
+# train-classifier stages read, and (profile long) enough cases that a rank
+# can be killed midway.
 raisc: study
 name: mpi_check
 seed: 17
@@ -14,7 +15,7 @@ stages:
   - name: sets
     kind: tune
     set: {controller.type: hosm}
-    tune: {roads: [A, B], swarm: 6, iterations: 3, held_out: 2, realisations: 2}
+    tune: {roads: [A, B, C], swarm: 6, iterations: 3, held_out: 2, realisations: 2}
   - name: evaluate
     gains_from: sets
     sweep:
@@ -24,3 +25,7 @@ stages:
   - name: actuator
     kind: fit-actuator
     fit: {noise: 0.01, bench_seed: 2}
+  - name: classifier
+    kind: train-classifier
+    gains_from: sets
+    classifier: {frame: 1.0, overlap: 0.5, train_duration: 10, test_duration: 4, validation_segment: 4}
