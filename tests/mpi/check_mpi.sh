@@ -9,6 +9,8 @@
 #              cases, then --resume on 2 ranks: no finished case lost, the
 #              files identical to the single-process run.
 # MODE more-ranks: 4 ranks on a stage of 2 cases: the message, and the files.
+# MODE bad-input: a one-process subcommand, a bad study, a locked output
+#              directory, each on 2 ranks: exit 2, the message once.
 # Running as root needs Open MPI's consent: OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM).
 set -euo pipefail
 raisc=$1 mpiexec=$2 work=$3 mode=$4
@@ -93,6 +95,37 @@ YAML
   grep -q "2 cases to run on 4 MPI ranks: 2 of them will have nothing to do" four.log ||
     { echo "FAIL: no message about idle ranks"; cat four.log; exit 1; }
   same_files one four
+  ;;
+bad-input)
+  # A subcommand that runs on one process only: exit 2 and why, said once.
+  set +e
+  mpi 2 "$raisc" simulate --duration 1 > sim.out 2> sim.err
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || { echo "FAIL: simulate on 2 ranks exited $rc"; cat sim.err; exit 1; }
+  [ "$(grep -c 'runs on one process; launched on 2 MPI ranks' sim.err)" -eq 1 ] ||
+    { echo "FAIL: simulate on 2 ranks: message missing or repeated"; cat sim.err; exit 1; }
+  # A study with an error: every rank finds it, the root alone says where.
+  printf 'raisc: study\nname: bad\nstages:\n  - {name: a, sweep: {grid: {road.clas: [A]}}}\n' > bad.yaml
+  set +e
+  mpi 2 "$raisc" run bad.yaml --out bad_out > bad.out 2> bad.err
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || { echo "FAIL: bad study on 2 ranks exited $rc"; cat bad.err; exit 1; }
+  [ "$(grep -c 'bad.yaml:4' bad.err)" -eq 1 ] || { echo "FAIL: bad study: location missing or repeated"; cat bad.err; exit 1; }
+  [ ! -e bad_out ] || { echo "FAIL: bad study wrote bad_out"; exit 1; }
+  # The output directory locked by another run: the root finds it, every rank stops.
+  mkdir locked
+  flock locked/.lock -c 'sleep 20' &
+  holder=$!
+  sleep 0.5
+  set +e
+  mpi 2 "$raisc" run "$here/mpi_study.yaml" --out locked > lock.out 2> lock.err
+  rc=$?
+  set -e
+  kill "$holder" 2> /dev/null || true
+  [ "$rc" -eq 2 ] || { echo "FAIL: a locked directory on 2 ranks exited $rc"; cat lock.err; exit 1; }
+  grep -q "locked" lock.err || { echo "FAIL: a locked directory: no message"; cat lock.err; exit 1; }
   ;;
 *) echo "unknown mode $mode"; exit 2 ;;
 esac
