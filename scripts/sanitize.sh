@@ -14,7 +14,5 @@ cmake --build "$build" -j"$(nproc)" >&2
 # Leaks are reported too; the first report of any kind fails its test.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:halt_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-# Open MPI's own allocations live until exit (tests/sanitize/lsan.supp).
-export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$(pwd)/tests/sanitize/lsan.supp:print_suppressions=0}"
 cd "$build"
 ctest --output-on-failure -j"$(nproc)" "$@"

@@ -52,18 +52,25 @@ add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BI
 # MPI (docs/scaling.md): the task pool on 1-3 ranks and whole runs against
 # the single-process files. Built without MPI, they are skipped and say why.
 if(RAISC_MPI)
+  set(RAISC_MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+  if(RAISC_SANITIZE)
+    # Open MPI keeps memory until exit in components it has dlclose'd by
+    # then, so LeakSanitizer cannot even name them (open-mpi/ompi#12584):
+    # these tests check memory errors and undefined behaviour, not leaks;
+    # raisc's own code is leak-checked by every single-process test.
+    list(APPEND RAISC_MPI_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:halt_on_error=1")
+  endif()
   add_executable(task_pool_check mpi/task_pool_check.cpp)
   target_link_libraries(task_pool_check PRIVATE raisc_core)
   foreach(n 1 2 3)
     add_test(NAME mpi_task_pool_${n}_ranks
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} --oversubscribe $<TARGET_FILE:task_pool_check>)
-    set_tests_properties(mpi_task_pool_${n}_ranks PROPERTIES
-      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+    set_tests_properties(mpi_task_pool_${n}_ranks PROPERTIES ENVIRONMENT "${RAISC_MPI_TEST_ENV}")
   endforeach()
   foreach(mode study tune resume more-ranks bad-input)
     add_test(NAME mpi_${mode} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_mpi.sh $<TARGET_FILE:raisc> ${MPIEXEC_EXECUTABLE}
                                       ${CMAKE_CURRENT_BINARY_DIR}/mpi_${mode} ${mode})
-    set_tests_properties(mpi_${mode} PROPERTIES TIMEOUT 300)
+    set_tests_properties(mpi_${mode} PROPERTIES TIMEOUT 300 ENVIRONMENT "${RAISC_MPI_TEST_ENV}")
   endforeach()
 else()
   foreach(t task_pool study tune resume more-ranks bad-input)
