@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # MPI runs against the single-process run, byte for byte (docs/scaling.md):
 #   check_mpi.sh RAISC MPIEXEC WORK MODE
-# MODE study:  tests/mpi/mpi_study.yaml on 1 process, then on 2 and 3 ranks
-#              (--oversubscribe: more ranks than this machine's cores);
-#              every output file (sidecars aside) identical.
+# MODE study:  tests/mpi/mpi_study.yaml on 1 process (2 threads), then on
+#              2 ranks x 2 threads, 2 and 3 ranks x 1 thread (--oversubscribe:
+#              more ranks than cores); every output file (sidecars aside)
+#              identical.
 # MODE tune:   raisc tune on 1, 2 and 3 ranks: identical tables, log, gains.
 # MODE resume: 3 ranks, one rank killed (SIGKILL) once the journal holds
 #              cases, then --resume on 2 ranks: no finished case lost, the
@@ -35,6 +36,9 @@ same_files() {  # every file of $1 (sidecars and the lock aside) equal in $2
 case "$mode" in
 study)
   "$raisc" run "$here/mpi_study.yaml" --out one --threads 2 2> one.log
+  # 2 ranks x 2 threads too: neither the rank nor the thread count shows.
+  mpi 2 "$raisc" run "$here/mpi_study.yaml" --out r2t2 --threads 2 2> r2t2.log
+  same_files one r2t2
   for n in 2 3; do
     mpi "$n" "$raisc" run "$here/mpi_study.yaml" --out "r$n" --threads 1 2> "r$n.log"
     same_files one "r$n"
@@ -78,7 +82,9 @@ resume)
   kept=$(($(wc -l < "$journal") - 1))
   echo "rank 1 killed; the journal kept $kept cases"
   mpi 2 "$raisc" run "$here/mpi_study.yaml" --profile long --out killed --threads 1 --resume 2> resumed.log
-  grep -q "from the journal" resumed.log || { echo "FAIL: the resumed run took nothing from the journal"; cat resumed.log; exit 1; }
+  # No journaled case is lost or run again: the resumed stage takes every one.
+  grep -q "stage evaluate \[simulate\] 96 cases ($kept from the journal)" resumed.log ||
+    { echo "FAIL: the resumed run did not take the journal's $kept cases"; cat resumed.log; exit 1; }
   same_files one killed
   ;;
 more-ranks)
