@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
 #include <sys/stat.h>
 
@@ -12,7 +14,34 @@ namespace raisc {
 
 std::string last_os_error() { return std::strerror(errno); }
 
+namespace {
+std::mutex overlay_lock;
+std::map<std::string, std::string>& overlay() {
+  static std::map<std::string, std::string> m;
+  return m;
+}
+}  // namespace
+
+void set_input_overlay(const std::string& path, std::string bytes) {
+  std::lock_guard<std::mutex> g(overlay_lock);
+  overlay()[path] = std::move(bytes);
+}
+
+void clear_input_overlay() {
+  std::lock_guard<std::mutex> g(overlay_lock);
+  overlay().clear();
+}
+
 std::string read_input_file(const std::string& path, std::size_t max_bytes) {
+  {
+    std::lock_guard<std::mutex> g(overlay_lock);
+    if (const auto it = overlay().find(path); it != overlay().end()) {
+      if (it->second.size() > max_bytes)
+        throw ConfigError(path + ": " + std::to_string(it->second.size()) + " bytes, more than the " +
+                          std::to_string(max_bytes) + " bytes allowed for this kind of input");
+      return it->second;
+    }
+  }
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) throw ConfigError(path + ": cannot open file for reading: " + last_os_error());
   if (S_ISDIR(st.st_mode)) throw ConfigError(path + ": is a directory, expected a file");

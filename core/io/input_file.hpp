@@ -15,6 +15,12 @@ namespace raisc {
 /// a readable regular file or the file is larger than `max_bytes`.
 std::string read_input_file(const std::string& path, std::size_t max_bytes);
 
+/// Bytes that stand in for a file in read_input_file (the MPI ranks other
+/// than the root get an earlier stage's outputs this way, so that they never
+/// open the output directory; docs/scaling.md). Thread-safe.
+void set_input_overlay(const std::string& path, std::string bytes);
+void clear_input_overlay();
+
 /// The reason of the last failed system call (strerror(errno)), for messages.
 std::string last_os_error();
 

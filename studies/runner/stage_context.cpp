@@ -14,7 +14,10 @@
 #include "core/config/config_error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv_row.hpp"
+#include "core/io/input_file.hpp"
 #include "core/io/run_environment.hpp"
+#include "core/parallel/bytes.hpp"
+#include "core/config/work_limits.hpp"
 #include "core/scenario/yaml_config.hpp"
 
 namespace raisc {
@@ -134,6 +137,28 @@ bool cached(const std::string& table, const std::string& hash) {
   for (const auto& f : side["files"])
     if (!f.is_string() || !fs::exists(dir / f.get<std::string>())) return false;
   return true;
+}
+
+void share_stage_inputs(const StageContext& cx, const StudyStage& st) {
+  if (!cx.ranks.distributed()) return;
+  std::string all;
+  if (cx.ranks.root()) {
+    std::vector<std::string> files;
+    if (!st.actuator_from.empty()) files.push_back(cx.dir + "/" + st.actuator_from + "_actuator.yaml");
+    if (!st.database(cx.dir).empty()) files.push_back(st.database(cx.dir));
+    if (!st.classifier_from.empty()) files.push_back(cx.dir + "/" + st.classifier_from + ".yaml");
+    ByteWriter w;
+    for (const auto& f : files)
+      if (fs::exists(f)) w.put_text(f).put_text(read_input_file(f, kMaxYamlBytes));  // a missing one: the root's error
+    all = w.take();
+  }
+  cx.ranks.broadcast(all);
+  if (cx.ranks.root()) return;
+  clear_input_overlay();
+  for (ByteReader r(all); !r.done();) {
+    const std::string path = r.get_text();
+    set_input_overlay(path, r.get_text());
+  }
 }
 
 StageInputs load_stage_inputs(const StageContext& cx, const StudyStage& st) {

@@ -49,6 +49,10 @@ struct StageInputs {
   std::optional<ControllerDatabase> db;
 };
 StageInputs load_stage_inputs(const StageContext& cx, const StudyStage& st);
+/// Collective: the root reads the earlier stages' files this stage reads
+/// (database, classifier model, fitted actuator) and every other rank gets
+/// them as input overlays, so that it never opens the output directory.
+void share_stage_inputs(const StageContext& cx, const StudyStage& st);
 /// Base of a stage before its cases: the study base, a fitted actuator, the
 /// gain set for the road class (or, for RAISC, the database and classifier).
 ScenarioConfig stage_base(const StageContext& cx, const StudyStage& st, const StageInputs& in,

@@ -62,6 +62,7 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
       out.stages.push_back(c);
       continue;
     }
+    share_stage_inputs(cx, st);  // the other ranks never open the output directory
     cx.load = LoadReport();
     const auto t0 = std::chrono::steady_clock::now();
     StageOutcome r = find_stage_kind(st.kind)->run(cx, st, hash);

@@ -5,6 +5,8 @@
 #              2 ranks x 2 threads, 2 and 3 ranks x 1 thread (--oversubscribe:
 #              more ranks than cores); every output file (sidecars aside)
 #              identical.
+#              Also: rank 1 started where the output directory does not
+#              exist: it never creates or reads it.
 # MODE tune:   raisc tune on 1, 2 and 3 ranks: identical tables, log, gains.
 # MODE resume: 3 ranks, one rank killed (SIGKILL) once the journal holds
 #              cases, then --resume on 2 ranks: no finished case lost, the
@@ -36,7 +38,15 @@ same_files() {  # every file of $1 (sidecars and the lock aside) equal in $2
 case "$mode" in
 study)
   "$raisc" run "$here/mpi_study.yaml" --out one --threads 2 2> one.log
-  # 2 ranks x 2 threads too: neither the rank nor the thread count shows.
+  # Rank 1 started in another directory, where the relative --out names a
+  # directory that does not exist: the run works and rank 1 never creates,
+  # writes or reads anything there (the root sends it the stages' inputs).
+  mkdir -p root_side other_side
+  "$mpiexec" --oversubscribe -n 1 --wdir root_side "$raisc" run "$here/mpi_study.yaml" --out out --threads 1 : \
+    -n 1 --wdir other_side "$raisc" run "$here/mpi_study.yaml" --out out --threads 1 2> split.log
+  [ ! -e other_side/out ] || { echo "FAIL: rank 1 touched its view of the output directory"; exit 1; }
+  same_files one root_side/out
+    # 2 ranks x 2 threads too: neither the rank nor the thread count shows.
   mpi 2 "$raisc" run "$here/mpi_study.yaml" --out r2t2 --threads 2 2> r2t2.log
   same_files one r2t2
   for n in 2 3; do
