@@ -79,7 +79,6 @@ else()
   endforeach()
   # A launcher starting several copies of a build without MPI: exit 2 and why.
   add_test(NAME mpi_launch_without_mpi
-           COMMAND ${CMAKE_COMMAND} -E env OMPI_COMM_WORLD_SIZE=2 $<TARGET_FILE:raisc> limits)
-  set_tests_properties(mpi_launch_without_mpi PROPERTIES WILL_FAIL TRUE
-                       PASS_REGULAR_EXPRESSION "built without MPI")
+           COMMAND sh -c "out=$(OMPI_COMM_WORLD_SIZE=2 \"$0\" limits 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 2 ] && echo \"$out\" | grep -q 'built without MPI'"
+                   $<TARGET_FILE:raisc>)
 endif()
