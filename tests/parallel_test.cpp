@@ -69,7 +69,7 @@ TEST_CASE("the task pool on one process: results by index, errors, load", "[para
     REQUIRE(l.ranks.size() == 1);
     CHECK(l.ranks[0].tasks == 25);
     CHECK(l.tasks.size() == 25);
-    CHECK(l.batches == 1);
+    CHECK(l.batches() == 1);
     CHECK(l.batch_wall_s.size() == 1);
     // The lowest failing index wins, with its own exception type.
     CHECK_THROWS_AS(map_tasks(self, 10, threads,
@@ -99,16 +99,15 @@ TEST_CASE("load reports add up and measure imbalance", "[parallel]") {
   LoadReport a, b;
   a.ranks = {{2.0, 3}, {1.0, 2}};
   a.tasks = {{0, 0, 0, 1.0}};
-  a.batches = 1;
   a.batch_wall_s = {2.0};
   b.ranks = {{1.0, 1}, {2.0, 2}};
   b.tasks = {{0, 5, 1, 2.0}};
-  b.batches = 1;
   b.batch_wall_s = {2.5};
   a.merge(b);
   CHECK(a.ranks[0].busy_s == 3.0);
   CHECK(a.ranks[1].tasks == 4);
-  CHECK(a.batches == 2);
+  CHECK(a.batches() == 2);
+  CHECK(a.wall_s() == 4.5);
   REQUIRE(a.tasks.size() == 2);
   CHECK(a.tasks[1].batch == 1);  // numbered after the first report's batch
   CHECK(a.batch_wall_s == std::vector<double>{2.0, 2.5});

@@ -23,7 +23,6 @@ class ByteWriter {
     bytes_ += s;
     return *this;
   }
-  const std::string& bytes() const { return bytes_; }
   std::string take() { return std::move(bytes_); }
 
  private:

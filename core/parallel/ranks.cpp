@@ -1,12 +1,10 @@
 #include "core/parallel/ranks.hpp"
 
-#include <atomic>
 #include <chrono>
 #include <climits>
 #include <cstdlib>
 #include <mutex>
 #include <thread>
-#include <vector>
 
 #include <sys/prctl.h>
 
@@ -22,8 +20,6 @@ Ranks& mutable_world() {
   return w;
 }
 bool collective_started = false;
-
-std::atomic<std::int64_t> local_counter{0};
 
 #ifdef RAISC_WITH_MPI
 std::mutex mpi_lock;  // MPI_THREAD_SERIALIZED: one MPI call at a time
@@ -44,6 +40,14 @@ void wait_for(MPI_Request& r) {
   }
 }
 constexpr std::size_t kChunk = std::size_t(1) << 30;  // MPI counts are int
+
+/// A message's length as MPI's int count.
+int message_count(const std::string& bytes) {
+  if (bytes.size() > static_cast<std::size_t>(INT_MAX))
+    throw std::runtime_error("raisc: a result of " + std::to_string(bytes.size()) +
+                             " bytes is too large for one MPI message (2 GiB)");
+  return static_cast<int>(bytes.size());
+}
 #endif
 
 int positive_int(const char* v) {
@@ -55,14 +59,6 @@ int positive_int(const char* v) {
 
 }  // namespace
 
-bool mpi_built() {
-#ifdef RAISC_WITH_MPI
-  return true;
-#else
-  return false;
-#endif
-}
-
 const Ranks& Ranks::world() { return mutable_world(); }
 const Ranks& Ranks::self() {
   static const Ranks alone;
@@ -73,10 +69,9 @@ void Backoff::pause() {
   // A reply usually takes a few microseconds: test again at once for a
   // while (spin_), then sleep in short steps (nap_; timer slack 1 us, or
   // Linux rounds a 10 us sleep up to 60), and after 2 ms in longer ones
-  // (sleep_), so an idle rank costs next to nothing. Never sched_yield: the root's dispatcher shares a
-  // core with the root's computing thread when ranks are bound to cores, and
-  // a yield hands that thread a whole time slice (measured: 3.8 ms per task
-  // on another rank), while a sleeping thread is woken ahead of it.
+  // (sleep_), so an idle rank costs next to nothing. Never sched_yield:
+  // when a rank's threads share a core, a yield hands the one computing a
+  // whole time slice (measured with an earlier hand-out: 3.8 ms per task).
   using namespace std::chrono;
   if (tries_++ == 0) start_ = steady_clock::now();
   const auto waited = steady_clock::now() - start_;
@@ -198,13 +193,11 @@ bool Ranks::broadcast_flag(bool root_value) const {
 
 void Ranks::send(int to, int tag, const std::string& bytes) const {
 #ifdef RAISC_WITH_MPI
-  if (bytes.size() > static_cast<std::size_t>(INT_MAX))
-    throw std::runtime_error("raisc: a result of " + std::to_string(bytes.size()) +
-                             " bytes is too large for one MPI message (2 GiB)");
+  const int count = message_count(bytes);
   MPI_Request r;
   {
     std::lock_guard<std::mutex> g(mpi_lock);
-    MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &r);
+    MPI_Isend(bytes.data(), count, MPI_BYTE, to, tag, MPI_COMM_WORLD, &r);
   }
   wait_for(r);
 #else
@@ -243,12 +236,10 @@ struct Ranks::Pending {
 
 Ranks::Pending* Ranks::send_later(int to, int tag, std::string bytes) const {
 #ifdef RAISC_WITH_MPI
-  if (bytes.size() > static_cast<std::size_t>(INT_MAX))
-    throw std::runtime_error("raisc: a result of " + std::to_string(bytes.size()) +
-                             " bytes is too large for one MPI message (2 GiB)");
+  const int count = message_count(bytes);
   auto* p = new Pending{std::move(bytes), MPI_REQUEST_NULL};
   std::lock_guard<std::mutex> g(mpi_lock);
-  MPI_Isend(p->bytes.data(), static_cast<int>(p->bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &p->request);
+  MPI_Isend(p->bytes.data(), count, MPI_BYTE, to, tag, MPI_COMM_WORLD, &p->request);
   return p;
 #else
   (void)to, (void)tag, (void)bytes;
@@ -281,7 +272,8 @@ std::int64_t Ranks::counter_fetch_add(std::int64_t d) const {
     return old;
   }
 #endif
-  return local_counter.fetch_add(d);
+  (void)d;
+  throw std::logic_error("Ranks::counter_fetch_add on one process");
 }
 
 void Ranks::counter_store(std::int64_t v) const {
@@ -293,7 +285,8 @@ void Ranks::counter_store(std::int64_t v) const {
     return;
   }
 #endif
-  local_counter.store(v);
+  (void)v;
+  throw std::logic_error("Ranks::counter_store on one process");
 }
 
 std::string Ranks::receive(int from, int tag) const {

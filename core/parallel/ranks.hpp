@@ -5,9 +5,10 @@
 // (SPMD); collective calls are made by every rank in the same order.
 //
 // All MPI calls go through one lock (MPI_THREAD_SERIALIZED), so the OpenMP
-// threads of a rank may each talk to the root. Waiting never spins a core:
-// a pending request is tested, then the thread yields or sleeps briefly,
-// so a rank with nothing to do leaves the machine to the ranks that work.
+// threads of a rank may each talk to the root. Waiting never spins a core
+// for long: a pending request is tested, then the thread sleeps briefly
+// (Backoff), so a rank with nothing to do leaves the machine to the ranks
+// that work.
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -15,9 +16,6 @@
 #include <string>
 
 namespace raisc {
-
-/// true when this build has MPI.
-bool mpi_built();
 
 class Ranks {
  public:
@@ -53,8 +51,8 @@ class Ranks {
 
   /// The run's counter, a 64-bit integer in the root's memory that every
   /// thread of every rank adds to without the root's CPU (MPI one-sided
-  /// fetch-and-add on a window made when MPI starts). Without MPI: a plain
-  /// atomic.
+  /// fetch-and-add on a window made when MPI starts). Several ranks only
+  /// (std::logic_error otherwise: one process counts with an atomic).
   std::int64_t counter_fetch_add(std::int64_t d) const;
   /// Sets it (atomically with respect to counter_fetch_add).
   void counter_store(std::int64_t v) const;
@@ -94,7 +92,7 @@ bool collective_work_begun();
 /// MPI_Abort(code) for every rank once collective work has begun on several.
 [[noreturn]] void end_run_after_error(int code);
 
-/// Waits a little while for another rank (yield first, then sleep).
+/// Waits a little while for another rank (test again at once, then sleep).
 class Backoff {
  public:
   /// Tests again at once for `spin`, then sleeps `nap` at a time, and

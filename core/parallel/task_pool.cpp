@@ -8,7 +8,6 @@
 #include <mutex>
 #include <numeric>
 #include <stdexcept>
-#include <thread>
 
 #include "core/parallel/bytes.hpp"
 
@@ -62,7 +61,6 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
   const auto t0 = Clock::now();
   LoadReport load;
   load.threads = std::max(1, threads);
-  load.batches = 1;
   load.ranks.assign(static_cast<std::size_t>(ranks.size()), {});
   std::mutex m;  // the root's deliveries and its load counts
   auto record = [&](std::size_t i, int rank, double s, Outcome&& o) {
@@ -82,8 +80,7 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
       Outcome o = run_one(run, i);
       record(i, 0, seconds_since(t), std::move(o));
     }
-    load.wall_s = seconds_since(t0);
-    load.batch_wall_s = {load.wall_s};
+    load.batch_wall_s = {seconds_since(t0)};
     return load;
   }
   // Several ranks: every thread of every rank takes the next task from the
@@ -166,8 +163,7 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
     load.ranks[static_cast<std::size_t>(ranks.rank())] = {busy, count};
     ranks.send(0, kDone, ByteWriter().put<std::uint64_t>(count).take());
   }
-  load.wall_s = seconds_since(t0);
-  load.batch_wall_s = {load.wall_s};
+  load.batch_wall_s = {seconds_since(t0)};
   return load;
 }
 
@@ -185,14 +181,14 @@ void LoadReport::merge(const LoadReport& o) {
     ranks[r].tasks += o.ranks[r].tasks;
   }
   for (TaskTime t : o.tasks) {
-    t.batch += batches;
+    t.batch += batches();
     tasks.push_back(t);
   }
   threads = o.threads;
   batch_wall_s.insert(batch_wall_s.end(), o.batch_wall_s.begin(), o.batch_wall_s.end());
-  batches += o.batches;
-  wall_s += o.wall_s;
 }
+
+double LoadReport::wall_s() const { return std::accumulate(batch_wall_s.begin(), batch_wall_s.end(), 0.0); }
 
 double LoadReport::imbalance() const {
   if (ranks.empty()) return 1.0;

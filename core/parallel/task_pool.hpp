@@ -37,9 +37,10 @@ struct LoadReport {
   int threads = 1;                   ///< OpenMP threads per rank
   std::vector<RankLoad> ranks;       ///< one per rank
   std::vector<TaskTime> tasks;       ///< in order of completion
-  std::size_t batches = 0;
-  double wall_s = 0.0;               ///< summed over batches
   std::vector<double> batch_wall_s;  ///< one per batch
+  std::size_t batches() const { return batch_wall_s.size(); }
+  /// Summed over the batches.
+  double wall_s() const;
   /// Adds another report (a later batch) to this one.
   void merge(const LoadReport& other);
   /// max over ranks of busy time / mean over ranks (1 = perfect balance).

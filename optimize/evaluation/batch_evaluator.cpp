@@ -6,10 +6,17 @@ namespace raisc {
 
 int BatchEvaluator::threads() const { return threads_ > 0 ? threads_ : omp_get_max_threads(); }
 
+std::vector<std::string> BatchEvaluator::map(std::size_t n, const TaskFunction& run) const {
+  return map_tasks(ranks_ ? *ranks_ : Ranks::self(), n, threads(), run, load_);
+}
+
+std::vector<std::string> BatchEvaluator::pieces(const Problem& p, const std::vector<double>& x) const {
+  return map(p.pieces(), [&](std::size_t k) { return p.evaluate_piece(x, k); });
+}
+
 std::vector<Evaluation> BatchEvaluator::evaluate(const Problem& p, const std::vector<std::vector<double>>& xs) const {
   const std::size_t k = p.pieces();
-  const auto pieces = map_tasks(ranks_ ? *ranks_ : Ranks::self(), xs.size() * k, threads(),
-                                [&](std::size_t t) { return p.evaluate_piece(xs[t / k], t % k); }, load_);
+  const auto pieces = map(xs.size() * k, [&](std::size_t t) { return p.evaluate_piece(xs[t / k], t % k); });
   std::vector<Evaluation> out;
   out.reserve(xs.size());
   for (std::size_t i = 0; i < xs.size(); ++i)

@@ -23,6 +23,11 @@ class BatchEvaluator {
   explicit BatchEvaluator(int threads = 0, const Ranks* ranks = nullptr, LoadReport* load = nullptr)
       : threads_(threads), ranks_(ranks), load_(load) {}
   std::vector<Evaluation> evaluate(const Problem& p, const std::vector<std::vector<double>>& xs) const;
+  /// The pieces of one evaluation of x (Problem::pieces), in order.
+  std::vector<std::string> pieces(const Problem& p, const std::vector<double>& x) const;
+  /// Any n tasks over the same threads and ranks (map_tasks), their work
+  /// added to the same load.
+  std::vector<std::string> map(std::size_t n, const TaskFunction& run) const;
   int threads() const;
   /// The root's value on every rank: a decision that reads a clock (a time
   /// budget) must be the same everywhere or the ranks' batches part ways.

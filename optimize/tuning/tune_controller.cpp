@@ -2,7 +2,6 @@
 
 #include "core/config/work_limits.hpp"
 #include "core/parallel/bytes.hpp"
-#include "core/parallel/task_pool.hpp"
 #include "optimize/evaluation/batch_evaluator.hpp"
 #include "optimize/tuning/optimizer_registry.hpp"
 
@@ -47,23 +46,18 @@ TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const
   t.result = run_optimizer(problem, o, cb);
   t.gains = t.result.x;
   // The final scores, realisations in parallel (threads and ranks).
-  const Ranks& ranks = o.ranks ? *o.ranks : Ranks::self();
-  const BatchEvaluator eval(o.threads);
-  auto score = [&](const TuningProblem& pr) {
-    return pr.score_of(map_tasks(ranks, pr.pieces(), eval.threads(),
-                                 [&](std::size_t k) { return pr.evaluate_piece(t.gains, k); }, o.load));
-  };
-  t.tuning = score(problem);
+  const BatchEvaluator eval(o.threads, o.ranks, o.load);
+  t.tuning = problem.score_of(eval.pieces(problem, t.gains));
   if (!t.held_out_seeds.empty()) {
-    TuningScenario h{base, t.held_out_seeds, o.objective};
-    t.held_out = score(TuningProblem(h));
+    const TuningProblem held_out(TuningScenario{base, t.held_out_seeds, o.objective});
+    t.held_out = held_out.score_of(eval.pieces(held_out, t.gains));
     ScenarioConfig passive = base;
     passive.controller.type = "passive";
-    const auto runs = map_tasks(ranks, t.held_out_seeds.size(), eval.threads(), [&](std::size_t k) {
+    const auto runs = eval.map(t.held_out_seeds.size(), [&](std::size_t k) {
       ScenarioConfig c = passive;
       c.simulation.seed = t.held_out_seeds[k];
       return ByteWriter().put<double>(run_scenario(c).result.metrics.rms_body_acc).take();
-    }, o.load);
+    });
     for (const auto& b : runs) t.passive_held_out.push_back(ByteReader(b).get<double>());
   }
   return t;

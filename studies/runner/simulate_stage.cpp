@@ -40,23 +40,12 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
   const auto cases = expand_cases(cx.spec, st);
   out.cases = cases.size();
   const StageInputs inputs = load_stage_inputs(cx, st);
-  // The root keeps the journal and tells every rank which cases are left.
-  std::optional<StageJournal> journal;
-  std::map<std::size_t, std::string> rows;
-  std::string left;
-  if (cx.ranks.root()) {
-    journal.emplace(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, cases.size());
-    if (!journal->notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal->notice() << "\n";
-    rows = journal->rows();
-    ByteWriter w;
-    for (const auto& c : cases)
-      if (!rows.count(c.index)) w.put<std::uint64_t>(c.index);
-    left = w.take();
-  }
-  cx.ranks.broadcast(left);
+  std::optional<StageJournal> journal;  // the root's
+  std::map<std::size_t, std::string> rows = open_stage_journal(cx, st, hash, cases.size(), journal);
+  out.resumed = rows.size();
   std::vector<std::size_t> todo;
-  for (ByteReader r(left); !r.done();) todo.push_back(r.get<std::uint64_t>());
-  out.resumed = cases.size() - todo.size();
+  for (const auto& c : cases)
+    if (!rows.count(c.index)) todo.push_back(c.index);
   if (cx.ranks.root() && cx.ranks.distributed() && todo.size() < static_cast<std::size_t>(cx.ranks.size()))
     std::cerr << "raisc run: stage " << st.name << ": " << todo.size() << " cases to run on " << cx.ranks.size()
               << " MPI ranks: " << cx.ranks.size() - static_cast<int>(todo.size()) << " of them will have nothing to do\n";

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -97,13 +98,13 @@ void write_sidecar(const StageContext& cx, const StudyStage& st, const std::stri
   j["seeds"] = "per case in the table's seed column (hex), derive_seed(study_seed, stage, case)";
   j["threads"] = cx.opt.threads > 0 ? cx.opt.threads : omp_get_max_threads();
   j["mpi_ranks"] = cx.ranks.size();
-  if (cx.load.batches > 0) {
+  if (cx.load.batches() > 0) {
     // Where the stage's tasks ran (docs/scaling.md): per rank, the seconds
     // spent in tasks (summed over its threads) and the tasks it ran.
     nlohmann::ordered_json l;
-    l["batches"] = cx.load.batches;
+    l["batches"] = cx.load.batches();
     l["tasks"] = cx.load.tasks.size();
-    l["wall_s"] = cx.load.wall_s;
+    l["wall_s"] = cx.load.wall_s();
     nlohmann::json busy = nlohmann::json::array(), count = nlohmann::json::array();
     for (const auto& r : cx.load.ranks) busy.push_back(r.busy_s), count.push_back(r.tasks);
     l["busy_s_per_rank"] = busy;
@@ -137,6 +138,27 @@ bool cached(const std::string& table, const std::string& hash) {
   for (const auto& f : side["files"])
     if (!f.is_string() || !fs::exists(dir / f.get<std::string>())) return false;
   return true;
+}
+
+std::map<std::size_t, std::string> open_stage_journal(const StageContext& cx, const StudyStage& st,
+                                                      const std::string& hash, std::size_t count,
+                                                      std::optional<StageJournal>& journal) {
+  std::string finished;
+  if (cx.ranks.root()) {
+    journal.emplace(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, count);
+    if (!journal->notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal->notice() << "\n";
+    if (!cx.ranks.distributed()) return journal->rows();
+    ByteWriter w;
+    for (const auto& [i, payload] : journal->rows()) w.put<std::uint64_t>(i).put_text(payload);
+    finished = w.take();
+  }
+  cx.ranks.broadcast(finished);
+  std::map<std::size_t, std::string> rows;
+  for (ByteReader r(finished); !r.done();) {
+    const auto i = r.get<std::uint64_t>();
+    rows[i] = r.get_text();
+  }
+  return rows;
 }
 
 void share_stage_inputs(const StageContext& cx, const StudyStage& st) {

@@ -12,6 +12,7 @@
 
 #include "core/scenario/controller_database.hpp"
 #include "core/scenario/scenario_config.hpp"
+#include "studies/runner/stage_journal.hpp"
 #include "studies/runner/study_runner.hpp"
 
 namespace raisc {
@@ -49,6 +50,13 @@ struct StageInputs {
   std::optional<ControllerDatabase> db;
 };
 StageInputs load_stage_inputs(const StageContext& cx, const StudyStage& st);
+/// Collective: the stage's journal, opened by the root alone (which prints
+/// its notice; `journal` stays empty on the other ranks), and the rows it
+/// holds (case or road-class index -> payload) given to every rank, so that
+/// every rank skips the same finished work.
+std::map<std::size_t, std::string> open_stage_journal(const StageContext& cx, const StudyStage& st,
+                                                      const std::string& hash, std::size_t count,
+                                                      std::optional<StageJournal>& journal);
 /// Collective: the root reads the earlier stages' files this stage reads
 /// (database, classifier model, fitted actuator) and every other rank gets
 /// them as input overlays, so that it never opens the output directory.

@@ -12,7 +12,6 @@
 #include "core/config/config_error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/run_environment.hpp"
-#include "core/parallel/bytes.hpp"
 #include "studies/runner/stage_journal.hpp"
 #include "studies/workflow/classifier_workflow.hpp"
 #include "studies/workflow/fit_workflow.hpp"
@@ -30,23 +29,9 @@ StageOutcome run_tune(StageContext& cx, const StudyStage& st, const std::string&
   t.ranks = &cx.ranks;  // every rank tunes together, each generation's runs spread over them
   t.load = &cx.load;
   if (auto e = t.validate(); !e.empty()) throw ConfigError(cx.spec.file + ": stage " + st.name + ": " + e);
-  // One journal row per tuned road class: its rows of every file. The root
-  // keeps it and gives every rank the finished classes.
-  std::optional<StageJournal> journal;
-  std::string finished;
-  if (cx.ranks.root()) {
-    journal.emplace(cx.dir + "/.journal/" + st.name + ".csv", st.name, hash, cx.opt.resume, roads.size());
-    if (!journal->notice().empty()) std::cerr << "raisc run: stage " << st.name << ": " << journal->notice() << "\n";
-    ByteWriter w;
-    for (const auto& [i, payload] : journal->rows()) w.put<std::uint64_t>(i).put_text(payload);
-    finished = w.take();
-  }
-  cx.ranks.broadcast(finished);
-  std::map<std::size_t, std::string> rows;
-  for (ByteReader r(finished); !r.done();) {
-    const auto i = r.get<std::uint64_t>();
-    rows[i] = r.get_text();
-  }
+  // One journal row per tuned road class: its rows of every file.
+  std::optional<StageJournal> journal;  // the root's
+  const std::map<std::size_t, std::string> rows = open_stage_journal(cx, st, hash, roads.size(), journal);
   const ScenarioConfig base = stage_config(cx, st);
   out.cases = roads.size();
   if (cx.opt.progress) cx.opt.progress(st.name, 0, roads.size());
