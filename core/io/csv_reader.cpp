@@ -87,37 +87,44 @@ double TextCsv::number(std::size_t r, const std::string& name) const {
   return v;
 }
 
-TextCsv read_text_csv(const std::string& path) {
+namespace {
+
+/// Calls each(fields, line number) for every line of the file with text on
+/// it; with `comments`, a line whose first character is '#' is skipped too.
+template <class F>
+void for_each_csv_line(const std::string& path, bool comments, F&& each) {
   std::istringstream in(read_input_file(path, kMaxCsvBytes));
-  TextCsv t;
-  t.path = path;
   std::string line;
   int lineno = 0;
   while (std::getline(in, line)) {
     ++lineno;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    if (t.header.empty()) t.header = split_csv_line(line);
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || (comments && line[first] == '#')) continue;
+    each(split_csv_line(line), lineno);
+  }
+}
+
+}  // namespace
+
+TextCsv read_text_csv(const std::string& path) {
+  TextCsv t;
+  t.path = path;
+  for_each_csv_line(path, false, [&](std::vector<std::string> fields, int lineno) {
+    if (t.header.empty()) t.header = std::move(fields);
     else {
-      t.rows.push_back(split_csv_line(line));
+      t.rows.push_back(std::move(fields));
       t.line_of_row.push_back(lineno);
     }
-  }
+  });
   if (t.header.empty()) throw ConfigError(path + ": no header line (the file is empty)");
   return t;
 }
 
 NumericCsv read_numeric_csv(const std::string& path) {
-  std::istringstream in(read_input_file(path, kMaxCsvBytes));
   NumericCsv csv;
   csv.path = path;
-  std::string line;
-  int lineno = 0;
   std::size_t ncol = 0;
-  while (std::getline(in, line)) {
-    ++lineno;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    auto fields = split_csv_line(line);
+  for_each_csv_line(path, true, [&](const std::vector<std::string>& fields, int lineno) {
     if (ncol == 0) {
       ncol = fields.size();
       csv.columns.assign(ncol, {});
@@ -126,7 +133,7 @@ NumericCsv read_numeric_csv(const std::string& path) {
       for (const auto& f : fields) numeric = numeric && parse_csv_number(f, v);
       if (!numeric) {
         csv.header = fields;
-        continue;
+        return;
       }
     }
     if (fields.size() != ncol) {
@@ -147,7 +154,7 @@ NumericCsv read_numeric_csv(const std::string& path) {
       csv.columns[c].push_back(v);
     }
     csv.line_of_row.push_back(lineno);
-  }
+  });
   if (ncol == 0) throw ConfigError(path + ": no data (the file is empty or holds only comments and blank lines)");
   return csv;
 }
