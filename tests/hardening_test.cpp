@@ -150,6 +150,7 @@ std::vector<BadInput> catalogue() {
       {"run", "run s.yaml --out o", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {swarm: 0}}\n"}}, {"s.yaml:4:71", "must be >= 2"}},
       {"run", "run s.yaml --out o --threads 100000", {{"s.yaml", kHead + "  - {name: a}\n"}}, {"--threads"}},
       {"run", "run s.yaml --out o --only b", {{"s.yaml", kHead + "  - {name: a}\n"}}, {"--only b", "no stage of that name", "stages: a"}},
+      {"run", "run s.yaml --out o --timings .", {{"s.yaml", kHead + "  - {name: a}\n"}}, {"--timings .", "is a directory"}},
       // the command line itself (issue 19)
       {"cli", "simulat --road B", {}, {"'simulat' is not a raisc subcommand", "did you mean 'simulate'"}},
       {"cli", "tune --road B", {}, {"--controller is required"}},

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -61,6 +62,9 @@ void add_run(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   cmd->callback([opt, &exit_code] {
     const StudySpec s = load_study(opt->study, opt->profile);
+    // Refused before the run, not after it (exit 2, nothing written).
+    if (!opt->timings.empty() && std::filesystem::is_directory(opt->timings))
+      throw ConfigError("--timings " + opt->timings + ": is a directory, expected a file to write");
     const Ranks& world = Ranks::world();
     if (world.root()) {
       const std::string dir = opt->out.empty() ? "results/" + s.name : opt->out;
