@@ -115,13 +115,32 @@ TEST_CASE("the fitted actuator file plugs into simulate and tune unchanged", "[c
   std::ifstream in(fitted);
   std::stringstream ss;
   ss << in.rdbuf();
-  CHECK_THAT(ss.str(), Catch::Contains("# alpha = 4.0"));
-  // Unidentifiable: exit 3, no fitted file.
-  const std::string flat = tmp("flat.csv"), never = tmp("never_fit.yaml");
+  const std::string text = ss.str();
+  const auto at = text.find("# alpha = ");
+  REQUIRE(at != std::string::npos);
+  CHECK(std::stod(text.substr(at + 10)) == Approx(4e13).epsilon(0.01));  // the record's truth, 1 % noise
+  // Partly identified (valve closed: Cd_w weak): exit 0, the file says so
+  // with weak: [Cd_w], and simulate notes it when it reads the file.
+  const std::string flat = tmp("flat.csv"), partly = tmp("partly_fit.yaml");
   REQUIRE(run("bench-data --out " + flat + " --command-amplitude 0").code == 0);
-  const Run n = run("fit-actuator --data " + flat + " --out " + never);
+  const Run p = run("fit-actuator --data " + flat + " --out " + partly);
+  CHECK(p.code == 0);
+  CHECK_THAT(p.out, Catch::Contains("partly identified") && Catch::Contains("weak: Cd_w"));
+  {
+    std::ifstream pin(partly);
+    std::stringstream ps;
+    ps << pin.rdbuf();
+    CHECK_THAT(ps.str(), Catch::Contains("weak: [Cd_w]"));
+  }
+  const Run ps = run("simulate --controller passive --duration 1.5 --config " + partly);
+  CHECK(ps.code == 0);
+  CHECK_THAT(ps.out, Catch::Contains("weak: Cd_w") && Catch::Contains("did not determine"));
+  // Nothing identifiable (no piston motion: alpha only in products): exit 3, no fitted file.
+  const std::string still = tmp("still.csv"), never = tmp("never_fit.yaml");
+  REQUIRE(run("bench-data --out " + still + " --stroke 0").code == 0);
+  const Run n = run("fit-actuator --data " + still + " --out " + never);
   CHECK(n.code == 3);
-  CHECK_THAT(n.out, Catch::Contains("not identifiable"));
+  CHECK_THAT(n.out, Catch::Contains("not identifiable") && Catch::Contains("nothing is identifiable"));
   CHECK_FALSE(fs::exists(never));
   CHECK(run("fit-actuator --data " + bench + " --fix Q=3").code == 2);
   CHECK(run("fit-actuator --data " + bench + " --fit alpha --fix alpha=1e13").code == 2);

@@ -218,14 +218,20 @@ TEST_CASE("a model that passes loading cannot read out of bounds, and sigma 0 is
   CHECK_THROWS_AS(m.pnn.probabilities({1.0}), std::invalid_argument);
 }
 
-TEST_CASE("fit-actuator on a record sampled every 10 s reports, not crashes", "[hardening][fit]") {
+TEST_CASE("fit-actuator on a record sampled every half second fits it through sub-steps", "[hardening][fit]") {
+  // 50 samples 0.5 s apart, far beyond the force equation's time scales: the
+  // model's sub-steps (1e-4 s) integrate between them; before sub-steps such
+  // a record left the finite numbers.
   const fs::path d = raisc::test::scratch("coarse_fit");
-  REQUIRE(raisc_cli("bench-data --sample-rate 0.1 --record 490 --out b.csv", d.string()).code == 0);
+  REQUIRE(raisc_cli("bench-data --sample-rate 2 --record 24.5 --chirp-low 0.01 --chirp-high 0.1 --piston-frequency 0.1 "
+                    "--out b.csv",
+                    d.string())
+              .code == 0);
   const auto r = raisc_cli("fit-actuator --data b.csv --out a.yaml --report r.csv", d.string());
   INFO(r.out);
-  CHECK(r.code == 3);
-  CHECK_THAT(r.out, Catch::Contains("not identifiable"));
-  CHECK_FALSE(fs::exists(d / "a.yaml"));
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("status ok") && Catch::Contains("245002 RK4 sub-steps"));  // 49 x 5000, + 2 at the located valve zeros
+  CHECK(fs::exists(d / "a.yaml"));
 }
 
 TEST_CASE("several outputs of one command are all written or none", "[hardening][cli]") {

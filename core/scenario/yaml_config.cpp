@@ -97,9 +97,24 @@ void apply_yaml(const YAML::Node& root, const std::string& file, ScenarioConfig&
     const YAML::Node t = root["controller"]["type"];
     apply_value("controller.type", t, yaml_mark(t, file), cfg, src);
   }
+  YAML::Node body = root;
+  if (const YAML::Node weak = root["weak"]) {
+    const SourceMark wm = yaml_mark(weak, file);
+    if (!weak.IsSequence()) fail(wm, "weak: must be a list of actuator parameters (alpha, C_tp, Cd_w)");
+    for (const auto& w : weak) {
+      const std::string name = w.IsScalar() ? w.Scalar() : std::string();
+      if (name != "alpha" && name != "C_tp" && name != "Cd_w")
+        fail(yaml_mark(w, file), "weak: '" + name + "' is not a fitted actuator parameter (alpha, C_tp, Cd_w)");
+      src.weak_actuator_parameters.push_back(name);
+    }
+    src.weak_mark = wm;
+    body = YAML::Node(YAML::NodeType::Map);
+    for (const auto& kv : root)
+      if (!(kv.first.IsScalar() && kv.first.Scalar() == "weak")) body[kv.first] = kv.second;
+  }
   FieldRegistry reg = cfg.registry();
   std::vector<Leaf> leaves;
-  collect(root, "", file, cfg, reg, leaves);
+  collect(body, "", file, cfg, reg, leaves);
   for (const auto& l : leaves)
     if (l.path != "controller.type") apply_value(l.path, l.node, l.mark, cfg, src);
 }

@@ -7,6 +7,7 @@
 // and the rule broken, and for an unknown key the nearest valid key.
 #include <map>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -19,11 +20,18 @@ namespace raisc {
 /// provenance).
 struct ConfigSources {
   std::map<std::string, SourceMark> marks;
+  /// A fitted actuator file's top-level `weak:` list (raisc fit-actuator):
+  /// the actuator parameters its record did not determine, with where the
+  /// list was read. Provenance of the file, not a setting: front ends print it.
+  std::vector<std::string> weak_actuator_parameters;
+  SourceMark weak_mark;
   /// "file:line:col: " for the path a validation message starts with, or "".
   std::string locate(const std::string& message) const;
 };
 
-/// Applies a parsed YAML mapping (the top level of a config file).
+/// Applies a parsed YAML mapping (the top level of a config file). A
+/// top-level `weak:` (a list of alpha, C_tp, Cd_w) is read into
+/// ConfigSources::weak_actuator_parameters.
 /// `controller.type` is applied first so the design's keys are known.
 void apply_yaml(const YAML::Node& root, const std::string& file, ScenarioConfig& cfg,
                 ConfigSources& src);

@@ -1,10 +1,13 @@
 #include "optimize/fitting/bench_record.hpp"
 
 #include <algorithm>
+#include <array>
+#include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <iomanip>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/config/config_error.hpp"
 #include "core/config/value_rules.hpp"
@@ -16,7 +19,8 @@
 
 namespace raisc {
 
-BenchRecord read_bench_csv(const std::string& path, double piston_area) {
+BenchRecord read_bench_csv(const std::string& path, const ActuatorParams& actuator) {
+  const double piston_area = actuator.piston_area;
   const NumericCsv csv = read_numeric_csv(path);
   if (csv.header.empty())
     throw ConfigError(path + ": needs a header line (time_s, valve_command_m, piston_velocity_m_s, force_N or "
@@ -44,6 +48,17 @@ BenchRecord read_bench_csv(const std::string& path, double piston_area) {
     for (auto& x : r.f) x *= piston_area;
   if (r.t.size() < 50)
     throw ConfigError(path + ": " + std::to_string(r.t.size()) + " samples: a fit needs at least 50");
+  const double fmax = kMaxLoadPressureFactor * actuator.supply_pressure * piston_area;
+  for (std::size_t i = 0; i < r.f.size(); ++i)
+    if (std::abs(r.f[i]) > fmax) {
+      std::ostringstream os;
+      os << path << ":" << csv.line_of_row[i] << ":" << iforce + 1 << ": " << csv.header[iforce] << " = "
+         << csv.columns[iforce][i] << " at time_s " << r.t[i] << ": a force of " << r.f[i]
+         << " N is beyond anything the actuator model produces: |F| <= " << kMaxLoadPressureFactor
+         << " P_s A_p = " << fmax << " N (P_s = " << actuator.supply_pressure << " Pa, A_p = " << piston_area
+         << " m^2); check the column's unit (N, Pa) or give the bench's actuator with --fix P_s=...,A_p=...";
+      throw ConfigError(os.str());
+    }
   for (std::size_t i = 1; i < r.t.size(); ++i)
     if (!(r.t[i] > r.t[i - 1]))
       throw ConfigError(path + ":" + std::to_string(csv.line_of_row[i]) + ": time_s " + std::to_string(r.t[i]) +
@@ -70,43 +85,82 @@ std::string SyntheticBenchOptions::validate() const {
     return "--sample-rate = " + fmt(sample_rate) + ": must be a finite number > 0 Hz";
   if (!(std::isfinite(command_amplitude) && command_amplitude >= 0))
     return "--command-amplitude = " + fmt(command_amplitude) + ": must be a finite number >= 0 m";
-  if (!(std::isfinite(velocity_amplitude) && velocity_amplitude >= 0))
-    return "--velocity-amplitude = " + fmt(velocity_amplitude) + ": must be a finite number >= 0 m/s";
+  const double nyquist = 0.5 * sample_rate;
+  if (!(std::isfinite(chirp_low) && chirp_low > 0))
+    return "--chirp-low = " + fmt(chirp_low) + ": must be a finite number > 0 Hz";
+  if (!(std::isfinite(chirp_high) && chirp_high >= chirp_low && chirp_high < nyquist))
+    return "--chirp-high = " + fmt(chirp_high) + ": must lie in [chirp_low, sample_rate / 2) = [" + fmt(chirp_low) + ", " +
+           fmt(nyquist) + ") Hz";
+  if (!(std::isfinite(stroke) && stroke >= 0)) return "--stroke = " + fmt(stroke) + ": must be a finite number >= 0 m";
+  if (!(std::isfinite(piston_frequency) && piston_frequency > 0 && piston_frequency < nyquist))
+    return "--piston-frequency = " + fmt(piston_frequency) + ": must lie in (0, sample_rate / 2) = (0, " + fmt(nyquist) + ") Hz";
   if (!(noise >= 0 && noise <= 1)) return "--noise (noise) = " + fmt(noise) + ": must lie in [0, 1]";
+  if (!(std::isfinite(force_noise) && force_noise >= 0))
+    return "--force-noise = " + fmt(force_noise) + ": must be a finite number >= 0 N";
+  if (!(std::isfinite(glitch_size) && glitch_size >= 0 && glitch_size <= 100))
+    return "--glitch-size = " + fmt(glitch_size) + ": must lie in [0, 100] (a fraction of the force range)";
   const double samples = duration * sample_rate + 1;
   if (samples < 50)
     return "--record x --sample-rate = " + fmt(samples) + " samples: the fit needs at least 50";
-  return work_limit_message("bench samples (--record x --sample-rate)", samples, kMaxBenchSamples, 112);
+  if (auto e = work_limit_message("bench samples (--record x --sample-rate)", samples, kMaxBenchSamples, 112); !e.empty())
+    return e;
+  if (glitches < 0 || static_cast<double>(glitches) > 0.5 * samples)
+    return "--glitches = " + std::to_string(glitches) + ": must lie in [0, samples / 2] = [0, " + fmt(std::floor(0.5 * samples)) + "]";
+  return {};
+}
+
+double SyntheticBenchOptions::peak_velocity() const { return 2.0 * std::numbers::pi * piston_frequency * stroke; }
+
+void SyntheticBenchOptions::inputs_at(double t, double phase, double& u, double& v) const {
+  const double two_pi = 2.0 * std::numbers::pi;
+  u = command_amplitude * std::sin(two_pi * (chirp_low * t + (chirp_high - chirp_low) * t * t / (2.0 * duration)));
+  v = two_pi * piston_frequency * stroke * std::cos(two_pi * piston_frequency * t + phase);
 }
 
 BenchRecord make_synthetic_bench(const ActuatorParams& a, const SyntheticBenchOptions& o) {
+  namespace odeint = boost::numeric::odeint;
   if (auto e = o.validate(); !e.empty()) throw ConfigError(e);
   if (auto e = a.validate(); !e.empty()) throw ConfigError(e);
   Rng rng(derive_seed(o.seed, "bench"));
-  const double two_pi = 2.0 * std::numbers::pi;
-  // Multisines: incommensurate frequencies, random phases.
-  const double fu[] = {0.7, 1.9, 4.3, 9.7, 17.3}, fv[] = {0.9, 2.6, 6.1, 13.1};
-  double pu[5], pv[4];
-  for (double& p : pu) p = two_pi * rng.uniform();
-  for (double& p : pv) p = two_pi * rng.uniform();
+  const double phase = 0.0;  // the excitation is the design's; the seed draws the noise and the glitches
   BenchRecord r;
   const std::size_t n = static_cast<std::size_t>(std::llround(o.duration * o.sample_rate)) + 1;
+  r.t.resize(n);
+  r.u.resize(n);
+  r.v.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double t = static_cast<double>(i) / o.sample_rate;
-    double u = 0, v = 0;
-    for (int k = 0; k < 5; ++k) u += std::sin(two_pi * fu[k] * t + pu[k]) / 5.0;
-    for (int k = 0; k < 4; ++k) v += std::sin(two_pi * fv[k] * t + pv[k]) / 4.0;
-    r.t.push_back(t);
-    r.u.push_back(o.command_amplitude * u);
-    r.v.push_back(o.velocity_amplitude * v);
+    r.t[i] = static_cast<double>(i) / o.sample_rate;
+    o.inputs_at(r.t[i], phase, r.u[i], r.v[i]);
   }
-  const ActuatorForceParams<double> p{a.alpha, a.leakage, a.orifice_coefficient(),
-                                      a.supply_pressure, a.piston_area, a.fluid_density};
-  simulate_actuator_force(p, r.t, r.u, r.v, 0.0, r.f);
+  ActuatorForceParams<double> p{a.alpha, a.leakage, a.orifice_coefficient(), a.supply_pressure, a.piston_area, a.fluid_density};
+  p.root_width = 0.0;  // the exact root: the fit's smoothing is part of what is tested
+  using State = std::array<double, 1>;
+  auto rhs = [&](const State& x, State& dxdt, double t) {
+    double u, v;
+    o.inputs_at(t, phase, u, v);
+    dxdt[0] = actuator_force_rate(p, x[0], u, v);
+  };
+  State x{0.0};
+  r.f.reserve(n);
+  auto stepper = odeint::make_dense_output(1e-8, 1e-11, odeint::runge_kutta_dopri5<State>());
+  odeint::integrate_times(stepper, rhs, x, r.t.begin(), r.t.end(), 0.1 / o.sample_rate,
+                          [&](const State& s, double) { r.f.push_back(s[0]); });
+  if (r.f.size() != n) throw std::runtime_error("bench generator: the reference solution stopped early");
   const auto [lo, hi] = std::minmax_element(r.f.begin(), r.f.end());
-  const double sd = o.noise * (*hi - *lo);
+  const double range = *hi - *lo;
+  const double sd = std::hypot(o.noise * range, o.force_noise);
   if (sd > 0)
     for (auto& f : r.f) f += sd * rng.normal();
+  // Glitches: distinct samples (after the first), each +- glitch_size x range.
+  std::vector<char> hit(n, 0);
+  while (r.glitch_samples.size() < static_cast<std::size_t>(o.glitches)) {
+    const std::size_t i = 1 + static_cast<std::size_t>(rng.uniform() * static_cast<double>(n - 1));
+    if (i >= n || hit[i]) continue;
+    hit[i] = 1;
+    r.glitch_samples.push_back(i);
+    r.f[i] += (rng.uniform() < 0.5 ? -1.0 : 1.0) * o.glitch_size * range;
+  }
+  std::sort(r.glitch_samples.begin(), r.glitch_samples.end());
   return r;
 }
 

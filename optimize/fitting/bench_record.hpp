@@ -21,11 +21,15 @@ struct BenchRecord {
   std::vector<double> t, u, v, f;
   std::string force_source = "force_N";    ///< or "load_pressure_Pa" (converted with A_p)
   std::vector<std::string> ignored_columns;
+  std::vector<std::size_t> glitch_samples;  ///< synthetic records: the samples given a spike
 };
 
 /// Reads and checks a bench CSV; a load pressure is converted to force with
-/// piston_area. Throws ConfigError naming the file, line and rule.
-BenchRecord read_bench_csv(const std::string& path, double piston_area);
+/// the actuator's piston area. Throws ConfigError naming the file, line,
+/// column and rule, also for a force whose load pressure |F| / A_p exceeds
+/// kMaxLoadPressureFactor P_s (nothing the model can produce: a wrong unit or
+/// another actuator's A_p, P_s).
+BenchRecord read_bench_csv(const std::string& path, const ActuatorParams& actuator);
 
 /// Writes a record as CSV (atomically).
 void write_bench_csv(const std::string& path, const BenchRecord& r);
@@ -35,20 +39,41 @@ std::string bench_csv_text(const BenchRecord& r);
 struct SyntheticBenchOptions {
   double duration = 4.0;        ///< [s]
   double sample_rate = 2000.0;  ///< [Hz]
-  double command_amplitude = 3e-7;   ///< multisine valve command amplitude [m]
-  double velocity_amplitude = 6e-4;  ///< multisine piston velocity amplitude [m/s]
+  /// Valve command: a linear chirp U(t) = A sin(2 pi (f_lo t + (f_hi - f_lo) t^2 / (2 T))).
+  double command_amplitude = 2e-6;  ///< A [m]
+  double chirp_low = 0.2;           ///< f_lo [Hz]
+  double chirp_high = 10.0;         ///< f_hi [Hz]
+  /// Piston motion x(t) = S sin(2 pi f_p t); v = x' is the record's piston
+  /// velocity. (The excitation is deterministic, as a design gives it; the
+  /// seed draws the noise and the glitches.)
+  double stroke = 4e-4;             ///< S [m]
+  double piston_frequency = 1.5;    ///< f_p [Hz]
   double noise = 0.0;           ///< force noise std as a fraction of the force range [-]
+  double force_noise = 0.0;     ///< absolute force noise std [N] (added in quadrature)
+  int glitches = 0;             ///< sensor spikes at random samples
+  double glitch_size = 0.2;     ///< spike height as a fraction of the force range [-], sign random
   std::uint64_t seed = 1;
 
-  /// First rule broken (finite positive duration, rate and amplitudes, noise
-  /// in [0, 1], at least 50 and at most kMaxBenchSamples samples), "" if none.
-  /// Messages name the bench-data flag and, in brackets, the study key.
+  /// First rule broken (finite positive duration and rate, amplitudes >= 0,
+  /// 0 < f_lo <= f_hi and f_p below the Nyquist frequency, noise in [0, 1],
+  /// at least 50 and at most kMaxBenchSamples samples, glitches <= samples),
+  /// "" if none. Messages name the bench-data flag and, in brackets, the
+  /// study key.
   std::string validate() const;
+  /// Peak piston velocity 2 pi f_p S [m/s].
+  double peak_velocity() const;
+  /// Valve command and piston velocity at time t (the continuous excitation;
+  /// phase: of the piston sine [rad]).
+  void inputs_at(double t, double phase, double& u, double& v) const;
 };
 
-/// A bench test of an actuator with parameters `truth`: multisine valve
-/// command and piston motion (random phases from the seed), the force from
-/// simulate_actuator_force, plus Gaussian noise.
+/// A bench test of an actuator with parameters `truth`: the chirp and the
+/// piston sine above, the force from a reference solution of the force
+/// equation, not the fit's integrator: Dormand-Prince 5(4) with error
+/// control (Boost.Odeint, relative 1e-11, absolute 1e-8 N), the inputs as
+/// continuous functions of time and the exact signed root, from F = 0 at
+/// rest. Then Gaussian noise and the glitches (their samples in
+/// `glitch_samples`).
 BenchRecord make_synthetic_bench(const ActuatorParams& truth, const SyntheticBenchOptions& o);
 
 }  // namespace raisc

@@ -46,6 +46,7 @@ int run_cli(int argc, char** argv) {
   raisc::cli::add_passive_study(app, exit_code);
   raisc::cli::add_tune(app, exit_code);
   raisc::cli::add_compare_optimizers(app, exit_code);
+  raisc::cli::add_design_bench(app, exit_code);
   raisc::cli::add_bench_data(app, exit_code);
   raisc::cli::add_fit_actuator(app, exit_code);
   raisc::cli::add_train_classifier(app, exit_code);

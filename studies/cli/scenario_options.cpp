@@ -1,5 +1,7 @@
 #include "studies/cli/scenario_options.hpp"
 
+#include <iostream>
+
 #include "core/scenario/controller_database.hpp"
 #include "core/config/value_rules.hpp"
 #include "core/road/iso8608.hpp"
@@ -31,7 +33,15 @@ ScenarioConfig ScenarioOptions::resolve(ConfigSources& src) const {
   // The controller type decides which controller keys a file may carry, so
   // it is known before the file is read.
   if (!controller.empty()) apply_value("controller.type", YAML::Node(controller), {"--controller " + controller, 0, 0}, cfg, src);
-  if (!config_file.empty()) load_yaml_file(config_file, cfg, src);
+  if (!config_file.empty()) {
+    load_yaml_file(config_file, cfg, src);
+    if (!src.weak_actuator_parameters.empty()) {
+      std::string names;
+      for (const auto& w : src.weak_actuator_parameters) names += (names.empty() ? "" : ", ") + w;
+      std::cerr << "raisc: note: " << src.weak_mark.str() << ": weak: " << names
+                << ": the fit that wrote this actuator did not determine these; their values are its start\n";
+    }
+  }
   if (!controller.empty()) apply_value("controller.type", YAML::Node(controller), {"--controller " + controller, 0, 0}, cfg, src);
   if (!road.empty()) {
     if (!is_iso8608_class(road))

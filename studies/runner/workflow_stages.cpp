@@ -73,20 +73,43 @@ StageOutcome run_fit(StageContext& cx, const StudyStage& st, const std::string& 
   if (!cx.ranks.root()) return out;  // one fit, on the root (docs/scaling.md); the others wait at the stage's end
   const std::string start = utc_now();
   const ScenarioConfig base = stage_config(cx, st);
-  // A synthetic bench test of the stage's actuator, fitted from a start off
-  // by the stage's factor (read and checked when the study was loaded).
-  const BenchRecord rec = make_synthetic_bench(base.actuator, st.fit.bench);
+  // A synthetic bench test of the stage's actuator (designed first when the
+  // stage says design: true), fitted from a start off by the stage's factor
+  // (read and checked when the study was loaded).
+  SyntheticBenchOptions bench = st.fit.bench;
+  ExpectedErrors expected;
+  std::string design_file;
+  BenchDesign design;
+  if (st.fit.design) {
+    BenchDesignOptions d = st.fit.design_options;
+    d.threads = cx.opt.threads;
+    design = design_bench(base.actuator, d);
+    if (!design.feasible) throw ConfigError("stage " + st.name + ": design: " + design.status);
+    // The designed excitation, with the stage's own noise, glitches and seed.
+    const SyntheticBenchOptions keep = bench;
+    bench = design.bench;
+    bench.noise = keep.noise;
+    bench.force_noise = keep.force_noise;
+    bench.glitches = keep.glitches;
+    bench.glitch_size = keep.glitch_size;
+    bench.seed = keep.seed;
+    for (std::size_t j = 0; j < 3; ++j) expected.emplace_back(design.names[j], design.expected_std_error[j]);
+    design_file = design_text(design, d.limits);
+  }
+  const BenchRecord rec = make_synthetic_bench(base.actuator, bench);
   const FittedActuator f = fit_actuator_record(rec, st.fit.fit_options(base.actuator), "a synthetic bench test of study " +
-                                               cx.spec.name + ", stage " + st.name, base.actuator);
-  if (f.result.status != FitStatus::ok) out.failed = 1;
+                                               cx.spec.name + ", stage " + st.name, base.actuator, expected);
+  if (!usable(f.result.status)) out.failed = 1;
   const std::string stem = cx.dir + "/" + st.name;
-  const FitFiles paths{stem + ".csv", stem + "_actuator.yaml"};
+  const FitFiles paths{stem + ".csv", stem + "_actuator.yaml", stem + "_outliers.csv"};
   AtomicFileSet files;
   add_fit_files(files, paths, f);
   files.add(stem + "_bench.csv", bench_csv_text(rec));  // the record fitted, as raisc bench-data writes it
+  if (!design_file.empty()) files.add(stem + "_design.yaml", design_file);
   files.commit();
-  out.files = {paths.report, stem + "_bench.csv"};
-  if (f.result.status != FitStatus::not_identifiable) out.files.push_back(paths.actuator);
+  out.files = {paths.report, stem + "_bench.csv", paths.outliers};
+  if (!design_file.empty()) out.files.push_back(stem + "_design.yaml");
+  if (usable(f.result.status)) out.files.push_back(paths.actuator);
   write_sidecar(cx, st, paths.report, hash, start, 1, out.failed, base, out.files);
   return out;
 }

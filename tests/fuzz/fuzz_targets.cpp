@@ -86,7 +86,7 @@ bool run_one(Target t, std::string_view data, const std::string& dir) {
       case Target::controller_database: exercise_database(write_input(data, dir, ".yaml")); break;
       case Target::classifier_model: exercise_model(write_input(data, dir, ".yaml")); break;
       case Target::numeric_csv: (void)read_numeric_csv(write_input(data, dir, ".csv")); break;
-      case Target::bench_csv: (void)read_bench_csv(write_input(data, dir, ".csv"), 3.35e-4); break;
+      case Target::bench_csv: (void)read_bench_csv(write_input(data, dir, ".csv"), ActuatorParams{}); break;
     }
     return true;
   } catch (const ConfigError&) {
