@@ -1,11 +1,23 @@
-# Actuator identification: a synthetic bench test of the paper's actuator
-# (1 % force noise, 4 s at 2 kHz), alpha, C_tp and Cd_w fitted from a start
-# a factor of 3 off. Writes STAGE.csv (initial, fitted, standard error,
-# true, relative error per parameter) and STAGE_actuator.yaml (usable by
-# --config and a stage's actuator_from).
+# Actuator identification: a synthetic bench test of the paper's actuator,
+# alpha, C_tp and Cd_w fitted from a start a factor of 3 off, on a record
+# made by a reference solution (adaptive Dormand-Prince, continuous inputs,
+# exact root), not by the fit's integrator, with a 10 N load cell and 20
+# glitches (a Huber loss of 20 N, about 2 noise standard deviations).
+#   bench_fit          the test raisc design-bench proposes for the bench's
+#                      limits (STAGE_design.yaml): expected errors beside the
+#                      achieved ones
+#   bench_fit_default  the default bench-data test with the same noise and
+#                      glitches, for comparison
+# Each writes STAGE.csv (initial, fitted, standard error, expected standard
+# error, true, relative error per parameter), STAGE_actuator.yaml (usable by
+# --config and a stage's actuator_from), STAGE_outliers.csv, STAGE_bench.csv.
 #   raisc run studies/actuator_fit.yaml --out results/actuator
 raisc: study
 name: actuator_fit
 seed: 1
 stages:
-  - {name: bench_fit, kind: fit-actuator, fit: {noise: 0.01, bench_seed: 1, record: 4, initial_factor: 3}}
+  - {name: bench_fit, kind: fit-actuator,
+     fit: {design: true, force_noise: 10, load_cell_noise: 10, glitches: 20, glitch_size: 0.3, huber_scale: 20,
+           bench_seed: 1, initial_factor: 3}}
+  - {name: bench_fit_default, kind: fit-actuator,
+     fit: {force_noise: 10, glitches: 20, glitch_size: 0.3, huber_scale: 20, bench_seed: 1, initial_factor: 3}}
