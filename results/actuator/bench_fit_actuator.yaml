@@ -1,14 +1,15 @@
-# fitted by raisc from a synthetic bench test of study actuator_fit, stage bench_fit (8001 samples, force_N)
-# status ok, termination CONVERGENCE, cost 7.394235722, residual RMS 7.898562628 N
-# alpha = 4.519794563e+13 +- 4.103457535e+10
-# C_tp = 2.211270074e-14 +- 5.079463085e-17
-# Cd_w = 0.008750271802 +- 9.227366435e-06
+# fitted by raisc from a synthetic bench test of study actuator_fit, stage bench_fit (39054 samples, force_N)
+# status ok, termination CONVERGENCE, cost 0.2224607757, residual RMS 67.77361696 N, explained 99.9584 %
+# 1 shooting segment(s), 78114 RK4 sub-steps, 18 valve zero crossings located, 10 sign changes of dp, 20 outlier(s) (Huber weight < 0.1)
+# alpha = 4.514966278e+13 +- 1077536180
+# C_tp = 2.215131377e-14 +- 2.857685144e-18
+# Cd_w = 0.008759560053 +- 6.758599901e-07
 actuator:
-  alpha: 45197945626484.49
-  leakage: 2.2112700737567474e-14
+  alpha: 45149662777861.43
+  leakage: 2.2151313773183452e-14
   supply_pressure: 10340000
   piston_area: 0.000335
   discharge_coefficient: 0.61
-  valve_width: 0.014344707871993831
+  valve_width: 0.014359934513659606
   fluid_density: 858
   max_valve_opening: 0.001
