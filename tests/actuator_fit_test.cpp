@@ -256,12 +256,17 @@ TEST_CASE("bad bench files are rejected with the file, line and rule", "[fit][cs
   CHECK_THROWS_WITH(read_bench_csv(write("time.csv", rows), a), Catch::Contains("time.csv:32") && Catch::Contains("strictly increasing"));
   CHECK_THROWS_WITH(read_bench_csv(write("short.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,0\n1,0,0,0\n"), a),
                     Catch::Contains("needs at least 50"));
-  // A force no actuator with this P_s and A_p produces (kN written as N x 1000).
-  std::string big = "time_s,valve_command_m,piston_velocity_m_s,force_N\n";
-  for (int i = 0; i < 60; ++i) big += std::to_string(i * 1e-3) + ",1e-7,0," + (i == 41 ? "2500000" : "2500") + "\n";
+  // A force no actuator with this P_s and A_p produces (mN written as N):
+  // refused at its first sample; one isolated spike is the robust loss's.
+  std::string big = "time_s,valve_command_m,piston_velocity_m_s,force_N\n", spike = big;
+  for (int i = 0; i < 60; ++i) {
+    big += std::to_string(i * 1e-3) + ",1e-7,0," + (i >= 41 ? "2500000" : "2500") + "\n";
+    spike += std::to_string(i * 1e-3) + ",1e-7,0," + (i == 41 ? "2500000" : "2500") + "\n";
+  }
   CHECK_THROWS_WITH(read_bench_csv(write("big.csv", big), a),
-                    Catch::Contains("big.csv:43:4") && Catch::Contains("beyond anything the actuator model produces") &&
-                        Catch::Contains("unit"));
+                    Catch::Contains("big.csv:43:4") && Catch::Contains("and 18 more of 60") &&
+                        Catch::Contains("beyond anything the actuator model produces") && Catch::Contains("unit"));
+  CHECK(read_bench_csv(write("spike.csv", spike), a).f[41] == 2500000.0);
   // A load pressure column is converted with A_p; extra columns are listed.
   std::string p = "time_s,valve_command_m,piston_velocity_m_s,load_pressure_Pa,temperature_C\n";
   for (int i = 0; i < 60; ++i) p += std::to_string(i * 1e-3) + ",0,0,1e6,20\n";

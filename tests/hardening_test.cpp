@@ -96,11 +96,23 @@ std::vector<BadInput> catalogue() {
       {"bench-data", "bench-data --command-amplitude nan --out b.csv", {}, {"--command-amplitude nan", "expected a number"}},
       {"bench-data", "bench-data --record -1 --out b.csv", {}, {"--record"}},
       {"bench-data", "bench-data --noise 2 --out b.csv", {}, {"--noise"}},
+      {"bench-data", "bench-data --sample-rate 100 --chirp-high 60 --out b.csv", {}, {"--chirp-high = 60", "sample_rate / 2"}},
+      {"bench-data", "bench-data --glitches -3 --out b.csv", {}, {"--glitches = -3"}},
+      {"bench-data", "bench-data --design d.yaml --out b.csv", {{"d.yaml", "bench:\n  record: 2\n  strok: 1e-3\n"}}, {"d.yaml:3:3", "strok", "stroke"}},
+      {"bench-data", "bench-data --design d.yaml --out b.csv", {{"d.yaml", "bench: {record: 2, chirp_high: 5000}\n"}}, {"d.yaml:1:32", "bench.chirp_high", "sample_rate / 2"}},
+      // design-bench
+      {"design-bench", "design-bench --max-frequency 100", {}, {"--max-frequency", "min_sample_rate / 10"}},
+      {"design-bench", "design-bench --max-samples 1e12", {}, {"max_samples", "GB"}},
+      {"design-bench", "design-bench --load-cell-noise 0", {}, {"--load-cell-noise", "> 0 N"}},
+      {"design-bench", "design-bench --swarm 1", {}, {"--swarm", "[4, 1000]"}},
       // fit-actuator
       {"fit-actuator", "fit-actuator --data .", {}, {"is a directory"}},
       {"fit-actuator", "fit-actuator --data e.csv", {{"e.csv", "# nothing\n\n"}}, {"e.csv", "no data"}},
       {"fit-actuator", "fit-actuator --data f.csv", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0," + big_field + "\n"}}, {"f.csv:2:4", "characters)"}},
       {"fit-actuator", "fit-actuator --data f.csv --fit alpha,beta", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}}, {"--fit alpha,beta", "'beta' is not one of"}},
+      {"fit-actuator", "fit-actuator --data f.csv", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n1,0,0,9e9\n2,0,0,8e9\n"}}, {"f.csv:3:4", "beyond anything the actuator model produces"}},
+      {"fit-actuator", "fit-actuator --data f.csv --segments 0", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}}, {"--segments", "[1, 10000]"}},
+      {"fit-actuator", "fit-actuator --data f.csv --design d.yaml", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}, {"d.yaml", "bench: {}\nexpected: {alpha: {std_error: -1}}\n"}}, {"d.yaml:2:31", "std_error"}},
       // train-classifier
       {"train-classifier", "train-classifier --signal foo", {}, {"--signal", "wheel_acc"}},
       {"train-classifier", "train-classifier --features 0", {}, {"--features", ">= 1"}},

@@ -46,19 +46,26 @@ BenchRecord read_bench_csv(const std::string& path, const ActuatorParams& actuat
   r.f = csv.columns[iforce];
   if (r.force_source == "load_pressure_Pa")
     for (auto& x : r.f) x *= piston_area;
+  // A record, not a spike: isolated glitches beyond the bound are the robust
+  // loss's (and the outlier report's); more than 1 % of the samples beyond
+  // it is a record in the wrong unit or of another actuator.
+  const double fmax = kMaxLoadPressureFactor * actuator.supply_pressure * piston_area;
+  std::size_t beyond = 0, first_beyond = 0;
+  for (std::size_t i = 0; i < r.f.size(); ++i)
+    if (std::abs(r.f[i]) > fmax && beyond++ == 0) first_beyond = i;
+  if (beyond > std::max<std::size_t>(1, r.f.size() / 100)) {
+    const std::size_t i = first_beyond;
+    std::ostringstream os;
+    os << path << ":" << csv.line_of_row[i] << ":" << iforce + 1 << ": " << csv.header[iforce] << " = "
+       << csv.columns[iforce][i] << " at time_s " << r.t[i] << " (and " << beyond - 1 << " more of " << r.f.size()
+       << " samples): a force of " << r.f[i] << " N is beyond anything the actuator model produces: |F| <= "
+       << kMaxLoadPressureFactor << " P_s A_p = " << fmax << " N (P_s = " << actuator.supply_pressure
+       << " Pa, A_p = " << piston_area
+       << " m^2); check the column's unit (N, Pa) or give the bench's actuator with --fix P_s=...,A_p=...";
+    throw ConfigError(os.str());
+  }
   if (r.t.size() < 50)
     throw ConfigError(path + ": " + std::to_string(r.t.size()) + " samples: a fit needs at least 50");
-  const double fmax = kMaxLoadPressureFactor * actuator.supply_pressure * piston_area;
-  for (std::size_t i = 0; i < r.f.size(); ++i)
-    if (std::abs(r.f[i]) > fmax) {
-      std::ostringstream os;
-      os << path << ":" << csv.line_of_row[i] << ":" << iforce + 1 << ": " << csv.header[iforce] << " = "
-         << csv.columns[iforce][i] << " at time_s " << r.t[i] << ": a force of " << r.f[i]
-         << " N is beyond anything the actuator model produces: |F| <= " << kMaxLoadPressureFactor
-         << " P_s A_p = " << fmax << " N (P_s = " << actuator.supply_pressure << " Pa, A_p = " << piston_area
-         << " m^2); check the column's unit (N, Pa) or give the bench's actuator with --fix P_s=...,A_p=...";
-      throw ConfigError(os.str());
-    }
   for (std::size_t i = 1; i < r.t.size(); ++i)
     if (!(r.t[i] > r.t[i - 1]))
       throw ConfigError(path + ":" + std::to_string(csv.line_of_row[i]) + ": time_s " + std::to_string(r.t[i]) +

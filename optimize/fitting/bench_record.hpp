@@ -26,9 +26,10 @@ struct BenchRecord {
 
 /// Reads and checks a bench CSV; a load pressure is converted to force with
 /// the actuator's piston area. Throws ConfigError naming the file, line,
-/// column and rule, also for a force whose load pressure |F| / A_p exceeds
-/// kMaxLoadPressureFactor P_s (nothing the model can produce: a wrong unit or
-/// another actuator's A_p, P_s).
+/// column and rule, also for a record with more than 1 % of its samples (and
+/// more than one) at a load pressure |F| / A_p above kMaxLoadPressureFactor
+/// P_s (nothing the model can produce: a wrong unit or another actuator's
+/// A_p, P_s; isolated spikes are left to the robust loss).
 BenchRecord read_bench_csv(const std::string& path, const ActuatorParams& actuator);
 
 /// Writes a record as CSV (atomically).
