@@ -16,7 +16,7 @@ if [ -n "${missing:-}" ]; then
   $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends $missing >&2
 fi
 seconds="${1:-60}"; shift || true
-targets=("$@"); [ ${#targets[@]} -eq 0 ] && targets=(config study controller_database classifier_model numeric_csv bench_csv)
+targets=("$@"); [ ${#targets[@]} -eq 0 ] && targets=(config study controller_database classifier_model numeric_csv bench_csv bench_design)
 build="${RAISC_FUZZ_BUILD_DIR:-build-fuzz}"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DRAISC_SANITIZE=address,undefined,fuzzer-no-link -DRAISC_FUZZ=ON >&2
@@ -27,7 +27,8 @@ declare -A seeds=(
   [controller_database]="studies/gains/paper_table2.yaml"
   [classifier_model]="results/paper/classifier_lambda_1.yaml"
   [numeric_csv]="results/paper/t4_ann_psd.csv results/paper/t4_lqr_psd.csv"
-  [bench_csv]="results/actuator/bench_fit_bench.csv")
+  [bench_csv]="results/actuator/bench_fit_default_bench.csv"
+  [bench_design]="results/actuator/bench_fit_design.yaml")
 status=0
 for t in "${targets[@]}"; do
   corpus="$build/fuzz/corpus/$t"; findings="$build/fuzz/findings/$t"

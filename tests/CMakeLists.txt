@@ -26,7 +26,7 @@ endforeach()
 
 option(RAISC_FUZZ "build the libFuzzer executables (clang only; scripts/fuzz.sh)" OFF)
 if(RAISC_FUZZ)
-  set(RAISC_FUZZ_TARGETS config study controller_database classifier_model numeric_csv bench_csv)
+  set(RAISC_FUZZ_TARGETS config study controller_database classifier_model numeric_csv bench_csv bench_design)
   list(LENGTH RAISC_FUZZ_TARGETS n)
   math(EXPR last "${n} - 1")
   foreach(i RANGE ${last})

@@ -73,9 +73,10 @@ StageOutcome run_fit(StageContext& cx, const StudyStage& st, const std::string& 
   if (!cx.ranks.root()) return out;  // one fit, on the root (docs/scaling.md); the others wait at the stage's end
   const std::string start = utc_now();
   const ScenarioConfig base = stage_config(cx, st);
-  // A synthetic bench test of the stage's actuator (designed first when the
-  // stage says design: true), fitted from a start off by the stage's factor
-  // (read and checked when the study was loaded).
+  // A synthetic bench test (designed first for the stage's actuator when the
+  // stage says design: true) of the stage's actuator scaled by truth_factor,
+  // fitted from the stage's actuator scaled by initial_factor (both read and
+  // checked when the study was loaded).
   SyntheticBenchOptions bench = st.fit.bench;
   ExpectedErrors expected;
   std::string design_file;
@@ -96,9 +97,10 @@ StageOutcome run_fit(StageContext& cx, const StudyStage& st, const std::string& 
     for (std::size_t j = 0; j < 3; ++j) expected.emplace_back(design.names[j], design.expected_std_error[j]);
     design_file = design_text(design, d.limits);
   }
-  const BenchRecord rec = make_synthetic_bench(base.actuator, bench);
+  const ActuatorParams truth = scaled_start(base.actuator, st.fit.truth_factor);
+  const BenchRecord rec = make_synthetic_bench(truth, bench);
   const FittedActuator f = fit_actuator_record(rec, st.fit.fit_options(base.actuator), "a synthetic bench test of study " +
-                                               cx.spec.name + ", stage " + st.name, base.actuator, expected);
+                                               cx.spec.name + ", stage " + st.name, truth, expected);
   if (!usable(f.result.status)) out.failed = 1;
   const std::string stem = cx.dir + "/" + st.name;
   const FitFiles paths{stem + ".csv", stem + "_actuator.yaml", stem + "_outliers.csv"};

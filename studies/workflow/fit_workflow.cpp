@@ -71,6 +71,8 @@ void FitStageOptions::describe(FieldRegistry& r) {
   describe_bench(bench, r);
   describe_fitted(fit, r);
   describe_initial_factor(initial_factor, r);
+  r.number("truth_factor", truth_factor, "-",
+           "the record's true actuator = the stage's x factor (alpha, Cd_w) and / factor (C_tp)");
   describe_fit_method(method, r);
   r.flag("design", design, "design the bench test first (raisc design-bench) and generate that one");
   describe_bench_limits(design_options.limits, r);
@@ -82,6 +84,8 @@ std::string FitStageOptions::validate() const {
   if (auto e = bench.validate(); !e.empty()) return e;
   if (!(std::isfinite(initial_factor) && initial_factor > 0 && initial_factor <= 1e3))
     return "initial_factor: must lie in (0, 1000] (start = truth x factor)";
+  if (!(std::isfinite(truth_factor) && truth_factor >= 0.1 && truth_factor <= 10))
+    return "truth_factor: must lie in [0.1, 10] (the record's actuator = the stage's x factor)";
   if (design)
     if (auto e = design_options.validate(); !e.empty()) return e;
   ActuatorFitOptions fo = method;
@@ -89,10 +93,10 @@ std::string FitStageOptions::validate() const {
   return fo.validate();
 }
 
-ActuatorFitOptions FitStageOptions::fit_options(const ActuatorParams& truth) const {
+ActuatorFitOptions FitStageOptions::fit_options(const ActuatorParams& nominal) const {
   ActuatorFitOptions fo = method;
   fo.fit = fit;
-  fo.initial = scaled_start(truth, initial_factor);
+  fo.initial = scaled_start(nominal, initial_factor);
   return fo;
 }
 

@@ -50,13 +50,17 @@ struct FitStageOptions {
   SyntheticBenchOptions bench;
   std::vector<std::string> fit = {"alpha", "C_tp", "Cd_w"};
   double initial_factor = 3.0;
+  /// The synthetic record's true actuator: the stage's with alpha and Cd_w x
+  /// factor and C_tp / factor (1: the stage's own); the design and the fit's
+  /// start stay at the stage's actuator, so the record is one they never saw.
+  double truth_factor = 1.0;
   ActuatorFitOptions method;  ///< loss, segments, max_step, weak_threshold
   bool design = false;        ///< design the bench test first (raisc design-bench), then generate it
   BenchDesignOptions design_options;
   void describe(FieldRegistry& r);
   std::string validate() const;
-  /// The fit's start and fixed values for a true actuator.
-  ActuatorFitOptions fit_options(const ActuatorParams& truth) const;
+  /// The fit's start and fixed values for the stage's (nominal) actuator.
+  ActuatorFitOptions fit_options(const ActuatorParams& nominal) const;
 };
 
 /// Expected standard errors by parameter name (from a design).

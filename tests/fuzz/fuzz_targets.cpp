@@ -12,6 +12,7 @@
 #include "core/io/csv_reader.hpp"
 #include "core/random/rng.hpp"
 #include "optimize/fitting/bench_record.hpp"
+#include "studies/workflow/fit_workflow.hpp"
 #include "studies/runner/study_runner.hpp"
 #include "studies/runner/study_spec.hpp"
 
@@ -27,7 +28,8 @@ const std::vector<TargetInfo>& targets() {
       {Target::controller_database, "controller_database", {"studies/gains/paper_table2.yaml"}},
       {Target::classifier_model, "classifier_model", {"results/paper/classifier_lambda_1.yaml"}},
       {Target::numeric_csv, "numeric_csv", {"results/paper/t4_ann_psd.csv", "results/paper/t4_lqr_psd.csv"}},
-      {Target::bench_csv, "bench_csv", {"results/actuator/bench_fit_bench.csv"}},
+      {Target::bench_csv, "bench_csv", {"results/actuator/bench_fit_default_bench.csv"}},
+      {Target::bench_design, "bench_design", {"results/actuator/bench_fit_design.yaml"}},
   };
   return v;
 }
@@ -87,6 +89,7 @@ bool run_one(Target t, std::string_view data, const std::string& dir) {
       case Target::classifier_model: exercise_model(write_input(data, dir, ".yaml")); break;
       case Target::numeric_csv: (void)read_numeric_csv(write_input(data, dir, ".csv")); break;
       case Target::bench_csv: (void)read_bench_csv(write_input(data, dir, ".csv"), ActuatorParams{}); break;
+      case Target::bench_design: (void)read_design_file(write_input(data, dir, ".yaml")); break;
     }
     return true;
   } catch (const ConfigError&) {

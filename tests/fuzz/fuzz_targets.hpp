@@ -10,7 +10,7 @@
 
 namespace raisc::fuzz {
 
-enum class Target { config, study, controller_database, classifier_model, numeric_csv, bench_csv };
+enum class Target { config, study, controller_database, classifier_model, numeric_csv, bench_csv, bench_design };
 
 struct TargetInfo {
   Target target;
