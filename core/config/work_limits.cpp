@@ -22,6 +22,8 @@ const std::vector<WorkLimit>& work_limits() {
       {"closed-loop runs per tuning", kMaxTuneRuns, "swarm x iterations (or budget) x realisations", "one closed-loop run each"},
       {"road realisations", kMaxRealisations, "--realisations, --held-out, realisations, held_out", "one closed-loop run per evaluation each"},
       {"bench samples", kMaxBenchSamples, "bench-data --record x --sample-rate", "32 bytes of memory and about 80 bytes of CSV each"},
+      {"fit sub-steps", kMaxFitSubsteps, "fit-actuator: record length / max_step (and the valve term's stiffness)", "56 bytes of memory each, RK4 steps of every evaluation"},
+      {"design samples", kMaxDesignSamples, "design-bench --max-samples, a fit stage's max_samples", "one Jet RK4 sub-step per 2.5e-4 s of record for each PSO evaluation"},
       {"classifier data seconds", kMaxClassifierSeconds, "--train-duration, --test-duration, validation_segment", "simulated seconds per class or pair"},
   };
   return v;

@@ -23,6 +23,8 @@ inline constexpr int kMaxIterations = 100'000;                 ///< PSO iteratio
 inline constexpr double kMaxTuneRuns = 1e8;                    ///< closed-loop runs of one tuning (evaluations x realisations)
 inline constexpr int kMaxRealisations = 10'000;                ///< road realisations of a tuning or a held-out check
 inline constexpr double kMaxBenchSamples = 1e7;                ///< samples of a synthetic bench record
+inline constexpr double kMaxFitSubsteps = 2e8;                 ///< RK4 sub-steps of the actuator fit's model over one record
+inline constexpr double kMaxDesignSamples = 1e6;               ///< the sample budget of a bench test design (max_samples)
 inline constexpr double kMaxClassifierSeconds = 1e5;           ///< simulated seconds of one classifier data set
 
 /// "" when threads lies in [0, kMaxThreads], else "--threads = n: must lie in

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/config/config_error.hpp"
+#include "core/config/work_limits.hpp"
 
 namespace raisc {
 
@@ -140,7 +141,8 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
   double grid_stiffness = 0;  // alpha Cd_w [N m^-4] the grid resolves
   auto build_grid = [&](double alpha, double cd_w, double leak) {
     ActuatorForceParams<double> q{alpha, leak, cd_w, o.initial.supply_pressure, o.initial.piston_area, o.initial.fluid_density};
-    grid = make_actuator_input_grid(r.t, r.u, r.v, o.max_step, 1.5 * actuator_stiffness_per_m(q), 1.5 * alpha * leak, 2e8);
+    grid = make_actuator_input_grid(r.t, r.u, r.v, o.max_step, 1.5 * actuator_stiffness_per_m(q), 1.5 * alpha * leak,
+                                    kMaxFitSubsteps);
     grid_stiffness = 1.5 * alpha * cd_w;
   };
   try {

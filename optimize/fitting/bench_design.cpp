@@ -41,7 +41,7 @@ std::string BenchLimits::validate() const {
            fmt(0.1 * min_sample_rate) + " Hz (ten samples per period of the fastest input)";
   if (!(std::isfinite(max_samples) && max_samples >= 50 && max_samples >= min_duration * min_sample_rate))
     return "--max-samples (max_samples) = " + fmt(max_samples) + ": must be >= 50 and >= min_duration x min_sample_rate";
-  if (auto e = work_limit_message("--max-samples (max_samples)", max_samples, 1e6, 112); !e.empty()) return e;
+  if (auto e = work_limit_message("--max-samples (max_samples)", max_samples, kMaxDesignSamples, 112); !e.empty()) return e;
   if (!positive(force_noise)) return "--load-cell-noise (load_cell_noise) = " + fmt(force_noise) + ": must be a finite number > 0 N (the load cell's noise)";
   return {};
 }
@@ -65,7 +65,7 @@ BenchInformation bench_information(const ActuatorParams& a, const SyntheticBench
   const ActuatorForceParams<double> pd{a.alpha, a.leakage, a.orifice_coefficient(), a.supply_pressure, a.piston_area, a.fluid_density};
   ActuatorInputGrid g;
   try {
-    g = make_actuator_input_grid(t, u, v, 2.5e-4, actuator_stiffness_per_m(pd), a.alpha * a.leakage, 2e7);
+    g = make_actuator_input_grid(t, u, v, 2.5e-4, actuator_stiffness_per_m(pd), a.alpha * a.leakage, kMaxFitSubsteps);
   } catch (const std::length_error&) {
     return out;
   }
