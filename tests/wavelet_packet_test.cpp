@@ -1,9 +1,13 @@
 // Wavelet packet transform: perfect reconstruction and energy preservation
 // (orthogonal wavelets), PyWavelets node naming and frequency order, a pure
-// sine landing in the node whose band contains it.
+// sine landing in the node whose band contains it, and a known answer made
+// by PyWavelets.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <string>
 
 #include "core/random/rng.hpp"
 #include "core/signal/butterworth.hpp"
@@ -57,6 +61,38 @@ TEST_CASE("nodes are named and ordered as PyWavelets does", "[wpt]") {
   CHECK(names[0].path == "aa");
   CHECK(names[3].path == "dd");  // natural order
   CHECK_THROWS(make_wavelet("morlet"));
+}
+
+TEST_CASE("db4 packets equal PyWavelets' WaveletPacket(mode='periodization') to 1e-10", "[wpt]") {
+  // tests/data/wavelet_packet_db4.csv: scripts/reference/make_wavelet_reference.py
+  // (pywt, Debian python3-pywt), levels 1-3 of the same signal, level 3 from an
+  // odd length (25).
+  std::vector<double> x(100);
+  for (std::size_t n = 0; n < x.size(); ++n) {
+    const double t = static_cast<double>(n);
+    x[n] = std::sin(0.3 * t) + 0.5 * std::cos(1.7 * t + 0.2) + 0.01 * t - 0.2 * (n % 7 == 3 ? 1.0 : 0.0);
+  }
+  std::ifstream in(RAISC_SOURCE_DIR "/tests/data/wavelet_packet_db4.csv");
+  REQUIRE(in.good());
+  std::map<std::string, std::vector<double>> ref;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line.rfind("path,", 0) == 0) continue;
+    const auto c1 = line.find(','), c2 = line.find(',', c1 + 1);
+    ref[line.substr(0, c1)].push_back(std::stod(line.substr(c2 + 1)));
+  }
+  REQUIRE(ref.size() == 2 + 4 + 8);
+  const Wavelet w = make_wavelet("db4");
+  std::size_t compared = 0;
+  for (int level = 1; level <= 3; ++level)
+    for (const auto& node : wavelet_packet_level(x, w, level)) {
+      const auto& r = ref.at(node.path);
+      REQUIRE(node.coeffs.size() == r.size());
+      for (std::size_t i = 0; i < r.size(); ++i, ++compared) {
+        INFO(node.path << "[" << i << "]: raisc " << node.coeffs[i] << ", pywt " << r[i]);
+        CHECK(std::abs(node.coeffs[i] - r[i]) < 1e-10);
+      }
+    }
+  CHECK(compared == 304);
 }
 
 TEST_CASE("a pure sine lands in the node whose band contains it", "[wpt]") {

@@ -2,7 +2,11 @@
 // Wavelet packet transform (six levels for the classifier, Fig 3b) with an
 // orthogonal wavelet and periodic extension ("periodization": each level
 // halves the length; an odd length is first extended by repeating its last
-// sample, as PyWavelets does).
+// sample, as PyWavelets does). One analysis step, filter h of length L:
+//   a[k] = sum_i h[i] x[(2k + i - (L/2 - 1)) mod N],  d[k] likewise with g,
+// which is PyWavelets' WaveletPacket(mode='periodization') to rounding (the
+// known-answer test tests/data/wavelet_packet_db4.csv, made by
+// scripts/reference/make_wavelet_reference.py).
 //
 // Nodes are named the PyWavelets way: the path of 'a' (low-pass,
 // approximation) and 'd' (high-pass, detail) from the root, e.g. "aad".
