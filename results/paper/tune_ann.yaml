@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ann
 description: tuned by study paper, stage tune_ann
 provenance:
-  stage_hash: fd1cfd2886302d1c
+  stage_hash: 7af53dda0f09c1c0
   tune_seed: 5917054126987476635
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm
 provenance:
-  stage_hash: 9a5f2346ba5010a4
+  stage_hash: c9a39d666fa0bc38
   tune_seed: 14798907750049369695
   optimizer: pso
 sets:
