@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study components, stage tune_hosm
 provenance:
-  stage_hash: 69e1e484cd17eb35
+  stage_hash: d2ef60eecbaed2ad
   tune_seed: 13177145772247189594
   optimizer: pso
 sets:
