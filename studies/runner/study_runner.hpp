@@ -17,7 +17,9 @@
 //                    fit-actuator: the fit report
 //   STAGE_summary.csv  simulate with summary: mean and 95 % CI over replicates
 //   STAGE.yaml       tune: the controller database
-//   STAGE_actuator.yaml  fit-actuator: the fitted actuator section
+//   STAGE_actuator.yaml  fit-actuator: the fitted actuator section (usable fits)
+//   STAGE_outliers.csv, STAGE_bench.csv, STAGE_design.yaml  fit-actuator: the
+//                    outlier report, the record, the design (design: true)
 //   *.json           sidecar provenance of every table
 #include <functional>
 #include <set>
