@@ -60,6 +60,15 @@ TEST_CASE("the designed bench test is within the limits and beats the default te
 }
 
 TEST_CASE("limits that allow no identifying test are refused or reported", "[fit][design]") {
+  {
+    BenchDesignOptions tight;
+    tight.limits.max_force = 1.0;  // every excitation that identifies the actuator loads it more
+    tight.swarm = 6;
+    tight.iterations = 2;
+    const BenchDesign d = design_bench(ActuatorParams{}, tight);
+    CHECK_FALSE(d.feasible);
+    CHECK_THAT(d.status, Catch::Contains("> max_force 1 N") && Catch::Contains("relax that limit"));
+  }
   BenchDesignOptions o;
   o.limits.max_frequency = 100;  // above min_sample_rate / 10
   CHECK_THROWS_WITH(design_bench(ActuatorParams{}, o), Catch::Contains("--max-frequency") && Catch::Contains("min_sample_rate / 10"));

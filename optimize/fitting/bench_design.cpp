@@ -195,7 +195,26 @@ BenchDesign design_bench(const ActuatorParams& nominal, const BenchDesignOptions
   d.expected_std_error = info.expected_std_error;
   d.peak_force = info.peak_force;
   d.peak_load_pressure = info.peak_force / nominal.piston_area;
-  d.status = d.feasible ? "ok" : "no excitation within the limits identifies the parameters (relax the limits)";
+  if (d.feasible) {
+    d.status = "ok";
+  } else {
+    // What the best excitation found still breaks, so the user knows which limit to relax.
+    std::string broken;
+    auto add = [&](bool bad, const std::string& what) {
+      if (bad) broken += (broken.empty() ? "" : "; ") + what;
+    };
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "peak force %.4g N > max_force %.4g N", info.peak_force, o.limits.max_force);
+    add(info.ok && info.peak_force > o.limits.max_force, buf);
+    std::snprintf(buf, sizeof buf, "peak load pressure %.4g Pa > max_load_pressure %.4g Pa", d.peak_load_pressure,
+                  o.limits.max_load_pressure);
+    add(info.ok && d.peak_load_pressure > o.limits.max_load_pressure, buf);
+    add(b.peak_velocity() > o.limits.max_piston_velocity, "piston speed above max_piston_velocity");
+    add(b.duration * b.sample_rate > o.limits.max_samples, "samples above max_samples");
+    add(!info.ok, "the information is not positive definite (the excitation does not identify all three)");
+    d.status = "no excitation within the limits identifies the parameters; the best found: " + broken +
+               " (relax that limit)";
+  }
   return d;
 }
 

@@ -110,8 +110,7 @@ void add_design_bench(CLI::App& app, int& exit_code) {
     const BenchDesign d = design_bench(cfg.actuator, opt->design);
     std::cerr << design_summary(d);
     if (!d.feasible) {
-      std::cerr << "raisc: no design: " << d.status << "\n";
-      exit_code = kExitRunFailed;
+      exit_code = kExitRunFailed;  // nothing written; the summary above says which limit the best test broke
       return;
     }
     AtomicFileSet files;

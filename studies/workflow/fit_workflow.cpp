@@ -250,6 +250,7 @@ DesignFile read_design_file(const std::string& path) {
 
 std::string design_summary(const BenchDesign& d) {
   std::ostringstream os;
+  if (!d.feasible) return "raisc: design: " + d.status + " (" + std::to_string(d.evaluations) + " evaluations)\n";
   const SyntheticBenchOptions& b = d.bench;
   os << std::setprecision(4) << "raisc: design " << d.status << " (" << d.evaluations << " evaluations): " << b.duration
      << " s at " << b.sample_rate << " Hz; valve chirp " << b.command_amplitude << " m, " << b.chirp_low << " -> "
