@@ -11,30 +11,33 @@ void read_option_section(const YAML::Node& section, const std::string& file, con
   std::vector<std::string> keys;
   for (const auto& f : reg.fields()) keys.push_back(f.path);
   check_allowed_keys(section, file, name + ".", keys);
-  // Accepted or refused on the final values (a rule between two keys must
-  // not depend on their order); a refusal is replayed key by key from the
-  // values before, so it is reported at the key that broke the rule.
-  std::vector<std::pair<const Field*, YAML::Node>> before;
+  std::vector<GivenValue> given;
   for (const auto& f : reg.fields())
-    if (section[f.path]) before.emplace_back(&f, YAML::Clone(f.get()));
-  for (const auto& f : reg.fields()) {
-    const YAML::Node v = section[f.path];
-    if (!v) continue;
+    if (const YAML::Node v = section[f.path]) given.push_back({&f, v});
+  set_then_validate(given, validate, [&](std::size_t i, const std::string& message) {
+    if (i == given.size()) yaml_fail(section, file, name + ": " + message);
+    yaml_fail(given[i].value, file, name + "." + given[i].field->path + ": " + message);
+  });
+}
+
+void set_then_validate(const std::vector<GivenValue>& given, const std::function<std::string()>& validate,
+                       const std::function<void(std::size_t, const std::string&)>& fail) {
+  std::vector<YAML::Node> before;
+  for (const auto& g : given) before.push_back(YAML::Clone(g.field->get()));
+  for (std::size_t i = 0; i < given.size(); ++i) {
     try {
-      f.set(v);
+      given[i].field->set(given[i].value);
     } catch (const ConfigError& e) {
-      yaml_fail(v, file, name + "." + f.path + ": " + e.what());
+      fail(i, e.what());
     }
   }
   if (validate().empty()) return;
-  for (const auto& [f, v] : before) f->set(v);
-  for (const auto& f : reg.fields()) {
-    const YAML::Node v = section[f.path];
-    if (!v) continue;
-    f.set(v);
-    if (auto e = validate(); !e.empty()) yaml_fail(v, file, name + "." + f.path + ": " + e);
+  for (std::size_t i = 0; i < given.size(); ++i) given[i].field->set(before[i]);
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    given[i].field->set(given[i].value);
+    if (auto e = validate(); !e.empty()) fail(i, e);
   }
-  yaml_fail(section, file, name + ": " + validate());
+  fail(given.size(), validate());
 }
 
 }  // namespace raisc

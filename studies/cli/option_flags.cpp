@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "core/config/config_error.hpp"
+#include "core/config/option_section.hpp"
 
 namespace raisc::cli {
 
@@ -38,40 +39,26 @@ std::shared_ptr<OptionFlags> OptionFlags::add(CLI::App& cmd, FieldRegistry reg, 
 }
 
 void OptionFlags::apply() const {
-  // Accepted or refused on the final values (a rule between two keys, e.g.
-  // chirp_high < sample_rate / 2, must not depend on the flags' order); a
-  // refusal is then replayed flag by flag from the values before, so the
-  // message names the flag that broke the rule.
-  std::vector<std::pair<const Field*, YAML::Node>> before;
-  for (const auto& field : reg_.fields())
-    if (options_.at(cli_flag(field))->count() != 0) before.emplace_back(&field, YAML::Clone(field.get()));
-  auto set_all = [&](bool check_each) {
-    for (const auto& field : reg_.fields()) {
-      const std::string flag = cli_flag(field);
-      if (options_.at(flag)->count() == 0) continue;
-      const std::string& text = given_.at(flag);
-      YAML::Node v;
-      if (field.type == "list") {
-        v = YAML::Node(YAML::NodeType::Sequence);
-        std::stringstream ss(text);
-        for (std::string item; std::getline(ss, item, ',');) v.push_back(item);
-      } else {
-        v = YAML::Node(text);
-      }
-      try {
-        field.set(v);
-      } catch (const ConfigError& e) {
-        throw ConfigError(flag + " " + text + ": " + e.what());
-      }
-      if (check_each)
-        if (auto e = validate_(); !e.empty()) throw ConfigError(flag + " " + text + ": " + e);
+  std::vector<GivenValue> given;
+  std::vector<std::string> labels;  // "--flag text" of each given value
+  for (const auto& field : reg_.fields()) {
+    const std::string flag = cli_flag(field);
+    if (options_.at(flag)->count() == 0) continue;
+    const std::string& text = given_.at(flag);
+    YAML::Node v;
+    if (field.type == "list") {
+      v = YAML::Node(YAML::NodeType::Sequence);
+      std::stringstream ss(text);
+      for (std::string item; std::getline(ss, item, ',');) v.push_back(item);
+    } else {
+      v = YAML::Node(text);
     }
-  };
-  set_all(false);
-  if (validate_().empty()) return;
-  for (const auto& [f, v] : before) f->set(v);
-  set_all(true);
-  if (auto e = validate_(); !e.empty()) throw ConfigError(e);
+    given.push_back({&field, v});
+    labels.push_back(flag + " " + text);
+  }
+  set_then_validate(given, validate_, [&](std::size_t i, const std::string& message) {
+    throw ConfigError(i == given.size() ? message : labels[i] + ": " + message);
+  });
 }
 
 }  // namespace raisc::cli
