@@ -22,9 +22,7 @@ using namespace raisc;
 namespace {
 ActuatorFitOptions off_by_three() {
   ActuatorFitOptions o;
-  o.initial.alpha *= 3.0;
-  o.initial.leakage /= 3.0;
-  o.initial.valve_width *= 3.0;
+  o.initial = scaled_start(ActuatorParams{}, 3.0);
   return o;
 }
 std::string write(const std::string& name, const std::string& text) {

@@ -44,9 +44,7 @@ TEST_CASE("the designed bench test is within the limits and beats the default te
     REQUIRE(b.force_noise == l.force_noise);
     b.seed = 7;
     ActuatorFitOptions fo;
-    fo.initial.alpha *= 3.0;
-    fo.initial.leakage /= 3.0;
-    fo.initial.valve_width *= 3.0;
+    fo.initial = scaled_start(nominal, 3.0);
     const ActuatorFitResult f = fit_actuator(make_synthetic_bench(nominal, b), fo);
     REQUIRE(f.status == FitStatus::ok);
     for (std::size_t j = 0; j < 3; ++j) {

@@ -28,6 +28,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/model/actuator_params.hpp"
+
 namespace raisc {
 
 /// delta / P_s of the smoothed root (docs/actuator_fit.md "Model").
@@ -50,6 +52,11 @@ struct ActuatorForceParams {
   double fluid_density;    ///< rho [kg/m^3]
   double root_width = kRootWidthFraction * supply_pressure;  ///< delta [Pa]; 0: exact root
 };
+
+/// The force model's parameters of an actuator (Cd_w = C_d w, delta from P_s).
+inline ActuatorForceParams<double> force_params_of(const ActuatorParams& a) {
+  return {a.alpha, a.leakage, a.orifice_coefficient(), a.supply_pressure, a.piston_area, a.fluid_density};
+}
 
 /// s(x) above; width 0: sgn(x) sqrt(|x|).
 template <class T>

@@ -40,6 +40,14 @@ void set_fitted_value(ActuatorParams& a, const std::string& name, double value) 
   else throw ConfigError("'" + name + "': not a fitted actuator parameter (alpha, C_tp, Cd_w)");
 }
 
+ActuatorParams scaled_start(const ActuatorParams& a, double factor) {
+  ActuatorParams s = a;
+  s.alpha *= factor;
+  s.leakage /= factor;
+  s.valve_width *= factor;
+  return s;
+}
+
 std::string ActuatorFitOptions::validate() const {
   if (fit.empty()) return "--fit: name at least one of alpha, C_tp, Cd_w";
   for (const auto& f : fit)
@@ -168,6 +176,12 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
   std::vector<double> f0(S);
   for (std::size_t s = 0; s < S; ++s) f0[s] = r.f[bounds[s]];  // each segment starts at the measured force
 
+  int idx_alpha = -1, idx_ctp = -1, idx_cdw = -1;  // where each fitted parameter sits in logp
+  for (std::size_t i = 0; i < k; ++i) {
+    if (o.fit[i] == "alpha") idx_alpha = static_cast<int>(i);
+    if (o.fit[i] == "C_tp") idx_ctp = static_cast<int>(i);
+    if (o.fit[i] == "Cd_w") idx_cdw = static_cast<int>(i);
+  }
   ceres::Problem problem;
   std::vector<ceres::ResidualBlockId> blocks;
   std::vector<long> row_sample;  // the sample of each residual row, -1 for a continuity row
@@ -177,11 +191,9 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
     seg.f = &r.f;
     seg.weights = &weights;
     seg.fixed = o.initial;
-    for (std::size_t i = 0; i < k; ++i) {
-      if (o.fit[i] == "alpha") seg.idx_alpha = static_cast<int>(i);
-      if (o.fit[i] == "C_tp") seg.idx_ctp = static_cast<int>(i);
-      if (o.fit[i] == "Cd_w") seg.idx_cdw = static_cast<int>(i);
-    }
+    seg.idx_alpha = idx_alpha;
+    seg.idx_ctp = idx_ctp;
+    seg.idx_cdw = idx_cdw;
     seg.scale = scale;
     seg.continuity = o.continuity_weight;
     seg.first = bounds[s];
@@ -228,8 +240,10 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
     res.message = os.str();
     return res;
   };
-  // Unweighted residuals [N] at the current point (sample rows only, by sample).
-  auto force_residuals = [&](std::vector<double>& by_sample) {
+  // Unweighted residuals [N] at the current point, by sample, and (when
+  // asked) each segment's end force minus the next one's start [N], from the
+  // continuity rows.
+  auto force_residuals = [&](std::vector<double>& by_sample, std::vector<double>* gaps = nullptr) {
     const std::vector<double> w_save = weights;
     std::fill(weights.begin(), weights.end(), 1.0);
     std::vector<double> resid;
@@ -238,8 +252,10 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
     weights = w_save;
     if (!ok) return false;
     by_sample.assign(n, 0.0);
+    if (gaps) gaps->clear();
     for (std::size_t q = 0; q < rows; ++q)
       if (row_sample[q] >= 0) by_sample[static_cast<std::size_t>(row_sample[q])] = resid[q] * scale;
+      else if (gaps) gaps->push_back(resid[q] * scale / o.continuity_weight);
     return true;
   };
   {
@@ -292,7 +308,9 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
   }
 
   // Residuals, outliers, continuity gaps and dp's sign changes at the fit.
-  if (!force_residuals(by_sample)) return unusable("at the fitted parameters");
+  std::vector<double> gaps;
+  if (!force_residuals(by_sample, &gaps)) return unusable("at the fitted parameters");
+  for (double g : gaps) res.max_continuity_gap = std::max(res.max_continuity_gap, std::abs(g));
   double ss = 0;
   for (double x : by_sample) ss += x * x;
   res.residual_rms = std::sqrt(ss / static_cast<double>(n));
@@ -304,21 +322,14 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
       if (w < 0.1) res.outliers.push_back({i, r.t[i], r.f[i], r.f[i] - by_sample[i], w});
     }
   {
-    ActuatorForceParams<double> fp{res.fitted.alpha, res.fitted.leakage, res.fitted.orifice_coefficient(),
-                                   res.fitted.supply_pressure, res.fitted.piston_area, res.fitted.fluid_density};
+    // The simulated force at each sample is the measured one minus its residual.
     int prev = 0;
-    for (std::size_t s = 0; s < S; ++s) {
-      std::vector<double> sim(bounds[s + 1] - bounds[s] + 1);
-      simulate_actuator_force(fp, grid, bounds[s], bounds[s + 1], f0[s], sim.data());
-      if (s + 1 < S) res.max_continuity_gap = std::max(res.max_continuity_gap, std::abs(sim.back() - f0[s + 1]));
-      const std::size_t m = s + 1 < S ? sim.size() - 1 : sim.size();
-      for (std::size_t j = 0; j < m; ++j) {
-        const double u = r.u[bounds[s] + j];
-        const double dp = fp.supply_pressure - ((u > 0) - (u < 0)) * sim[j] / fp.piston_area;
-        const int sg = u == 0.0 ? 0 : (dp > 0) - (dp < 0);
-        if (sg != 0 && prev != 0 && sg != prev) ++res.pressure_sign_changes;
-        if (sg != 0) prev = sg;
-      }
+    for (std::size_t i = 0; i < n; ++i) {
+      const double u = r.u[i], sim = r.f[i] - by_sample[i];
+      const double dp = res.fitted.supply_pressure - ((u > 0) - (u < 0)) * sim / res.fitted.piston_area;
+      const int sg = u == 0.0 ? 0 : (dp > 0) - (dp < 0);
+      if (sg != 0 && prev != 0 && sg != prev) ++res.pressure_sign_changes;
+      if (sg != 0) prev = sg;
     }
   }
   if (summary.termination_type == ceres::NO_CONVERGENCE || summary.termination_type == ceres::FAILURE) {
@@ -341,7 +352,8 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
   // Jacobian with the initial forces' columns projected out.
   ceres::CRSMatrix jac;
   double c;
-  if (!evaluate(&c, nullptr, &jac)) return unusable("the Jacobian at the fitted parameters");
+  std::vector<double> wresid;  // IRLS-weighted, for the residual variance
+  if (!evaluate(&c, &wresid, &jac)) return unusable("the Jacobian at the fitted parameters");
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(static_cast<long>(rows), static_cast<long>(cols));
   for (int row = 0; row < jac.num_rows; ++row)
     for (int q = jac.rows[row]; q < jac.rows[row + 1]; ++q) J(row, jac.cols[q]) = jac.values[q];
@@ -353,13 +365,9 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
     const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(Jn.rows(), Jn.cols());
     Jp -= Q * (Q.transpose() * Jp);
   }
-  double wss = 0;  // weighted sample residuals, for the residual variance
-  {
-    std::vector<double> resid;
-    if (!evaluate(&c, &resid, nullptr)) return unusable("at the fitted parameters");
-    for (std::size_t q = 0; q < rows; ++q)
-      if (row_sample[q] >= 0) wss += resid[q] * resid[q];
-  }
+  double wss = 0;  // weighted sample residuals
+  for (std::size_t q = 0; q < rows; ++q)
+    if (row_sample[q] >= 0) wss += wresid[q] * wresid[q];
   const double dof = std::max(1.0, static_cast<double>(n) - static_cast<double>(k + S));
   const double sigma = std::sqrt(wss / dof);
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jp, Eigen::ComputeThinV);

@@ -103,5 +103,9 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
 /// and `a` with it set.
 double fitted_value(const ActuatorParams& a, const std::string& name);
 void set_fitted_value(ActuatorParams& a, const std::string& name, double value);
+/// `a` with alpha and Cd_w x factor and C_tp / factor: the convention of a
+/// fit's start (initial_factor) and of a synthetic record's truth
+/// (truth_factor) against a nominal actuator.
+ActuatorParams scaled_start(const ActuatorParams& a, double factor);
 
 }  // namespace raisc

@@ -53,19 +53,15 @@ std::string BenchDesignOptions::validate() const {
   return threads_rule(threads);
 }
 
-BenchInformation bench_information(const ActuatorParams& a, const SyntheticBenchOptions& b, double force_noise, double phase) {
+BenchInformation bench_information(const ActuatorParams& a, const SyntheticBenchOptions& b, double force_noise) {
   using J4 = ceres::Jet<double, 4>;
   BenchInformation out;
-  const std::size_t n = static_cast<std::size_t>(std::llround(b.duration * b.sample_rate)) + 1;
-  std::vector<double> t(n), u(n), v(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    t[i] = static_cast<double>(i) / b.sample_rate;
-    b.inputs_at(t[i], phase, u[i], v[i]);
-  }
-  const ActuatorForceParams<double> pd{a.alpha, a.leakage, a.orifice_coefficient(), a.supply_pressure, a.piston_area, a.fluid_density};
+  const BenchRecord rec = b.sampled();
+  const std::size_t n = rec.t.size();
   ActuatorInputGrid g;
   try {
-    g = make_actuator_input_grid(t, u, v, 2.5e-4, actuator_stiffness_per_m(pd), a.alpha * a.leakage, kMaxFitSubsteps);
+    g = make_actuator_input_grid(rec.t, rec.u, rec.v, 2.5e-4, actuator_stiffness_per_m(force_params_of(a)),
+                                 a.alpha * a.leakage, kMaxFitSubsteps);
   } catch (const std::length_error&) {
     return out;
   }

@@ -76,8 +76,7 @@ struct BenchInformation {
   std::array<double, 3> expected_std_error{};
   double peak_force = 0.0;
 };
-BenchInformation bench_information(const ActuatorParams& nominal, const SyntheticBenchOptions& b, double force_noise,
-                                   double phase = 0.0);
+BenchInformation bench_information(const ActuatorParams& nominal, const SyntheticBenchOptions& b, double force_noise);
 
 BenchDesign design_bench(const ActuatorParams& nominal, const BenchDesignOptions& o);
 

@@ -118,33 +118,38 @@ std::string SyntheticBenchOptions::validate() const {
 
 double SyntheticBenchOptions::peak_velocity() const { return 2.0 * std::numbers::pi * piston_frequency * stroke; }
 
-void SyntheticBenchOptions::inputs_at(double t, double phase, double& u, double& v) const {
+void SyntheticBenchOptions::inputs_at(double t, double& u, double& v) const {
   const double two_pi = 2.0 * std::numbers::pi;
   u = command_amplitude * std::sin(two_pi * (chirp_low * t + (chirp_high - chirp_low) * t * t / (2.0 * duration)));
-  v = two_pi * piston_frequency * stroke * std::cos(two_pi * piston_frequency * t + phase);
+  v = two_pi * piston_frequency * stroke * std::cos(two_pi * piston_frequency * t);
+}
+
+BenchRecord SyntheticBenchOptions::sampled() const {
+  BenchRecord r;
+  const std::size_t n = static_cast<std::size_t>(std::llround(duration * sample_rate)) + 1;
+  r.t.resize(n);
+  r.u.resize(n);
+  r.v.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    r.t[i] = static_cast<double>(i) / sample_rate;
+    inputs_at(r.t[i], r.u[i], r.v[i]);
+  }
+  return r;
 }
 
 BenchRecord make_synthetic_bench(const ActuatorParams& a, const SyntheticBenchOptions& o) {
   namespace odeint = boost::numeric::odeint;
   if (auto e = o.validate(); !e.empty()) throw ConfigError(e);
   if (auto e = a.validate(); !e.empty()) throw ConfigError(e);
-  Rng rng(derive_seed(o.seed, "bench"));
-  const double phase = 0.0;  // the excitation is the design's; the seed draws the noise and the glitches
-  BenchRecord r;
-  const std::size_t n = static_cast<std::size_t>(std::llround(o.duration * o.sample_rate)) + 1;
-  r.t.resize(n);
-  r.u.resize(n);
-  r.v.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    r.t[i] = static_cast<double>(i) / o.sample_rate;
-    o.inputs_at(r.t[i], phase, r.u[i], r.v[i]);
-  }
-  ActuatorForceParams<double> p{a.alpha, a.leakage, a.orifice_coefficient(), a.supply_pressure, a.piston_area, a.fluid_density};
+  Rng rng(derive_seed(o.seed, "bench"));  // the excitation is the design's; the seed draws the noise and the glitches
+  BenchRecord r = o.sampled();
+  const std::size_t n = r.t.size();
+  ActuatorForceParams<double> p = force_params_of(a);
   p.root_width = 0.0;  // the exact root: the fit's smoothing is part of what is tested
   using State = std::array<double, 1>;
   auto rhs = [&](const State& x, State& dxdt, double t) {
     double u, v;
-    o.inputs_at(t, phase, u, v);
+    o.inputs_at(t, u, v);
     dxdt[0] = actuator_force_rate(p, x[0], u, v);
   };
   State x{0.0};

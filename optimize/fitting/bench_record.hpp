@@ -63,9 +63,11 @@ struct SyntheticBenchOptions {
   std::string validate() const;
   /// Peak piston velocity 2 pi f_p S [m/s].
   double peak_velocity() const;
-  /// Valve command and piston velocity at time t (the continuous excitation;
-  /// phase: of the piston sine [rad]).
-  void inputs_at(double t, double phase, double& u, double& v) const;
+  /// Valve command and piston velocity at time t (the continuous excitation).
+  void inputs_at(double t, double& u, double& v) const;
+  /// The excitation at the record's sample times t_i = i / sample_rate,
+  /// i = 0 .. round(duration x rate): t, u, v of a record, no force yet.
+  BenchRecord sampled() const;
 };
 
 /// A bench test of an actuator with parameters `truth`: the chirp and the

@@ -59,14 +59,6 @@ void describe_initial_factor(double& factor, FieldRegistry& r) {
   r.number("initial_factor", factor, "-", "start = truth x factor (alpha, Cd_w) and truth / factor (C_tp)");
 }
 
-ActuatorParams scaled_start(const ActuatorParams& a, double factor) {
-  ActuatorParams s = a;
-  s.alpha *= factor;
-  s.leakage /= factor;
-  s.valve_width *= factor;
-  return s;
-}
-
 void FitStageOptions::describe(FieldRegistry& r) {
   describe_bench(bench, r);
   describe_fitted(fit, r);
@@ -148,14 +140,13 @@ std::string fit_summary(const FittedActuator& f) {
 
 void add_fit_files(AtomicFileSet& files, const FitFiles& paths, const FittedActuator& f) {
   const ActuatorFitResult& r = f.result;
-  const bool fitted = r.status != FitStatus::not_identifiable || !r.parameters.empty();
   if (!paths.report.empty()) {
     std::ostringstream rep;
     rep << "parameter,initial,fitted,std_error,expected_std_error,true,relative_error,status\n";
     for (const auto& p : r.parameters) {
       CsvRow row(10);
       row << p.name << p.initial;
-      if (fitted && p.value > 0) row << p.value;
+      if (p.value > 0) row << p.value;  // 0: the fit stopped before it had a value
       else row.blank();
       if (p.has_std_error) row << p.std_error;
       else row.blank();

@@ -41,8 +41,6 @@ void describe_fitted(std::vector<std::string>& fit, FieldRegistry& r);
 /// The start's key `initial_factor`: truth x factor for alpha and Cd_w,
 /// truth / factor for C_tp (1: start at the configured actuator).
 void describe_initial_factor(double& factor, FieldRegistry& r);
-/// `a` with alpha and Cd_w x factor and C_tp / factor.
-ActuatorParams scaled_start(const ActuatorParams& a, double factor);
 
 /// A fit stage's section: the bench test, the fitted parameters and the
 /// start (truth x initial_factor for alpha and Cd_w, truth / factor for C_tp).
