@@ -111,6 +111,7 @@ std::vector<BadInput> catalogue() {
       {"fit-actuator", "fit-actuator --data f.csv", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0," + big_field + "\n"}}, {"f.csv:2:4", "characters)"}},
       {"fit-actuator", "fit-actuator --data f.csv --fit alpha,beta", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}}, {"--fit alpha,beta", "'beta' is not one of"}},
       {"fit-actuator", "fit-actuator --data f.csv", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n1,0,0,9e9\n2,0,0,8e9\n"}}, {"f.csv:3:4", "beyond anything the actuator model produces"}},
+      {"fit-actuator", "fit-actuator --data f.csv --loss huber:5 --huber-scale 7", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}}, {"--loss huber:5", "give one"}},
       {"fit-actuator", "fit-actuator --data f.csv --segments 0", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}}, {"--segments", "[1, 10000]"}},
       {"fit-actuator", "fit-actuator --data f.csv --design d.yaml", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}, {"d.yaml", "bench: {}\nexpected: {alpha: {std_error: -1}}\n"}}, {"d.yaml:2:31", "std_error"}},
       // train-classifier

@@ -194,6 +194,8 @@ void add_fit_actuator(CLI::App& app, int& exit_code) {
     if (!opt->initial.empty())
       for (const auto& [k, v] : parse_assignments("--initial", opt->initial)) set_actuator_value(fo.initial, "--initial", k, v);
     if (!opt->loss.empty()) {
+      if (fo.huber_scale > 0)
+        throw ConfigError("--loss " + opt->loss + ": --huber-scale is given too; they set the same scale, give one");
       if (opt->loss.rfind("huber:", 0) != 0) throw ConfigError("--loss " + opt->loss + ": must be huber:SCALE");
       try {
         fo.huber_scale = std::stod(opt->loss.substr(6));
