@@ -118,13 +118,13 @@ TEST_CASE("training on short records, online equals batch classification", "[cla
   ConfigSources src;
   apply_gain_set(t.gains, *t.gains.find("B"), s, src);
   s.simulation.duration = 5;
-  const CapturedSignal c = capture_signal(s, m, m.signal);
-  const auto batch = classify_frames(m, c.x);
+  const CapturedSignal c = capture_signal(s, m);
+  const auto batch = classify_frames(m, c.in);
   // Re-run the loop, feeding the online classifier the raw signal.
-  OnlineClassifier online(m, 1.0 / s.simulation.dt);
+  OnlineClassifier online(m, 1.0 / s.simulation.dt, s.road.speed());
   std::vector<int> online_classes;
-  run_scenario(s, nullptr, std::nullopt, [&](double, double, double aw, char) {
-    if (online.push(aw)) online_classes.push_back(online.current_class());
+  run_scenario(s, nullptr, std::nullopt, [&](double, double ab, double aw, char) {
+    if (online.push(aw, ab)) online_classes.push_back(online.current_class());
   });
   REQUIRE(online_classes.size() >= batch.size());
   for (std::size_t i = 0; i < batch.size(); ++i) CHECK(online_classes[i] == batch[i].cls);

@@ -158,7 +158,7 @@ TEST_CASE("classify and features read a measured signal and reject bad ones", "[
   }
   const Run c = run("classify --model " + model + " --in " + sig);
   REQUIRE(c.code == 0);
-  CHECK_THAT(c.out, Catch::StartsWith("t_s,class,p_A,p_B,p_C\n0.5,none,"));
+  CHECK_THAT(c.out, Catch::StartsWith("t_s,class,p_A,p_B,p_C,status,reason\n0.5,,,,,none,\n"));
   CHECK_THAT(c.out, Catch::Contains("\n1,"));
   const Run f = run("features --model " + model + " --in " + sig);
   REQUIRE(f.code == 0);
@@ -170,7 +170,7 @@ TEST_CASE("classify and features read a measured signal and reject bad ones", "[
   };
   const Run cols = bad("cols.csv", "t,a,b\n0,1,2\n");
   CHECK(cols.code == 2);
-  CHECK_THAT(cols.out, Catch::Contains("expected 2"));
+  CHECK_THAT(cols.out, Catch::Contains("cols.csv:1: no column 't_s'"));
   const Run nan = bad("nan.csv", "t,a\n0,1\n0.001,nan\n");
   CHECK_THAT(nan.out, Catch::Contains("nan.csv:3:2"));
   std::string shortsig = "t,a\n";

@@ -137,6 +137,33 @@ void FieldRegistry::list(const std::string& path, std::vector<std::string>& ref,
        }});
 }
 
+void FieldRegistry::number_list(const std::string& path, std::vector<double>& ref, const std::string& unit,
+                                const std::string& doc) {
+  add({path, "list", unit, doc,
+       [&ref](const YAML::Node& n) {
+         if (!n.IsSequence() || n.size() == 0) throw ConfigError("expected a non-empty list, got " + scalar_text(n));
+         std::vector<double> v;
+         for (const auto& x : n) {
+           require_scalar(x, "a number in the list");
+           double d;
+           try {
+             d = x.as<double>();
+           } catch (const YAML::Exception&) {
+             throw ConfigError("expected a number in the list, got " + scalar_text(x));
+           }
+           if (!std::isfinite(d)) throw ConfigError("expected a finite number in the list, got " + scalar_text(x));
+           if (std::find(v.begin(), v.end(), d) != v.end()) throw ConfigError(scalar_text(x) + " appears twice");
+           v.push_back(d);
+         }
+         ref = v;
+       },
+       [&ref] {
+         YAML::Node n(YAML::NodeType::Sequence);
+         for (double e : ref) n.push_back(rules::shortest(e));
+         return n;
+       }});
+}
+
 FieldRegistry& FieldRegistry::flag_name(const std::string& cli) {
   if (!fields_.empty()) fields_.back().cli = cli;
   return *this;

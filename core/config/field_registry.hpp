@@ -49,6 +49,9 @@ class FieldRegistry {
   /// comma-separated), each one of `choices` when given, none twice.
   void list(const std::string& path, std::vector<std::string>& ref, const std::string& doc,
             std::vector<std::string> choices = {});
+  /// A non-empty list of finite numbers (type "list": comma-separated on a
+  /// command line), none twice.
+  void number_list(const std::string& path, std::vector<double>& ref, const std::string& unit, const std::string& doc);
   void add(Field f);
   /// Sets the command-line flag of the last key added.
   FieldRegistry& flag_name(const std::string& cli);

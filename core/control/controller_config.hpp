@@ -3,6 +3,7 @@
 // Each design's parameters are a plain struct with defaults, a validity
 // check and (for tuned gains) ranges; `controller.type` picks the design
 // and only that design's keys are accepted.
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,6 +60,10 @@ const std::vector<std::string>& controller_types();
 struct DesignModel {
   VehicleParams vehicle;
   ActuatorParams actuator;
+  /// The vehicle speed of the run [m/s] (the road's; a condition, not a
+  /// design choice): RAISC's classifier needs it for iso_psd and for
+  /// speed-scaled features. NaN: not known.
+  double speed = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct ControllerData;

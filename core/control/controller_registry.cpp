@@ -110,7 +110,8 @@ std::vector<ControllerKind> build() {
     k.make = [](const ControllerConfig& c, const DesignModel& d, const ControllerData& data) -> std::unique_ptr<Controller> {
       if (!data.classifier || !data.database)
         throw ConfigError("controller.type = raisc: the classifier model and the controller database must be loaded first");
-      return std::make_unique<RaiscController>(c.raisc, c.hosm, d.vehicle, d.actuator, *data.classifier, *data.database);
+      return std::make_unique<RaiscController>(c.raisc, c.hosm, d.vehicle, d.actuator, *data.classifier, *data.database,
+                                               d.speed);
     };
     k.reads_files = true;
     v.push_back(k);

@@ -18,17 +18,16 @@ std::string RaiscParams::validate() const {
 }
 
 RaiscController::RaiscController(const RaiscParams& p, const HosmParams& hosm, const VehicleParams& v,
-                                 const ActuatorParams& a, const ClassifierModel& model, const ControllerDatabase& db)
-    : model_(model) {
+                                 const ActuatorParams& a, const ClassifierModel& model, const ControllerDatabase& db,
+                                 double speed)
+    : model_(model), speed_(speed) {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
   if (db.controller != "hosm")
     throw ConfigError(p.database + ": RAISC switches HOSM-NSTSM gains, but the database holds " + db.controller + " gains");
   const auto ranges = HosmParams::gain_ranges();
-  for (const auto& cls : model_.class_names) {
+  std::vector<std::string> law_set;  // the set of each law
+  auto add_law = [&](const std::string& cls) {
     const GainSet* g = db.find(cls);
-    if (!g)
-      throw ConfigError(p.database + ": no gain set for class " + cls + " that the classifier names (sets: " +
-                        db.set_names() + ")");
     // Each gain through the law's own keys (the one list of its gains).
     HosmParams h = hosm;
     FieldRegistry keys;
@@ -39,11 +38,37 @@ RaiscController::RaiscController(const RaiscParams& p, const HosmParams& hosm, c
       keys.find(k)->set(YAML::Node(val));
     }
     laws_.push_back(std::make_unique<HosmNstsmController>(h, v, a));
+    law_set.push_back(cls);
+    return static_cast<int>(laws_.size()) - 1;
+  };
+  const bool nearest = model_.method == "iso_psd";
+  std::vector<int> with_set;  // class indices that have a set
+  for (std::size_t k = 0; k < model_.class_names.size(); ++k) {
+    const std::string& cls = model_.class_names[k];
+    if (db.find(cls)) {
+      with_set.push_back(static_cast<int>(k));
+      law_of_.push_back(add_law(cls));
+    } else if (!nearest) {
+      throw ConfigError(p.database + ": no gain set for class " + cls + " that the classifier names (sets: " +
+                        db.set_names() + ")");
+    } else {
+      law_of_.push_back(-1);
+    }
+  }
+  if (with_set.empty())
+    throw ConfigError(p.database + ": no gain set for any class the classifier names (sets: " + db.set_names() + ")");
+  for (std::size_t k = 0; k < law_of_.size(); ++k) {
+    if (law_of_[k] >= 0) continue;
+    int best = with_set.front();
+    for (int c : with_set)
+      if (std::abs(c - static_cast<int>(k)) <= std::abs(best - static_cast<int>(k))) best = c;
+    law_of_[k] = law_of_[static_cast<std::size_t>(best)];
   }
   default_ = -1;
-  for (std::size_t i = 0; i < model_.class_names.size(); ++i)
-    if (model_.class_names[i] == p.default_set) default_ = static_cast<int>(i);
-  if (default_ < 0) throw ConfigError("controller.default_set = " + p.default_set + ": not a class of the classifier");
+  for (std::size_t i = 0; i < law_set.size(); ++i)
+    if (law_set[i] == p.default_set) default_ = static_cast<int>(i);
+  if (default_ < 0)
+    throw ConfigError("controller.default_set = " + p.default_set + ": not a class of the classifier with a gain set");
 }
 
 void RaiscController::reset(ControllerState& s) const {
@@ -52,10 +77,11 @@ void RaiscController::reset(ControllerState& s) const {
 }
 
 double RaiscController::command(const Measurement& m, double dt, ControllerState& s) const {
-  if (!s.ext) s.ext = std::make_shared<OnlineClassifier>(model_, 1.0 / dt);
+  if (!s.ext) s.ext = std::make_shared<OnlineClassifier>(model_, 1.0 / dt, speed_);
   auto& online = *static_cast<OnlineClassifier*>(s.ext.get());
-  if (online.push(model_.signal == "wheel_acc" ? m.wheel_acc : m.body_acc) && online.current_class() >= 0)
-    s.mode = online.current_class();
+  // An 'unknown' frame keeps the set in use (current_class is the last ok frame's).
+  if (online.push(m.wheel_acc, m.body_acc) && online.current_class() >= 0)
+    s.mode = law_of_[static_cast<std::size_t>(online.current_class())];
   // The law of the current set; integrals v[0], v[1] are shared by every set.
   return laws_[static_cast<std::size_t>(s.mode)]->command(m, dt, s);
 }

@@ -41,7 +41,8 @@ class RaiscController final : public Controller {
   /// Throws ConfigError when a class has no set or a set holds a key that
   /// is not a HOSM-NSTSM gain.
   RaiscController(const RaiscParams& p, const HosmParams& hosm, const VehicleParams& v, const ActuatorParams& a,
-                  const ClassifierModel& model, const ControllerDatabase& db);
+                  const ClassifierModel& model, const ControllerDatabase& db,
+                  double speed = std::numeric_limits<double>::quiet_NaN());
   std::string name() const override { return "raisc"; }
   void reset(ControllerState& s) const override;
   double command(const Measurement& m, double dt, ControllerState& s) const override;
@@ -50,8 +51,13 @@ class RaiscController final : public Controller {
 
  private:
   ClassifierModel model_;
-  std::vector<std::unique_ptr<HosmNstsmController>> laws_;  ///< one per class, in the model's class order
-  int default_ = 1;
+  double speed_;  ///< [m/s], for the classifier
+  std::vector<std::unique_ptr<HosmNstsmController>> laws_;  ///< one per gain set used
+  /// law_of_[k]: the law of the classifier's class k. A pnn model names only
+  /// classes with a set; an iso_psd model names A..H, and a class without a
+  /// set takes the set of the nearest class that has one (ties: the rougher).
+  std::vector<int> law_of_;
+  int default_ = 1;  ///< index into laws_
 };
 
 }  // namespace raisc

@@ -30,7 +30,8 @@ ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace, const std::opt
   run.sensor_seed = sensor_seed_of(cfg.simulation.seed);
   const QuarterCar plant(cfg.vehicle, cfg.actuator);
   const RoadSignal road = make_road(cfg.road, cfg.simulation.duration, run.road_seed);
-  const DesignModel model = design ? *design : DesignModel{cfg.vehicle, cfg.actuator};
+  DesignModel model = design ? *design : DesignModel{cfg.vehicle, cfg.actuator};
+  model.speed = cfg.road.speed();
   const auto controller = make_scenario_controller(cfg.controller, model);
   SimulationSetup su;
   su.plant = &plant;

@@ -29,6 +29,11 @@ std::vector<double> ButterworthLowpass::filter(const std::vector<double>& x) {
   return y;
 }
 
+double butterworth_gain_squared(int order, double fc, double fs, double f) {
+  const double r = std::tan(std::numbers::pi * f / fs) / std::tan(std::numbers::pi * fc / fs);
+  return 1.0 / (1.0 + std::pow(r * r, order));
+}
+
 std::vector<double> resample_linear(const std::vector<double>& x, double fs_in, double fs_out) {
   if (x.empty()) return {};
   const double duration = static_cast<double>(x.size() - 1) / fs_in;

@@ -26,6 +26,11 @@ class ButterworthLowpass {
   std::vector<Biquad> s_;
 };
 
+/// |H(f)|^2 of ButterworthLowpass(order, cutoff_hz, sample_rate_hz) at f [Hz]:
+/// the bilinear transform with pre-warping maps the analog Butterworth onto
+/// 1 / (1 + (tan(pi f / fs) / tan(pi fc / fs))^(2 order)) exactly.
+double butterworth_gain_squared(int order, double cutoff_hz, double sample_rate_hz, double f);
+
 /// x sampled at fs_in, linearly interpolated at t = k / fs_out for
 /// k = 0 .. floor(duration * fs_out).
 std::vector<double> resample_linear(const std::vector<double>& x, double fs_in, double fs_out);

@@ -71,8 +71,9 @@ std::vector<std::string> spread(std::size_t n, const ClassifierTrainingConfig& c
 
 std::string signal_bytes(const CapturedSignal& s) {
   ByteWriter w;
-  w.put<double>(s.rate).put<std::uint64_t>(s.x.size());
-  for (double v : s.x) w.put<double>(v);
+  w.put<double>(s.rate).put<double>(s.in.speed).put<double>(s.in.filter_rate).put<std::uint64_t>(s.in.size());
+  for (double v : s.in.wheel_acc) w.put<double>(v);
+  for (double v : s.in.body_acc) w.put<double>(v);
   w.put_text(std::string(s.label.begin(), s.label.end()));
   return w.take();
 }
@@ -81,40 +82,72 @@ CapturedSignal signal_from_bytes(const std::string& b) {
   ByteReader r(b);
   CapturedSignal s;
   s.rate = r.get<double>();
-  s.x.resize(r.get<std::uint64_t>());
-  for (double& v : s.x) v = r.get<double>();
+  s.in.speed = r.get<double>();
+  s.in.filter_rate = r.get<double>();
+  const auto n = r.get<std::uint64_t>();
+  s.in.wheel_acc.resize(n);
+  s.in.body_acc.resize(n);
+  for (double& v : s.in.wheel_acc) v = r.get<double>();
+  for (double& v : s.in.body_acc) v = r.get<double>();
   const std::string l = r.get_text();
   s.label.assign(l.begin(), l.end());
   return s;
 }
 
-/// Features and labels of every complete frame.
+/// Features (as the model reads them: speed-scaled) and labels of every complete frame.
 void frames_of(const ClassifierModel& m, const CapturedSignal& s, std::vector<std::vector<double>>& x,
                std::vector<int>& y) {
   const int n = m.frame_samples(), hop = m.hop_samples();
-  for (long end = n; end <= static_cast<long>(s.x.size()); end += hop) {
-    x.push_back(frame_feature_vector(s.x, static_cast<int>(end), m));
+  for (long end = n; end <= static_cast<long>(s.in.size()); end += hop) {
+    x.push_back(model_features(m, s.in, static_cast<std::size_t>(end)));
     y.push_back(class_index(m, s.label[static_cast<std::size_t>(end - 1)]));
   }
 }
 
 }  // namespace
 
-CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& m, const std::string& signal) {
+ScenarioConfig with_design(const ScenarioConfig& base, const ControllerDatabase& db, const std::string& spec) {
+  const auto colon = spec.find(':');
+  const std::string type = spec.substr(0, colon);
+  ScenarioConfig c = base;
+  ConfigSources src;
+  c.controller.type = type;
+  if (colon == std::string::npos) {
+    try {
+      check_valid(c, src);
+    } catch (const ConfigError& e) {
+      throw ConfigError("controllers: " + shown_value(spec) + ": " + e.what());
+    }
+    return c;
+  }
+  const std::string set = spec.substr(colon + 1);
+  if (db.controller != type)
+    throw ConfigError("controllers: " + shown_value(spec) + ": the controller database " + db.file + " holds " +
+                      db.controller + " gains, not " + type);
+  try {
+    return with_gain_set(c, db, set);
+  } catch (const ConfigError& e) {
+    throw ConfigError("controllers: " + shown_value(spec) + ": " + e.what());
+  }
+}
+
+CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& m) {
   const double fs = 1.0 / cfg.simulation.dt;
   const long ratio = std::lround(fs / m.rate);
   if (ratio < 1 || std::abs(ratio * m.rate - fs) > 1e-6 * fs)
     throw ConfigError("classifier rate " + std::to_string(m.rate) + " Hz must divide the simulation rate " +
                       std::to_string(fs) + " Hz");
-  ButterworthLowpass filter(m.filter_order, m.cutoff, fs);
+  ButterworthLowpass wheel(m.filter_order, m.cutoff, fs), body(m.filter_order, m.cutoff, fs);
   CapturedSignal out;
   out.rate = m.rate;
-  const bool wheel = signal == "wheel_acc";
+  out.in.speed = cfg.road.speed();
+  out.in.filter_rate = fs;
   long k = 0;
   const ScenarioRun r = run_scenario(cfg, nullptr, std::nullopt, [&](double, double ab, double aw, char cls) {
-    const double y = filter.step(wheel ? aw : ab);
+    const double yw = wheel.step(aw), yb = body.step(ab);
     if (k++ % ratio == 0) {
-      out.x.push_back(y);
+      out.in.wheel_acc.push_back(yw);
+      out.in.body_acc.push_back(yb);
       out.label.push_back(cls);
     }
   });
@@ -125,10 +158,10 @@ CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& 
 DatasetScore evaluate_classifier(const ClassifierModel& m, const CapturedSignal& s, const std::string& name) {
   DatasetScore d;
   d.name = name;
-  for (const auto& o : classify_frames(m, s.x)) {
+  for (const auto& o : classify_frames(m, s.in)) {
     const std::size_t idx = std::min(s.label.size() - 1, static_cast<std::size_t>(std::lround(o.t * m.rate)) - 1);
     d.truth.push_back(class_index(m, s.label[idx]));
-    d.predicted.push_back(o.has_output ? o.cls : -1);
+    d.predicted.push_back(o.has_output() ? o.cls : -1);
     d.probabilities.push_back(o.probabilities);
     d.times.push_back(o.t);
   }
@@ -160,8 +193,76 @@ std::string ClassifierTrainingConfig::validate() const {
   if (!force_signal.empty() && force_signal != "wheel_acc" && force_signal != "body_acc")
     return "--signal = " + shown_value(force_signal) + ": must be wheel_acc or body_acc";
   if (auto e = threads_rule(threads); !e.empty()) return e;
+  for (double v : speeds)
+    if (!(v > 0 && v <= 300)) {
+      std::ostringstream os;
+      os << "--speeds (speeds): " << v << " km/h: every speed must lie in (0, 300] km/h";
+      return os.str();
+    }
+  if (!(speed_reference >= 0 && speed_reference <= 300))
+    return "--speed-reference (speed_reference): must lie in [0, 300] km/h (0: features not scaled)";
+  for (const auto& c : controllers)
+    if (c.empty() || c.front() == ':' || c.back() == ':')
+      return "--controllers (controllers): " + shown_value(c) + ": must be a controller type or TYPE:SET";
+  if (model.method == "iso_psd" && (!controllers.empty() || !speeds.empty() || speed_reference > 0))
+    return "--method iso_psd (method): speeds, controllers and speed_reference are training options; an iso_psd "
+           "model is not trained";
+  const double per_class = static_cast<double>(std::max<std::size_t>(1, speeds.size()) *
+                                              std::max<std::size_t>(1, controllers.size())) * train_duration;
+  if (auto e = work_limit_message("--train-duration x speeds x controllers", per_class, kMaxClassifierSeconds, 0, 1e-4);
+      !e.empty())
+    return e;
   return {};
 }
+
+namespace {
+
+/// The testing set (every road class under every index set) and the A-B-C
+/// validation run with the middle set, scored with `m`.
+void test_and_validate(const ClassifierTrainingConfig& cfg, const ClassifierModel& m,
+                       const std::vector<std::string>& classes, const std::vector<std::string>& sets,
+                       const std::vector<ScenarioConfig>& ctrl_cfg, RunCounter& runs, ClassifierTrainingReport& rep) {
+  const std::size_t S = sets.size();
+  const auto test_signals = spread(classes.size() * S, cfg, [&](std::size_t i) {
+    const std::size_t r = i / S, c = i % S;
+    ScenarioConfig s = ctrl_cfg[c];
+    s.road.type = "iso";
+    s.road.road_class = classes[r];
+    s.simulation.duration = cfg.test_duration;
+    s.simulation.seed = derive_seed(cfg.seed, "classifier-test", i);
+    return signal_bytes(capture_signal(s, m));
+  }, runs);
+  std::vector<DatasetScore> tests(test_signals.size());
+  map_tasks(Ranks::self(), tests.size(), cfg.threads > 0 ? cfg.threads : omp_get_max_threads(), [&](std::size_t i) {
+    tests[i] = evaluate_classifier(m, signal_from_bytes(test_signals[i]), classes[i / S] + "-" + sets[i % S]);
+    return std::string();
+  });
+  for (std::size_t i = 0; i < tests.size(); ++i)
+    rep.seeds.push_back({"test-" + tests[i].name, road_seed_of(derive_seed(cfg.seed, "classifier-test", i))});
+  const int K = static_cast<int>(m.class_names.size());
+  DatasetScore all;
+  all.name = "all";
+  for (const auto& t : tests) {
+    all.truth.insert(all.truth.end(), t.truth.begin(), t.truth.end());
+    all.predicted.insert(all.predicted.end(), t.predicted.begin(), t.predicted.end());
+    all.probabilities.insert(all.probabilities.end(), t.probabilities.begin(), t.probabilities.end());
+  }
+  all.score = score_classification(all.truth, all.predicted, K);
+  rep.roc = one_vs_rest_roc(all.truth, all.probabilities, K);
+  rep.tests = tests;
+  rep.tests.push_back(all);
+  ScenarioConfig v = ctrl_cfg[S / 2];
+  v.road.type = "sequence";
+  v.road.sequence.clear();
+  for (const auto& c : classes) v.road.sequence.push_back({c, cfg.validation_segment});
+  v.simulation.duration = cfg.validation_segment * static_cast<double>(classes.size());
+  v.simulation.seed = derive_seed(cfg.seed, "classifier-validation");
+  rep.validation = evaluate_classifier(m, capture_signal(v, m), "validation");
+  runs.tick();
+  rep.seeds.push_back({"validation", road_seed_of(v.simulation.seed)});
+}
+
+}  // namespace
 
 ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, ClassifierTrainingReport& rep) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -170,8 +271,41 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
   if (cfg.gains.controller != "hosm" && cfg.gains.controller != cfg.base.controller.type)
     throw ConfigError(cfg.gains.file + ": gains for " + cfg.gains.controller);
   const std::vector<std::string> classes = m.class_names;
+  // The index's and the testing set's controller sets C_i: the classes with
+  // a gain set (the paper: A, B, C); the middle one is the reference of eq (37).
+  std::vector<std::string> sets;
   for (const auto& c : classes)
-    if (!cfg.gains.find(c)) throw ConfigError(cfg.gains.file + ": needs a gain set for class " + c + " (sets: " + cfg.gains.set_names() + ")");
+    if (cfg.gains.find(c)) sets.push_back(c);
+  if (sets.size() < 2)
+    throw ConfigError(cfg.gains.file + ": needs a gain set for at least two of the classes " + [&] {
+      std::string t;
+      for (const auto& c : classes) t += (t.empty() ? "" : ", ") + c;
+      return t;
+    }() + " (sets: " + cfg.gains.set_names() + ")");
+  const std::size_t S = sets.size(), ref = S / 2;
+  std::vector<ScenarioConfig> ctrl_cfg;
+  for (const auto& c : sets) ctrl_cfg.push_back(with_gain_set(cfg.base, cfg.gains, c));
+  // Training designs and speeds.
+  std::vector<std::string> designs = cfg.controllers;
+  std::vector<ScenarioConfig> design_cfg;
+  for (const auto& d : designs) design_cfg.push_back(with_design(cfg.base, cfg.gains, d));
+  if (designs.empty()) {
+    designs.push_back("hosm:" + sets[ref]);
+    design_cfg.push_back(ctrl_cfg[ref]);
+  }
+  std::vector<double> speeds = cfg.speeds.empty() ? std::vector<double>{cfg.base.road.speed_kmh} : cfg.speeds;
+  m.speed_min = *std::min_element(speeds.begin(), speeds.end());
+  m.speed_max = *std::max_element(speeds.begin(), speeds.end());
+
+  if (m.method == "iso_psd") {  // no training: the vehicle's model, then the same testing set
+    m = iso_psd_model(cfg.base.vehicle.sprung_mass, cfg.base.vehicle.unsprung_mass, cfg.base.vehicle.tire_stiffness, m);
+    m.speed_min = m.speed_max = 0;  // valid at any speed the spatial band allows
+    RunCounter runs{&cfg.progress, 0, classes.size() * S + 1};
+    test_and_validate(cfg, m, classes, sets, ctrl_cfg, runs, rep);
+    rep.train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return m;
+  }
+  m.speed_reference = cfg.speed_reference;
   const int levels = m.levels;
   const double width = 0.5 * m.rate / static_cast<double>(1 << levels);
 
@@ -185,13 +319,11 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
   };
   std::vector<Job> jobs;
   for (std::size_t r = 0; r < classes.size(); ++r)
-    for (std::size_t c = 0; c < classes.size(); ++c)
+    for (std::size_t c = 0; c < S; ++c)
       for (int p = 0; p < P; ++p) jobs.push_back({r, c, p});
-  std::vector<ScenarioConfig> ctrl_cfg;
-  for (const auto& c : classes) ctrl_cfg.push_back(with_gain_set(cfg.base, cfg.gains, c));
-  // Runs: the excitations, one training record per class, the test pairs
-  // and the validation run.
-  RunCounter runs{&cfg.progress, 0, jobs.size() + classes.size() + classes.size() * classes.size() + 1};
+  const std::size_t records = classes.size() * speeds.size() * designs.size();
+  // Runs: the excitations, the training records, the test pairs and the validation run.
+  RunCounter runs{&cfg.progress, 0, jobs.size() + records + classes.size() * S + 1};
   const auto excitation = spread(jobs.size(), cfg, [&](std::size_t j) {
     const Job& job = jobs[j];
     const ScenarioConfig& c = ctrl_cfg[job.ctrl];
@@ -221,18 +353,23 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
     jobs[j].body = r.get<double>();
   }
   const int nodes = static_cast<int>(std::floor(f2 / width));
+  // theta of eq (37): |1 - mean over the other sets of sum Gamma_i / sum Gamma_ref|
+  // (for the paper's A, B, C: |1 - 0.5 Gamma_A / Gamma_B - 0.5 Gamma_C / Gamma_B|).
   auto theta = [&](const std::string& sig, std::size_t road, int k) {
-    double s[3] = {0, 0, 0};
+    std::vector<double> sum(S, 0.0);
     int cnt = 0;
     for (const auto& j : jobs) {
       if (j.road != road) continue;
       const double f = f1 + (j.p + 0.5) * df;
       if (f < k * width || f >= (k + 1) * width) continue;
-      s[j.ctrl] += sig == "wheel_acc" ? j.wheel : j.body;
+      sum[j.ctrl] += sig == "wheel_acc" ? j.wheel : j.body;
       cnt += j.ctrl == 0;
     }
-    if (cnt == 0 || s[1] <= 0) return -1.0;
-    return std::abs(1.0 - 0.5 * s[0] / s[1] - 0.5 * s[2] / s[1]);
+    if (cnt == 0 || sum[ref] <= 0) return -1.0;
+    double t = 1.0;
+    for (std::size_t c = 0; c < S; ++c)
+      if (c != ref) t -= sum[c] / sum[ref] / static_cast<double>(S - 1);
+    return std::abs(t);
   };
   std::map<std::string, std::vector<std::pair<double, int>>> ranking;  // signal -> (mean theta, k)
   for (const std::string sig : {"wheel_acc", "body_acc"}) {
@@ -272,20 +409,32 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
   else throw ConfigError("feature case '" + cfg.feature_case + "': must be insensitive, all or time");
   m.feature_names = feature_names(m.bands);
 
-  // Training set: each class with controller B.
-  const ScenarioConfig ctrl_b = ctrl_cfg[1 < ctrl_cfg.size() ? 1 : 0];
+  // Training set: each class at each speed under each design.
+  const std::size_t D = designs.size(), V = speeds.size();
+  auto record_name = [&](std::size_t i) {
+    const std::size_t c = i % classes.size(), sd = i / classes.size();
+    std::string n = "train-" + classes[c];
+    if (V * D > 1) {
+      std::ostringstream os;
+      os << "@" << speeds[sd / D] << "kmh/" << designs[sd % D];
+      n += os.str();
+    }
+    return n;
+  };
   std::vector<CapturedSignal> train;
-  for (const auto& b : spread(classes.size(), cfg, [&](std::size_t c) {
-         ScenarioConfig s = ctrl_b;
+  for (const auto& b : spread(records, cfg, [&](std::size_t i) {
+         const std::size_t c = i % classes.size(), sd = i / classes.size();
+         ScenarioConfig s = design_cfg[sd % D];
          s.road.type = "iso";
          s.road.road_class = classes[c];
+         s.road.speed_kmh = speeds[sd / D];
          s.simulation.duration = cfg.train_duration;
-         s.simulation.seed = derive_seed(cfg.seed, "classifier-train", c);
-         return signal_bytes(capture_signal(s, m, m.signal));
+         s.simulation.seed = derive_seed(cfg.seed, "classifier-train", i);
+         return signal_bytes(capture_signal(s, m));
        }, runs))
     train.push_back(signal_from_bytes(b));
-  for (std::size_t c = 0; c < classes.size(); ++c)
-    rep.seeds.push_back({"train-" + classes[c], road_seed_of(derive_seed(cfg.seed, "classifier-train", c))});
+  for (std::size_t i = 0; i < records; ++i)
+    rep.seeds.push_back({record_name(i), road_seed_of(derive_seed(cfg.seed, "classifier-train", i))});
   std::vector<std::vector<double>> X;
   std::vector<int> Y;
   for (const auto& s : train) frames_of(m, s, X, Y);
@@ -294,53 +443,22 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
   rep.selected_features.clear();
   for (int i : m.selected) rep.selected_features.push_back(m.feature_names[static_cast<std::size_t>(i)]);
   std::vector<std::vector<double>> Xs;
+  m.feature_lo.assign(m.selected.size(), INFINITY);
+  m.feature_hi.assign(m.selected.size(), -INFINITY);
   for (const auto& row : X) {
     std::vector<double> r;
     for (int i : m.selected) r.push_back(row[static_cast<std::size_t>(i)]);
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      m.feature_lo[k] = std::min(m.feature_lo[k], r[k]);
+      m.feature_hi[k] = std::max(m.feature_hi[k], r[k]);
+    }
     Xs.push_back(r);
   }
   const double sigma = choose_pnn_sigma(Xs, Y, static_cast<int>(classes.size()), 5, &rep.cv_accuracy);
   m.pnn = Pnn::train(Xs, Y, static_cast<int>(classes.size()), sigma);
 
-  // 3. Testing: nine road-controller pairs; validation A-B-C with controller B.
-  // The runs spread; their scoring (cheap: features and the PNN per frame) here.
-  const auto test_signals = spread(classes.size() * classes.size(), cfg, [&](std::size_t i) {
-    const std::size_t r = i / classes.size(), c = i % classes.size();
-    ScenarioConfig s = ctrl_cfg[c];
-    s.road.type = "iso";
-    s.road.road_class = classes[r];
-    s.simulation.duration = cfg.test_duration;
-    s.simulation.seed = derive_seed(cfg.seed, "classifier-test", i);
-    return signal_bytes(capture_signal(s, m, m.signal));
-  }, runs);
-  std::vector<DatasetScore> tests(test_signals.size());
-  map_tasks(Ranks::self(), tests.size(), cfg.threads > 0 ? cfg.threads : omp_get_max_threads(), [&](std::size_t i) {
-    tests[i] = evaluate_classifier(m, signal_from_bytes(test_signals[i]),
-                                   classes[i / classes.size()] + "-" + classes[i % classes.size()]);
-    return std::string();
-  });
-  for (std::size_t i = 0; i < tests.size(); ++i)
-    rep.seeds.push_back({"test-" + tests[i].name, road_seed_of(derive_seed(cfg.seed, "classifier-test", i))});
-  DatasetScore all;
-  all.name = "all";
-  for (const auto& t : tests) {
-    all.truth.insert(all.truth.end(), t.truth.begin(), t.truth.end());
-    all.predicted.insert(all.predicted.end(), t.predicted.begin(), t.predicted.end());
-    all.probabilities.insert(all.probabilities.end(), t.probabilities.begin(), t.probabilities.end());
-  }
-  all.score = score_classification(all.truth, all.predicted, static_cast<int>(classes.size()));
-  rep.roc = one_vs_rest_roc(all.truth, all.probabilities, static_cast<int>(classes.size()));
-  rep.tests = tests;
-  rep.tests.push_back(all);
-  ScenarioConfig v = ctrl_b;
-  v.road.type = "sequence";
-  v.road.sequence.clear();
-  for (const auto& c : classes) v.road.sequence.push_back({c, cfg.validation_segment});
-  v.simulation.duration = cfg.validation_segment * static_cast<double>(classes.size());
-  v.simulation.seed = derive_seed(cfg.seed, "classifier-validation");
-  rep.validation = evaluate_classifier(m, capture_signal(v, m, m.signal), "validation");
-  runs.tick();
-  rep.seeds.push_back({"validation", road_seed_of(v.simulation.seed)});
+  // 3. Testing: every road under every set; validation A-B-C with the middle set.
+  test_and_validate(cfg, m, classes, sets, ctrl_cfg, runs, rep);
   rep.train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return m;
 }

@@ -47,6 +47,16 @@ struct ClassifierTrainingConfig {
   /// every candidate band), time (Cs-3: time domain only).
   std::string feature_case = "insensitive";
   std::string force_signal;     ///< "" (choose by gamma), wheel_acc or body_acc
+  /// Speeds of the training records [km/h]; empty: the base speed only.
+  /// Each (class, speed, controller) has a record of train_duration.
+  std::vector<double> speeds;
+  /// Designs of the training records: a controller type with its default
+  /// gains ("passive", "skyhook", "lqr", ...) or "TYPE:SET", set SET of the
+  /// controller database; empty: the middle class's set (the paper's C_B).
+  std::vector<std::string> controllers;
+  /// > 0: the features are scaled to this speed [km/h] (ClassifierModel::
+  /// speed_reference); 0: not scaled.
+  double speed_reference = 0.0;
   std::uint64_t seed = 1;
   int threads = 0;
   // Not keys: the training's closed-loop runs spread over these MPI ranks
@@ -95,14 +105,19 @@ struct ClassifierTrainingReport {
 /// Throws ConfigError for invalid configuration (missing gain sets, ...).
 ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, ClassifierTrainingReport& report);
 
-/// The classifier-rate signal (and true class per sample) of one closed-loop
-/// run: `signal` is wheel_acc or body_acc.
+/// The classifier-rate accelerometers (and true class per sample) of one
+/// closed-loop run.
 struct CapturedSignal {
-  std::vector<double> x;
-  std::vector<char> label;
+  ClassifierInput in;      ///< both accelerometers at the model rate, the run's speed
+  std::vector<char> label; ///< the road's class at each sample
   double rate = 0;
 };
-CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& m, const std::string& signal);
+CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& m);
+
+/// The scenario of one training or evaluation design: `spec` is a
+/// controller type with its default parameters, or "TYPE:SET" with set SET
+/// of `db` (which must hold TYPE's gains). Throws ConfigError naming spec.
+ScenarioConfig with_design(const ScenarioConfig& base, const ControllerDatabase& db, const std::string& spec);
 
 /// Frames scored against the true labels at each output instant.
 DatasetScore evaluate_classifier(const ClassifierModel& m, const CapturedSignal& s, const std::string& name);

@@ -1,5 +1,6 @@
 // raisc train-classifier, classify, features: the road classifier of
 // Sect 3.3 (insensitive bands, wavelet-packet features, mRMR, PNN).
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "core/config/work_limits.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv_reader.hpp"
+#include "core/io/csv_row.hpp"
 #include "core/scenario/controller_database.hpp"
 #include "core/signal/wavelet_packet.hpp"
 #include "studies/cli/commands.hpp"
@@ -31,26 +33,95 @@ struct TrainOptions {
   std::string report_dir;
 };
 
-/// A recorded signal: two columns, time [s] and acceleration [m/s^2].
+/// A recorded signal: time [s] and acceleration [m/s^2] (two unnamed
+/// columns), or named columns such as raisc's own trace.
 struct Recorded {
-  std::vector<double> t, x;
+  std::vector<double> t, x, body;  ///< body: empty when not read
   double rate = 0;
+  double speed = NAN;  ///< [m/s], NaN when not known
 };
 
-Recorded read_signal_csv(const std::string& path, double min_rate, int min_samples) {
-  const NumericCsv csv = read_numeric_csv(path);
-  if (csv.columns.size() != 2)
-    throw ConfigError(path + ": " + std::to_string(csv.columns.size()) +
-                      " columns, expected 2 (time in s, acceleration in m/s^2)");
-  Recorded r{csv.columns[0], csv.columns[1], 0};
+/// Reads a recorded signal. A file with a header is read by column names
+/// (text columns such as a trace's true_class are ignored): time from t_s
+/// (or time_s), the signal from `column`, the body acceleration from
+/// body_acc_m_s2 when `want_body`, the speed from speed_kmh when present
+/// (`speed_kmh` > 0 overrides it). A file of two columns (with a header
+/// that does not name `column`, or none) is time and acceleration.
+Recorded read_signal_csv(const std::string& path, double min_rate, int min_samples, const std::string& column,
+                         bool want_body, double speed_kmh) {
+  const TextCsv csv = read_text_csv(path);
+  Recorded r;
+  const bool named = std::any_of(csv.header.begin(), csv.header.end(), [](const std::string& h) {
+    double v;
+    return !parse_csv_number(h, v);
+  });
+  std::vector<std::vector<std::string>> rows = csv.rows;
+  std::vector<int> lines = csv.line_of_row;
+  std::vector<std::string> header = csv.header;
+  if (!named) {  // the header line is the first sample
+    rows.insert(rows.begin(), header);
+    lines.insert(lines.begin(), lines.empty() ? 1 : lines.front() - 1);
+    header = {"t_s", column};
+    if (csv.header.size() != 2)
+      throw ConfigError(path + ":1: " + std::to_string(csv.header.size()) +
+                        " columns without a header, expected 2 (time in s, acceleration in m/s^2) or named columns");
+  }
+  auto index_of = [&](const std::string& name) -> long {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return static_cast<long>(i);
+    return -1;
+  };
+  auto need = [&](const std::string& name, const std::string& why) {
+    const long i = index_of(name);
+    if (i < 0) {
+      std::string have;
+      for (const auto& h : header) have += (have.empty() ? "" : ", ") + h;
+      throw ConfigError(path + ":1: no column '" + name + "' (" + why + "; columns: " + have + ")");
+    }
+    return static_cast<std::size_t>(i);
+  };
+  // Two named columns without the signal's name: time and acceleration by position.
+  const bool positional = named && header.size() == 2 && index_of(column) < 0 && !want_body;
+  const long tcol = positional ? 0 : index_of("t_s") >= 0 ? index_of("t_s") : index_of("time_s");
+  if (tcol < 0) need("t_s", "the time in s");
+  const std::size_t ct = static_cast<std::size_t>(tcol), cx = positional ? 1 : need(column, "the signal, --column");
+  const long cb = want_body ? static_cast<long>(need("body_acc_m_s2", "the body acceleration, which iso_psd needs")) : -1;
+  const long cv = speed_kmh > 0 ? -1 : index_of("speed_kmh");
+  auto number = [&](std::size_t row, std::size_t col) {
+    const auto& fields = rows[row];
+    const std::string where = path + ":" + std::to_string(lines[row]) + ":" + std::to_string(col + 1) + ": column " +
+                              header[col] + ": ";
+    if (col >= fields.size()) throw ConfigError(where + "missing (the row has " + std::to_string(fields.size()) + " fields)");
+    double v;
+    if (!parse_csv_number(fields[col], v) || !std::isfinite(v))
+      throw ConfigError(where + shown_value(fields[col]) + " must be a finite number");
+    return v;
+  };
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    r.t.push_back(number(i, ct));
+    r.x.push_back(number(i, cx));
+    if (cb >= 0) r.body.push_back(number(i, static_cast<std::size_t>(cb)));
+    if (cv >= 0) {
+      const double v = number(i, static_cast<std::size_t>(cv));
+      if (!(v > 0))
+        throw ConfigError(path + ":" + std::to_string(lines[i]) + ":" + std::to_string(cv + 1) +
+                          ": column speed_kmh: must be > 0 km/h");
+      if (i > 0 && std::abs(v - r.speed * 3.6) > 1e-6 * v)
+        throw ConfigError(path + ":" + std::to_string(lines[i]) + ":" + std::to_string(cv + 1) +
+                          ": column speed_kmh: the speed must be constant over the record (a record per speed)");
+      r.speed = v / 3.6;
+    }
+  }
+  if (speed_kmh > 0) r.speed = speed_kmh / 3.6;
   if (r.t.size() < 2) throw ConfigError(path + ": needs at least 2 samples");
   for (std::size_t i = 1; i < r.t.size(); ++i)
     if (!(r.t[i] > r.t[i - 1]))
-      throw ConfigError(path + ":" + std::to_string(csv.line_of_row[i]) + ": time must be strictly increasing");
+      throw ConfigError(path + ":" + std::to_string(lines[i]) + ":" + std::to_string(ct + 1) +
+                        ": time must be strictly increasing");
   const double dt = (r.t.back() - r.t.front()) / static_cast<double>(r.t.size() - 1);
   for (std::size_t i = 1; i < r.t.size(); ++i)
     if (std::abs((r.t[i] - r.t[i - 1]) - dt) > 0.01 * dt)
-      throw ConfigError(path + ":" + std::to_string(csv.line_of_row[i]) + ": sample spacing " +
+      throw ConfigError(path + ":" + std::to_string(lines[i]) + ":" + std::to_string(ct + 1) + ": sample spacing " +
                         std::to_string(r.t[i] - r.t[i - 1]) + " s differs from the mean " + std::to_string(dt) +
                         " s by more than 1 %: the signal must be uniformly sampled");
   r.rate = 1.0 / dt;
@@ -62,7 +133,6 @@ Recorded read_signal_csv(const std::string& path, double min_rate, int min_sampl
     throw ConfigError(path + ": " + std::to_string(seconds) + " s of signal is shorter than one frame");
   return r;
 }
-
 
 }  // namespace
 
@@ -119,34 +189,74 @@ void add_train_classifier(CLI::App& app, int& /*exit_code*/) {
 }
 
 void add_classify(CLI::App& app, int& /*exit_code*/) {
-  auto model = std::make_shared<std::string>();
-  auto in = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("-");
+  struct Options {
+    std::string model, method, config, in, out = "-", column = "wheel_acc_m_s2";
+    double speed = 0;
+  };
+  auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "classify",
-      "Classify a recorded acceleration signal (CSV: time in s, acceleration in m/s^2, uniformly\n"
-      "sampled at or above the classifier rate) frame by frame: one row per output instant with\n"
-      "the road class and the class probabilities.");
-  cmd->add_option("--model", *model, "classifier model YAML from train-classifier")->required();
-  cmd->add_option("--in", *in, "signal CSV")->required();
-  cmd->add_option("--out", *out, "frames CSV, or - for stdout (default)");
-  cmd->callback([model, in, out] {
-    const ClassifierModel m = load_classifier(*model);
-    const Recorded r = read_signal_csv(*in, m.rate, m.frame_samples());
-    const auto x = preprocess_signal(r.x, r.rate, m);
+      "Classify a recorded signal frame by frame: one row per output instant with the road class,\n"
+      "the class probabilities and a status (ok, or unknown with the reason when the frame is outside\n"
+      "what the model knows). Reads raisc's trace (raisc simulate --trace: named columns, text\n"
+      "columns ignored) or two unnamed columns (time in s, acceleration in m/s^2), uniformly sampled\n"
+      "at or above the classifier rate. --method iso_psd needs no model: the road PSD is fitted\n"
+      "from both accelerometers and the vehicle (docs/classifier.md).");
+  cmd->add_option("--model", o->model, "classifier model YAML (train-classifier)");
+  cmd->add_option("--method", o->method, "iso_psd: the model-based classifier for the --config vehicle, no --model")
+      ->check(CLI::IsMember({"iso_psd"}));
+  cmd->add_option("--config", o->config, "scenario YAML whose vehicle the iso_psd method uses (default the paper's)");
+  cmd->add_option("--in", o->in, "signal CSV")->required();
+  cmd->add_option("--column", o->column, "the signal's column (default wheel_acc_m_s2, the model's signal)");
+  auto* speed_opt = cmd->add_option("--speed", o->speed, "vehicle speed [km/h] (else a speed_kmh column; iso_psd and speed-scaled models need it)");
+  cmd->add_option("--out", o->out, "frames CSV, or - for stdout (default)");
+  cmd->callback([o, speed_opt] {
+    if (o->model.empty() == o->method.empty())
+      throw ConfigError("classify: give exactly one of --model FILE and --method iso_psd");
+    if (speed_opt->count() > 0 && !(o->speed > 0 && o->speed <= 300))
+      throw ConfigError("--speed " + shown_value(std::to_string(o->speed)) + ": must lie in (0, 300] km/h");
+    ClassifierModel m;
+    if (!o->model.empty()) {
+      if (!o->config.empty()) throw ConfigError("classify: --config is for --method iso_psd (a model file holds its vehicle)");
+      m = load_classifier(o->model);
+    } else {
+      ScenarioOptions so;
+      so.config_file = o->config;
+      ConfigSources src;
+      const ScenarioConfig c = so.resolve(src);
+      m = iso_psd_model(c.vehicle.sprung_mass, c.vehicle.unsprung_mass, c.vehicle.tire_stiffness);
+    }
+    const bool iso = m.method == "iso_psd";
+    std::string column = o->column;
+    if (!iso && m.signal == "body_acc" && column == "wheel_acc_m_s2") column = "body_acc_m_s2";
+    const Recorded r = read_signal_csv(o->in, m.rate, m.frame_samples(), column, iso, o->speed);
+    if (m.needs_speed() && !(r.speed > 0))
+      throw ConfigError(o->in + ": method " + m.method + (iso ? "" : " with speed-scaled features") +
+                        " needs the vehicle speed: give --speed KMH or a speed_kmh column");
+    ClassifierInput in;
+    if (iso) in = preprocess_input(r.x, r.body, r.rate, r.speed, m);
+    else {
+      in = preprocess_input(r.x, {}, r.rate, r.speed, m);
+      if (m.signal == "body_acc") std::swap(in.wheel_acc, in.body_acc);
+    }
     std::ostringstream os;
     os << std::setprecision(6) << "t_s,class";
     for (const auto& c : m.class_names) os << ",p_" << c;
-    os << '\n';
-    for (const auto& f : classify_frames(m, x)) {
-      os << r.t.front() + f.t << ',' << (f.has_output ? m.class_names[static_cast<std::size_t>(f.cls)] : "none");
-      for (std::size_t k = 0; k < m.class_names.size(); ++k) os << ',' << (f.has_output ? f.probabilities[k] : NAN);
-      os << '\n';
+    os << ",status,reason\n";
+    for (const auto& f : classify_frames(m, in)) {
+      CsvRow row(6);
+      row << r.t.front() + f.t << (f.has_output() ? m.class_names[static_cast<std::size_t>(f.cls)] : std::string());
+      for (std::size_t k = 0; k < m.class_names.size(); ++k) {
+        if (f.has_output()) row << f.probabilities[k];
+        else row << std::string();
+      }
+      row << std::string(frame_status_name(f.status)) << f.reason;
+      os << row.str() << '\n';
     }
-    if (*out == "-") std::cout << os.str();
+    if (o->out == "-") std::cout << os.str();
     else {
       AtomicFileSet files;
-      files.add(*out, os.str());
+      files.add(o->out, os.str());
       commit_with_provenance(files, 1);
     }
   });
@@ -171,7 +281,9 @@ void add_features(CLI::App& app, int& /*exit_code*/) {
       const double w = 0.5 * m.rate / 64.0;
       for (int k = 0; (k + 1) * w <= 28.3; ++k) m.bands.push_back(packet_path_for_frequency_index(k, 6));
     }
-    const Recorded r = read_signal_csv(*in, m.rate, m.frame_samples());
+    if (m.method != "pnn") throw ConfigError(*model + ": features are those of a pnn model (this one is " + m.method + ")");
+    const Recorded r = read_signal_csv(*in, m.rate, m.frame_samples(),
+                                       m.signal == "body_acc" ? "body_acc_m_s2" : "wheel_acc_m_s2", false, 0);
     const auto x = preprocess_signal(r.x, r.rate, m);
     std::ostringstream os;
     os << std::setprecision(8) << "t_s";

@@ -6,6 +6,7 @@
 
 #include "core/config/config_error.hpp"
 #include "core/io/csv_row.hpp"
+#include "core/road/iso8608.hpp"
 #include "core/signal/wavelet_packet.hpp"
 #include "studies/workflow/paper_reference.hpp"
 
@@ -21,7 +22,16 @@ void describe_classifier_training(ClassifierTrainingConfig& t, FieldRegistry& r)
   r.text("feature_case", t.feature_case, "insensitive (Cs-1), all (Cs-2) or time (Cs-3)", {"insensitive", "all", "time"});
   r.text("signal", t.force_signal, "force the measured signal (\"\": chosen by the insensitive index)",
          {"", "wheel_acc", "body_acc"});
-  r.number("train_duration", t.train_duration, "s", "training record per class");
+  r.text("method", t.model.method, "pnn (the paper's, trained) or iso_psd (model-based road PSD, no training)",
+         {"pnn", "iso_psd"});
+  r.number_list("speeds", t.speeds, "km/h", "speeds of the training records (default the scenario's)");
+  r.list("controllers", t.controllers,
+         "designs of the training records: a controller type with its default gains, or TYPE:SET of the "
+         "controller database (default the middle class's set)");
+  r.number("speed_reference", t.speed_reference, "km/h",
+           "scale the features to this speed (VAR by v_ref/v, SRA and RMS by sqrt(v_ref/v)); 0: not scaled");
+  r.list("classes", t.model.class_names, "road classes of the training and testing records", iso8608_classes());
+  r.number("train_duration", t.train_duration, "s", "training record per class (and per speed and controller)");
   r.number("test_duration", t.test_duration, "s", "testing record per road-controller pair");
   r.number("validation_segment", t.validation_segment, "s", "length of each class in the A-B-C validation run");
   r.seed("seed", t.seed, "seed of every road realisation (a study stage: derived from the study seed and the stage name)");

@@ -71,10 +71,15 @@ void exercise_database(const std::string& path) {
 
 void exercise_model(const std::string& path) {
   const ClassifierModel m = load_classifier(path);
-  std::vector<double> x(static_cast<std::size_t>(3 * m.frame_samples()));
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::sin(0.05 * static_cast<double>(i));
+  ClassifierInput x;
+  x.speed = 40 / 3.6;
+  x.filter_rate = m.rate;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(3 * m.frame_samples()); ++i) {
+    x.wheel_acc.push_back(std::sin(0.05 * static_cast<double>(i)));
+    x.body_acc.push_back(0.1 * std::cos(0.03 * static_cast<double>(i)));
+  }
   for (const auto& f : classify_frames(m, x))
-    if (f.has_output && (f.cls < 0 || f.cls >= static_cast<int>(m.class_names.size())))
+    if (f.has_output() && (f.cls < 0 || f.cls >= static_cast<int>(m.class_names.size())))
       throw std::logic_error("classifier: class index out of range");
 }
 
