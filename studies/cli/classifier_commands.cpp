@@ -253,12 +253,7 @@ void add_classify(CLI::App& app, int& /*exit_code*/) {
       row << std::string(frame_status_name(f.status)) << f.reason;
       os << row.str() << '\n';
     }
-    if (o->out == "-") std::cout << os.str();
-    else {
-      AtomicFileSet files;
-      files.add(o->out, os.str());
-      commit_with_provenance(files, 1);
-    }
+    write_table(o->out, os.str(), 1);
   });
 }
 
@@ -294,12 +289,47 @@ void add_features(CLI::App& app, int& /*exit_code*/) {
       for (double v : frame_feature_vector(x, static_cast<int>(end), m)) os << ',' << v;
       os << '\n';
     }
-    if (*out == "-") std::cout << os.str();
-    else {
-      AtomicFileSet files;
-      files.add(*out, os.str());
-      commit_with_provenance(files, 1);
-    }
+    write_table(*out, os.str(), 1);
+  });
+}
+
+void add_classifier_robustness(CLI::App& app, int& /*exit_code*/) {
+  struct Options {
+    ScenarioOptions scenario;
+    RobustnessGrid grid;
+    std::string model, gains = RAISC_SOURCE_DIR "/studies/gains/paper_table2.yaml", out = "-";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "classifier-robustness",
+      "Frames right per cell of designs x speeds x road classes (roads of their own seed), for a\n"
+      "trained pnn model and the model-based iso_psd on the same closed-loop records: one row per\n"
+      "method and cell (docs/classifier.md \"Robustness\"). The same keys are a study's robustness:\n"
+      "section (kind classifier-robustness).");
+  o->scenario.add_to(*cmd, 0);
+  FieldRegistry reg;
+  describe_classifier_robustness(o->grid, reg);
+  auto flags = OptionFlags::add(*cmd, reg, [o] { return o->grid.validate(); });
+  cmd->add_option("--model", o->model, "pnn classifier model YAML (train-classifier)")->required();
+  cmd->add_option("--controller-db", o->gains, "controller database of the TYPE:SET designs (default the paper's Table 2)");
+  cmd->add_option("--out", o->out, "grid CSV, or - for stdout (default)");
+  cmd->add_option("--threads", o->grid.threads, "OpenMP threads (default all cores)")->check(CLI::Range(0, kMaxThreads));
+  cmd->callback([o, flags] {
+    flags->apply();
+    ConfigSources src;
+    const ScenarioConfig base = o->scenario.resolve(src);
+    const ControllerDatabase db = read_controller_database(o->gains);
+    const auto models = robustness_models(load_classifier(o->model), base.vehicle);
+    RobustnessGrid g = o->grid;
+    ProgressLine line;
+    g.progress = [&](std::size_t done, std::size_t total) {
+      line.show("[classifier-robustness] " + std::to_string(done) + "/" + std::to_string(total) + " cells");
+    };
+    const auto cells = evaluate_robustness(base, db, {&models[0], &models[1]}, g);
+    line.finish();
+    std::cerr << "raisc classifier-robustness: " << robustness_summary(cells);
+    const std::string text = robustness_csv(cells);
+    write_table(o->out, text, g.threads);
   });
 }
 

@@ -21,6 +21,7 @@ void add_fit_actuator(CLI::App& app, int& exit_code);
 void add_train_classifier(CLI::App& app, int& exit_code);
 void add_classify(CLI::App& app, int& exit_code);
 void add_features(CLI::App& app, int& exit_code);
+void add_classifier_robustness(CLI::App& app, int& exit_code);
 void add_run(CLI::App& app, int& exit_code);
 void add_check(CLI::App& app, int& exit_code);
 void add_limits(CLI::App& app, int& exit_code);

@@ -52,6 +52,7 @@ int run_cli(int argc, char** argv) {
   raisc::cli::add_train_classifier(app, exit_code);
   raisc::cli::add_classify(app, exit_code);
   raisc::cli::add_features(app, exit_code);
+  raisc::cli::add_classifier_robustness(app, exit_code);
   raisc::cli::add_run(app, exit_code);
   raisc::cli::add_check(app, exit_code);
   raisc::cli::add_limits(app, exit_code);

@@ -5,6 +5,7 @@
 #include "core/parallel/ranks.hpp"
 
 #include <filesystem>
+#include <iostream>
 
 #include <nlohmann/json.hpp>
 
@@ -48,6 +49,16 @@ void commit_with_provenance(AtomicFileSet& files, int threads) {
     files.add(path + ".json", j.dump(2) + "\n");
   }
   files.commit();
+}
+
+void write_table(const std::string& path, const std::string& text, int threads) {
+  if (path == "-") {
+    std::cout << text;
+    return;
+  }
+  AtomicFileSet files;
+  files.add(path, text);
+  commit_with_provenance(files, threads);
 }
 
 }  // namespace raisc::cli

@@ -22,4 +22,7 @@ YAML::Node provenance_node(int threads);
 /// then commits them all: every file a command writes has its provenance.
 void commit_with_provenance(AtomicFileSet& files, int threads);
 
+/// One table: to stdout when `path` is "-", else the file with its provenance.
+void write_table(const std::string& path, const std::string& text, int threads);
+
 }  // namespace raisc::cli

@@ -26,6 +26,16 @@ std::vector<StageKind> build_stage_kinds() {
                  return std::string(": insensitive index, training, testing and validation runs");
                },
                run_classifier});
+  v.push_back({"classifier-robustness", "robustness",
+               "frames right per design x speed x road class, the pnn model beside iso_psd "
+               "(studies/workflow/classifier_workflow.hpp)",
+               "", [](StudyStage& st, FieldRegistry& r) { describe_classifier_robustness(st.robustness, r); },
+               [](const StudyStage& st) { return st.robustness.validate(); },
+               [](const StudySpec&, const StudyStage& st, std::size_t& sims) {
+                 sims += st.robustness.cells();
+                 return ": " + std::to_string(st.robustness.cells()) + " cells, each scored by pnn and iso_psd";
+               },
+               run_classifier_robustness});
   v.push_back({"paper-tables", "tables", "the paper's tables from the paper study's stages (studies/workflow/paper_tables.hpp)",
                "", [](StudyStage& st, FieldRegistry& r) { st.tables.describe(r); },
                [](const StudyStage& st) { return st.tables.validate(); },

@@ -175,7 +175,7 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
     if (!n.IsMap()) yaml_fail(n, file, "stages[" + std::to_string(si) + "]: expected a mapping (name, kind, ...)");
     check_allowed_keys(n, file, "stages[].", {"name", "kind", "needs", "set", "gains_from", "gains_file", "gain_set", "actuator_from",
                                       "sweep", "summary", "group_by", "tune", "fit", "classifier", "classifier_from",
-                                      "seed_stage", "compare_to", "design", "psd", "trace", "tables"});
+                                      "seed_stage", "compare_to", "design", "psd", "trace", "tables", "robustness"});
     StudyStage st;
     st.node = n;
     if (!n["name"]) yaml_fail(n, file, "a stage needs a name");
@@ -335,6 +335,7 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
       }
     st.tune.tune.seed = derive_seed(s.seed, st.name);
     st.classifier.seed = derive_seed(s.seed, st.name);
+    st.robustness.seed = derive_seed(s.seed, st.name);
     // Each kind's section is its own; another kind's is an error at its key.
     for (const auto& k : stage_kinds()) {
       if (k.section.empty() || !n[k.section]) continue;
@@ -344,6 +345,14 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
       k.describe(st, reg);
       read_option_section(n[k.section], file, k.section, reg, [&] { return k.validate(st); });
     }
+    if (st.kind == "classifier-robustness" && st.classifier_from.empty())
+      yaml_fail(n, file, "stage " + st.name + ": a classifier-robustness stage needs classifier_from: <a train-classifier stage "
+                         "of method pnn> (compared with iso_psd on the same records)");
+    if (st.kind == "classifier-robustness" && st.gains_from.empty() && st.gains_file.empty())
+      for (const auto& c : st.robustness.controllers)
+        if (c.find(':') != std::string::npos)
+          yaml_fail(n, file, "stage " + st.name + ": robustness.controllers names " + shown_value(c) +
+                             ", a gain set: give gains_from (a tune stage) or gains_file");
     if (st.kind == "train-classifier" && st.gains_from.empty() && st.gains_file.empty())
       yaml_fail(n, file, "stage " + st.name + ": a train-classifier stage needs gains_from: <a tune stage with sets A, B, C>");
     if (st.kind == "tune" && probe.controller.gain_ranges().empty())
@@ -395,11 +404,10 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
       auto has = [&](const std::string& c) { return std::find(roads.begin(), roads.end(), c) != roads.end(); };
       if (!st.gain_set.empty() && !has(st.gain_set))
         yaml_fail(n["gain_set"], file, "gain_set: " + shown_value(st.gain_set) + ": stage " + g->name + " tunes the sets " + list + " only");
-      if (st.kind == "train-classifier")
-        for (const auto& c : st.classifier.model.class_names)
-          if (!has(c))
-            yaml_fail(n["gains_from"], file, "gains_from: a train-classifier stage needs a gain set per class (A, B, C); stage " +
-                                            g->name + " tunes " + list);
+      if (st.kind == "train-classifier" &&
+          std::count_if(st.classifier.model.class_names.begin(), st.classifier.model.class_names.end(), has) < 2)
+        yaml_fail(n["gains_from"], file, "gains_from: a train-classifier stage needs a gain set for at least two of its "
+                                         "classes (the paper: A, B, C); stage " + g->name + " tunes " + list);
     }
     if (st.kind == "paper-tables")
       for (const auto& [name, kind] : paper_tables_inputs()) {

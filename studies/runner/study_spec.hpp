@@ -45,6 +45,7 @@
 
 #include "core/io/content_hash.hpp"
 #include "core/scenario/scenario_config.hpp"
+#include "optimize/classifier/classifier_robustness.hpp"
 #include "optimize/classifier/classifier_training.hpp"
 #include "studies/workflow/fit_workflow.hpp"
 #include "studies/workflow/paper_tables.hpp"
@@ -96,6 +97,7 @@ struct StudyStage {
   TuneWorkflowOptions tune;             ///< seed derived from the stage unless given
   FitStageOptions fit;
   ClassifierTrainingConfig classifier;  ///< base and gains filled in by the runner
+  RobustnessGrid robustness;            ///< classifier-robustness; seed derived from the stage unless given
   PaperTablesOptions tables;
   YAML::Node node;     ///< the stage as written (for the content hash)
   std::vector<std::string> swept_paths() const;

@@ -142,6 +142,32 @@ StageOutcome run_classifier(StageContext& cx, const StudyStage& st, const std::s
   return out;
 }
 
+StageOutcome run_classifier_robustness(StageContext& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome out = outcome_of(st);
+  const std::string start = utc_now();
+  RobustnessGrid g = st.robustness;  // read and checked when the study was loaded
+  g.threads = cx.opt.threads;
+  g.ranks = &cx.ranks;
+  g.load = &cx.load;
+  if (cx.opt.progress) g.progress = [&](std::size_t done, std::size_t total) { cx.opt.progress(st.name, done, total); };
+  const ScenarioConfig base = stage_config(cx, st);
+  const std::string db_file = st.database(cx.dir);
+  const ControllerDatabase db = db_file.empty() ? ControllerDatabase{} : read_controller_database(db_file);
+  const auto models = robustness_models(load_classifier(cx.dir + "/" + st.classifier_from + ".yaml"), base.vehicle);
+  const auto cells = evaluate_robustness(base, db, {&models[0], &models[1]}, g);
+  out.cases = g.cells();
+  for (const auto& c : cells) out.failed += c.status != "ok" && c.method == models[0].method;
+  if (!cx.ranks.root()) return out;
+  const std::string stem = cx.dir + "/" + st.name;
+  AtomicFileSet files;
+  files.add(stem + ".csv", robustness_csv(cells));
+  files.commit();
+  out.files = {stem + ".csv"};
+  std::cerr << "[" << st.name << "] " << robustness_summary(cells);
+  write_sidecar(cx, st, stem + ".csv", hash, start, g.cells(), out.failed, base, out.files);
+  return out;
+}
+
 StageOutcome run_paper_tables(StageContext& cx, const StudyStage& st, const std::string& hash) {
   StageOutcome r = outcome_of(st);
   if (!cx.ranks.root()) return r;  // reads and writes files: the root's

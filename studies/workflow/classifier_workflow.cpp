@@ -38,6 +38,73 @@ void describe_classifier_training(ClassifierTrainingConfig& t, FieldRegistry& r)
   r.flag_name("--classifier-seed");
 }
 
+void describe_classifier_robustness(RobustnessGrid& g, FieldRegistry& r) {
+  r.list("controllers", g.controllers,
+         "designs of the cells: a controller type with its default gains, or TYPE:SET of the controller database");
+  r.number_list("speeds", g.speeds, "km/h", "vehicle speeds of the cells");
+  r.list("classes", g.classes, "road classes of the cells", iso8608_classes());
+  r.number("duration", g.duration, "s", "closed-loop record per cell");
+  r.seed("seed", g.seed, "seed of the cells' roads (a study stage: derived from the study seed and the stage name)");
+  r.flag_name("--robustness-seed");
+}
+
+std::vector<ClassifierModel> robustness_models(const ClassifierModel& pnn, const VehicleParams& v) {
+  if (pnn.method != "pnn") throw ConfigError("classifier robustness: the model to compare with iso_psd must be a pnn model");
+  return {pnn, iso_psd_model(v.sprung_mass, v.unsprung_mass, v.tire_stiffness, pnn)};
+}
+
+std::string robustness_csv(const std::vector<RobustnessCell>& cells) {
+  std::ostringstream os;
+  os << "method,controller,speed_kmh,road_class,road_seed,status,frames,right,wrong,unknown,fraction_right\n";
+  for (const auto& c : cells) {
+    CsvRow r(6);
+    r << c.method << c.controller << c.speed_kmh << c.road << c.road_seed << c.status << c.frames << c.right << c.wrong
+      << c.unknown;
+    if (c.status == "ok" && c.frames > 0) r << c.fraction_right();
+    else r.blank();
+    os << r.str() << '\n';
+  }
+  return os.str();
+}
+
+std::string robustness_summary(const std::vector<RobustnessCell>& cells) {
+  std::ostringstream os;
+  os.precision(3);
+  std::vector<std::string> methods;
+  for (const auto& c : cells)
+    if (std::find(methods.begin(), methods.end(), c.method) == methods.end()) methods.push_back(c.method);
+  for (const auto& m : methods) {
+    os << m << ":";
+    for (const auto& [group, goal] : {std::pair<std::string, double>{"ABC", 0.95}, {"DE", 0.90}}) {
+      double worst = 2;
+      std::string where;
+      int n = 0, failed = 0, met = 0;
+      for (const auto& c : cells) {
+        if (c.method != m || group.find(c.road) == std::string::npos) continue;
+        ++n;
+        if (c.status != "ok" || c.frames == 0) {
+          ++failed;
+          continue;
+        }
+        met += c.fraction_right() >= goal;
+        if (c.fraction_right() < worst) {
+          worst = c.fraction_right();
+          std::ostringstream w;
+          w << c.controller << " " << c.speed_kmh << " km/h " << c.road;
+          where = w.str();
+        }
+      }
+      if (n == 0) continue;
+      os << " classes " << group << ": " << met << "/" << n << " cells >= " << goal;
+      if (worst <= 1) os << " (lowest " << worst << ", " << where << ")";
+      if (failed) os << ", " << failed << " runs failed";
+      os << ";";
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
 TrainedClassifier train_classifier(const ClassifierTrainingConfig& t, YAML::Node prov) {
   TrainedClassifier c;
   c.model = train_road_classifier(t, c.report);

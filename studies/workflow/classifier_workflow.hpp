@@ -21,6 +21,7 @@
 
 #include "core/config/field_registry.hpp"
 #include "core/io/atomic_file.hpp"
+#include "optimize/classifier/classifier_robustness.hpp"
 #include "optimize/classifier/classifier_training.hpp"
 
 namespace raisc {
@@ -45,6 +46,22 @@ struct ClassifierFiles {
 };
 
 void add_classifier_files(AtomicFileSet& files, const ClassifierFiles& paths, const TrainedClassifier& c);
+
+/// The robustness grid's keys (a study's `robustness:` section; raisc
+/// classifier-robustness's flags): controllers, speeds, classes, duration, seed.
+void describe_classifier_robustness(RobustnessGrid& g, FieldRegistry& r);
+
+/// The models a robustness evaluation compares: the trained PNN and the
+/// iso_psd model of `vehicle` with the PNN's rate, filter and frames.
+std::vector<ClassifierModel> robustness_models(const ClassifierModel& pnn, const VehicleParams& vehicle);
+
+/// The grid as CSV: method, controller, speed_kmh, road_class, road_seed,
+/// status, frames, right, wrong, unknown, fraction_right (empty unless ok).
+std::string robustness_csv(const std::vector<RobustnessCell>& cells);
+
+/// Per method: the smallest fraction right over the A-C cells and over the
+/// D-E cells against the goals (>= 0.95, >= 0.90), one line each.
+std::string robustness_summary(const std::vector<RobustnessCell>& cells);
 
 /// Two lines for the terminal: signal, bands, features, sigma, the testing
 /// and validation F-scores beside the paper's.

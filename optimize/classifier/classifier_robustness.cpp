@@ -1,0 +1,121 @@
+#include "optimize/classifier/classifier_robustness.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "core/config/config_error.hpp"
+#include "core/config/work_limits.hpp"
+#include "core/parallel/bytes.hpp"
+#include "core/random/rng.hpp"
+#include "core/road/iso8608.hpp"
+#include "core/scenario/run_scenario.hpp"
+#include "optimize/classifier/classifier_training.hpp"
+
+namespace raisc {
+
+std::string RobustnessGrid::validate() const {
+  if (controllers.empty() || speeds.empty() || classes.empty())
+    return "--controllers, --speeds, --classes (controllers, speeds, classes): each needs at least one value";
+  for (const auto& c : controllers)
+    if (c.empty() || c.front() == ':' || c.back() == ':')
+      return "--controllers (controllers): " + shown_value(c) + ": must be a controller type or TYPE:SET";
+  for (double v : speeds)
+    if (!(v > 0 && v <= 300)) {
+      std::ostringstream os;
+      os << "--speeds (speeds): " << v << " km/h: every speed must lie in (0, 300] km/h";
+      return os.str();
+    }
+  for (const auto& c : classes)
+    if (!is_iso8608_class(c)) return "--classes (classes): " + shown_value(c) + ": must be an ISO 8608 class A..H";
+  if (!(std::isfinite(duration) && duration > 0)) return "--duration (duration): must be a finite number > 0 s";
+  if (auto e = work_limit_message("--duration x cells (duration x controllers x speeds x classes)",
+                                  duration * static_cast<double>(cells()), kMaxClassifierSeconds, 0, 1e-4);
+      !e.empty())
+    return e;
+  return threads_rule(threads);
+}
+
+std::vector<RobustnessCell> evaluate_robustness(const ScenarioConfig& base, const ControllerDatabase& db,
+                                                const std::vector<const ClassifierModel*>& models,
+                                                const RobustnessGrid& g) {
+  if (auto e = g.validate(); !e.empty()) throw ConfigError(e);
+  if (models.empty()) throw ConfigError("classifier robustness: no model to evaluate");
+  const ClassifierModel& first = *models.front();
+  for (const ClassifierModel* m : models)
+    if (m->rate != first.rate || m->frame != first.frame || m->overlap != first.overlap || m->cutoff != first.cutoff ||
+        m->filter_order != first.filter_order)
+      throw ConfigError("classifier robustness: the models must share rate, cut-off, filter order, frame and overlap");
+  // Each design's scenario is built (and checked) before any run.
+  std::vector<ScenarioConfig> designs;
+  for (const auto& c : g.controllers) designs.push_back(with_design(base, db, c));
+  const std::size_t V = g.speeds.size(), R = g.classes.size(), N = g.cells();
+  std::size_t done = 0;
+  auto tick = [&] {
+#pragma omp critical(raisc_robustness_progress)
+    {
+      ++done;
+      if (g.progress) g.progress(done, N);
+    }
+  };
+  // Per cell: the run's status, then per model the counts.
+  const auto results = map_tasks(g.ranks ? *g.ranks : Ranks::self(), N, g.threads > 0 ? g.threads : omp_get_max_threads(),
+                                 [&](std::size_t i) {
+    const std::size_t d = i / (V * R), v = (i / R) % V, r = i % R;
+    ScenarioConfig s = designs[d];
+    s.road.type = "iso";
+    s.road.road_class = g.classes[r];
+    s.road.speed_kmh = g.speeds[v];
+    s.simulation.duration = g.duration;
+    s.simulation.seed = derive_seed(g.seed, "robustness", i);
+    ByteWriter w;
+    CapturedSignal sig;
+    try {
+      sig = capture_signal(s, first);
+    } catch (const ConfigError& e) {
+      w.put_text(e.what());
+      tick();
+      return w.take();
+    }
+    w.put_text("ok");
+    for (const ClassifierModel* m : models) {
+      int frames = 0, right = 0, wrong = 0, unknown = 0;
+      for (const auto& o : classify_frames(*m, sig.in)) {
+        if (o.status == FrameStatus::none) continue;
+        ++frames;
+        if (o.status == FrameStatus::unknown) ++unknown;
+        else if (m->class_names[static_cast<std::size_t>(o.cls)] == g.classes[r]) ++right;
+        else ++wrong;
+      }
+      w.put<std::int32_t>(frames).put<std::int32_t>(right).put<std::int32_t>(wrong).put<std::int32_t>(unknown);
+    }
+    tick();
+    return w.take();
+  }, g.load);
+  std::vector<RobustnessCell> out;
+  for (std::size_t mi = 0; mi < models.size(); ++mi)
+    for (std::size_t i = 0; i < N; ++i) {
+      const std::size_t d = i / (V * R), v = (i / R) % V, r = i % R;
+      RobustnessCell c;
+      c.method = models[mi]->method;
+      c.controller = g.controllers[d];
+      c.speed_kmh = g.speeds[v];
+      c.road = g.classes[r];
+      c.road_seed = road_seed_of(derive_seed(g.seed, "robustness", i));
+      ByteReader b(results[i]);
+      c.status = b.get_text();
+      if (c.status == "ok") {
+        for (std::size_t k = 0; k < mi; ++k)
+          for (int q = 0; q < 4; ++q) (void)b.get<std::int32_t>();
+        c.frames = b.get<std::int32_t>();
+        c.right = b.get<std::int32_t>();
+        c.wrong = b.get<std::int32_t>();
+        c.unknown = b.get<std::int32_t>();
+      }
+      out.push_back(c);
+    }
+  return out;
+}
+
+}  // namespace raisc
