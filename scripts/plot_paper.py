@@ -45,7 +45,7 @@ def save(fig, d, name):
 
 def table4(d):
     r = rows(d, "table4.csv")
-    ctrls = ["passive", "ann", "ihosm", "raisc", "skyhook", "lqr"]
+    ctrls = ["passive", "ann", "ihosm", "raisc", "skyhook", "lqr", "raisc_iso_psd"]
     roads = ["A", "B", "C", "All"]
     fig, ax = plt.subplots(figsize=(9, 4))
     w = 0.8 / len(ctrls)

@@ -32,10 +32,12 @@ profiles:
       classifier_lambda_5: {classifier: {frame: 5, train_duration: 30, test_duration: 12, validation_segment: 6}}
       classifier_cs2: {classifier: {feature_case: all, train_duration: 20, test_duration: 6, validation_segment: 3}}
       classifier_cs3: {classifier: {feature_case: time, train_duration: 20, test_duration: 6, validation_segment: 3}}
+      classifier_iso_psd: {classifier: {method: iso_psd, test_duration: 6, validation_segment: 3}}
       t4_passive: &q4 {sweep: {zip: {simulation.duration: [3, 3, 3, 9]}, replicates: 2}}
       t4_ann: *q4
       t4_ihosm: *q4
       t4_raisc: *q4
+      t4_raisc_iso_psd: *q4
       t4_skyhook: *q4
       t4_lqr: *q4
       t5_passive: &q5 {sweep: {replicates: 1}}
@@ -63,6 +65,9 @@ stages:
   - {name: classifier_lambda_5, kind: train-classifier, gains_from: tune_hosm, classifier: {frame: 5}}
   - {name: classifier_cs2, kind: train-classifier, gains_from: tune_hosm, classifier: {feature_case: all}}
   - {name: classifier_cs3, kind: train-classifier, gains_from: tune_hosm, classifier: {feature_case: time}}
+  # The model-based classifier (no training) on the same testing set and
+  # validation run (docs/classifier.md).
+  - {name: classifier_iso_psd, kind: train-classifier, gains_from: tune_hosm, classifier: {method: iso_psd}}
 
   # Table 4 and Fig 10: every design on A, B, C (10 s) and the A-B-C
   # sequence (30 s, "All"), 5 road realisations shared by all designs.
@@ -82,6 +87,8 @@ stages:
   - {name: t4_skyhook, gains_from: tune_skyhook, seed_stage: t4_passive, sweep: *t4, psd: true}
   - {name: t4_lqr, gains_from: tune_lqr, seed_stage: t4_passive, sweep: *t4, psd: true}
   - {name: t4_raisc, gains_from: tune_hosm, classifier_from: classifier_lambda_1, seed_stage: t4_passive, sweep: *t4,
+     psd: true, trace: true}
+  - {name: t4_raisc_iso_psd, gains_from: tune_hosm, classifier_from: classifier_iso_psd, seed_stage: t4_passive, sweep: *t4,
      psd: true, trace: true}
 
   # Table 5: RAISC under a plant whose parameter is x % larger than the

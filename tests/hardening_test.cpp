@@ -53,6 +53,21 @@ std::string signal_csv(double rate, double seconds) {
   return os.str();
 }
 
+/// raisc's trace columns that classify reads, with a text column and,
+/// when speed > 0, a speed_kmh column (its third value `bad_speed` when given).
+std::string trace_csv(double rate, double seconds, double speed = 0, double bad_speed = 0, bool body = true) {
+  std::ostringstream os;
+  os << "t_s,true_class," << (body ? "body_acc_m_s2," : "") << "wheel_acc_m_s2" << (speed > 0 ? ",speed_kmh" : "") << '\n';
+  for (long i = 0; i <= static_cast<long>(rate * seconds); ++i) {
+    os << i / rate << ",B,";
+    if (body) os << 0.2 * std::sin(2 * M_PI * 1.3 * i / rate) << ',';
+    os << std::sin(2 * M_PI * 3.0 * i / rate);
+    if (speed > 0) os << ',' << (i == 2 && bad_speed != 0 ? bad_speed : speed);
+    os << '\n';
+  }
+  return os.str();
+}
+
 struct BadInput {
   std::string command;                        ///< the subcommand, for the count
   std::string args;                           ///< run in a fresh directory
@@ -135,6 +150,31 @@ std::vector<BadInput> catalogue() {
       {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["filter_order"] = 1000; })}}, {"m.yaml", "filter_order"}},
       {"classify", "classify --model m.yaml --in s.csv", {{"s.csv", sig}, {"m.yaml", damaged_model([](YAML::Node& n) { n["pnn"]["sigma"] = YAML::Load("{a: 1}"); })}}, {"m.yaml:", "pnn.sigma: expected a number"}},
       {"classify", "classify --model m.yaml --in .", {{"m.yaml", slurp_model()}}, {"is a directory"}},
+      // classify: traces, speeds, the model-based method (issue 14)
+      {"classify", "classify --model m.yaml --in t.csv --column nope", {{"t.csv", trace_csv(1000, 3)}, {"m.yaml", slurp_model()}}, {"t.csv:1", "no column 'nope'", "columns: t_s, true_class"}},
+      {"classify", "classify --method iso_psd --in t.csv", {{"t.csv", trace_csv(1000, 3)}}, {"t.csv", "needs the vehicle speed", "--speed"}},
+      {"classify", "classify --method iso_psd --in t.csv --speed 0", {{"t.csv", trace_csv(1000, 3)}}, {"--speed", "(0, 300] km/h"}},
+      {"classify", "classify --method iso_psd --in t.csv --speed -40", {{"t.csv", trace_csv(1000, 3)}}, {"--speed", "(0, 300] km/h"}},
+      {"classify", "classify --method iso_psd --in t.csv", {{"t.csv", trace_csv(1000, 3, 40, -5)}}, {"t.csv:4:5", "speed_kmh", "> 0 km/h"}},
+      {"classify", "classify --method iso_psd --in t.csv", {{"t.csv", trace_csv(1000, 3, 40, 55)}}, {"t.csv:4:5", "constant"}},
+      {"classify", "classify --method iso_psd --in t.csv --speed 40", {{"t.csv", trace_csv(1000, 3, 0, 0, false)}}, {"t.csv:1", "no column 'body_acc_m_s2'", "iso_psd"}},
+      {"classify", "classify --method iso_psd --in t.csv --speed 40", {{"t.csv", trace_csv(100, 20)}}, {"t.csv", "below the classifier"}},
+      {"classify", "classify --method iso_psd --in t.csv --speed 40", {{"t.csv", [] { std::string t = trace_csv(1000, 3); return t.replace(t.find("\n0.002,"), 7, "\n0.0025,"); }()}}, {"t.csv:4:1", "uniformly sampled"}},
+      {"classify", "classify --model m.yaml --method iso_psd --in t.csv", {{"t.csv", trace_csv(1000, 3)}, {"m.yaml", slurp_model()}}, {"exactly one of --model"}},
+      {"classify", "classify --model m.yaml --in t.csv", {{"t.csv", trace_csv(1000, 3)}, {"m.yaml", "raisc: road_classifier\nmethod: iso_psd\nsignal: wheel_acc\nrate_hz: 200\ncutoff_hz: 50\nfilter_order: 4\nframe_s: 1\noverlap: 0.5\nwavelet: db4\nlevels: 6\niso_psd: {sprung_mass: 342.5, unsprung_mass: 40, tire_stiffness: 268000, n_min: 0.011, n_max: 2.83, periods: 3, f_max_fraction: 0.6, waviness: 2, min_bins: 4, tapers: 0}\nclasses: [A, B, C, D, E, F, G, H]\n"}}, {"m.yaml", "iso_psd.tapers"}},
+      {"classify", "classify --model m.yaml --in t.csv", {{"t.csv", trace_csv(1000, 3)}, {"m.yaml", damaged_model([](YAML::Node& n) { n["speed_range_kmh"] = YAML::Load("[70, 25]"); })}}, {"m.yaml", "speed_range_kmh"}},
+      {"train-classifier", "train-classifier --speeds 25,0", {}, {"--speeds", "(0, 300] km/h"}},
+      {"train-classifier", "train-classifier --speeds 25,x", {}, {"--speeds", "a number"}},
+      {"train-classifier", "train-classifier --controllers passive,hosm:", {}, {"--controllers", "TYPE:SET"}},
+      {"train-classifier", "train-classifier --controllers nope", {}, {"controllers: 'nope'", "controller.type"}},
+      {"train-classifier", "train-classifier --controllers skyhook:A", {}, {"controllers: 'skyhook:A'", "holds hosm gains"}},
+      {"train-classifier", "train-classifier --classes A,Q", {}, {"--classes", "'Q'"}},
+      {"train-classifier", "train-classifier --method iso_psd --speeds 40", {}, {"--method iso_psd", "not trained"}},
+      {"classifier-robustness", "classifier-robustness --model m.yaml --classes A,Z", {{"m.yaml", slurp_model()}}, {"--classes", "'Z'"}},
+      {"classifier-robustness", "classifier-robustness --model m.yaml --speeds 400", {{"m.yaml", slurp_model()}}, {"--speeds", "(0, 300] km/h"}},
+      {"classifier-robustness", "classifier-robustness --model m.yaml --duration 1e9 --out g.csv", {{"m.yaml", slurp_model()}}, {"--duration x cells", "must be <="}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: r, kind: classifier-robustness}\n"}}, {"s.yaml:4:5", "needs classifier_from"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: t, kind: tune, set: {controller.type: hosm}, tune: {roads: [A, B, C]}}\n  - {name: c, kind: train-classifier, gains_from: t}\n  - {name: r, kind: classifier-robustness, classifier_from: c, robustness: {speeds: [40, -1]}}\n"}}, {"s.yaml:6:", "robustness.speeds", "(0, 300] km/h"}},
       // check / run: study files
       {"check", "check s.yaml", {{"s.yaml", "raisc: study\nname: ../../../x\nstages:\n  - {name: a}\n"}}, {"s.yaml:2:7", "study name"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {swarm: many}}\n"}}, {"s.yaml:4:71", "tune.swarm: expected an integer"}},
@@ -147,7 +187,7 @@ std::vector<BadInput> catalogue() {
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {seed: -1}}\n"}}, {"s.yaml:4:70", "tune.seed"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: fit-actuator, fit: {record: -1}}\n"}}, {"s.yaml:4:49", "fit.record"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: t, kind: tune, set: {controller.type: hosm}, tune: {roads: [A, B, C]}}\n  - {name: c, kind: train-classifier, gains_from: t, classifier: {frame: 0}}\n"}}, {"s.yaml:5:74", "classifier.frame"}},
-      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: t, kind: tune, set: {controller.type: hosm}, tune: {roads: [B]}}\n  - {name: c, kind: train-classifier, gains_from: t}\n"}}, {"s.yaml:5:51", "gain set per class"}},
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: t, kind: tune, set: {controller.type: hosm}, tune: {roads: [B]}}\n  - {name: c, kind: train-classifier, gains_from: t}\n"}}, {"s.yaml:5:51", "gain set for at least two of its classes"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: paper-tables}\n"}}, {"s.yaml:4:5", "paper-tables stage reads"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, sweep: {replicates: 2000000000}}\n"}}, {"s.yaml:4:22", "cases", "CPU hours"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, sweep: {grid: {vehicle.damping: [1,2,3,4,5,6,7,8,9,10], vehicle.sprung_mass: [1,2,3,4,5,6,7,8,9,10], vehicle.spring_stiffness: [1,2,3,4,5,6,7,8,9,10]}, replicates: 1000000}}\n"}}, {"cases", "must be <= 1e+06"}},

@@ -30,6 +30,7 @@ TEST_CASE("studies/paper.yaml --profile quick writes every table and figure", "[
              Catch::StartsWith("controller,road,replicates,rms_body_acc_m_s2,rms_body_acc_m_s2_ci95,decrease_pct") &&
                  Catch::Contains("max_abs_stroke_m,max_abs_force_N,max_tire_load_ratio,constraints_ok,"
                                  "paper_rms_body_acc_m_s2,paper_decrease_pct"));
+  CHECK(head("classifier.csv") == "dataset,method,f_score,macro_f1,paper_f_score,note");
   CHECK_THAT(head("table5.csv"), Catch::Contains("decrease_pct_ci95") && Catch::Contains("paper_decrease_pct"));
   for (const char* f : {"classifier.csv", "fig6a_insensitive_index.csv", "fig6b_roc.csv", "fig9a_interval.csv",
                         "fig9b_features.csv", "fig10_psd.csv", "fig7_8_traces.csv", "table4.csv.json"})
@@ -38,6 +39,7 @@ TEST_CASE("studies/paper.yaml --profile quick writes every table and figure", "[
   std::ifstream t4(out + "/table4.csv");
   std::stringstream ss;
   ss << t4.rdbuf();
-  for (const char* row : {"\npassive,All,", "\nann,A,", "\nihosm,B,", "\nraisc,C,", "\nskyhook,All,", "\nlqr,A,"})
+  for (const char* row : {"\npassive,All,", "\nann,A,", "\nihosm,B,", "\nraisc,C,", "\nskyhook,All,", "\nlqr,A,",
+                          "\nraisc_iso_psd,All,"})
     CHECK_THAT(ss.str(), Catch::Contains(row));
 }

@@ -21,6 +21,7 @@ ClassificationScore score_classification(const std::vector<int>& truth, const st
   s.class_precision.assign(K, 0.0);
   s.class_recall.assign(K, 0.0);
   s.class_f1.assign(K, 0.0);
+  int present = 0;
   for (std::size_t c = 0; c < K; ++c) {
     int tp = s.confusion[c][c], col = 0, row = 0;
     for (std::size_t j = 0; j < K; ++j) {
@@ -31,8 +32,12 @@ ClassificationScore score_classification(const std::vector<int>& truth, const st
     s.class_recall[c] = row ? double(tp) / row : 0.0;
     const double p = s.class_precision[c], r = s.class_recall[c];
     s.class_f1[c] = p + r > 0 ? 2 * p * r / (p + r) : 0.0;
-    s.macro_f1 += s.class_f1[c] / static_cast<double>(K);
+    if (row + col > 0) {  // a class neither present nor named does not count
+      s.macro_f1 += s.class_f1[c];
+      ++present;
+    }
   }
+  if (present > 0) s.macro_f1 /= present;
   return s;
 }
 

@@ -116,8 +116,9 @@ void FieldRegistry::list(const std::string& path, std::vector<std::string>& ref,
     d += ")";
   }
   add({path, "list", "", d,
-       [&ref, choices](const YAML::Node& n) {
-         if (!n.IsSequence() || n.size() == 0) throw ConfigError("expected a non-empty list, got " + scalar_text(n));
+       [&ref, choices, may_be_empty = ref.empty()](const YAML::Node& n) {
+         if (!n.IsSequence() || (n.size() == 0 && !may_be_empty))
+           throw ConfigError("expected a non-empty list, got " + scalar_text(n));
          std::vector<std::string> v;
          for (const auto& x : n) {
            require_scalar(x, "a text value in the list");
@@ -140,8 +141,9 @@ void FieldRegistry::list(const std::string& path, std::vector<std::string>& ref,
 void FieldRegistry::number_list(const std::string& path, std::vector<double>& ref, const std::string& unit,
                                 const std::string& doc) {
   add({path, "list", unit, doc,
-       [&ref](const YAML::Node& n) {
-         if (!n.IsSequence() || n.size() == 0) throw ConfigError("expected a non-empty list, got " + scalar_text(n));
+       [&ref, may_be_empty = ref.empty()](const YAML::Node& n) {
+         if (!n.IsSequence() || (n.size() == 0 && !may_be_empty))
+           throw ConfigError("expected a non-empty list, got " + scalar_text(n));
          std::vector<double> v;
          for (const auto& x : n) {
            require_scalar(x, "a number in the list");

@@ -45,12 +45,13 @@ class FieldRegistry {
   void flag(const std::string& path, bool& ref, const std::string& doc);
   /// A long integer (evaluation budgets).
   void count(const std::string& path, long& ref, const std::string& unit, const std::string& doc);
-  /// A non-empty list of text values (a YAML sequence; on a command line,
-  /// comma-separated), each one of `choices` when given, none twice.
+  /// A list of text values (a YAML sequence; on a command line,
+  /// comma-separated), each one of `choices` when given, none twice;
+  /// non-empty unless the default (the bound value now) is empty.
   void list(const std::string& path, std::vector<std::string>& ref, const std::string& doc,
             std::vector<std::string> choices = {});
-  /// A non-empty list of finite numbers (type "list": comma-separated on a
-  /// command line), none twice.
+  /// A list of finite numbers (type "list": comma-separated on a command
+  /// line), none twice; non-empty unless the default is empty.
   void number_list(const std::string& path, std::vector<double>& ref, const std::string& unit, const std::string& doc);
   void add(Field f);
   /// Sets the command-line flag of the last key added.

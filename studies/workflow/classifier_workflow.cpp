@@ -203,9 +203,14 @@ std::string classifier_summary(const TrainedClassifier& c) {
     const std::string t = paper_text({"classifier", key});
     return t.empty() ? std::string("none") : t;
   };
-  os << "signal " << c.model.signal << " (gamma wheel " << rep.gamma_wheel << ", body " << rep.gamma_body << "), bands "
-     << joined(rep.bands, " ") << ", selected " << joined(rep.selected_features, " ") << ", sigma " << c.model.pnn.sigma
-     << " (CV accuracy " << rep.cv_accuracy << ")\n  testing F-score " << all.f_score << " (paper "
+  if (c.model.method == "iso_psd")
+    os << "method iso_psd (no training: the road PSD of the " << c.model.iso.sprung_mass << " kg / "
+       << c.model.iso.unsprung_mass << " kg / " << c.model.iso.tire_stiffness << " N/m car)";
+  else
+    os << "signal " << c.model.signal << " (gamma wheel " << rep.gamma_wheel << ", body " << rep.gamma_body << "), bands "
+       << joined(rep.bands, " ") << ", selected " << joined(rep.selected_features, " ") << ", sigma " << c.model.pnn.sigma
+       << " (CV accuracy " << rep.cv_accuracy << ")";
+  os << "\n  testing F-score " << all.f_score << " (paper "
      << paper("f_score_testing") << "), macro-F1 " << all.macro_f1 << ", validation F-score "
      << rep.validation.score.f_score << " (paper " << paper("f_score_validation") << "), " << rep.train_seconds << " s";
   return os.str();

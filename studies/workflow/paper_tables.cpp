@@ -76,7 +76,8 @@ const std::vector<std::pair<std::string, std::string>>& paper_tables_inputs() {
       {"t4_raisc", "simulate"},       {"t5_passive", "simulate"},
       {"t5_raisc", "simulate"},       {"tune_hosm_kalman", "tune"},
       {"t5n_passive", "simulate"},    {"t5n_raisc_kalman", "simulate"},
-      {"t5n_raisc_kalman_tuned", "simulate"}};
+      {"t5n_raisc_kalman_tuned", "simulate"},
+      {"classifier_iso_psd", "train-classifier"}, {"t4_raisc_iso_psd", "simulate"}};
   return v;
 }
 
@@ -105,7 +106,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
     os << std::setprecision(6)
        << "controller,road,replicates,rms_body_acc_m_s2,rms_body_acc_m_s2_ci95,decrease_pct,decrease_pct_ci95,"
           "max_abs_stroke_m,max_abs_force_N,max_tire_load_ratio,constraints_ok,paper_rms_body_acc_m_s2,paper_decrease_pct\n";
-    for (const char* ctrl : {"passive", "ann", "ihosm", "raisc", "skyhook", "lqr"}) {
+    for (const char* ctrl : {"passive", "ann", "ihosm", "raisc", "skyhook", "lqr", "raisc_iso_psd"}) {
       const TextCsv t = read(dir + "/t4_" + std::string(ctrl) + ".csv");
       for (int g = 0; g < 4; ++g) {
         std::vector<double> rms, dec;
@@ -174,34 +175,40 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
   // Classifier: testing and validation of the classifier stage, and the
   // online validation of RAISC on the A-B-C run (its trace).
   {
-    const TextCsv c = read(dir + "/classifier_lambda_1.csv");
     std::ostringstream os;
-    os << std::setprecision(6) << "dataset,f_score,macro_f1,paper_f_score,note\n";
-    for (std::size_t r = 0; r < c.rows.size(); ++r) {
-      const std::string d = c.text(r, "dataset");
-      if (d == "all")
-        os << "testing," << c.text(r, "f_score") << ',' << c.text(r, "macro_f1") << ','
-           << paper_text({"classifier", "f_score_testing"}) << ",nine road-controller pairs\n";
-      if (d == "validation")
-        os << "validation_fixed_controller_B," << c.text(r, "f_score") << ',' << c.text(r, "macro_f1")
-           << ",,A-B-C with controller B\n";
+    os << std::setprecision(6) << "dataset,method,f_score,macro_f1,paper_f_score,note\n";
+    for (const auto& [stage, method] : {std::pair<std::string, std::string>{"classifier_lambda_1", "pnn"},
+                                        {"classifier_iso_psd", "iso_psd"}}) {
+      const TextCsv c = read(dir + "/" + stage + ".csv");
+      for (std::size_t r = 0; r < c.rows.size(); ++r) {
+        const std::string d = c.text(r, "dataset");
+        if (d == "all")
+          os << "testing," << method << ',' << c.text(r, "f_score") << ',' << c.text(r, "macro_f1") << ','
+             << paper_text({"classifier", "f_score_testing"}) << ",nine road-controller pairs\n";
+        if (d == "validation")
+          os << "validation_fixed_controller_B," << method << ',' << c.text(r, "f_score") << ',' << c.text(r, "macro_f1")
+             << ",,A-B-C with controller B\n";
+      }
     }
     // Online: the gain set in use against the true class at every 0.5 s.
-    const TextCsv tr = read(dir + "/t4_raisc_trace.csv");
-    std::vector<int> truth, pred;
-    const std::string all_case = std::to_string(3 * R4);
-    double next = 0.5;
-    for (std::size_t r = 0; r < tr.rows.size(); ++r) {
-      if (tr.text(r, "case") != all_case) continue;
-      const double t = tr.number(r, "t_s");
-      if (t + 1e-9 < next) continue;
-      next += 0.5;
-      truth.push_back(RoadClass::of(tr.text(r, "true_class")).index());
-      pred.push_back(t < 1.0 - 1e-9 ? -1 : static_cast<int>(tr.number(r, "controller_mode")));
+    for (const auto& [stage, method] : {std::pair<std::string, std::string>{"t4_raisc", "pnn"},
+                                        {"t4_raisc_iso_psd", "iso_psd"}}) {
+      const TextCsv tr = read(dir + "/" + stage + "_trace.csv");
+      std::vector<int> truth, pred;
+      const std::string all_case = std::to_string(3 * R4);
+      double next = 0.5;
+      for (std::size_t r = 0; r < tr.rows.size(); ++r) {
+        if (tr.text(r, "case") != all_case) continue;
+        const double t = tr.number(r, "t_s");
+        if (t + 1e-9 < next) continue;
+        next += 0.5;
+        truth.push_back(RoadClass::of(tr.text(r, "true_class")).index());
+        pred.push_back(t < 1.0 - 1e-9 ? -1 : static_cast<int>(tr.number(r, "controller_mode")));
+      }
+      const auto s = score_classification(truth, pred, 3);
+      os << "validation_online_raisc," << method << ',' << s.f_score << ',' << s.macro_f1 << ','
+         << paper_text({"classifier", "f_score_validation"}) << ",A-B-C run of RAISC: gain set in use vs true class\n";
     }
-    const auto s = score_classification(truth, pred, 3);
-    os << "validation_online_raisc," << s.f_score << ',' << s.macro_f1 << ','
-       << paper_text({"classifier", "f_score_validation"}) << ",A-B-C run of RAISC: gain set in use vs true class\n";
     emit("classifier.csv", os.str());
     std::filesystem::copy_file(dir + "/classifier_lambda_1_fig6a.csv", dir + "/fig6a_insensitive_index.csv",
                                std::filesystem::copy_options::overwrite_existing);
@@ -243,7 +250,7 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
   {
     std::ostringstream os;
     os << "controller,road,frequency_hz,psd_m2_s4_per_hz\n";
-    for (const char* ctrl : {"passive", "ann", "ihosm", "raisc", "skyhook", "lqr"}) {
+    for (const char* ctrl : {"passive", "ann", "ihosm", "raisc", "skyhook", "lqr", "raisc_iso_psd"}) {
       const TextCsv t = read(dir + "/t4_" + std::string(ctrl) + "_psd.csv");
       for (std::size_t r = 0; r < t.rows.size(); ++r) {
         const int g = std::stoi(t.text(r, "case")) / R4;
