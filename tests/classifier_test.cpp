@@ -12,6 +12,8 @@
 #include "core/classify/pnn.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/random/rng.hpp"
+#include "core/road/iso8608.hpp"
+#include "optimize/classifier/classifier_robustness.hpp"
 
 using namespace raisc;
 
@@ -128,4 +130,134 @@ TEST_CASE("training on short records, online equals batch classification", "[cla
   });
   REQUIRE(online_classes.size() >= batch.size());
   for (std::size_t i = 0; i < batch.size(); ++i) CHECK(online_classes[i] == batch[i].cls);
+}
+
+
+namespace {
+
+/// The classifier-rate record of one closed-loop run on an ISO road.
+CapturedSignal record(const std::string& controller, char road, double kmh, double seconds, std::uint64_t seed,
+                      const ClassifierModel& m) {
+  ScenarioConfig s;
+  s.controller.type = controller;
+  s.road.type = "iso";
+  s.road.road_class = std::string(1, road);
+  s.road.speed_kmh = kmh;
+  s.simulation.duration = seconds;
+  s.simulation.seed = seed;
+  return capture_signal(s, m);
+}
+
+ClassifierModel paper_car_iso_psd() {
+  const VehicleParams car;
+  return iso_psd_model(car.sprung_mass, car.unsprung_mass, car.tire_stiffness);
+}
+
+}  // namespace
+
+TEST_CASE("iso_psd: the road PSD of any design at any speed, without training", "[classify][iso_psd]") {
+  const ClassifierModel m = paper_car_iso_psd();
+  for (const char* ctrl : {"passive", "skyhook"})
+    for (double kmh : {25.0, 70.0})
+      for (char road : {'A', 'C', 'E'}) {
+        const CapturedSignal c = record(ctrl, road, kmh, 20, 1000 + static_cast<std::uint64_t>(kmh) + road, m);
+        std::vector<double> ratio;
+        int right = 0, frames = 0;
+        for (const auto& f : classify_frames(m, c.in)) {
+          if (f.status == FrameStatus::none) continue;
+          REQUIRE(f.status == FrameStatus::ok);
+          ++frames;
+          right += m.class_names[static_cast<std::size_t>(f.cls)][0] == road;
+          ratio.push_back(f.features[0] / iso8608_gq0(road));
+          double total = 0;
+          for (double p : f.probabilities) total += p;
+          CHECK(total == Approx(1.0).margin(1e-9));
+        }
+        std::sort(ratio.begin(), ratio.end());
+        const double median = ratio[ratio.size() / 2];
+        INFO(ctrl << " " << kmh << " km/h, class " << road << ": " << right << "/" << frames << " right, median G/G_class "
+                  << median);
+        CHECK(right >= 0.9 * frames);
+        CHECK(median > 0.8);  // within a factor 1.25 of the class mean (the limits are a factor 2)
+        CHECK(median < 1.25);
+      }
+}
+
+TEST_CASE("frames outside what a model knows are 'unknown' with the reason", "[classify][status]") {
+  const ClassifierModel iso = paper_car_iso_psd();
+  const CapturedSignal slow = record("passive", 'B', 1.0, 4, 3, iso);  // 1 km/h: no bin in the spatial band
+  for (const auto& f : classify_frames(iso, slow.in))
+    if (f.status != FrameStatus::none) {
+      CHECK(f.status == FrameStatus::unknown);
+      CHECK_THAT(f.reason, Catch::Contains("DFT bins in the spatial band"));
+    }
+  ClassifierInput no_speed = slow.in;
+  no_speed.speed = NAN;
+  CHECK_THAT(classify_frames(iso, no_speed).back().reason, Catch::Contains("no speed"));
+
+  ClassifierTrainingConfig t;
+  t.base.controller.type = "hosm";
+  t.gains = read_controller_database(std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml");
+  t.train_duration = 20;
+  t.test_duration = 4;
+  t.validation_segment = 2;
+  t.excitation_frequencies = 45;
+  t.excitation_duration = 2;
+  ClassifierTrainingReport rep;
+  const ClassifierModel m = train_road_classifier(t, rep);
+  CHECK(m.speed_min == 40);
+  CHECK(m.speed_max == 40);
+  REQUIRE(m.feature_hi.size() == m.selected.size());
+  // The model round-trips with its ranges.
+  const ClassifierModel back = classifier_from_yaml(YAML::Load(classifier_text(m)), "m.yaml");
+  CHECK(back.feature_hi == m.feature_hi);
+  CHECK(back.speed_max == m.speed_max);
+  // Another speed: every frame unknown, none a confident wrong class.
+  int unknown = 0, frames = 0;
+  for (const auto& f : classify_frames(m, record("passive", 'B', 70, 6, 5, m).in))
+    if (f.status != FrameStatus::none) {
+      ++frames;
+      unknown += f.status == FrameStatus::unknown && f.reason.find("speed 70 km/h outside the trained 40-40 km/h") == 0;
+    }
+  CHECK(unknown == frames);
+  // A rougher road than any trained: its frames are unknown ("amplitude").
+  unknown = frames = 0;
+  for (const auto& f : classify_frames(m, record("passive", 'F', 40, 6, 7, m).in))
+    if (f.status != FrameStatus::none) {
+      ++frames;
+      unknown += f.status == FrameStatus::unknown && f.reason.find("amplitude beyond the training range") == 0;
+    }
+  INFO(unknown << " of " << frames << " class-F frames unknown");
+  CHECK(unknown >= 0.9 * frames);
+  // The iso_psd model round-trips too.
+  const ClassifierModel iso_back = classifier_from_yaml(YAML::Load(classifier_text(iso)), "iso.yaml");
+  CHECK(iso_back.method == "iso_psd");
+  CHECK(iso_back.iso.tapers == iso.iso.tapers);
+}
+
+TEST_CASE("robustness grid: same cells for any thread count, counts add up", "[classify][robustness]") {
+  const ClassifierModel iso = paper_car_iso_psd();
+  RobustnessGrid g;
+  g.controllers = {"passive", "hosm:B"};
+  g.speeds = {30, 60};
+  g.classes = {"B", "D"};
+  g.duration = 6;
+  ScenarioConfig base;
+  const ControllerDatabase db = read_controller_database(std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml");
+  g.threads = 1;
+  const auto one = evaluate_robustness(base, db, {&iso}, g);
+  g.threads = 2;
+  const auto two = evaluate_robustness(base, db, {&iso}, g);
+  REQUIRE(one.size() == 8);
+  REQUIRE(two.size() == 8);
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    CHECK(one[i].status == "ok");
+    CHECK(one[i].right == two[i].right);
+    CHECK(one[i].road_seed == two[i].road_seed);
+    CHECK(one[i].frames == one[i].right + one[i].wrong + one[i].unknown);
+    CHECK(one[i].frames == 11);  // output instants 1, 1.5, ..., 6 s
+  }
+  CHECK(one[0].road_seed != one[1].road_seed);
+  g.controllers = {"hosm:Q"};
+  CHECK_THROWS_WITH(evaluate_robustness(base, db, {&iso}, g), Catch::Contains("hosm:Q"));
 }

@@ -182,6 +182,35 @@ TEST_CASE("classify and features read a measured signal and reject bad ones", "[
   CHECK_THAT(run("classify --model " + sig + " --in " + sig).out, Catch::Contains("not a raisc road classifier"));
 }
 
+TEST_CASE("classify reads raisc's own trace, at any speed, with a status per frame", "[cli][classify]") {
+  const std::string trace = tmp("trace_c.csv"), metrics = tmp("trace_c_metrics.csv");
+  REQUIRE(run("simulate --controller passive --road C --speed 55 --duration 6 --trace " + trace + " --metrics " + metrics).code == 0);
+  const Run iso = run("classify --method iso_psd --in " + trace + " --speed 55");
+  REQUIRE(iso.code == 0);
+  CHECK_THAT(iso.out, Catch::StartsWith("t_s,class,p_A,p_B,p_C,p_D,p_E,p_F,p_G,p_H,status,reason\n0.5,,,,,,,,,,none,\n1,C,"));
+  int frames = 0, right = 0;
+  std::istringstream lines(iso.out);
+  std::string line;
+  std::getline(lines, line);  // header
+  while (std::getline(lines, line)) {
+    const auto a = line.find(','), b = line.find(',', a + 1);
+    if (line.find(",ok,") == std::string::npos) continue;
+    ++frames;
+    right += line.substr(a + 1, b - a - 1) == "C";
+  }
+  CHECK(frames == 11);  // output instants 1, 1.5, ..., 6 s
+  CHECK(right >= 10);
+  CHECK(iso.out.find(",unknown,") == std::string::npos);
+  // A model trained at 40 km/h says 'unknown' at 55 instead of a class.
+  const std::string model = tmp("cls40.yaml");
+  REQUIRE(run("train-classifier --train-duration 12 --test-duration 4 --out " + model).code == 0);
+  const Run pnn = run("classify --model " + model + " --in " + trace + " --speed 55");
+  REQUIRE(pnn.code == 0);
+  CHECK_THAT(pnn.out, Catch::Contains(",,,,unknown,speed 55 km/h outside the trained 40-40 km/h\n"));
+  CHECK_THAT(run("classify --model " + model + " --in " + trace + " --column body_acc_m_s2").out,
+             Catch::Contains("\n1,"));
+}
+
 TEST_CASE("shipped studies validate, run and check report errors and failures by exit code", "[cli][study]") {
   for (const char* s : {"passive_grid", "road_monte_carlo", "tune_then_evaluate"}) {
     const Run c = run(std::string("check ") + RAISC_SOURCE_DIR + "/studies/examples/" + s + ".yaml");

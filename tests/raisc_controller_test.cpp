@@ -2,6 +2,7 @@
 // default set before the first frame; bad databases rejected.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -56,6 +57,37 @@ TEST_CASE("the online classifier switches the HOSM-NSTSM gain set with the road"
   ScenarioConfig passive = cfg;
   passive.controller.type = "passive";
   CHECK(r.result.metrics.rms_body_acc < run_scenario(passive).result.metrics.rms_body_acc);
+}
+
+TEST_CASE("RAISC online with the iso_psd classifier: classes without a set take the nearest set", "[raisc][iso_psd]") {
+  const fs::path dir = fs::temp_directory_path() / ("raisc_online_iso_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const VehicleParams car;
+  const std::string model = (dir / "iso.yaml").string();
+  save_classifier(model, iso_psd_model(car.sprung_mass, car.unsprung_mass, car.tire_stiffness));
+  ScenarioConfig cfg;
+  cfg.controller.type = "raisc";
+  cfg.controller.raisc.database = std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml";
+  cfg.controller.raisc.classifier = model;
+  cfg.road.type = "sequence";
+  cfg.road.sequence = {{"A", 8}, {"C", 8}, {"E", 8}};  // E has no set: the law of C
+  cfg.simulation.duration = 24;
+  cfg.simulation.trace_decimation = 100;
+  Trace tr;
+  const auto r = run_scenario(cfg, &tr);
+  REQUIRE(r.result.status == SimStatus::ok);
+  int agree = 0, counted = 0;
+  for (const auto& row : tr.rows) {
+    if (row.t < 1.0 - 1e-9) {
+      CHECK(row.controller_mode == 1);  // default set B until the first frame completes
+      continue;
+    }
+    if (std::fmod(row.t, 8.0) < 1.5) continue;  // the frame still holds the previous class
+    ++counted;
+    agree += row.controller_mode == std::min(row.road_class - 'A', 2);
+  }
+  INFO("gain set equals the nearest set of the true class in " << agree << " of " << counted << " samples");
+  CHECK(agree >= 0.95 * counted);
 }
 
 TEST_CASE("RAISC rejects a database or a configuration it cannot use", "[raisc]") {
