@@ -12,6 +12,7 @@
 #include "core/classify/pnn.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/random/rng.hpp"
+#include "tests/support/short_training.hpp"
 #include "core/road/iso8608.hpp"
 #include "optimize/classifier/classifier_robustness.hpp"
 
@@ -96,14 +97,7 @@ TEST_CASE("F-score of eq (41) on a hand-computed case", "[classify][score]") {
 }
 
 TEST_CASE("training on short records, online equals batch classification", "[classify][training]") {
-  ClassifierTrainingConfig t;
-  t.base.controller.type = "hosm";
-  t.gains = read_controller_database(std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml");
-  t.train_duration = 20;
-  t.test_duration = 8;
-  t.validation_segment = 4;
-  t.excitation_frequencies = 45;
-  t.excitation_duration = 2;
+  const ClassifierTrainingConfig t = raisc::test::short_training();
   ClassifierTrainingReport rep;
   const ClassifierModel m = train_road_classifier(t, rep);
   CHECK(m.signal == "wheel_acc");  // the paper's finding: unsprung acceleration is insensitive
@@ -195,14 +189,7 @@ TEST_CASE("frames outside what a model knows are 'unknown' with the reason", "[c
   no_speed.speed = NAN;
   CHECK_THAT(classify_frames(iso, no_speed).back().reason, Catch::Contains("no speed"));
 
-  ClassifierTrainingConfig t;
-  t.base.controller.type = "hosm";
-  t.gains = read_controller_database(std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml");
-  t.train_duration = 20;
-  t.test_duration = 4;
-  t.validation_segment = 2;
-  t.excitation_frequencies = 45;
-  t.excitation_duration = 2;
+  const ClassifierTrainingConfig t = raisc::test::short_training(20, 4, 2);
   ClassifierTrainingReport rep;
   const ClassifierModel m = train_road_classifier(t, rep);
   CHECK(m.speed_min == 40);

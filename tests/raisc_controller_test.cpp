@@ -11,34 +11,39 @@
 #include "core/control/raisc_controller.hpp"
 #include "core/scenario/controller_data.hpp"
 #include "core/scenario/run_scenario.hpp"
+#include "tests/support/short_training.hpp"
 
 using namespace raisc;
 namespace fs = std::filesystem;
 
-TEST_CASE("the online classifier switches the HOSM-NSTSM gain set with the road", "[raisc]") {
-  const fs::path dir = fs::temp_directory_path() / ("raisc_online_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string db = std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml";
-  ClassifierTrainingConfig t;
-  t.base.controller.type = "hosm";
-  t.gains = read_controller_database(db);
-  t.train_duration = 30;
-  t.test_duration = 4;
-  t.validation_segment = 4;
-  t.excitation_frequencies = 45;
-  t.excitation_duration = 2;
-  ClassifierTrainingReport rep;
-  const std::string model = (dir / "cls.yaml").string();
-  save_classifier(model, train_road_classifier(t, rep));
+namespace {
 
+/// RAISC with a database and a classifier model on a sequence of ISO roads.
+ScenarioConfig raisc_on_sequence(const std::string& db, const std::string& model, std::vector<RoadSegment> sequence) {
   ScenarioConfig cfg;
   cfg.controller.type = "raisc";
   cfg.controller.raisc.database = db;
   cfg.controller.raisc.classifier = model;
   cfg.road.type = "sequence";
-  cfg.road.sequence = {{"A", 10}, {"C", 10}, {"B", 10}};
-  cfg.simulation.duration = 30;
+  cfg.road.sequence = std::move(sequence);
+  cfg.simulation.duration = 0;
+  for (const auto& seg : cfg.road.sequence) cfg.simulation.duration += seg.duration;
   cfg.simulation.trace_decimation = 100;
+  return cfg;
+}
+
+}  // namespace
+
+TEST_CASE("the online classifier switches the HOSM-NSTSM gain set with the road", "[raisc]") {
+  const fs::path dir = fs::temp_directory_path() / ("raisc_online_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string db = std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml";
+  const ClassifierTrainingConfig t = raisc::test::short_training(30, 4, 4);
+  ClassifierTrainingReport rep;
+  const std::string model = (dir / "cls.yaml").string();
+  save_classifier(model, train_road_classifier(t, rep));
+
+  const ScenarioConfig cfg = raisc_on_sequence(db, model, {{"A", 10}, {"C", 10}, {"B", 10}});
   Trace tr;
   const auto r = run_scenario(cfg, &tr);
   REQUIRE(r.result.status == SimStatus::ok);
@@ -65,14 +70,9 @@ TEST_CASE("RAISC online with the iso_psd classifier: classes without a set take 
   const VehicleParams car;
   const std::string model = (dir / "iso.yaml").string();
   save_classifier(model, iso_psd_model(car.sprung_mass, car.unsprung_mass, car.tire_stiffness));
-  ScenarioConfig cfg;
-  cfg.controller.type = "raisc";
-  cfg.controller.raisc.database = std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml";
-  cfg.controller.raisc.classifier = model;
-  cfg.road.type = "sequence";
-  cfg.road.sequence = {{"A", 8}, {"C", 8}, {"E", 8}};  // E has no set: the law of C
-  cfg.simulation.duration = 24;
-  cfg.simulation.trace_decimation = 100;
+  // E has no set: the law of C.
+  const ScenarioConfig cfg = raisc_on_sequence(std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml", model,
+                                               {{"A", 8}, {"C", 8}, {"E", 8}});
   Trace tr;
   const auto r = run_scenario(cfg, &tr);
   REQUIRE(r.result.status == SimStatus::ok);
