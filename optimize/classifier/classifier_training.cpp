@@ -317,16 +317,21 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
     int p;
     double wheel = 0, body = 0;
   };
+  // The index's designs: the gain sets (the paper), or every training design
+  // when the training names them (bands insensitive to all of them).
+  const bool over_designs = !cfg.controllers.empty();
+  const std::vector<ScenarioConfig>& index_cfg = over_designs ? design_cfg : ctrl_cfg;
+  const std::size_t SI = index_cfg.size();
   std::vector<Job> jobs;
   for (std::size_t r = 0; r < classes.size(); ++r)
-    for (std::size_t c = 0; c < S; ++c)
+    for (std::size_t c = 0; c < SI; ++c)
       for (int p = 0; p < P; ++p) jobs.push_back({r, c, p});
   const std::size_t records = classes.size() * speeds.size() * designs.size();
   // Runs: the excitations, the training records, the test pairs and the validation run.
-  RunCounter runs{&cfg.progress, 0, jobs.size() + records + classes.size() * S + 1};
+  RunCounter runs{&cfg.progress, 0, jobs.size() + records + classes.size() * S + 1};  // jobs: classes x SI x P
   const auto excitation = spread(jobs.size(), cfg, [&](std::size_t j) {
     const Job& job = jobs[j];
-    const ScenarioConfig& c = ctrl_cfg[job.ctrl];
+    const ScenarioConfig& c = index_cfg[job.ctrl];
     const double f = f1 + (job.p + 0.5) * df;
     const double a = std::sqrt(2.0 * iso8608_temporal_psd(iso8608_gq0(classes[job.road][0]), f, c.road.speed(),
                                                           c.road.waviness) * df);
@@ -353,10 +358,13 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
     jobs[j].body = r.get<double>();
   }
   const int nodes = static_cast<int>(std::floor(f2 / width));
-  // theta of eq (37): |1 - mean over the other sets of sum Gamma_i / sum Gamma_ref|
-  // (for the paper's A, B, C: |1 - 0.5 Gamma_A / Gamma_B - 0.5 Gamma_C / Gamma_B|).
+  // theta of eq (37) over the gain sets: |1 - mean over the other sets of
+  // sum Gamma_i / sum Gamma_ref| (for the paper's A, B, C: |1 - 0.5 Gamma_A /
+  // Gamma_B - 0.5 Gamma_C / Gamma_B|). Over the training designs (which
+  // have no middle reference, and whose deviations the paper's signed mean
+  // would let cancel): the coefficient of variation of sum Gamma_i.
   auto theta = [&](const std::string& sig, std::size_t road, int k) {
-    std::vector<double> sum(S, 0.0);
+    std::vector<double> sum(SI, 0.0);
     int cnt = 0;
     for (const auto& j : jobs) {
       if (j.road != road) continue;
@@ -364,6 +372,12 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
       if (f < k * width || f >= (k + 1) * width) continue;
       sum[j.ctrl] += sig == "wheel_acc" ? j.wheel : j.body;
       cnt += j.ctrl == 0;
+    }
+    if (over_designs) {
+      double mean = 0, var = 0;
+      for (double v : sum) mean += v / static_cast<double>(SI);
+      for (double v : sum) var += (v - mean) * (v - mean) / static_cast<double>(SI);
+      return cnt == 0 || mean <= 0 ? -1.0 : std::sqrt(var) / mean;
     }
     if (cnt == 0 || sum[ref] <= 0) return -1.0;
     double t = 1.0;

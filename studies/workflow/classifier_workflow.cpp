@@ -18,6 +18,7 @@ void describe_classifier_training(ClassifierTrainingConfig& t, FieldRegistry& r)
   r.number("rate", t.model.rate, "Hz", "classifier sample rate");
   r.number("cutoff", t.model.cutoff, "Hz", "anti-alias low-pass cut-off");
   r.text("wavelet", t.model.wavelet, "wavelet of the packet decomposition", wavelet_names());
+  r.integer("levels", t.model.levels, "-", "wavelet packet levels (candidate bands of rate / 2^(levels+1) Hz)");
   r.integer("features", t.feature_count, "-", "features selected by mRMR");
   r.text("feature_case", t.feature_case, "insensitive (Cs-1), all (Cs-2) or time (Cs-3)", {"insensitive", "all", "time"});
   r.text("signal", t.force_signal, "force the measured signal (\"\": chosen by the insensitive index)",
