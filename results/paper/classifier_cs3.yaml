@@ -7,6 +7,7 @@ frame_s: 1
 overlap: 0.5
 wavelet: db4
 levels: 6
+speed_range_kmh: [40, 40]
 features:
   - VAR(time)
   - SRA(time)
@@ -19,6 +20,9 @@ classes:
   - A
   - B
   - C
+feature_range:
+  lo: [34.84933640749496, 4.2428394549194248, 5.9078855058840531]
+  hi: [2554.7888076916734, 38.817628688239282, 50.548277111956118]
 pnn:
   sigma: 0.015848931924611134
   mean:
@@ -1826,7 +1830,7 @@ pnn:
     - [1.0496679955887875, 1.2155262288322322, 1.1841695480504077]
     - [1.3561821693532627, 1.5455504857751312, 1.4051666411391586]
 provenance:
-  stage_hash: aa8f8cbbddfaf794
+  stage_hash: 8ccf0ad8278a5e7d
   classifier_seed: 11185284993724500858
   road_seeds:
     train-A: 11288748085274236506

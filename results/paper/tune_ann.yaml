@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ann
 description: tuned by study paper, stage tune_ann
 provenance:
-  stage_hash: 7af53dda0f09c1c0
+  stage_hash: 85cedb38fcfe00dc
   tune_seed: 5917054126987476635
   optimizer: pso
 sets:

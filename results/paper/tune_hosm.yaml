@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm
 provenance:
-  stage_hash: c9a39d666fa0bc38
+  stage_hash: dcf8f4af5d7e8ea4
   tune_seed: 14798907750049369695
   optimizer: pso
 sets:

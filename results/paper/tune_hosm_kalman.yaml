@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_kalman
 provenance:
-  stage_hash: a7c368dbc386ff41
+  stage_hash: e5235a6def9a0045
   tune_seed: 15069181346411525248
   optimizer: pso
 sets:

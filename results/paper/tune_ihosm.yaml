@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ihosm
 description: tuned by study paper, stage tune_ihosm
 provenance:
-  stage_hash: 56a40f4b72fe7524
+  stage_hash: 498c1eec4ba32688
   tune_seed: 13967970938237579679
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: lqr
 description: tuned by study paper, stage tune_lqr
 provenance:
-  stage_hash: b4bda4be4a535c8c
+  stage_hash: ded4756d3eb2c3c0
   tune_seed: 3424094344541981489
   optimizer: pso
 sets:

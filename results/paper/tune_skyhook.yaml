@@ -2,7 +2,7 @@ raisc: controller_database
 controller: skyhook
 description: tuned by study paper, stage tune_skyhook
 provenance:
-  stage_hash: 094b89b3523fb444
+  stage_hash: 58670d5a1bbf2e28
   tune_seed: 4053410476078150120
   optimizer: pso
 sets:

@@ -26,7 +26,7 @@ const std::vector<TargetInfo>& targets() {
        {"studies/paper.yaml", "studies/examples/passive_grid.yaml", "studies/examples/road_monte_carlo.yaml",
         "studies/examples/tune_then_evaluate.yaml"}},
       {Target::controller_database, "controller_database", {"studies/gains/paper_table2.yaml"}},
-      {Target::classifier_model, "classifier_model", {"results/paper/classifier_lambda_1.yaml"}},
+      {Target::classifier_model, "classifier_model", {"results/paper/classifier_lambda_1.yaml", "results/paper/classifier_iso_psd.yaml"}},
       {Target::numeric_csv, "numeric_csv", {"results/paper/t4_ann_psd.csv", "results/paper/t4_lqr_psd.csv"}},
       {Target::bench_csv, "bench_csv", {"results/actuator/bench_fit_default_bench.csv"}},
       {Target::bench_design, "bench_design", {"results/actuator/bench_fit_design.yaml"}},
