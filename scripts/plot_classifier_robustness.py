@@ -28,33 +28,41 @@ def plot(path):
     fig, axes = plt.subplots(1, len(methods), figsize=(4.2 * len(methods), 0.32 * len(cells) + 1.6), squeeze=False)
     for ax, m in zip(axes[0], methods):
         grid = np.full((len(cells), len(classes)), np.nan)
+        lifted = np.zeros((len(cells), len(classes)), dtype=bool)
         for r in rows:
             if r["method"] != m or r["fraction_right"] == "":
                 continue
-            grid[cells.index((r["controller"], r["speed_kmh"])), classes.index(r["road_class"])] = float(r["fraction_right"])
+            i, j = cells.index((r["controller"], r["speed_kmh"])), classes.index(r["road_class"])
+            grid[i, j] = float(r["fraction_right"])
+            lifted[i, j] = float(r["run_max_tire_load_ratio"]) >= 1
         cmap = plt.get_cmap("RdYlGn").copy()
         cmap.set_bad("0.7")
         ax.imshow(np.ma.masked_invalid(grid), cmap=cmap, vmin=0.5, vmax=1.0, aspect="auto")
         for i in range(len(cells)):
             for j in range(len(classes)):
                 v = grid[i, j]
-                ax.text(j, i, "failed" if np.isnan(v) else f"{100 * v:.0f}", ha="center", va="center", fontsize=7)
+                ax.text(j, i, "failed" if np.isnan(v) else f"{100 * v:.0f}" + ("*" if lifted[i, j] else ""),
+                        ha="center", va="center", fontsize=7)
         ax.set_xticks(range(len(classes)), classes)
         ax.set_yticks(range(len(cells)), [f"{c} @ {s} km/h" for c, s in cells], fontsize=7)
-        ax.set_title(f"{m}: % of frames right")
-        met = {g: [0, 0] for g in ("A-C", "D-E")}
-        low = {}
-        for r in rows:
-            if r["method"] != m:
-                continue
-            g = "A-C" if r["road_class"] in "ABC" else "D-E"
-            met[g][1] += 1
-            v = float(r["fraction_right"]) if r["fraction_right"] else 0.0
-            met[g][0] += v >= GOAL.get(r["road_class"], 0.9)
-            if g not in low or v < low[g][0]:
-                low[g] = (v, f'{r["controller"]} {r["speed_kmh"]} km/h {r["road_class"]}')
-        print(os.path.basename(path), m, "; ".join(
-            f"{g}: {met[g][0]}/{met[g][1]} cells meet the goal, lowest {low[g][0]:.3f} ({low[g][1]})" for g in met if met[g][1]))
+        ax.set_title(f"{m}: % of frames right\n(* the run's S_c >= 1)", fontsize=9)
+        for only_contact in (False, True):
+            met = {g: [0, 0] for g in ("A-C", "D-E")}
+            low = {}
+            for r in rows:
+                if r["method"] != m:
+                    continue
+                if only_contact and (r["run_max_tire_load_ratio"] == "" or float(r["run_max_tire_load_ratio"]) >= 1):
+                    continue
+                g = "A-C" if r["road_class"] in "ABC" else "D-E"
+                met[g][1] += 1
+                v = float(r["fraction_right"]) if r["fraction_right"] else 0.0
+                met[g][0] += v >= GOAL.get(r["road_class"], 0.9)
+                if g not in low or v < low[g][0]:
+                    low[g] = (v, f'{r["controller"]} {r["speed_kmh"]} km/h {r["road_class"]}')
+            print(os.path.basename(path), m, "(runs with S_c < 1)" if only_contact else "(all cells)", "; ".join(
+                f"{g}: {met[g][0]}/{met[g][1]} cells meet the goal, lowest {low[g][0]:.3f} ({low[g][1]})"
+                for g in met if met[g][1]))
     ax.set_xlabel("road class")
     fig.tight_layout()
     out = os.path.splitext(path)[0] + ".png"

@@ -79,6 +79,7 @@ std::vector<RobustnessCell> evaluate_robustness(const ScenarioConfig& base, cons
       return w.take();
     }
     w.put_text("ok");
+    w.put<std::int32_t>(sig.constraints_ok ? 1 : 0).put<double>(sig.max_tire_load_ratio);
     for (const ClassifierModel* m : models) {
       int frames = 0, right = 0, wrong = 0, unknown = 0;
       for (const auto& o : classify_frames(*m, sig.in)) {
@@ -106,6 +107,8 @@ std::vector<RobustnessCell> evaluate_robustness(const ScenarioConfig& base, cons
       ByteReader b(results[i]);
       c.status = b.get_text();
       if (c.status == "ok") {
+        c.constraints_ok = b.get<std::int32_t>() != 0;
+        c.max_tire_load_ratio = b.get<double>();
         for (std::size_t k = 0; k < mi; ++k)
           for (int q = 0; q < 4; ++q) (void)b.get<std::int32_t>();
         c.frames = b.get<std::int32_t>();

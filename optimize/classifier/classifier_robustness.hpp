@@ -46,6 +46,8 @@ struct RobustnessCell {
   std::uint64_t road_seed = 0;
   std::string status = "ok";  ///< ok, or why the cell has no score
   int frames = 0, right = 0, wrong = 0, unknown = 0;
+  bool constraints_ok = false;     ///< the closed-loop run met the stroke, force and S_c limits
+  double max_tire_load_ratio = 0;  ///< its max S_c (> 1: the real tyre would leave the road) [-]
   double fraction_right() const { return frames > 0 ? static_cast<double>(right) / frames : 0.0; }
 };
 

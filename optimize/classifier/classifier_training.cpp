@@ -152,6 +152,8 @@ CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& 
     }
   });
   if (r.result.status != SimStatus::ok) throw ConfigError("classifier data run diverged: " + r.result.message);
+  out.constraints_ok = r.result.metrics.constraints_ok;
+  out.max_tire_load_ratio = r.result.metrics.max_tire_load_ratio;
   return out;
 }
 

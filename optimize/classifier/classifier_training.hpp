@@ -111,6 +111,8 @@ struct CapturedSignal {
   ClassifierInput in;      ///< both accelerometers at the model rate, the run's speed
   std::vector<char> label; ///< the road's class at each sample
   double rate = 0;
+  bool constraints_ok = false;   ///< the run met the stroke, force and S_c limits
+  double max_tire_load_ratio = 0;  ///< the run's max S_c [-]
 };
 CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& m);
 

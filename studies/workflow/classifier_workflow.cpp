@@ -56,13 +56,16 @@ std::vector<ClassifierModel> robustness_models(const ClassifierModel& pnn, const
 
 std::string robustness_csv(const std::vector<RobustnessCell>& cells) {
   std::ostringstream os;
-  os << "method,controller,speed_kmh,road_class,road_seed,status,frames,right,wrong,unknown,fraction_right\n";
+  os << "method,controller,speed_kmh,road_class,road_seed,status,frames,right,wrong,unknown,fraction_right,"
+        "run_constraints_ok,run_max_tire_load_ratio\n";
   for (const auto& c : cells) {
     CsvRow r(6);
-    r << c.method << c.controller << c.speed_kmh << c.road << c.road_seed << c.status << c.frames << c.right << c.wrong
+    r << c.method << c.controller << c.speed_kmh << c.road << seed_text(c.road_seed) << c.status << c.frames << c.right << c.wrong
       << c.unknown;
     if (c.status == "ok" && c.frames > 0) r << c.fraction_right();
     else r.blank();
+    if (c.status == "ok") r << c.constraints_ok << c.max_tire_load_ratio;
+    else r.blank().blank();
     os << r.str() << '\n';
   }
   return os.str();

@@ -56,7 +56,8 @@ void describe_classifier_robustness(RobustnessGrid& g, FieldRegistry& r);
 std::vector<ClassifierModel> robustness_models(const ClassifierModel& pnn, const VehicleParams& vehicle);
 
 /// The grid as CSV: method, controller, speed_kmh, road_class, road_seed,
-/// status, frames, right, wrong, unknown, fraction_right (empty unless ok).
+/// status, frames, right, wrong, unknown, fraction_right (empty unless ok),
+/// run_constraints_ok, run_max_tire_load_ratio (the closed-loop run's).
 std::string robustness_csv(const std::vector<RobustnessCell>& cells);
 
 /// Per method: the smallest fraction right over the A-C cells and over the
