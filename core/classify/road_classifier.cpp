@@ -21,8 +21,15 @@ int ClassifierModel::hop_samples() const {
   return std::max(1, static_cast<int>(std::lround(frame * (1.0 - overlap) * rate)));
 }
 
+const std::vector<std::string>& classifier_methods() {
+  static const std::vector<std::string> v = {"pnn", "iso_psd"};
+  return v;
+}
+
 std::string ClassifierModel::validate() const {
-  if (method != "pnn" && method != "iso_psd") return "classifier.method = " + shown_value(method) + ": must be pnn or iso_psd";
+  const auto& methods = classifier_methods();
+  if (std::find(methods.begin(), methods.end(), method) == methods.end())
+    return "classifier.method = " + shown_value(method) + ": must be one of pnn iso_psd";
   if (method == "iso_psd")
     if (auto e = iso.validate(); !e.empty()) return e;
   if (!(std::isfinite(speed_reference) && speed_reference >= 0 && speed_reference <= 500))

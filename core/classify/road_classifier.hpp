@@ -38,6 +38,9 @@ inline constexpr double kClassifierSpeedMargin = 0.1;
 /// start of a record) is left to the PNN, which names the smoothest class.
 inline constexpr double kClassifierFeatureMargin = 0.5;
 
+/// The classification methods, by name (the model file's `method`).
+const std::vector<std::string>& classifier_methods();
+
 struct ClassifierModel {
   std::string method = "pnn";        ///< pnn (trained, Sect 3.3) or iso_psd (model-based, no training)
   std::string signal = "wheel_acc";  ///< wheel_acc (unsprung) or body_acc (sprung) [m/s^2]

@@ -24,7 +24,7 @@ void describe_classifier_training(ClassifierTrainingConfig& t, FieldRegistry& r)
   r.text("signal", t.force_signal, "force the measured signal (\"\": chosen by the insensitive index)",
          {"", "wheel_acc", "body_acc"});
   r.text("method", t.model.method, "pnn (the paper's, trained) or iso_psd (model-based road PSD, no training)",
-         {"pnn", "iso_psd"});
+         classifier_methods());
   r.number_list("speeds", t.speeds, "km/h", "speeds of the training records (default the scenario's)");
   r.list("controllers", t.controllers,
          "designs of the training records: a controller type with its default gains, or TYPE:SET of the "
