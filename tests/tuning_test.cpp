@@ -77,3 +77,55 @@ TEST_CASE("constraints are g(x) <= 0 against the limits", "[tuning]") {
   CHECK_THROWS_WITH(TuningProblem(TuningScenario{short_scenario("passive"), {1}, "rms_body_acc"}),
                     Catch::Contains("has no tuned gains"));
 }
+
+TEST_CASE("chance constraints: worst case and quantiles over realisations", "[tuning][robust]") {
+  std::vector<double> g;
+  for (int i = 20; i >= 1; --i) g.push_back(0.01 * i - 0.15);  // -0.14 .. 0.05, shuffled order irrelevant
+  CHECK(ConstraintAggregate::parse("worst").apply(g) == Approx(0.05));
+  // quantile:0.95 of 20: met on ceil(19) roads -> the 19th smallest.
+  CHECK(ConstraintAggregate::parse("quantile:0.95").required(20) == 19);
+  CHECK(ConstraintAggregate::parse("quantile:0.95").apply(g) == Approx(0.04));
+  CHECK(ConstraintAggregate::parse("quantile:0.5").apply({3.0, -1.0, 2.0, 0.5}) == Approx(0.5));
+  CHECK(ConstraintAggregate::parse("quantile:1").text() == "worst");
+  CHECK(ConstraintAggregate::parse("quantile:0.9").text() == "quantile:0.9");
+  for (const char* bad : {"quantile:0", "quantile:1.5", "quantile:", "quantile:x", "median", ""})
+    CHECK_THROWS_WITH(ConstraintAggregate::parse(bad), Catch::Contains("worst or quantile:Q"));
+  // Clopper-Pearson: with no violation the closed form 1 - (1 - c)^(1/m); else
+  // the bound's defining property P(Binomial(m, p) <= v) = 1 - c.
+  for (int m : {1, 20, 59})
+    CHECK(violation_upper_bound(0, m) == Approx(1.0 - std::pow(0.05, 1.0 / m)).epsilon(1e-10));
+  for (const auto& [v, m] : {std::pair{2, 20}, {5, 30}, {1, 3}}) {
+    const double p = violation_upper_bound(v, m);
+    double cdf = 0;
+    for (int i = 0; i <= v; ++i) cdf += std::exp(std::lgamma(m + 1.0) - std::lgamma(i + 1.0) - std::lgamma(m - i + 1.0)) *
+                                        std::pow(p, i) * std::pow(1 - p, m - i);
+    CHECK(cdf == Approx(0.05).epsilon(1e-8));
+  }
+  CHECK(violation_upper_bound(4, 4) == 1.0);
+  // 95 % confidence of a violation probability below 5 %: 59 clean roads.
+  const int n = roads_for_confidence(0.05, 0.95);
+  CHECK(std::pow(0.95, n) <= 0.05);
+  CHECK(std::pow(0.95, n - 1) > 0.05);
+  CHECK(n == 59);
+}
+
+TEST_CASE("the tuning problem aggregates each constraint over its realisations", "[tuning][robust]") {
+  const std::vector<std::uint64_t> seeds = {11, 12, 13, 14, 15};
+  ScenarioConfig base = short_scenario("skyhook");
+  base.road.road_class = "C";
+  // Each realisation on its own: its g_3 (S_c).
+  std::vector<double> g3;
+  for (auto s : seeds) {
+    const GainScore one = TuningProblem(TuningScenario{base, {s}, "rms_body_acc"}).score({2500.0, 0.0});
+    g3.push_back(one.evaluation.constraints[2]);
+  }
+  std::vector<double> sorted = g3;
+  std::sort(sorted.begin(), sorted.end());
+  const auto all = [&](const char* a) {
+    return TuningProblem(TuningScenario{base, seeds, "rms_body_acc", ConstraintAggregate::parse(a)}).score({2500.0, 0.0});
+  };
+  CHECK(all("worst").evaluation.constraints[2] == sorted[4]);
+  CHECK(all("quantile:0.6").evaluation.constraints[2] == sorted[2]);  // met on ceil(3) of 5
+  CHECK(all("quantile:0.2").evaluation.constraints[2] == sorted[0]);
+  CHECK(sorted[0] < sorted[4]);  // the roads differ, so the aggregates do
+}

@@ -20,6 +20,11 @@ std::string TuneOptions::validate() const {
   if (auto e = work_limit_message("--realisations", realisations, kMaxRealisations); !e.empty()) return e;
   if (auto e = work_limit_message("--held-out", held_out, kMaxRealisations); !e.empty()) return e;
   if (auto e = threads_rule(threads); !e.empty()) return e;
+  try {
+    (void)ConstraintAggregate::parse(aggregate);
+  } catch (const ConfigError& e) {
+    return std::string("--aggregate (aggregate): ") + e.what();
+  }
   const double evaluations = budget > 0 ? static_cast<double>(budget) : static_cast<double>(pso.swarm) * pso.iterations;
   if (auto e = work_limit_message("closed-loop runs of the tuning (evaluations x --realisations)",
                                   evaluations * (realisations + 0.0), kMaxTuneRuns, 0, 0.01);
@@ -40,7 +45,7 @@ TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const
   TunedSet t;
   for (int k = 0; k < o.realisations; ++k) t.tuning_seeds.push_back(tuning_realisation_seed(o.seed, k));
   for (int k = 0; k < o.held_out; ++k) t.held_out_seeds.push_back(held_out_realisation_seed(o.seed, k));
-  TuningScenario s{base, t.tuning_seeds, o.objective};
+  TuningScenario s{base, t.tuning_seeds, o.objective, ConstraintAggregate::parse(o.aggregate)};
   const TuningProblem problem(s);
   t.keys = problem.variable_names();
   t.result = run_optimizer(problem, o, cb);

@@ -21,6 +21,9 @@ struct TuneOptions {
   long budget = 0;                ///< NLopt evaluations; 0: pso.swarm * pso.iterations
   int realisations = 1;           ///< road realisations in the objective
   int held_out = 3;               ///< realisations for the held-out check
+  /// Each constraint over the tuning realisations: worst | quantile:Q
+  /// (optimize/tuning/chance_constraint.hpp).
+  std::string aggregate = "worst";
   std::uint64_t seed = 1;         ///< tuning seed: optimiser and realisation seeds derive from it
   int threads = 0;                ///< batch evaluation threads (PSO); 0: all cores
   std::string objective = "rms_body_acc";

@@ -86,7 +86,9 @@ GainScore TuningProblem::score_of(const std::vector<std::string>& pieces) const 
     e.constraints.assign(3, kFailedViolation);
     return out;
   };
-  double sum = 0.0, stroke = 0.0, force = 0.0, sc = 0.0;
+  const ConstraintLimits& l = s_.base.limits;
+  double sum = 0.0;
+  std::vector<double> g_stroke, g_force, g_sc;  // per realisation
   for (const std::string& piece : pieces) {
     ByteReader r(piece);
     if (r.get<PieceKind>() == PieceKind::config_error) return fail(r.get_text());
@@ -96,13 +98,12 @@ GainScore TuningProblem::score_of(const std::vector<std::string>& pieces) const 
     out.runs.push_back(m);
     if (status != SimStatus::ok) return fail(message);
     sum += s_.objective == "rms_body_acc" ? m.rms_body_acc : m.rms_body_acc_wk;
-    stroke = std::max(stroke, m.max_abs_stroke);
-    force = std::max(force, m.max_abs_force);
-    sc = std::max(sc, m.max_tire_load_ratio);
+    g_stroke.push_back(m.max_abs_stroke / l.max_stroke - 1.0);
+    g_force.push_back(m.max_abs_force / l.max_force - 1.0);
+    g_sc.push_back(m.max_tire_load_ratio / l.max_tire_load_ratio - 1.0);
   }
-  const ConstraintLimits& l = s_.base.limits;
   e.objective = sum / static_cast<double>(s_.seeds.size());
-  e.constraints = {stroke / l.max_stroke - 1.0, force / l.max_force - 1.0, sc / l.max_tire_load_ratio - 1.0};
+  e.constraints = {s_.aggregate.apply(g_stroke), s_.aggregate.apply(g_force), s_.aggregate.apply(g_sc)};
   return out;
 }
 

@@ -6,7 +6,8 @@
 //   g1 = max|stroke| / limits.max_stroke - 1
 //   g2 = max|F_a|   / limits.max_force - 1
 //   g3 = max S_c    / limits.max_tire_load_ratio - 1
-// with the maxima taken over every realisation. A run that diverges (or a
+// per realisation, aggregated over the realisations as configured
+// (chance_constraint.hpp: worst, the largest, by default; or a quantile). A run that diverges (or a
 // gain set the design cannot be built with, e.g. an LQR without a
 // stabilising solution) is infeasible: objective kFailedObjective and every
 // g = kFailedViolation, with the reason in Evaluation::status.
@@ -17,6 +18,7 @@
 #include "core/scenario/scenario_config.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "optimize/problem/problem.hpp"
+#include "optimize/tuning/chance_constraint.hpp"
 
 namespace raisc {
 
@@ -31,6 +33,7 @@ struct TuningScenario {
   ScenarioConfig base;               ///< controller.type selects the gains tuned
   std::vector<std::uint64_t> seeds;  ///< one run seed per road realisation
   std::string objective = "rms_body_acc";  ///< rms_body_acc | rms_body_acc_wk
+  ConstraintAggregate aggregate;     ///< each constraint over the realisations (worst: their max)
 };
 
 /// Metrics of one gain set over the scenario's realisations.

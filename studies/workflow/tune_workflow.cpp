@@ -34,7 +34,9 @@ void TuneWorkflowOptions::describe(FieldRegistry& r) {
   r.text("boundary", tune.pso.boundary, "PSO: what a particle leaving the ranges does", {"clamp", "reflect", "random"});
   r.number("time_budget", tune.pso.time_budget_s, "s", "stop after this wall time (0: none; makes the result depend on the machine)");
   r.integer("realisations", tune.realisations, "-", "road realisations in the objective (their mean)");
-  r.integer("held_out", tune.held_out, "-", "held-out realisations for the check against passive");
+  r.integer("held_out", tune.held_out, "-", "held-out realisations: the check against passive and the violation statistics");
+  r.text("aggregate", tune.aggregate,
+         "each constraint over the realisations: worst (met on every road) or quantile:Q (met on ceil(Q N) of them)");
   r.text("objective", tune.objective, "what is minimised", {"rms_body_acc", "rms_body_acc_wk"});
   r.seed("seed", tune.seed, "tuning seed: the optimiser and the road realisations derive from it "
                             "(a study stage: derived from the study seed and the stage name)");
@@ -61,7 +63,13 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
   std::vector<double> ho;
   double ho_stroke = 0, ho_force = 0, ho_sc = 0;
   bool ho_ok = t.held_out.evaluation.ok;
+  // A held-out road is violated when its run fails or breaks a limit.
+  const int ho_roads = static_cast<int>(t.held_out_seeds.size());
+  int ho_violations = t.held_out.evaluation.ok ? 0 : ho_roads;
+  double ho_worst = 0;
   for (const auto& m : t.held_out.runs) {
+    ho_violations += t.held_out.evaluation.ok && !m.constraints_ok;
+    ho_worst = std::max(ho_worst, m.rms_body_acc);
     ho.push_back(m.rms_body_acc);
     ho_stroke = std::max(ho_stroke, m.max_abs_stroke);
     ho_force = std::max(ho_force, m.max_abs_force);
@@ -73,7 +81,9 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
   // Eq (43) on the held-out roads; undefined (empty) when none were held out.
   const double dec = ps.mean > 0 ? 100.0 * (1.0 - hs.mean / ps.mean) : std::numeric_limits<double>::quiet_NaN();
   double t_stroke = 0, t_force = 0, t_sc = 0;
+  int t_violations = t.tuning.evaluation.ok ? 0 : static_cast<int>(t.tuning_seeds.size());
   for (const auto& m : t.tuning.runs) {
+    t_violations += t.tuning.evaluation.ok && !m.constraints_ok;
     t_stroke = std::max(t_stroke, m.max_abs_stroke);
     t_force = std::max(t_force, m.max_abs_force);
     t_sc = std::max(t_sc, m.max_tire_load_ratio);
@@ -82,7 +92,12 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
   row << controller << road << o.optimizer << seed_text(o.seed) << t.tuning.evaluation.status << t.result.evaluations
       << t.result.iterations << t.result.stop_text() << t.tuning.evaluation.objective << t.tuning.evaluation.feasible()
       << t_stroke << t_force << t_sc << hs.mean << hs.ci95_half << ps.mean << dec << ho_stroke << ho_force << ho_sc
-      << ho_ok;
+      << ho_ok << o.aggregate << t_violations << ho_roads;
+  if (ho_roads > 0)
+    row << ho_violations << static_cast<double>(ho_violations) / ho_roads << violation_upper_bound(ho_violations, ho_roads)
+        << ho_worst;
+  else
+    row.blank().blank().blank().blank();
   for (double g : t.gains) row << g;
   out.table_row = row.str();
   for (const auto& r : t.result.log) {
@@ -111,7 +126,16 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
     m["held_out_passive_rms_body_acc"] = rules::shortest(ps.mean);
     m["held_out_decrease_pct"] = rules::shortest(dec);
     m["held_out_constraints_ok"] = ho_ok;
+    m["held_out_rms_body_acc_ci95"] = rules::shortest(hs.ci95_half);
+    m["held_out_rms_body_acc_worst"] = rules::shortest(ho_worst);
+    m["held_out_roads"] = ho_roads;
+    m["held_out_violations"] = ho_violations;
+    m["held_out_violation_fraction"] = rules::shortest(static_cast<double>(ho_violations) / ho_roads);
+    m["held_out_violation_upper95"] = rules::shortest(violation_upper_bound(ho_violations, ho_roads));
   }
+  m["aggregate"] = o.aggregate;
+  m["tuning_roads"] = static_cast<int>(t.tuning_seeds.size());
+  m["tuning_violations"] = t_violations;
   set["metrics"] = m;
   YAML::Node p;
   p["stop_reason"] = t.result.stop_text();
@@ -127,6 +151,15 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
                 controller.c_str(), road.c_str(), t.tuning.evaluation.objective, out.feasible ? "feasible" : "INFEASIBLE",
                 hs.mean, ps.mean, dec, t.result.evaluations, t.result.wall_time_s, t.result.stop_text().c_str());
   out.summary = line;
+  if (ho_roads > 0) {
+    // The statement the held-out roads support (Clopper-Pearson, 95 %).
+    std::snprintf(line, sizeof line,
+                  "; constraints broken on %d of %d tuning roads (%s) and %d of %d held-out roads: violation "
+                  "probability <= %.3g with 95 %% confidence",
+                  t_violations, static_cast<int>(t.tuning_seeds.size()), o.aggregate.c_str(), ho_violations, ho_roads,
+                  violation_upper_bound(ho_violations, ho_roads));
+    out.summary += line;
+  }
   return out;
 }
 
@@ -180,7 +213,9 @@ std::string tune_table_header(const std::vector<GainRange>& ranges) {
       "controller,road,optimizer,tune_seed,status,evaluations,iterations,stop_reason,objective,feasible,"
       "tuning_max_abs_stroke_m,tuning_max_abs_force_N,tuning_max_tire_load_ratio,held_out_rms_body_acc_m_s2,"
       "held_out_rms_body_acc_ci95,held_out_passive_rms_body_acc_m_s2,held_out_decrease_pct,held_out_max_abs_stroke_m,"
-      "held_out_max_abs_force_N,held_out_max_tire_load_ratio,held_out_constraints_ok";
+      "held_out_max_abs_force_N,held_out_max_tire_load_ratio,held_out_constraints_ok,aggregate,tuning_violations,"
+      "held_out_roads,held_out_violations,held_out_violation_fraction,held_out_violation_upper95,"
+      "held_out_rms_body_acc_worst_m_s2";
   for (const auto& r : ranges) h += "," + r.key;
   return h;
 }
