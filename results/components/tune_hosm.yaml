@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study components, stage tune_hosm
 provenance:
-  stage_hash: d2ef60eecbaed2ad
+  stage_hash: e311eca636834f33
   tune_seed: 13177145772247189594
   optimizer: pso
 sets:
@@ -23,6 +23,15 @@ sets:
       held_out_passive_rms_body_acc: 0.242680373830673
       held_out_decrease_pct: 47.14084919274566
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.006104985649099719
+      held_out_rms_body_acc_worst: 0.1334633657473362
+      held_out_roads: 5
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.450719728346941
+      aggregate: worst
+      tuning_roads: 3
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -53,6 +62,15 @@ sets:
       held_out_passive_rms_body_acc: 0.48536151453797316
       held_out_decrease_pct: 42.934288354295994
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.012608613179807786
+      held_out_rms_body_acc_worst: 0.2890204504571132
+      held_out_roads: 5
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.450719728346941
+      aggregate: worst
+      tuning_roads: 3
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -83,6 +101,15 @@ sets:
       held_out_passive_rms_body_acc: 0.9707291640991821
       held_out_decrease_pct: 26.95980376822147
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.015457670598814631
+      held_out_rms_body_acc_worst: 0.7165399764986404
+      held_out_roads: 5
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.450719728346941
+      aggregate: worst
+      tuning_roads: 3
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ann
 description: tuned by study paper, stage tune_ann
 provenance:
-  stage_hash: 85cedb38fcfe00dc
+  stage_hash: 4a262ab8fb6292d6
   tune_seed: 5917054126987476635
   optimizer: pso
 sets:
@@ -44,6 +44,15 @@ sets:
       held_out_passive_rms_body_acc: 0.2408097089721847
       held_out_decrease_pct: 59.705535034163205
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.00739302258437274
+      held_out_rms_body_acc_worst: 0.1001356407220573
+      held_out_roads: 3
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -91,6 +100,15 @@ sets:
       held_out_passive_rms_body_acc: 0.4816202239344696
       held_out_decrease_pct: 35.58164938028412
       held_out_constraints_ok: false
+      held_out_rms_body_acc_ci95: 0.013782740969329299
+      held_out_rms_body_acc_worst: 0.31346424921351607
+      held_out_roads: 3
+      held_out_violations: 2
+      held_out_violation_fraction: 0.6666666666666666
+      held_out_violation_upper95: 0.9830475724915585
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -138,6 +156,15 @@ sets:
       held_out_passive_rms_body_acc: 0.9632468958310311
       held_out_decrease_pct: 18.91714288137961
       held_out_constraints_ok: false
+      held_out_rms_body_acc_ci95: 0.04785829471864494
+      held_out_rms_body_acc_worst: 0.8023755781352029
+      held_out_roads: 3
+      held_out_violations: 3
+      held_out_violation_fraction: 1
+      held_out_violation_upper95: 1
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000

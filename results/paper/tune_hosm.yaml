@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm
 provenance:
-  stage_hash: dcf8f4af5d7e8ea4
+  stage_hash: 3d5b2c4e2ce4640e
   tune_seed: 14798907750049369695
   optimizer: pso
 sets:
@@ -23,6 +23,15 @@ sets:
       held_out_passive_rms_body_acc: 0.24170679780460222
       held_out_decrease_pct: 47.52485634048082
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.005879432810136862
+      held_out_rms_body_acc_worst: 0.12956891739855403
+      held_out_roads: 3
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -49,6 +58,15 @@ sets:
       held_out_passive_rms_body_acc: 0.4834143892796113
       held_out_decrease_pct: 42.90337054714595
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.011332689386509056
+      held_out_rms_body_acc_worst: 0.2810276834911199
+      held_out_roads: 3
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -75,6 +93,15 @@ sets:
       held_out_passive_rms_body_acc: 0.966835128007267
       held_out_decrease_pct: 33.23875590221461
       held_out_constraints_ok: false
+      held_out_rms_body_acc_ci95: 0.021024601198425596
+      held_out_rms_body_acc_worst: 0.6550560807485621
+      held_out_roads: 3
+      held_out_violations: 1
+      held_out_violation_fraction: 0.3333333333333333
+      held_out_violation_upper95: 0.8646496378284162
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_kalman
 provenance:
-  stage_hash: e5235a6def9a0045
+  stage_hash: e0b28811a8708437
   tune_seed: 15069181346411525248
   optimizer: pso
 sets:
@@ -23,6 +23,15 @@ sets:
       held_out_passive_rms_body_acc: 0.24485298005634978
       held_out_decrease_pct: -2430.10285051839
       held_out_constraints_ok: false
+      held_out_rms_body_acc_ci95: 13.39066169752409
+      held_out_rms_body_acc_worst: 10.533162944364275
+      held_out_roads: 3
+      held_out_violations: 2
+      held_out_violation_fraction: 0.6666666666666666
+      held_out_violation_upper95: 0.9830475724915585
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -49,6 +58,15 @@ sets:
       held_out_passive_rms_body_acc: 0.48970721293295133
       held_out_decrease_pct: -942.7503749659128
       held_out_constraints_ok: false
+      held_out_rms_body_acc_ci95: 10.494773121975381
+      held_out_rms_body_acc_worst: 8.520398740628224
+      held_out_roads: 3
+      held_out_violations: 2
+      held_out_violation_fraction: 0.6666666666666666
+      held_out_violation_upper95: 0.9830475724915585
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -75,6 +93,15 @@ sets:
       held_out_passive_rms_body_acc: 0.9794244486960343
       held_out_decrease_pct: -97.74228655604256
       held_out_constraints_ok: false
+      held_out_rms_body_acc_ci95: 2.799612850025209
+      held_out_rms_body_acc_worst: 3.167948129953769
+      held_out_roads: 3
+      held_out_violations: 3
+      held_out_violation_fraction: 1
+      held_out_violation_upper95: 1
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ihosm
 description: tuned by study paper, stage tune_ihosm
 provenance:
-  stage_hash: 498c1eec4ba32688
+  stage_hash: 64db80f980e39a1a
   tune_seed: 13967970938237579679
   optimizer: pso
 sets:
@@ -23,6 +23,15 @@ sets:
       held_out_passive_rms_body_acc: 0.23785270690646518
       held_out_decrease_pct: 24.92904560258159
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.01148051852463613
+      held_out_rms_body_acc_worst: 0.18355470617058048
+      held_out_roads: 3
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -49,6 +58,15 @@ sets:
       held_out_passive_rms_body_acc: 0.47570652867141305
       held_out_decrease_pct: 24.92068212635369
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.022953373039595652
+      held_out_rms_body_acc_worst: 0.36714726565488603
+      held_out_roads: 3
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -75,6 +93,15 @@ sets:
       held_out_passive_rms_body_acc: 0.9514219764112305
       held_out_decrease_pct: 21.159272713278455
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.04351649533991477
+      held_out_rms_body_acc_worst: 0.768990140434276
+      held_out_roads: 3
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000

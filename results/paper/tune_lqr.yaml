@@ -2,7 +2,7 @@ raisc: controller_database
 controller: lqr
 description: tuned by study paper, stage tune_lqr
 provenance:
-  stage_hash: ded4756d3eb2c3c0
+  stage_hash: 4daa58f715a94022
   tune_seed: 3424094344541981489
   optimizer: pso
 sets:
@@ -22,6 +22,15 @@ sets:
       held_out_passive_rms_body_acc: 0.24327093425246563
       held_out_decrease_pct: 36.17016362677672
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.018885432520493985
+      held_out_rms_body_acc_worst: 0.16264715377645012
+      held_out_roads: 3
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -47,6 +56,15 @@ sets:
       held_out_passive_rms_body_acc: 0.4865426830050124
       held_out_decrease_pct: 36.06471209070007
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.037749641992162235
+      held_out_rms_body_acc_worst: 0.32580572257421464
+      held_out_roads: 3
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -72,6 +90,15 @@ sets:
       held_out_passive_rms_body_acc: 0.9730918821220539
       held_out_decrease_pct: 15.951116073192606
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.0324879163616058
+      held_out_rms_body_acc_worst: 0.832385450654499
+      held_out_roads: 3
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000

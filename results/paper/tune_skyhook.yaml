@@ -2,7 +2,7 @@ raisc: controller_database
 controller: skyhook
 description: tuned by study paper, stage tune_skyhook
 provenance:
-  stage_hash: 58670d5a1bbf2e28
+  stage_hash: c04b173af72a2e3a
   tune_seed: 4053410476078150120
   optimizer: pso
 sets:
@@ -21,6 +21,15 @@ sets:
       held_out_passive_rms_body_acc: 0.24168624150487472
       held_out_decrease_pct: 51.10279626936477
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.0040073141933821095
+      held_out_rms_body_acc_worst: 0.11938453664569924
+      held_out_roads: 3
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -45,6 +54,15 @@ sets:
       held_out_passive_rms_body_acc: 0.48337348869266844
       held_out_decrease_pct: 50.79600266533646
       held_out_constraints_ok: false
+      held_out_rms_body_acc_ci95: 0.008212217313570806
+      held_out_rms_body_acc_worst: 0.24033423959641786
+      held_out_roads: 3
+      held_out_violations: 1
+      held_out_violation_fraction: 0.3333333333333333
+      held_out_violation_upper95: 0.8646496378284162
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000
@@ -69,6 +87,15 @@ sets:
       held_out_passive_rms_body_acc: 0.9667550229260001
       held_out_decrease_pct: 17.716183735100653
       held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.0541719803695569
+      held_out_rms_body_acc_worst: 0.8126217814529089
+      held_out_roads: 3
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 2000

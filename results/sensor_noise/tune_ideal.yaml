@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study sensor_noise, stage tune_ideal
 provenance:
-  stage_hash: 5d11c1856ebdb43b
+  stage_hash: 401ae5a9ab33516d
   tune_seed: 15827324744475299884
   optimizer: pso
 sets:
@@ -19,6 +19,9 @@ sets:
       g_tire_load: -0.3299345407991291
       feasible: true
       status: ok
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 200

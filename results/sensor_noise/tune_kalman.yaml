@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study sensor_noise, stage tune_kalman
 provenance:
-  stage_hash: 6f92b97cc9b84105
+  stage_hash: 892dc5927a052ee3
   tune_seed: 3302480278229645670
   optimizer: pso
 sets:
@@ -19,6 +19,9 @@ sets:
       g_tire_load: -0.4692281711206462
       feasible: true
       status: ok
+      aggregate: worst
+      tuning_roads: 1
+      tuning_violations: 0
     provenance:
       stop_reason: max_iterations
       evaluations: 200
