@@ -8,4 +8,5 @@ build="${RAISC_BUILD_DIR:-build}"
 "$build/bench_plant" "${1:-100}"
 "$build/bench_controllers" "${1:-100}"
 "$build/bench_estimators" "${1:-50}"
+"$build/bench_robust_evaluation" 10 10
 [ -f results/components/classifier.yaml ] && "$build/bench_classifier" results/components/classifier.yaml

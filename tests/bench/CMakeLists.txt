@@ -11,6 +11,9 @@ set_target_properties(bench_classifier PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 add_executable(bench_estimators bench_estimators.cpp)
 target_link_libraries(bench_estimators PRIVATE raisc_core)
 set_target_properties(bench_estimators PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_executable(bench_robust_evaluation bench_robust_evaluation.cpp)
+target_link_libraries(bench_robust_evaluation PRIVATE raisc_optimize)
+set_target_properties(bench_robust_evaluation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 if(RAISC_MPI)  # MPI costs (docs/scaling.md): mpirun -n 2 build/bench_mpi
   add_executable(bench_mpi bench_mpi.cpp)
   target_link_libraries(bench_mpi PRIVATE raisc_core)
