@@ -188,6 +188,12 @@ TEST_CASE("frames outside what a model knows are 'unknown' with the reason", "[c
   ClassifierInput no_speed = slow.in;
   no_speed.speed = NAN;
   CHECK_THAT(classify_frames(iso, no_speed).back().reason, Catch::Contains("no speed"));
+  ClassifierInput no_body = record("passive", 'B', 40, 3, 3, iso).in;
+  ClassifierInput broken = no_body;
+  no_body.body_acc.clear();
+  CHECK_THAT(classify_frames(iso, no_body).back().reason, Catch::Contains("no body acceleration"));
+  broken.wheel_acc[broken.size() - 10] = NAN;  // a diverged run's last samples
+  CHECK_THAT(classify_frames(iso, broken).back().reason, Catch::Contains("not finite"));
 
   const ClassifierTrainingConfig t = raisc::test::short_training(20, 4, 2);
   ClassifierTrainingReport rep;
@@ -216,6 +222,9 @@ TEST_CASE("frames outside what a model knows are 'unknown' with the reason", "[c
     }
   INFO(unknown << " of " << frames << " class-F frames unknown");
   CHECK(unknown >= 0.9 * frames);
+  ClassifierInput nan_input = record("passive", 'B', 40, 3, 9, m).in;
+  nan_input.wheel_acc[nan_input.size() - 5] = NAN;
+  CHECK_THAT(classify_frames(m, nan_input).back().reason, Catch::Contains("not finite"));
   // The iso_psd model round-trips too.
   const ClassifierModel iso_back = classifier_from_yaml(YAML::Load(classifier_text(iso)), "iso.yaml");
   CHECK(iso_back.method == "iso_psd");

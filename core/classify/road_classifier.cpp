@@ -202,10 +202,12 @@ FrameOutput classify_frame(const ClassifierModel& m, const ClassifierInput& in, 
                      kmh_text(m.speed_max) + " km/h");
   }
   if (m.method == "iso_psd") {
+    if (in.body_acc.size() < end) return unknown("no body acceleration: method iso_psd needs both accelerometers");
     const IsoPsdFilter f{m.filter_order, m.cutoff, in.filter_rate > 0 ? in.filter_rate : m.rate};
     const std::size_t b = end - static_cast<std::size_t>(n);
     const IsoPsdEstimate e = estimate_iso_psd(in.wheel_acc.data() + b, in.body_acc.data() + b, n, m.rate, v, m.iso, f);
     o.features = {e.gq0};
+    if (e.bins >= m.iso.min_bins && !std::isfinite(e.gq0)) return unknown("the signal is not finite");
     if (e.cls < 0)
       return unknown(std::to_string(e.bins) + " DFT bins in the spatial band at " + kmh_text(v * 3.6) +
                      " km/h (at least " + std::to_string(m.iso.min_bins) + " needed: a longer frame)");
@@ -215,6 +217,8 @@ FrameOutput classify_frame(const ClassifierModel& m, const ClassifierInput& in, 
     return o;
   }
   o.features = model_features(m, in, end);
+  for (double f : o.features)
+    if (!std::isfinite(f)) return unknown("the signal is not finite");
   std::vector<double> sel;
   for (int i : m.selected) sel.push_back(o.features[static_cast<std::size_t>(i)]);
   for (std::size_t i = 0; i < m.feature_lo.size(); ++i) {
