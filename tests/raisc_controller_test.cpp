@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 
 #include "optimize/classifier/classifier_training.hpp"
@@ -32,6 +33,24 @@ ScenarioConfig raisc_on_sequence(const std::string& db, const std::string& model
   return cfg;
 }
 
+/// Trace samples after the first frame (before it: the default set B) whose
+/// gain set in use is `expected(row)`, and the samples counted (those
+/// `skip` does not leave out).
+std::pair<int, int> agreement(const Trace& tr, const std::function<int(const TraceRow&)>& expected,
+                              const std::function<bool(const TraceRow&)>& skip = {}) {
+  int agree = 0, counted = 0;
+  for (const auto& row : tr.rows) {
+    if (row.t < 1.0 - 1e-9) {
+      CHECK(row.controller_mode == 1);
+      continue;
+    }
+    if (skip && skip(row)) continue;
+    ++counted;
+    agree += row.controller_mode == expected(row);
+  }
+  return {agree, counted};
+}
+
 }  // namespace
 
 TEST_CASE("the online classifier switches the HOSM-NSTSM gain set with the road", "[raisc]") {
@@ -47,15 +66,7 @@ TEST_CASE("the online classifier switches the HOSM-NSTSM gain set with the road"
   Trace tr;
   const auto r = run_scenario(cfg, &tr);
   REQUIRE(r.result.status == SimStatus::ok);
-  int agree = 0, counted = 0;
-  for (const auto& row : tr.rows) {
-    if (row.t < 1.0 - 1e-9) {
-      CHECK(row.controller_mode == 1);  // default set B until the first frame completes
-      continue;
-    }
-    ++counted;
-    agree += row.controller_mode == row.road_class - 'A';
-  }
+  const auto [agree, counted] = agreement(tr, [](const TraceRow& row) { return row.road_class - 'A'; });
   INFO("gain set equals the true class in " << agree << " of " << counted << " samples");
   CHECK(agree > 0.8 * counted);
   // RAISC beats passive on the same roads.
@@ -76,16 +87,9 @@ TEST_CASE("RAISC online with the iso_psd classifier: classes without a set take 
   Trace tr;
   const auto r = run_scenario(cfg, &tr);
   REQUIRE(r.result.status == SimStatus::ok);
-  int agree = 0, counted = 0;
-  for (const auto& row : tr.rows) {
-    if (row.t < 1.0 - 1e-9) {
-      CHECK(row.controller_mode == 1);  // default set B until the first frame completes
-      continue;
-    }
-    if (std::fmod(row.t, 8.0) < 1.5) continue;  // the frame still holds the previous class
-    ++counted;
-    agree += row.controller_mode == std::min(row.road_class - 'A', 2);
-  }
+  const auto [agree, counted] = agreement(
+      tr, [](const TraceRow& row) { return std::min(row.road_class - 'A', 2); },
+      [](const TraceRow& row) { return std::fmod(row.t, 8.0) < 1.5; });  // the frame still holds the previous class
   INFO("gain set equals the nearest set of the true class in " << agree << " of " << counted << " samples");
   CHECK(agree >= 0.95 * counted);
 }

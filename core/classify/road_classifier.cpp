@@ -117,8 +117,6 @@ ClassifierModel iso_psd_model(double mb, double mw, double kt, const ClassifierM
   m.iso.unsprung_mass = mw;
   m.iso.tire_stiffness = kt;
   m.class_names = RoadClass::names();
-  m.bands.clear();
-  m.feature_names.clear();
   return m;
 }
 
@@ -134,8 +132,11 @@ std::vector<double> preprocess_signal(const std::vector<double>& x, double input
 ClassifierInput preprocess_input(const std::vector<double>& wheel_acc, const std::vector<double>& body_acc,
                                  double input_rate, double speed, const ClassifierModel& m) {
   ClassifierInput in;
-  in.wheel_acc = preprocess_signal(wheel_acc, input_rate, m);
-  in.body_acc = body_acc.empty() ? std::vector<double>(in.wheel_acc.size(), 0.0) : preprocess_signal(body_acc, input_rate, m);
+  if (!wheel_acc.empty()) in.wheel_acc = preprocess_signal(wheel_acc, input_rate, m);
+  if (!body_acc.empty()) in.body_acc = preprocess_signal(body_acc, input_rate, m);
+  // A channel not given is zeros (a pnn model reads only its own signal).
+  in.wheel_acc.resize(std::max(in.wheel_acc.size(), in.body_acc.size()), 0.0);
+  in.body_acc.resize(in.wheel_acc.size(), 0.0);
   in.speed = speed;
   in.filter_rate = input_rate;
   return in;
@@ -406,6 +407,8 @@ OnlineClassifier::OnlineClassifier(const ClassifierModel& m, double input_rate, 
     : m_(m),
       wheel_filter_(m.filter_order, m.cutoff, input_rate),
       body_filter_(m.filter_order, m.cutoff, input_rate),
+      reads_wheel_(m.method == "iso_psd" || m.signal == "wheel_acc"),
+      reads_body_(m.method == "iso_psd" || m.signal == "body_acc"),
       ratio_(std::lround(input_rate / m.rate)) {
   if (ratio_ < 1 || std::abs(ratio_ * m.rate - input_rate) > 1e-6 * input_rate)
     throw ConfigError("online classifier: the input rate " + std::to_string(input_rate) +
@@ -415,7 +418,9 @@ OnlineClassifier::OnlineClassifier(const ClassifierModel& m, double input_rate, 
 }
 
 bool OnlineClassifier::push(double wheel_acc, double body_acc) {
-  const double yw = wheel_filter_.step(wheel_acc), yb = body_filter_.step(body_acc);
+  // Only the channels the model reads are filtered (a step per sample of the loop).
+  const double yw = reads_wheel_ ? wheel_filter_.step(wheel_acc) : 0.0;
+  const double yb = reads_body_ ? body_filter_.step(body_acc) : 0.0;
   if (count_++ % ratio_ != 0) return false;
   buf_.wheel_acc.push_back(yw);
   buf_.body_acc.push_back(yb);

@@ -95,7 +95,8 @@ struct ClassifierInput {
 
 /// Anti-alias filter at the input rate, then linear resampling to the model rate.
 std::vector<double> preprocess_signal(const std::vector<double>& x, double input_rate, const ClassifierModel& m);
-/// Both accelerometers through preprocess_signal, with the speed [m/s].
+/// Both accelerometers through preprocess_signal, with the speed [m/s]; a
+/// channel given empty is zeros of the other's length.
 ClassifierInput preprocess_input(const std::vector<double>& wheel_acc, const std::vector<double>& body_acc,
                                  double input_rate, double speed, const ClassifierModel& m);
 
@@ -156,6 +157,7 @@ class OnlineClassifier {
  private:
   const ClassifierModel& m_;
   ButterworthLowpass wheel_filter_, body_filter_;
+  bool reads_wheel_, reads_body_;  ///< the channels the model reads (the others stay zero)
   long ratio_;      ///< input samples per model sample
   long count_ = 0;  ///< input samples seen
   ClassifierInput buf_;  ///< model-rate samples

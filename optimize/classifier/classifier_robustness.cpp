@@ -3,7 +3,6 @@
 #include <omp.h>
 
 #include <cmath>
-#include <sstream>
 
 #include "core/config/config_error.hpp"
 #include "core/config/work_limits.hpp"
@@ -18,15 +17,8 @@ namespace raisc {
 std::string RobustnessGrid::validate() const {
   if (controllers.empty() || speeds.empty() || classes.empty())
     return "--controllers, --speeds, --classes (controllers, speeds, classes): each needs at least one value";
-  for (const auto& c : controllers)
-    if (c.empty() || c.front() == ':' || c.back() == ':')
-      return "--controllers (controllers): " + shown_value(c) + ": must be a controller type or TYPE:SET";
-  for (double v : speeds)
-    if (!(v > 0 && v <= 300)) {
-      std::ostringstream os;
-      os << "--speeds (speeds): " << v << " km/h: every speed must lie in (0, 300] km/h";
-      return os.str();
-    }
+  if (auto e = designs_rule(controllers); !e.empty()) return e;
+  if (auto e = speeds_rule(speeds); !e.empty()) return e;
   for (const auto& c : classes)
     if (!is_iso8608_class(c)) return "--classes (classes): " + shown_value(c) + ": must be an ISO 8608 class A..H";
   if (!(std::isfinite(duration) && duration > 0)) return "--duration (duration): must be a finite number > 0 s";

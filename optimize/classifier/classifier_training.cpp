@@ -106,26 +106,37 @@ void frames_of(const ClassifierModel& m, const CapturedSignal& s, std::vector<st
 
 }  // namespace
 
-ScenarioConfig with_design(const ScenarioConfig& base, const ControllerDatabase& db, const std::string& spec) {
-  const auto colon = spec.find(':');
-  const std::string type = spec.substr(0, colon);
-  ScenarioConfig c = base;
-  ConfigSources src;
-  c.controller.type = type;
-  if (colon == std::string::npos) {
-    try {
-      check_valid(c, src);
-    } catch (const ConfigError& e) {
-      throw ConfigError("controllers: " + shown_value(spec) + ": " + e.what());
+std::string speeds_rule(const std::vector<double>& speeds_kmh) {
+  for (double v : speeds_kmh)
+    if (!(v > 0 && v <= 300)) {
+      std::ostringstream os;
+      os << "--speeds (speeds): " << v << " km/h: every speed must lie in (0, 300] km/h";
+      return os.str();
     }
-    return c;
-  }
-  const std::string set = spec.substr(colon + 1);
-  if (db.controller != type)
-    throw ConfigError("controllers: " + shown_value(spec) + ": the controller database " + db.file + " holds " +
-                      db.controller + " gains, not " + type);
+  return {};
+}
+
+std::string designs_rule(const std::vector<std::string>& designs) {
+  for (const auto& c : designs)
+    if (c.empty() || c.front() == ':' || c.back() == ':')
+      return "--controllers (controllers): " + shown_value(c) + ": must be a controller type or TYPE:SET";
+  return {};
+}
+
+ScenarioConfig with_design(const ScenarioConfig& base, const ControllerDatabase& db, const std::string& spec) {
   try {
-    return with_gain_set(c, db, set);
+    const auto colon = spec.find(':');
+    ScenarioConfig c = base;
+    c.controller.type = spec.substr(0, colon);
+    if (colon != std::string::npos) {
+      if (db.controller != c.controller.type)
+        throw ConfigError("the controller database " + db.file + " holds " + db.controller + " gains, not " +
+                          c.controller.type);
+      return with_gain_set(c, db, spec.substr(colon + 1));
+    }
+    ConfigSources src;
+    check_valid(c, src);
+    return c;
   } catch (const ConfigError& e) {
     throw ConfigError("controllers: " + shown_value(spec) + ": " + e.what());
   }
@@ -195,17 +206,10 @@ std::string ClassifierTrainingConfig::validate() const {
   if (!force_signal.empty() && force_signal != "wheel_acc" && force_signal != "body_acc")
     return "--signal = " + shown_value(force_signal) + ": must be wheel_acc or body_acc";
   if (auto e = threads_rule(threads); !e.empty()) return e;
-  for (double v : speeds)
-    if (!(v > 0 && v <= 300)) {
-      std::ostringstream os;
-      os << "--speeds (speeds): " << v << " km/h: every speed must lie in (0, 300] km/h";
-      return os.str();
-    }
+  if (auto e = speeds_rule(speeds); !e.empty()) return e;
   if (!(speed_reference >= 0 && speed_reference <= 300))
     return "--speed-reference (speed_reference): must lie in [0, 300] km/h (0: features not scaled)";
-  for (const auto& c : controllers)
-    if (c.empty() || c.front() == ':' || c.back() == ':')
-      return "--controllers (controllers): " + shown_value(c) + ": must be a controller type or TYPE:SET";
+  if (auto e = designs_rule(controllers); !e.empty()) return e;
   if (model.method == "iso_psd" && (!controllers.empty() || !speeds.empty() || speed_reference > 0))
     return "--method iso_psd (method): speeds, controllers and speed_reference are training options; an iso_psd "
            "model is not trained";

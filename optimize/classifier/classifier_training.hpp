@@ -116,6 +116,12 @@ struct CapturedSignal {
 };
 CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& m);
 
+/// The rules on a list of speeds (each in (0, 300] km/h) and of designs
+/// (a controller type or TYPE:SET), "" when they hold; the messages name
+/// the flags and keys `speeds` and `controllers` of training and grid alike.
+std::string speeds_rule(const std::vector<double>& speeds_kmh);
+std::string designs_rule(const std::vector<std::string>& designs);
+
 /// The scenario of one training or evaluation design: `spec` is a
 /// controller type with its default parameters, or "TYPE:SET" with set SET
 /// of `db` (which must hold TYPE's gains). Throws ConfigError naming spec.

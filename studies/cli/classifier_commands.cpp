@@ -233,12 +233,9 @@ void add_classify(CLI::App& app, int& /*exit_code*/) {
     if (m.needs_speed() && !(r.speed > 0))
       throw ConfigError(o->in + ": method " + m.method + (iso ? "" : " with speed-scaled features") +
                         " needs the vehicle speed: give --speed KMH or a speed_kmh column");
-    ClassifierInput in;
-    if (iso) in = preprocess_input(r.x, r.body, r.rate, r.speed, m);
-    else {
-      in = preprocess_input(r.x, {}, r.rate, r.speed, m);
-      if (m.signal == "body_acc") std::swap(in.wheel_acc, in.body_acc);
-    }
+    const bool body_signal = !iso && m.signal == "body_acc";  // the column read is the body's
+    const std::vector<double> none;
+    const ClassifierInput in = preprocess_input(body_signal ? none : r.x, body_signal ? r.x : r.body, r.rate, r.speed, m);
     std::ostringstream os;
     os << std::setprecision(6) << "t_s,class";
     for (const auto& c : m.class_names) os << ",p_" << c;
