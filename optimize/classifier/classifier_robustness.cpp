@@ -86,30 +86,31 @@ std::vector<RobustnessCell> evaluate_robustness(const ScenarioConfig& base, cons
     tick();
     return w.take();
   }, g.load);
-  std::vector<RobustnessCell> out;
-  for (std::size_t mi = 0; mi < models.size(); ++mi)
-    for (std::size_t i = 0; i < N; ++i) {
-      const std::size_t d = i / (V * R), v = (i / R) % V, r = i % R;
-      RobustnessCell c;
-      c.method = models[mi]->method;
-      c.controller = g.controllers[d];
-      c.speed_kmh = g.speeds[v];
-      c.road = g.classes[r];
-      c.road_seed = road_seed_of(derive_seed(g.seed, "robustness", i));
-      ByteReader b(results[i]);
-      c.status = b.get_text();
-      if (c.status == "ok") {
-        c.constraints_ok = b.get<std::int32_t>() != 0;
-        c.max_tire_load_ratio = b.get<double>();
-        for (std::size_t k = 0; k < mi; ++k)
-          for (int q = 0; q < 4; ++q) (void)b.get<std::int32_t>();
-        c.frames = b.get<std::int32_t>();
-        c.right = b.get<std::int32_t>();
-        c.wrong = b.get<std::int32_t>();
-        c.unknown = b.get<std::int32_t>();
-      }
-      out.push_back(c);
+  // Rows model-major; each cell's bytes read once.
+  std::vector<RobustnessCell> out(models.size() * N);
+  for (std::size_t i = 0; i < N; ++i) {
+    RobustnessCell cell;
+    cell.controller = g.controllers[i / (V * R)];
+    cell.speed_kmh = g.speeds[(i / R) % V];
+    cell.road = g.classes[i % R];
+    cell.road_seed = road_seed_of(derive_seed(g.seed, "robustness", i));
+    ByteReader b(results[i]);
+    cell.status = b.get_text();
+    if (cell.status == "ok") {
+      cell.constraints_ok = b.get<std::int32_t>() != 0;
+      cell.max_tire_load_ratio = b.get<double>();
     }
+    for (std::size_t mi = 0; mi < models.size(); ++mi) {
+      RobustnessCell& c = out[mi * N + i];
+      c = cell;
+      c.method = models[mi]->method;
+      if (cell.status != "ok") continue;
+      c.frames = b.get<std::int32_t>();
+      c.right = b.get<std::int32_t>();
+      c.wrong = b.get<std::int32_t>();
+      c.unknown = b.get<std::int32_t>();
+    }
+  }
   return out;
 }
 

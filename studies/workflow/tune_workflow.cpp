@@ -49,6 +49,16 @@ std::string TuneWorkflowOptions::validate() const {
   return tune.validate();
 }
 
+namespace {
+
+/// Roads of a score that fail or break a limit (a design that cannot run fails them all).
+int roads_violated(const GainScore& g, std::size_t roads) {
+  if (!g.evaluation.ok) return static_cast<int>(roads);
+  return static_cast<int>(std::count_if(g.runs.begin(), g.runs.end(), [](const Metrics& m) { return !m.constraints_ok; }));
+}
+
+}  // namespace
+
 TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const TuneOptions& o, const IterationCallback& cb) {
   ScenarioConfig cfg = base;
   cfg.road.type = "iso";
@@ -63,12 +73,12 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
   std::vector<double> ho;
   double ho_stroke = 0, ho_force = 0, ho_sc = 0;
   bool ho_ok = t.held_out.evaluation.ok;
-  // A held-out road is violated when its run fails or breaks a limit.
   const int ho_roads = static_cast<int>(t.held_out_seeds.size());
-  int ho_violations = t.held_out.evaluation.ok ? 0 : ho_roads;
+  const int ho_violations = roads_violated(t.held_out, t.held_out_seeds.size());
+  const double ho_fraction = ho_roads > 0 ? static_cast<double>(ho_violations) / ho_roads : 0.0;
+  const double ho_bound = ho_roads > 0 ? violation_upper_bound(ho_violations, ho_roads) : 1.0;
   double ho_worst = 0;
   for (const auto& m : t.held_out.runs) {
-    ho_violations += t.held_out.evaluation.ok && !m.constraints_ok;
     ho_worst = std::max(ho_worst, m.rms_body_acc);
     ho.push_back(m.rms_body_acc);
     ho_stroke = std::max(ho_stroke, m.max_abs_stroke);
@@ -81,9 +91,8 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
   // Eq (43) on the held-out roads; undefined (empty) when none were held out.
   const double dec = ps.mean > 0 ? 100.0 * (1.0 - hs.mean / ps.mean) : std::numeric_limits<double>::quiet_NaN();
   double t_stroke = 0, t_force = 0, t_sc = 0;
-  int t_violations = t.tuning.evaluation.ok ? 0 : static_cast<int>(t.tuning_seeds.size());
+  const int t_violations = roads_violated(t.tuning, t.tuning_seeds.size());
   for (const auto& m : t.tuning.runs) {
-    t_violations += t.tuning.evaluation.ok && !m.constraints_ok;
     t_stroke = std::max(t_stroke, m.max_abs_stroke);
     t_force = std::max(t_force, m.max_abs_force);
     t_sc = std::max(t_sc, m.max_tire_load_ratio);
@@ -94,8 +103,7 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
       << t_stroke << t_force << t_sc << hs.mean << hs.ci95_half << ps.mean << dec << ho_stroke << ho_force << ho_sc
       << ho_ok << o.aggregate << t_violations << ho_roads;
   if (ho_roads > 0)
-    row << ho_violations << static_cast<double>(ho_violations) / ho_roads << violation_upper_bound(ho_violations, ho_roads)
-        << ho_worst;
+    row << ho_violations << ho_fraction << ho_bound << ho_worst;
   else
     row.blank().blank().blank().blank();
   for (double g : t.gains) row << g;
@@ -130,8 +138,8 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
     m["held_out_rms_body_acc_worst"] = rules::shortest(ho_worst);
     m["held_out_roads"] = ho_roads;
     m["held_out_violations"] = ho_violations;
-    m["held_out_violation_fraction"] = rules::shortest(static_cast<double>(ho_violations) / ho_roads);
-    m["held_out_violation_upper95"] = rules::shortest(violation_upper_bound(ho_violations, ho_roads));
+    m["held_out_violation_fraction"] = rules::shortest(ho_fraction);
+    m["held_out_violation_upper95"] = rules::shortest(ho_bound);
   }
   m["aggregate"] = o.aggregate;
   m["tuning_roads"] = static_cast<int>(t.tuning_seeds.size());
@@ -157,7 +165,7 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
                   "; constraints broken on %d of %d tuning roads (%s) and %d of %d held-out roads: violation "
                   "probability <= %.3g with 95 %% confidence",
                   t_violations, static_cast<int>(t.tuning_seeds.size()), o.aggregate.c_str(), ho_violations, ho_roads,
-                  violation_upper_bound(ho_violations, ho_roads));
+                  ho_bound);
     out.summary += line;
   }
   return out;
