@@ -41,6 +41,7 @@ find_package(Ceres REQUIRED)
 find_package(Catch2 2 REQUIRED)
 find_package(Boost 1.74 REQUIRED)            # Boost.Math (header-only): Student t quantiles
 find_package(nlohmann_json 3 REQUIRED)       # provenance sidecars
+find_package(pagmo REQUIRED)                 # 2.18 (Debian 12): NSGA-II, non-dominated sorting, hypervolume (Pareto fronts)
 # Open MPI (Debian libopenmpi-dev, openmpi-bin) is optional: with it,
 # `mpirun -n R raisc run|tune` spreads the work over R ranks (docs/scaling.md);
 # without it (or with -DRAISC_WITH_MPI=OFF) everything works on one process.

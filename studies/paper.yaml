@@ -46,7 +46,11 @@ profiles:
       t5n_passive: *q5
       t5n_raisc_kalman: *q5
       t5n_raisc_kalman_tuned: *q5
-      tables: {tables: {t4_replicates: 2, t5_replicates: 1}}
+      tune_hosm_robust: {tune: {swarm: 6, iterations: 4, realisations: 2, held_out: 2}}
+      t4r_passive: &q4r {sweep: {replicates: 2}}
+      t4r_raisc: *q4r
+      t4r_raisc_paper_gains: *q4r
+      tables: {tables: {t4_replicates: 2, t5_replicates: 1, t4r_replicates: 2}}
 
 stages:
   # Off-line phase: every design tuned by the same PSO with the same budget
@@ -129,9 +133,27 @@ stages:
   - {name: t5n_raisc_kalman_tuned, gains_from: tune_hosm_kalman, classifier_from: classifier_lambda_1, seed_stage: t5n_passive,
      set: {sensors.suite: realistic, sensors.estimator: kalman}, sweep: *t5n}
 
+  # Table 4, robust variant (docs/tuning.md "Robust tuning"): HOSM-NSTSM
+  # tuned per class over 10 road realisations, each constraint met on every
+  # one (worst case), then RAISC with those sets and with the paper's
+  # one-road sets (tune_hosm) on 20 fresh roads per class shared with the
+  # passive car. The model-based classifier switches the sets (it needs no
+  # training on the sets it switches; docs/classifier.md).
+  - {name: tune_hosm_robust, kind: tune, set: {controller.type: hosm},
+     tune: {roads: [A, B, C], realisations: 10, aggregate: worst, held_out: 20}}
+  - name: t4r_passive
+    set: {controller.type: passive}
+    sweep: &t4r
+      grid: {road.class: [A, B, C]}
+      replicates: 20
+  - {name: t4r_raisc, gains_from: tune_hosm_robust, classifier_from: classifier_iso_psd, seed_stage: t4r_passive, sweep: *t4r}
+  - {name: t4r_raisc_paper_gains, gains_from: tune_hosm, classifier_from: classifier_iso_psd, seed_stage: t4r_passive,
+     sweep: *t4r}
+
   - name: tables
     kind: paper-tables
     needs: [tune_hosm, classifier_lambda_1, classifier_lambda_0_5, classifier_lambda_2, classifier_lambda_5, classifier_cs2,
             classifier_cs3, t4_passive, t4_ann, t4_ihosm, t4_skyhook, t4_lqr, t4_raisc, t5_passive, t5_raisc,
-            tune_hosm_kalman, t5n_passive, t5n_raisc_kalman, t5n_raisc_kalman_tuned]
-    tables: {t4_replicates: 5, t5_replicates: 3}
+            tune_hosm_kalman, t5n_passive, t5n_raisc_kalman, t5n_raisc_kalman_tuned, tune_hosm_robust, t4r_passive,
+            t4r_raisc, t4r_raisc_paper_gains]
+    tables: {t4_replicates: 5, t5_replicates: 3, t4r_replicates: 20}

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "core/config/config_error.hpp"
@@ -32,20 +33,57 @@ std::string LqrParams::validate() const {
   return {};
 }
 
+LinearQuarterCar linear_quarter_car(const VehicleParams& v) {
+  const double mb = v.sprung_mass, mw = v.unsprung_mass, ks = v.spring_stiffness, cp = v.damping,
+               kt = v.tire_stiffness;
+  LinearQuarterCar c;
+  c.A << 0, 1, 0, -1,                        // x1' = xb' - xw'
+      -ks / mb, -cp / mb, 0, cp / mb,        // xb''
+      0, 0, 0, 1,                            // (x_w - x_f)' = xw' - xf'
+      ks / mw, cp / mw, -kt / mw, -cp / mw;  // xw''
+  c.B << 0, 1 / mb, 0, -1 / mw;
+  c.G << 0, 0, -1, 0;
+  c.Ca << -ks / mb, -cp / mb, 0, cp / mb;
+  c.Da = 1 / mb;
+  c.tire_load_per_deflection = kt / v.static_tire_load();
+  return c;
+}
+
+H2Response h2_response(const VehicleParams& v, const std::array<double, 4>& k, double phi) {
+  const LinearQuarterCar c = linear_quarter_car(v);
+  const Eigen::Vector4d K(k[0], k[1], k[2], k[3]);
+  const Eigen::Matrix4d Acl = c.A - c.B * K.transpose();
+  if ((Acl.eigenvalues().real().array() >= 0.0).any())
+    throw ConfigError("h2_response: the closed loop A - B K is not stable");
+  // vec(Acl P + P Acl') = (I (x) Acl + Acl (x) I) vec(P), column-major vec.
+  Eigen::Matrix<double, 16, 16> L = Eigen::Matrix<double, 16, 16>::Zero();
+  const Eigen::Matrix4d I = Eigen::Matrix4d::Identity();
+  for (int j = 0; j < 4; ++j) L.block<4, 4>(4 * j, 4 * j) += Acl;  // I (x) Acl
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) L.block<4, 4>(4 * i, 4 * j) += Acl(i, j) * I;  // Acl (x) I
+  const Eigen::Matrix4d W = phi * c.G * c.G.transpose();
+  const Eigen::Matrix<double, 16, 1> w = Eigen::Map<const Eigen::Matrix<double, 16, 1>>(W.data());
+  const Eigen::Matrix<double, 16, 1> p = L.fullPivLu().solve(-w);
+  Eigen::Matrix4d P = Eigen::Map<const Eigen::Matrix4d>(p.data());
+  P = 0.5 * (P + P.transpose());
+  const Eigen::RowVector4d acc = c.Ca.transpose() - c.Da * K.transpose();
+  H2Response r;
+  r.rms_body_acc = std::sqrt(std::max(0.0, (acc * P * acc.transpose())(0, 0)));
+  r.rms_stroke = std::sqrt(std::max(0.0, P(0, 0)));
+  r.rms_tire_load_ratio = c.tire_load_per_deflection * std::sqrt(std::max(0.0, P(2, 2)));
+  r.rms_force = std::sqrt(std::max(0.0, (K.transpose() * P * K)(0, 0)));
+  return r;
+}
+
 std::array<double, 4> lqr_gain(const VehicleParams& v, const LqrParams& p) {
   using Mat = Eigen::Matrix4d;
   using Vec = Eigen::Vector4d;
-  const double mb = v.sprung_mass, mw = v.unsprung_mass, ks = v.spring_stiffness, cp = v.damping,
-               kt = v.tire_stiffness;
-  Mat A;
-  A << 0, 1, 0, -1,                        // x1' = xb' - xw'
-      -ks / mb, -cp / mb, 0, cp / mb,      // xb''
-      0, 0, 0, 1,                          // (x_w - x_f)' = xw' - xf'
-      ks / mw, cp / mw, -kt / mw, -cp / mw;  // xw''
-  Vec B(0, 1 / mb, 0, -1 / mw);
-  const Vec Ca(-ks / mb, -cp / mb, 0, cp / mb);
-  const double Da = 1 / mb;
-  const double kt_fst = kt / v.static_tire_load();
+  const LinearQuarterCar c = linear_quarter_car(v);
+  const Mat& A = c.A;
+  const Vec& B = c.B;
+  const Vec& Ca = c.Ca;
+  const double Da = c.Da;
+  const double kt_fst = c.tire_load_per_deflection;
   Mat Q = Ca * Ca.transpose();
   Q(0, 0) += p.w_stroke / (0.08 * 0.08);
   Q(2, 2) += p.w_tire * kt_fst * kt_fst;

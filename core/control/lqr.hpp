@@ -16,6 +16,8 @@
 #include <array>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "core/config/field_registry.hpp"
 #include "core/control/controller.hpp"
 #include "core/control/force_loop.hpp"
@@ -41,6 +43,29 @@ struct LqrParams {
 /// K of F = -K z for the linearised car (k_n = 0) and the weights; throws
 /// ConfigError when the Riccati equation has no stabilising solution.
 std::array<double, 4> lqr_gain(const VehicleParams& v, const LqrParams& p);
+
+/// The linearised quarter car in the state z above (eq 1-2, k_n = 0):
+/// z' = A z + B F + G xf', body acceleration xb'' = Ca z + Da F.
+struct LinearQuarterCar {
+  Eigen::Matrix4d A;
+  Eigen::Vector4d B, G, Ca;
+  double Da = 0.0;
+  double tire_load_per_deflection = 0.0;  ///< k_t / F_st [1/m]: S_c = this * (x_w - x_f)
+};
+LinearQuarterCar linear_quarter_car(const VehicleParams& v);
+
+/// Stationary RMS responses of z' = (A - B K) z + G xf' with an ideal force
+/// actuator F = -K z exactly (no force loop, no valve, no saturation) and
+/// xf' white of two-sided intensity phi [m^2/s] (iso8608_velocity_intensity):
+/// the covariance P solves (A - BK) P + P (A - BK)' + phi G G' = 0.
+struct H2Response {
+  double rms_body_acc = 0.0;         ///< [m/s^2]
+  double rms_stroke = 0.0;           ///< [m]
+  double rms_tire_load_ratio = 0.0;  ///< RMS S_c [-]
+  double rms_force = 0.0;            ///< [N]
+};
+/// Throws ConfigError when A - B K is not stable (no stationary response).
+H2Response h2_response(const VehicleParams& v, const std::array<double, 4>& k, double phi);
 
 class LqrController final : public Controller {
  public:

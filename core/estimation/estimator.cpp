@@ -93,9 +93,7 @@ class KalmanEstimator final : public Estimator {
   static double road_intensity(const SensorSuite& s, const RoadConfig& road) {
     std::string cls = s.kalman.road_class;
     if (cls.empty()) cls = road.type == "iso" ? road.road_class : "C";
-    const double gq0 = iso8608_gq0(cls.at(0));
-    const double n0 = kIsoReferenceSpatialFrequency;
-    return 2.0 * std::numbers::pi * std::numbers::pi * gq0 * n0 * n0 * road.speed() * s.kalman.road_intensity_scale;
+    return iso8608_velocity_intensity(iso8608_gq0(cls.at(0)), road.speed()) * s.kalman.road_intensity_scale;
   }
 
  private:

@@ -1,6 +1,7 @@
 #include "core/road/iso8608.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "core/config/config_error.hpp"
 
@@ -46,6 +47,11 @@ double iso8608_spatial_psd(double gq0, double n, double waviness) {
 
 double iso8608_temporal_psd(double gq0, double f, double speed, double waviness) {
   return iso8608_spatial_psd(gq0, f / speed, waviness) / speed;
+}
+
+double iso8608_velocity_intensity(double gq0, double speed) {
+  const double n0 = kIsoReferenceSpatialFrequency;
+  return 2.0 * std::numbers::pi * std::numbers::pi * gq0 * n0 * n0 * speed;
 }
 
 }  // namespace raisc

@@ -57,4 +57,10 @@ double iso8608_spatial_psd(double gq0, double n, double waviness);
 /// Temporal one-sided PSD G(f) [m^2/Hz] at speed v [m/s].
 double iso8608_temporal_psd(double gq0, double f, double speed, double waviness);
 
+/// Two-sided intensity Phi [m^2/s] of the road velocity xf' at speed v
+/// [m/s] for waviness W = 2, where xf' is white: its one-sided PSD is
+/// (2 pi f)^2 G(f) = 4 pi^2 G_q(n0) n0^2 v, so Phi = 2 pi^2 G_q(n0) n0^2 v
+/// (E[xf'(t) xf'(s)] = Phi delta(t - s)).
+double iso8608_velocity_intensity(double gq0, double speed);
+
 }  // namespace raisc

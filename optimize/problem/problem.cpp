@@ -38,6 +38,8 @@ std::string evaluation_bytes(const Evaluation& e) {
   ByteWriter w;
   w.put<double>(e.objective).put<std::uint8_t>(e.ok ? 1 : 0).put_text(e.status).put<std::uint64_t>(e.constraints.size());
   for (double g : e.constraints) w.put<double>(g);
+  w.put<std::uint64_t>(e.objectives.size());
+  for (double f : e.objectives) w.put<double>(f);
   return w.take();
 }
 
@@ -49,6 +51,8 @@ Evaluation evaluation_from_bytes(const std::string& b) {
   e.status = r.get_text();
   e.constraints.resize(r.get<std::uint64_t>());
   for (double& g : e.constraints) g = r.get<double>();
+  e.objectives.resize(r.get<std::uint64_t>());
+  for (double& f : e.objectives) f = r.get<double>();
   return e;
 }
 

@@ -13,10 +13,11 @@
 namespace raisc {
 
 struct Evaluation {
-  double objective = 0.0;
+  double objective = 0.0;           ///< the objective (the first one of a multi-objective problem)
   std::vector<double> constraints;  ///< g_i(x); feasible when all <= 0
   bool ok = true;                   ///< false: the model failed at x
   std::string status = "ok";        ///< "ok" or what failed
+  std::vector<double> objectives;   ///< every objective when Problem::objective_count() > 1, else empty
 
   /// Sum of max(0, g_i): 0 for a feasible point.
   double violation() const;
@@ -35,6 +36,9 @@ class Problem {
   virtual std::vector<double> lower_bounds() const = 0;
   virtual std::vector<double> upper_bounds() const = 0;
   virtual std::size_t constraint_count() const = 0;
+  /// Objectives to minimise together (a Pareto front, optimize/algorithm/
+  /// nsga2.hpp); 1 for a single-objective problem.
+  virtual std::size_t objective_count() const { return 1; }
   virtual std::vector<std::string> variable_names() const;
   virtual Evaluation evaluate(const std::vector<double>& x) const = 0;
 

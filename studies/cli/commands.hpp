@@ -14,6 +14,7 @@ void add_simulate(CLI::App& app, int& exit_code);
 void add_keys(CLI::App& app, int& exit_code);
 void add_passive_study(CLI::App& app, int& exit_code);
 void add_tune(CLI::App& app, int& exit_code);
+void add_pareto(CLI::App& app, int& exit_code);
 void add_compare_optimizers(CLI::App& app, int& exit_code);
 void add_design_bench(CLI::App& app, int& exit_code);
 void add_bench_data(CLI::App& app, int& exit_code);

@@ -16,7 +16,7 @@
 namespace {
 
 /// The subcommands that run on several MPI ranks together (docs/scaling.md).
-bool runs_on_ranks(const std::string& sub) { return sub == "run" || sub == "tune"; }
+bool runs_on_ranks(const std::string& sub) { return sub == "run" || sub == "tune" || sub == "pareto"; }
 
 /// An error already decided: printed by the root (every rank has the same
 /// one before collective work begins; after, the rank that has it says so),
@@ -45,6 +45,7 @@ int run_cli(int argc, char** argv) {
   raisc::cli::add_keys(app, exit_code);
   raisc::cli::add_passive_study(app, exit_code);
   raisc::cli::add_tune(app, exit_code);
+  raisc::cli::add_pareto(app, exit_code);
   raisc::cli::add_compare_optimizers(app, exit_code);
   raisc::cli::add_design_bench(app, exit_code);
   raisc::cli::add_bench_data(app, exit_code);

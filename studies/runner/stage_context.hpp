@@ -72,11 +72,13 @@ ScenarioConfig stage_config(const StageContext& cx, const StudyStage& st);
 // Each kind's run (STAGE files into cx.dir) and plan line.
 StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::string& hash);
 StageOutcome run_tune(StageContext& cx, const StudyStage& st, const std::string& hash);
+StageOutcome run_pareto(StageContext& cx, const StudyStage& st, const std::string& hash);
 StageOutcome run_fit(StageContext& cx, const StudyStage& st, const std::string& hash);
 StageOutcome run_classifier(StageContext& cx, const StudyStage& st, const std::string& hash);
 StageOutcome run_classifier_robustness(StageContext& cx, const StudyStage& st, const std::string& hash);
 StageOutcome run_paper_tables(StageContext& cx, const StudyStage& st, const std::string& hash);
 std::string plan_simulate(const StudySpec& s, const StudyStage& st, std::size_t& simulations);
 std::string plan_tune(const StudySpec& s, const StudyStage& st, std::size_t& simulations);
+std::string plan_pareto(const StudySpec& s, const StudyStage& st, std::size_t& simulations);
 
 }  // namespace raisc

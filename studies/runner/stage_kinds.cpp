@@ -15,6 +15,11 @@ std::vector<StageKind> build_stage_kinds() {
   v.push_back({"tune", "tune", "a controller's gains per road class (studies/workflow/tune_workflow.hpp)",
                "controller database", [](StudyStage& st, FieldRegistry& r) { st.tune.describe(r); },
                [](const StudyStage& st) { return st.tune.validate(); }, plan_tune, run_tune});
+  v.push_back({"pareto", "pareto",
+               "Pareto fronts of a design's gains per road class by NSGA-II, or the H2 reference front "
+               "(studies/workflow/pareto_workflow.hpp)",
+               "", [](StudyStage& st, FieldRegistry& r) { st.pareto.describe(r); },
+               [](const StudyStage& st) { return st.pareto.validate(); }, plan_pareto, run_pareto});
   v.push_back({"fit-actuator", "fit", "the actuator fitted to a synthetic bench test (studies/workflow/fit_workflow.hpp)",
                "fitted actuator", [](StudyStage& st, FieldRegistry& r) { st.fit.describe(r); },
                [](const StudyStage& st) { return st.fit.validate(); },

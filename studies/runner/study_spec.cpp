@@ -173,9 +173,13 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
   for (std::size_t si = 0; si < stages.size(); ++si) {
     const YAML::Node n = stages[si];
     if (!n.IsMap()) yaml_fail(n, file, "stages[" + std::to_string(si) + "]: expected a mapping (name, kind, ...)");
-    check_allowed_keys(n, file, "stages[].", {"name", "kind", "needs", "set", "gains_from", "gains_file", "gain_set", "actuator_from",
-                                      "sweep", "summary", "group_by", "tune", "fit", "classifier", "classifier_from",
-                                      "seed_stage", "compare_to", "design", "psd", "trace", "tables", "robustness"});
+    // A stage's own keys, then each stage kind's section (stage_kinds.cpp).
+    std::vector<std::string> allowed = {"name", "kind", "needs", "set", "gains_from", "gains_file", "gain_set",
+                                        "actuator_from", "sweep", "summary", "group_by", "classifier_from",
+                                        "seed_stage", "compare_to", "design", "psd", "trace"};
+    for (const auto& k : stage_kinds())
+      if (!k.section.empty()) allowed.push_back(k.section);
+    check_allowed_keys(n, file, "stages[].", allowed);
     StudyStage st;
     st.node = n;
     if (!n["name"]) yaml_fail(n, file, "a stage needs a name");
@@ -336,6 +340,7 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
     st.tune.tune.seed = derive_seed(s.seed, st.name);
     st.classifier.seed = derive_seed(s.seed, st.name);
     st.robustness.seed = derive_seed(s.seed, st.name);
+    st.pareto.seed = derive_seed(s.seed, st.name);
     // Each kind's section is its own; another kind's is an error at its key.
     for (const auto& k : stage_kinds()) {
       if (k.section.empty() || !n[k.section]) continue;
@@ -357,6 +362,9 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
       yaml_fail(n, file, "stage " + st.name + ": a train-classifier stage needs gains_from: <a tune stage with sets A, B, C>");
     if (st.kind == "tune" && probe.controller.gain_ranges().empty())
       yaml_fail(n, file, "stage " + st.name + ": a tune stage needs a controller with tuned gains (set controller.type)");
+    if (st.kind == "pareto" && st.pareto.model == "simulation" && probe.controller.gain_ranges().empty())
+      yaml_fail(n, file, "stage " + st.name + ": a pareto stage needs a controller with tuned gains (set controller.type) "
+                         "or pareto: {model: h2}");
     parsed.push_back(st);
   }
   // Consumed outputs and dependencies.

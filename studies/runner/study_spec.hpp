@@ -49,6 +49,7 @@
 #include "optimize/classifier/classifier_training.hpp"
 #include "studies/workflow/fit_workflow.hpp"
 #include "studies/workflow/paper_tables.hpp"
+#include "studies/workflow/pareto_workflow.hpp"
 #include "studies/workflow/tune_workflow.hpp"
 
 namespace raisc {
@@ -98,6 +99,7 @@ struct StudyStage {
   FitStageOptions fit;
   ClassifierTrainingConfig classifier;  ///< base and gains filled in by the runner
   RobustnessGrid robustness;            ///< classifier-robustness; seed derived from the stage unless given
+  ParetoWorkflowOptions pareto;         ///< seed derived from the stage unless given
   PaperTablesOptions tables;
   YAML::Node node;     ///< the stage as written (for the content hash)
   std::vector<std::string> swept_paths() const;

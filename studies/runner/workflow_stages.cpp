@@ -16,9 +16,47 @@
 #include "studies/workflow/classifier_workflow.hpp"
 #include "studies/workflow/fit_workflow.hpp"
 #include "studies/workflow/paper_tables.hpp"
+#include "studies/workflow/pareto_workflow.hpp"
 #include "studies/workflow/tune_workflow.hpp"
 
 namespace raisc {
+
+StageOutcome run_pareto(StageContext& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome out = outcome_of(st);
+  const std::string start = utc_now();
+  ParetoWorkflowOptions o = st.pareto;  // read and checked when the study was loaded
+  o.threads = cx.opt.threads;
+  o.ranks = &cx.ranks;  // every rank runs the same NSGA-II, each generation's runs spread over them
+  o.load = &cx.load;
+  if (auto e = o.validate(); !e.empty()) throw ConfigError(cx.spec.file + ": stage " + st.name + ": " + e);
+  std::optional<StageJournal> journal;  // the root's; one row per road class
+  const std::map<std::size_t, std::string> rows = open_stage_journal(cx, st, hash, o.roads.size(), journal);
+  const ScenarioConfig base = stage_config(cx, st);
+  out.cases = o.roads.size();
+  if (cx.opt.progress) cx.opt.progress(st.name, 0, o.roads.size());
+  std::vector<FrontRoad> fronts;
+  for (std::size_t ri = 0; ri < o.roads.size(); ++ri) {
+    if (const auto it = rows.find(ri); it != rows.end()) {
+      fronts.push_back(FrontRoad::from_payload(it->second));
+      ++out.resumed;
+    } else {
+      fronts.push_back(pareto_road(base, o.roads[ri], o));
+      if (journal) journal->append(ri, fronts.back().payload());
+    }
+    if (!fronts.back().found) ++out.failed;
+    if (cx.opt.progress) cx.opt.progress(st.name, ri + 1, o.roads.size());
+  }
+  if (!cx.ranks.root()) return out;  // the root writes the stage's files
+  const std::string stem = cx.dir + "/" + st.name;
+  const ParetoFiles paths{stem + ".csv", stem + "_summary.csv", stem + "_log.csv"};
+  AtomicFileSet files;
+  add_pareto_files(files, paths, o, fronts);
+  files.commit();
+  out.files = {paths.front, paths.summary, paths.log};
+  write_sidecar(cx, st, paths.front, hash, start, o.roads.size(), out.failed, base, out.files);
+  journal->remove();
+  return out;
+}
 
 StageOutcome run_tune(StageContext& cx, const StudyStage& st, const std::string& hash) {
   StageOutcome out = outcome_of(st);
@@ -171,7 +209,7 @@ StageOutcome run_classifier_robustness(StageContext& cx, const StudyStage& st, c
 StageOutcome run_paper_tables(StageContext& cx, const StudyStage& st, const std::string& hash) {
   StageOutcome r = outcome_of(st);
   if (!cx.ranks.root()) return r;  // reads and writes files: the root's
-  r.files = write_paper_tables(cx.dir, st.tables.t4_replicates, st.tables.t5_replicates);
+  r.files = write_paper_tables(cx.dir, st.tables);
   r.cases = 1;
   const std::string marker = cx.dir + "/" + st.name + ".csv";
   std::ostringstream m;
@@ -183,6 +221,14 @@ StageOutcome run_paper_tables(StageContext& cx, const StudyStage& st, const std:
     write_sidecar(cx, st, f, hash, start, 1, 0, cx.spec.base);
   write_sidecar(cx, st, marker, hash, start, 1, 0, cx.spec.base, r.files);  // last: the stage is complete
   return r;
+}
+
+std::string plan_pareto(const StudySpec&, const StudyStage& st, std::size_t& sims) {
+  const std::size_t roads = st.pareto.roads.size();
+  const auto n = static_cast<std::size_t>(static_cast<double>(roads) * st.pareto.runs_per_road());
+  sims += n;
+  return ": " + std::to_string(roads) + " road classes, " +
+         (st.pareto.model == "h2" ? std::string("closed form") : std::to_string(n) + " simulations");
 }
 
 std::string plan_tune(const StudySpec&, const StudyStage& st, std::size_t& sims) {

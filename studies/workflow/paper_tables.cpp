@@ -14,6 +14,7 @@
 #include "core/io/csv_row.hpp"
 #include "core/road/iso8608.hpp"
 #include "core/stats/sample_summary.hpp"
+#include "optimize/tuning/chance_constraint.hpp"
 #include "studies/workflow/paper_reference.hpp"
 
 namespace raisc {
@@ -57,10 +58,11 @@ Decrease decrease_of(const TextCsv& t, const TextCsv& passive, std::size_t first
 void PaperTablesOptions::describe(FieldRegistry& r) {
   r.integer("t4_replicates", t4_replicates, "-", "replicates per road of the t4_* stages");
   r.integer("t5_replicates", t5_replicates, "-", "replicates per road and condition of the t5* stages");
+  r.integer("t4r_replicates", t4r_replicates, "-", "fresh roads per class of the t4r_* stages (the robust Table 4)");
 }
 
 std::string PaperTablesOptions::validate() const {
-  for (int v : {t4_replicates, t5_replicates})
+  for (int v : {t4_replicates, t5_replicates, t4r_replicates})
     if (v < 1 || v > 1000) return "must lie in [1, 1000]";
   return {};
 }
@@ -77,11 +79,14 @@ const std::vector<std::pair<std::string, std::string>>& paper_tables_inputs() {
       {"t5_raisc", "simulate"},       {"tune_hosm_kalman", "tune"},
       {"t5n_passive", "simulate"},    {"t5n_raisc_kalman", "simulate"},
       {"t5n_raisc_kalman_tuned", "simulate"},
-      {"classifier_iso_psd", "train-classifier"}, {"t4_raisc_iso_psd", "simulate"}};
+      {"classifier_iso_psd", "train-classifier"}, {"t4_raisc_iso_psd", "simulate"},
+      {"tune_hosm_robust", "tune"},   {"t4r_passive", "simulate"},
+      {"t4r_raisc", "simulate"},      {"t4r_raisc_paper_gains", "simulate"}};
   return v;
 }
 
-std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int R5) {
+std::vector<std::string> write_paper_tables(const std::string& dir, const PaperTablesOptions& o) {
+  const int R4 = o.t4_replicates, R5 = o.t5_replicates, R4r = o.t4r_replicates;
   std::vector<std::string> files;
   auto emit = [&](const std::string& name, const std::string& text) {
     const std::string p = dir + "/" + name;
@@ -270,6 +275,55 @@ std::vector<std::string> write_paper_tables(const std::string& dir, int R4, int 
          << tr.text(r, "force_N") << ',' << tr.text(r, "tire_load_ratio") << '\n';
     }
     emit("fig7_8_traces.csv", ts.str());
+  }
+  // The robust Table 4: RAISC with gains tuned over 10 roads per class
+  // (tune_hosm_robust) and with the paper's one-road gains (tune_hosm), on
+  // R4r fresh roads per class shared with the passive car: the decrease, how
+  // many roads break a limit (with the Clopper-Pearson 95 % bound) and on how
+  // many RAISC's largest S_c exceeds the passive car's on the same road.
+  {
+    const TextCsv passive = read(dir + "/t4r_passive.csv");
+    std::ostringstream os;
+    os << std::setprecision(6)
+       << "gains,road,roads,rms_body_acc_m_s2,rms_body_acc_m_s2_ci95,passive_rms_body_acc_m_s2,decrease_pct,"
+          "decrease_pct_ci95,violation_roads,violation_fraction,violation_upper95,sc_above_passive_roads,"
+          "max_tire_load_ratio,passive_max_tire_load_ratio,max_abs_stroke_m,max_abs_force_N,paper_decrease_pct\n";
+    for (const auto& [gains, stage] : std::vector<std::pair<std::string, std::string>>{
+             {"robust", "t4r_raisc"}, {"paper", "t4r_raisc_paper_gains"}}) {
+      const TextCsv t = read(dir + "/" + stage + ".csv");
+      for (int g = 0; g < 3; ++g) {
+        std::vector<double> rms, prms, dec;
+        int violated = 0, above = 0;
+        double sc = 0, psc = 0, stroke = 0, force = 0;
+        for (int r = 0; r < R4r; ++r) {
+          const std::size_t i = static_cast<std::size_t>(g * R4r + r);
+          const double p = passive.number(i, "rms_body_acc_m_s2"), ps = passive.number(i, "max_tire_load_ratio");
+          prms.push_back(p);
+          psc = std::max(psc, ps);
+          if (t.text(i, "status") != "ok") {  // a failed run breaks the limits and is worse than passive
+            ++violated;
+            ++above;
+            continue;
+          }
+          const double a = t.number(i, "rms_body_acc_m_s2"), s = t.number(i, "max_tire_load_ratio");
+          rms.push_back(a);
+          dec.push_back(100.0 * (1.0 - a / p));
+          if (t.text(i, "constraints_ok") != "true") ++violated;
+          if (s > ps) ++above;
+          sc = std::max(sc, s);
+          stroke = std::max(stroke, t.number(i, "max_abs_stroke_m"));
+          force = std::max(force, t.number(i, "max_abs_force_N"));
+        }
+        const auto s = summarize(rms), ps = summarize(prms), d = summarize(dec);
+        const std::string road = kRoads[g];
+        os << gains << ',' << road << ',' << R4r << ',' << csv_number(s.mean, 6) << ',' << csv_number(s.ci95_half, 6) << ','
+           << csv_number(ps.mean, 6) << ',' << csv_number(d.mean, 6) << ',' << csv_number(d.ci95_half, 6) << ',' << violated
+           << ',' << csv_number(static_cast<double>(violated) / R4r, 6) << ','
+           << csv_number(violation_upper_bound(violated, R4r), 6) << ',' << above << ',' << sc << ',' << psc << ','
+           << stroke << ',' << force << ',' << paper_text({"table4", "decrease_pct", "raisc", road}) << '\n';
+      }
+    }
+    emit("table4_robust.csv", os.str());
   }
   return files;
 }

@@ -7,6 +7,9 @@
 //   fig6a_insensitive_index.csv, fig6b_roc.csv <- classifier_lambda_1
 //   fig9a_interval.csv <- classifier_lambda_*   fig9b_features.csv <- classifier_lambda_1, classifier_cs2/3
 //   fig10_psd.csv <- t4_*_psd                 fig7_8_traces.csv <- t4_raisc_trace
+//   table4_robust.csv <- t4r_passive, t4r_raisc (gains of tune_hosm_robust:
+//               tuned over 10 roads), t4r_raisc_paper_gains (tune_hosm's),
+//               on the same fresh roads, with the violation statistics
 // Every "ours" figure with replicates is a mean with a 95 % CI half-width.
 #include <string>
 #include <utility>
@@ -21,6 +24,7 @@ namespace raisc {
 struct PaperTablesOptions {
   int t4_replicates = 1;
   int t5_replicates = 1;
+  int t4r_replicates = 1;  ///< fresh roads per class of the t4r_* stages (the robust Table 4)
   void describe(FieldRegistry& r);
   std::string validate() const;
 };
@@ -31,6 +35,6 @@ const std::vector<std::pair<std::string, std::string>>& paper_tables_inputs();
 
 /// Writes the tables into dir; returns the files written. Throws ConfigError
 /// when an expected stage output is missing.
-std::vector<std::string> write_paper_tables(const std::string& dir, int replicates_t4, int replicates_t5);
+std::vector<std::string> write_paper_tables(const std::string& dir, const PaperTablesOptions& o);
 
 }  // namespace raisc

@@ -11,7 +11,7 @@ set(RAISC_LAYERS
   core/road core/model core/sensor core/estimation core/classify core/control  # the domain
   core/scenario                                 # one closed-loop run: config, plant + controller, metrics
   optimize/problem optimize/evaluation optimize/algorithm                      # design machinery
-  optimize/fitting optimize/classifier optimize/tuning                         # design
+  optimize/fitting optimize/classifier optimize/tuning optimize/pareto         # design
   studies/workflow                              # workflows: typed options, run, one writer
   studies/runner studies/cli)                   # front ends
 # The machinery folders may include each other (one level).

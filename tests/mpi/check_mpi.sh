@@ -8,6 +8,7 @@
 #              Also: rank 1 started where the output directory does not
 #              exist: it never creates or reads it.
 # MODE tune:   raisc tune on 1, 2 and 3 ranks: identical tables, log, gains.
+# MODE pareto: raisc pareto on 1, 2 and 3 ranks: identical front, summary, log.
 # MODE resume: 3 ranks, one rank killed (SIGKILL) once the journal holds
 #              cases, then --resume on 2 ranks: no finished case lost, the
 #              files identical to the single-process run.
@@ -70,6 +71,19 @@ tune)
     diff <(sed -n '/provenance:/q;p' t1/db.yaml) <(sed -n '/provenance:/q;p' "t$n/db.yaml") > /dev/null ||
       { echo "FAIL: t$n/db.yaml's sets differ"; exit 1; }
     echo "tune on $n ranks: identical gains, tables and log"
+  done
+  ;;
+pareto)
+  for n in 1 2 3; do
+    mkdir "p$n"
+    (cd "p$n" && mpi "$n" "$raisc" pareto --controller skyhook --road B,C --population 8 --generations 2 --duration 2 \
+       --realisations 2 --threads 1 --out front.csv --summary summary.csv --log log.csv 2> pareto.log)
+  done
+  for n in 2 3; do
+    for f in front.csv summary.csv log.csv; do
+      cmp -s "p1/$f" "p$n/$f" || { echo "FAIL: p$n/$f differs from 1 rank's"; exit 1; }
+    done
+    echo "pareto on $n ranks: identical front, summary and log"
   done
   ;;
 resume)

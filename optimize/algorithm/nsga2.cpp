@@ -1,0 +1,133 @@
+#include "optimize/algorithm/nsga2.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/bfe.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+
+#include "core/config/config_error.hpp"
+#include "core/config/work_limits.hpp"
+#include "core/random/rng.hpp"
+#include "optimize/algorithm/pareto_front.hpp"
+
+namespace raisc {
+
+std::string Nsga2Options::validate() const {
+  if (population < 8 || population % 4 != 0)
+    return "nsga2.population = " + std::to_string(population) + ": must be a multiple of 4 and >= 8";
+  if (auto e = work_limit_message("nsga2.population", population, kMaxSwarm); !e.empty()) return e;
+  if (generations < 0) return "nsga2.generations = " + std::to_string(generations) + ": must be >= 0";
+  if (auto e = work_limit_message("nsga2.generations", generations, kMaxIterations); !e.empty()) return e;
+  if (!(crossover >= 0 && crossover < 1)) return "nsga2.crossover: must lie in [0, 1)";
+  if (!(eta_crossover >= 1 && eta_crossover < 100)) return "nsga2.eta_crossover: must lie in [1, 100)";
+  if (!(mutation >= 0 && mutation <= 1)) return "nsga2.mutation: must lie in [0, 1] (0: 1 / dimension)";
+  if (!(eta_mutation >= 1 && eta_mutation <= 100)) return "nsga2.eta_mutation: must lie in [1, 100]";
+  return {};
+}
+
+std::vector<double> nsga2_fitness(const Evaluation& e, std::size_t objectives) {
+  const double v = e.violation();
+  if (v > 0.0 || !e.ok || e.objectives.size() != objectives) return std::vector<double>(objectives, kInfeasibleFitness + v);
+  return e.objectives;
+}
+
+namespace {
+
+// pagmo's view of the problem: bounds and the number of objectives. Its
+// fitness is only a fallback (pagmo evaluates through the batch evaluator
+// below); it scores x the same way.
+struct PagmoProblem {
+  const Problem* p = nullptr;
+  std::size_t nobj = 2;
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const { return nsga2_fitness(p->evaluate(x), nobj); }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {p->lower_bounds(), p->upper_bounds()};
+  }
+  pagmo::vector_double::size_type get_nobj() const { return nobj; }
+  std::string get_name() const { return "raisc problem"; }
+};
+
+// The batch: every decision vector pagmo hands over, scored by the
+// BatchEvaluator in one call, each evaluation kept in the archive.
+struct PagmoBatch {
+  const Problem* p = nullptr;
+  const BatchEvaluator* eval = nullptr;
+  std::vector<FrontPoint>* archive = nullptr;
+  pagmo::vector_double operator()(const pagmo::problem& prob, const pagmo::vector_double& dvs) const {
+    const std::size_t dim = prob.get_nx(), nobj = prob.get_nobj();
+    const std::size_t n = dvs.size() / dim;
+    std::vector<std::vector<double>> xs(n);
+    for (std::size_t i = 0; i < n; ++i) xs[i].assign(dvs.begin() + i * dim, dvs.begin() + (i + 1) * dim);
+    const std::vector<Evaluation> es = eval->evaluate(*p, xs);
+    pagmo::vector_double fit;
+    fit.reserve(n * nobj);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::vector<double> f = nsga2_fitness(es[i], nobj);
+      fit.insert(fit.end(), f.begin(), f.end());
+      archive->push_back({xs[i], es[i]});
+    }
+    return fit;
+  }
+  std::string get_name() const { return "raisc batch evaluator"; }
+};
+
+// The non-dominated feasible points of the archive, by the first objective.
+std::vector<FrontPoint> archive_front(const std::vector<FrontPoint>& archive, long& feasible) {
+  std::vector<std::size_t> ok;
+  std::vector<std::vector<double>> pts;
+  for (std::size_t i = 0; i < archive.size(); ++i)
+    if (archive[i].evaluation.ok && archive[i].evaluation.feasible()) {
+      ok.push_back(i);
+      pts.push_back(archive[i].evaluation.objectives);
+    }
+  feasible = static_cast<long>(ok.size());
+  std::vector<FrontPoint> front;
+  for (std::size_t j : non_dominated(pts)) front.push_back(archive[ok[j]]);
+  std::stable_sort(front.begin(), front.end(), [](const FrontPoint& a, const FrontPoint& b) {
+    return a.evaluation.objectives < b.evaluation.objectives;
+  });
+  return front;
+}
+
+}  // namespace
+
+ParetoResult nsga2_optimize(const Problem& p, const Nsga2Options& o, const BatchEvaluator& eval,
+                            const GenerationCallback& on_generation) {
+  if (auto e = o.validate(); !e.empty()) throw ConfigError(e);
+  const std::size_t nobj = p.objective_count();
+  if (nobj < 2) throw ConfigError("nsga2: the problem has " + std::to_string(nobj) + " objective; a front needs >= 2");
+  if (p.dimension() < 1) throw ConfigError("nsga2: the problem has no decision variables");
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<FrontPoint> archive;
+  const pagmo::problem prob{PagmoProblem{&p, nobj}};
+  const pagmo::bfe batch{PagmoBatch{&p, &eval, &archive}};
+  // pagmo's seeds are 32 bits; both derive from the one recorded seed.
+  const auto seed32 = [&](const char* purpose) {
+    return static_cast<unsigned>(derive_seed(o.seed, purpose, 0) & 0xffffffffu);
+  };
+  pagmo::population pop{prob, batch, static_cast<pagmo::population::size_type>(o.population), seed32("nsga2-population")};
+  const double m = o.mutation > 0 ? o.mutation : 1.0 / static_cast<double>(p.dimension());
+  pagmo::nsga2 algo{1u, o.crossover, o.eta_crossover, m, o.eta_mutation, seed32("nsga2")};
+  algo.set_bfe(batch);
+  auto front_size = [&]() {
+    long f = 0;
+    return archive_front(archive, f).size();
+  };
+  if (on_generation) on_generation(0, static_cast<long>(archive.size()), front_size());
+  for (int g = 1; g <= o.generations; ++g) {
+    pop = algo.evolve(pop);
+    if (on_generation) on_generation(g, static_cast<long>(archive.size()), front_size());
+  }
+  ParetoResult r;
+  r.front = archive_front(archive, r.feasible);
+  r.evaluations = static_cast<long>(archive.size());
+  r.generations = o.generations;
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace raisc

@@ -1,0 +1,45 @@
+#include "optimize/algorithm/pareto_front.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <pagmo/utils/hypervolume.hpp>
+#include <pagmo/utils/multi_objective.hpp>
+
+namespace raisc {
+
+bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size() || a.empty()) throw std::invalid_argument("dominates: points of different sizes");
+  return pagmo::pareto_dominance(a, b);
+}
+
+std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& points) {
+  if (points.empty()) return {};
+  if (points.size() == 1) return {0};
+  const auto first = std::get<0>(pagmo::fast_non_dominated_sorting(points)).at(0);
+  std::vector<std::size_t> idx(first.begin(), first.end());
+  std::sort(idx.begin(), idx.end());
+  std::vector<std::size_t> out;
+  for (std::size_t i : idx)
+    if (std::none_of(out.begin(), out.end(), [&](std::size_t j) { return points[j] == points[i]; })) out.push_back(i);
+  return out;
+}
+
+double hypervolume(const std::vector<std::vector<double>>& points, const std::vector<double>& reference) {
+  std::vector<std::vector<double>> inside;
+  for (const auto& p : points) {
+    if (p.size() != reference.size()) throw std::invalid_argument("hypervolume: point and reference of different sizes");
+    bool better = true;
+    for (std::size_t i = 0; i < p.size(); ++i) better = better && p[i] < reference[i];
+    if (better) inside.push_back(p);
+  }
+  if (inside.empty()) return 0.0;
+  if (reference.size() == 1) {
+    double best = inside[0][0];
+    for (const auto& p : inside) best = std::min(best, p[0]);
+    return reference[0] - best;
+  }
+  return pagmo::hypervolume(inside, true).compute(reference);
+}
+
+}  // namespace raisc
