@@ -11,6 +11,7 @@
 #include "core/control/lqr.hpp"
 #include "core/random/rng.hpp"
 #include "core/road/iso8608.hpp"
+#include "core/road/road_config.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "optimize/algorithm/nsga2.hpp"
 #include "optimize/algorithm/pareto_front.hpp"
@@ -241,6 +242,22 @@ TEST_CASE("the H2 response solves the Lyapunov equation and matches a long simul
   lo.w_tire = 0.1;
   hi.w_tire = 100.0;
   CHECK(h2_response(v, lqr_gain(v, hi), phi).rms_tire_load_ratio < h2_response(v, lqr_gain(v, lo), phi).rms_tire_load_ratio);
+}
+
+TEST_CASE("the harmonic response equals a long run of the simulator's linear passive car on its road", "[pareto]") {
+  ScenarioConfig c;
+  c.controller.type = "passive";
+  c.road.road_class = "C";
+  c.vehicle.spring_cubic = 0.0;  // the linear car
+  c.simulation.duration = 60.0;
+  const Metrics m = run_scenario(c).result.metrics;
+  Rng phases(0);
+  const H2Response r = harmonic_response(c.vehicle, {0, 0, 0, 0}, iso8608_harmonics(harmonic_spec(c.road, 'C'), phases));
+  INFO("simulated " << m.rms_body_acc << " " << m.rms_stroke << " " << m.rms_tire_load_ratio << ", closed form "
+                    << r.rms_body_acc << " " << r.rms_stroke << " " << r.rms_tire_load_ratio);
+  CHECK(m.rms_body_acc == Approx(r.rms_body_acc).epsilon(0.02));
+  CHECK(m.rms_stroke == Approx(r.rms_stroke).epsilon(0.02));
+  CHECK(m.rms_tire_load_ratio == Approx(r.rms_tire_load_ratio).epsilon(0.02));
 }
 
 TEST_CASE("the H2 reference front lies below the passive point and refuses objectives without a closed form", "[pareto]") {

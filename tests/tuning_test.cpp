@@ -129,3 +129,34 @@ TEST_CASE("the tuning problem aggregates each constraint over its realisations",
   CHECK(all("quantile:0.2").evaluation.constraints[2] == sorted[0]);
   CHECK(sorted[0] < sorted[4]);  // the roads differ, so the aggregates do
 }
+
+TEST_CASE("sprung-mass scatter: each realisation's plant scattered from its seed, the controller designed on the nominal car", "[tuning]") {
+  const ScenarioConfig c = short_scenario("skyhook");
+  double lo = 2, hi = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    const double f = realisation_mass_factor(seed, 0.1);
+    CHECK(f == realisation_mass_factor(seed, 0.1));
+    lo = std::min(lo, f);
+    hi = std::max(hi, f);
+  }
+  CHECK(lo >= 0.9);
+  CHECK(hi <= 1.1);
+  CHECK(hi - lo > 0.18);  // the draws cover the range
+  CHECK(realisation_mass_factor(7, 0.0) == 1.0);
+  const TuningProblem p(TuningScenario{c, {3, 4}, "rms_body_acc", {}, 0.1});
+  const std::vector<double> x = {2000.0, 300.0};
+  const GainScore g = p.score(x);
+  REQUIRE(g.runs.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::uint64_t seed = k == 0 ? 3 : 4;
+    ScenarioConfig q = p.with_gains(x);
+    const DesignModel nominal{q.vehicle, q.actuator};
+    q.simulation.seed = seed;
+    q.vehicle.sprung_mass *= realisation_mass_factor(seed, 0.1);
+    CHECK(run_scenario(q, nullptr, nominal).result.metrics.rms_body_acc == g.runs[k].rms_body_acc);
+    ScenarioConfig n = p.with_gains(x);
+    n.simulation.seed = seed;
+    CHECK(run_scenario(n).result.metrics.rms_body_acc != g.runs[k].rms_body_acc);
+  }
+  CHECK_THROWS_WITH(TuningProblem(TuningScenario{c, {3}, "rms_body_acc", {}, 0.7}), Catch::Contains("[0, 0.5]"));
+}

@@ -4,6 +4,8 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <numbers>
 
 #include "core/config/config_error.hpp"
 #include "core/config/value_rules.hpp"
@@ -72,6 +74,33 @@ H2Response h2_response(const VehicleParams& v, const std::array<double, 4>& k, d
   r.rms_stroke = std::sqrt(std::max(0.0, P(0, 0)));
   r.rms_tire_load_ratio = c.tire_load_per_deflection * std::sqrt(std::max(0.0, P(2, 2)));
   r.rms_force = std::sqrt(std::max(0.0, (K.transpose() * P * K)(0, 0)));
+  return r;
+}
+
+H2Response harmonic_response(const VehicleParams& v, const std::array<double, 4>& k, const std::vector<Harmonic>& road) {
+  const LinearQuarterCar c = linear_quarter_car(v);
+  const Eigen::Vector4d K(k[0], k[1], k[2], k[3]);
+  const Eigen::Matrix4d Acl = c.A - c.B * K.transpose();
+  if ((Acl.eigenvalues().real().array() >= 0.0).any())
+    throw ConfigError("harmonic_response: the closed loop A - B K is not stable");
+  const Eigen::RowVector4d acc = c.Ca.transpose() - c.Da * K.transpose();
+  double va = 0, vs = 0, vt = 0, vf = 0;
+  for (const Harmonic& h : road) {
+    const double w = 2.0 * std::numbers::pi * h.frequency;
+    const std::complex<double> jw(0.0, w);
+    const Eigen::Matrix4cd M = jw * Eigen::Matrix4cd::Identity() - Acl.cast<std::complex<double>>();
+    const Eigen::Vector4cd z = M.partialPivLu().solve(c.G.cast<std::complex<double>>() * jw);  // per unit X_f
+    const double a2 = 0.5 * h.amplitude * h.amplitude;
+    va += std::norm((acc.cast<std::complex<double>>() * z)(0)) * a2;
+    vs += std::norm(z(0)) * a2;
+    vt += std::norm(z(2)) * a2;
+    vf += std::norm((K.transpose().cast<std::complex<double>>() * z)(0)) * a2;
+  }
+  H2Response r;
+  r.rms_body_acc = std::sqrt(va);
+  r.rms_stroke = std::sqrt(vs);
+  r.rms_tire_load_ratio = c.tire_load_per_deflection * std::sqrt(vt);
+  r.rms_force = std::sqrt(vf);
   return r;
 }
 

@@ -24,6 +24,7 @@
 #include "core/control/gain_range.hpp"
 #include "core/model/actuator_params.hpp"
 #include "core/model/vehicle_params.hpp"
+#include "core/road/harmonic_road.hpp"
 
 namespace raisc {
 
@@ -66,6 +67,14 @@ struct H2Response {
 };
 /// Throws ConfigError when A - B K is not stable (no stationary response).
 H2Response h2_response(const VehicleParams& v, const std::array<double, 4>& k, double phi);
+
+/// The same responses on the road the simulator drives (eq 5: harmonics of
+/// frequency f_K and amplitude A_K, core/road/harmonic_road.hpp): each
+/// output is y = sum_K |H_y(j w_K)| A_K sin(w_K t + ...), so its stationary
+/// variance is sum_K |H_y(j w_K)|^2 A_K^2 / 2 whatever the phases, with
+/// H_y(jw) = c_y (jw I - (A - B K))^-1 G jw (the road enters as xf' = jw X_f).
+/// Throws ConfigError when A - B K is not stable.
+H2Response harmonic_response(const VehicleParams& v, const std::array<double, 4>& k, const std::vector<Harmonic>& road);
 
 class LqrController final : public Controller {
  public:

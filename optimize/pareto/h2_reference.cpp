@@ -5,7 +5,8 @@
 
 #include "core/config/config_error.hpp"
 #include "core/control/lqr.hpp"
-#include "core/road/iso8608.hpp"
+#include "core/random/rng.hpp"
+#include "core/road/road_config.hpp"
 #include "optimize/pareto/design_front.hpp"
 
 namespace raisc {
@@ -20,7 +21,8 @@ H2ReferenceProblem::H2ReferenceProblem(const ScenarioConfig& base, std::vector<s
                         "sigma3_stroke, sigma3_tire_load_ratio)");
   if (base.road.type != "iso")
     throw ConfigError("road.type = " + base.road.type + ": the h2 reference front needs an ISO road (road.type: iso)");
-  phi_ = iso8608_velocity_intensity(iso8608_gq0(base.road.road_class.at(0)), base.road.speed());
+  Rng phases(0);  // the variances do not depend on them
+  road_ = iso8608_harmonics(harmonic_spec(base.road, base.road.road_class.at(0)), phases);
   kept_ = kept_limits(objectives_);
 }
 
@@ -39,7 +41,7 @@ Evaluation H2ReferenceProblem::evaluate(const std::vector<double>& x) const {
     p.w_stroke = std::pow(10.0, x.at(0));
     p.w_tire = std::pow(10.0, x.at(1));
     p.w_force = std::pow(10.0, x.at(2));
-    const H2Response r = h2_response(vehicle_, lqr_gain(vehicle_, p), phi_);
+    const H2Response r = harmonic_response(vehicle_, lqr_gain(vehicle_, p), road_);
     e.objectives = values(r, objectives_);
     const double g[3] = {3.0 * r.rms_stroke / limits_.max_stroke - 1.0, 3.0 * r.rms_force / limits_.max_force - 1.0,
                          3.0 * r.rms_tire_load_ratio / limits_.max_tire_load_ratio - 1.0};
@@ -55,7 +57,7 @@ Evaluation H2ReferenceProblem::evaluate(const std::vector<double>& x) const {
 }
 
 std::vector<double> H2ReferenceProblem::passive_point() const {
-  return values(h2_response(vehicle_, {0.0, 0.0, 0.0, 0.0}, phi_), objectives_);
+  return values(harmonic_response(vehicle_, {0.0, 0.0, 0.0, 0.0}, road_), objectives_);
 }
 
 }  // namespace raisc

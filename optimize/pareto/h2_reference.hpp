@@ -3,9 +3,12 @@
 // full-state feedback F = -K z on the linearised quarter car with an ideal
 // force actuator (core/control/lqr.hpp: F is applied exactly, no valve, no
 // force loop, no saturation), swept over its three weights by NSGA-II, each
-// point scored in closed form by the stationary covariance of the closed
-// loop on the ISO road's white velocity (h2_response). It shows what linear
-// optimal control can do within the same limits, judged as 3 sigma:
+// point scored in closed form on the very road spectrum the simulator drives
+// (the harmonics of eq 5, harmonic_response: the stationary variance of a
+// linear output does not depend on the harmonics' phases, so it is the same
+// for every road realisation of the class). The gains are H2-optimal for a
+// white road velocity (lqr_gain). It shows what linear optimal control can
+// do within the same limits, judged as 3 sigma:
 //   3 x RMS stroke <= limits.max_stroke, 3 x RMS F <= limits.max_force,
 //   3 x RMS S_c <= limits.max_tire_load_ratio
 // (each unless its quantity is an objective). Only objectives with a
@@ -17,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "core/road/harmonic_road.hpp"
 #include "core/scenario/scenario_config.hpp"
 #include "optimize/problem/problem.hpp"
 
@@ -40,12 +44,11 @@ class H2ReferenceProblem final : public Problem {
 
   /// The passive car's point (K = 0) on the same road.
   std::vector<double> passive_point() const;
-  double road_intensity() const { return phi_; }
 
  private:
   VehicleParams vehicle_;
   ConstraintLimits limits_;
-  double phi_ = 0.0;
+  std::vector<Harmonic> road_;  ///< frequencies and amplitudes (phases unused)
   std::vector<std::string> objectives_;
   std::vector<int> kept_;
 };

@@ -30,6 +30,8 @@ std::string TuneOptions::validate() const {
                                   evaluations * (realisations + 0.0), kMaxTuneRuns, 0, 0.01);
       !e.empty())
     return e;
+  if (!(sprung_mass_scatter >= 0.0 && sprung_mass_scatter <= 0.5))
+    return "--sprung-mass-scatter = " + std::to_string(sprung_mass_scatter) + ": must lie in [0, 0.5]";
   if (objective != "rms_body_acc" && objective != "rms_body_acc_wk")
     return "--objective " + objective + ": must be rms_body_acc or rms_body_acc_wk";
   return {};
@@ -45,7 +47,7 @@ TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const
   TunedSet t;
   for (int k = 0; k < o.realisations; ++k) t.tuning_seeds.push_back(tuning_realisation_seed(o.seed, k));
   for (int k = 0; k < o.held_out; ++k) t.held_out_seeds.push_back(held_out_realisation_seed(o.seed, k));
-  TuningScenario s{base, t.tuning_seeds, o.objective, ConstraintAggregate::parse(o.aggregate)};
+  TuningScenario s{base, t.tuning_seeds, o.objective, ConstraintAggregate::parse(o.aggregate), o.sprung_mass_scatter};
   const TuningProblem problem(s);
   t.keys = problem.variable_names();
   t.result = run_optimizer(problem, o, cb);
@@ -54,14 +56,14 @@ TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const
   const BatchEvaluator eval(o.threads, o.ranks, o.load);
   t.tuning = problem.score_of(eval.pieces(problem, t.gains));
   if (!t.held_out_seeds.empty()) {
-    const TuningProblem held_out(TuningScenario{base, t.held_out_seeds, o.objective});
+    const TuningProblem held_out(TuningScenario{base, t.held_out_seeds, o.objective, {}, o.sprung_mass_scatter});
     t.held_out = held_out.score_of(eval.pieces(held_out, t.gains));
     ScenarioConfig passive = base;
     passive.controller.type = "passive";
     const auto runs = eval.map(t.held_out_seeds.size(), [&](std::size_t k) {
-      ScenarioConfig c = passive;
-      c.simulation.seed = t.held_out_seeds[k];
-      return ByteWriter().put<double>(run_scenario(c).result.metrics.rms_body_acc).take();
+      return ByteWriter()
+          .put<double>(run_realisation(passive, t.held_out_seeds[k], o.sprung_mass_scatter).result.metrics.rms_body_acc)
+          .take();
     });
     for (const auto& b : runs) t.passive_held_out.push_back(ByteReader(b).get<double>());
   }

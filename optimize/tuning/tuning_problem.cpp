@@ -4,6 +4,7 @@
 
 #include "core/config/config_error.hpp"
 #include "core/parallel/bytes.hpp"
+#include "core/random/rng.hpp"
 
 namespace raisc {
 
@@ -14,12 +15,28 @@ std::uint64_t held_out_realisation_seed(std::uint64_t tune_seed, int k) {
   return derive_seed(tune_seed, "held-out-realisation", static_cast<std::uint64_t>(k));
 }
 
+double realisation_mass_factor(std::uint64_t seed, double scatter) {
+  if (scatter == 0.0) return 1.0;
+  Rng rng(derive_seed(seed, "sprung-mass-scatter"));
+  return 1.0 + scatter * rng.uniform(-1.0, 1.0);
+}
+
+ScenarioRun run_realisation(ScenarioConfig cfg, std::uint64_t seed, double scatter) {
+  cfg.simulation.seed = seed;
+  if (scatter == 0.0) return run_scenario(cfg);
+  const DesignModel nominal{cfg.vehicle, cfg.actuator};
+  cfg.vehicle.sprung_mass *= realisation_mass_factor(seed, scatter);
+  return run_scenario(cfg, nullptr, nominal);
+}
+
 TuningProblem::TuningProblem(TuningScenario s) : s_(std::move(s)) {
   if (auto e = s_.base.validate(); !e.empty()) throw ConfigError(e);
   ranges_ = s_.base.controller.gain_ranges();
   if (ranges_.empty())
     throw ConfigError("controller.type = " + s_.base.controller.type + ": has no tuned gains");
   if (s_.seeds.empty()) throw ConfigError("tuning: needs at least one road realisation");
+  if (!(s_.sprung_mass_scatter >= 0.0 && s_.sprung_mass_scatter <= 0.5))
+    throw ConfigError("tuning: sprung_mass_scatter = " + std::to_string(s_.sprung_mass_scatter) + ": must lie in [0, 0.5]");
   if (s_.objective != "rms_body_acc" && s_.objective != "rms_body_acc_wk")
     throw ConfigError("tuning objective '" + s_.objective + "': must be rms_body_acc or rms_body_acc_wk");
 }
@@ -60,9 +77,7 @@ enum class PieceKind : std::uint8_t { config_error = 0, ran = 1 };
 std::string TuningProblem::evaluate_piece(const std::vector<double>& x, std::size_t k) const {
   ByteWriter w;
   try {
-    ScenarioConfig cfg = with_gains(x);
-    cfg.simulation.seed = s_.seeds.at(k);
-    const ScenarioRun run = run_scenario(cfg);
+    const ScenarioRun run = run_realisation(with_gains(x), s_.seeds.at(k), s_.sprung_mass_scatter);
     w.put(PieceKind::ran).put(run.result.status).put_text(run.result.message).put(run.result.metrics);
   } catch (const ConfigError& err) {
     w.put(PieceKind::config_error).put_text(err.what());

@@ -34,7 +34,20 @@ struct TuningScenario {
   std::vector<std::uint64_t> seeds;  ///< one run seed per road realisation
   std::string objective = "rms_body_acc";  ///< rms_body_acc | rms_body_acc_wk
   ConstraintAggregate aggregate;     ///< each constraint over the realisations (worst: their max)
+  /// Parameter scatter: each realisation's plant has the sprung mass
+  /// m_b (1 + s u), u uniform in [-1, 1] drawn from its seed
+  /// (realisation_mass_factor); the controller stays designed on the
+  /// nominal car. 0: every realisation has the nominal car.
+  double sprung_mass_scatter = 0.0;
 };
+
+/// The sprung-mass factor 1 + s u of the realisation with run seed `seed`
+/// (u uniform in [-1, 1] from derive_seed(seed, "sprung-mass-scatter")); 1 for s = 0.
+double realisation_mass_factor(std::uint64_t seed, double scatter);
+
+/// The run of realisation `seed` of a configuration: the plant's sprung
+/// mass scattered as above, the controller designed on `cfg` as given.
+ScenarioRun run_realisation(ScenarioConfig cfg, std::uint64_t seed, double scatter);
 
 /// Metrics of one gain set over the scenario's realisations.
 struct GainScore {

@@ -87,6 +87,7 @@ void add_tune(CLI::App& app, int& exit_code) {
     prov["iterations"] = t.pso.iterations;
     prov["objective"] = t.objective;
     prov["realisations"] = t.realisations;
+    if (t.sprung_mass_scatter > 0) prov["sprung_mass_scatter"] = t.sprung_mass_scatter;
     prov["held_out"] = t.held_out;
     prov["scenario"]["speed_kmh"] = base.road.speed_kmh;
     prov["scenario"]["duration_s"] = base.simulation.duration;

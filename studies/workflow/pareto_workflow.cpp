@@ -41,6 +41,9 @@ void ParetoWorkflowOptions::describe(FieldRegistry& r) {
   r.number("eta_mutation", nsga2.eta_mutation, "-", "NSGA-II polynomial mutation distribution index");
   r.integer("realisations", realisations, "-", "road realisations per evaluation (peak objectives and constraints aggregated)");
   r.text("aggregate", aggregate, "peak objectives and constraints over the realisations: worst or quantile:Q");
+  r.number("sprung_mass_scatter", sprung_mass_scatter, "-",
+           "parameter scatter: each realisation's sprung mass x (1 + s u), u uniform in [-1, 1] from its seed, the "
+           "controller designed on the nominal car (0: none)");
   r.number("reference_scale", reference_scale, "-", "hypervolume reference point = this x the passive car's point");
   r.seed("seed", seed, "front seed: NSGA-II and the road realisations derive from it (the same seed, the same roads "
                        "for every design; a study stage: derived from the study seed and the stage name unless given)");
@@ -69,6 +72,9 @@ std::string ParetoWorkflowOptions::validate() const {
   } catch (const ConfigError& e) {
     return e.what();
   }
+  if (!(sprung_mass_scatter >= 0.0 && sprung_mass_scatter <= 0.5))
+    return "sprung_mass_scatter = " + rules::shortest(sprung_mass_scatter) + ": must lie in [0, 0.5]";
+  if (model == "h2" && sprung_mass_scatter > 0) return "sprung_mass_scatter: the h2 reference front is of the nominal car";
   if (!(reference_scale > 1.0 && reference_scale <= 100.0))
     return "reference_scale = " + rules::shortest(reference_scale) + ": must lie in (1, 100]";
   return threads_rule(threads);
@@ -122,14 +128,12 @@ FrontRoad pareto_road(const ScenarioConfig& base, const std::string& road, const
       throw ConfigError("controller.type = " + cfg.controller.type + ": has no tuned gains, so no front");
     std::vector<std::uint64_t> seeds;
     for (int k = 0; k < o.realisations; ++k) seeds.push_back(tuning_realisation_seed(o.seed, k));
-    problem = std::make_unique<DesignFrontProblem>(TuningScenario{cfg, seeds, "rms_body_acc", agg}, o.objectives);
+    problem = std::make_unique<DesignFrontProblem>(TuningScenario{cfg, seeds, "rms_body_acc", agg, o.sprung_mass_scatter}, o.objectives);
     design = cfg.controller.type;
     ScenarioConfig pc = cfg;
     pc.controller.type = "passive";
     const auto runs = eval.map(seeds.size(), [&](std::size_t k) {
-      ScenarioConfig c = pc;
-      c.simulation.seed = seeds[k];
-      const ScenarioRun run = run_scenario(c);
+      const ScenarioRun run = run_realisation(pc, seeds[k], o.sprung_mass_scatter);
       return ByteWriter().put<std::uint8_t>(run.result.status == SimStatus::ok ? 1 : 0).put(run.result.metrics).take();
     });
     std::vector<Metrics> pm;

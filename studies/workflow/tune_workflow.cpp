@@ -37,6 +37,9 @@ void TuneWorkflowOptions::describe(FieldRegistry& r) {
   r.integer("held_out", tune.held_out, "-", "held-out realisations: the check against passive and the violation statistics");
   r.text("aggregate", tune.aggregate,
          "each constraint over the realisations: worst (met on every road) or quantile:Q (met on ceil(Q N) of them)");
+  r.number("sprung_mass_scatter", tune.sprung_mass_scatter, "-",
+           "parameter scatter: each realisation's sprung mass x (1 + s u), u uniform in [-1, 1] from its seed, the "
+           "controller designed on the nominal car (tuning and held-out roads; 0: none)");
   r.text("objective", tune.objective, "what is minimised", {"rms_body_acc", "rms_body_acc_wk"});
   r.seed("seed", tune.seed, "tuning seed: the optimiser and the road realisations derive from it "
                             "(a study stage: derived from the study seed and the stage name)");
@@ -129,6 +132,7 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
   m["g_tire_load"] = rules::shortest(g.size() > 2 ? g[2] : 0.0);
   m["feasible"] = t.tuning.evaluation.feasible();
   m["status"] = t.tuning.evaluation.status;
+  if (o.sprung_mass_scatter > 0) m["sprung_mass_scatter"] = rules::shortest(o.sprung_mass_scatter);
   if (hs.n > 0) {  // nothing held out: no held-out figures (never NaN)
     m["held_out_rms_body_acc"] = rules::shortest(hs.mean);
     m["held_out_passive_rms_body_acc"] = rules::shortest(ps.mean);
