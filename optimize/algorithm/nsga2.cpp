@@ -75,23 +75,43 @@ struct PagmoBatch {
   std::string get_name() const { return "raisc batch evaluator"; }
 };
 
-// The non-dominated feasible points of the archive, by the first objective.
-std::vector<FrontPoint> archive_front(const std::vector<FrontPoint>& archive, long& feasible) {
-  std::vector<std::size_t> ok;
-  std::vector<std::vector<double>> pts;
-  for (std::size_t i = 0; i < archive.size(); ++i)
-    if (archive[i].evaluation.ok && archive[i].evaluation.feasible()) {
-      ok.push_back(i);
-      pts.push_back(archive[i].evaluation.objectives);
-    }
-  feasible = static_cast<long>(ok.size());
-  std::vector<FrontPoint> front;
-  for (std::size_t j : non_dominated(pts)) front.push_back(archive[ok[j]]);
-  std::stable_sort(front.begin(), front.end(), [](const FrontPoint& a, const FrontPoint& b) {
-    return a.evaluation.objectives < b.evaluation.objectives;
-  });
-  return front;
-}
+// The archive's front, kept up to date batch by batch: the front of all
+// points equals the front of (the previous front + the new points), since a
+// point once dominated never returns, so each update sorts only those.
+class ArchiveFront {
+ public:
+  explicit ArchiveFront(const std::vector<FrontPoint>& archive) : archive_(archive) {}
+  void update() {
+    std::vector<std::size_t> cand = front_;
+    for (; seen_ < archive_.size(); ++seen_)
+      if (archive_[seen_].evaluation.ok && archive_[seen_].evaluation.feasible()) {
+        cand.push_back(seen_);
+        ++feasible_;
+      }
+    std::vector<std::vector<double>> pts;
+    for (std::size_t i : cand) pts.push_back(archive_[i].evaluation.objectives);
+    std::vector<std::size_t> next;
+    for (std::size_t j : non_dominated(pts)) next.push_back(cand[j]);
+    front_ = std::move(next);
+  }
+  std::size_t size() const { return front_.size(); }
+  long feasible() const { return feasible_; }
+  /// The points, by the first objective (then the others) ascending.
+  std::vector<FrontPoint> points() const {
+    std::vector<FrontPoint> f;
+    for (std::size_t i : front_) f.push_back(archive_[i]);
+    std::stable_sort(f.begin(), f.end(), [](const FrontPoint& a, const FrontPoint& b) {
+      return a.evaluation.objectives < b.evaluation.objectives;
+    });
+    return f;
+  }
+
+ private:
+  const std::vector<FrontPoint>& archive_;
+  std::vector<std::size_t> front_;  ///< archive indices, in archive order
+  std::size_t seen_ = 0;
+  long feasible_ = 0;
+};
 
 }  // namespace
 
@@ -113,17 +133,17 @@ ParetoResult nsga2_optimize(const Problem& p, const Nsga2Options& o, const Batch
   const double m = o.mutation > 0 ? o.mutation : 1.0 / static_cast<double>(p.dimension());
   pagmo::nsga2 algo{1u, o.crossover, o.eta_crossover, m, o.eta_mutation, seed32("nsga2")};
   algo.set_bfe(batch);
-  auto front_size = [&]() {
-    long f = 0;
-    return archive_front(archive, f).size();
-  };
-  if (on_generation) on_generation(0, static_cast<long>(archive.size()), front_size());
+  ArchiveFront front(archive);
+  front.update();
+  if (on_generation) on_generation(0, static_cast<long>(archive.size()), front.size());
   for (int g = 1; g <= o.generations; ++g) {
     pop = algo.evolve(pop);
-    if (on_generation) on_generation(g, static_cast<long>(archive.size()), front_size());
+    front.update();
+    if (on_generation) on_generation(g, static_cast<long>(archive.size()), front.size());
   }
   ParetoResult r;
-  r.front = archive_front(archive, r.feasible);
+  r.front = front.points();
+  r.feasible = front.feasible();
   r.evaluations = static_cast<long>(archive.size());
   r.generations = o.generations;
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

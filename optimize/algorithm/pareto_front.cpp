@@ -16,7 +16,9 @@ bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
 std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& points) {
   if (points.empty()) return {};
   if (points.size() == 1) return {0};
-  const auto first = std::get<0>(pagmo::fast_non_dominated_sorting(points)).at(0);
+  // Two objectives: pagmo's O(N log N) front; more: its fast non-dominated sorting.
+  const auto first = points.front().size() == 2 ? pagmo::non_dominated_front_2d(points)
+                                                : std::get<0>(pagmo::fast_non_dominated_sorting(points)).at(0);
   std::vector<std::size_t> idx(first.begin(), first.end());
   std::sort(idx.begin(), idx.end());
   std::vector<std::size_t> out;
