@@ -29,7 +29,7 @@ classes:
   - G
   - H
 provenance:
-  stage_hash: c1c9202c4e9dc8dd
+  stage_hash: 0c346f7bf8eac684
   classifier_seed: 17843986718805235280
   road_seeds:
     test-A-A: 292149237732779598

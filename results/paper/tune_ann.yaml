@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ann
 description: tuned by study paper, stage tune_ann
 provenance:
-  stage_hash: 4a262ab8fb6292d6
+  stage_hash: bd354f9beac92978
   tune_seed: 5917054126987476635
   optimizer: pso
 sets:

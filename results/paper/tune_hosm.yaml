@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm
 provenance:
-  stage_hash: 3d5b2c4e2ce4640e
+  stage_hash: f2633053af5def10
   tune_seed: 14798907750049369695
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_kalman
 provenance:
-  stage_hash: e0b28811a8708437
+  stage_hash: 0b1c34a4f0408e41
   tune_seed: 15069181346411525248
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ihosm
 description: tuned by study paper, stage tune_ihosm
 provenance:
-  stage_hash: 64db80f980e39a1a
+  stage_hash: 0b5dd809b50000cc
   tune_seed: 13967970938237579679
   optimizer: pso
 sets:

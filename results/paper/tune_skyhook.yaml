@@ -2,7 +2,7 @@ raisc: controller_database
 controller: skyhook
 description: tuned by study paper, stage tune_skyhook
 provenance:
-  stage_hash: c04b173af72a2e3a
+  stage_hash: ce851f03b75af3ec
   tune_seed: 4053410476078150120
   optimizer: pso
 sets:
