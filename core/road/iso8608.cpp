@@ -45,6 +45,12 @@ double iso8608_spatial_psd(double gq0, double n, double waviness) {
   return gq0 * std::pow(n / kIsoReferenceSpatialFrequency, -waviness);
 }
 
+std::string iso8608_classes_rule(const std::vector<std::string>& classes) {
+  for (const auto& c : classes)
+    if (!is_iso8608_class(c)) return shown_value(c) + " is not an ISO 8608 class A..H";
+  return {};
+}
+
 double iso8608_temporal_psd(double gq0, double f, double speed, double waviness) {
   return iso8608_spatial_psd(gq0, f / speed, waviness) / speed;
 }

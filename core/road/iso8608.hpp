@@ -48,6 +48,10 @@ double iso8608_gq0(char road_class);
 /// True for "A".."H" (RoadClass::parse succeeds).
 bool is_iso8608_class(const std::string& s);
 
+/// The rule a list of road classes breaks ("" if none): "'X' is not an ISO
+/// 8608 class A..H" for the first that is not one.
+std::string iso8608_classes_rule(const std::vector<std::string>& classes);
+
 /// "A".."H" (RoadClass::names()).
 const std::vector<std::string>& iso8608_classes();
 

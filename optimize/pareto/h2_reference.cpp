@@ -11,14 +11,20 @@
 
 namespace raisc {
 
+std::string h2_objectives_rule(const std::vector<std::string>& objectives) {
+  std::string with;
+  for (const auto& o : design_objectives())
+    if (o.h2) with += (with.empty() ? "" : ", ") + std::string(o.name);
+  for (const auto& n : objectives)
+    if (const DesignObjective* o = find_design_objective(n); o && !o->h2)
+      return "'" + n + "' has no closed form on the linear car (the h2 reference front takes " + with + ")";
+  return {};
+}
+
 H2ReferenceProblem::H2ReferenceProblem(const ScenarioConfig& base, std::vector<std::string> objectives)
     : vehicle_(base.vehicle), limits_(base.limits), objectives_(std::move(objectives)) {
   if (auto e = objectives_rule(objectives_); !e.empty()) throw ConfigError("pareto objectives: " + e);
-  for (const auto& n : objectives_)
-    if (!find_design_objective(n)->h2)
-      throw ConfigError("pareto objectives: '" + n +
-                        "' has no closed form on the linear car (the h2 reference front takes rms_body_acc, rms_force, "
-                        "sigma3_stroke, sigma3_tire_load_ratio)");
+  if (auto e = h2_objectives_rule(objectives_); !e.empty()) throw ConfigError("pareto objectives: " + e);
   if (base.road.type != "iso")
     throw ConfigError("road.type = " + base.road.type + ": the h2 reference front needs an ISO road (road.type: iso)");
   Rng phases(0);  // the variances do not depend on them

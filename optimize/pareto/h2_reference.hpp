@@ -26,6 +26,10 @@
 
 namespace raisc {
 
+/// The rule `objectives` breaks for the reference front ("" if none): each
+/// must have a closed form (DesignObjective::h2).
+std::string h2_objectives_rule(const std::vector<std::string>& objectives);
+
 class H2ReferenceProblem final : public Problem {
  public:
   /// base: the car (vehicle), the limits and an ISO road (class, speed).

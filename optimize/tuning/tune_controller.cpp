@@ -42,6 +42,26 @@ OptimizationResult run_optimizer(const Problem& p, const TuneOptions& o, const I
   return find_optimizer_kind(o.optimizer)->run(p, o, cb);
 }
 
+std::vector<SimResult> passive_runs(const ScenarioConfig& base, const std::vector<std::uint64_t>& seeds, double scatter,
+                                    const BatchEvaluator& eval) {
+  ScenarioConfig passive = base;
+  passive.controller.type = "passive";
+  const auto bytes = eval.map(seeds.size(), [&](std::size_t k) {
+    const SimResult r = run_realisation(passive, seeds[k], scatter).result;
+    return ByteWriter().put(r.status).put_text(r.message).put(r.metrics).take();
+  });
+  std::vector<SimResult> out;
+  for (const auto& b : bytes) {
+    ByteReader r(b);
+    SimResult s;
+    s.status = r.get<SimStatus>();
+    s.message = r.get_text();
+    s.metrics = r.get<Metrics>();
+    out.push_back(s);
+  }
+  return out;
+}
+
 TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const IterationCallback& cb) {
   if (auto e = o.validate(); !e.empty()) throw ConfigError(e);
   TunedSet t;
@@ -58,14 +78,8 @@ TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const
   if (!t.held_out_seeds.empty()) {
     const TuningProblem held_out(TuningScenario{base, t.held_out_seeds, o.objective, {}, o.sprung_mass_scatter});
     t.held_out = held_out.score_of(eval.pieces(held_out, t.gains));
-    ScenarioConfig passive = base;
-    passive.controller.type = "passive";
-    const auto runs = eval.map(t.held_out_seeds.size(), [&](std::size_t k) {
-      return ByteWriter()
-          .put<double>(run_realisation(passive, t.held_out_seeds[k], o.sprung_mass_scatter).result.metrics.rms_body_acc)
-          .take();
-    });
-    for (const auto& b : runs) t.passive_held_out.push_back(ByteReader(b).get<double>());
+    for (const SimResult& r : passive_runs(base, t.held_out_seeds, o.sprung_mass_scatter, eval))
+      t.passive_held_out.push_back(r.metrics.rms_body_acc);
   }
   return t;
 }

@@ -11,6 +11,7 @@
 #include "core/parallel/task_pool.hpp"
 #include "optimize/algorithm/nlopt_optimizer.hpp"
 #include "optimize/algorithm/pso.hpp"
+#include "optimize/evaluation/batch_evaluator.hpp"
 #include "optimize/tuning/tuning_problem.hpp"
 
 namespace raisc {
@@ -48,6 +49,12 @@ struct TunedSet {
   GainScore held_out;  ///< ... and on the held-out ones
   std::vector<double> passive_held_out;  ///< passive RMS body acceleration on the held-out roads
 };
+
+/// The passive car (base with controller.type passive) on the realisations
+/// `seeds`, the sprung mass scattered as TuningScenario::sprung_mass_scatter,
+/// the runs spread over eval's threads and ranks; one result per seed, in order.
+std::vector<SimResult> passive_runs(const ScenarioConfig& base, const std::vector<std::uint64_t>& seeds, double scatter,
+                                    const BatchEvaluator& eval);
 
 /// Runs the configured optimiser on a problem.
 OptimizationResult run_optimizer(const Problem& p, const TuneOptions& o, const IterationCallback& cb = {});

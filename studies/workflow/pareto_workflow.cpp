@@ -13,10 +13,9 @@
 #include "core/config/value_rules.hpp"
 #include "core/config/work_limits.hpp"
 #include "core/io/csv_row.hpp"
-#include "core/parallel/bytes.hpp"
 #include "core/random/rng.hpp"
 #include "core/road/iso8608.hpp"
-#include "core/scenario/run_scenario.hpp"
+#include "optimize/tuning/tune_controller.hpp"
 #include "optimize/algorithm/pareto_front.hpp"
 #include "optimize/pareto/design_front.hpp"
 #include "optimize/pareto/h2_reference.hpp"
@@ -51,15 +50,11 @@ void ParetoWorkflowOptions::describe(FieldRegistry& r) {
 }
 
 std::string ParetoWorkflowOptions::validate() const {
-  for (const auto& c : roads)
-    if (!is_iso8608_class(c)) return "roads: " + shown_value(c) + " is not an ISO 8608 class A..H";
+  if (auto e = iso8608_classes_rule(roads); !e.empty()) return "roads: " + e;
   if (auto e = objectives_rule(objectives); !e.empty()) return "objectives: " + e;
   if (model != "simulation" && model != "h2") return "model = " + shown_value(model) + ": must be simulation or h2";
   if (model == "h2")
-    for (const auto& n : objectives)
-      if (!find_design_objective(n)->h2)
-        return "objectives: '" + n + "' has no closed form for model h2 (use rms_body_acc, rms_force, sigma3_stroke, "
-               "sigma3_tire_load_ratio)";
+    if (auto e = h2_objectives_rule(objectives); !e.empty()) return "objectives: " + e;
   if (auto e = nsga2.validate(); !e.empty()) return e;
   if (realisations < 1) return "realisations = " + std::to_string(realisations) + ": must be >= 1";
   if (auto e = work_limit_message("realisations", realisations, kMaxRealisations); !e.empty()) return e;
@@ -130,18 +125,11 @@ FrontRoad pareto_road(const ScenarioConfig& base, const std::string& road, const
     for (int k = 0; k < o.realisations; ++k) seeds.push_back(tuning_realisation_seed(o.seed, k));
     problem = std::make_unique<DesignFrontProblem>(TuningScenario{cfg, seeds, "rms_body_acc", agg, o.sprung_mass_scatter}, o.objectives);
     design = cfg.controller.type;
-    ScenarioConfig pc = cfg;
-    pc.controller.type = "passive";
-    const auto runs = eval.map(seeds.size(), [&](std::size_t k) {
-      const ScenarioRun run = run_realisation(pc, seeds[k], o.sprung_mass_scatter);
-      return ByteWriter().put<std::uint8_t>(run.result.status == SimStatus::ok ? 1 : 0).put(run.result.metrics).take();
-    });
     std::vector<Metrics> pm;
     bool ok = true;
-    for (const auto& b : runs) {
-      ByteReader r(b);
-      ok = ok && r.get<std::uint8_t>() == 1;
-      pm.push_back(r.get<Metrics>());
+    for (const SimResult& r : passive_runs(cfg, seeds, o.sprung_mass_scatter, eval)) {
+      ok = ok && r.status == SimStatus::ok;
+      pm.push_back(r.metrics);
     }
     if (ok) passive = objective_values(pm, o.objectives, agg);
   }

@@ -47,8 +47,7 @@ void TuneWorkflowOptions::describe(FieldRegistry& r) {
 }
 
 std::string TuneWorkflowOptions::validate() const {
-  for (const auto& c : roads)
-    if (!is_iso8608_class(c)) return "roads: " + shown_value(c) + " is not an ISO 8608 class A..H";
+  if (auto e = iso8608_classes_rule(roads); !e.empty()) return "roads: " + e;
   return tune.validate();
 }
 
