@@ -55,6 +55,30 @@ if(RAISC_WITH_MPI)
 endif()
 message(STATUS "raisc: MPI ${RAISC_MPI}")
 
+# The lane kernels (core/simd/lanes.hpp, issue 18): RAISC_LANES doubles per
+# vector. With RAISC_SIMD (default ON when the compiler takes -mavx2 and this
+# machine runs AVX2) the lane translation units (RAISC_LANE_SOURCES) are
+# built with -mavx2, one 256-bit register per vector; otherwise the same
+# code runs on SSE2 halves. The rest of the build keeps the baseline
+# instruction set (Ceres and Eigen's alignment must match the Debian
+# libraries). Results do not depend on either choice (IEEE operations,
+# -ffp-contract=off).
+set(RAISC_LANES 4 CACHE STRING "doubles per lane vector (2, 4 or 8)")
+option(RAISC_SIMD "build the lane kernels for AVX2 when this machine has it" ON)
+set(RAISC_LANE_FLAGS -fno-math-errno)
+if(RAISC_SIMD)
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS -mavx2)
+  check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }"
+                        RAISC_HAVE_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(RAISC_HAVE_AVX2)
+    list(APPEND RAISC_LANE_FLAGS -mavx2)
+  endif()
+endif()
+add_compile_definitions(RAISC_LANES=${RAISC_LANES})
+message(STATUS "raisc: ${RAISC_LANES} lanes, lane flags ${RAISC_LANE_FLAGS}")
+
 # The version and the git commit recorded in every result's provenance are
 # read at each build (core/config/build_info.cmake).
 

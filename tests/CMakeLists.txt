@@ -24,6 +24,9 @@ foreach(src ${RAISC_TEST_SOURCES})
   catch_discover_tests(${name} TEST_PREFIX "${name}:")
 endforeach()
 
+# The lane simulator's test instantiates the lane kernels itself: the lane flags.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lane_simulator_test.cpp PROPERTIES COMPILE_OPTIONS "${RAISC_LANE_FLAGS}")
+
 option(RAISC_FUZZ "build the libFuzzer executables (clang only; scripts/fuzz.sh)" OFF)
 if(RAISC_FUZZ)
   set(RAISC_FUZZ_TARGETS config study controller_database classifier_model numeric_csv bench_csv bench_design)

@@ -160,3 +160,40 @@ TEST_CASE("sprung-mass scatter: each realisation's plant scattered from its seed
   }
   CHECK_THROWS_WITH(TuningProblem(TuningScenario{c, {3}, "rms_body_acc", {}, 0.7}), Catch::Contains("[0, 0.5]"));
 }
+
+TEST_CASE("lane evaluator: a batch's evaluations equal the scalar path's bytes, for 1 and 2 threads", "[tuning][lanes]") {
+  ScenarioConfig base;
+  base.controller.type = "hosm";
+  base.road.road_class = "C";
+  base.simulation.duration = 1.5;
+  base.limits.max_force = 700.0;  // so that some particles break it
+  std::vector<std::uint64_t> seeds;
+  for (int k = 0; k < 3; ++k) seeds.push_back(tuning_realisation_seed(9, k));
+  TuningScenario lanes{base, seeds, "rms_body_acc", ConstraintAggregate::parse("worst"), 0.1, true};
+  TuningScenario scalar = lanes;
+  scalar.lanes = false;
+  const TuningProblem pl(lanes), ps(scalar);
+  CHECK(pl.piece_group() > 1);
+  CHECK(ps.piece_group() == 1);
+  // 7 particles (groups padded), one beyond the gain ranges' lower edge
+  // (clamped) and one whose loop breaks a limit.
+  std::vector<std::vector<double>> xs;
+  for (int i = 0; i < 7; ++i) xs.push_back({100.0 + 120.0 * i, 50.0 + 90.0 * i, 2.0 + 6.0 * i, 1.0 + 5.0 * i});
+  xs[3] = {-5.0, 0.0, 0.0, 0.0};
+  xs[5] = {1000.0, 1000.0, 50.0, 50.0};
+  const auto reference = BatchEvaluator(1).evaluate(ps, xs);
+  for (int threads : {1, 2}) {
+    const auto got = BatchEvaluator(threads).evaluate(pl, xs);
+    REQUIRE(got.size() == reference.size());
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      INFO("particle " << i << ", " << threads << " threads: " << reference[i].status);
+      CHECK(evaluation_bytes(got[i]) == evaluation_bytes(reference[i]));
+    }
+  }
+  // One decision vector's pieces (the final scores) alike.
+  CHECK(BatchEvaluator(2).pieces(pl, xs[0]) == BatchEvaluator(1).pieces(ps, xs[0]));
+  int infeasible = 0;
+  for (const auto& e : reference) infeasible += !e.feasible();
+  CHECK(infeasible >= 1);
+  CHECK(infeasible < static_cast<int>(xs.size()));
+}

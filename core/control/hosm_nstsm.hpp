@@ -37,6 +37,7 @@
 #include "core/config/field_registry.hpp"
 #include "core/control/controller.hpp"
 #include "core/control/gain_range.hpp"
+#include "core/control/hosm_law.hpp"
 #include "core/model/actuator_params.hpp"
 #include "core/model/vehicle_params.hpp"
 
@@ -74,19 +75,6 @@ struct HosmParams {
   std::string validate() const;
 };
 
-/// Every intermediate of the law at one sample, for tests and diagnostics.
-struct HosmTerms {
-  double x1, x2, x3, fu;
-  double s0, s0d, s0dd;   ///< sigma0, sigma0', sigma0'' as the law estimates it
-  double s1, s1d, s2, S;
-  double f1, f2, f3, f3_guarded;
-  double phi1, phi1_dot, phi2, psi;
-  double sig_s2;          ///< sig(sigma2)^(1/gamma3)
-  double u_r, numerator;  ///< bracket of eq (19)
-  double lambda_u;        ///< for the sign of U
-  double u;               ///< valve opening of eq (19) [m]
-};
-
 class HosmNstsmController final : public Controller {
  public:
   /// The design model is what the controller believes the plant is.
@@ -99,9 +87,12 @@ class HosmNstsmController final : public Controller {
   HosmTerms terms(const Measurement& m, double i1, double i2) const;
   const HosmParams& params() const { return p_; }
 
+  /// The law's coefficients (hosm_law.hpp), for the lane simulator.
+  const HosmCoeffs<double>& coeffs() const { return c_; }
+
  private:
   HosmParams p_;
-  double M_, ks_, kn_, cp_, kt_over_mw_, leak_, hydM_, valve_k_, ps_, inv_ap_;
+  HosmCoeffs<double> c_;
 };
 
 }  // namespace raisc

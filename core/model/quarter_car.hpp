@@ -13,24 +13,115 @@
 // elevation under the tyre. With the actuator absent ("passive", Table 4)
 // F_a is identically zero and the plant is the spring and damper alone.
 #include <cmath>
+#include <type_traits>
 
 #include "core/model/actuator_params.hpp"
 #include "core/model/vehicle_params.hpp"
+#include "core/simd/lanes.hpp"
 
 namespace raisc {
 
-/// Plant state (the paper's x = [x_b - x_w, ...] is derived from it).
-struct PlantState {
-  double xb = 0.0;  ///< sprung mass displacement [m]
-  double vb = 0.0;  ///< sprung mass velocity [m/s]
-  double xw = 0.0;  ///< unsprung mass displacement [m]
-  double vw = 0.0;  ///< unsprung mass velocity [m/s]
-  double fa = 0.0;  ///< actuator force [N]
+/// Plant state (the paper's x = [x_b - x_w, ...] is derived from it). T is
+/// double, or simd::Vec for one scenario per lane (core/simd/lanes.hpp).
+template <class T>
+struct PlantStateT {
+  T xb{};  ///< sprung mass displacement [m]
+  T vb{};  ///< sprung mass velocity [m/s]
+  T xw{};  ///< unsprung mass displacement [m]
+  T vw{};  ///< unsprung mass velocity [m/s]
+  T fa{};  ///< actuator force [N]
 
-  double stroke() const { return xb - xw; }
-  double stroke_rate() const { return vb - vw; }
-  bool finite() const { return std::isfinite(xb + vb + xw + vw + fa); }
+  T stroke() const { return xb - xw; }
+  T stroke_rate() const { return vb - vw; }
+  bool finite() const
+    requires std::is_same_v<T, double>
+  {
+    return std::isfinite(xb + vb + xw + vw + fa);
+  }
 };
+using PlantState = PlantStateT<double>;
+
+/// The plant's coefficients, per lane when T is simd::Vec (each scenario
+/// its own car: the sprung-mass scatter of robust tuning).
+template <class T>
+struct PlantCoeffs {
+  T ks, kn, cp, kt;        ///< k_s [N/m], k_n [N/m^3], c_p [N s/m], k_t [N/m]
+  T inv_mb, inv_mw;        ///< 1/m_b, 1/m_w [1/kg]
+  T kt_over_fst;           ///< k_t / ((m_b + m_w) g) [1/m]
+  T valve_k, ps, inv_ap;   ///< A_p C_d w alpha / sqrt(rho), P_s [Pa], 1/A_p [1/m^2]
+  T leak, hyd_k;           ///< C_tp alpha [1/s], A_p^2 alpha [N s/m^2 ... N/m per m/s]
+};
+
+/// Time derivative of the state (eqs 1, 2, 6, 7, 35 with the flow's sign
+/// kept) for road elevation xf [m] and valve opening u [m]. The one home of
+/// the plant's equations: QuarterCar and the lane simulator both call it.
+template <bool kActuator, class T>
+RAISC_KERNEL PlantStateT<T> plant_derivative(const PlantCoeffs<T>& c, const PlantStateT<T>& s, T xf, T u) {
+  const T d = s.xb - s.xw;
+  const T dv = s.vb - s.vw;
+  const T fs = c.ks * d + c.kn * d * d * d + c.cp * dv;  // spring + damper
+  PlantStateT<T> r;
+  r.xb = s.vb;
+  if constexpr (kActuator) {
+    r.vb = (s.fa - fs) * c.inv_mb;
+  } else {
+    r.vb = (0.0 - fs) * c.inv_mb;
+  }
+  r.xw = s.vw;
+  if constexpr (kActuator) {
+    r.vw = (fs - s.fa - c.kt * (s.xw - xf)) * c.inv_mw;
+    // sign(dp) sqrt(|dp|), dp = P_s - sign(U) F_a / A_p
+    const T dp = c.ps - simd::sign(u) * s.fa * c.inv_ap;
+    const T root = simd::sqrt(simd::abs(dp));
+    r.fa = c.valve_k * simd::select(dp >= 0.0, root, -root) * u - c.leak * s.fa - c.hyd_k * dv;
+  } else {
+    r.vw = (fs - 0.0 - c.kt * (s.xw - xf)) * c.inv_mw;
+    r.fa = T{};
+  }
+  return r;
+}
+
+/// -F_s - c_p (xb_dot - xw_dot) [N]: the suspension force on the sprung
+/// mass without the actuator.
+template <class T>
+RAISC_KERNEL T plant_passive_force(const PlantCoeffs<T>& c, const PlantStateT<T>& s) {
+  const T d = s.xb - s.xw;
+  return -(c.ks * d + c.kn * d * d * d) - c.cp * (s.vb - s.vw);
+}
+/// xb_ddot [m/s^2], eq (1).
+template <class T>
+RAISC_KERNEL T plant_body_acc(const PlantCoeffs<T>& c, const PlantStateT<T>& s) {
+  return (plant_passive_force(c, s) + s.fa) * c.inv_mb;
+}
+/// xw_ddot [m/s^2] over road elevation xf [m], eq (1).
+template <class T>
+RAISC_KERNEL T plant_wheel_acc(const PlantCoeffs<T>& c, const PlantStateT<T>& s, T xf) {
+  return (-plant_passive_force(c, s) - s.fa - c.kt * (s.xw - xf)) * c.inv_mw;
+}
+/// S_c = k_t |x_w - x_f| / ((m_b + m_w) g) [-].
+template <class T>
+RAISC_KERNEL T plant_tire_load_ratio(const PlantCoeffs<T>& c, const PlantStateT<T>& s, T xf) {
+  return simd::abs(s.xw - xf) * c.kt_over_fst;
+}
+
+/// One classical RK4 step of length h with u held (zero-order hold);
+/// xf0, xfm, xf1 are the road at t, t + h/2, t + h.
+template <bool kActuator, class T>
+RAISC_KERNEL void plant_rk4_step(const PlantCoeffs<T>& c, PlantStateT<T>& s, T xf0, T xfm, T xf1, T u, double h) {
+  auto axpy = [](const PlantStateT<T>& x, double a, const PlantStateT<T>& k) {
+    return PlantStateT<T>{x.xb + a * k.xb, x.vb + a * k.vb, x.xw + a * k.xw, x.vw + a * k.vw, x.fa + a * k.fa};
+  };
+  const PlantStateT<T> k1 = plant_derivative<kActuator>(c, s, xf0, u);
+  const PlantStateT<T> k2 = plant_derivative<kActuator>(c, axpy(s, 0.5 * h, k1), xfm, u);
+  const PlantStateT<T> k3 = plant_derivative<kActuator>(c, axpy(s, 0.5 * h, k2), xfm, u);
+  const PlantStateT<T> k4 = plant_derivative<kActuator>(c, axpy(s, h, k3), xf1, u);
+  const double w = h / 6.0;
+  s.xb += w * (k1.xb + 2.0 * (k2.xb + k3.xb) + k4.xb);
+  s.vb += w * (k1.vb + 2.0 * (k2.vb + k3.vb) + k4.vb);
+  s.xw += w * (k1.xw + 2.0 * (k2.xw + k3.xw) + k4.xw);
+  s.vw += w * (k1.vw + 2.0 * (k2.vw + k3.vw) + k4.vw);
+  s.fa += w * (k1.fa + 2.0 * (k2.fa + k3.fa) + k4.fa);
+}
 
 class QuarterCar {
  public:
@@ -43,20 +134,13 @@ class QuarterCar {
 
   /// Suspension force on the sprung mass excluding the actuator:
   /// -F_s - c_p (xb_dot - xw_dot) [N].
-  double passive_force(const PlantState& s) const {
-    const double d = s.xb - s.xw;
-    return -(ks_ * d + kn_ * d * d * d) - cp_ * (s.vb - s.vw);
-  }
+  double passive_force(const PlantState& s) const { return plant_passive_force(c_, s); }
   /// Sprung mass acceleration xb_ddot [m/s^2], eq (1).
-  double body_acc(const PlantState& s) const { return (passive_force(s) + s.fa) * inv_mb_; }
+  double body_acc(const PlantState& s) const { return plant_body_acc(c_, s); }
   /// Unsprung mass acceleration xw_ddot [m/s^2], eq (1).
-  double wheel_acc(const PlantState& s, double xf) const {
-    return (-passive_force(s) - s.fa - kt_ * (s.xw - xf)) * inv_mw_;
-  }
+  double wheel_acc(const PlantState& s, double xf) const { return plant_wheel_acc(c_, s, xf); }
   /// S_c = k_t |x_w - x_f| / ((m_b + m_w) g), end of Sect 2 [-].
-  double tire_load_ratio(const PlantState& s, double xf) const {
-    return std::abs(s.xw - xf) * kt_over_fst_;
-  }
+  double tire_load_ratio(const PlantState& s, double xf) const { return plant_tire_load_ratio(c_, s, xf); }
   /// lambda_1 of eq (35) in force form [N/(s m)]; U's sign picks the port.
   /// The pressure drop across the metering edge is dp = P_s - sign(U) F_a/A_p;
   /// eq (35) writes sqrt(|dp|), which would let the valve push the load
@@ -65,57 +149,29 @@ class QuarterCar {
   /// Controllers, which believe eq (35), use the paper's sqrt(|dp|).
   double lambda1(double fa, double u) const {
     const double sgn = (u > 0.0) - (u < 0.0);
-    return valve_k_ * signed_sqrt(ps_ - sgn * fa * inv_ap_);
+    return c_.valve_k * signed_sqrt(c_.ps - sgn * fa * c_.inv_ap);
   }
   static double signed_sqrt(double x) { return x >= 0.0 ? std::sqrt(x) : -std::sqrt(-x); }
 
   /// Time derivative of the state for road elevation xf and valve opening u.
   template <bool kActuator>
   PlantState derivative(const PlantState& s, double xf, double u) const {
-    const double d = s.xb - s.xw;
-    const double dv = s.vb - s.vw;
-    const double fs = ks_ * d + kn_ * d * d * d + cp_ * dv;  // spring + damper
-    const double fa = kActuator ? s.fa : 0.0;
-    PlantState r;
-    r.xb = s.vb;
-    r.vb = (fa - fs) * inv_mb_;
-    r.xw = s.vw;
-    r.vw = (fs - fa - kt_ * (s.xw - xf)) * inv_mw_;
-    if constexpr (kActuator) {
-      const double sgn = (u > 0.0) - (u < 0.0);
-      r.fa = valve_k_ * signed_sqrt(ps_ - sgn * s.fa * inv_ap_) * u -
-             leak_ * s.fa - hyd_k_ * dv;
-    } else {
-      r.fa = 0.0;
-    }
-    return r;
+    return plant_derivative<kActuator>(c_, s, xf, u);
   }
 
   /// One classical RK4 step of length h with u held (zero-order hold);
   /// xf0, xfm, xf1 are the road at t, t + h/2, t + h.
   template <bool kActuator>
   void rk4_step(PlantState& s, double xf0, double xfm, double xf1, double u, double h) const {
-    const PlantState k1 = derivative<kActuator>(s, xf0, u);
-    const PlantState k2 = derivative<kActuator>(axpy(s, 0.5 * h, k1), xfm, u);
-    const PlantState k3 = derivative<kActuator>(axpy(s, 0.5 * h, k2), xfm, u);
-    const PlantState k4 = derivative<kActuator>(axpy(s, h, k3), xf1, u);
-    const double w = h / 6.0;
-    s.xb += w * (k1.xb + 2.0 * (k2.xb + k3.xb) + k4.xb);
-    s.vb += w * (k1.vb + 2.0 * (k2.vb + k3.vb) + k4.vb);
-    s.xw += w * (k1.xw + 2.0 * (k2.xw + k3.xw) + k4.xw);
-    s.vw += w * (k1.vw + 2.0 * (k2.vw + k3.vw) + k4.vw);
-    s.fa += w * (k1.fa + 2.0 * (k2.fa + k3.fa) + k4.fa);
+    plant_rk4_step<kActuator>(c_, s, xf0, xfm, xf1, u, h);
   }
+
+  const PlantCoeffs<double>& coeffs() const { return c_; }
 
  private:
-  static PlantState axpy(const PlantState& s, double a, const PlantState& k) {
-    return {s.xb + a * k.xb, s.vb + a * k.vb, s.xw + a * k.xw, s.vw + a * k.vw, s.fa + a * k.fa};
-  }
-
   VehicleParams v_;
   ActuatorParams a_;
-  double ks_, kn_, cp_, kt_, inv_mb_, inv_mw_, kt_over_fst_;
-  double valve_k_, ps_, inv_ap_, leak_, hyd_k_;
+  PlantCoeffs<double> c_;
 };
 
 }  // namespace raisc

@@ -11,12 +11,50 @@
 #include "core/road/road_config.hpp"
 #include "core/io/csv_row.hpp"
 #include "core/scenario/controller_data.hpp"
+#include "core/scenario/lane_simulator.hpp"
 #include "core/scenario/metric_columns.hpp"
 
 namespace raisc {
 
 std::uint64_t road_seed_of(std::uint64_t seed) { return derive_seed(seed, "road"); }
 std::uint64_t sensor_seed_of(std::uint64_t seed) { return derive_seed(seed, "sensor"); }
+
+std::shared_ptr<const RoadSignal> scenario_road(const ScenarioConfig& cfg) {
+  return std::make_shared<const RoadSignal>(make_road(cfg.road, cfg.simulation.duration, road_seed_of(cfg.simulation.seed)));
+}
+
+std::unique_ptr<PreparedRun> prepare_run(const ScenarioConfig& cfg, const std::optional<DesignModel>& design,
+                                         std::shared_ptr<const RoadSignal> road) {
+  if (auto e = cfg.validate(); !e.empty()) throw ConfigError(e);
+  auto p = std::make_unique<PreparedRun>();
+  p->run.road_seed = road_seed_of(cfg.simulation.seed);
+  p->run.sensor_seed = sensor_seed_of(cfg.simulation.seed);
+  p->plant = std::make_unique<QuarterCar>(cfg.vehicle, cfg.actuator);
+  p->road = road ? std::move(road) : scenario_road(cfg);
+  DesignModel model = design ? *design : DesignModel{cfg.vehicle, cfg.actuator};
+  model.speed = cfg.road.speed();
+  p->controller = make_scenario_controller(cfg.controller, model);
+  SimulationSetup& su = p->setup;
+  su.plant = p->plant.get();
+  su.road = p->road.get();
+  su.controller = p->controller.get();
+  su.sensor = cfg.sensor;
+  su.sensors = cfg.sensors;
+  su.estimator_model = model.vehicle;
+  su.estimator_road = cfg.road;
+  su.sensor_seed = p->run.sensor_seed;
+  su.sim = cfg.simulation;
+  su.limits = cfg.limits;
+  return p;
+}
+
+void run_prepared(std::vector<std::unique_ptr<PreparedRun>>& runs) {
+  std::vector<SimulationSetup> setups;
+  setups.reserve(runs.size());
+  for (const auto& r : runs) setups.push_back(r->setup);
+  std::vector<SimResult> results = simulate_lanes(setups);
+  for (std::size_t i = 0; i < runs.size(); ++i) runs[i]->run.result = std::move(results[i]);
+}
 
 ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace, const std::optional<DesignModel>& design,
                          const StepObserver& observer) {
@@ -25,28 +63,10 @@ ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace, const std::opt
     check_work_limit("trace rows (simulation.duration / simulation.dt / simulation.trace_decimation)",
                      std::floor(cfg.simulation.duration / cfg.simulation.dt / cfg.simulation.trace_decimation),
                      kMaxTraceRows, 150);
-  ScenarioRun run;
-  run.road_seed = road_seed_of(cfg.simulation.seed);
-  run.sensor_seed = sensor_seed_of(cfg.simulation.seed);
-  const QuarterCar plant(cfg.vehicle, cfg.actuator);
-  const RoadSignal road = make_road(cfg.road, cfg.simulation.duration, run.road_seed);
-  DesignModel model = design ? *design : DesignModel{cfg.vehicle, cfg.actuator};
-  model.speed = cfg.road.speed();
-  const auto controller = make_scenario_controller(cfg.controller, model);
-  SimulationSetup su;
-  su.plant = &plant;
-  su.road = &road;
-  su.controller = controller.get();
-  su.sensor = cfg.sensor;
-  su.sensors = cfg.sensors;
-  su.estimator_model = model.vehicle;
-  su.estimator_road = cfg.road;
-  su.sensor_seed = run.sensor_seed;
-  su.sim = cfg.simulation;
-  su.limits = cfg.limits;
-  su.on_step = observer;
-  run.result = simulate(su, trace);
-  return run;
+  auto p = prepare_run(cfg, design);
+  p->setup.on_step = observer;
+  p->run.result = simulate(p->setup, trace);
+  return p->run;
 }
 
 std::string road_label(const RoadConfig& road) {

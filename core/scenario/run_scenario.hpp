@@ -3,6 +3,7 @@
 // seed derived from simulation.seed), the controller (designed on the
 // nominal model unless a design model is given) and runs the simulator.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <ostream>
 
@@ -20,6 +21,33 @@ struct ScenarioRun {
 /// Seeds used by a run with run seed `seed`.
 std::uint64_t road_seed_of(std::uint64_t seed);
 std::uint64_t sensor_seed_of(std::uint64_t seed);
+
+/// One run made ready: the plant, road and controller it owns and the setup
+/// that points at them (not copyable: the setup holds their addresses).
+struct PreparedRun {
+  std::unique_ptr<QuarterCar> plant;
+  std::shared_ptr<const RoadSignal> road;
+  std::unique_ptr<Controller> controller;
+  SimulationSetup setup;
+  ScenarioRun run;  ///< the seeds; result filled by the simulator
+  PreparedRun() = default;
+  PreparedRun(const PreparedRun&) = delete;
+  PreparedRun& operator=(const PreparedRun&) = delete;
+};
+
+/// The road of a run of `cfg` with run seed cfg.simulation.seed (make_road
+/// with the derived road seed): what prepare_run builds when no road is given.
+std::shared_ptr<const RoadSignal> scenario_road(const ScenarioConfig& cfg);
+
+/// Builds what run_scenario runs. `road`, when given, must be
+/// scenario_road(cfg) (a road shared by runs on the same realisation: built
+/// once, read by many). Throws ConfigError for an invalid configuration.
+std::unique_ptr<PreparedRun> prepare_run(const ScenarioConfig& cfg, const std::optional<DesignModel>& design = std::nullopt,
+                                         std::shared_ptr<const RoadSignal> road = nullptr);
+
+/// Runs prepared runs in simulator lanes (lane_simulator.hpp): each result
+/// is the one run_scenario gives, bit for bit. Fills each run's result.
+void run_prepared(std::vector<std::unique_ptr<PreparedRun>>& runs);
 
 /// Throws ConfigError for an invalid configuration. `observer`, when given,
 /// sees every plant step (SimulationSetup::on_step).

@@ -17,10 +17,14 @@ class Biquad {
   /// Bilinear transform (s = 2 fs (z-1)/(z+1)) at sample rate fs [Hz].
   static Biquad bilinear(const AnalogSection& a, double fs);
 
-  double step(double x) {
-    const double y = b0_ * x + z1_;
-    z1_ = b1_ * x - a1_ * y + z2_;
-    z2_ = b2_ * x - a2_ * y;
+  double step(double x) { return step(x, z1_, z2_); }
+  /// The same step on a state held elsewhere (T: double or simd::Vec, one
+  /// filter per lane with these coefficients).
+  template <class T>
+  [[gnu::always_inline]] T step(T x, T& z1, T& z2) const {
+    const T y = b0_ * x + z1;
+    z1 = b1_ * x - a1_ * y + z2;
+    z2 = b2_ * x - a2_ * y;
     return y;
   }
   void reset() { z1_ = z2_ = 0.0; }

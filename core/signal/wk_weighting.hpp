@@ -29,6 +29,8 @@ class WkFilter {
     for (auto& s : s_) x = s.step(x);
     return x;
   }
+  /// The four sections, for a filter per lane (step(x, z1, z2)).
+  const std::array<Biquad, 4>& sections() const { return s_; }
 
  private:
   std::array<Biquad, 4> s_;

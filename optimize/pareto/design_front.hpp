@@ -78,6 +78,10 @@ class DesignFrontProblem final : public Problem {
   std::string evaluate_piece(const std::vector<double>& x, std::size_t k) const override {
     return tuning_.evaluate_piece(x, k);
   }
+  std::size_t piece_group() const override { return tuning_.piece_group(); }
+  std::vector<std::string> evaluate_pieces(const std::vector<PieceRef>& refs) const override {
+    return tuning_.evaluate_pieces(refs);
+  }
   Evaluation combine(const std::vector<double>& x, const std::vector<std::string>& pieces) const override;
 
   const TuningProblem& tuning() const { return tuning_; }

@@ -30,6 +30,13 @@ std::string Problem::evaluate_piece(const std::vector<double>& x, std::size_t) c
   return evaluation_bytes(evaluate(x));
 }
 
+std::vector<std::string> Problem::evaluate_pieces(const std::vector<PieceRef>& refs) const {
+  std::vector<std::string> out;
+  out.reserve(refs.size());
+  for (const PieceRef& r : refs) out.push_back(evaluate_piece(*r.x, r.k));
+  return out;
+}
+
 Evaluation Problem::combine(const std::vector<double>&, const std::vector<std::string>& pieces) const {
   return evaluation_from_bytes(pieces.at(0));
 }

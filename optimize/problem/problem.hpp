@@ -49,6 +49,18 @@ class Problem {
   virtual std::size_t pieces() const { return 1; }
   virtual std::string evaluate_piece(const std::vector<double>& x, std::size_t k) const;
   virtual Evaluation combine(const std::vector<double>& x, const std::vector<std::string>& pieces) const;
+
+  /// One piece of one decision vector: evaluate_piece(*x, k).
+  struct PieceRef {
+    const std::vector<double>* x;
+    std::size_t k;
+  };
+  /// How many pieces evaluate_pieces takes together at best (the tuning
+  /// problem: the simulator's lane count); 1: one by one.
+  virtual std::size_t piece_group() const { return 1; }
+  /// evaluate_piece of each, in order, exactly (the tuning problem runs
+  /// them in simulator lanes). Default: one by one.
+  virtual std::vector<std::string> evaluate_pieces(const std::vector<PieceRef>& refs) const;
 };
 
 /// An evaluation as bytes (exact doubles) and back.

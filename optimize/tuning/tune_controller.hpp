@@ -28,6 +28,7 @@ struct TuneOptions {
   /// Relative half-width of the sprung-mass scatter over the realisations,
   /// tuning and held-out (TuningScenario::sprung_mass_scatter); 0: none.
   double sprung_mass_scatter = 0.0;
+  std::string evaluator = "lanes"; ///< lanes | scalar (TuningScenario::lanes)
   std::uint64_t seed = 1;         ///< tuning seed: optimiser and realisation seeds derive from it
   int threads = 0;                ///< batch evaluation threads (PSO); 0: all cores
   std::string objective = "rms_body_acc";

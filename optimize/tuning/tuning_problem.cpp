@@ -5,6 +5,7 @@
 #include "core/config/config_error.hpp"
 #include "core/parallel/bytes.hpp"
 #include "core/random/rng.hpp"
+#include "core/scenario/lane_simulator.hpp"
 
 namespace raisc {
 
@@ -21,12 +22,17 @@ double realisation_mass_factor(std::uint64_t seed, double scatter) {
   return 1.0 + scatter * rng.uniform(-1.0, 1.0);
 }
 
-ScenarioRun run_realisation(ScenarioConfig cfg, std::uint64_t seed, double scatter) {
+Realisation realisation_of(ScenarioConfig cfg, std::uint64_t seed, double scatter) {
   cfg.simulation.seed = seed;
-  if (scatter == 0.0) return run_scenario(cfg);
+  if (scatter == 0.0) return {std::move(cfg), std::nullopt};
   const DesignModel nominal{cfg.vehicle, cfg.actuator};
   cfg.vehicle.sprung_mass *= realisation_mass_factor(seed, scatter);
-  return run_scenario(cfg, nullptr, nominal);
+  return {std::move(cfg), nominal};
+}
+
+ScenarioRun run_realisation(ScenarioConfig cfg, std::uint64_t seed, double scatter) {
+  const Realisation r = realisation_of(std::move(cfg), seed, scatter);
+  return run_scenario(r.cfg, nullptr, r.design);
 }
 
 TuningProblem::TuningProblem(TuningScenario s) : s_(std::move(s)) {
@@ -39,6 +45,17 @@ TuningProblem::TuningProblem(TuningScenario s) : s_(std::move(s)) {
     throw ConfigError("tuning: sprung_mass_scatter = " + std::to_string(s_.sprung_mass_scatter) + ": must lie in [0, 0.5]");
   if (s_.objective != "rms_body_acc" && s_.objective != "rms_body_acc_wk")
     throw ConfigError("tuning objective '" + s_.objective + "': must be rms_body_acc or rms_body_acc_wk");
+  roads_.resize(s_.seeds.size());
+}
+
+std::shared_ptr<const RoadSignal> TuningProblem::road(std::size_t k) const {
+  const std::lock_guard<std::mutex> lock(roads_mutex_);
+  if (!roads_.at(k)) {
+    ScenarioConfig cfg = s_.base;
+    cfg.simulation.seed = s_.seeds[k];
+    roads_[k] = scenario_road(cfg);
+  }
+  return roads_[k];
 }
 
 std::vector<double> TuningProblem::lower_bounds() const {
@@ -83,6 +100,30 @@ std::string TuningProblem::evaluate_piece(const std::vector<double>& x, std::siz
     w.put(PieceKind::config_error).put_text(err.what());
   }
   return w.take();
+}
+
+std::size_t TuningProblem::piece_group() const { return s_.lanes ? static_cast<std::size_t>(lane_count()) : 1; }
+
+std::vector<std::string> TuningProblem::evaluate_pieces(const std::vector<PieceRef>& refs) const {
+  if (!s_.lanes) return Problem::evaluate_pieces(refs);
+  std::vector<std::string> out(refs.size());
+  std::vector<std::unique_ptr<PreparedRun>> runs;
+  std::vector<std::size_t> slot;  // refs[slot[r]] is runs[r]
+  for (std::size_t i = 0; i < refs.size(); ++i) {
+    try {
+      const Realisation r = realisation_of(with_gains(*refs[i].x), s_.seeds.at(refs[i].k), s_.sprung_mass_scatter);
+      runs.push_back(prepare_run(r.cfg, r.design, road(refs[i].k)));
+      slot.push_back(i);
+    } catch (const ConfigError& err) {
+      out[i] = ByteWriter().put(PieceKind::config_error).put_text(err.what()).take();
+    }
+  }
+  run_prepared(runs);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const SimResult& res = runs[r]->run.result;
+    out[slot[r]] = ByteWriter().put(PieceKind::ran).put(res.status).put_text(res.message).put(res.metrics).take();
+  }
+  return out;
 }
 
 GainScore TuningProblem::score(const std::vector<double>& x) const {

@@ -12,6 +12,9 @@
 // stabilising solution) is infeasible: objective kFailedObjective and every
 // g = kFailedViolation, with the reason in Evaluation::status.
 #include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,14 +42,37 @@ struct TuningScenario {
   /// (realisation_mass_factor); the controller stays designed on the
   /// nominal car. 0: every realisation has the nominal car.
   double sprung_mass_scatter = 0.0;
+  /// Evaluate the realisations in simulator lanes (core/scenario/
+  /// lane_simulator.hpp), each realisation's road built once and shared by
+  /// every particle; false: one scalar run per piece, each building its own
+  /// road (the reference path). Both give the same bits.
+  bool lanes = true;
 };
+
+/// The key `evaluator` of a tuning or a front (TuningScenario::lanes): its
+/// values and its meaning, one home for both workflows.
+inline const std::vector<std::string>& evaluator_names() {
+  static const std::vector<std::string> v = {"lanes", "scalar"};
+  return v;
+}
+inline constexpr const char* kEvaluatorDoc =
+    "how the closed-loop runs are evaluated: lanes (the lane simulator, several scenarios per vector, each road "
+    "realisation built once) or scalar (one run at a time, each building its road: the reference); same results";
 
 /// The sprung-mass factor 1 + s u of the realisation with run seed `seed`
 /// (u uniform in [-1, 1] from derive_seed(seed, "sprung-mass-scatter")); 1 for s = 0.
 double realisation_mass_factor(std::uint64_t seed, double scatter);
 
-/// The run of realisation `seed` of a configuration: the plant's sprung
-/// mass scattered as above, the controller designed on `cfg` as given.
+/// Realisation `seed` of a configuration: run seed `seed`, the plant's
+/// sprung mass scattered as above, and the model the controller is designed
+/// on (`cfg` as given; nullopt when there is no scatter).
+struct Realisation {
+  ScenarioConfig cfg;
+  std::optional<DesignModel> design;
+};
+Realisation realisation_of(ScenarioConfig cfg, std::uint64_t seed, double scatter);
+
+/// The run of realisation `seed` of a configuration (realisation_of).
 ScenarioRun run_realisation(ScenarioConfig cfg, std::uint64_t seed, double scatter);
 
 /// Metrics of one gain set over the scenario's realisations.
@@ -69,6 +95,11 @@ class TuningProblem final : public Problem {
   /// One piece per road realisation: its run (status, message, metrics).
   std::size_t pieces() const override { return s_.seeds.size(); }
   std::string evaluate_piece(const std::vector<double>& x, std::size_t k) const override;
+  /// With TuningScenario::lanes, the lane count; else 1.
+  std::size_t piece_group() const override;
+  /// The pieces in simulator lanes, each realisation's road shared; the same
+  /// bytes as evaluate_piece of each.
+  std::vector<std::string> evaluate_pieces(const std::vector<PieceRef>& refs) const override;
   Evaluation combine(const std::vector<double>&, const std::vector<std::string>& pieces) const override {
     return score_of(pieces).evaluation;
   }
@@ -84,8 +115,14 @@ class TuningProblem final : public Problem {
   const std::vector<GainRange>& ranges() const { return ranges_; }
 
  private:
+  /// Realisation k's road, built on first use and kept (shared by every
+  /// evaluation of the problem, on any thread).
+  std::shared_ptr<const RoadSignal> road(std::size_t k) const;
+
   TuningScenario s_;
   std::vector<GainRange> ranges_;
+  mutable std::mutex roads_mutex_;
+  mutable std::vector<std::shared_ptr<const RoadSignal>> roads_;
 };
 
 }  // namespace raisc

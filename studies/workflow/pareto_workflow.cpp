@@ -43,6 +43,7 @@ void ParetoWorkflowOptions::describe(FieldRegistry& r) {
   r.number("sprung_mass_scatter", sprung_mass_scatter, "-",
            "parameter scatter: each realisation's sprung mass x (1 + s u), u uniform in [-1, 1] from its seed, the "
            "controller designed on the nominal car (0: none)");
+  r.text("evaluator", evaluator, kEvaluatorDoc, evaluator_names());
   r.number("reference_scale", reference_scale, "-", "hypervolume reference point = this x the passive car's point");
   r.seed("seed", seed, "front seed: NSGA-II and the road realisations derive from it (the same seed, the same roads "
                        "for every design; a study stage: derived from the study seed and the stage name unless given)");
@@ -123,7 +124,7 @@ FrontRoad pareto_road(const ScenarioConfig& base, const std::string& road, const
       throw ConfigError("controller.type = " + cfg.controller.type + ": has no tuned gains, so no front");
     std::vector<std::uint64_t> seeds;
     for (int k = 0; k < o.realisations; ++k) seeds.push_back(tuning_realisation_seed(o.seed, k));
-    problem = std::make_unique<DesignFrontProblem>(TuningScenario{cfg, seeds, "rms_body_acc", agg, o.sprung_mass_scatter}, o.objectives);
+    problem = std::make_unique<DesignFrontProblem>(TuningScenario{cfg, seeds, "rms_body_acc", agg, o.sprung_mass_scatter, o.evaluator == "lanes"}, o.objectives);
     design = cfg.controller.type;
     std::vector<Metrics> pm;
     bool ok = true;

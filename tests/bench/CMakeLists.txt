@@ -19,3 +19,8 @@ if(RAISC_MPI)  # MPI costs (docs/scaling.md): mpirun -n 2 build/bench_mpi
   target_link_libraries(bench_mpi PRIVATE raisc_core)
   set_target_properties(bench_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+# The lane benchmark instantiates the lane kernels itself: the lane flags.
+add_executable(bench_lanes bench_lanes.cpp)
+target_link_libraries(bench_lanes PRIVATE raisc_core)
+set_target_properties(bench_lanes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+set_source_files_properties(bench_lanes.cpp PROPERTIES COMPILE_OPTIONS "${RAISC_LANE_FLAGS}")

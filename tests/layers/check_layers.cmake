@@ -6,7 +6,7 @@
 # The layers, bottom first. One home: docs/architecture.md lists the same
 # order in words, and tests/CMakeLists.txt runs this as the test "layers".
 set(RAISC_LAYERS
-  core/config core/io core/random core/stats core/parallel  # machinery: no domain includes
+  core/config core/io core/random core/stats core/parallel core/simd  # machinery: no domain includes
   core/signal
   core/road core/model core/sensor core/estimation core/classify core/control  # the domain
   core/scenario                                 # one closed-loop run: config, plant + controller, metrics
@@ -15,7 +15,7 @@ set(RAISC_LAYERS
   studies/workflow                              # workflows: typed options, run, one writer
   studies/runner studies/cli)                   # front ends
 # The machinery folders may include each other (one level).
-set(RAISC_BASE core/config core/io core/random core/stats core/parallel)
+set(RAISC_BASE core/config core/io core/random core/stats core/parallel core/simd)
 
 if(NOT SOURCE_DIR)
   message(FATAL_ERROR "check_layers: give -DSOURCE_DIR=")

@@ -1,0 +1,33 @@
+#pragma once
+// The lane simulator (issue 18): simd::kLanes closed-loop runs advanced in
+// lockstep, one scenario per lane (particles x road realisations x plant
+// scatter), the plant, the road lookup, the metrics and, for HOSM-NSTSM on
+// the ideal suite, the controller law all in vector lanes. Other designs,
+// and every design on noisy or realistic sensors, sample their controller
+// lane by lane with the scalar code (ControlSample) while the plant runs in
+// lanes. A lane that diverges keeps its result and is masked (its state
+// zeroed, its sums no longer read); the loop ends when every lane is done.
+//
+// Each lane's SimResult equals simulate() of its setup bit for bit: the same
+// operations in the same order (loop_parts.hpp, the templates of
+// quarter_car.hpp and hosm_law.hpp, core/simd/lanes.hpp), so results do not
+// depend on which lane or group a scenario lands in.
+#include <vector>
+
+#include "core/scenario/simulator.hpp"
+
+namespace raisc {
+
+/// Whether a setup can share a lane group with `first` (same simulation
+/// parameters, both with or both without the actuator, no trace observer).
+bool lane_compatible(const SimulationSetup& first, const SimulationSetup& other);
+
+/// Runs every setup (any number; compatible ones in groups of kLanes, the
+/// rest one by one with simulate()) and returns their results in order.
+/// Throws ConfigError for an invalid setup, as simulate() does.
+std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups);
+
+/// The lane count of this build (simd::kLanes).
+int lane_count();
+
+}  // namespace raisc

@@ -1,0 +1,77 @@
+#pragma once
+// The pieces of one closed-loop run that the scalar simulator
+// (simulator.cpp) and the lane simulator (lane_simulator.cpp) share, so
+// that both compute a run's metrics and its controller samples the same way
+// (a lane equals the scalar run bit for bit).
+#include <cmath>
+#include <memory>
+
+#include "core/control/controller.hpp"
+#include "core/estimation/estimator.hpp"
+#include "core/model/quarter_car.hpp"
+#include "core/random/rng.hpp"
+#include "core/scenario/sim_result.hpp"
+#include "core/scenario/simulator.hpp"
+#include "core/simd/lanes.hpp"
+
+namespace raisc {
+
+/// Sums and extremes of the metrics after the settle time, per lane when T
+/// is simd::Vec.
+template <class T>
+struct RunAccumulator {
+  T n{}, acc2{}, wk2{}, stroke2{}, force2{}, tlr2{}, wacc2{};
+  T max_stroke{}, max_force{}, max_tlr{};
+
+  /// One step: body acceleration ab, its Wk-weighted value wab [m/s^2],
+  /// stroke d [m], force fa [N], tyre load ratio tlr [-], wheel acceleration aw.
+  void add(T ab, T wab, T d, T fa, T tlr, T aw) {
+    n = n + 1.0;
+    acc2 = acc2 + ab * ab;
+    wk2 = wk2 + wab * wab;
+    stroke2 = stroke2 + d * d;
+    force2 = force2 + fa * fa;
+    tlr2 = tlr2 + tlr * tlr;
+    wacc2 = wacc2 + aw * aw;
+    max_stroke = simd::max(max_stroke, simd::abs(d));
+    max_force = simd::max(max_force, simd::abs(fa));
+    max_tlr = simd::max(max_tlr, tlr);
+  }
+};
+
+/// The metrics of a run from its sums: RMS = sqrt(sum / n); constraints_ok
+/// when the run ended well (ok) and every limit holds.
+Metrics finish_metrics(const RunAccumulator<double>& a, double max_u, double saturation, const ConstraintLimits& lim,
+                       bool ok);
+
+/// What happens at a controller sample of one scenario: the plant measured,
+/// the sensors and the estimator of a realistic suite (or the ideal suite's
+/// additive noise), then the controller's raw command.
+class ControlSample {
+ public:
+  explicit ControlSample(const SimulationSetup& su);
+  /// The controller's command at time t for plant state s over road xf.
+  double command(const PlantState& s, double xf, double t, ControllerState& cs);
+
+ private:
+  const SimulationSetup& su_;
+  bool noisy_;
+  std::unique_ptr<SensorBank> bank_;
+  std::unique_ptr<Estimator> estimator_;
+  Rng noise_;
+};
+
+/// Throws ConfigError for a setup simulate() cannot run (missing parts,
+/// invalid parameters, a road shorter than the run).
+void check_setup(const SimulationSetup& su);
+
+/// "diverged at t = ... s: controller X returned a non-finite command".
+std::string nonfinite_command_message(double t, const Controller& c);
+/// "diverged at t = ... s: plant state ran away | became non-finite (...)".
+std::string plant_divergence_message(double t, bool finite, const Controller& c, double dt);
+/// The scalar run's divergence rule: a non-finite or runaway state.
+inline bool plant_diverged(const PlantState& s) {
+  return !s.finite() || std::abs(s.xb) > 1e3 || std::abs(s.xw) > 1e3 || std::abs(s.fa) > 1e9;
+}
+
+}  // namespace raisc

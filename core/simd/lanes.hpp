@@ -1,0 +1,192 @@
+#pragma once
+// Lanes: kLanes doubles advanced together, one closed-loop scenario per
+// lane (issue 18). The one header of the project that touches the vector
+// unit: everything else is written once as a template over the value type
+// T, instantiated with T = double (the scalar path) and T = Vec (lanes).
+//
+// Vec is a GCC/Clang vector extension (portable C++ operators, no
+// intrinsics): without AVX the compiler splits it into SSE2 halves, with
+// -mavx2 (CMake RAISC_SIMD, the lane kernels only) it is one register.
+//
+// Bit-identity of the two paths: + - * / and sqrt are IEEE-rounded the same
+// in a vector lane and in a scalar register, the build has
+// -ffp-contract=off (no fused multiply-add anywhere), and the only
+// transcendental functions, exp and log below, are the same sequence of
+// those operations for both types. So a lane reproduces the scalar run of
+// its scenario bit for bit (tests/lanes_test.cpp, tests/lane_simulator_test.cpp).
+//
+// exp and log: Cephes' rational approximations (S. L. Moshier, Cephes Math
+// Library, exp.c and log.c), within 1 ulp of the correctly rounded value on
+// their range (tested against the C library to <= 2 ulp); normal results only
+// (exp's argument below -708 gives 0, above 709.78 +inf; log's subnormal inputs are scaled first), NaN propagates.
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+#ifndef RAISC_LANES
+#define RAISC_LANES 4
+#endif
+
+// Vec passed by value has a different ABI with and without AVX: the lane
+// kernels are compiled with the lane flags only (CMake RAISC_SIMD), and a
+// translation unit without them must not instantiate a Vec function.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+/// The lane kernels are small functions called per step: always inlined,
+/// so that vectors stay in registers (the call ABI passes them in memory).
+#define RAISC_KERNEL [[gnu::always_inline]] inline
+
+namespace raisc::simd {
+
+inline constexpr int kLanes = RAISC_LANES;
+static_assert(kLanes == 2 || kLanes == 4 || kLanes == 8, "RAISC_LANES must be 2, 4 or 8");
+
+using Vec = double __attribute__((vector_size(8 * kLanes)));
+using IVec = std::int64_t __attribute__((vector_size(8 * kLanes)));  ///< also a lane mask: -1 true, 0 false
+
+// ---- the operations both types share -------------------------------------
+
+RAISC_KERNEL double broadcast(double x, double) { return x; }
+RAISC_KERNEL Vec broadcast(double x, Vec) { return Vec{} + x; }
+
+/// cond ? a : b, lane by lane.
+RAISC_KERNEL double select(bool m, double a, double b) { return m ? a : b; }
+RAISC_KERNEL Vec select(IVec m, Vec a, Vec b) { return m ? a : b; }
+
+RAISC_KERNEL double abs(double x) { return std::fabs(x); }
+RAISC_KERNEL Vec abs(Vec x) { return (Vec)((IVec)x & ~(IVec{} + INT64_MIN)); }
+
+/// std::max's rule, (a < b) ? b : a.
+RAISC_KERNEL double max(double a, double b) { return a < b ? b : a; }
+RAISC_KERNEL Vec max(Vec a, Vec b) { return a < b ? b : a; }
+/// std::min's rule, (b < a) ? b : a.
+RAISC_KERNEL double min(double a, double b) { return b < a ? b : a; }
+RAISC_KERNEL Vec min(Vec a, Vec b) { return b < a ? b : a; }
+
+/// (x > 0) - (x < 0): 1, -1 or 0 (0 for NaN).
+RAISC_KERNEL double sign(double x) { return (x > 0.0) - (x < 0.0); }
+RAISC_KERNEL Vec sign(Vec x) {
+  const Vec one = Vec{} + 1.0;
+  return x > 0.0 ? one : (x < 0.0 ? -one : Vec{});
+}
+
+RAISC_KERNEL double sqrt(double x) { return std::sqrt(x); }
+RAISC_KERNEL Vec sqrt(Vec x) {
+  Vec r;
+  for (int i = 0; i < kLanes; ++i) r[i] = std::sqrt(x[i]);  // vsqrtpd with -fno-math-errno
+  return r;
+}
+
+/// x - x == 0: false for inf and NaN.
+RAISC_KERNEL bool finite(double x) { return x - x == 0.0; }
+RAISC_KERNEL IVec finite(Vec x) { return x - x == 0.0; }
+
+RAISC_KERNEL bool any(bool m) { return m; }
+RAISC_KERNEL bool any(IVec m) {
+  std::int64_t r = 0;
+  for (int i = 0; i < kLanes; ++i) r |= m[i];
+  return r != 0;
+}
+
+/// Lane i of a vector (the scalar itself).
+RAISC_KERNEL double lane(double x, int) { return x; }
+RAISC_KERNEL double lane(Vec x, int i) { return x[i]; }
+
+// ---- bit-level helpers (exact operations) ---------------------------------
+namespace detail {
+RAISC_KERNEL std::int64_t bits(double x) { return std::bit_cast<std::int64_t>(x); }
+RAISC_KERNEL IVec bits(Vec x) { return (IVec)x; }
+RAISC_KERNEL double from_bits(std::int64_t b, double) { return std::bit_cast<double>(b); }
+RAISC_KERNEL Vec from_bits(IVec b, Vec) { return (Vec)b; }
+template <class T> using Int = decltype(bits(T{}));
+
+/// round(x) for |x| < 2^51 by the 1.5 * 2^52 trick (round half to even), exact.
+template <class T> RAISC_KERNEL T round_int(T x) {
+  const double magic = 6755399441055744.0;
+  T y = x + magic;
+  return y - magic;
+}
+/// 2^n for integral-valued n in [-1022, 1023], built in the exponent field.
+template <class T> RAISC_KERNEL T exp2_int(T n) {
+  const T t = n + (1023.0 + 6755399441055744.0);  // n + 1023 in the low mantissa bits
+  return from_bits(bits(t) << 52, T{});
+}
+template <class T> RAISC_KERNEL T polevl(T x, const double* c, int n) {
+  T r = broadcast(c[0], T{});
+  for (int i = 1; i <= n; ++i) r = r * x + c[i];
+  return r;
+}
+template <class T> RAISC_KERNEL T p1evl(T x, const double* c, int n) {
+  T r = x + c[0];
+  for (int i = 1; i < n; ++i) r = r * x + c[i];
+  return r;
+}
+}  // namespace detail
+
+/// e^x (Cephes exp.c).
+template <class T> RAISC_KERNEL T exp(T x) {
+  using namespace detail;
+  static constexpr double P[] = {1.26177193074810590878e-4, 3.02994407707441961300e-2, 9.99999999999999999910e-1};
+  static constexpr double Q[] = {3.00198505138664455042e-6, 2.52448340349684104192e-3, 2.27265548208155028766e-1,
+                                 2.00000000000000000009e0};
+  const double C1 = 6.93145751953125e-1, C2 = 1.42860682030941723212e-6, LOG2E = 1.4426950408889634073599;
+  const T xc = min(max(x, broadcast(-708.0, T{})), broadcast(709.78, T{}));
+  const T n = round_int(xc * LOG2E);
+  T r = xc - n * C1;
+  r = r - n * C2;
+  const T rr = r * r;
+  const T px = r * polevl(rr, P, 2);
+  T y = px / (polevl(rr, Q, 3) - px);
+  y = 1.0 + 2.0 * y;
+  y = y * exp2_int(n - 1.0) * 2.0;  // n reaches 1024 near the top: 2^1024 is not a double
+  const T inf = broadcast(HUGE_VAL, T{});
+  y = select(x > 709.782712893384, inf, y);
+  y = select(x < -708.0, T{}, y);
+  return select(x != x, x, y);
+}
+
+/// Natural logarithm (Cephes log.c, its |e| <= 2 branch for every exponent).
+template <class T> RAISC_KERNEL T log(T x) {
+  using namespace detail;
+  using I = Int<T>;
+  static constexpr double P[] = {1.01875663804580931796e-4, 4.97494994976747001425e-1, 4.70579119878881725854e0,
+                                 1.44989225341610930846e1,  1.79368678507819816313e1,  7.70838733755885391666e0};
+  static constexpr double Q[] = {1.12873587189167450590e1, 4.52279145837532221105e1, 8.29875266912776603211e1,
+                                 7.11544750618563894466e1, 2.31251620126765340583e1};
+  const double SQRTH = 0.70710678118654752440;
+  // Subnormals: scale by 2^54 first (exact), take 54 off the exponent.
+  const auto tiny = x < 2.2250738585072014e-308;
+  const T xs = select(tiny, x * 18014398509481984.0, x);
+  const I b = bits(xs);
+  const I mant_mask = I{} + 0x000fffffffffffffLL;
+  const I half_exp = I{} + 0x3fe0000000000000LL;
+  T m = from_bits((b & mant_mask) | half_exp, T{});                 // in [0.5, 1)
+  const I ef = (b >> 52) & (I{} + 0x7ff);                           // biased exponent field
+  T e = from_bits(ef | (I{} + 0x4330000000000000LL), T{}) - 4503599627370496.0;  // as a double, exact
+  e = e - 1022.0 - select(tiny, broadcast(54.0, T{}), T{});
+  const auto low = m < SQRTH;
+  e = select(low, e - 1.0, e);
+  m = select(low, (m + m) - 1.0, m - 1.0);
+  const T z = m * m;
+  T y = m * (z * polevl(m, P, 5) / p1evl(m, Q, 5));
+  y = y - e * 2.121944400546905827679e-4;
+  y = y - 0.5 * z;
+  T r = m + y;
+  r = r + e * 0.693359375;
+  const T inf = broadcast(HUGE_VAL, T{});
+  r = select(x == inf, inf, r);
+  r = select(x == 0.0, -inf, r);
+  r = select(x < 0.0, broadcast(NAN, T{}), r);
+  return select(x != x, x, r);
+}
+
+/// |x|^g for x != 0 as exp(g log|x|), 0 for x = 0.
+template <class T> RAISC_KERNEL T abs_pow(T x, double g) {
+  const T a = abs(x);
+  return select(a == 0.0, T{}, exp(g * log(a)));
+}
+
+}  // namespace raisc::simd
+
+#pragma GCC diagnostic pop

@@ -1,0 +1,148 @@
+// Benchmark (issue 18): the scalar simulator beside the lane simulator, in
+// one run, on one core, steps per second per core (scenario steps / wall).
+//
+//   bench_lanes [seconds simulated per scenario] [scenarios]
+//
+// 1. the raw plant (RK4, actuator present, a fixed valve command, the road
+//    table on the stage grid): one scenario at a time vs simd::kLanes at once;
+// 2. the passive car, the whole loop (simulate vs simulate_lanes);
+// 3. HOSM-NSTSM closed loop at the default 5 kHz sampling, every scenario
+//    its own gains and its own road (simulate vs simulate_lanes), and the
+//    same with the roads shared (particles on one realisation);
+// 4. the road table (make_road) against one run's cost: what sharing it saves.
+// The lane results are checked equal to the scalar ones (bits) before the
+// figures are printed.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "core/scenario/lane_simulator.hpp"
+#include "core/scenario/run_scenario.hpp"
+#include "core/simd/lanes.hpp"
+
+using namespace raisc;
+using Clock = std::chrono::steady_clock;
+using simd::kLanes;
+using simd::Vec;
+
+static double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+namespace {
+
+struct Timing {
+  double scalar_s = 0, lanes_s = 0;
+  long steps = 0;
+};
+
+/// The configurations' runs: scalar one by one, then in lanes; checks bits.
+Timing time_runs(const std::vector<ScenarioConfig>& cfgs, bool share_road) {
+  std::vector<std::unique_ptr<PreparedRun>> runs;
+  std::shared_ptr<const RoadSignal> shared = share_road ? scenario_road(cfgs[0]) : nullptr;
+  for (const auto& c : cfgs) runs.push_back(prepare_run(c, std::nullopt, shared));
+  Timing t;
+  std::vector<SimResult> scalar;
+  auto t0 = Clock::now();
+  for (const auto& r : runs) scalar.push_back(simulate(r->setup));
+  t.scalar_s = since(t0);
+  t0 = Clock::now();
+  run_prepared(runs);
+  t.lanes_s = since(t0);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    t.steps += scalar[i].steps;
+    if (std::memcmp(&scalar[i].metrics, &runs[i]->run.result.metrics, sizeof(Metrics)) != 0) {
+      std::fprintf(stderr, "bench_lanes: lane %zu differs from its scalar run\n", i);
+      std::exit(1);
+    }
+  }
+  return t;
+}
+
+void print(const char* what, const Timing& t) {
+  std::printf("%-44s scalar %6.2f M steps/s   lanes %6.2f M steps/s   ratio %.2fx\n", what, t.steps / t.scalar_s / 1e6,
+              t.steps / t.lanes_s / 1e6, t.scalar_s / t.lanes_s);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double duration = argc > 1 ? std::atof(argv[1]) : 20.0;
+  const int n = argc > 2 ? std::atoi(argv[2]) : 2 * kLanes;
+  if (!(duration > 0 && duration <= 1000) || n < 1 || n > 1024) {
+    std::fprintf(stderr, "usage: bench_lanes [seconds 0..1000] [scenarios 1..1024]\n");
+    return 2;
+  }
+  std::printf("bench_lanes: %d lanes, %d scenarios of %g s, dt 1e-4 s, one core\n", kLanes, n, duration);
+
+  // 1. The raw plant kernels.
+  {
+    ScenarioConfig c;
+    c.road.road_class = "C";
+    c.simulation.duration = duration;
+    const auto road = scenario_road(c);
+    const long steps = std::lround(duration / 1e-4);
+    const RoadSampler xf(*road, 0.5e-4);
+    std::vector<double> tab(static_cast<std::size_t>(2 * steps + 3));
+    for (long k = 0; k < 2 * steps + 3; ++k) tab[static_cast<std::size_t>(k)] = xf(k);
+    const QuarterCar plant{VehicleParams{}, ActuatorParams{}};
+    double sum = 0;
+    auto t0 = Clock::now();
+    for (int lane = 0; lane < kLanes; ++lane) {
+      PlantState s;
+      for (long k = 0; k < steps; ++k) plant.rk4_step<true>(s, tab[2 * k], tab[2 * k + 1], tab[2 * k + 2], 1e-6, 1e-4);
+      sum = s.xb;
+    }
+    const double ts = since(t0);
+    PlantCoeffs<Vec> cv;
+    {
+      constexpr std::size_t m = sizeof(PlantCoeffs<double>) / sizeof(double);
+      double tmp[m];
+      Vec out[m];
+      std::memcpy(tmp, &plant.coeffs(), sizeof tmp);
+      for (std::size_t j = 0; j < m; ++j) out[j] = simd::broadcast(tmp[j], Vec{});
+      std::memcpy(&cv, out, sizeof cv);
+    }
+    t0 = Clock::now();
+    PlantStateT<Vec> sv;
+    const Vec u = simd::broadcast(1e-6, Vec{});
+    for (long k = 0; k < steps; ++k)
+      plant_rk4_step<true>(cv, sv, simd::broadcast(tab[2 * k], Vec{}), simd::broadcast(tab[2 * k + 1], Vec{}),
+                           simd::broadcast(tab[2 * k + 2], Vec{}), u, 1e-4);
+    const double tl = since(t0);
+    if (sv.xb[0] != sum) {
+      std::fprintf(stderr, "bench_lanes: the raw lanes differ from the scalar plant\n");
+      return 1;
+    }
+    print("raw plant (RK4, 5 states, road table)", {ts, tl, steps * kLanes});
+  }
+
+  // 2. and 3. Whole loops.
+  std::vector<ScenarioConfig> passive, hosm;
+  for (int k = 0; k < n; ++k) {
+    ScenarioConfig c;
+    c.road.road_class = "C";
+    c.simulation.duration = duration;
+    c.simulation.seed = 100 + static_cast<std::uint64_t>(k);
+    c.controller.type = "passive";
+    passive.push_back(c);
+    c.controller.type = "hosm";
+    c.controller.hosm.kappa1 = 300.0 + 20.0 * k;
+    c.controller.hosm.beta1 = 20.0 + k;
+    hosm.push_back(c);
+  }
+  print("passive car, whole loop (own roads)", time_runs(passive, false));
+  print("HOSM-NSTSM closed loop, 5 kHz (own roads)", time_runs(hosm, false));
+  print("HOSM-NSTSM closed loop, 5 kHz (one road)", time_runs(hosm, true));
+
+  // 4. The road table against a run.
+  auto t0 = Clock::now();
+  const auto road = scenario_road(hosm[0]);
+  const double t_road = since(t0);
+  t0 = Clock::now();
+  auto one = prepare_run(hosm[0], std::nullopt, road);
+  const SimResult r = simulate(one->setup);
+  const double t_run = since(t0);
+  std::printf("road table (make_road, %g s): %.4f s = %.0f %% of one scalar HOSM-NSTSM run (%.4f s, %s)\n", duration,
+              t_road, 100.0 * t_road / t_run, t_run, to_string(r.status));
+  return 0;
+}

@@ -1,0 +1,178 @@
+// The lane simulator (issue 18) against the scalar simulator: every lane
+// must give its scenario's scalar result (the issue asks 1e-12 relative in
+// every metric; the design gives identical bits, which is what is checked),
+// whatever the controller, the road class, the lane it lands in or what its
+// neighbours do. Also the lanes' exp and log against the C library.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "core/control/hosm_nstsm.hpp"
+#include "core/scenario/lane_simulator.hpp"
+#include "core/scenario/run_scenario.hpp"
+#include "core/simd/lanes.hpp"
+
+using namespace raisc;
+
+namespace {
+
+double ulps(double a, double ref) {
+  if (a == ref) return 0.0;
+  const double gap = std::nextafter(std::fabs(ref), INFINITY) - std::fabs(ref);
+  return std::fabs(a - ref) / gap;
+}
+
+/// Every field of two results equal bit for bit (metrics by their bytes).
+void check_same(const SimResult& lane, const SimResult& scalar) {
+  CHECK(to_string(lane.status) == std::string(to_string(scalar.status)));
+  CHECK(lane.message == scalar.message);
+  CHECK(lane.steps == scalar.steps);
+  CHECK(lane.t_end == scalar.t_end);
+  CHECK(std::memcmp(&lane.metrics, &scalar.metrics, sizeof(Metrics)) == 0);
+  CHECK(lane.metrics.rms_body_acc == scalar.metrics.rms_body_acc);
+  CHECK(lane.metrics.max_tire_load_ratio == scalar.metrics.max_tire_load_ratio);
+  CHECK(lane.metrics.constraints_ok == scalar.metrics.constraints_ok);
+}
+
+/// Runs the configurations in lanes and one by one; every result must match.
+int compare(const std::vector<ScenarioConfig>& cfgs, const std::vector<std::optional<DesignModel>>& designs = {}) {
+  std::vector<std::unique_ptr<PreparedRun>> runs;
+  for (std::size_t i = 0; i < cfgs.size(); ++i)
+    runs.push_back(prepare_run(cfgs[i], designs.empty() ? std::nullopt : designs[i]));
+  run_prepared(runs);
+  int diverged = 0;
+  for (std::size_t i = 0; i < cfgs.size(); ++i) {
+    const ScenarioRun scalar = run_scenario(cfgs[i], nullptr, designs.empty() ? std::nullopt : designs[i]);
+    INFO(cfgs[i].controller.type << " on " << cfgs[i].road.road_class << ", run " << i << ": "
+                                 << scalar.result.message);
+    check_same(runs[i]->run.result, scalar.result);
+    diverged += scalar.result.status != SimStatus::ok;
+  }
+  return diverged;
+}
+
+ScenarioConfig base(const std::string& controller, const std::string& road_class, std::uint64_t seed) {
+  ScenarioConfig c;
+  c.controller.type = controller;
+  c.road.road_class = road_class;
+  c.simulation.duration = 2.0;
+  c.simulation.settle_time = 0.5;
+  c.simulation.seed = seed;
+  if (controller == "raisc") {
+    c.controller.raisc.database = std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml";
+    c.controller.raisc.classifier = std::string(RAISC_SOURCE_DIR) + "/results/paper/classifier_iso_psd.yaml";
+    c.simulation.duration = 4.0;  // past the first classifier frame
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("lanes: exp and log within 2 ulp of the C library, the same bits in a lane and a scalar", "[lanes]") {
+  using simd::Vec;
+  std::mt19937_64 rng(7);
+  double worst_exp = 0, worst_log = 0;
+  long differ = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = std::uniform_real_distribution<double>(i % 2 ? -30.0 : -700.0, i % 2 ? 30.0 : 700.0)(rng);
+    const double y = std::exp(std::uniform_real_distribution<double>(-700.0, 700.0)(rng));
+    worst_exp = std::max(worst_exp, ulps(simd::exp(x), std::exp(x)));
+    worst_log = std::max(worst_log, ulps(simd::log(y), std::log(y)));
+    Vec vx = simd::broadcast(x, Vec{}), vy = simd::broadcast(y, Vec{});
+    vx[simd::kLanes - 1] = -x;
+    const Vec ex = simd::exp(vx), ly = simd::log(vy);
+    differ += ex[0] != simd::exp(x) || ex[simd::kLanes - 1] != simd::exp(-x) || ly[0] != simd::log(y);
+  }
+  INFO("largest error: exp " << worst_exp << " ulp, log " << worst_log << " ulp");
+  CHECK(worst_exp <= 2.0);
+  CHECK(worst_log <= 2.0);
+  CHECK(differ == 0);
+  // The edges: overflow, underflow, zero, negative, NaN, subnormal input.
+  CHECK(std::isinf(simd::exp(710.0)));
+  CHECK(simd::exp(-720.0) == 0.0);
+  CHECK(ulps(simd::exp(709.7), std::exp(709.7)) <= 2.0);
+  CHECK(std::isinf(simd::log(0.0)));
+  CHECK(simd::log(0.0) < 0.0);
+  CHECK(std::isnan(simd::log(-1.0)));
+  CHECK(std::isnan(simd::exp(NAN)));
+  CHECK(ulps(simd::log(4.9e-324), std::log(4.9e-324)) <= 2.0);
+  CHECK(ulps(simd::log(1e-310), std::log(1e-310)) <= 2.0);
+}
+
+TEST_CASE("lane simulator: every controller on every road class gives the scalar run's bits", "[lanes]") {
+  int diverged = 0, runs = 0;
+  for (const std::string controller : {"passive", "hosm", "ihosm", "ann", "skyhook", "lqr", "raisc"}) {
+    for (const char rc : std::string("ABCDEFGH")) {
+      std::vector<ScenarioConfig> cfgs;
+      // More scenarios than one group, so that a group is padded; the hosm
+      // lanes carry different gains, as a swarm's particles do.
+      const int n = controller == "raisc" ? 2 : simd::kLanes + 2;
+      for (int k = 0; k < n; ++k) {
+        ScenarioConfig c = base(controller, std::string(1, rc), 11 + static_cast<std::uint64_t>(k % 3));
+        if (controller == "hosm") {
+          c.controller.hosm.kappa1 = 100.0 + 150.0 * k;
+          c.controller.hosm.beta1 = 5.0 + 7.0 * k;
+        }
+        cfgs.push_back(c);
+      }
+      diverged += compare(cfgs);
+      runs += n;
+    }
+  }
+  INFO(diverged << " of " << runs << " runs diverged");
+  CHECK(diverged < runs);
+}
+
+TEST_CASE("lane simulator: a diverging lane is masked, its neighbours and its own result are the scalar ones", "[lanes]") {
+  // dt = 2 ms: stable for the nominal car, unstable (RK4) for a much stiffer
+  // tyre or hydraulic mode, which lanes 1 and 2 carry.
+  for (const std::string controller : {"hosm", "skyhook", "passive"}) {
+    std::vector<ScenarioConfig> cfgs;
+    for (int k = 0; k < simd::kLanes; ++k) {
+      ScenarioConfig c = base(controller, k == 3 ? "H" : "B", 3);
+      c.simulation.dt = c.simulation.control_period = 2e-3;
+      cfgs.push_back(c);
+    }
+    cfgs[1].vehicle.tire_stiffness *= 1000.0;
+    cfgs[2].vehicle.tire_stiffness *= 500.0;
+    std::vector<std::unique_ptr<PreparedRun>> runs;
+    for (const auto& c : cfgs) runs.push_back(prepare_run(c, DesignModel{ScenarioConfig{}.vehicle, c.actuator}));
+    run_prepared(runs);
+    int bad = 0;
+    for (std::size_t i = 0; i < cfgs.size(); ++i) {
+      const ScenarioRun scalar = run_scenario(cfgs[i], nullptr, DesignModel{ScenarioConfig{}.vehicle, cfgs[i].actuator});
+      INFO(controller << " lane " << i << ": " << scalar.result.message);
+      check_same(runs[i]->run.result, scalar.result);
+      bad += scalar.result.status != SimStatus::ok;
+    }
+    INFO(controller);
+    CHECK(bad == 2);
+    CHECK(runs[1]->run.result.t_end != runs[2]->run.result.t_end);  // masked at different steps
+    CHECK(runs[0]->run.result.status == SimStatus::ok);
+  }
+}
+
+TEST_CASE("lane simulator: sensor noise, realistic sensors and the estimators, plant scatter", "[lanes]") {
+  for (const std::string estimator : {"direct", "kalman", "levant"}) {
+    std::vector<ScenarioConfig> cfgs;
+    for (int k = 0; k < simd::kLanes + 1; ++k) {
+      ScenarioConfig c = base(k % 2 ? "hosm" : (estimator == "kalman" ? "skyhook" : "hosm"), "C", 5 + static_cast<std::uint64_t>(k));
+      c.sensors.suite = "realistic";
+      c.sensors.estimator = estimator;
+      cfgs.push_back(c);
+    }
+    compare(cfgs);
+  }
+  std::vector<ScenarioConfig> noisy;
+  std::vector<std::optional<DesignModel>> designs;
+  for (int k = 0; k < simd::kLanes; ++k) {
+    ScenarioConfig c = base("hosm", "A", 21 + static_cast<std::uint64_t>(k));
+    if (k % 2) c.sensor.stroke_noise = 1e-5;
+    designs.push_back(DesignModel{c.vehicle, c.actuator});
+    c.vehicle.sprung_mass *= 0.9 + 0.05 * k;  // the plant scattered, the design nominal
+    noisy.push_back(c);
+  }
+  compare(noisy, designs);
+}
