@@ -56,25 +56,41 @@ endif()
 message(STATUS "raisc: MPI ${RAISC_MPI}")
 
 # The lane kernels (core/simd/lanes.hpp, issue 18): RAISC_LANES doubles per
-# vector. With RAISC_SIMD (default ON when the compiler takes -mavx2 and this
-# machine runs AVX2) the lane translation units (RAISC_LANE_SOURCES) are
-# built with -mavx2, one 256-bit register per vector; otherwise the same
-# code runs on SSE2 halves. The rest of the build keeps the baseline
+# vector. With RAISC_SIMD (default ON) the lane translation units (the lane
+# simulator, its test and benchmark) are built for what this machine runs:
+# -mavx512f and 8 lanes, or -mavx2 and 4 (one register per vector);
+# otherwise the same code runs on SSE2 halves. The rest of the build keeps the baseline
 # instruction set (Ceres and Eigen's alignment must match the Debian
 # libraries). Results do not depend on either choice (IEEE operations,
 # -ffp-contract=off).
-set(RAISC_LANES 4 CACHE STRING "doubles per lane vector (2, 4 or 8)")
-option(RAISC_SIMD "build the lane kernels for AVX2 when this machine has it" ON)
-set(RAISC_LANE_FLAGS -fno-math-errno)
+set(RAISC_LANES auto CACHE STRING "doubles per lane vector: 2, 4, 8, or auto (8 with AVX-512F, else 4)")
+option(RAISC_SIMD "build the lane kernels for AVX2 / AVX-512F when this machine has it" ON)
+# A lane translation unit that includes Eigen (a test, a benchmark) keeps the
+# rest of the build's Eigen alignment, so Eigen types have one layout.
+set(RAISC_LANE_FLAGS -fno-math-errno -DEIGEN_MAX_ALIGN_BYTES=16 -DEIGEN_MAX_STATIC_ALIGN_BYTES=16)
 if(RAISC_SIMD)
   include(CheckCXXSourceRuns)
   set(CMAKE_REQUIRED_FLAGS -mavx2)
   check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }"
                         RAISC_HAVE_AVX2)
+  set(CMAKE_REQUIRED_FLAGS -mavx512f)
+  check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx512f\") ? 0 : 1; }"
+                        RAISC_HAVE_AVX512F)
   unset(CMAKE_REQUIRED_FLAGS)
-  if(RAISC_HAVE_AVX2)
+  if(RAISC_LANES STREQUAL "auto")
+    set(RAISC_LANES 4)
+    if(RAISC_HAVE_AVX512F)
+      set(RAISC_LANES 8)
+    endif()
+  endif()
+  if(RAISC_LANES EQUAL 8 AND RAISC_HAVE_AVX512F)  # one 512-bit register per vector
+    list(APPEND RAISC_LANE_FLAGS -mavx512f -mfma)  # Eigen refuses AVX-512 without FMA; -ffp-contract=off keeps a*b+c unfused
+  elseif(RAISC_HAVE_AVX2)
     list(APPEND RAISC_LANE_FLAGS -mavx2)
   endif()
+endif()
+if(RAISC_LANES STREQUAL "auto")  # RAISC_SIMD off: the portable width
+  set(RAISC_LANES 4)
 endif()
 add_compile_definitions(RAISC_LANES=${RAISC_LANES})
 message(STATUS "raisc: ${RAISC_LANES} lanes, lane flags ${RAISC_LANE_FLAGS}")

@@ -9,4 +9,6 @@ build="${RAISC_BUILD_DIR:-build}"
 "$build/bench_controllers" "${1:-100}"
 "$build/bench_estimators" "${1:-50}"
 "$build/bench_robust_evaluation" 10 10
+"$build/bench_lanes" 20 16                     # scalar beside lanes (issue 18)
+scripts/bench_simulate_scipy.py --raisc "$build/raisc"  # raisc simulate against SciPy's solve_ivp
 [ -f results/components/classifier.yaml ] && "$build/bench_classifier" results/components/classifier.yaml

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """raisc simulate against SciPy's solve_ivp on the same passive car (issue 18).
 
     scripts/bench_simulate_scipy.py [--raisc build/raisc] [--duration 200] [--scipy-duration 20]

@@ -30,7 +30,7 @@ void check_same(const SimResult& lane, const SimResult& scalar) {
   CHECK(lane.message == scalar.message);
   CHECK(lane.steps == scalar.steps);
   CHECK(lane.t_end == scalar.t_end);
-  CHECK(std::memcmp(&lane.metrics, &scalar.metrics, sizeof(Metrics)) == 0);
+  CHECK(lane.metrics == scalar.metrics);  // every field, exactly
   CHECK(lane.metrics.rms_body_acc == scalar.metrics.rms_body_acc);
   CHECK(lane.metrics.max_tire_load_ratio == scalar.metrics.max_tire_load_ratio);
   CHECK(lane.metrics.constraints_ok == scalar.metrics.constraints_ok);
@@ -112,8 +112,8 @@ TEST_CASE("lane simulator: every controller on every road class gives the scalar
       for (int k = 0; k < n; ++k) {
         ScenarioConfig c = base(controller, std::string(1, rc), 11 + static_cast<std::uint64_t>(k % 3));
         if (controller == "hosm") {
-          c.controller.hosm.kappa1 = 100.0 + 150.0 * k;
-          c.controller.hosm.beta1 = 5.0 + 7.0 * k;
+          c.controller.hosm.kappa1 = 100.0 + 150.0 * (k % 6);
+          c.controller.hosm.beta1 = 5.0 + 7.0 * (k % 6);
         }
         cfgs.push_back(c);
       }

@@ -96,7 +96,10 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     }
     xf_tab[l] = it->second.data();
   }
+  // Lanes on one road realisation (particles of a swarm) read it once.
+  const bool one_road = tables.size() == 1;
   auto road = [&](long k) {
+    if (one_road) return simd::broadcast(xf_tab[0][k], Vec{});
     Vec v;
     for (int l = 0; l < kLanes; ++l) v[l] = xf_tab[l][k];
     return v;

@@ -25,6 +25,9 @@ struct Metrics {
   double max_abs_command = 0.0;      ///< max |U| applied [m]
   double command_saturation = 0.0;   ///< fraction of samples at the valve limit [-]
   bool constraints_ok = false;       ///< stroke, force and S_c limits all met (and status ok)
+
+  /// Every field equal (the lane simulator's bit-identity checks).
+  bool operator==(const Metrics&) const = default;
 };
 
 struct SimResult {

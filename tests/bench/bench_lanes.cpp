@@ -50,8 +50,10 @@ Timing time_runs(const std::vector<ScenarioConfig>& cfgs, bool share_road) {
   t.lanes_s = since(t0);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     t.steps += scalar[i].steps;
-    if (std::memcmp(&scalar[i].metrics, &runs[i]->run.result.metrics, sizeof(Metrics)) != 0) {
-      std::fprintf(stderr, "bench_lanes: lane %zu differs from its scalar run\n", i);
+    if (!(scalar[i].metrics == runs[i]->run.result.metrics)) {
+      std::fprintf(stderr, "bench_lanes: lane %zu differs from its scalar run (rms %.17g vs %.17g, %s / %s)\n", i,
+                   runs[i]->run.result.metrics.rms_body_acc, scalar[i].metrics.rms_body_acc,
+                   runs[i]->run.result.message.c_str(), scalar[i].message.c_str());
       std::exit(1);
     }
   }
