@@ -63,16 +63,22 @@ struct Group {
   int count = 0;
 };
 
-/// Whether HOSM-NSTSM's law runs in lanes: every lane a hosm controller on
-/// the ideal, noiseless suite (the controller reads the true state).
+/// Whether HOSM-NSTSM's law runs in lanes: every lane a hosm controller.
 std::array<const HosmNstsmController*, kLanes> hosm_lanes(const Group& g) {
   std::array<const HosmNstsmController*, kLanes> h{};
   for (int l = 0; l < kLanes; ++l) {
-    const SimulationSetup& su = *g.su[l];
-    h[l] = dynamic_cast<const HosmNstsmController*>(su.controller);
-    if (!h[l] || !su.sensors.ideal() || !su.sensor.noiseless()) return {};
+    h[l] = dynamic_cast<const HosmNstsmController*>(g.su[l]->controller);
+    if (!h[l]) return {};
   }
   return h;
+}
+
+/// Whether every lane's controller reads the true state (the ideal,
+/// noiseless suite): then the measurement is the lanes' state itself.
+bool true_state(const Group& g) {
+  for (int l = 0; l < kLanes; ++l)
+    if (!g.su[l]->sensors.ideal() || !g.su[l]->sensor.noiseless()) return false;
+  return true;
 }
 
 template <bool kActuator>
@@ -125,9 +131,12 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   Vec i1{}, i2{};  // the law's integrals (vector_law)
   std::vector<std::unique_ptr<ControlSample>> sample(kLanes);
   std::array<ControllerState, kLanes> cs{};
+  // Sensors and estimators stay scalar, one per lane (their own state and
+  // noise streams); with the vector law only the measurement crosses over.
+  const bool measured_lanes = kActuator && !(vector_law && true_state(g));
   for (int l = 0; l < kLanes; ++l) {
     g.su[l]->controller->reset(cs[l]);
-    if (kActuator && !vector_law) sample[l] = std::make_unique<ControlSample>(*g.su[l]);
+    if (measured_lanes) sample[l] = std::make_unique<ControlSample>(*g.su[l]);
   }
 
   PlantStateT<Vec> s;
@@ -182,8 +191,14 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
       if constexpr (kActuator) {
         Vec raw;
         if (vector_law) {
-          const Vec stroke = s.xb - s.xw, rate = s.vb - s.vw, tire = s.xw - xf0;
-          const HosmTermsT<Vec> terms = hosm_terms(*hc, stroke, rate, s.fa, tire, i1, i2);
+          Vec stroke = s.xb - s.xw, rate = s.vb - s.vw, force = s.fa, tire = s.xw - xf0;
+          if (measured_lanes)
+            for (int l = 0; l < kLanes; ++l)
+              if (live[l]) {
+                const Measurement m = sample[l]->measure(lane_state(s, l), xf0[l], t);
+                stroke[l] = m.stroke, rate[l] = m.stroke_rate, force[l] = m.force, tire[l] = m.tire_deflection;
+              }
+          const HosmTermsT<Vec> terms = hosm_terms(*hc, stroke, rate, force, tire, i1, i2);
           hosm_integrate(*hc, terms, sp.control_period, i1, i2);
           raw = terms.u;
         } else {

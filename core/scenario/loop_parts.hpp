@@ -50,8 +50,12 @@ Metrics finish_metrics(const RunAccumulator<double>& a, double max_u, double sat
 class ControlSample {
  public:
   explicit ControlSample(const SimulationSetup& su);
-  /// The controller's command at time t for plant state s over road xf.
-  double command(const PlantState& s, double xf, double t, ControllerState& cs);
+  /// What the controller sees at time t for plant state s over road xf.
+  Measurement measure(const PlantState& s, double xf, double t);
+  /// The controller's command for that measurement.
+  double command(const PlantState& s, double xf, double t, ControllerState& cs) {
+    return su_.controller->command(measure(s, xf, t), su_.sim.control_period, cs);
+  }
 
  private:
   const SimulationSetup& su_;

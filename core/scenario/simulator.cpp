@@ -50,11 +50,11 @@ ControlSample::ControlSample(const SimulationSetup& su)
   }
 }
 
-double ControlSample::command(const PlantState& s, double xf, double t, ControllerState& cs) {
+Measurement ControlSample::measure(const PlantState& s, double xf, double t) {
   Measurement m = measure_plant(*su_.plant, s, xf, t);
   if (estimator_) m = estimator_->update(bank_->sample(m));  // the controller sees estimates only
   else if (noisy_) m = su_.sensor.measure(m, noise_);
-  return su_.controller->command(m, su_.sim.control_period, cs);
+  return m;
 }
 
 std::string nonfinite_command_message(double t, const Controller& c) {
