@@ -29,7 +29,7 @@ classes:
   - G
   - H
 provenance:
-  stage_hash: 0c346f7bf8eac684
+  stage_hash: 5f6b85e6666fa977
   classifier_seed: 17843986718805235280
   road_seeds:
     test-A-A: 292149237732779598

@@ -2,29 +2,29 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm
 provenance:
-  stage_hash: f2633053af5def10
+  stage_hash: 77c8faa6c951e363
   tune_seed: 14798907750049369695
   optimizer: pso
 sets:
   A:
     gains:
-      kappa1: 999.9280847817064
-      kappa2: 433.52823959780386
-      beta1: 0.10128611888362347
-      beta2: 2.3370463376691273
+      kappa1: 999.2758707542774
+      kappa2: 701.9019681526811
+      beta1: 0.07990592361511516
+      beta2: 2.25050887168171
     metrics:
-      objective: 0.13177985423275035
-      g_stroke: -0.7760445899074684
-      g_force: -0.6402641068249233
-      g_tire_load: -0.6384940847299683
+      objective: 0.13185077814236204
+      g_stroke: -0.7725467110314346
+      g_force: -0.6346081046407984
+      g_tire_load: -0.6364351729598401
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.1268359893827886
+      held_out_rms_body_acc: 0.12701142983263788
       held_out_passive_rms_body_acc: 0.24170679780460222
-      held_out_decrease_pct: 47.52485634048082
+      held_out_decrease_pct: 47.45227234555688
       held_out_constraints_ok: true
-      held_out_rms_body_acc_ci95: 0.005879432810136862
-      held_out_rms_body_acc_worst: 0.12956891739855403
+      held_out_rms_body_acc_ci95: 0.006532604731096034
+      held_out_rms_body_acc_worst: 0.13004692271309287
       held_out_roads: 3
       held_out_violations: 0
       held_out_violation_fraction: 0
@@ -43,23 +43,23 @@ sets:
         - 8522850007761251166
   B:
     gains:
-      kappa1: 998.7222015134239
-      kappa2: 754.8379211709697
-      beta1: 0.012210857796939936
-      beta2: 3.3077193416192685
+      kappa1: 999.0473535525854
+      kappa2: 345.3945394546907
+      beta1: 0.013587344042514306
+      beta2: 3.287077883620267
     metrics:
-      objective: 0.2837867893433241
-      g_stroke: -0.5582357651895036
-      g_force: -0.3121236684500045
-      g_tire_load: -0.3169372181071859
+      objective: 0.2838279973166364
+      g_stroke: -0.6453399631787188
+      g_force: -0.396663332476221
+      g_tire_load: -0.316483210758046
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.2760133225687571
+      held_out_rms_body_acc: 0.2753693194400421
       held_out_passive_rms_body_acc: 0.4834143892796113
-      held_out_decrease_pct: 42.90337054714595
+      held_out_decrease_pct: 43.03659023257457
       held_out_constraints_ok: true
-      held_out_rms_body_acc_ci95: 0.011332689386509056
-      held_out_rms_body_acc_worst: 0.2810276834911199
+      held_out_rms_body_acc_ci95: 0.011647120124273
+      held_out_rms_body_acc_worst: 0.2805869486558343
       held_out_roads: 3
       held_out_violations: 0
       held_out_violation_fraction: 0
@@ -78,23 +78,23 @@ sets:
         - 8522850007761251166
   C:
     gains:
-      kappa1: 999.1419522209944
-      kappa2: 126.53701118770338
-      beta1: 5.5399554033213105
-      beta2: 0.9101456551416987
+      kappa1: 996.3037578972696
+      kappa2: 524.0352922974207
+      beta1: 5.532089680119091
+      beta2: 0.8485928550902849
     metrics:
-      objective: 0.6696656680401512
-      g_stroke: -0.6112764972888931
-      g_force: -0.4898113537229788
-      g_tire_load: -0.0004223705332822014
+      objective: 0.6696391670856693
+      g_stroke: -0.6102587063843561
+      g_force: -0.48573608614191666
+      g_tire_load: -0.0008496915648490422
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.6454711598320674
+      held_out_rms_body_acc: 0.6473250423757853
       held_out_passive_rms_body_acc: 0.966835128007267
-      held_out_decrease_pct: 33.23875590221461
+      held_out_decrease_pct: 33.047008365327024
       held_out_constraints_ok: false
-      held_out_rms_body_acc_ci95: 0.021024601198425596
-      held_out_rms_body_acc_worst: 0.6550560807485621
+      held_out_rms_body_acc_ci95: 0.020933920364066428
+      held_out_rms_body_acc_worst: 0.6567912070942128
       held_out_roads: 3
       held_out_violations: 1
       held_out_violation_fraction: 0.3333333333333333

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_kalman
 provenance:
-  stage_hash: 0b1c34a4f0408e41
+  stage_hash: a01daf2f5bce712a
   tune_seed: 15069181346411525248
   optimizer: pso
 sets:
@@ -13,18 +13,18 @@ sets:
       beta1: 2.0291564882235873
       beta2: 2.836475905098941
     metrics:
-      objective: 0.1582289037350005
-      g_stroke: -0.08852731192045449
-      g_force: -0.07324758020716593
-      g_tire_load: -0.7134468245471763
+      objective: 0.15822890373500034
+      g_stroke: -0.08852731192045427
+      g_force: -0.07324758020716515
+      g_tire_load: -0.7134468245471762
       feasible: true
       status: ok
-      held_out_rms_body_acc: 6.195032227984931
+      held_out_rms_body_acc: 6.195032227984929
       held_out_passive_rms_body_acc: 0.24485298005634978
-      held_out_decrease_pct: -2430.10285051839
+      held_out_decrease_pct: -2430.1028505183895
       held_out_constraints_ok: false
-      held_out_rms_body_acc_ci95: 13.39066169752409
-      held_out_rms_body_acc_worst: 10.533162944364275
+      held_out_rms_body_acc_ci95: 13.390661697524086
+      held_out_rms_body_acc_worst: 10.533162944364268
       held_out_roads: 3
       held_out_violations: 2
       held_out_violation_fraction: 0.6666666666666666
@@ -49,17 +49,17 @@ sets:
       beta2: 3.8996131551505324
     metrics:
       objective: 0.35656561608924614
-      g_stroke: -0.0845505916706919
-      g_force: -0.030493966562032404
-      g_tire_load: -0.5013384499380311
+      g_stroke: -0.08455059167069168
+      g_force: -0.030493966562032515
+      g_tire_load: -0.5013384499380313
       feasible: true
       status: ok
-      held_out_rms_body_acc: 5.106423799093471
+      held_out_rms_body_acc: 5.106423799093469
       held_out_passive_rms_body_acc: 0.48970721293295133
-      held_out_decrease_pct: -942.7503749659128
+      held_out_decrease_pct: -942.7503749659124
       held_out_constraints_ok: false
-      held_out_rms_body_acc_ci95: 10.494773121975381
-      held_out_rms_body_acc_worst: 8.520398740628224
+      held_out_rms_body_acc_ci95: 10.494773121975376
+      held_out_rms_body_acc_worst: 8.520398740628217
       held_out_roads: 3
       held_out_violations: 2
       held_out_violation_fraction: 0.6666666666666666
@@ -83,15 +83,15 @@ sets:
       beta1: 2.497115426865271
       beta2: 5.604624661804352
     metrics:
-      objective: 0.7920172013265083
-      g_stroke: -0.407690962316957
-      g_force: -0.2964543225624895
+      objective: 0.7920172013265085
+      g_stroke: -0.40769096231695645
+      g_force: -0.29645432256248916
       g_tire_load: -0.12538976198283858
       feasible: true
       status: ok
-      held_out_rms_body_acc: 1.936736299940452
+      held_out_rms_body_acc: 1.9367362999404527
       held_out_passive_rms_body_acc: 0.9794244486960343
-      held_out_decrease_pct: -97.74228655604256
+      held_out_decrease_pct: -97.74228655604263
       held_out_constraints_ok: false
       held_out_rms_body_acc_ci95: 2.799612850025209
       held_out_rms_body_acc_worst: 3.167948129953769

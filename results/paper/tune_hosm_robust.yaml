@@ -2,29 +2,29 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_robust
 provenance:
-  stage_hash: bd64677be94edf4c
+  stage_hash: a5b4be61e84a016f
   tune_seed: 6988840579919031025
   optimizer: pso
 sets:
   A:
     gains:
-      kappa1: 999.8480854598531
-      kappa2: 493.6333894959749
-      beta1: 0.0133418313418817
-      beta2: 2.559925527643407
+      kappa1: 999.9298611756008
+      kappa2: 573.8110004055754
+      beta1: 0.012486017305242632
+      beta2: 2.560158927520902
     metrics:
-      objective: 0.1285368839324285
-      g_stroke: -0.7806422298822744
-      g_force: -0.6825332699296986
-      g_tire_load: -0.5251517590688778
+      objective: 0.1285367726257174
+      g_stroke: -0.8023236015681565
+      g_force: -0.6847135345170121
+      g_tire_load: -0.5268704383110714
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.12704527766680082
+      held_out_rms_body_acc: 0.12702391094992665
       held_out_passive_rms_body_acc: 0.24176653343106175
-      held_out_decrease_pct: 47.451255612668575
+      held_out_decrease_pct: 47.460093360627695
       held_out_constraints_ok: true
-      held_out_rms_body_acc_ci95: 0.0015103846777005973
-      held_out_rms_body_acc_worst: 0.13409456405197492
+      held_out_rms_body_acc_ci95: 0.001512879395468597
+      held_out_rms_body_acc_worst: 0.1341340261063562
       held_out_roads: 20
       held_out_violations: 0
       held_out_violation_fraction: 0
@@ -69,23 +69,23 @@ sets:
         - 17502340522472469478
   B:
     gains:
-      kappa1: 999.8742428657064
-      kappa2: 459.84806866776535
-      beta1: 0.013462106538749827
-      beta2: 3.6843736479034725
+      kappa1: 999.8477751531358
+      kappa2: 538.3919466001772
+      beta1: 0.019018764655020164
+      beta2: 3.7024231311872438
     metrics:
-      objective: 0.27856305006556364
-      g_stroke: -0.5984753310580762
-      g_force: -0.3446976509122591
-      g_tire_load: -0.12740558854710504
+      objective: 0.27853634856338233
+      g_stroke: -0.5665650304732563
+      g_force: -0.3441789425440559
+      g_tire_load: -0.12988244226745105
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.2754219982390571
+      held_out_rms_body_acc: 0.2754358265078813
       held_out_passive_rms_body_acc: 0.48353397178219054
-      held_out_decrease_pct: 43.03978328060022
+      held_out_decrease_pct: 43.0369234466214
       held_out_constraints_ok: true
-      held_out_rms_body_acc_ci95: 0.0031935043358772993
-      held_out_rms_body_acc_worst: 0.28912539253178154
+      held_out_rms_body_acc_ci95: 0.003201371905927784
+      held_out_rms_body_acc_worst: 0.28924771699644536
       held_out_roads: 20
       held_out_violations: 0
       held_out_violation_fraction: 0
@@ -130,23 +130,23 @@ sets:
         - 17502340522472469478
   C:
     gains:
-      kappa1: 999.5657620005965
-      kappa2: 250.94198320543975
-      beta1: 8.886996773113808
-      beta2: 0.8072290954457091
+      kappa1: 991.7269916579089
+      kappa2: 186.21791294484282
+      beta1: 8.868782264285024
+      beta2: 0.6697813939171808
     metrics:
-      objective: 0.7210772691953411
-      g_stroke: -0.4302546532633468
-      g_force: -0.37346550469989714
-      g_tire_load: -5.124854226712383e-05
+      objective: 0.7211501417882353
+      g_stroke: -0.3991534595709547
+      g_force: -0.34067200070233317
+      g_tire_load: -0.0002972548266000352
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.7103380908084175
+      held_out_rms_body_acc: 0.7104437495105855
       held_out_passive_rms_body_acc: 0.9670751830004691
-      held_out_decrease_pct: 26.547790358500713
+      held_out_decrease_pct: 26.536864765121283
       held_out_constraints_ok: false
-      held_out_rms_body_acc_ci95: 0.008421704670504593
-      held_out_rms_body_acc_worst: 0.7504598140385249
+      held_out_rms_body_acc_ci95: 0.00847862244359664
+      held_out_rms_body_acc_worst: 0.7516213916905118
       held_out_roads: 20
       held_out_violations: 1
       held_out_violation_fraction: 0.05

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: skyhook
 description: tuned by study paper, stage tune_skyhook
 provenance:
-  stage_hash: ce851f03b75af3ec
+  stage_hash: 1b2d11a3789cdd0f
   tune_seed: 4053410476078150120
   optimizer: pso
 sets:
