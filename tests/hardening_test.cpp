@@ -103,6 +103,7 @@ std::vector<BadInput> catalogue() {
       {"tune", "tune --controller hosm --road B --threads -1", {}, {"--threads", "0 to 1024"}},
       {"tune", "tune --controller hosm --road B --held-out -1", {}, {"--held-out -1", "must be >= 0"}},
       {"tune", "tune --controller hosm --road B --aggregate median", {}, {"--aggregate", "worst or quantile:Q"}},
+      {"tune", "tune --controller hosm --road B --evaluator simd", {}, {"--evaluator simd", "not one of lanes, scalar"}},
       {"tune", "tune --controller hosm --road B --aggregate quantile:1.5", {}, {"--aggregate", "(0, 1]"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: a, kind: tune, set: {controller.type: hosm}, tune: {aggregate: 'quantile:0'}}\n"}}, {"s.yaml:4:", "tune.aggregate", "quantile:Q"}},
       {"tune", "tune --controller hosm --road B --swarm 200000000", {}, {"--swarm 200000000", "must be <= 1e+04"}},
@@ -180,6 +181,7 @@ std::vector<BadInput> catalogue() {
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - {name: t, kind: tune, set: {controller.type: hosm}, tune: {roads: [A, B, C]}}\n  - {name: c, kind: train-classifier, gains_from: t}\n  - {name: r, kind: classifier-robustness, classifier_from: c, robustness: {speeds: [40, -1]}}\n"}}, {"s.yaml:6:", "robustness.speeds", "(0, 300] km/h"}},
       // pareto (docs/tuning.md "Pareto fronts")
       {"pareto", "pareto --controller hosm --objectives rms_body_acc", {}, {"--objectives", "at least 2 objectives"}},
+      {"pareto", "pareto --controller hosm --evaluator fast", {}, {"--evaluator fast", "not one of lanes, scalar"}},
       {"pareto", "pareto --controller hosm --objectives rms_body_acc,comfort", {}, {"--objectives", "'comfort' is not one of"}},
       {"pareto", "pareto --controller hosm --population 10", {}, {"--population", "multiple of 4"}},
       {"pareto", "pareto --controller hosm --generations 1000000", {}, {"--generations", "must be <="}},
