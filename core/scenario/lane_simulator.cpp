@@ -37,22 +37,17 @@ S<Vec> gather(const std::array<const S<double>*, kLanes>& p) {
   return r;
 }
 
-PlantState lane_state(const PlantStateT<Vec>& s, int l) {
-  return {s.xb[l], s.vb[l], s.xw[l], s.vw[l], s.fa[l]};
-}
-
-RunAccumulator<double> lane_accumulator(const RunAccumulator<Vec>& a, int l) {
-  RunAccumulator<double> r;
-  r.n = a.n[l];
-  r.acc2 = a.acc2[l];
-  r.wk2 = a.wk2[l];
-  r.stroke2 = a.stroke2[l];
-  r.force2 = a.force2[l];
-  r.tlr2 = a.tlr2[l];
-  r.wacc2 = a.wacc2[l];
-  r.max_stroke = a.max_stroke[l];
-  r.max_force = a.max_force[l];
-  r.max_tlr = a.max_tlr[l];
+/// Lane l of a struct of T members: S<Vec> -> S<double> (gather's inverse).
+template <template <class> class S>
+S<double> lane_of(const S<Vec>& v, int l) {
+  constexpr std::size_t n = sizeof(S<double>) / sizeof(double);
+  static_assert(sizeof(S<Vec>) == n * sizeof(Vec), "a struct of T members only");
+  Vec in[n];
+  double tmp[n];
+  std::memcpy(in, &v, sizeof in);
+  for (std::size_t j = 0; j < n; ++j) tmp[j] = in[j][l];
+  S<double> r;
+  std::memcpy(&r, tmp, sizeof r);
   return r;
 }
 
@@ -163,7 +158,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     r.message = std::move(message);
     r.t_end = t_end;
     r.steps = steps;
-    r.metrics = finish_metrics(lane_accumulator(acc, l), max_u[l], samples ? saturated[l] / samples : 0.0,
+    r.metrics = finish_metrics(lane_of<RunAccumulator>(acc, l), max_u[l], samples ? saturated[l] / samples : 0.0,
                                g.su[l]->limits, status == SimStatus::ok);
     out[index[l]] = std::move(r);
     live[l] = false;
@@ -195,7 +190,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
           if (measured_lanes)
             for (int l = 0; l < kLanes; ++l)
               if (live[l]) {
-                const Measurement m = sample[l]->measure(lane_state(s, l), xf0[l], t);
+                const Measurement m = sample[l]->measure(lane_of<PlantStateT>(s, l), xf0[l], t);
                 stroke[l] = m.stroke, rate[l] = m.stroke_rate, force[l] = m.force, tire[l] = m.tire_deflection;
               }
           const HosmTermsT<Vec> terms = hosm_terms(*hc, stroke, rate, force, tire, i1, i2);
@@ -204,7 +199,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
         } else {
           raw = Vec{};
           for (int l = 0; l < kLanes; ++l)
-            if (live[l]) raw[l] = sample[l]->command(lane_state(s, l), xf0[l], t, cs[l]);
+            if (live[l]) raw[l] = sample[l]->command(lane_of<PlantStateT>(s, l), xf0[l], t, cs[l]);
         }
         const auto ok = simd::finite(raw);
         if (simd::any(~ok)) {
@@ -221,14 +216,14 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     }
     record(n, xf0);
     plant_rk4_step<kActuator>(c, s, xf0, road(2 * n + 1), road(2 * n + 2), u, h);
-    const Vec sum = s.xb + s.vb + s.xw + s.vw + s.fa;
-    const auto bad = ~simd::finite(sum) | (simd::abs(s.xb) > 1e3) | (simd::abs(s.xw) > 1e3) | (simd::abs(s.fa) > 1e9);
+    const auto bad = plant_diverged(s);
     if (simd::any(bad)) {
       const double t1 = h * static_cast<double>(n + 1);
+      const auto finite = plant_finite(s);
       for (int l = 0; l < kLanes; ++l)
         if (live[l] && bad[l])
-          finish(l, SimStatus::diverged,
-                 plant_divergence_message(t1, std::isfinite(sum[l]), *g.su[l]->controller, h), t1, n + 1);
+          finish(l, SimStatus::diverged, plant_divergence_message(t1, finite[l] != 0, *g.su[l]->controller, h), t1,
+                 n + 1);
     }
   }
   if (live_count == 0) return;
@@ -241,8 +236,8 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
 
 bool lane_compatible(const SimulationSetup& a, const SimulationSetup& b) {
   return !a.on_step && !b.on_step && a.controller->uses_actuator() == b.controller->uses_actuator() &&
-         a.sim.dt == b.sim.dt && a.sim.steps() == b.sim.steps() && a.sim.control_every() == b.sim.control_every() &&
-         a.sim.control_period == b.sim.control_period && a.sim.settle_time == b.sim.settle_time;
+         a.sim.dt == b.sim.dt && a.sim.steps() == b.sim.steps() && a.sim.control_period == b.sim.control_period &&
+         a.sim.settle_time == b.sim.settle_time;
 }
 
 std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups) {

@@ -73,9 +73,17 @@ void check_setup(const SimulationSetup& su);
 std::string nonfinite_command_message(double t, const Controller& c);
 /// "diverged at t = ... s: plant state ran away | became non-finite (...)".
 std::string plant_divergence_message(double t, bool finite, const Controller& c, double dt);
-/// The scalar run's divergence rule: a non-finite or runaway state.
-inline bool plant_diverged(const PlantState& s) {
-  return !s.finite() || std::abs(s.xb) > 1e3 || std::abs(s.xw) > 1e3 || std::abs(s.fa) > 1e9;
+/// Whether the state sum x_b + v_b + x_w + v_w + F_a is finite (per lane).
+template <class T>
+auto plant_finite(const PlantStateT<T>& s) {
+  return simd::finite(s.xb + s.vb + s.xw + s.vw + s.fa);
+}
+/// The divergence rule of a run: a non-finite or runaway state (|x| > 1e3 m
+/// or |F_a| > 1e9 N); a bool, or a lane mask for simd::Vec.
+template <class T>
+auto plant_diverged(const PlantStateT<T>& s) {
+  const auto finite = plant_finite(s);
+  return (finite == decltype(finite){}) | (simd::abs(s.xb) > 1e3) | (simd::abs(s.xw) > 1e3) | (simd::abs(s.fa) > 1e9);
 }
 
 }  // namespace raisc

@@ -151,7 +151,7 @@ SimResult run(const SimulationSetup& su, const RoadSampler& xf, Trace* trace) {
     if (plant_diverged(s)) {
       SimResult r;
       r.status = SimStatus::diverged;
-      r.message = plant_divergence_message(h * static_cast<double>(n + 1), s.finite(), ctrl, h);
+      r.message = plant_divergence_message(h * static_cast<double>(n + 1), plant_finite(s), ctrl, h);
       r.t_end = h * static_cast<double>(n + 1);
       r.steps = n + 1;
       r.metrics = finish_metrics(acc, max_u, samples ? double(saturated) / samples : 0.0, su.limits, false);

@@ -89,17 +89,21 @@ namespace {
 // A realisation's piece: whether the design could be built and run, then
 // the run's status, message and metrics.
 enum class PieceKind : std::uint8_t { config_error = 0, ran = 1 };
+
+std::string ran_piece(const SimResult& r) {
+  return ByteWriter().put(PieceKind::ran).put(r.status).put_text(r.message).put(r.metrics).take();
+}
+std::string config_error_piece(const ConfigError& err) {
+  return ByteWriter().put(PieceKind::config_error).put_text(err.what()).take();
+}
 }  // namespace
 
 std::string TuningProblem::evaluate_piece(const std::vector<double>& x, std::size_t k) const {
-  ByteWriter w;
   try {
-    const ScenarioRun run = run_realisation(with_gains(x), s_.seeds.at(k), s_.sprung_mass_scatter);
-    w.put(PieceKind::ran).put(run.result.status).put_text(run.result.message).put(run.result.metrics);
+    return ran_piece(run_realisation(with_gains(x), s_.seeds.at(k), s_.sprung_mass_scatter).result);
   } catch (const ConfigError& err) {
-    w.put(PieceKind::config_error).put_text(err.what());
+    return config_error_piece(err);
   }
-  return w.take();
 }
 
 std::size_t TuningProblem::piece_group() const { return s_.lanes ? static_cast<std::size_t>(lane_count()) : 1; }
@@ -115,14 +119,11 @@ std::vector<std::string> TuningProblem::evaluate_pieces(const std::vector<PieceR
       runs.push_back(prepare_run(r.cfg, r.design, road(refs[i].k)));
       slot.push_back(i);
     } catch (const ConfigError& err) {
-      out[i] = ByteWriter().put(PieceKind::config_error).put_text(err.what()).take();
+      out[i] = config_error_piece(err);
     }
   }
   run_prepared(runs);
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    const SimResult& res = runs[r]->run.result;
-    out[slot[r]] = ByteWriter().put(PieceKind::ran).put(res.status).put_text(res.message).put(res.metrics).take();
-  }
+  for (std::size_t r = 0; r < runs.size(); ++r) out[slot[r]] = ran_piece(runs[r]->run.result);
   return out;
 }
 

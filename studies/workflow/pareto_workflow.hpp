@@ -34,8 +34,8 @@ struct ParetoWorkflowOptions {
   Nsga2Options nsga2;
   int realisations = 1;                    ///< road realisations per evaluation
   std::string aggregate = "worst";         ///< peak objectives and constraints over the realisations
-  double sprung_mass_scatter = 0.0;
-  std::string evaluator = "lanes";         ///< lanes | scalar (TuningScenario::lanes)        ///< TuningScenario::sprung_mass_scatter (designs and passive alike)
+  double sprung_mass_scatter = 0.0;        ///< TuningScenario::sprung_mass_scatter (designs and passive alike)
+  std::string evaluator = "lanes";         ///< lanes | scalar (TuningScenario::lanes)
   double reference_scale = 2.0;            ///< hypervolume reference point = this x the passive point
   std::uint64_t seed = 1;
   // Not keys: where the evaluations run.
