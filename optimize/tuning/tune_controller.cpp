@@ -68,7 +68,7 @@ TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const
   for (int k = 0; k < o.realisations; ++k) t.tuning_seeds.push_back(tuning_realisation_seed(o.seed, k));
   for (int k = 0; k < o.held_out; ++k) t.held_out_seeds.push_back(held_out_realisation_seed(o.seed, k));
   TuningScenario s{base, t.tuning_seeds, o.objective, ConstraintAggregate::parse(o.aggregate), o.sprung_mass_scatter,
-                   o.evaluator == "lanes"};
+                   lanes_evaluator(o.evaluator)};
   const TuningProblem problem(s);
   t.keys = problem.variable_names();
   t.result = run_optimizer(problem, o, cb);
@@ -78,7 +78,7 @@ TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const
   t.tuning = problem.score_of(eval.pieces(problem, t.gains));
   if (!t.held_out_seeds.empty()) {
     const TuningProblem held_out(
-        TuningScenario{base, t.held_out_seeds, o.objective, {}, o.sprung_mass_scatter, o.evaluator == "lanes"});
+        TuningScenario{base, t.held_out_seeds, o.objective, {}, o.sprung_mass_scatter, lanes_evaluator(o.evaluator)});
     t.held_out = held_out.score_of(eval.pieces(held_out, t.gains));
     for (const SimResult& r : passive_runs(base, t.held_out_seeds, o.sprung_mass_scatter, eval))
       t.passive_held_out.push_back(r.metrics.rms_body_acc);

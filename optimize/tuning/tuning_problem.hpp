@@ -55,6 +55,8 @@ inline const std::vector<std::string>& evaluator_names() {
   static const std::vector<std::string> v = {"lanes", "scalar"};
   return v;
 }
+/// TuningScenario::lanes for an `evaluator` value (lanes: the first name).
+inline bool lanes_evaluator(const std::string& name) { return name == evaluator_names().front(); }
 inline constexpr const char* kEvaluatorDoc =
     "how the closed-loop runs are evaluated: lanes (the lane simulator, several scenarios per vector, each road "
     "realisation built once) or scalar (one run at a time, each building its road: the reference); same results";

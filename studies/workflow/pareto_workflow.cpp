@@ -124,7 +124,7 @@ FrontRoad pareto_road(const ScenarioConfig& base, const std::string& road, const
       throw ConfigError("controller.type = " + cfg.controller.type + ": has no tuned gains, so no front");
     std::vector<std::uint64_t> seeds;
     for (int k = 0; k < o.realisations; ++k) seeds.push_back(tuning_realisation_seed(o.seed, k));
-    problem = std::make_unique<DesignFrontProblem>(TuningScenario{cfg, seeds, "rms_body_acc", agg, o.sprung_mass_scatter, o.evaluator == "lanes"}, o.objectives);
+    problem = std::make_unique<DesignFrontProblem>(TuningScenario{cfg, seeds, "rms_body_acc", agg, o.sprung_mass_scatter, lanes_evaluator(o.evaluator)}, o.objectives);
     design = cfg.controller.type;
     std::vector<Metrics> pm;
     bool ok = true;
