@@ -3,8 +3,10 @@
 // in the closed loop.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include <Eigen/Dense>
 
@@ -35,24 +37,30 @@ double road_phi(const std::string& cls, double speed_kmh) {
 TEST_CASE("Kalman filter on the linear passive car is consistent (NEES in its chi-square band)", "[estimation][kalman]") {
   const VehicleParams v;
   const double T = 2e-4, phi = road_phi("B", 40);
+  // Every state kind: the physical states with the force, offset states of
+  // the accelerometers and the force, low-pass states of every channel.
   QuarterCarKalman::Channels ch;
-  ch.r_body_acc = ch.r_wheel_acc = 0.062 * 0.062;
-  ch.r_stroke = 5e-5 * 5e-5;
-  ch.bias_intensity = 0;  // the truth has no bias: the 4 physical states
+  const double var[4] = {0.062 * 0.062, 0.062 * 0.062, 5e-5 * 5e-5, 3.35 * 3.35};
+  const double alpha[4] = {0.715, 0.715, 0.47, 0.715};
+  const double bias_q[4] = {1e-3, 1e-3, 0.0, 1.0};
+  for (int c = 0; c < 4; ++c) ch.sensor[c] = {true, var[c], alpha[c], bias_q[c]};
   const QuarterCarKalman proto(v, T, phi, ch);
-  // Truth: the filter's own discrete model, driven by the road-velocity
-  // noise Qd and measurement noise R (the filter is told the truth).
+  REQUIRE(proto.states() == 5 + 3 + 4);
+  // Truth: the filter's own discrete model, driven by its process noise Qd
+  // and measurement noise R (the filter is told the truth).
   using Mat = QuarterCarKalman::Mat;
   using Vec = QuarterCarKalman::Vec;
-  auto draw = [](Rng& g) {
-    Vec z;
-    for (int i = 0; i < z.size(); ++i) z(i) = g.normal();
+  const int n = proto.states();
+  auto draw = [n](Rng& g) {
+    Vec z(n);
+    for (int i = 0; i < n; ++i) z(i) = g.normal();
     return z;
   };
   Eigen::SelfAdjointEigenSolver<Mat> qe(proto.Qd());
   const Mat Qs = qe.eigenvectors() * qe.eigenvalues().cwiseMax(0).cwiseSqrt().asDiagonal();
   const Eigen::VectorXd rs = proto.R().diagonal().cwiseSqrt();
-  const int runs = 100, steps = 4000;
+  // 1000 runs: the mean NEES of 12 states has a 95 % band of +-0.30.
+  const int runs = 1000, steps = 2000;
   Rng rng(42);
   double nees = 0;
   for (int r = 0; r < runs; ++r) {
@@ -61,54 +69,51 @@ TEST_CASE("Kalman filter on the linear passive car is consistent (NEES in its ch
     Eigen::SelfAdjointEigenSolver<Mat> pe(kf.covariance());
     const Mat Ps = pe.eigenvectors() * pe.eigenvalues().cwiseMax(0).cwiseSqrt().asDiagonal();
     Vec x = Ps * draw(rng);
-    double f_prev = 0;
     for (int k = 1; k <= steps; ++k) {
-      const double f = 300.0 * std::sin(2 * std::numbers::pi * 1.7 * k * T + r);
-      x = kf.Ad() * x + kf.Bd() * f_prev + Qs * draw(rng);
-      QuarterCarKalman::YVec y = kf.C() * x + kf.D() * f;
+      x = kf.Ad() * x + Qs * draw(rng);
+      QuarterCarKalman::YVec y = kf.C() * x;
       for (int i = 0; i < y.size(); ++i) y(i) += rs(i) * rng.normal();
-      kf.update(y, f);
-      f_prev = f;
+      kf.update(y);
     }
-    const Eigen::Vector4d e = (x - kf.state()).head<4>();
-    nees += e.dot(kf.covariance().topLeftCorner<4, 4>().ldlt().solve(e));
+    const Eigen::VectorXd e = x - kf.state();
+    nees += e.dot(kf.covariance().ldlt().solve(e));
   }
-  const double n = 4, lo = chi2_quantile(n * runs, -1.959964) / runs, hi = chi2_quantile(n * runs, 1.959964) / runs;
-  INFO("mean NEES " << nees / runs << ", 95 % band [" << lo << ", " << hi << "]");
+  const double lo = chi2_quantile(n * runs, -1.959964) / runs, hi = chi2_quantile(n * runs, 1.959964) / runs;
+  INFO("mean NEES " << nees / runs << " over " << n << " states, 95 % band [" << lo << ", " << hi << "]");
   CHECK(nees / runs > lo);
   CHECK(nees / runs < hi);
 }
 
-TEST_CASE("with every noise near zero the Kalman estimate tracks the true state of the continuous car", "[estimation][kalman]") {
-  const VehicleParams v;
-  const double T = 2e-4;
-  RoadConfig rc;
-  rc.road_class = "B";
-  const double duration = 20.0;
-  const RoadSignal road = make_road(rc, duration + 1, 7);
-  QuarterCarKalman::Channels ch;
-  ch.r_body_acc = ch.r_wheel_acc = 1e-6;
-  ch.r_stroke = 1e-12;
-  QuarterCarKalman kf(v, T, road_phi("B", 40), ch);
-  Eigen::Matrix4d A;
-  Eigen::Vector4d B, G;
-  QuarterCarKalman::continuous(v, A, B, G);
-  // Truth in physical coordinates [x_b, v_b, x_w, v_w], RK4 with 10 sub-steps per sample.
-  double xb = road.at(0), vb = 0, xw = road.at(0), vw = 0;
-  auto deriv = [&](double t, const double s[4], double d[4]) {
+namespace {
+
+/// The passive car of eq (1-2) without the cubic spring, continuous (RK4, 10
+/// sub-steps per controller period) over a class B road: the truth the
+/// tracking tests read through sensors.
+struct ContinuousCar {
+  VehicleParams v;
+  RoadSignal road;
+  double T, xb, vb = 0, xw, vw = 0;
+  ContinuousCar(double T_, double duration) : road(make_road(b_road(), duration + 1, 7)), T(T_) {
+    xb = xw = road.at(0);
+  }
+  static RoadConfig b_road() {
+    RoadConfig rc;
+    rc.road_class = "B";
+    return rc;
+  }
+  void deriv(double t, const double s[4], double d[4]) const {
     const double str = s[0] - s[2], rate = s[1] - s[3], e = s[2] - road.at(t);
     const double fs = -v.spring_stiffness * str - v.damping * rate;
     d[0] = s[1];
     d[1] = fs / v.sprung_mass;
     d[2] = s[3];
     d[3] = (-fs - v.tire_stiffness * e) / v.unsprung_mass;
-  };
-  double err[4] = {0, 0, 0, 0}, ref[4] = {0, 0, 0, 0};
-  const int sub = 10;
-  const double h = T / sub;
-  for (long k = 0; k < static_cast<long>(duration / T); ++k) {
-    const double t = k * T;
+  }
+  /// Advance one period from t; the true [body acc, wheel acc, stroke, force] after it.
+  std::array<double, 4> step(double t) {
     double s[4] = {xb, vb, xw, vw};
+    const int sub = 10;
+    const double h = T / sub;
     for (int j = 0; j < sub; ++j) {
       const double tt = t + j * h;
       double k1[4], k2[4], k3[4], k4[4], q[4];
@@ -122,23 +127,98 @@ TEST_CASE("with every noise near zero the Kalman estimate tracks the true state 
       for (int i = 0; i < 4; ++i) s[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
     }
     xb = s[0], vb = s[1], xw = s[2], vw = s[3];
-    const double tn = t + T;
     double d[4];
-    deriv(tn, s, d);
-    QuarterCarKalman::YVec y(3);
-    y << d[1], d[3], xb - xw;
-    kf.update(y, 0.0);
+    deriv(t + T, s, d);
+    return {d[1], d[3], xb - xw, 0.0};
+  }
+};
+
+/// RMS error over RMS value of the estimates of stroke, body velocity, tyre
+/// deflection, wheel velocity, the spring force k_s d - F and the stroke
+/// rate after 5 s of a 20 s run, reading the car through sensors with these
+/// low-pass steps and offsets (the sensor bank's recursions, no noise).
+std::array<double, 6> tracking_error(QuarterCarKalman kf, const double alpha[4], const double offset[4]) {
+  const double T = 2e-4, duration = 20.0;
+  ContinuousCar car(T, duration);
+  double lp[4] = {0, 0, 0, 0};
+  std::array<double, 6> err{}, ref{};
+  for (long k = 0; k < static_cast<long>(duration / T); ++k) {
+    const double t = k * T, tn = t + T;
+    const auto x = car.step(t);
+    QuarterCarKalman::YVec y(4);
+    for (int c = 0; c < 4; ++c) {
+      lp[c] = k == 0 ? x[c] : lp[c] + alpha[c] * (x[c] - lp[c]);
+      y(c) = lp[c] + offset[c];
+    }
+    kf.update(y);
     if (tn < 5.0) continue;
-    const double truth[4] = {xb - xw, vb, xw - road.at(tn), vw};
-    for (int i = 0; i < 4; ++i) {
-      err[i] += (kf.state()(i) - truth[i]) * (kf.state()(i) - truth[i]);
+    const auto& e = kf.state();
+    const double ks = car.v.spring_stiffness;
+    const double truth[6] = {car.xb - car.xw, car.vb, car.xw - car.road.at(tn), car.vw, ks * (car.xb - car.xw),
+                             car.vb - car.vw};
+    const double est[6] = {e(0), e(1), e(2), e(3), ks * e(0) - e(QuarterCarKalman::kF), e(1) - e(3)};
+    for (int i = 0; i < 6; ++i) {
+      err[i] += (est[i] - truth[i]) * (est[i] - truth[i]);
       ref[i] += truth[i] * truth[i];
     }
   }
-  for (int i = 0; i < 4; ++i) {
-    INFO("state " << i << ": RMS error / RMS state = " << std::sqrt(err[i] / ref[i]));
-    CHECK(std::sqrt(err[i] / ref[i]) < 0.01);
+  for (int i = 0; i < 6; ++i) err[i] = std::sqrt(err[i] / ref[i]);
+  return err;
+}
+
+}  // namespace
+
+TEST_CASE("with every noise near zero the Kalman estimate tracks the true state of the continuous car", "[estimation][kalman]") {
+  const VehicleParams v;
+  const double T = 2e-4;
+  QuarterCarKalman::Channels ch;
+  const double var[4] = {1e-6, 1e-6, 1e-12, 1e-6};
+  for (int c = 0; c < 4; ++c) ch.sensor[c].variance = var[c];
+  const double none[4] = {1, 1, 1, 1}, zero[4] = {0, 0, 0, 0};
+  const auto err = tracking_error(QuarterCarKalman(v, T, road_phi("B", 40), ch), none, zero);
+  for (int i = 0; i < 6; ++i) {
+    INFO("estimate " << i << ": RMS error / RMS value = " << err[i]);
+    CHECK(err[i] < 0.01);
   }
+}
+
+TEST_CASE("the Kalman filter's sensor states undo the sensors' low-pass and offsets", "[estimation][kalman]") {
+  // The realistic suite's filters (1 kHz accelerometers and force, 500 Hz
+  // stroke at 5 kHz) and offsets (0.05 m/s^2, 1e-4 m, 6.7 N), noise near
+  // zero, measured against a filter that is not told about them.
+  const VehicleParams v;
+  const double T = 2e-4, pi = std::numbers::pi;
+  const double bw[4] = {1000, 1000, 500, 1000}, offset[4] = {0.05, -0.05, 1e-4, 6.7};
+  double alpha[4];
+  for (int c = 0; c < 4; ++c) alpha[c] = 1.0 - std::exp(-2.0 * pi * bw[c] * T);
+  const double var[4] = {1e-6, 1e-6, 1e-12, 1e-6};
+  QuarterCarKalman::Channels told, blind;
+  for (int c = 0; c < 4; ++c) {
+    const KalmanSettings k;  // the configuration's offset intensities; no stroke offset state
+    const double q[4] = {k.bias_intensity, k.bias_intensity, 0.0, k.force_bias_intensity};
+    told.sensor[c] = {true, var[c], alpha[c], q[c]};
+    blind.sensor[c] = {true, var[c], 1.0, 0.0};
+  }
+  const auto good = tracking_error(QuarterCarKalman(v, T, road_phi("B", 40), told), alpha, offset);
+  const auto bad = tracking_error(QuarterCarKalman(v, T, road_phi("B", 40), blind), alpha, offset);
+  const char* names[6] = {"stroke", "body velocity", "tyre deflection", "wheel velocity", "spring force", "stroke rate"};
+  std::string table;
+  for (int i = 0; i < 6; ++i) table += std::string(names[i]) + ": " + std::to_string(good[i]) + " told, " + std::to_string(bad[i]) + " not told\n";
+  INFO(table);
+  // What the designs read: the stroke rate (HOSM-NSTSM, RAISC) to 1 %; the
+  // absolute velocities (skyhook, LQR) are observable only through the
+  // road model and the slow offset states: far better than blind, not 1 %.
+  CHECK(good[5] < 0.01);
+  CHECK(bad[5] > 5 * good[5]);
+  CHECK(bad[1] > 5 * good[1]);
+  CHECK(bad[3] > 5 * good[3]);
+  // The spring force k_s d - F that sigma0'' reads: within 5 %, better than blind.
+  CHECK(good[4] < 0.05);
+  CHECK(good[4] < bad[4]);
+  // The stroke estimate carries the unmodelled 1e-4 m stroke offset (k_s
+  // 1e-4 m reads as a force offset, which keeps k_s d - F unbiased).
+  INFO("stroke: " << good[0]);
+  CHECK(good[0] < 0.1);
 }
 
 TEST_CASE("Levant's differentiator: the derivative error on a noisy sine scales as noise^(2/3) (n = 2)", "[estimation][levant]") {

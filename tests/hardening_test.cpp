@@ -96,7 +96,8 @@ std::vector<BadInput> catalogue() {
       {"simulate", "simulate --config c.yaml", {{"c.yaml", "sensors:\n  suite: realistic\n  stroke: {noise: -1}\n"}}, {"c.yaml:3:19", "sensors.stroke.noise", ">= 0"}},
       {"simulate", "simulate --config c.yaml", {{"c.yaml", "sensors:\n  suite: realistic\n  wheel_acc: {bandwidth_hz: 4000}\n"}}, {"c.yaml:3:29", "Nyquist"}},
       {"simulate", "simulate --controller skyhook --config c.yaml", {{"c.yaml", "sensors:\n  suite: realistic\n  estimator: levant\n"}}, {"c.yaml:3:14", "needs body_vel", "kalman"}},
-      {"simulate", "simulate --controller hosm --config c.yaml", {{"c.yaml", "sensors:\n  suite: realistic\n  estimator: kalman\n  load_pressure: {fitted: false}\n"}}, {"c.yaml:3:14", "needs force"}},
+      {"simulate", "simulate --controller hosm --config c.yaml", {{"c.yaml", "sensors:\n  suite: realistic\n  estimator: levant\n  load_pressure: {fitted: false}\n"}}, {"c.yaml:3:14", "needs force"}},
+      {"simulate", "simulate --controller hosm --config c.yaml", {{"c.yaml", "sensors:\n  suite: realistic\n  estimator: kalman\n  load_pressure: {fitted: false}\n  body_acc: {fitted: false}\n  wheel_acc: {fitted: false}\n"}}, {"c.yaml:3:14", "needs force"}},
       {"simulate", "simulate --config c.yaml", {{"c.yaml", "sensors:\n  suite: realistic\n  estimator: luenberger\n"}}, {"c.yaml:3:14", "not one of direct, kalman, levant"}},
       // tune
       {"tune", "tune --controller hosm --road B --threads 100000", {}, {"--threads", "0 to 1024"}},

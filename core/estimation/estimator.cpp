@@ -6,6 +6,7 @@
 #include "core/config/config_error.hpp"
 #include "core/estimation/kalman_estimator.hpp"
 #include "core/estimation/levant_differentiator.hpp"
+#include "core/model/quarter_car.hpp"
 #include "core/road/iso8608.hpp"
 
 namespace raisc {
@@ -57,37 +58,50 @@ class LevantEstimator final : public Estimator {
 
 class KalmanEstimator final : public Estimator {
  public:
-  KalmanEstimator(const SensorSuite& s, const VehicleParams& v, const RoadConfig& road, double T)
-      : kf_(v, T, road_intensity(s, road), channels(s)), ch_(channels(s)), y_(kf_.C().rows()) {}
+  KalmanEstimator(const SensorSuite& s, const VehicleParams& v, const ActuatorParams& a, const RoadConfig& road,
+                  double T)
+      : kf_(v, T, road_intensity(s, road), channels(s, T, a.piston_area), &a), valve_(v, a), y_(kf_.readings()) {
+    const SensorChannel* c[QuarterCarKalman::kChannels] = {&s.body_acc, &s.wheel_acc, &s.stroke, &s.load_pressure};
+    for (int i = 0; i < QuarterCarKalman::kChannels; ++i) fitted_[i] = c[i]->fitted;
+  }
   std::string name() const override { return "kalman"; }
+  void applied(double u) override { u_ = u; }
   Measurement update(const SensorReadings& r) override {
-    int i = 0;
-    if (ch_.body_acc) y_(i++) = r.body_acc;
-    if (ch_.wheel_acc) y_(i++) = r.wheel_acc;
-    if (ch_.stroke) y_(i++) = r.stroke;
-    kf_.update(y_, r.force);
+    const double reading[QuarterCarKalman::kChannels] = {r.body_acc, r.wheel_acc, r.stroke, r.force};
+    for (int c = 0, i = 0; c < QuarterCarKalman::kChannels; ++c)
+      if (fitted_[c]) y_(i++) = reading[c];
+    // The valve's term of eq (6) for the command held since the last sample,
+    // at the force estimated then.
+    kf_.update(y_, valve_.lambda1(kf_.state()(QuarterCarKalman::kF), u_) * u_);
     const auto& x = kf_.state();
     Measurement m = measured(r);
-    m.stroke = x(0);
-    m.body_vel = x(1);
-    m.tire_deflection = x(2);
-    m.wheel_vel = x(3);
-    m.stroke_rate = x(1) - x(3);
+    m.stroke = x(QuarterCarKalman::kD);
+    m.body_vel = x(QuarterCarKalman::kVb);
+    m.tire_deflection = x(QuarterCarKalman::kE);
+    m.wheel_vel = x(QuarterCarKalman::kVw);
+    m.stroke_rate = x(QuarterCarKalman::kVb) - x(QuarterCarKalman::kVw);
+    m.force = x(QuarterCarKalman::kF);
     return m;
   }
 
-  static QuarterCarKalman::Channels channels(const SensorSuite& s) {
-    auto var = [](const SensorChannel& c) {
-      return std::max(c.noise * c.noise + c.quantisation * c.quantisation / 12.0, 1e-14);
-    };
+  /// What the filter is told about each fitted sensor (kalman_estimator.hpp):
+  /// R = noise^2 + q^2/12 per sample, the low-pass step of the sensor bank,
+  /// an offset state for the accelerometers and the force (not the stroke).
+  static QuarterCarKalman::Channels channels(const SensorSuite& s, double T, double piston_area) {
     QuarterCarKalman::Channels ch;
-    ch.body_acc = s.body_acc.fitted;
-    ch.wheel_acc = s.wheel_acc.fitted;
-    ch.stroke = s.stroke.fitted;
-    ch.r_body_acc = var(s.body_acc);
-    ch.r_wheel_acc = var(s.wheel_acc);
-    ch.r_stroke = var(s.stroke);
-    ch.bias_intensity = s.kalman.bias_intensity;
+    ch.force_intensity = s.kalman.force_intensity;
+    const SensorChannel* c[QuarterCarKalman::kChannels] = {&s.body_acc, &s.wheel_acc, &s.stroke, &s.load_pressure};
+    const double bias_q[QuarterCarKalman::kChannels] = {s.kalman.bias_intensity, s.kalman.bias_intensity, 0.0,
+                                                        s.kalman.force_bias_intensity};
+    for (int i = 0; i < QuarterCarKalman::kChannels; ++i) {
+      const double scale = i == QuarterCarKalman::force ? piston_area : 1.0;  // pressure [Pa] -> force [N]
+      const double sd = c[i]->noise * scale, q = c[i]->quantisation * scale;
+      auto& k = ch.sensor[i];
+      k.fitted = c[i]->fitted;
+      k.variance = std::max(sd * sd + q * q / 12.0, 1e-14);
+      k.alpha = sensor_lowpass_step(*c[i], T);
+      k.bias_intensity = bias_q[i];
+    }
     return ch;
   }
   static double road_intensity(const SensorSuite& s, const RoadConfig& road) {
@@ -98,8 +112,10 @@ class KalmanEstimator final : public Estimator {
 
  private:
   QuarterCarKalman kf_;
-  QuarterCarKalman::Channels ch_;
+  QuarterCar valve_;  ///< the design model's valve law (lambda_1)
   QuarterCarKalman::YVec y_;
+  double u_ = 0.0;
+  bool fitted_[QuarterCarKalman::kChannels] = {};
 };
 
 }  // namespace
@@ -110,25 +126,27 @@ const std::vector<EstimatorKind>& estimator_kinds() {
        [](const SensorSuite& s) {
          return s.stroke.fitted ? std::vector<std::string>{"stroke_rate"} : std::vector<std::string>{};
        },
-       [](const SensorSuite&, const VehicleParams&, const RoadConfig&, double T) -> std::unique_ptr<Estimator> {
+       [](const SensorSuite&, const VehicleParams&, const ActuatorParams&, const RoadConfig&, double T) -> std::unique_ptr<Estimator> {
          return std::make_unique<DirectEstimator>(T);
        }},
-      {"kalman", "steady-state Kalman filter on the linear quarter car with accelerometer bias states",
+      {"kalman", "steady-state Kalman filter on the linear quarter car with the force, sensor offsets and sensor low-pass as states",
        [](const SensorSuite& s) {
          std::vector<std::string> out;
          if (s.stroke.fitted || s.body_acc.fitted || s.wheel_acc.fitted)
            for (const char* c : {"stroke_rate", "body_vel", "wheel_vel", "tire_deflection"}) out.push_back(c);
          if (!s.stroke.fitted && (s.body_acc.fitted || s.wheel_acc.fitted)) out.push_back("stroke");
+         if (!s.load_pressure.fitted && (s.body_acc.fitted || s.wheel_acc.fitted)) out.push_back("force");
          return out;
        },
-       [](const SensorSuite& s, const VehicleParams& v, const RoadConfig& road, double T) -> std::unique_ptr<Estimator> {
-         return std::make_unique<KalmanEstimator>(s, v, road, T);
+       [](const SensorSuite& s, const VehicleParams& v, const ActuatorParams& a, const RoadConfig& road,
+          double T) -> std::unique_ptr<Estimator> {
+         return std::make_unique<KalmanEstimator>(s, v, a, road, T);
        }},
       {"levant", "Levant's robust exact differentiator on the stroke (stroke rate = z_1)",
        [](const SensorSuite& s) {
          return s.stroke.fitted ? std::vector<std::string>{"stroke_rate"} : std::vector<std::string>{};
        },
-       [](const SensorSuite& s, const VehicleParams&, const RoadConfig&, double T) -> std::unique_ptr<Estimator> {
+       [](const SensorSuite& s, const VehicleParams&, const ActuatorParams&, const RoadConfig&, double T) -> std::unique_ptr<Estimator> {
          return std::make_unique<LevantEstimator>(s.levant, T);
        }},
   };
@@ -158,9 +176,9 @@ std::vector<std::string> estimator_provides(const SensorSuite& s) {
   return out;
 }
 
-std::unique_ptr<Estimator> make_estimator(const SensorSuite& s, const VehicleParams& v, const RoadConfig& road,
-                                          double T) {
-  if (const EstimatorKind* k = find_estimator_kind(s.estimator)) return k->make(s, v, road, T);
+std::unique_ptr<Estimator> make_estimator(const SensorSuite& s, const VehicleParams& v, const ActuatorParams& a,
+                                          const RoadConfig& road, double T) {
+  if (const EstimatorKind* k = find_estimator_kind(s.estimator)) return k->make(s, v, a, road, T);
   throw ConfigError("sensors.estimator = " + s.estimator + ": must be one of " + joined(estimator_names()));
 }
 

@@ -7,8 +7,9 @@
 //           accelerometers; the stroke rate as the backward difference of the
 //           measured stroke (what a design gets without an estimator).
 //   kalman  a steady-state Kalman filter on the linearised quarter car
+//           with the force, the sensors' offsets and low-pass as states
 //           (kalman_estimator.hpp): every channel, from the accelerometers,
-//           the stroke and the force.
+//           the stroke and the load pressure.
 //   levant  Levant's robust exact differentiator on the measured stroke
 //           (levant_differentiator.hpp): stroke and stroke rate; force and
 //           accelerations as measured.
@@ -16,13 +17,13 @@
 // Constraints and metrics are always judged on the true state; only the
 // controller sees estimates. The classifier (RAISC) reads the measured
 // accelerometer, noisy and band-limited.
-#include <memory>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/sensor/measurement.hpp"
+#include "core/model/actuator_params.hpp"
 #include "core/model/vehicle_params.hpp"
 #include "core/road/road_config.hpp"
 #include "core/sensor/sensor_suite.hpp"
@@ -35,6 +36,9 @@ class Estimator {
   virtual std::string name() const = 0;
   /// The controller's view at this sample, from this sample's readings.
   virtual Measurement update(const SensorReadings& y) = 0;
+  /// The valve opening U [m] applied after this sample (held until the
+  /// next one): an estimator with an actuator model predicts the force from it.
+  virtual void applied(double /*u*/) {}
 };
 
 /// The estimators by name: the one list `sensors.estimator` accepts. A new
@@ -43,7 +47,10 @@ struct EstimatorKind {
   std::string name, doc;
   /// The channels it derives beyond the fitted sensors' own readings.
   std::function<std::vector<std::string>(const SensorSuite&)> derived;
-  std::function<std::unique_ptr<Estimator>(const SensorSuite&, const VehicleParams&, const RoadConfig&, double)> make;
+  /// (suite, design model's car and actuator, road, controller period [s]).
+  std::function<std::unique_ptr<Estimator>(const SensorSuite&, const VehicleParams&, const ActuatorParams&,
+                                           const RoadConfig&, double)>
+      make;
 };
 const std::vector<EstimatorKind>& estimator_kinds();
 const EstimatorKind* find_estimator_kind(const std::string& name);
@@ -56,7 +63,7 @@ std::vector<std::string> estimator_provides(const SensorSuite& s);
 
 /// The estimator of a realistic suite for one run (a fresh state).
 /// Throws ConfigError when the fitted sensors cannot feed it.
-std::unique_ptr<Estimator> make_estimator(const SensorSuite& s, const VehicleParams& v, const RoadConfig& road,
-                                          double control_period);
+std::unique_ptr<Estimator> make_estimator(const SensorSuite& s, const VehicleParams& v, const ActuatorParams& a,
+                                          const RoadConfig& road, double control_period);
 
 }  // namespace raisc

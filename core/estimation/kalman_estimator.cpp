@@ -7,6 +7,10 @@
 
 namespace raisc {
 
+QuarterCarKalman::Channels::Channels() {
+  for (auto& s : sensor) s = Sensor{};
+}
+
 void QuarterCarKalman::continuous(const VehicleParams& v, Eigen::Matrix4d& A, Eigen::Vector4d& B, Eigen::Vector4d& G) {
   const double mb = v.sprung_mass, mw = v.unsprung_mass, ks = v.spring_stiffness, c = v.damping, kt = v.tire_stiffness;
   A << 0, 1, 0, -1,                      //
@@ -17,67 +21,101 @@ void QuarterCarKalman::continuous(const VehicleParams& v, Eigen::Matrix4d& A, Ei
   G << 0, 0, -1, 0;
 }
 
-QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi, const Channels& ch) {
-  constexpr int N = kStates;
+QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi, const Channels& ch,
+                                   const ActuatorParams* actuator) {
+  const auto& sn = ch.sensor;
+  bias_.fill(-1);
+  lp_.fill(-1);
+  // State layout: the physical states, then an offset state per fitted
+  // channel that has one, then a low-pass state per filtered channel.
+  int n = kPhysical, m = 0;
+  for (int c = 0; c < kChannels; ++c)
+    if (sn[c].fitted) {
+      ++m;
+      if (sn[c].bias_intensity > 0) bias_[c] = n++;
+    }
+  const int np = n;
+  for (int c = 0; c < kChannels; ++c)
+    if (sn[c].fitted && sn[c].alpha < 1.0) lp_[c] = n++;
+  if (m == 0) throw ConfigError("sensors.estimator = kalman: needs at least one sensor fitted");
+
+  // Continuous model of p = [d, v_b, e, v_w, F, offsets].
   Eigen::Matrix4d A4;
   Eigen::Vector4d B4, G4;
   continuous(v, A4, B4, G4);
-  Mat A = Mat::Zero();
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(np, np), Qc = Eigen::MatrixXd::Zero(np, np);
   A.topLeftCorner<4, 4>() = A4;
-  Vec B = Vec::Zero();
-  B.head<4>() = B4;
-  // Process noise: the road velocity on e, the bias random walks.
-  Mat Qc = Mat::Zero();
-  Qc(2, 2) = phi;
-  const double qb = ch.bias_intensity > 0 ? ch.bias_intensity : 0.0;
-  Qc(4, 4) = Qc(5, 5) = qb;
-  // Exact discretisation with a zero-order hold on F.
-  Eigen::Matrix<double, N + 1, N + 1> M = Eigen::Matrix<double, N + 1, N + 1>::Zero();
-  M.topLeftCorner<N, N>() = A * T;
-  M.topRightCorner<N, 1>() = B * T;
-  const Eigen::Matrix<double, N + 1, N + 1> E = M.exp();
-  Ad_ = E.topLeftCorner<N, N>();
-  Bd_ = E.topRightCorner<N, 1>();
-  // Van Loan: Qd = int_0^T e^{A s} Qc e^{A' s} ds.
-  Eigen::Matrix<double, 2 * N, 2 * N> V = Eigen::Matrix<double, 2 * N, 2 * N>::Zero();
-  V.topLeftCorner<N, N>() = -A * T;
-  V.topRightCorner<N, N>() = Qc * T;
-  V.bottomRightCorner<N, N>() = A.transpose() * T;
-  const Eigen::Matrix<double, 2 * N, 2 * N> W = V.exp();
-  const Mat F22 = W.bottomRightCorner<N, N>();
-  Qd_ = F22.transpose() * W.topRightCorner<N, N>();
-  Qd_ = 0.5 * (Qd_ + Qd_.transpose());
-  // Measurements.
-  const int m = int(ch.body_acc) + int(ch.wheel_acc) + int(ch.stroke);
-  if (m == 0) throw ConfigError("sensors.estimator = kalman: needs at least one of body_acc, wheel_acc, stroke fitted");
-  C_.setZero(m, N);
-  D_.setZero(m);
-  R_.setZero(m, m);
-  int i = 0;
-  // An accelerometer measures the derivative of velocity state `v` (row v
-  // of A, B) plus its bias state `b`.
-  auto accelerometer = [&](int v, int b, double r) {
-    C_.row(i).head<4>() = A4.row(v);
-    if (qb > 0) C_(i, b) = 1.0;
-    D_(i) = B4(v);
-    R_(i, i) = r;
-    ++i;
-  };
-  if (ch.body_acc) accelerometer(1, 4, ch.r_body_acc);
-  if (ch.wheel_acc) accelerometer(3, 5, ch.r_wheel_acc);
-  if (ch.stroke) {
-    C_(i, 0) = 1.0;
-    R_(i, i) = ch.r_stroke;
+  A.block<4, 1>(0, kF) = B4;
+  if (actuator) {  // eq (6): F' = -C_tp alpha F - A_p^2 alpha (v_b - v_w) + q
+    const double hyd = actuator->piston_area * actuator->piston_area * actuator->alpha;
+    A(kF, kF) = -actuator->leakage * actuator->alpha;
+    A(kF, kVb) = -hyd;
+    A(kF, kVw) = hyd;
   }
-  // Without bias states their rows are inert: keep them at zero with a
-  // tiny process noise so the Riccati equation stays regular.
-  if (qb == 0) Qd_(4, 4) = Qd_(5, 5) = 1e-30;
+  Qc(kE, kE) = phi;
+  Qc(kF, kF) = ch.force_intensity;
+  for (int c = 0; c < kChannels; ++c)
+    if (bias_[c] >= 0) Qc(bias_[c], bias_[c]) = sn[c].bias_intensity;
+  // Exact discretisation, zero-order hold on q; Van Loan: Qp = int_0^T
+  // e^{A s} Qc e^{A' s} ds.
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(np + 1, np + 1);
+  M.topLeftCorner(np, np) = A * T;
+  if (actuator) M(kF, np) = T;
+  const Eigen::MatrixXd E = M.exp();
+  const Eigen::MatrixXd Ap = E.topLeftCorner(np, np);
+  const Eigen::VectorXd Bp = E.topRightCorner(np, 1);
+  Eigen::MatrixXd V = Eigen::MatrixXd::Zero(2 * np, 2 * np);
+  V.topLeftCorner(np, np) = -A * T;
+  V.topRightCorner(np, np) = Qc * T;
+  V.bottomRightCorner(np, np) = A.transpose() * T;
+  const Eigen::MatrixXd W = V.exp();
+  Eigen::MatrixXd Qp = W.bottomRightCorner(np, np).transpose() * W.topRightCorner(np, np);
+  Qp = 0.5 * (Qp + Qp.transpose());
+
+  // Each channel's true value h_c(p).
+  auto truth = [&](int c) {
+    Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(np);
+    if (c == body_acc) h = A.row(kVb);
+    if (c == wheel_acc) h = A.row(kVw);
+    if (c == stroke) h(kD) = 1.0;
+    if (c == force) h(kF) = 1.0;
+    return h;
+  };
+  // Sensor low-pass states: l_k = (1 - alpha) l_{k-1} + alpha h (Ap p_{k-1} + w_k).
+  Eigen::MatrixXd Ad = Eigen::MatrixXd::Zero(n, n), G = Eigen::MatrixXd::Zero(n, np);
+  Eigen::VectorXd Bd = Eigen::VectorXd::Zero(n);
+  Ad.topLeftCorner(np, np) = Ap;
+  Bd.head(np) = Bp;
+  G.topLeftCorner(np, np).setIdentity();
+  for (int c = 0; c < kChannels; ++c)
+    if (lp_[c] >= 0) {
+      const Eigen::RowVectorXd h = truth(c);
+      Ad.block(lp_[c], 0, 1, np) = sn[c].alpha * h * Ap;
+      Ad(lp_[c], lp_[c]) = 1.0 - sn[c].alpha;
+      Bd(lp_[c]) = sn[c].alpha * h.dot(Bp);
+      G.block(lp_[c], 0, 1, np) = sn[c].alpha * h;
+    }
+  Ad_ = Ad;
+  Bd_ = Bd;
+  Qd_ = G * Qp * G.transpose();
+  Qd_ = 0.5 * (Qd_ + Qd_.transpose());
+  // Readings: the low-pass state (or the true value) plus the offset.
+  C_.setZero(m, n);
+  R_.setZero(m, m);
+  for (int c = 0, i = 0; c < kChannels; ++c) {
+    if (!sn[c].fitted) continue;
+    if (lp_[c] >= 0) C_(i, lp_[c]) = 1.0;
+    else C_.block(i, 0, 1, np) = truth(c);
+    if (bias_[c] >= 0) C_(i, bias_[c]) += 1.0;
+    R_(i, i) = sn[c].variance;
+    ++i;
+  }
   // Steady-state a-priori covariance: the filter DARE
   //   X = Ad X Ad' - Ad X C' (C X C' + R)^-1 C X Ad' + Qd
   // by the structure-preserving doubling algorithm (quadratic convergence;
   // the plain recursion needs ~1e5 steps for this car at 5 kHz), then
   // checked by its residual.
-  const Mat I = Mat::Identity();
+  const Mat I = Mat::Identity(n, n);
   Mat Ak = Ad_.transpose(), Gk = C_.transpose() * R_.inverse() * C_, Hk = Qd_;
   bool converged = false;
   for (int it = 0; it < 200 && !converged; ++it) {
@@ -99,13 +137,8 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
   if (!converged || !Pm_.allFinite() || residual.norm() > 1e-8 * Pm_.norm())
     throw ConfigError("sensors.estimator = kalman: the steady-state Riccati equation has no solution for this car and "
                       "these sensors");
-}
-
-void QuarterCarKalman::update(const YVec& y, double force) {
-  const Vec xm = Ad_ * x_ + Bd_ * last_force_;
-  const YVec innovation = y - C_ * xm - D_ * force;
-  x_ = xm + K_ * innovation;
-  last_force_ = force;
+  x_ = Vec::Zero(n);
+  xm_ = Vec::Zero(n);
 }
 
 }  // namespace raisc

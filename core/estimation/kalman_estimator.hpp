@@ -1,78 +1,127 @@
 #pragma once
 // Discrete Kalman filter on the linearised quarter car (eq 1-2 with the
-// cubic spring term dropped), with the actuator force as a known input and
-// the road velocity as white process noise.
+// cubic spring term dropped) that models the sensors it reads: their
+// first-order low-pass and their offsets, and the actuator force as a state.
 //
-// State x = [d, v_b, e, v_w, b_b, b_w]: stroke d = x_b - x_w [m], body velocity
-// [m/s], tyre deflection e = x_w - x_f [m], wheel velocity [m/s]:
+// Physical states p = [d, v_b, e, v_w, F] (stroke d = x_b - x_w [m], body
+// velocity [m/s], tyre deflection e = x_w - x_f [m], wheel velocity [m/s],
+// actuator force [N]):
 //   d'   = v_b - v_w
 //   v_b' = (-k_s d - c_p (v_b - v_w) + F) / m_b
 //   e'   = v_w - xf'                      xf' white, two-sided intensity Phi
 //   v_w' = ( k_s d + c_p (v_b - v_w) - k_t e - F) / m_w
+//   F'   = -C_tp alpha F - A_p^2 alpha (v_b - v_w) + q + w_F          (eq 6)
+// with q = lambda_1(F, U) U the valve's term for the command U held over
+// the period, evaluated at the current estimate (a known input; the
+// filter's gain stays the steady-state one), and w_F white of intensity q_F
+// [N^2/s] for what the actuator model misses. Without an actuator model
+// the force is a random walk (q = 0, no leakage or flow terms).
 // Phi follows from ISO 8608 at speed v for waviness 2: the road velocity's
 // one-sided PSD is 4 pi^2 G_q(n0) n0^2 v, so Phi = 2 pi^2 G_q(n0) n0^2 v
 // [m^2/s] (times `road_intensity_scale`).
-// plus two bias states b_b, b_w (random walks of intensity `bias_intensity`
-// [(m/s^2)^2/s]): the constant offsets of the body and wheel accelerometer
-// channels, each including the load-pressure bias seen through 1/m_b and
-// 1/m_w (they enter the same equations and cannot be told apart). Without
-// them a biased accelerometer gives a constant error of the stroke-rate
-// estimate, which a law with integral action (HOSM-NSTSM) turns into a
-// stroke drift to the bump stop (measured; docs/sensors.md).
-// Measurements y = C x + D F + noise: body acceleration v_b' + b_b, wheel
-// acceleration v_w' + b_w, stroke d (those fitted), with R = noise^2 +
-// q^2/12 (quantisation step q). Discretised exactly at the controller
-// period (zero-order hold on F; Van Loan for Q); the steady-state gain K
-// and covariances come from the filter's discrete algebraic Riccati
-// equation. Sensor delay and band-limiting are not modelled by the filter.
+//
+// Sensor states (one per fitted channel, only where the channel has them):
+//   b_c   its offset, a random walk of intensity `bias_intensity` [unit^2/s]
+//   l_c   its low-pass, l_k = (1 - alpha) l_{k-1} + alpha h_c(p_k), exactly
+//         the sensor bank's discrete filter (core/sensor/sensor_suite.cpp)
+// with h_c the channel's true value: the body / wheel acceleration (rows
+// v_b', v_w' above), the stroke d or the force F. A reading is
+//   y_c = (l_c or h_c(p)) + b_c + noise,  R_c = noise^2 + q^2/12
+// (quantisation step q). The stroke has no offset state: a stroke offset
+// b_d and a force offset enter the stroke's mean the same way (k_s b_d
+// reads as a force offset), so the filter explains both by b_F, which keeps
+// the estimated spring force k_s d - F unbiased: what a model-based law
+// (HOSM-NSTSM's sigma0'') reads. Without the force and offset states a
+// 0.1 % FS pressure offset (6.7 N) drives HOSM-NSTSM's stroke to the bump
+// stop, and without the low-pass states the 1 kHz accelerometer and force
+// filters' lag (0.16 ms) makes it oscillate (measured; docs/sensors.md).
+//
+// Discretised exactly at the controller period (Van Loan for the process
+// noise of p), the sensor states appended by their discrete recursions; the
+// steady-state gain K and covariances come from the filter's discrete
+// algebraic Riccati equation. Sensor delay and sample-and-hold are not
+// modelled.
+#include <array>
+
 #include <Eigen/Dense>
 
+#include "core/model/actuator_params.hpp"
 #include "core/model/vehicle_params.hpp"
+#include "core/sensor/sensor_suite.hpp"
 
 namespace raisc {
 
 class QuarterCarKalman {
  public:
-  struct Channels {
-    bool body_acc = true, wheel_acc = true, stroke = true;
-    double r_body_acc = 1e-4, r_wheel_acc = 1e-4, r_stroke = 1e-10;  ///< measurement variances
-    double bias_intensity = 1e-3;  ///< random-walk intensity of the accelerometer bias states [(m/s^2)^2/s]; 0: no bias states
-  };
-  static constexpr int kStates = 6;
-  using Vec = Eigen::Matrix<double, kStates, 1>;
-  using Mat = Eigen::Matrix<double, kStates, kStates>;
-  /// Up to three measurements, sized at run time without heap allocation.
-  using YVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
-  using CMat = Eigen::Matrix<double, Eigen::Dynamic, kStates, Eigen::RowMajor, 3, kStates>;
-  using KMat = Eigen::Matrix<double, kStates, Eigen::Dynamic, 0, kStates, 3>;
-  using RMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
-  /// Throws ConfigError when no channel is fitted or the recursion does not converge.
-  QuarterCarKalman(const VehicleParams& v, double period, double road_intensity, const Channels& ch);
+  /// The channels in the order of a reading vector y.
+  enum Channel { body_acc = 0, wheel_acc = 1, stroke = 2, force = 3 };
+  static constexpr int kChannels = 4;
+  static constexpr int kPhysical = 5;  ///< d, v_b, e, v_w, F
+  static constexpr int kMaxStates = kPhysical + 2 * kChannels;
+  enum PhysicalState { kD = 0, kVb = 1, kE = 2, kVw = 3, kF = 4 };
 
-  /// One step: predict with the previous force, correct with y (entries of
-  /// the fitted channels, in the order body_acc, wheel_acc, stroke).
-  void update(const YVec& y, double force);
+  /// What the filter knows about one sensor.
+  struct Sensor {
+    bool fitted = true;
+    double variance = 1e-4;       ///< per-sample measurement variance [unit^2]
+    double alpha = 1.0;           ///< low-pass step of the sensor, l += alpha (x - l); 1: no filter
+    double bias_intensity = 0.0;  ///< random walk of its offset state [unit^2/s]; 0: no offset state
+  };
+  struct Channels {
+    std::array<Sensor, kChannels> sensor;  ///< indexed by Channel; force in N (P_L A_p)
+    double force_intensity = KalmanSettings{}.force_intensity;  ///< q_F, white noise on the force state's derivative [N^2/s]
+    Channels();                            ///< every channel fitted, no filters, no offsets
+  };
+
+  using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStates, 1>;
+  using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStates, kMaxStates>;
+  /// Up to four readings, sized at run time without heap allocation.
+  using YVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kChannels, 1>;
+  using CMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kChannels, kMaxStates>;
+  using KMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStates, kChannels>;
+  using RMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kChannels, kChannels>;
+
+  /// With `actuator`, the force follows eq (6)'s linear part plus the
+  /// valve input q of update(); without, it is a random walk. Throws
+  /// ConfigError when no channel is fitted or the Riccati equation has no
+  /// stabilising solution.
+  QuarterCarKalman(const VehicleParams& v, double period, double road_intensity, const Channels& ch,
+                   const ActuatorParams* actuator = nullptr);
+
+  /// One step: predict with the valve input q [N/s] held over the last
+  /// period, then correct with y (the fitted channels' readings in Channel
+  /// order).
+  void update(const YVec& y, double q = 0.0) {
+    xm_.noalias() = Ad_ * x_;
+    xm_.noalias() += Bd_ * q;
+    x_ = xm_;
+    x_.noalias() += K_ * (y - C_ * xm_);
+  }
+  int states() const { return static_cast<int>(Ad_.rows()); }
+  int readings() const { return static_cast<int>(C_.rows()); }
+  /// Index of channel c's offset / low-pass state, -1 if it has none.
+  int bias_state(Channel c) const { return bias_[c]; }
+  int lowpass_state(Channel c) const { return lp_[c]; }
+
   const Vec& state() const { return x_; }
-  const Mat& covariance() const { return P_; }           ///< steady-state a-posteriori
-  const Mat& prior_covariance() const { return Pm_; }    ///< steady-state a-priori
+  const Mat& covariance() const { return P_; }         ///< steady-state a-posteriori
+  const Mat& prior_covariance() const { return Pm_; }  ///< steady-state a-priori
   const KMat& gain() const { return K_; }
   const Mat& Ad() const { return Ad_; }
-  const Vec& Bd() const { return Bd_; }
+  const Vec& Bd() const { return Bd_; }  ///< input column of the valve term q
   const Mat& Qd() const { return Qd_; }
   const CMat& C() const { return C_; }
-  const YVec& D() const { return D_; }
   const RMat& R() const { return R_; }
-  /// Continuous-time model (for tests).
+  /// Continuous-time model of the passive car (states d, v_b, e, v_w; for tests).
   static void continuous(const VehicleParams& v, Eigen::Matrix4d& A, Eigen::Vector4d& B, Eigen::Vector4d& G);
 
  private:
   Mat Ad_, Qd_, P_, Pm_;
-  Vec Bd_, x_ = Vec::Zero();
+  Vec Bd_, x_, xm_;
   CMat C_;
   KMat K_;
   RMat R_;
-  YVec D_;
-  double last_force_ = 0.0;
+  std::array<int, kChannels> bias_{}, lp_{};
 };
 
 }  // namespace raisc

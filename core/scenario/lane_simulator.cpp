@@ -209,6 +209,9 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
         }
         // std::clamp(raw, -umax, umax): (v < lo) ? lo : (hi < v) ? hi : v
         u = raw < -umax ? -umax : (umax < raw ? umax : raw);
+        if (measured_lanes)
+          for (int l = 0; l < kLanes; ++l)
+            if (live[l]) sample[l]->applied(u[l]);
         ++samples;
         saturated = simd::abs(u) >= umax ? saturated + 1.0 : saturated;
         max_u = simd::max(max_u, simd::abs(u));

@@ -56,6 +56,10 @@ class ControlSample {
   double command(const PlantState& s, double xf, double t, ControllerState& cs) {
     return su_.controller->command(measure(s, xf, t), su_.sim.control_period, cs);
   }
+  /// The valve opening applied after this sample (clamped), for the estimator.
+  void applied(double u) {
+    if (estimator_) estimator_->applied(u);
+  }
 
  private:
   const SimulationSetup& su_;

@@ -41,6 +41,7 @@ std::unique_ptr<PreparedRun> prepare_run(const ScenarioConfig& cfg, const std::o
   su.sensor = cfg.sensor;
   su.sensors = cfg.sensors;
   su.estimator_model = model.vehicle;
+  su.estimator_actuator = model.actuator;
   su.estimator_road = cfg.road;
   su.sensor_seed = p->run.sensor_seed;
   su.sim = cfg.simulation;

@@ -146,7 +146,11 @@ FieldRegistry ScenarioConfig::registry() {
            return v;
          }());
   r.number("sensors.kalman.bias_intensity", ss.kalman.bias_intensity, "(m/s^2)^2/s",
-           "random walk of the filter's accelerometer bias states (0: no bias states)");
+           "random walk of the filter's accelerometer offset states (0: no offset states)");
+  r.number("sensors.kalman.force_bias_intensity", ss.kalman.force_bias_intensity, "N^2/s",
+           "random walk of the filter's load-pressure offset state, in force (0: no offset state)");
+  r.number("sensors.kalman.force_intensity", ss.kalman.force_intensity, "N^2/s",
+           "white noise on the filter's actuator-force derivative beyond eq (6)'s model");
   r.integer("sensors.levant.order", ss.levant.order, "-", "order n of Levant's differentiator (2..5)");
   r.number("sensors.levant.lipschitz", ss.levant.lipschitz, "m/s^(n+1)", "L, bound on the (n+1)-th stroke derivative");
 
@@ -174,7 +178,7 @@ std::string ScenarioConfig::validate() const {
       if (std::find(have.begin(), have.end(), need) == have.end())
         return "sensors.estimator = " + sensors.estimator + ": controller " + controller.type + " needs " + need +
                ", which " + sensors.estimator + " cannot provide from the fitted sensors" +
-               (sensors.estimator == "kalman" ? " (fit the stroke or an accelerometer, and load_pressure for the force)"
+               (sensors.estimator == "kalman" ? " (fit the stroke or an accelerometer; the force needs load_pressure or an accelerometer)"
                                               : " (use sensors.estimator: kalman)");
   }
   return {};

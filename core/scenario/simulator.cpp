@@ -46,7 +46,8 @@ ControlSample::ControlSample(const SimulationSetup& su)
   if (su.controller->uses_actuator() && !su.sensors.ideal()) {
     bank_ = std::make_unique<SensorBank>(su.sensors, su.sim.control_period, su.plant->actuator().piston_area,
                                          su.sensor_seed);
-    estimator_ = make_estimator(su.sensors, su.estimator_model, su.estimator_road, su.sim.control_period);
+    estimator_ = make_estimator(su.sensors, su.estimator_model, su.estimator_actuator, su.estimator_road,
+                                su.sim.control_period);
   }
 }
 
@@ -132,6 +133,7 @@ SimResult run(const SimulationSetup& su, const RoadSampler& xf, Trace* trace) {
       if constexpr (kActuator) {
         const double raw = sample.command(s, xf(2 * n), t, cs);
         u = std::isfinite(raw) ? std::clamp(raw, -umax, umax) : 0.0;
+        sample.applied(u);
         if (!std::isfinite(raw)) {
           SimResult r;
           r.status = SimStatus::diverged;

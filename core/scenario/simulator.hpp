@@ -35,6 +35,7 @@ struct SimulationSetup {
   SensorParams sensor;                ///< suite ideal: additive noise on the true states
   SensorSuite sensors;                ///< suite realistic: the sensors and the estimator
   VehicleParams estimator_model;      ///< the car the estimator is designed on (the design model)
+  ActuatorParams estimator_actuator;  ///< and its actuator (the force model)
   RoadConfig estimator_road;          ///< the road class and speed its process noise assumes
   std::uint64_t sensor_seed = 0;      ///< seed of the sensor noise stream
   SimulationParams sim;

@@ -57,10 +57,18 @@ std::string SensorSuite::validate(double T) const {
     return "sensors.kalman.road_intensity_scale = " + fmt(kalman.road_intensity_scale) + ": must be > 0";
   if (!(std::isfinite(kalman.bias_intensity) && kalman.bias_intensity >= 0))
     return "sensors.kalman.bias_intensity = " + fmt(kalman.bias_intensity) + ": must be >= 0";
+  if (!(std::isfinite(kalman.force_bias_intensity) && kalman.force_bias_intensity >= 0))
+    return "sensors.kalman.force_bias_intensity = " + fmt(kalman.force_bias_intensity) + ": must be >= 0";
+  if (!(std::isfinite(kalman.force_intensity) && kalman.force_intensity > 0))
+    return "sensors.kalman.force_intensity = " + fmt(kalman.force_intensity) + ": must be > 0";
   if (levant.order < 2 || levant.order > 5) return "sensors.levant.order = " + std::to_string(levant.order) + ": must lie in [2, 5]";
   if (!(std::isfinite(levant.lipschitz) && levant.lipschitz > 0))
     return "sensors.levant.lipschitz = " + fmt(levant.lipschitz) + ": must be > 0";
   return {};
+}
+
+double sensor_lowpass_step(const SensorChannel& c, double T) {
+  return c.bandwidth_hz > 0 ? 1.0 - std::exp(-2.0 * std::numbers::pi * c.bandwidth_hz * T) : 1.0;
 }
 
 SensorBank::SensorBank(const SensorSuite& s, double T, double piston_area, std::uint64_t seed)
@@ -71,7 +79,7 @@ SensorBank::SensorBank(const SensorSuite& s, double T, double piston_area, std::
     l.c = ch[i];
     l.delay = static_cast<std::size_t>(std::lround(ch[i]->delay_s / T));
     l.hold = ch[i]->sample_rate_hz > 0 ? static_cast<std::size_t>(std::max(1L, std::lround(1.0 / (ch[i]->sample_rate_hz * T)))) : 1;
-    l.alpha = ch[i]->bandwidth_hz > 0 ? 1.0 - std::exp(-2.0 * std::numbers::pi * ch[i]->bandwidth_hz * T) : 1.0;
+    l.alpha = sensor_lowpass_step(*ch[i], T);
   }
 }
 

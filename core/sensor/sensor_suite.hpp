@@ -48,7 +48,11 @@ struct SensorChannel {
 struct KalmanSettings {
   double road_intensity_scale = 1.0;  ///< multiplies the ISO 8608 road-velocity intensity [-]
   std::string road_class;             ///< class the process noise assumes; "" = road.class (C for non-ISO roads)
-  double bias_intensity = 1e-3;       ///< random walk of the accelerometer bias states [(m/s^2)^2/s]; 0: none
+  // The three intensities are the filter's tuning (docs/sensors.md, chosen
+  // on seeds 11-13, not the study's roads).
+  double bias_intensity = 1e-2;        ///< random walk of the accelerometer offset states [(m/s^2)^2/s]; 0: none
+  double force_bias_intensity = 100.0; ///< random walk of the load-pressure offset state, in force [N^2/s]; 0: none
+  double force_intensity = 100.0;      ///< white noise on the force state's derivative, beyond eq (6) [N^2/s]
 };
 
 /// Settings of Levant's differentiator (core/estimation/levant_differentiator.hpp).
@@ -56,6 +60,12 @@ struct LevantSettings {
   int order = 2;            ///< differentiator order n (>= 2): estimates up to the n-th derivative
   double lipschitz = 2e3;   ///< L, bound on |d^(n+1) stroke / dt^(n+1)| [m/s^(n+1)]
 };
+
+/// The first-order low-pass of a channel at the controller period T [s]:
+/// l_k = l_{k-1} + alpha (x_k - l_{k-1}), alpha = 1 - exp(-2 pi f_c T); 1
+/// without a filter. Read by the sensor bank and by the Kalman filter's
+/// model of it.
+double sensor_lowpass_step(const SensorChannel& c, double T);
 
 struct SensorSuite {
   std::string suite = "ideal";      ///< ideal | realistic
