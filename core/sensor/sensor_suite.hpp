@@ -52,7 +52,7 @@ struct KalmanSettings {
   // on seeds 11-13, not the study's roads).
   double bias_intensity = 1e-2;        ///< random walk of the accelerometer offset states [(m/s^2)^2/s]; 0: none
   double force_bias_intensity = 100.0; ///< random walk of the load-pressure offset state, in force [N^2/s]; 0: none
-  double force_intensity = 100.0;      ///< white noise on the force state's derivative, beyond eq (6) [N^2/s]
+  double force_intensity = 1e4;        ///< white noise on the force state's derivative, beyond eq (6) [N^2/s]
 };
 
 /// Settings of Levant's differentiator (core/estimation/levant_differentiator.hpp).
