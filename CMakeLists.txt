@@ -39,7 +39,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(Catch2 2 REQUIRED)
-find_package(Boost 1.74 REQUIRED)            # Boost.Math (header-only): Student t quantiles
+find_package(Boost 1.74 REQUIRED)            # header-only: Boost.Math (Student t quantiles), Boost.Random (the sensors' ziggurat normal)
 find_package(nlohmann_json 3 REQUIRED)       # provenance sidecars
 find_package(pagmo REQUIRED)                 # 2.18 (Debian 12): NSGA-II, non-dominated sorting, hypervolume (Pareto fronts)
 # Open MPI (Debian libopenmpi-dev, openmpi-bin) is optional: with it,

@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make git pkg-config libeigen3-dev libnlopt-cxx-dev libceres-dev
-          catch2 libyaml-cpp-dev libcli11-dev libboost-math-dev nlohmann-json3-dev libpagmo-dev python3 python3-matplotlib
+          catch2 libyaml-cpp-dev libcli11-dev libboost-math-dev libboost-random-dev nlohmann-json3-dev libpagmo-dev python3 python3-matplotlib
           python3-scipy python3-pywt libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do

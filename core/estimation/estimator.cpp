@@ -72,8 +72,8 @@ class KalmanEstimator final : public Estimator {
       if (fitted_[c]) y_(i++) = reading[c];
     // The valve's term of eq (6) for the command held since the last sample,
     // at the force estimated then.
-    kf_.update(y_, valve_.lambda1(kf_.state()(QuarterCarKalman::kF), u_) * u_);
-    const auto& x = kf_.state();
+    kf_.update(y_, valve_.lambda1(kf_.state(QuarterCarKalman::kF), u_) * u_);
+    auto x = [this](int i) { return kf_.state(i); };
     Measurement m = measured(r);
     m.stroke = x(QuarterCarKalman::kD);
     m.body_vel = x(QuarterCarKalman::kVb);

@@ -129,8 +129,9 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
     Hk = 0.5 * (Hn + Hn.transpose());
   }
   Pm_ = Hk;
-  const RMat S = C_ * Pm_ * C_.transpose() + R_;
-  K_ = Pm_ * C_.transpose() * S.inverse();
+  const KMat PCt = Pm_ * C_.transpose();
+  const RMat S = C_ * PCt + R_;
+  K_ = PCt * S.inverse();
   P_ = (I - K_ * C_) * Pm_;
   P_ = 0.5 * (P_ + P_.transpose());
   const Mat residual = Ad_ * P_ * Ad_.transpose() + Qd_ - Pm_;

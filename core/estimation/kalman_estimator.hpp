@@ -104,6 +104,7 @@ class QuarterCarKalman {
   int lowpass_state(Channel c) const { return lp_[c]; }
 
   const Vec& state() const { return x_; }
+  double state(int i) const { return x_(i); }
   const Mat& covariance() const { return P_; }         ///< steady-state a-posteriori
   const Mat& prior_covariance() const { return Pm_; }  ///< steady-state a-priori
   const KMat& gain() const { return K_; }

@@ -57,6 +57,13 @@ class Rng {
     return result;
   }
 
+  /// UniformRandomBitGenerator, for Boost.Random's distributions (the
+  /// sensor bank's ziggurat normal).
+  using result_type = std::uint64_t;
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return ~result_type{0}; }
+  result_type operator()() { return next_u64(); }
+
   /// Uniform on [0, 1) with 53 random bits.
   double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <boost/random/normal_distribution.hpp>
+
 #include "core/config/value_rules.hpp"
 
 namespace raisc {
@@ -98,7 +100,9 @@ double SensorBank::Live::step(double x, Rng& rng) {
   lp = alpha == 1.0 ? delayed : lp + alpha * (delayed - lp);  // no filter: the value itself
   if (count++ % hold == 0) {
     double y = lp + c->bias;
-    if (c->noise > 0) y += c->noise * rng.normal();
+    // Boost.Random's ziggurat: a few ns per draw against ~50 for Box-Muller
+    // (Rng::normal), four channels every controller sample.
+    if (c->noise > 0) y += c->noise * boost::random::normal_distribution<double>{}(rng);
     if (c->quantisation > 0) y = c->quantisation * std::round(y / c->quantisation);
     held = y;
   }

@@ -16,7 +16,8 @@
 // sensor sample, Q rounds to the quantisation step, and H holds the value
 // between the sensor's own samples (sample_rate_hz <= the controller rate,
 // rounded to a whole number of controller periods). The delay is rounded
-// to whole controller periods. Draws come from the run's sensor seed.
+// to whole controller periods. Draws come from the run's sensor seed
+// (Boost.Random's ziggurat normal on the run's xoshiro256** stream).
 //
 // suite: ideal keeps the paper's idealised loop (the controller reads the
 // true states, plus the legacy `sensor.*_noise` additive noise); suite:

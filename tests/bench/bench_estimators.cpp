@@ -3,13 +3,17 @@
 // times each without an estimator (suite ideal: true states) and through
 // each estimator of the realistic suite (sensors + direct / kalman /
 // levant); the best of three, as steps per second and the ratio to the
-// ideal run, all in this one run.
+// ideal run, all in this one run; then the sensor noise's normal draw,
+// Box-Muller (Rng::normal) beside Boost.Random's ziggurat (the sensor bank's).
 //   build/bench_estimators [simulated seconds, default 50]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
+#include <boost/random/normal_distribution.hpp>
+
+#include "core/random/rng.hpp"
 #include "core/scenario/run_scenario.hpp"
 
 using namespace raisc;
@@ -50,5 +54,17 @@ int main(int argc, char** argv) {
                   steps / s / 1e6, 100.0 * (s / ideal - 1.0));
     }
   }
+  const int n = 10000000;
+  Rng a(1), b(1);
+  double s1 = 0, s2 = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < n; ++i) s1 += a.normal();
+  const auto t1 = std::chrono::steady_clock::now();
+  boost::random::normal_distribution<double> zig;
+  for (int i = 0; i < n; ++i) s2 += zig(b);
+  const auto t2 = std::chrono::steady_clock::now();
+  std::printf("normal draw: Box-Muller %.1f ns, ziggurat %.1f ns (means %.4f %.4f)\n",
+              std::chrono::duration<double>(t1 - t0).count() / n * 1e9,
+              std::chrono::duration<double>(t2 - t1).count() / n * 1e9, s1 / n, s2 / n);
   return 0;
 }
