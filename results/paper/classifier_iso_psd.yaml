@@ -29,7 +29,7 @@ classes:
   - G
   - H
 provenance:
-  stage_hash: 5f6b85e6666fa977
+  stage_hash: bf031934558abf26
   classifier_seed: 17843986718805235280
   road_seeds:
     test-A-A: 292149237732779598

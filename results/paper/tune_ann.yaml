@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ann
 description: tuned by study paper, stage tune_ann
 provenance:
-  stage_hash: bd6a0e8015a80f4b
+  stage_hash: ce506bc5949d9ed0
   tune_seed: 5917054126987476635
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm
 provenance:
-  stage_hash: 77c8faa6c951e363
+  stage_hash: c778d131f9f4e608
   tune_seed: 14798907750049369695
   optimizer: pso
 sets:

@@ -2,33 +2,33 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_kalman
 provenance:
-  stage_hash: a01daf2f5bce712a
+  stage_hash: b5da4e94c80c4ff1
   tune_seed: 15069181346411525248
   optimizer: pso
 sets:
   A:
     gains:
-      kappa1: 998.738696301976
-      kappa2: 214.78636946838893
-      beta1: 2.0291564882235873
-      beta2: 2.836475905098941
+      kappa1: 999.8230321504657
+      kappa2: 122.67200402650104
+      beta1: 0.616218891257753
+      beta2: 1.9683689966985523
     metrics:
-      objective: 0.15822890373500034
-      g_stroke: -0.08852731192045427
-      g_force: -0.07324758020716515
-      g_tire_load: -0.7134468245471762
+      objective: 0.1277886293873942
+      g_stroke: -0.7982954692653446
+      g_force: -0.7398428203118947
+      g_tire_load: -0.6364852363075364
       feasible: true
       status: ok
-      held_out_rms_body_acc: 6.195032227984929
+      held_out_rms_body_acc: 0.1350087980333302
       held_out_passive_rms_body_acc: 0.24485298005634978
-      held_out_decrease_pct: -2430.1028505183895
-      held_out_constraints_ok: false
-      held_out_rms_body_acc_ci95: 13.390661697524086
-      held_out_rms_body_acc_worst: 10.533162944364268
+      held_out_decrease_pct: 44.86128042948072
+      held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.013825904991532535
+      held_out_rms_body_acc_worst: 0.1413629493110786
       held_out_roads: 3
-      held_out_violations: 2
-      held_out_violation_fraction: 0.6666666666666666
-      held_out_violation_upper95: 0.9830475724915585
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
       aggregate: worst
       tuning_roads: 1
       tuning_violations: 0
@@ -43,27 +43,27 @@ sets:
         - 15927841599521335689
   B:
     gains:
-      kappa1: 997.5563491455545
-      kappa2: 954.9731653057939
-      beta1: 1.6323525638245775
-      beta2: 3.8996131551505324
+      kappa1: 998.8328057507996
+      kappa2: 138.10710973034352
+      beta1: 0.8029134183789702
+      beta2: 2.1614777997114625
     metrics:
-      objective: 0.35656561608924614
-      g_stroke: -0.08455059167069168
-      g_force: -0.030493966562032515
-      g_tire_load: -0.5013384499380313
+      objective: 0.2698970501202467
+      g_stroke: -0.6376543853428334
+      g_force: -0.5400357195653196
+      g_tire_load: -0.29478074388822584
       feasible: true
       status: ok
-      held_out_rms_body_acc: 5.106423799093469
+      held_out_rms_body_acc: 0.28446494407426637
       held_out_passive_rms_body_acc: 0.48970721293295133
-      held_out_decrease_pct: -942.7503749659124
-      held_out_constraints_ok: false
-      held_out_rms_body_acc_ci95: 10.494773121975376
-      held_out_rms_body_acc_worst: 8.520398740628217
+      held_out_decrease_pct: 41.91122030436294
+      held_out_constraints_ok: true
+      held_out_rms_body_acc_ci95: 0.02417878306424687
+      held_out_rms_body_acc_worst: 0.29562135776284426
       held_out_roads: 3
-      held_out_violations: 2
-      held_out_violation_fraction: 0.6666666666666666
-      held_out_violation_upper95: 0.9830475724915585
+      held_out_violations: 0
+      held_out_violation_fraction: 0
+      held_out_violation_upper95: 0.6315968501359612
       aggregate: worst
       tuning_roads: 1
       tuning_violations: 0
@@ -78,23 +78,23 @@ sets:
         - 15927841599521335689
   C:
     gains:
-      kappa1: 999.6132612268318
-      kappa2: 772.5286136245334
-      beta1: 2.497115426865271
-      beta2: 5.604624661804352
+      kappa1: 994.5020129079188
+      kappa2: 560.0431411327337
+      beta1: 5.597912436836638
+      beta2: 0.8808377718688831
     metrics:
-      objective: 0.7920172013265085
-      g_stroke: -0.40769096231695645
-      g_force: -0.29645432256248916
-      g_tire_load: -0.12538976198283858
+      objective: 0.6287175788002116
+      g_stroke: -0.5367066670940818
+      g_force: -0.42529369857442223
+      g_tire_load: -0.001779612623518223
       feasible: true
       status: ok
-      held_out_rms_body_acc: 1.9367362999404527
+      held_out_rms_body_acc: 0.6652697246914164
       held_out_passive_rms_body_acc: 0.9794244486960343
-      held_out_decrease_pct: -97.74228655604263
+      held_out_decrease_pct: 32.075442309294054
       held_out_constraints_ok: false
-      held_out_rms_body_acc_ci95: 2.799612850025209
-      held_out_rms_body_acc_worst: 3.167948129953769
+      held_out_rms_body_acc_ci95: 0.04386702598769845
+      held_out_rms_body_acc_worst: 0.6828239506234316
       held_out_roads: 3
       held_out_violations: 3
       held_out_violation_fraction: 1

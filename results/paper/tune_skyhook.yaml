@@ -2,7 +2,7 @@ raisc: controller_database
 controller: skyhook
 description: tuned by study paper, stage tune_skyhook
 provenance:
-  stage_hash: 1b2d11a3789cdd0f
+  stage_hash: 48fd8239739792c4
   tune_seed: 4053410476078150120
   optimizer: pso
 sets:

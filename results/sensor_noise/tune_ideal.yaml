@@ -2,21 +2,21 @@ raisc: controller_database
 controller: hosm
 description: tuned by study sensor_noise, stage tune_ideal
 provenance:
-  stage_hash: 401ae5a9ab33516d
+  stage_hash: dd2ac5ac128e3f0b
   tune_seed: 15827324744475299884
   optimizer: pso
 sets:
   B:
     gains:
-      kappa1: 992.5217764548643
-      kappa2: 819.6790696508565
-      beta1: 0.730238220715196
-      beta2: 2.263407890808824
+      kappa1: 996.2993004963181
+      kappa2: 890.286712896024
+      beta1: 0.6159870408713192
+      beta2: 2.905673216186331
     metrics:
-      objective: 0.2763343241832736
-      g_stroke: -0.7520228915461994
-      g_force: -0.5093225098049661
-      g_tire_load: -0.3299345407991291
+      objective: 0.27574037138704616
+      g_stroke: -0.7529759091567454
+      g_force: -0.5225213481719235
+      g_tire_load: -0.3465622487589728
       feasible: true
       status: ok
       aggregate: worst

@@ -2,21 +2,21 @@ raisc: controller_database
 controller: hosm
 description: tuned by study sensor_noise, stage tune_kalman
 provenance:
-  stage_hash: 892dc5927a052ee3
+  stage_hash: b4e131572b67ce8d
   tune_seed: 3302480278229645670
   optimizer: pso
 sets:
   B:
     gains:
-      kappa1: 930.0498834307068
-      kappa2: 102.86099477143277
-      beta1: 5.4486573459289955
-      beta2: 15.576824662657188
+      kappa1: 999.4088545985173
+      kappa2: 582.9739349391709
+      beta1: 0.018048457534844464
+      beta2: 2.85153891452209
     metrics:
-      objective: 0.4074360912678378
-      g_stroke: -0.7644287618407525
-      g_force: -0.7357005685603875
-      g_tire_load: -0.4692281711206462
+      objective: 0.2672541134096226
+      g_stroke: -0.6683577258433644
+      g_force: -0.5254727253840351
+      g_tire_load: -0.23246849184092833
       feasible: true
       status: ok
       aggregate: worst
