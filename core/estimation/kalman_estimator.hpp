@@ -29,9 +29,12 @@
 //   y_c = (l_c or h_c(p)) + b_c + noise,  R_c = noise^2 + q^2/12
 // (quantisation step q). The stroke has no offset state: a stroke offset
 // b_d and a force offset enter the stroke's mean the same way (k_s b_d
-// reads as a force offset), so the filter explains both by b_F, which keeps
-// the estimated spring force k_s d - F unbiased: what a model-based law
-// (HOSM-NSTSM's sigma0'') reads. Without the force and offset states a
+// reads as a force offset), so the filter can explain both by the force,
+// which keeps the estimated spring force k_s d - F unbiased: what a
+// model-based law (HOSM-NSTSM's sigma0'') reads. It does so when q_F leaves
+// the force free enough; with q_F = 1e2 N^2/s the accelerometer offsets
+// take k_s b_d instead and the spring force is off by it (docs/sensors.md,
+// the tuning). Without the force and offset states a
 // 0.1 % FS pressure offset (6.7 N) drives HOSM-NSTSM's stroke to the bump
 // stop, and without the low-pass states the 1 kHz accelerometer and force
 // filters' lag (0.16 ms) makes it oscillate (measured; docs/sensors.md).
