@@ -61,7 +61,7 @@ class KalmanEstimator final : public Estimator {
   KalmanEstimator(const SensorSuite& s, const VehicleParams& v, const ActuatorParams& a, const RoadConfig& road,
                   double T)
       : kf_(v, T, road_intensity(s, road), channels(s, T, a.piston_area), &a), valve_(v, a), y_(kf_.readings()) {
-    const SensorChannel* c[QuarterCarKalman::kChannels] = {&s.body_acc, &s.wheel_acc, &s.stroke, &s.load_pressure};
+    const auto c = s.channels();
     for (int i = 0; i < QuarterCarKalman::kChannels; ++i) fitted_[i] = c[i]->fitted;
   }
   std::string name() const override { return "kalman"; }
@@ -73,14 +73,13 @@ class KalmanEstimator final : public Estimator {
     // The valve's term of eq (6) for the command held since the last sample,
     // at the force estimated then.
     kf_.update(y_, valve_.lambda1(kf_.state(QuarterCarKalman::kF), u_) * u_);
-    auto x = [this](int i) { return kf_.state(i); };
     Measurement m = measured(r);
-    m.stroke = x(QuarterCarKalman::kD);
-    m.body_vel = x(QuarterCarKalman::kVb);
-    m.tire_deflection = x(QuarterCarKalman::kE);
-    m.wheel_vel = x(QuarterCarKalman::kVw);
-    m.stroke_rate = x(QuarterCarKalman::kVb) - x(QuarterCarKalman::kVw);
-    m.force = x(QuarterCarKalman::kF);
+    m.stroke = kf_.state(QuarterCarKalman::kD);
+    m.body_vel = kf_.state(QuarterCarKalman::kVb);
+    m.tire_deflection = kf_.state(QuarterCarKalman::kE);
+    m.wheel_vel = kf_.state(QuarterCarKalman::kVw);
+    m.stroke_rate = kf_.state(QuarterCarKalman::kVb) - kf_.state(QuarterCarKalman::kVw);
+    m.force = kf_.state(QuarterCarKalman::kF);
     return m;
   }
 
@@ -90,7 +89,7 @@ class KalmanEstimator final : public Estimator {
   static QuarterCarKalman::Channels channels(const SensorSuite& s, double T, double piston_area) {
     QuarterCarKalman::Channels ch;
     ch.force_intensity = s.kalman.force_intensity;
-    const SensorChannel* c[QuarterCarKalman::kChannels] = {&s.body_acc, &s.wheel_acc, &s.stroke, &s.load_pressure};
+    const auto c = s.channels();  // in QuarterCarKalman's Channel order
     const double bias_q[QuarterCarKalman::kChannels] = {s.kalman.bias_intensity, s.kalman.bias_intensity, 0.0,
                                                         s.kalman.force_bias_intensity};
     for (int i = 0; i < QuarterCarKalman::kChannels; ++i) {

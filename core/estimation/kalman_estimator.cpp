@@ -7,42 +7,44 @@
 
 namespace raisc {
 
-QuarterCarKalman::Channels::Channels() {
-  for (auto& s : sensor) s = Sensor{};
-}
+namespace {
 
-void QuarterCarKalman::continuous(const VehicleParams& v, Eigen::Matrix4d& A, Eigen::Vector4d& B, Eigen::Vector4d& G) {
+/// The passive car's continuous model on [d, v_b, e, v_w] and the force's
+/// column B (eq 1-2 linearised).
+void passive_car(const VehicleParams& v, Eigen::Matrix4d& A, Eigen::Vector4d& B) {
   const double mb = v.sprung_mass, mw = v.unsprung_mass, ks = v.spring_stiffness, c = v.damping, kt = v.tire_stiffness;
   A << 0, 1, 0, -1,                      //
       -ks / mb, -c / mb, 0, c / mb,      //
       0, 0, 0, 1,                        //
       ks / mw, c / mw, -kt / mw, -c / mw;
   B << 0, 1 / mb, 0, -1 / mw;
-  G << 0, 0, -1, 0;
 }
+
+}  // namespace
 
 QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi, const Channels& ch,
                                    const ActuatorParams* actuator) {
   const auto& sn = ch.sensor;
-  bias_.fill(-1);
-  lp_.fill(-1);
+  std::array<int, kChannels> bias_at, lp_at;  // state index of each channel's offset / low-pass, -1: none
+  bias_at.fill(-1);
+  lp_at.fill(-1);
   // State layout: the physical states, then an offset state per fitted
   // channel that has one, then a low-pass state per filtered channel.
   int n = kPhysical, m = 0;
   for (int c = 0; c < kChannels; ++c)
     if (sn[c].fitted) {
       ++m;
-      if (sn[c].bias_intensity > 0) bias_[c] = n++;
+      if (sn[c].bias_intensity > 0) bias_at[c] = n++;
     }
   const int np = n;
   for (int c = 0; c < kChannels; ++c)
-    if (sn[c].fitted && sn[c].alpha < 1.0) lp_[c] = n++;
+    if (sn[c].fitted && sn[c].alpha < 1.0) lp_at[c] = n++;
   if (m == 0) throw ConfigError("sensors.estimator = kalman: needs at least one sensor fitted");
 
   // Continuous model of p = [d, v_b, e, v_w, F, offsets].
   Eigen::Matrix4d A4;
-  Eigen::Vector4d B4, G4;
-  continuous(v, A4, B4, G4);
+  Eigen::Vector4d B4;
+  passive_car(v, A4, B4);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(np, np), Qc = Eigen::MatrixXd::Zero(np, np);
   A.topLeftCorner<4, 4>() = A4;
   A.block<4, 1>(0, kF) = B4;
@@ -55,7 +57,7 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
   Qc(kE, kE) = phi;
   Qc(kF, kF) = ch.force_intensity;
   for (int c = 0; c < kChannels; ++c)
-    if (bias_[c] >= 0) Qc(bias_[c], bias_[c]) = sn[c].bias_intensity;
+    if (bias_at[c] >= 0) Qc(bias_at[c], bias_at[c]) = sn[c].bias_intensity;
   // Exact discretisation, zero-order hold on q; Van Loan: Qp = int_0^T
   // e^{A s} Qc e^{A' s} ds.
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(np + 1, np + 1);
@@ -88,12 +90,12 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
   Bd.head(np) = Bp;
   G.topLeftCorner(np, np).setIdentity();
   for (int c = 0; c < kChannels; ++c)
-    if (lp_[c] >= 0) {
+    if (lp_at[c] >= 0) {
       const Eigen::RowVectorXd h = truth(c);
-      Ad.block(lp_[c], 0, 1, np) = sn[c].alpha * h * Ap;
-      Ad(lp_[c], lp_[c]) = 1.0 - sn[c].alpha;
-      Bd(lp_[c]) = sn[c].alpha * h.dot(Bp);
-      G.block(lp_[c], 0, 1, np) = sn[c].alpha * h;
+      Ad.block(lp_at[c], 0, 1, np) = sn[c].alpha * h * Ap;
+      Ad(lp_at[c], lp_at[c]) = 1.0 - sn[c].alpha;
+      Bd(lp_at[c]) = sn[c].alpha * h.dot(Bp);
+      G.block(lp_at[c], 0, 1, np) = sn[c].alpha * h;
     }
   Ad_ = Ad;
   Bd_ = Bd;
@@ -104,9 +106,9 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
   R_.setZero(m, m);
   for (int c = 0, i = 0; c < kChannels; ++c) {
     if (!sn[c].fitted) continue;
-    if (lp_[c] >= 0) C_(i, lp_[c]) = 1.0;
+    if (lp_at[c] >= 0) C_(i, lp_at[c]) = 1.0;
     else C_.block(i, 0, 1, np) = truth(c);
-    if (bias_[c] >= 0) C_(i, bias_[c]) += 1.0;
+    if (bias_at[c] >= 0) C_(i, bias_at[c]) += 1.0;
     R_(i, i) = sn[c].variance;
     ++i;
   }

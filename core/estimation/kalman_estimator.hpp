@@ -73,7 +73,6 @@ class QuarterCarKalman {
   struct Channels {
     std::array<Sensor, kChannels> sensor;  ///< indexed by Channel; force in N (P_L A_p)
     double force_intensity = KalmanSettings{}.force_intensity;  ///< q_F, white noise on the force state's derivative [N^2/s]
-    Channels();                            ///< every channel fitted, no filters, no offsets
   };
 
   using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStates, 1>;
@@ -102,9 +101,6 @@ class QuarterCarKalman {
   }
   int states() const { return static_cast<int>(Ad_.rows()); }
   int readings() const { return static_cast<int>(C_.rows()); }
-  /// Index of channel c's offset / low-pass state, -1 if it has none.
-  int bias_state(Channel c) const { return bias_[c]; }
-  int lowpass_state(Channel c) const { return lp_[c]; }
 
   const Vec& state() const { return x_; }
   double state(int i) const { return x_(i); }
@@ -116,8 +112,6 @@ class QuarterCarKalman {
   const Mat& Qd() const { return Qd_; }
   const CMat& C() const { return C_; }
   const RMat& R() const { return R_; }
-  /// Continuous-time model of the passive car (states d, v_b, e, v_w; for tests).
-  static void continuous(const VehicleParams& v, Eigen::Matrix4d& A, Eigen::Vector4d& B, Eigen::Vector4d& G);
 
  private:
   Mat Ad_, Qd_, P_, Pm_;
@@ -125,7 +119,6 @@ class QuarterCarKalman {
   CMat C_;
   KMat K_;
   RMat R_;
-  std::array<int, kChannels> bias_{}, lp_{};
 };
 
 }  // namespace raisc

@@ -50,11 +50,9 @@ std::string SensorChannel::validate(const std::string& path, double T) const {
 std::string SensorSuite::validate(double T) const {
   if (suite != "ideal" && suite != "realistic") return "sensors.suite = " + suite + ": must be ideal or realistic";
   if (ideal()) return {};  // the channels are not used
-  for (const auto& [name, c] : {std::pair<const char*, const SensorChannel*>{"sensors.body_acc", &body_acc},
-                                {"sensors.wheel_acc", &wheel_acc},
-                                {"sensors.stroke", &stroke},
-                                {"sensors.load_pressure", &load_pressure}})
-    if (auto e = c->validate(name, T); !e.empty()) return e;
+  const auto ch = channels();
+  for (std::size_t i = 0; i < ch.size(); ++i)
+    if (auto e = ch[i]->validate(std::string("sensors.") + kChannelNames[i], T); !e.empty()) return e;
   if (!(std::isfinite(kalman.road_intensity_scale) && kalman.road_intensity_scale > 0))
     return "sensors.kalman.road_intensity_scale = " + fmt(kalman.road_intensity_scale) + ": must be > 0";
   if (!(std::isfinite(kalman.bias_intensity) && kalman.bias_intensity >= 0))
@@ -75,7 +73,7 @@ double sensor_lowpass_step(const SensorChannel& c, double T) {
 
 SensorBank::SensorBank(const SensorSuite& s, double T, double piston_area, std::uint64_t seed)
     : area_(piston_area), rng_(seed) {
-  const SensorChannel* ch[4] = {&s.body_acc, &s.wheel_acc, &s.stroke, &s.load_pressure};
+  const auto ch = s.channels();
   for (int i = 0; i < 4; ++i) {
     Live& l = live_[i];
     l.c = ch[i];

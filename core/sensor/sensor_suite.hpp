@@ -23,6 +23,7 @@
 // true states, plus the legacy `sensor.*_noise` additive noise); suite:
 // realistic uses the channels below, whose defaults are the datasheet
 // figures of docs/sensors.md, and the configured estimator.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -76,6 +77,10 @@ struct SensorSuite {
   LevantSettings levant;
 
   SensorSuite();  ///< the realistic channels' datasheet defaults
+  /// The channels in their one order (the sensor bank's, the Kalman
+  /// filter's readings): body_acc, wheel_acc, stroke, load_pressure.
+  static constexpr std::array<const char*, 4> kChannelNames = {"body_acc", "wheel_acc", "stroke", "load_pressure"};
+  std::array<const SensorChannel*, 4> channels() const { return {&body_acc, &wheel_acc, &stroke, &load_pressure}; }
   bool ideal() const { return suite == "ideal"; }
   /// First rule broken ("sensors.<...> = v: rule"), "" if none.
   std::string validate(double control_period) const;
