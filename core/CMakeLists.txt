@@ -9,7 +9,8 @@ if(RAISC_MPI)  # only core/parallel/ranks.cpp includes mpi.h
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/parallel/ranks.cpp PROPERTIES COMPILE_DEFINITIONS RAISC_WITH_MPI)
 endif()
 # The lane kernels: the only objects built with the lane flags (CMakeLists.txt).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/scenario/lane_simulator.cpp PROPERTIES
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/scenario/lane_simulator.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/estimation/kalman_step.cpp PROPERTIES
   COMPILE_OPTIONS "${RAISC_LANE_FLAGS}")
 if(RAISC_SANITIZE)  # a project linking a sanitized raisc needs the sanitizer runtime too
   target_link_options(raisc_core PUBLIC -fsanitize=${RAISC_SANITIZE})

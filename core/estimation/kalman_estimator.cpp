@@ -140,8 +140,17 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
   if (!converged || !Pm_.allFinite() || residual.norm() > 1e-8 * Pm_.norm())
     throw ConfigError("sensors.estimator = kalman: the steady-state Riccati equation has no solution for this car and "
                       "these sensors");
+  const Mat IKC = I - K_ * C_;
+  const Mat F = IKC * Ad_;
+  const Vec g = IKC * Bd_;
+  step_.n = n;
+  step_.m = m;
+  for (int i = 0; i < n; ++i) {
+    step_.g[i] = g(i);
+    for (int j = 0; j < n; ++j) step_.F[j][i] = F(i, j);
+    for (int c = 0; c < m; ++c) step_.K[c][i] = K_(i, c);
+  }
   x_ = Vec::Zero(n);
-  xm_ = Vec::Zero(n);
 }
 
 }  // namespace raisc

@@ -92,13 +92,9 @@ class QuarterCarKalman {
 
   /// One step: predict with the valve input q [N/s] held over the last
   /// period, then correct with y (the fitted channels' readings in Channel
-  /// order).
-  void update(const YVec& y, double q = 0.0) {
-    xm_.noalias() = Ad_ * x_;
-    xm_.noalias() += Bd_ * q;
-    x_ = xm_;
-    x_.noalias() += K_ * (y - C_ * xm_);
-  }
+  /// order): x+ = (I - K C)(Ad x + Bd q) + K y, run as the one recursion
+  /// x+ = F x + g q + K y (Step below).
+  void update(const YVec& y, double q = 0.0) { step(step_, x_.data(), fx_, y.data(), q); }
   int states() const { return static_cast<int>(Ad_.rows()); }
   int readings() const { return static_cast<int>(C_.rows()); }
 
@@ -113,9 +109,32 @@ class QuarterCarKalman {
   const CMat& C() const { return C_; }
   const RMat& R() const { return R_; }
 
+  /// The recursion update() runs, precomputed from the steady-state gain:
+  /// F = (I - K C) Ad, g = (I - K C) Bd, stored by columns padded to kPad
+  /// rows with zeros, so that the step is n + m column updates of whole
+  /// vectors. F x is formed right after each update, for the next one: in a
+  /// closed loop the next sample then waits only for g q + K y, and F x runs
+  /// while the controller computes (the filter sat on the loop's critical
+  /// path otherwise). Each x+_i is summed in one fixed order,
+  /// ((F_i0 x_0 + ... + F_i,n-1 x_n-1) + g_i q) + K_i0 y_0 + ... + K_i,m-1 y_m-1,
+  /// whatever the vector width, so the bits do not depend on the build's lanes.
+  static constexpr int kPad = 16;
+  struct Step {
+    alignas(64) double F[kMaxStates][kPad] = {};  ///< F[j][i] = F(i, j)
+    alignas(64) double K[kChannels][kPad] = {};   ///< K[c][i] = K(i, c)
+    alignas(64) double g[kPad] = {};
+    int n = 0, m = 0;
+  };
+  /// x <- fx + g q + K y, then fx <- F x; built with the lane flags
+  /// (kalman_step.cpp, the vector unit's one client outside the lane
+  /// simulator). x has n entries, fx kPad, y m.
+  static void step(const Step& s, double* x, double* fx, const double* y, double q);
+
  private:
   Mat Ad_, Qd_, P_, Pm_;
-  Vec Bd_, x_, xm_;
+  Vec Bd_, x_;
+  Step step_;
+  alignas(64) double fx_[kPad] = {};  ///< F x of the current state (x starts at 0)
   CMat C_;
   KMat K_;
   RMat R_;

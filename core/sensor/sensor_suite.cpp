@@ -83,12 +83,25 @@ SensorBank::SensorBank(const SensorSuite& s, double T, double piston_area, std::
   }
 }
 
+namespace {
+/// std::round (halves away from zero) without the library call the
+/// baseline instruction set needs: x - trunc(x) is exact, so the same bits.
+double round_half_away(double x) {
+  if (!(std::abs(x) < 4.5e15)) return std::round(x);  // already whole, inf or NaN
+  double t = static_cast<double>(static_cast<long long>(x));
+  const double f = x - t;
+  if (f >= 0.5) t += 1.0;
+  else if (f <= -0.5) t -= 1.0;
+  return std::copysign(t, x);
+}
+}  // namespace
+
 double SensorBank::Live::step(double x, Rng& rng) {
   double delayed = x;
   if (delay > 0) {
     if (line.empty()) line.assign(delay + 1, x);  // the first value until `delay` samples have passed
     line[head] = x;
-    head = (head + 1) % line.size();
+    if (++head == line.size()) head = 0;
     delayed = line[head];  // written `delay` samples ago
   }
   if (!primed) {
@@ -96,12 +109,13 @@ double SensorBank::Live::step(double x, Rng& rng) {
     primed = true;
   }
   lp = alpha == 1.0 ? delayed : lp + alpha * (delayed - lp);  // no filter: the value itself
-  if (count++ % hold == 0) {
+  if (until_hold-- == 0) {  // every hold-th sample, the first one included
+    until_hold = hold - 1;
     double y = lp + c->bias;
     // Boost.Random's ziggurat: a few ns per draw against ~50 for Box-Muller
     // (Rng::normal), four channels every controller sample.
     if (c->noise > 0) y += c->noise * boost::random::normal_distribution<double>{}(rng);
-    if (c->quantisation > 0) y = c->quantisation * std::round(y / c->quantisation);
+    if (c->quantisation > 0) y = c->quantisation * round_half_away(y / c->quantisation);
     held = y;
   }
   return held;

@@ -103,7 +103,7 @@ class SensorBank {
  private:
   struct Live {
     const SensorChannel* c = nullptr;
-    std::size_t delay = 0, hold = 1, count = 0, head = 0;
+    std::size_t delay = 0, hold = 1, until_hold = 0, head = 0;  ///< until_hold: samples before the next new reading
     double alpha = 1.0, lp = 0.0, held = 0.0;
     bool primed = false;
     std::vector<double> line;  ///< ring of the last delay + 1 true values

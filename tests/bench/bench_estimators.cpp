@@ -1,46 +1,59 @@
-// Benchmark: what an estimator costs in the closed loop. Skyhook and
-// HOSM-NSTSM on a class C road, controller at 5 kHz, one core, run three
-// times each without an estimator (suite ideal: true states) and through
-// each estimator of the realistic suite (sensors + direct / kalman /
-// levant); the best of three, as steps per second and the ratio to the
-// ideal run, all in this one run; then the sensor noise's normal draw,
+// Benchmark: what an estimator costs in the closed loop. Skyhook (default
+// gains) and HOSM-NSTSM (the paper's Table 2 class-B gains) on a class B road, controller at 5 kHz, one core, without an
+// estimator (suite ideal: true states) and through each estimator of the
+// realistic suite (sensors + direct / kalman / levant), the cases
+// interleaved and repeated; the best of the repeats, as steps per second and
+// the ratio to the ideal run, all in this one run; then the sensor noise's normal draw,
 // Box-Muller (Rng::normal) beside Boost.Random's ziggurat (the sensor bank's).
-//   build/bench_estimators [simulated seconds, default 50]
+//   build/bench_estimators [simulated seconds, default 50] [repeats, default 5]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
 
 #include <boost/random/normal_distribution.hpp>
 
 #include "core/random/rng.hpp"
+#include "core/scenario/controller_database.hpp"
 #include "core/scenario/run_scenario.hpp"
 
 using namespace raisc;
 
 namespace {
-double best_seconds(const ScenarioConfig& cfg, long& steps) {
-  double best = 1e300;
-  for (int rep = 0; rep < 3; ++rep) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const ScenarioRun r = run_scenario(cfg);
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    steps = r.result.steps;
-  }
-  return best;
+double seconds(const ScenarioConfig& cfg, long& steps) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ScenarioRun r = run_scenario(cfg);
+  steps = r.result.steps;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 }  // namespace
 
 int main(int argc, char** argv) {
   const double duration = argc > 1 ? std::atof(argv[1]) : 50.0;
+  const int reps = argc > 2 ? std::atoi(argv[2]) : 5;
   for (const char* type : {"skyhook", "hosm"}) {
+    // The ideal run and each estimator's, interleaved rep by rep so that a
+    // slow spell of the machine hits them alike; the best of `reps` each.
+    struct Case {
+      std::string label;
+      ScenarioConfig cfg;
+      double best = 1e300;
+      long steps = 0;
+    };
+    std::vector<Case> cases;
     ScenarioConfig cfg;
     cfg.controller.type = type;
-    cfg.road.road_class = "C";
+    cfg.road.road_class = "B";
     cfg.simulation.duration = duration;
-    long steps = 0;
-    const double ideal = best_seconds(cfg, steps);
-    std::printf("%-8s ideal (true states)  : %.2f M steps/s\n", type, steps / ideal / 1e6);
+    if (std::string(type) == "hosm") {  // the paper's class-B gains: the same loop with and without sensors (RMS 0.502 and 0.501 m/s^2 over 40 s); on C the filter's loop falls into the oscillation
+      const ControllerDatabase db = read_controller_database(std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml");
+      ConfigSources src;
+      apply_gain_set(db, choose_gain_set(db, "B", cfg.road), cfg, src);
+    }
+    cases.push_back({"ideal (true states) ", cfg});
     for (const char* est : {"direct", "kalman", "levant"}) {
       ScenarioConfig c = cfg;
       c.sensors.suite = "realistic";
@@ -49,9 +62,14 @@ int main(int argc, char** argv) {
         std::printf("%-8s sensors + %-7s    : not available (%s)\n", type, est, c.validate().c_str());
         continue;
       }
-      const double s = best_seconds(c, steps);
-      std::printf("%-8s sensors + %-7s    : %.2f M steps/s, cost %+.1f %% of the ideal run's time\n", type, est,
-                  steps / s / 1e6, 100.0 * (s / ideal - 1.0));
+      cases.push_back({std::string("sensors + ") + est + std::string(10 - std::strlen(est), ' '), c});
+    }
+    for (int rep = 0; rep < reps; ++rep)
+      for (auto& k : cases) k.best = std::min(k.best, seconds(k.cfg, k.steps));
+    for (const auto& k : cases) {
+      std::printf("%-8s %s: %.2f M steps/s", type, k.label.c_str(), k.steps / k.best / 1e6);
+      if (&k != &cases.front()) std::printf(", cost %+.1f %% of the ideal run's time", 100.0 * (k.best / cases.front().best - 1.0));
+      std::printf("\n");
     }
   }
   const int n = 10000000;
