@@ -2,10 +2,14 @@
 // the phasor synthesis against direct sines, sequences and profiles.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
+#include <vector>
 
 #include "core/config/config_error.hpp"
 #include "core/road/harmonic_road.hpp"
@@ -40,6 +44,48 @@ TEST_CASE("phasor synthesis equals direct summation of sines", "[road]") {
     max_x = std::max(max_x, std::abs(d));
   }
   CHECK(max_err < 1e-12 * std::max(1.0, max_x) + 1e-14);
+}
+
+TEST_CASE("lane synthesis gives the bits of one block after the other", "[road][lanes]") {
+  // The reference: the phasor recursion one 1024-sample block at a time,
+  // each sample's harmonics summed in order (harmonic_road.hpp).
+  auto one_block_at_a_time = [](const std::vector<Harmonic>& h, double dt, std::size_t n) {
+    std::vector<double> out(n, 0.0), re(h.size()), im(h.size()), rr(h.size()), ri(h.size());
+    for (std::size_t k = 0; k < h.size(); ++k) {
+      const double w = 2.0 * std::numbers::pi * h[k].frequency * dt;
+      rr[k] = std::cos(w);
+      ri[k] = std::sin(w);
+    }
+    for (std::size_t start = 0; start < n; start += 1024) {
+      for (std::size_t k = 0; k < h.size(); ++k) {
+        const double arg = 2.0 * std::numbers::pi * h[k].frequency * dt * static_cast<double>(start) + h[k].phase;
+        re[k] = h[k].amplitude * std::cos(arg);
+        im[k] = h[k].amplitude * std::sin(arg);
+      }
+      for (std::size_t i = start; i < std::min(n, start + 1024); ++i) {
+        double sum = 0.0;
+        for (std::size_t k = 0; k < h.size(); ++k) {
+          sum += im[k];
+          const double a = re[k] * rr[k] - im[k] * ri[k];
+          im[k] = re[k] * ri[k] + im[k] * rr[k];
+          re[k] = a;
+        }
+        out[i] = sum;
+      }
+    }
+    return out;
+  };
+  Rng rng(11);
+  HarmonicRoadSpec spec;
+  spec.harmonics = 37;
+  const auto h = iso8608_harmonics(spec, rng);
+  // Lengths that end inside a lane group, on a block edge, before the first
+  // block ends, and more blocks than lanes.
+  for (std::size_t n : {1ul, 1000ul, 1024ul, 1025ul, 3 * 1024ul + 5, 17 * 1024ul, 17 * 1024ul + 1023}) {
+    const auto a = synthesize_harmonics(h, 1.0 / 2000.0, n), b = one_block_at_a_time(h, 1.0 / 2000.0, n);
+    REQUIRE(a.size() == n);
+    CHECK(std::memcmp(a.data(), b.data(), n * sizeof(double)) == 0);
+  }
 }
 
 TEST_CASE("generated road PSD matches ISO 8608 over the band", "[road][psd]") {

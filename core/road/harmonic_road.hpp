@@ -34,6 +34,10 @@ std::vector<Harmonic> iso8608_harmonics(const HarmonicRoadSpec& spec, Rng& rng);
 /// phasor per harmonic (one complex multiply per sample), re-synchronised
 /// with exact sin/cos every 1024 samples, so the cost is O(n M) multiplies
 /// and O(n M / 1024) sines and the drift stays below 1e-12 relative.
+/// Each sample sums its harmonics in order K = 1..M; simd::kLanes blocks of
+/// 1024 samples advance together, one per lane (harmonic_synthesis.cpp,
+/// built with the lane flags), which gives the same bits as one block
+/// after the other (tests/road_test.cpp).
 std::vector<double> synthesize_harmonics(const std::vector<Harmonic>& h, double dt, std::size_t n);
 
 }  // namespace raisc
