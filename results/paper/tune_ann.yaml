@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ann
 description: tuned by study paper, stage tune_ann
 provenance:
-  stage_hash: ce506bc5949d9ed0
+  stage_hash: 3752b386c10fd07b
   tune_seed: 5917054126987476635
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_robust
 provenance:
-  stage_hash: 3bc2592b10043e64
+  stage_hash: f6245abef8170e27
   tune_seed: 6988840579919031025
   optimizer: pso
 sets:

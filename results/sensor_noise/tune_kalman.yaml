@@ -2,21 +2,21 @@ raisc: controller_database
 controller: hosm
 description: tuned by study sensor_noise, stage tune_kalman
 provenance:
-  stage_hash: b4e131572b67ce8d
+  stage_hash: 4847a1c6d9970bb5
   tune_seed: 3302480278229645670
   optimizer: pso
 sets:
   B:
     gains:
-      kappa1: 999.4088545985173
-      kappa2: 582.9739349391709
-      beta1: 0.018048457534844464
-      beta2: 2.85153891452209
+      kappa1: 997.0833365547533
+      kappa2: 569.0639691478328
+      beta1: 0.44552323375130076
+      beta2: 2.549562013093017
     metrics:
-      objective: 0.2672541134096226
-      g_stroke: -0.6683577258433644
-      g_force: -0.5254727253840351
-      g_tire_load: -0.23246849184092833
+      objective: 0.26800874978153233
+      g_stroke: -0.6747652238742902
+      g_force: -0.5073311781472303
+      g_tire_load: -0.23779307657758864
       feasible: true
       status: ok
       aggregate: worst
