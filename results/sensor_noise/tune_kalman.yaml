@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study sensor_noise, stage tune_kalman
 provenance:
-  stage_hash: 4847a1c6d9970bb5
+  stage_hash: 9fd00654d98394aa
   tune_seed: 3302480278229645670
   optimizer: pso
 sets:
