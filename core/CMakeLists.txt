@@ -10,7 +10,6 @@ if(RAISC_MPI)  # only core/parallel/ranks.cpp includes mpi.h
 endif()
 # The lane kernels: the only objects built with the lane flags (CMakeLists.txt).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/scenario/lane_simulator.cpp
-                            ${CMAKE_CURRENT_SOURCE_DIR}/estimation/kalman_step.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/road/harmonic_synthesis.cpp PROPERTIES
   COMPILE_OPTIONS "${RAISC_LANE_FLAGS}")
 if(RAISC_SANITIZE)  # a project linking a sanitized raisc needs the sanitizer runtime too

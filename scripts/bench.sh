@@ -7,7 +7,8 @@ scripts/setup.sh
 build="${RAISC_BUILD_DIR:-build}"
 "$build/bench_plant" "${1:-100}"
 "$build/bench_controllers" "${1:-100}"
-"$build/bench_estimators" "${1:-50}"
+"$build/bench_estimators" 10 21                # cost of sensors + estimators, median of 21 neighbouring pairs
+"$build/bench_vector_clock"                     # why the scalar path avoids 512-bit kernels
 "$build/bench_robust_evaluation" 10 10
 "$build/bench_lanes" 20 16                     # scalar beside lanes (issue 18)
 scripts/bench_simulate_scipy.py --raisc "$build/raisc"  # raisc simulate against SciPy's solve_ivp

@@ -150,7 +150,6 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
     for (int j = 0; j < n; ++j) step_.F[j][i] = F(i, j);
     for (int c = 0; c < m; ++c) step_.K[c][i] = K_(i, c);
   }
-  x_ = Vec::Zero(n);
 }
 
 }  // namespace raisc

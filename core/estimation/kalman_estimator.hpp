@@ -94,12 +94,12 @@ class QuarterCarKalman {
   /// period, then correct with y (the fitted channels' readings in Channel
   /// order): x+ = (I - K C)(Ad x + Bd q) + K y, run as the one recursion
   /// x+ = F x + g q + K y (Step below).
-  void update(const YVec& y, double q = 0.0) { step(step_, x_.data(), fx_, y.data(), q); }
+  void update(const YVec& y, double q = 0.0) { step(step_, x_, fx_, y.data(), q); }
   int states() const { return static_cast<int>(Ad_.rows()); }
   int readings() const { return static_cast<int>(C_.rows()); }
 
-  const Vec& state() const { return x_; }
-  double state(int i) const { return x_(i); }
+  Eigen::Map<const Eigen::VectorXd> state() const { return {x_, step_.n}; }
+  double state(int i) const { return x_[i]; }
   const Mat& covariance() const { return P_; }         ///< steady-state a-posteriori
   const Mat& prior_covariance() const { return Pm_; }  ///< steady-state a-priori
   const KMat& gain() const { return K_; }
@@ -118,23 +118,23 @@ class QuarterCarKalman {
   /// path otherwise). Each x+_i is summed in one fixed order,
   /// ((F_i0 x_0 + ... + F_i,n-1 x_n-1) + g_i q) + K_i0 y_0 + ... + K_i,m-1 y_m-1,
   /// whatever the vector width, so the bits do not depend on the build's lanes.
-  static constexpr int kPad = 16;
+  static constexpr int kPad = kMaxStates + kMaxStates % 2;  ///< whole pairs (simd::Vec2)
   struct Step {
-    alignas(64) double F[kMaxStates][kPad] = {};  ///< F[j][i] = F(i, j)
-    alignas(64) double K[kChannels][kPad] = {};   ///< K[c][i] = K(i, c)
-    alignas(64) double g[kPad] = {};
+    alignas(16) double F[kMaxStates][kPad] = {};  ///< F[j][i] = F(i, j)
+    alignas(16) double K[kChannels][kPad] = {};   ///< K[c][i] = K(i, c)
+    alignas(16) double g[kPad] = {};
     int n = 0, m = 0;
   };
-  /// x <- fx + g q + K y, then fx <- F x; built with the lane flags
-  /// (kalman_step.cpp, the vector unit's one client outside the lane
-  /// simulator). x has n entries, fx kPad, y m.
+  /// x <- fx + g q + K y, then fx <- F x (kalman_step.cpp, in pairs of
+  /// doubles). x and fx have kPad entries (those past n stay 0), y m.
   static void step(const Step& s, double* x, double* fx, const double* y, double q);
 
  private:
   Mat Ad_, Qd_, P_, Pm_;
-  Vec Bd_, x_;
+  Vec Bd_;
   Step step_;
-  alignas(64) double fx_[kPad] = {};  ///< F x of the current state (x starts at 0)
+  alignas(16) double x_[kPad] = {};   ///< the state, padded with zeros (it starts at 0)
+  alignas(16) double fx_[kPad] = {};  ///< F x of the current state
   CMat C_;
   KMat K_;
   RMat R_;

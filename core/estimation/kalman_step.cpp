@@ -1,6 +1,7 @@
 // The Kalman filter's one-step recursion in whole vectors (kalman_estimator.hpp,
-// QuarterCarKalman::Step). Built with the lane flags (core/CMakeLists.txt);
-// the vectors stay inside this file, the interface is plain doubles.
+// QuarterCarKalman::Step), two doubles each (simd::Vec2, SSE2: the scalar
+// path's kernel must not switch the core to its AVX clock); the vectors stay
+// inside this file, the interface is plain doubles.
 #include <cstring>
 
 #include "core/estimation/kalman_estimator.hpp"
@@ -9,9 +10,10 @@
 namespace raisc {
 
 void QuarterCarKalman::step(const Step& s, double* x, double* fx, const double* y, double q) {
-  using simd::Vec;
-  constexpr int L = simd::kLanes, V = kPad / L;
+  using Vec = simd::Vec2;
+  constexpr int L = 2;
   static_assert(kPad % L == 0, "the padded column must be whole vectors");
+  constexpr int V = kPad / L;  // whole padded columns (the rows past n are 0): fixed trip counts, no calls
   auto load = [](const double* p) {
     Vec v;
     std::memcpy(&v, p, sizeof v);
@@ -24,13 +26,11 @@ void QuarterCarKalman::step(const Step& s, double* x, double* fx, const double* 
     const double yc = y[c];
     for (int v = 0; v < V; ++v) a[v] += load(s.K[c] + v * L) * yc;
   }
-  double out[kPad];
-  std::memcpy(out, a, sizeof out);
-  for (int i = 0; i < s.n; ++i) x[i] = out[i];
+  std::memcpy(x, a, sizeof a);
   // F x+ for the next sample.
   for (int v = 0; v < V; ++v) a[v] = Vec{};
   for (int j = 0; j < s.n; ++j) {
-    const double xj = out[j];
+    const double xj = x[j];
     for (int v = 0; v < V; ++v) a[v] += load(s.F[j] + v * L) * xj;
   }
   std::memcpy(fx, a, sizeof a);

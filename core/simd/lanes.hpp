@@ -43,6 +43,14 @@ inline constexpr int kLanes = RAISC_LANES;
 static_assert(kLanes == 2 || kLanes == 4 || kLanes == 8, "RAISC_LANES must be 2, 4 or 8");
 
 using Vec = double __attribute__((vector_size(8 * kLanes)));
+/// Two doubles, the baseline instruction set's own width (SSE2): for a small
+/// kernel of the scalar path (the Kalman filter's step) in a build whose
+/// other code is scalar. A 512-bit multiply every microsecond keeps an
+/// AVX-512 Xeon at its lower vector clock for the whole loop: on this
+/// project's 2-core VM a chain of scalar multiply-adds takes 37 % longer
+/// beside a small 512-bit kernel and 5 % longer beside the same work in
+/// 128-bit vectors (build/bench_vector_clock, one run).
+using Vec2 = double __attribute__((vector_size(16)));
 using IVec = std::int64_t __attribute__((vector_size(8 * kLanes)));  ///< also a lane mask: -1 true, 0 false
 
 // ---- the operations both types share -------------------------------------

@@ -2,10 +2,11 @@
 // gains) and HOSM-NSTSM (the paper's Table 2 class-B gains) on a class B road, controller at 5 kHz, one core, without an
 // estimator (suite ideal: true states) and through each estimator of the
 // realistic suite (sensors + direct / kalman / levant), the cases
-// interleaved and repeated; the best of the repeats, as steps per second and
-// the ratio to the ideal run, all in this one run; then the sensor noise's normal draw,
+// interleaved and repeated; the best of the repeats as steps per second, and
+// the median ratio to the ideal run of the same repeat, all in this one run;
+// then the sensor noise's normal draw,
 // Box-Muller (Rng::normal) beside Boost.Random's ziggurat (the sensor bank's).
-//   build/bench_estimators [simulated seconds, default 50] [repeats, default 5]
+//   build/bench_estimators [simulated seconds, default 10] [repeats, default 21]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -32,16 +33,20 @@ double seconds(const ScenarioConfig& cfg, long& steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double duration = argc > 1 ? std::atof(argv[1]) : 50.0;
-  const int reps = argc > 2 ? std::atoi(argv[2]) : 5;
+  const double duration = argc > 1 ? std::atof(argv[1]) : 10.0;
+  const int reps = argc > 2 ? std::atoi(argv[2]) : 21;
   for (const char* type : {"skyhook", "hosm"}) {
     // The ideal run and each estimator's, interleaved rep by rep so that a
-    // slow spell of the machine hits them alike; the best of `reps` each.
+    // slow spell of the machine hits them alike: the best throughput of
+    // `reps`, and the cost as the median over reps of the time against the
+    // ideal run of the same rep (this VM's speed drifts by 50 % within a
+    // minute; a ratio of neighbours in time is what stays put).
     struct Case {
       std::string label;
       ScenarioConfig cfg;
       double best = 1e300;
       long steps = 0;
+      std::vector<double> ratio;
     };
     std::vector<Case> cases;
     ScenarioConfig cfg;
@@ -64,11 +69,23 @@ int main(int argc, char** argv) {
       }
       cases.push_back({std::string("sensors + ") + est + std::string(10 - std::strlen(est), ' '), c});
     }
-    for (int rep = 0; rep < reps; ++rep)
-      for (auto& k : cases) k.best = std::min(k.best, seconds(k.cfg, k.steps));
-    for (const auto& k : cases) {
+    for (int rep = 0; rep < reps; ++rep) {
+      double ideal = 0.0;
+      for (auto& k : cases) {
+        const double t = seconds(k.cfg, k.steps);
+        k.best = std::min(k.best, t);
+        if (&k == &cases.front()) ideal = t;
+        else k.ratio.push_back(t / ideal);
+      }
+    }
+    for (auto& k : cases) {
       std::printf("%-8s %s: %.2f M steps/s", type, k.label.c_str(), k.steps / k.best / 1e6);
-      if (&k != &cases.front()) std::printf(", cost %+.1f %% of the ideal run's time", 100.0 * (k.best / cases.front().best - 1.0));
+      if (!k.ratio.empty()) {
+        std::sort(k.ratio.begin(), k.ratio.end());
+        std::printf(", cost %+.1f %% of the ideal run's time (median of %zu; %+.1f to %+.1f)",
+                    100.0 * (k.ratio[k.ratio.size() / 2] - 1.0), k.ratio.size(), 100.0 * (k.ratio.front() - 1.0),
+                    100.0 * (k.ratio.back() - 1.0));
+      }
       std::printf("\n");
     }
   }
