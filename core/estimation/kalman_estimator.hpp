@@ -112,10 +112,9 @@ class QuarterCarKalman {
   /// The recursion update() runs, precomputed from the steady-state gain:
   /// F = (I - K C) Ad, g = (I - K C) Bd, stored by columns padded to kPad
   /// rows with zeros, so that the step is n + m column updates of whole
-  /// vectors. F x is formed right after each update, for the next one: in a
-  /// closed loop the next sample then waits only for g q + K y, and F x runs
-  /// while the controller computes (the filter sat on the loop's critical
-  /// path otherwise). Each x+_i is summed in one fixed order,
+  /// vectors. F x is formed right after each update, for the next one, so
+  /// that a sample's readings wait only for g q + K y (no time difference
+  /// measurable on this VM either way). Each x+_i is summed in one fixed order,
   /// ((F_i0 x_0 + ... + F_i,n-1 x_n-1) + g_i q) + K_i0 y_0 + ... + K_i,m-1 y_m-1,
   /// whatever the vector width, so the bits do not depend on the build's lanes.
   static constexpr int kPad = kMaxStates + kMaxStates % 2;  ///< whole pairs (simd::Vec2)
