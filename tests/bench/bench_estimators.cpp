@@ -1,7 +1,8 @@
 // Benchmark: what an estimator costs in the closed loop. Skyhook (default
-// gains) and HOSM-NSTSM (the paper's Table 2 class-B gains) on a class B road, controller at 5 kHz, one core, without an
-// estimator (suite ideal: true states) and through each estimator of the
-// realistic suite (sensors + direct / kalman / levant), the cases
+// gains) and HOSM-NSTSM (the paper's Table 2 class-B gains) on a class B
+// road, controller at 5 kHz, one core, without an estimator (suite ideal:
+// true states) and through each estimator of the realistic suite (sensors +
+// direct / kalman / levant), the cases
 // interleaved and repeated; the best of the repeats as steps per second, and
 // the median ratio to the ideal run of the same repeat, all in this one run;
 // then the sensor noise's normal draw,
@@ -35,6 +36,11 @@ double seconds(const ScenarioConfig& cfg, long& steps) {
 int main(int argc, char** argv) {
   const double duration = argc > 1 ? std::atof(argv[1]) : 10.0;
   const int reps = argc > 2 ? std::atoi(argv[2]) : 21;
+  if (!(duration >= 1.5 && duration <= 1e4) || reps < 1 || reps > 1000) {
+    std::fprintf(stderr, "bench_estimators: simulated seconds must lie in [1.5, 1e4] (the settle time is 1 s) and "
+                         "repeats in [1, 1000]\n");
+    return 2;
+  }
   for (const char* type : {"skyhook", "hosm"}) {
     // The ideal run and each estimator's, interleaved rep by rep so that a
     // slow spell of the machine hits them alike: the best throughput of
@@ -53,12 +59,15 @@ int main(int argc, char** argv) {
     cfg.controller.type = type;
     cfg.road.road_class = "B";
     cfg.simulation.duration = duration;
-    if (std::string(type) == "hosm") {  // the paper's class-B gains: the same loop with and without sensors (RMS 0.502 and 0.501 m/s^2 over 40 s); on C the filter's loop falls into the oscillation
+    // HOSM-NSTSM with the paper's class-B gains: the same loop with and
+    // without sensors (RMS 0.502 and 0.501 m/s^2 over 40 s); on C the
+    // filter's loop falls into the oscillation, a different run.
+    if (std::string(type) == "hosm") {
       const ControllerDatabase db = read_controller_database(std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml");
       ConfigSources src;
       apply_gain_set(db, choose_gain_set(db, "B", cfg.road), cfg, src);
     }
-    cases.push_back({"ideal (true states) ", cfg});
+    cases.push_back({"ideal (true states) ", cfg, 1e300, 0, {}});
     for (const char* est : {"direct", "kalman", "levant"}) {
       ScenarioConfig c = cfg;
       c.sensors.suite = "realistic";
@@ -67,7 +76,7 @@ int main(int argc, char** argv) {
         std::printf("%-8s sensors + %-7s    : not available (%s)\n", type, est, c.validate().c_str());
         continue;
       }
-      cases.push_back({std::string("sensors + ") + est + std::string(10 - std::strlen(est), ' '), c});
+      cases.push_back({std::string("sensors + ") + est + std::string(10 - std::strlen(est), ' '), c, 1e300, 0, {}});
     }
     for (int rep = 0; rep < reps; ++rep) {
       double ideal = 0.0;
