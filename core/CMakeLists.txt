@@ -12,6 +12,14 @@ endif()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/scenario/lane_simulator.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/road/harmonic_synthesis.cpp PROPERTIES
   COMPILE_OPTIONS "${RAISC_LANE_FLAGS}")
+# binary_identity() (core/io/run_environment.cpp) reads the executable's
+# GNU build ID; link every raisc executable with one (a linker without the
+# flag leaves the slower file hash as the identity).
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-Wl,--build-id=sha1" RAISC_HAVE_BUILD_ID)
+if(RAISC_HAVE_BUILD_ID)
+  target_link_options(raisc_core PUBLIC $<BUILD_INTERFACE:-Wl,--build-id=sha1>)
+endif()
 if(RAISC_SANITIZE)  # a project linking a sanitized raisc needs the sanitizer runtime too
   target_link_options(raisc_core PUBLIC -fsanitize=${RAISC_SANITIZE})
 endif()

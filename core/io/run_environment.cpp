@@ -1,11 +1,14 @@
 #include "core/io/run_environment.hpp"
 
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <string_view>
 #include <vector>
 
 #include "core/io/content_hash.hpp"
+#include <elf.h>
+#include <link.h>
 #include <unistd.h>
 
 namespace raisc {
@@ -19,8 +22,52 @@ std::string utc_now() {
   return buf;
 }
 
+namespace {
+
+/// The GNU build ID of the running executable (the linker's SHA-1 of the
+/// linked file, note NT_GNU_BUILD_ID in a PT_NOTE segment), as hex; empty
+/// when it was linked without one.
+std::string gnu_build_id() {
+  std::string id;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void* out) -> int {
+        // The first object reported is the executable itself.
+        for (int i = 0; i < info->dlpi_phnum; ++i) {
+          const ElfW(Phdr)& ph = info->dlpi_phdr[i];
+          if (ph.p_type != PT_NOTE) continue;
+          const char* p = reinterpret_cast<const char*>(info->dlpi_addr + ph.p_vaddr);
+          const char* end = p + ph.p_memsz;
+          while (p + sizeof(ElfW(Nhdr)) <= end) {
+            ElfW(Nhdr) nh;
+            std::memcpy(&nh, p, sizeof nh);
+            const char* name = p + sizeof nh;
+            const char* desc = name + ((nh.n_namesz + 3u) & ~3u);
+            const char* next = desc + ((nh.n_descsz + 3u) & ~3u);
+            if (next > end) break;
+            if (nh.n_type == NT_GNU_BUILD_ID && nh.n_namesz == 4 && std::memcmp(name, "GNU", 4) == 0) {
+              static const char* kHex = "0123456789abcdef";
+              auto& s = *static_cast<std::string*>(out);
+              for (std::size_t k = 0; k < nh.n_descsz; ++k) {
+                const auto b = static_cast<unsigned char>(desc[k]);
+                s += kHex[b >> 4];
+                s += kHex[b & 15];
+              }
+              return 1;
+            }
+            p = next;
+          }
+        }
+        return 1;  // only the executable
+      },
+      &id);
+  return id;
+}
+
+}  // namespace
+
 const std::string& binary_identity() {
   static const std::string id = [] {
+    if (std::string b = gnu_build_id(); !b.empty()) return b;
     std::ifstream in("/proc/self/exe", std::ios::binary);
     if (!in) return std::string("unknown");
     Fnv1a h;

@@ -110,28 +110,38 @@ SimResult run(const SimulationSetup& su, const RoadSampler& xf, Trace* trace) {
   double u = 0.0, max_u = 0.0;
   long samples = 0, saturated = 0;
 
-  auto record = [&](long n, double t) {
-    const double xfn = xf(2 * n);
+  // Per step, the work beside the RK4 chain: the metrics (after the settle
+  // time), the observer and the trace. Inlined into the loop, so that the
+  // state stays in registers; the road at t is the previous step's road at
+  // t + h (the same sample, so the same bits), and the controller and the
+  // trace are due on countdowns, not on an integer division per step.
+  const bool observe = static_cast<bool>(su.on_step);
+  long trace_in = 0;
+  auto record = [&](long n, double t, double xfn) __attribute__((always_inline)) {
     const double ab = plant.body_acc(s);
     const double wab = wk.step(ab);
-    if (su.on_step) su.on_step(t, ab, plant.wheel_acc(s, xfn), su.road->label_at(t));
+    if (observe) su.on_step(t, ab, plant.wheel_acc(s, xfn), su.road->label_at(t));
     if (n >= settle_step) {
       const double d = s.stroke();
       const double tlr = plant.tire_load_ratio(s, xfn);
       acc.add(ab, wab, d, s.fa, tlr, plant.wheel_acc(s, xfn));
     }
-    if (trace && n % decim == 0) {
+    if (trace && trace_in-- == 0) {
+      trace_in = decim - 1;
       trace->rows.push_back({t, xfn, s.xb, s.vb, s.xw, s.vw, s.fa, s.stroke(), ab,
                              plant.wheel_acc(s, xfn), u, plant.tire_load_ratio(s, xfn),
                              su.road->label_at(t), ctrl.mode(cs)});
     }
   };
 
+  double xf0 = xf(0);
+  long control_in = 0;
   for (long n = 0; n < nsteps; ++n) {
     const double t = h * static_cast<double>(n);
-    if (n % every == 0) {
-      if constexpr (kActuator) {
-        const double raw = sample.command(s, xf(2 * n), t, cs);
+    if constexpr (kActuator) {
+      if (control_in-- == 0) {
+        control_in = every - 1;
+        const double raw = sample.command(s, xf0, t, cs);
         u = std::isfinite(raw) ? std::clamp(raw, -umax, umax) : 0.0;
         sample.applied(u);
         if (!std::isfinite(raw)) {
@@ -148,8 +158,10 @@ SimResult run(const SimulationSetup& su, const RoadSampler& xf, Trace* trace) {
         max_u = std::max(max_u, std::abs(u));
       }
     }
-    record(n, t);
-    plant.rk4_step<kActuator>(s, xf(2 * n), xf(2 * n + 1), xf(2 * n + 2), u, h);
+    record(n, t, xf0);
+    const double xfm = xf(2 * n + 1), xf1 = xf(2 * n + 2);
+    plant.rk4_step<kActuator>(s, xf0, xfm, xf1, u, h);
+    xf0 = xf1;
     if (plant_diverged(s)) {
       SimResult r;
       r.status = SimStatus::diverged;
@@ -160,7 +172,7 @@ SimResult run(const SimulationSetup& su, const RoadSampler& xf, Trace* trace) {
       return r;
     }
   }
-  record(nsteps, h * static_cast<double>(nsteps));
+  record(nsteps, h * static_cast<double>(nsteps), xf0);
   SimResult r;
   r.t_end = h * static_cast<double>(nsteps);
   r.steps = nsteps;
