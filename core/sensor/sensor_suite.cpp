@@ -72,7 +72,7 @@ double sensor_lowpass_step(const SensorChannel& c, double T) {
 }
 
 SensorBank::SensorBank(const SensorSuite& s, double T, double piston_area, std::uint64_t seed)
-    : area_(piston_area), rng_(seed) {
+    : area_(piston_area), normals_(seed) {
   const auto ch = s.channels();
   for (int i = 0; i < 4; ++i) {
     Live& l = live_[i];
@@ -100,9 +100,16 @@ double round_half_away(double x) {
 }
 }  // namespace
 
+void SensorBank::Normals::refill() {
+  // Boost.Random's ziggurat: a few ns per draw against ~25-50 for
+  // Box-Muller (Rng::normal), four channels every controller sample.
+  for (double& x : block_) x = boost::random::normal_distribution<double>{}(rng_);
+  i_ = 0;
+}
+
 // Inlined into sample(), its one caller: four calls per controller sample
 // were a visible part of the bank's cost.
-[[gnu::always_inline]] inline double SensorBank::Live::step(double x, Rng& rng) {
+[[gnu::always_inline]] inline double SensorBank::Live::step(double x, Normals& normals) {
   double delayed = x;
   if (delay > 0) {
     if (line.empty()) line.assign(delay + 1, x);  // the first value until `delay` samples have passed
@@ -118,9 +125,7 @@ double round_half_away(double x) {
   if (until_hold-- == 0) {  // every hold-th sample, the first one included
     until_hold = hold - 1;
     double y = lp + c->bias;
-    // Boost.Random's ziggurat: a few ns per draw against ~50 for Box-Muller
-    // (Rng::normal), four channels every controller sample.
-    if (c->noise > 0) y += c->noise * boost::random::normal_distribution<double>{}(rng);
+    if (c->noise > 0) y += c->noise * normals.next();
     if (c->quantisation > 0) y = c->quantisation * round_half_away(y / c->quantisation);
     held = y;
   }
@@ -132,7 +137,7 @@ SensorReadings SensorBank::sample(const Measurement& m) {
   r.t = m.t;
   const double truth[4] = {m.body_acc, m.wheel_acc, m.stroke, m.force / area_};
   double out[4];
-  for (int i = 0; i < 4; ++i) out[i] = live_[i].c->fitted ? live_[i].step(truth[i], rng_) : 0.0;
+  for (int i = 0; i < 4; ++i) out[i] = live_[i].c->fitted ? live_[i].step(truth[i], normals_) : 0.0;
   r.body_acc = out[0];
   r.wheel_acc = out[1];
   r.stroke = out[2];

@@ -101,17 +101,36 @@ class SensorBank {
   SensorReadings sample(const Measurement& truth);
 
  private:
+  /// The standard normal draws of the noise, in the order the channels use
+  /// them, made kBlock at a time: no draw depends on a reading, so drawing
+  /// ahead gives the same stream, and the ziggurat's work and branches leave
+  /// the loop's critical path.
+  class Normals {
+   public:
+    explicit Normals(std::uint64_t seed) : rng_(seed) {}
+    double next() {
+      if (i_ == kBlock) refill();
+      return block_[i_++];
+    }
+
+   private:
+    static constexpr int kBlock = 256;
+    void refill();
+    Rng rng_;
+    int i_ = kBlock;
+    double block_[kBlock];
+  };
   struct Live {
     const SensorChannel* c = nullptr;
     std::size_t delay = 0, hold = 1, until_hold = 0, head = 0;  ///< until_hold: samples before the next new reading
     double alpha = 1.0, lp = 0.0, held = 0.0;
     bool primed = false;
     std::vector<double> line;  ///< ring of the last delay + 1 true values
-    double step(double x, Rng& rng);
+    double step(double x, Normals& normals);
   };
   Live live_[4];
   double area_;
-  Rng rng_;
+  Normals normals_;
 };
 
 }  // namespace raisc
