@@ -63,16 +63,19 @@ class KalmanEstimator final : public Estimator {
       : kf_(v, T, road_intensity(s, road), channels(s, T, a.piston_area), &a), valve_(v, a), y_(kf_.readings()) {
     const auto c = s.channels();
     for (int i = 0; i < QuarterCarKalman::kChannels; ++i) fitted_[i] = c[i]->fitted;
+    applied(0.0);
   }
   std::string name() const override { return "kalman"; }
-  void applied(double u) override { u_ = u; }
+  // The valve's term of eq (6) for the command held until the next sample,
+  // at the force estimated now: formed here, as soon as the command is
+  // known, rather than in update(), so it is ready when the readings come
+  // (the same value: the state does not change in between).
+  void applied(double u) override { q_ = valve_.lambda1(kf_.state(QuarterCarKalman::kF), u) * u; }
   Measurement update(const SensorReadings& r) override {
     const double reading[QuarterCarKalman::kChannels] = {r.body_acc, r.wheel_acc, r.stroke, r.force};
     for (int c = 0, i = 0; c < QuarterCarKalman::kChannels; ++c)
       if (fitted_[c]) y_(i++) = reading[c];
-    // The valve's term of eq (6) for the command held since the last sample,
-    // at the force estimated then.
-    kf_.update(y_, valve_.lambda1(kf_.state(QuarterCarKalman::kF), u_) * u_);
+    kf_.update(y_, q_);
     Measurement m = measured(r);
     m.stroke = kf_.state(QuarterCarKalman::kD);
     m.body_vel = kf_.state(QuarterCarKalman::kVb);
@@ -113,7 +116,7 @@ class KalmanEstimator final : public Estimator {
   QuarterCarKalman kf_;
   QuarterCar valve_;  ///< the design model's valve law (lambda_1)
   QuarterCarKalman::YVec y_;
-  double u_ = 0.0;
+  double q_ = 0.0;  ///< lambda_1 U of eq (6) for the held command [N/s]
   bool fitted_[QuarterCarKalman::kChannels] = {};
 };
 

@@ -137,6 +137,7 @@ SensorReadings SensorBank::sample(const Measurement& m) {
   r.t = m.t;
   const double truth[4] = {m.body_acc, m.wheel_acc, m.stroke, m.force / area_};
   double out[4];
+#pragma GCC unroll 4  // four independent chains the core can overlap
   for (int i = 0; i < 4; ++i) out[i] = live_[i].c->fitted ? live_[i].step(truth[i], normals_) : 0.0;
   r.body_acc = out[0];
   r.wheel_acc = out[1];
