@@ -9,11 +9,16 @@
 
 namespace raisc {
 
-void QuarterCarKalman::step(const Step& s, double* x, double* fx, const double* y, double q) {
+namespace {
+
+/// The step over the first V pairs of rows, those holding the n states
+/// (V = ceil(n / 2)): the rows past n are zero in F, g and K, so leaving
+/// them out changes no state's sum. Fixed trip counts (no calls, the
+/// accumulators in registers).
+template <int V>
+void step_rows(const QuarterCarKalman::Step& s, double* x, double* fx, const double* y, double q) {
   using Vec = simd::Vec2;
   constexpr int L = 2;
-  static_assert(kPad % L == 0, "the padded column must be whole vectors");
-  constexpr int V = kPad / L;  // whole padded columns (the rows past n are 0): fixed trip counts, no calls
   auto load = [](const double* p) {
     Vec v;
     std::memcpy(&v, p, sizeof v);
@@ -34,6 +39,21 @@ void QuarterCarKalman::step(const Step& s, double* x, double* fx, const double* 
     for (int v = 0; v < V; ++v) a[v] += load(s.F[j] + v * L) * xj;
   }
   std::memcpy(fx, a, sizeof a);
+}
+
+}  // namespace
+
+void QuarterCarKalman::step(const Step& s, double* x, double* fx, const double* y, double q) {
+  static_assert(kPad % 2 == 0 && kPad / 2 == 7, "the dispatch below covers 1..7 pairs");
+  switch ((s.n + 1) / 2) {
+    case 1: return step_rows<1>(s, x, fx, y, q);
+    case 2: return step_rows<2>(s, x, fx, y, q);
+    case 3: return step_rows<3>(s, x, fx, y, q);
+    case 4: return step_rows<4>(s, x, fx, y, q);
+    case 5: return step_rows<5>(s, x, fx, y, q);
+    case 6: return step_rows<6>(s, x, fx, y, q);
+    default: return step_rows<7>(s, x, fx, y, q);
+  }
 }
 
 }  // namespace raisc
