@@ -179,10 +179,12 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     }
   };
 
+  long control_in = 0;  // steps to the next controller sample (no integer division per step)
   for (long n = 0; n < nsteps && live_count > 0; ++n) {
     const double t = h * static_cast<double>(n);
     const Vec xf0 = road(2 * n);
-    if (n % every == 0) {
+    if (control_in-- == 0) {
+      control_in = every - 1;
       if constexpr (kActuator) {
         Vec raw;
         if (vector_law) {
