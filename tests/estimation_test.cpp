@@ -3,10 +3,12 @@
 // in the closed loop.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -136,18 +138,25 @@ struct ContinuousCar {
 /// RMS error over RMS value of the estimates of stroke, body velocity, tyre
 /// deflection, wheel velocity, the spring force k_s d - F and the stroke
 /// rate after 5 s of a 20 s run, reading the car through sensors with these
-/// low-pass steps and offsets (the sensor bank's recursions, no noise).
-std::array<double, 6> tracking_error(QuarterCarKalman kf, const double alpha[4], const double offset[4]) {
+/// low-pass steps, offsets and transport delays in samples (the sensor
+/// bank's recursions: the delay before the low-pass, the first value
+/// standing for the ones before it; no noise).
+std::array<double, 6> tracking_error(QuarterCarKalman kf, const double alpha[4], const double offset[4],
+                                     const int delay[4] = nullptr) {
   const double T = 2e-4, duration = 20.0;
   ContinuousCar car(T, duration);
   double lp[4] = {0, 0, 0, 0};
+  std::array<std::vector<double>, 4> past;  // the true values, oldest first
   std::array<double, 6> err{}, ref{};
   for (long k = 0; k < static_cast<long>(duration / T); ++k) {
     const double t = k * T, tn = t + T;
     const auto x = car.step(t);
     QuarterCarKalman::YVec y(4);
     for (int c = 0; c < 4; ++c) {
-      lp[c] = k == 0 ? x[c] : lp[c] + alpha[c] * (x[c] - lp[c]);
+      past[c].push_back(x[c]);
+      const long d = delay ? delay[c] : 0;
+      const double xd = past[c][static_cast<std::size_t>(std::max(0L, k - d))];
+      lp[c] = k == 0 ? xd : lp[c] + alpha[c] * (xd - lp[c]);
       y(c) = lp[c] + offset[c];
     }
     kf.update(y);
@@ -219,6 +228,50 @@ TEST_CASE("the Kalman filter's sensor states undo the sensors' low-pass and offs
   // 1e-4 m reads as a force offset, which keeps k_s d - F unbiased).
   INFO("stroke: " << good[0]);
   CHECK(good[0] < 0.1);
+}
+
+TEST_CASE("the Kalman filter told about a transport delay estimates the present state, not the delayed one", "[estimation][kalman]") {
+  // 1 ms on the accelerometers and the force, 0.6 ms on the stroke (5 and
+  // 3 periods at 5 kHz), the realistic low-pass filters, noise near zero:
+  // a filter told about the delays (it runs 5 periods behind and carries its
+  // estimate forward by the model) against one that is not told and against
+  // no delay at all.
+  const VehicleParams v;
+  const double T = 2e-4, pi = std::numbers::pi;
+  const double bw[4] = {1000, 1000, 500, 1000}, zero[4] = {0, 0, 0, 0};
+  const int delay[4] = {5, 5, 3, 5};
+  double alpha[4];
+  for (int c = 0; c < 4; ++c) alpha[c] = 1.0 - std::exp(-2.0 * pi * bw[c] * T);
+  const double var[4] = {1e-6, 1e-6, 1e-12, 1e-6};
+  QuarterCarKalman::Channels told, blind;
+  for (int c = 0; c < 4; ++c) {
+    told.sensor[c] = {true, var[c], alpha[c], 0.0, delay[c]};
+    blind.sensor[c] = {true, var[c], alpha[c], 0.0, 0};
+  }
+  const QuarterCarKalman told_kf(v, T, road_phi("B", 40), told);
+  CHECK(told_kf.delay() == 5);
+  const auto good = tracking_error(told_kf, alpha, zero, delay);
+  const auto bad = tracking_error(QuarterCarKalman(v, T, road_phi("B", 40), blind), alpha, zero, delay);
+  const auto none = tracking_error(QuarterCarKalman(v, T, road_phi("B", 40), blind), alpha, zero);
+  const char* names[6] = {"stroke", "body velocity", "tyre deflection", "wheel velocity", "spring force", "stroke rate"};
+  std::string table;
+  for (int i = 0; i < 6; ++i)
+    table += std::string(names[i]) + ": " + std::to_string(good[i]) + " told, " + std::to_string(bad[i]) +
+             " not told, " + std::to_string(none[i]) + " no delay\n";
+  INFO(table);
+  // Not told, the estimates lag by 1 ms (the stroke rate's error is 7 %);
+  // told, they are the present ones, the stroke and its rate within the 1 %
+  // bar of the undelayed test above: what is missing is only the road's
+  // unknown part over the last 1 ms (measured: 0.2 % on the stroke rate).
+  for (int i : {0, 1, 3, 4, 5}) {
+    INFO(names[i]);
+    CHECK(good[i] < bad[i] / 3);
+  }
+  CHECK(good[5] < 0.01);
+  CHECK(good[0] < 0.01);
+  // The tyre deflection follows the road velocity, white in the model: a
+  // 1 ms prediction cannot know it, so told is better but not by 3x.
+  CHECK(good[2] < bad[2]);
 }
 
 TEST_CASE("Levant's differentiator: the derivative error on a noisy sine scales as noise^(2/3) (n = 2)", "[estimation][levant]") {

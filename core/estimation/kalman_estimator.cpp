@@ -1,6 +1,8 @@
 #include "core/estimation/kalman_estimator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/config/config_error.hpp"
@@ -150,6 +152,45 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
     for (int j = 0; j < n; ++j) step_.F[j][i] = F(i, j);
     for (int c = 0; c < m; ++c) step_.K[c][i] = K_(i, c);
   }
+
+  // Transport delay: the filter runs D samples behind (header).
+  for (int c = 0; c < kChannels; ++c)
+    if (sn[c].fitted) {
+      if (sn[c].delay < 0) throw ConfigError("kalman: a sensor's delay must be >= 0 controller periods");
+      delay_ = std::max(delay_, sn[c].delay);
+    }
+  if (delay_ > 0) {
+    predict_.n = n;
+    for (int i = 0; i < n; ++i) {
+      predict_.b[i] = Bd_(i);
+      for (int j = 0; j < n; ++j) predict_.A[j][i] = Ad_(i, j);
+    }
+    q_ring_.assign(static_cast<std::size_t>(delay_) + 1, 0.0);
+    for (int c = 0, i = 0; c < kChannels; ++c)
+      if (sn[c].fitted) hold_[static_cast<std::size_t>(i++)].ring.resize(static_cast<std::size_t>(delay_ - sn[c].delay) + 1);
+  }
+}
+
+void QuarterCarKalman::update_delayed(const YVec& y, double q) {
+  const int m = step_.m;
+  if (!primed_) {  // the first readings stand for the ones before them, as in the sensor bank
+    for (int i = 0; i < m; ++i) hold_[static_cast<std::size_t>(i)].ring.assign(hold_[static_cast<std::size_t>(i)].ring.size(), y(i));
+    primed_ = true;
+  }
+  double yd[kChannels];
+  for (int i = 0; i < m; ++i) {
+    Hold& h = hold_[static_cast<std::size_t>(i)];
+    h.ring[h.head] = y(i);
+    if (++h.head == h.ring.size()) h.head = 0;
+    yd[i] = h.ring[h.head];  // written D - d_c samples ago
+  }
+  // The inputs of periods k-D-1 .. k-1; the oldest drives the filter's own step.
+  const std::size_t nq = q_ring_.size();
+  q_ring_[q_head_] = q;
+  if (++q_head_ == nq) q_head_ = 0;
+  step(step_, x_, fx_, yd, q_ring_[q_head_]);
+  std::memcpy(xp_, x_, sizeof xp_);
+  for (std::size_t j = 1; j < nq; ++j) predict(predict_, xp_, q_ring_[(q_head_ + j) % nq]);
 }
 
 }  // namespace raisc

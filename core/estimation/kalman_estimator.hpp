@@ -42,9 +42,21 @@
 // Discretised exactly at the controller period (Van Loan for the process
 // noise of p), the sensor states appended by their discrete recursions; the
 // steady-state gain K and covariances come from the filter's discrete
-// algebraic Riccati equation. Sensor delay and sample-and-hold are not
-// modelled.
+// algebraic Riccati equation. Sample-and-hold is not modelled.
+//
+// Transport delay (Sensor::delay, whole controller periods d_c): the filter
+// runs D = max d_c samples behind. Each reading is held back a further
+// D - d_c samples, so that every reading fed at sample k is a function of
+// the car at k - D, and the filter's own state x is the estimate at k - D;
+// the estimate it reports is x carried forward over the last D periods by
+// the model with the valve inputs that were applied, the road's unknown
+// part left at its zero mean:
+//   x^_k = Ad^D x_(k-D) + sum_(j=1..D) Ad^(D-j) Bd q_(k-D+j-1),
+// as D steps x <- Ad x + Bd q (D matrix-vector products per sample). The
+// covariances recorded are the filter's, at k - D. With no delay the
+// filter is the plain one above, step for step.
 #include <array>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -69,6 +81,7 @@ class QuarterCarKalman {
     double variance = 1e-4;       ///< per-sample measurement variance [unit^2]
     double alpha = 1.0;           ///< low-pass step of the sensor, l += alpha (x - l); 1: no filter
     double bias_intensity = 0.0;  ///< random walk of its offset state [unit^2/s]; 0: no offset state
+    int delay = 0;                ///< transport delay [controller periods] (sensor_delay_samples)
   };
   struct Channels {
     std::array<Sensor, kChannels> sensor;  ///< indexed by Channel; force in N (P_L A_p)
@@ -94,12 +107,20 @@ class QuarterCarKalman {
   /// period, then correct with y (the fitted channels' readings in Channel
   /// order): x+ = (I - K C)(Ad x + Bd q) + K y, run as the one recursion
   /// x+ = F x + g q + K y (Step below).
-  void update(const YVec& y, double q = 0.0) { step(step_, x_, fx_, y.data(), q); }
+  /// With a transport delay, y is this sample's readings as the delayed
+  /// sensors give them and q the input of the last period, as without.
+  void update(const YVec& y, double q = 0.0) {
+    if (delay_ == 0) step(step_, x_, fx_, y.data(), q);
+    else update_delayed(y, q);
+  }
+  /// D, the largest fitted channel's delay [controller periods].
+  int delay() const { return delay_; }
   int states() const { return static_cast<int>(Ad_.rows()); }
   int readings() const { return static_cast<int>(C_.rows()); }
 
-  Eigen::Map<const Eigen::VectorXd> state() const { return {x_, step_.n}; }
-  double state(int i) const { return x_[i]; }
+  /// The estimate at this sample (with a delay, carried forward from k - D).
+  Eigen::Map<const Eigen::VectorXd> state() const { return {now(), step_.n}; }
+  double state(int i) const { return now()[i]; }
   const Mat& covariance() const { return P_; }         ///< steady-state a-posteriori
   const Mat& prior_covariance() const { return Pm_; }  ///< steady-state a-priori
   const KMat& gain() const { return K_; }
@@ -127,13 +148,35 @@ class QuarterCarKalman {
   /// x <- fx + g q + K y, then fx <- F x (kalman_step.cpp, in pairs of
   /// doubles). x and fx have kPad entries (those past n stay 0), y m.
   static void step(const Step& s, double* x, double* fx, const double* y, double q);
+  /// The model's step without a reading, x <- Ad x + Bd q, by padded columns
+  /// (kalman_step.cpp): x+_i = (Ad_i0 x_0 + ... + Ad_i,n-1 x_n-1) + Bd_i q.
+  struct Predict {
+    alignas(16) double A[kMaxStates][kPad] = {};  ///< A[j][i] = Ad(i, j)
+    alignas(16) double b[kPad] = {};
+    int n = 0;
+  };
+  static void predict(const Predict& p, double* x, double q);
 
  private:
+  const double* now() const { return delay_ == 0 ? x_ : xp_; }
+  void update_delayed(const YVec& y, double q);
   Mat Ad_, Qd_, P_, Pm_;
   Vec Bd_;
   Step step_;
   alignas(16) double x_[kPad] = {};   ///< the state, padded with zeros (it starts at 0)
   alignas(16) double fx_[kPad] = {};  ///< F x of the current state
+  // Transport delay (none: delay_ = 0 and nothing below is used).
+  int delay_ = 0;
+  Predict predict_;
+  alignas(16) double xp_[kPad] = {};  ///< x carried forward to this sample
+  std::vector<double> q_ring_;        ///< the last D + 1 inputs q, the oldest at q_head_
+  std::size_t q_head_ = 0;
+  struct Hold {                       ///< a reading held back D - d_c samples
+    std::vector<double> ring;
+    std::size_t head = 0;
+  };
+  std::array<Hold, kChannels> hold_;  ///< by reading index
+  bool primed_ = false;
   CMat C_;
   KMat K_;
   RMat R_;

@@ -67,6 +67,8 @@ std::string SensorSuite::validate(double T) const {
   return {};
 }
 
+int sensor_delay_samples(const SensorChannel& c, double T) { return static_cast<int>(std::lround(c.delay_s / T)); }
+
 double sensor_lowpass_step(const SensorChannel& c, double T) {
   return c.bandwidth_hz > 0 ? 1.0 - std::exp(-2.0 * std::numbers::pi * c.bandwidth_hz * T) : 1.0;
 }
@@ -77,7 +79,7 @@ SensorBank::SensorBank(const SensorSuite& s, double T, double piston_area, std::
   for (int i = 0; i < 4; ++i) {
     Live& l = live_[i];
     l.c = ch[i];
-    l.delay = static_cast<std::size_t>(std::lround(ch[i]->delay_s / T));
+    l.delay = static_cast<std::size_t>(sensor_delay_samples(*ch[i], T));
     l.hold = ch[i]->sample_rate_hz > 0 ? static_cast<std::size_t>(std::max(1L, std::lround(1.0 / (ch[i]->sample_rate_hz * T)))) : 1;
     l.alpha = sensor_lowpass_step(*ch[i], T);
   }

@@ -68,6 +68,10 @@ struct LevantSettings {
 /// without a filter. Read by the sensor bank and by the Kalman filter's
 /// model of it.
 double sensor_lowpass_step(const SensorChannel& c, double T);
+/// The channel's transport delay in whole controller periods T [s],
+/// round(delay_s / T): what the sensor bank delays by and the Kalman filter
+/// is told.
+int sensor_delay_samples(const SensorChannel& c, double T);
 
 struct SensorSuite {
   std::string suite = "ideal";      ///< ideal | realistic
