@@ -138,14 +138,15 @@ struct ContinuousCar {
 /// RMS error over RMS value of the estimates of stroke, body velocity, tyre
 /// deflection, wheel velocity, the spring force k_s d - F and the stroke
 /// rate after 5 s of a 20 s run, reading the car through sensors with these
-/// low-pass steps, offsets and transport delays in samples (the sensor
-/// bank's recursions: the delay before the low-pass, the first value
-/// standing for the ones before it; no noise).
+/// low-pass steps, offsets, transport delays and own sample periods in
+/// controller samples (the sensor bank's recursions: the delay before the
+/// low-pass, the first value standing for the ones before it, a new reading
+/// at samples 0, h, 2h, ... held in between; no noise).
 std::array<double, 6> tracking_error(QuarterCarKalman kf, const double alpha[4], const double offset[4],
-                                     const int delay[4] = nullptr) {
+                                     const int delay[4] = nullptr, const int hold[4] = nullptr) {
   const double T = 2e-4, duration = 20.0;
   ContinuousCar car(T, duration);
-  double lp[4] = {0, 0, 0, 0};
+  double lp[4] = {0, 0, 0, 0}, held[4] = {0, 0, 0, 0};
   std::array<std::vector<double>, 4> past;  // the true values, oldest first
   std::array<double, 6> err{}, ref{};
   for (long k = 0; k < static_cast<long>(duration / T); ++k) {
@@ -157,7 +158,8 @@ std::array<double, 6> tracking_error(QuarterCarKalman kf, const double alpha[4],
       const long d = delay ? delay[c] : 0;
       const double xd = past[c][static_cast<std::size_t>(std::max(0L, k - d))];
       lp[c] = k == 0 ? xd : lp[c] + alpha[c] * (xd - lp[c]);
-      y(c) = lp[c] + offset[c];
+      if (!hold || k % hold[c] == 0) held[c] = lp[c] + offset[c];  // a new reading at the sensor's own samples
+      y(c) = held[c];
     }
     kf.update(y);
     if (tn < 5.0) continue;
@@ -272,6 +274,49 @@ TEST_CASE("the Kalman filter told about a transport delay estimates the present 
   // The tyre deflection follows the road velocity, white in the model: a
   // 1 ms prediction cannot know it, so told is better but not by 3x.
   CHECK(good[2] < bad[2]);
+}
+
+TEST_CASE("the Kalman filter told about the sensors' own rates corrects with fresh readings only", "[estimation][kalman]") {
+  // Accelerometers and force at 1 kHz, the stroke at 2.5 kHz (new readings
+  // every 5 and 2 controller periods at 5 kHz, held in between), the
+  // realistic low-pass filters, noise near zero, and a 0.6 ms delay on the
+  // stroke: the periodic filter (10 phases) against one that takes every
+  // held value as a new reading.
+  const VehicleParams v;
+  const double T = 2e-4, pi = std::numbers::pi;
+  const double bw[4] = {1000, 1000, 500, 1000}, zero[4] = {0, 0, 0, 0};
+  const int hold[4] = {5, 5, 2, 5}, delay[4] = {0, 0, 3, 0};
+  double alpha[4];
+  for (int c = 0; c < 4; ++c) alpha[c] = 1.0 - std::exp(-2.0 * pi * bw[c] * T);
+  const double var[4] = {1e-6, 1e-6, 1e-12, 1e-6};
+  QuarterCarKalman::Channels told, blind;
+  for (int c = 0; c < 4; ++c) {
+    told.sensor[c] = {true, var[c], alpha[c], 0.0, delay[c], hold[c]};
+    blind.sensor[c] = {true, var[c], alpha[c], 0.0, delay[c], 1};
+  }
+  const QuarterCarKalman told_kf(v, T, road_phi("B", 40), told);
+  CHECK(told_kf.phases() == 10);
+  const auto good = tracking_error(told_kf, alpha, zero, delay, hold);
+  const auto bad = tracking_error(QuarterCarKalman(v, T, road_phi("B", 40), blind), alpha, zero, delay, hold);
+  const char* names[6] = {"stroke", "body velocity", "tyre deflection", "wheel velocity", "spring force", "stroke rate"};
+  std::string table;
+  for (int i = 0; i < 6; ++i)
+    table += std::string(names[i]) + ": " + std::to_string(good[i]) + " told, " + std::to_string(bad[i]) + " not told\n";
+  INFO(table);
+  // Held values taken as news make the estimates stair-step with the
+  // readings; the periodic filter predicts between fresh readings.
+  for (int i : {0, 3, 4, 5}) {
+    INFO(names[i]);
+    CHECK(good[i] < bad[i] / 3);
+  }
+  CHECK(good[5] < 0.01);
+  CHECK(good[1] < bad[1]);
+  CHECK(good[2] < bad[2]);
+  // Rates whose periods share no small common multiple are refused.
+  QuarterCarKalman::Channels odd = told;
+  odd.sensor[0].hold = 31;
+  odd.sensor[1].hold = 37;
+  CHECK_THROWS_WITH(QuarterCarKalman(v, T, road_phi("B", 40), odd), Catch::Contains("more than 1000"));
 }
 
 TEST_CASE("Levant's differentiator: the derivative error on a noisy sine scales as noise^(2/3) (n = 2)", "[estimation][levant]") {

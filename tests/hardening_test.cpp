@@ -100,6 +100,7 @@ std::vector<BadInput> catalogue() {
       {"simulate", "simulate --controller hosm --config c.yaml", {{"c.yaml", "sensors:\n  suite: realistic\n  estimator: kalman\n  load_pressure: {fitted: false}\n  body_acc: {fitted: false}\n  wheel_acc: {fitted: false}\n"}}, {"c.yaml:3:14", "needs force"}},
       {"simulate", "simulate --config c.yaml", {{"c.yaml", "sensors:\n  suite: realistic\n  estimator: luenberger\n"}}, {"c.yaml:3:14", "not one of direct, kalman, levant"}},
       {"simulate", "simulate --config c.yaml", {{"c.yaml", "sensors:\n  suite: realistic\n  kalman: {force_intensity: -1}\n"}}, {"c.yaml:3:29", "sensors.kalman.force_intensity", "> 0"}},
+      {"simulate", "simulate --config c.yaml", {{"c.yaml", "sensors:\n  suite: realistic\n  body_acc: {sample_rate_hz: 161.29}\n  wheel_acc: {sample_rate_hz: 135.14}\n"}}, {"c.yaml:4:", "sensors.wheel_acc.sample_rate_hz", "at most 1000"}},
       {"simulate", "simulate --config c.yaml", {{"c.yaml", "sensors:\n  suite: realistic\n  kalman: {force_bias_intensity: -5}\n"}}, {"c.yaml:3:34", "sensors.kalman.force_bias_intensity", ">= 0"}},
       // tune
       {"tune", "tune --controller hosm --road B --threads 100000", {}, {"--threads", "0 to 1024"}},

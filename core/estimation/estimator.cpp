@@ -87,9 +87,9 @@ class KalmanEstimator final : public Estimator {
   }
 
   /// What the filter is told about each fitted sensor (kalman_estimator.hpp):
-  /// R = noise^2 + q^2/12 per sample, the low-pass step and the transport
-  /// delay of the sensor bank, an offset state for the accelerometers and
-  /// the force (not the stroke).
+  /// R = noise^2 + q^2/12 per sample, the low-pass step, the transport
+  /// delay and the own sample period of the sensor bank, an offset state
+  /// for the accelerometers and the force (not the stroke).
   static QuarterCarKalman::Channels channels(const SensorSuite& s, double T, double piston_area) {
     QuarterCarKalman::Channels ch;
     ch.force_intensity = s.kalman.force_intensity;
@@ -104,6 +104,7 @@ class KalmanEstimator final : public Estimator {
       k.variance = std::max(sd * sd + q * q / 12.0, 1e-14);
       k.alpha = sensor_lowpass_step(*c[i], T);
       k.delay = sensor_delay_samples(*c[i], T);
+      k.hold = sensor_hold_samples(*c[i], T);
       k.bias_intensity = bias_q[i];
     }
     return ch;

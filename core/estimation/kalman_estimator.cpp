@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numeric>
+#include <string>
+#include <vector>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/config/config_error.hpp"
@@ -120,45 +123,139 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
   // the plain recursion needs ~1e5 steps for this car at 5 kHz), then
   // checked by its residual.
   const Mat I = Mat::Identity(n, n);
-  Mat Ak = Ad_.transpose(), Gk = C_.transpose() * R_.inverse() * C_, Hk = Qd_;
-  bool converged = false;
-  for (int it = 0; it < 200 && !converged; ++it) {
-    const Mat Winv = (I + Gk * Hk).inverse();
-    const Mat An = Ak * Winv * Ak;
-    const Mat Gn = Gk + Ak * Winv * Gk * Ak.transpose();
-    const Mat Hn = Hk + Ak.transpose() * Hk * Winv * Ak;
-    converged = (Hn - Hk).norm() <= 1e-14 * std::max(1e-300, Hn.norm());
-    Ak = An;
-    Gk = 0.5 * (Gn + Gn.transpose());
-    Hk = 0.5 * (Hn + Hn.transpose());
+  const std::string no_solution =
+      "sensors.estimator = kalman: the steady-state Riccati equation has no solution for this car and these sensors";
+  // The triple (A, G, H) stands for the map X -> H + A' X (I + G X)^-1 A;
+  // one filter step (prior to prior) is (Ad', C' R^-1 C, Qd). The doubling
+  // composes a map with itself until H, the map of X = 0, is its fixed point.
+  auto doubling = [&](Mat Ak, Mat Gk, Mat Hk) {
+    bool converged = false;
+    for (int it = 0; it < 200 && !converged; ++it) {
+      const Mat Winv = (I + Gk * Hk).inverse();
+      const Mat An = Ak * Winv * Ak;
+      const Mat Gn = Gk + Ak * Winv * Gk * Ak.transpose();
+      const Mat Hn = Hk + Ak.transpose() * Hk * Winv * Ak;
+      converged = (Hn - Hk).norm() <= 1e-14 * std::max(1e-300, Hn.norm());
+      Ak = An;
+      Gk = 0.5 * (Gn + Gn.transpose());
+      Hk = 0.5 * (Hn + Hn.transpose());
+    }
+    if (!converged || !Hk.allFinite()) throw ConfigError(no_solution);
+    return Hk;
+  };
+  auto dare = [&](const RMat& R) {
+    const Mat Hk = doubling(Ad_.transpose(), C_.transpose() * R.inverse() * C_, Qd_);
+    const KMat PCt = Hk * C_.transpose();
+    const Mat Pp = (I - PCt * (C_ * PCt + R).inverse() * C_) * Hk;
+    const Mat residual = Ad_ * Pp * Ad_.transpose() + Qd_ - Hk;
+    if (residual.norm() > 1e-8 * Hk.norm()) throw ConfigError(no_solution);
+    return Hk;
+  };
+  auto to_step = [&](const KMat& K) {
+    const Mat IKC = I - K * C_;
+    const Mat F = IKC * Ad_;
+    const Vec g = IKC * Bd_;
+    Step st;
+    st.n = n;
+    st.m = m;
+    for (int i = 0; i < n; ++i) {
+      st.g[i] = g(i);
+      for (int j = 0; j < n; ++j) st.F[j][i] = F(i, j);
+      for (int c = 0; c < m; ++c) st.K[c][i] = K(i, c);
+    }
+    return st;
+  };
+  // Transport delay and own rates, by reading index.
+  std::array<int, kChannels> delay_of{}, hold_of{};
+  for (int c = 0, i = 0; c < kChannels; ++c)
+    if (sn[c].fitted) {
+      if (sn[c].delay < 0 || sn[c].hold < 1)
+        throw ConfigError("kalman: a sensor's delay must be >= 0 and its hold >= 1 controller periods");
+      delay_of[static_cast<std::size_t>(i)] = sn[c].delay;
+      hold_of[static_cast<std::size_t>(i)] = sn[c].hold;
+      delay_ = std::max(delay_, sn[c].delay);
+      ++i;
+    }
+  long period = 1;
+  for (int i = 0; i < m; ++i) {
+    period = std::lcm(period, static_cast<long>(hold_of[static_cast<std::size_t>(i)]));
+    if (period > kMaxPhases)
+      throw ConfigError("kalman: the sensors' new readings repeat only every " + std::to_string(period) +
+                        " or more controller periods, more than " + std::to_string(kMaxPhases) +
+                        " (SensorSuite::validate refuses this at load)");
   }
-  Pm_ = Hk;
-  const KMat PCt = Pm_ * C_.transpose();
-  const RMat S = C_ * PCt + R_;
-  K_ = PCt * S.inverse();
-  P_ = (I - K_ * C_) * Pm_;
-  P_ = 0.5 * (P_ + P_.transpose());
-  const Mat residual = Ad_ * P_ * Ad_.transpose() + Qd_ - Pm_;
-  if (!converged || !Pm_.allFinite() || residual.norm() > 1e-8 * Pm_.norm())
-    throw ConfigError("sensors.estimator = kalman: the steady-state Riccati equation has no solution for this car and "
-                      "these sensors");
-  const Mat IKC = I - K_ * C_;
-  const Mat F = IKC * Ad_;
-  const Vec g = IKC * Bd_;
-  step_.n = n;
-  step_.m = m;
-  for (int i = 0; i < n; ++i) {
-    step_.g[i] = g(i);
-    for (int j = 0; j < n; ++j) step_.F[j][i] = F(i, j);
-    for (int c = 0; c < m; ++c) step_.K[c][i] = K_(i, c);
+  if (period == 1) {
+    Pm_ = dare(R_);
+    const KMat PCt = Pm_ * C_.transpose();
+    const RMat S = C_ * PCt + R_;
+    K_ = PCt * S.inverse();
+    P_ = (I - K_ * C_) * Pm_;
+    P_ = 0.5 * (P_ + P_.transpose());
+    step_ = to_step(K_);
+  } else {
+    // Phase j (update number mod P) sees reading i fresh when the bank made a
+    // new one D - d_i samples earlier (it does at its samples 0, h_i, 2 h_i, ...).
+    auto fresh = [&](int i, long j) {
+      const long h = hold_of[static_cast<std::size_t>(i)], e = delay_ - delay_of[static_cast<std::size_t>(i)];
+      return ((j - e) % h + h) % h == 0;
+    };
+    // The fresh rows of phase j: C_f, R_f; its step's triple (Ad', C_f' R_f^-1 C_f, Qd).
+    auto info = [&](long j) {
+      Mat G = Mat::Zero(n, n);
+      for (int i = 0; i < m; ++i)
+        if (fresh(i, j)) G += C_.row(i).transpose() * C_.row(i) / R_(i, i);
+      return G;
+    };
+    // One period's map, phase 0's step first: (A1, G1, H1) then (A2, G2, H2) is
+    // (A1 W A2, G1 + A1 W G2 A1', H2 + A2' H1 W A2), W = (I + G2 H1)^-1.
+    Mat A = Ad_.transpose(), G = info(0), H = Qd_;
+    for (long j = 1; j < period; ++j) {
+      const Mat A2 = Ad_.transpose(), G2 = info(j);
+      const Mat W = (I + G2 * H).inverse();
+      const Mat An = A * W * A2;
+      const Mat Gn = G + A * W * G2 * A.transpose();
+      const Mat Hn = Qd_ + A2.transpose() * H * W * A2;
+      A = An;
+      G = 0.5 * (Gn + Gn.transpose());
+      H = 0.5 * (Hn + Hn.transpose());
+    }
+    const Mat Pm0 = doubling(A, G, H);  // the prior at phase 0 that one period maps to itself
+    // Each phase's gain along that period, and the check that it closes.
+    Mat Pm = Pm0, P0;
+    std::vector<KMat> K(static_cast<std::size_t>(period));
+    for (long j = 0; j < period; ++j) {
+      KMat Kj = KMat::Zero(n, m);
+      std::vector<int> f;
+      for (int i = 0; i < m; ++i)
+        if (fresh(i, j)) f.push_back(i);
+      Mat Pj = Pm;
+      if (!f.empty()) {
+        const int mf = static_cast<int>(f.size());
+        Eigen::MatrixXd Cf(mf, n), Rf = Eigen::MatrixXd::Zero(mf, mf);
+        for (int a = 0; a < mf; ++a) {
+          Cf.row(a) = C_.row(f[static_cast<std::size_t>(a)]);
+          Rf(a, a) = R_(f[static_cast<std::size_t>(a)], f[static_cast<std::size_t>(a)]);
+        }
+        const Eigen::MatrixXd Kf = Pm * Cf.transpose() * (Cf * Pm * Cf.transpose() + Rf).inverse();
+        for (int a = 0; a < mf; ++a) Kj.col(f[static_cast<std::size_t>(a)]) = Kf.col(a);
+        Pj = (I - Kj * C_) * Pm;
+        Pj = 0.5 * (Pj + Pj.transpose());
+      }
+      if (j == 0) P0 = Pj;
+      K[static_cast<std::size_t>(j)] = Kj;
+      Pm = Ad_ * Pj * Ad_.transpose() + Qd_;
+      Pm = 0.5 * (Pm + Pm.transpose());
+    }
+    if (!Pm.allFinite() || (Pm - Pm0).norm() > 1e-8 * Pm0.norm())
+      throw ConfigError(no_solution + " (with the sensors' own rates: the periodic recursion does not close)");
+    Pm_ = Pm0;
+    P_ = P0;
+    K_ = K[0];
+    for (const KMat& Kj : K) phases_.push_back(to_step(Kj));
+    step_ = phases_[0];
   }
 
   // Transport delay: the filter runs D samples behind (header).
-  for (int c = 0; c < kChannels; ++c)
-    if (sn[c].fitted) {
-      if (sn[c].delay < 0) throw ConfigError("kalman: a sensor's delay must be >= 0 controller periods");
-      delay_ = std::max(delay_, sn[c].delay);
-    }
   if (delay_ > 0) {
     predict_.n = n;
     for (int i = 0; i < n; ++i) {
@@ -171,7 +268,19 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
   }
 }
 
-void QuarterCarKalman::update_delayed(const YVec& y, double q) {
+void QuarterCarKalman::update_general(const YVec& y, double q) {
+  // This sample's Step and the next one's (phases), or the one Step.
+  const Step* now = &step_;
+  const Step* next = &step_;
+  if (!phases_.empty()) {
+    now = &phases_[phase_];
+    if (++phase_ == phases_.size()) phase_ = 0;
+    next = &phases_[phase_];
+  }
+  if (delay_ == 0) {
+    step(*now, *next, x_, fx_, y.data(), q);
+    return;
+  }
   const int m = step_.m;
   if (!primed_) {  // the first readings stand for the ones before them, as in the sensor bank
     for (int i = 0; i < m; ++i) hold_[static_cast<std::size_t>(i)].ring.assign(hold_[static_cast<std::size_t>(i)].ring.size(), y(i));
@@ -188,7 +297,7 @@ void QuarterCarKalman::update_delayed(const YVec& y, double q) {
   const std::size_t nq = q_ring_.size();
   q_ring_[q_head_] = q;
   if (++q_head_ == nq) q_head_ = 0;
-  step(step_, x_, fx_, yd, q_ring_[q_head_]);
+  step(*now, *next, x_, fx_, yd, q_ring_[q_head_]);
   std::memcpy(xp_, x_, sizeof xp_);
   for (std::size_t j = 1; j < nq; ++j) predict(predict_, xp_, q_ring_[(q_head_ + j) % nq]);
 }

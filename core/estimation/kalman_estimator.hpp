@@ -42,7 +42,16 @@
 // Discretised exactly at the controller period (Van Loan for the process
 // noise of p), the sensor states appended by their discrete recursions; the
 // steady-state gain K and covariances come from the filter's discrete
-// algebraic Riccati equation. Sample-and-hold is not modelled.
+// algebraic Riccati equation.
+//
+// A sensor's own sample rate (Sensor::hold, a new reading every h_c
+// controller periods, held in between): a held reading carries no news, so
+// the filter corrects with the fresh readings only. The set of fresh
+// channels repeats every P = lcm(h_c) samples, and so does the gain: a
+// periodic steady-state filter, one Step per phase, its covariances from the
+// periodic Riccati equation (the period's map composed in closed form, its
+// fixed point found by the same doubling as the plain DARE). P is at most
+// kMaxPhases.
 //
 // Transport delay (Sensor::delay, whole controller periods d_c): the filter
 // runs D = max d_c samples behind. Each reading is held back a further
@@ -82,6 +91,7 @@ class QuarterCarKalman {
     double alpha = 1.0;           ///< low-pass step of the sensor, l += alpha (x - l); 1: no filter
     double bias_intensity = 0.0;  ///< random walk of its offset state [unit^2/s]; 0: no offset state
     int delay = 0;                ///< transport delay [controller periods] (sensor_delay_samples)
+    int hold = 1;                 ///< a new reading every `hold` controller periods (sensor_hold_samples)
   };
   struct Channels {
     std::array<Sensor, kChannels> sensor;  ///< indexed by Channel; force in N (P_L A_p)
@@ -110,11 +120,14 @@ class QuarterCarKalman {
   /// With a transport delay, y is this sample's readings as the delayed
   /// sensors give them and q the input of the last period, as without.
   void update(const YVec& y, double q = 0.0) {
-    if (delay_ == 0) step(step_, x_, fx_, y.data(), q);
-    else update_delayed(y, q);
+    if (delay_ == 0 && phases_.empty()) step(step_, step_, x_, fx_, y.data(), q);  // the plain filter
+    else update_general(y, q);
   }
   /// D, the largest fitted channel's delay [controller periods].
   int delay() const { return delay_; }
+  /// P, the period of the fresh-reading pattern [controller periods] (1: every reading every sample).
+  int phases() const { return phases_.empty() ? 1 : static_cast<int>(phases_.size()); }
+  static constexpr int kMaxPhases = kKalmanMaxPhases;  ///< sensor_suite.hpp, checked at load
   int states() const { return static_cast<int>(Ad_.rows()); }
   int readings() const { return static_cast<int>(C_.rows()); }
 
@@ -145,9 +158,10 @@ class QuarterCarKalman {
     alignas(16) double g[kPad] = {};
     int n = 0, m = 0;
   };
-  /// x <- fx + g q + K y, then fx <- F x (kalman_step.cpp, in pairs of
-  /// doubles). x and fx have kPad entries (those past n stay 0), y m.
-  static void step(const Step& s, double* x, double* fx, const double* y, double q);
+  /// x <- fx + g q + K y with s's g and K, then fx <- F x with next's F
+  /// (the next sample's Step; s itself without phases) (kalman_step.cpp, in
+  /// pairs of doubles). x and fx have kPad entries (those past n stay 0), y m.
+  static void step(const Step& s, const Step& next, double* x, double* fx, const double* y, double q);
   /// The model's step without a reading, x <- Ad x + Bd q, by padded columns
   /// (kalman_step.cpp): x+_i = (Ad_i0 x_0 + ... + Ad_i,n-1 x_n-1) + Bd_i q.
   struct Predict {
@@ -159,7 +173,7 @@ class QuarterCarKalman {
 
  private:
   const double* now() const { return delay_ == 0 ? x_ : xp_; }
-  void update_delayed(const YVec& y, double q);
+  void update_general(const YVec& y, double q);
   Mat Ad_, Qd_, P_, Pm_;
   Vec Bd_;
   Step step_;
@@ -177,6 +191,9 @@ class QuarterCarKalman {
   };
   std::array<Hold, kChannels> hold_;  ///< by reading index
   bool primed_ = false;
+  // Sensors at their own rates (none: phases_ empty).
+  std::vector<Step> phases_;          ///< the Step of each phase k mod P
+  std::size_t phase_ = 0;
   CMat C_;
   KMat K_;
   RMat R_;

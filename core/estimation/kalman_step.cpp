@@ -37,7 +37,8 @@ template <int V>
 /// them out changes no state's sum. Fixed trip counts (no calls, the
 /// accumulators in registers).
 template <int V>
-void step_rows(const QuarterCarKalman::Step& s, double* x, double* fx, const double* y, double q) {
+void step_rows(const QuarterCarKalman::Step& s, const QuarterCarKalman::Step& next, double* x, double* fx,
+               const double* y, double q) {
   // x+ = (F x) + g q + K y: the part that waits for this sample's readings.
   Vec a[V];
   for (int v = 0; v < V; ++v) a[v] = load(fx + v * L) + load(s.g + v * L) * q;
@@ -47,7 +48,7 @@ void step_rows(const QuarterCarKalman::Step& s, double* x, double* fx, const dou
   }
   std::memcpy(x, a, sizeof a);
   // F x+ for the next sample.
-  columns_times(a, s.F, x, s.n);
+  columns_times(a, next.F, x, s.n);
   std::memcpy(fx, a, sizeof a);
 }
 
@@ -74,16 +75,16 @@ void QuarterCarKalman::predict(const Predict& p, double* x, double q) {
   }
 }
 
-void QuarterCarKalman::step(const Step& s, double* x, double* fx, const double* y, double q) {
+void QuarterCarKalman::step(const Step& s, const Step& next, double* x, double* fx, const double* y, double q) {
   static_assert(kPad % 2 == 0 && kPad / 2 == 7, "the dispatch below covers 1..7 pairs");
   switch ((s.n + 1) / 2) {
-    case 1: return step_rows<1>(s, x, fx, y, q);
-    case 2: return step_rows<2>(s, x, fx, y, q);
-    case 3: return step_rows<3>(s, x, fx, y, q);
-    case 4: return step_rows<4>(s, x, fx, y, q);
-    case 5: return step_rows<5>(s, x, fx, y, q);
-    case 6: return step_rows<6>(s, x, fx, y, q);
-    default: return step_rows<7>(s, x, fx, y, q);
+    case 1: return step_rows<1>(s, next, x, fx, y, q);
+    case 2: return step_rows<2>(s, next, x, fx, y, q);
+    case 3: return step_rows<3>(s, next, x, fx, y, q);
+    case 4: return step_rows<4>(s, next, x, fx, y, q);
+    case 5: return step_rows<5>(s, next, x, fx, y, q);
+    case 6: return step_rows<6>(s, next, x, fx, y, q);
+    default: return step_rows<7>(s, next, x, fx, y, q);
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <numeric>
+#include <string>
 
 #include <boost/random/normal_distribution.hpp>
 
@@ -61,6 +63,19 @@ std::string SensorSuite::validate(double T) const {
     return "sensors.kalman.force_bias_intensity = " + fmt(kalman.force_bias_intensity) + ": must be >= 0";
   if (!(std::isfinite(kalman.force_intensity) && kalman.force_intensity > 0))
     return "sensors.kalman.force_intensity = " + fmt(kalman.force_intensity) + ": must be > 0";
+  if (estimator == "kalman") {
+    // The filter's gain repeats with the fresh readings' pattern (kalman_estimator.hpp).
+    long period = 1;
+    for (std::size_t i = 0; i < ch.size(); ++i) {
+      if (!ch[i]->fitted) continue;
+      period = std::lcm(period, static_cast<long>(sensor_hold_samples(*ch[i], T)));
+      if (period > kKalmanMaxPhases)
+        return std::string("sensors.") + kChannelNames[i] + ".sample_rate_hz = " + fmt(ch[i]->sample_rate_hz) +
+               ": with the other fitted sensors' rates the new readings repeat only every " + std::to_string(period) +
+               " or more controller periods; the Kalman filter takes at most " + std::to_string(kKalmanMaxPhases) +
+               " (choose rates whose periods share a smaller common multiple)";
+    }
+  }
   if (levant.order < 2 || levant.order > 5) return "sensors.levant.order = " + std::to_string(levant.order) + ": must lie in [2, 5]";
   if (!(std::isfinite(levant.lipschitz) && levant.lipschitz > 0))
     return "sensors.levant.lipschitz = " + fmt(levant.lipschitz) + ": must be > 0";
@@ -68,6 +83,10 @@ std::string SensorSuite::validate(double T) const {
 }
 
 int sensor_delay_samples(const SensorChannel& c, double T) { return static_cast<int>(std::lround(c.delay_s / T)); }
+
+int sensor_hold_samples(const SensorChannel& c, double T) {
+  return c.sample_rate_hz > 0 ? static_cast<int>(std::max(1L, std::lround(1.0 / (c.sample_rate_hz * T)))) : 1;
+}
 
 double sensor_lowpass_step(const SensorChannel& c, double T) {
   return c.bandwidth_hz > 0 ? 1.0 - std::exp(-2.0 * std::numbers::pi * c.bandwidth_hz * T) : 1.0;
@@ -80,7 +99,7 @@ SensorBank::SensorBank(const SensorSuite& s, double T, double piston_area, std::
     Live& l = live_[i];
     l.c = ch[i];
     l.delay = static_cast<std::size_t>(sensor_delay_samples(*ch[i], T));
-    l.hold = ch[i]->sample_rate_hz > 0 ? static_cast<std::size_t>(std::max(1L, std::lround(1.0 / (ch[i]->sample_rate_hz * T)))) : 1;
+    l.hold = static_cast<std::size_t>(sensor_hold_samples(*ch[i], T));
     l.alpha = sensor_lowpass_step(*ch[i], T);
   }
 }

@@ -72,6 +72,13 @@ double sensor_lowpass_step(const SensorChannel& c, double T);
 /// round(delay_s / T): what the sensor bank delays by and the Kalman filter
 /// is told.
 int sensor_delay_samples(const SensorChannel& c, double T);
+/// The channel's own sample period in whole controller periods T [s]
+/// (1: a new reading at every controller sample), max(1, round(1 / (rate T))).
+int sensor_hold_samples(const SensorChannel& c, double T);
+/// The most phases the Kalman filter's periodic gain may have: the fitted
+/// sensors' hold periods (sensor_hold_samples) must have a common multiple
+/// of at most this many controller periods (SensorSuite::validate).
+inline constexpr int kKalmanMaxPhases = 1000;
 
 struct SensorSuite {
   std::string suite = "ideal";      ///< ideal | realistic
