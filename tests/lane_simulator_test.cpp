@@ -165,6 +165,19 @@ TEST_CASE("lane simulator: sensor noise, realistic sensors and the estimators, p
     }
     compare(cfgs);
   }
+  {  // the filter told of a transport delay and of the sensors' own rates (periodic gains)
+    std::vector<ScenarioConfig> cfgs;
+    for (int k = 0; k < simd::kLanes + 1; ++k) {
+      ScenarioConfig c = base(k % 2 ? "hosm" : "skyhook", "B", 41 + static_cast<std::uint64_t>(k));
+      c.sensors.suite = "realistic";
+      c.sensors.estimator = "kalman";
+      c.sensors.stroke.delay_s = 6e-4;
+      c.sensors.body_acc.sample_rate_hz = 1000;
+      c.sensors.load_pressure.sample_rate_hz = 2500;
+      cfgs.push_back(c);
+    }
+    compare(cfgs);
+  }
   std::vector<ScenarioConfig> noisy;
   std::vector<std::optional<DesignModel>> designs;
   for (int k = 0; k < simd::kLanes; ++k) {
