@@ -134,6 +134,8 @@ class QuarterCarKalman {
   /// The estimate at this sample (with a delay, carried forward from k - D).
   Eigen::Map<const Eigen::VectorXd> state() const { return {now(), step_.n}; }
   double state(int i) const { return now()[i]; }
+  // With sensors at their own rates these three are phase 0's; with a
+  // delay they are the filter's own, at k - D (header).
   const Mat& covariance() const { return P_; }         ///< steady-state a-posteriori
   const Mat& prior_covariance() const { return Pm_; }  ///< steady-state a-priori
   const KMat& gain() const { return K_; }
