@@ -5,6 +5,7 @@
 #include <cstring>
 #include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -126,25 +127,33 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
   const std::string no_solution =
       "sensors.estimator = kalman: the steady-state Riccati equation has no solution for this car and these sensors";
   // The triple (A, G, H) stands for the map X -> H + A' X (I + G X)^-1 A;
-  // one filter step (prior to prior) is (Ad', C' R^-1 C, Qd). The doubling
-  // composes a map with itself until H, the map of X = 0, is its fixed point.
-  auto doubling = [&](Mat Ak, Mat Gk, Mat Hk) {
+  // one filter step (prior to prior) is (Ad', C' R^-1 C, Qd). Map 1 then
+  // map 2 is (A1 W A2, G1 + A1 W G2 A1', H2 + A2' H1 W A2), W = (I + G2 H1)^-1
+  // (G and H kept symmetric).
+  struct Triple {
+    Mat A, G, H;
+  };
+  auto compose = [&](const Triple& t1, const Triple& t2) {
+    const Mat W = (I + t2.G * t1.H).inverse();
+    const Mat An = t1.A * W * t2.A;
+    const Mat Gn = t1.G + t1.A * W * t2.G * t1.A.transpose();
+    const Mat Hn = t2.H + t2.A.transpose() * t1.H * W * t2.A;
+    return Triple{An, 0.5 * (Gn + Gn.transpose()), 0.5 * (Hn + Hn.transpose())};
+  };
+  // The doubling composes a map with itself until H, the map of X = 0, is
+  // its fixed point.
+  auto doubling = [&](Triple t) {
     bool converged = false;
     for (int it = 0; it < 200 && !converged; ++it) {
-      const Mat Winv = (I + Gk * Hk).inverse();
-      const Mat An = Ak * Winv * Ak;
-      const Mat Gn = Gk + Ak * Winv * Gk * Ak.transpose();
-      const Mat Hn = Hk + Ak.transpose() * Hk * Winv * Ak;
-      converged = (Hn - Hk).norm() <= 1e-14 * std::max(1e-300, Hn.norm());
-      Ak = An;
-      Gk = 0.5 * (Gn + Gn.transpose());
-      Hk = 0.5 * (Hn + Hn.transpose());
+      Triple n2 = compose(t, t);
+      converged = (n2.H - t.H).norm() <= 1e-14 * std::max(1e-300, n2.H.norm());
+      t = std::move(n2);
     }
-    if (!converged || !Hk.allFinite()) throw ConfigError(no_solution);
-    return Hk;
+    if (!converged || !t.H.allFinite()) throw ConfigError(no_solution);
+    return t.H;
   };
   auto dare = [&](const RMat& R) {
-    const Mat Hk = doubling(Ad_.transpose(), C_.transpose() * R.inverse() * C_, Qd_);
+    const Mat Hk = doubling({Ad_.transpose(), C_.transpose() * R.inverse() * C_, Qd_});
     const KMat PCt = Hk * C_.transpose();
     const Mat Pp = (I - PCt * (C_ * PCt + R).inverse() * C_) * Hk;
     const Mat residual = Ad_ * Pp * Ad_.transpose() + Qd_ - Hk;
@@ -206,20 +215,10 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
         if (fresh(i, j)) G += C_.row(i).transpose() * C_.row(i) / R_(i, i);
       return G;
     };
-    // One period's map, phase 0's step first: (A1, G1, H1) then (A2, G2, H2) is
-    // (A1 W A2, G1 + A1 W G2 A1', H2 + A2' H1 W A2), W = (I + G2 H1)^-1.
-    Mat A = Ad_.transpose(), G = info(0), H = Qd_;
-    for (long j = 1; j < period; ++j) {
-      const Mat A2 = Ad_.transpose(), G2 = info(j);
-      const Mat W = (I + G2 * H).inverse();
-      const Mat An = A * W * A2;
-      const Mat Gn = G + A * W * G2 * A.transpose();
-      const Mat Hn = Qd_ + A2.transpose() * H * W * A2;
-      A = An;
-      G = 0.5 * (Gn + Gn.transpose());
-      H = 0.5 * (Hn + Hn.transpose());
-    }
-    const Mat Pm0 = doubling(A, G, H);  // the prior at phase 0 that one period maps to itself
+    // One period's map, phase 0's step first.
+    Triple period_map{Ad_.transpose(), info(0), Qd_};
+    for (long j = 1; j < period; ++j) period_map = compose(period_map, {Ad_.transpose(), info(j), Qd_});
+    const Mat Pm0 = doubling(period_map);  // the prior at phase 0 that one period maps to itself
     // Each phase's gain along that period, and the check that it closes.
     Mat Pm = Pm0, P0;
     std::vector<KMat> K(static_cast<std::size_t>(period));
