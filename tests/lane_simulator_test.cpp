@@ -106,9 +106,10 @@ TEST_CASE("lane simulator: every controller on every road class gives the scalar
   for (const std::string controller : {"passive", "hosm", "ihosm", "ann", "skyhook", "lqr", "raisc"}) {
     for (const char rc : std::string("ABCDEFGH")) {
       std::vector<ScenarioConfig> cfgs;
-      // More scenarios than one group, so that a group is padded; the hosm
-      // lanes carry different gains, as a swarm's particles do.
-      const int n = controller == "raisc" ? 2 : simd::kLanes + 2;
+      // Classes A-D: a pair group of 2 kLanes and a padded group of 3;
+      // E-H: one padded group of kLanes + 2 (a pair group, b half partly
+      // dead). The hosm lanes carry different gains, as a swarm's particles do.
+      const int n = controller == "raisc" ? 2 : (rc <= 'D' ? simd::kPairLanes + 3 : simd::kLanes + 2);
       for (int k = 0; k < n; ++k) {
         ScenarioConfig c = base(controller, std::string(1, rc), 11 + static_cast<std::uint64_t>(k % 3));
         if (controller == "hosm") {
@@ -128,15 +129,19 @@ TEST_CASE("lane simulator: every controller on every road class gives the scalar
 TEST_CASE("lane simulator: a diverging lane is masked, its neighbours and its own result are the scalar ones", "[lanes]") {
   // dt = 2 ms: stable for the nominal car, unstable (RK4) for a much stiffer
   // tyre or hydraulic mode, which lanes 1 and 2 carry.
+  // With 2 kLanes scenarios (one pair group) lane kLanes + 2, in the second
+  // vector, diverges as well.
+  for (const int lanes : {simd::kLanes, simd::kPairLanes})
   for (const std::string controller : {"hosm", "skyhook", "passive"}) {
     std::vector<ScenarioConfig> cfgs;
-    for (int k = 0; k < simd::kLanes; ++k) {
+    for (int k = 0; k < lanes; ++k) {
       ScenarioConfig c = base(controller, k == 3 ? "H" : "B", 3);
       c.simulation.dt = c.simulation.control_period = 2e-3;
       cfgs.push_back(c);
     }
     cfgs[1].vehicle.tire_stiffness *= 1000.0;
     cfgs[2].vehicle.tire_stiffness *= 500.0;
+    if (lanes > simd::kLanes) cfgs[static_cast<std::size_t>(simd::kLanes + 2)].vehicle.tire_stiffness *= 700.0;
     std::vector<std::unique_ptr<PreparedRun>> runs;
     for (const auto& c : cfgs) runs.push_back(prepare_run(c, DesignModel{ScenarioConfig{}.vehicle, c.actuator}));
     run_prepared(runs);
@@ -147,8 +152,8 @@ TEST_CASE("lane simulator: a diverging lane is masked, its neighbours and its ow
       check_same(runs[i]->run.result, scalar.result);
       bad += scalar.result.status != SimStatus::ok;
     }
-    INFO(controller);
-    CHECK(bad == 2);
+    INFO(controller << ", " << lanes << " lanes");
+    CHECK(bad == (lanes > simd::kLanes ? 3 : 2));
     CHECK(runs[1]->run.result.t_end != runs[2]->run.result.t_end);  // masked at different steps
     CHECK(runs[0]->run.result.status == SimStatus::ok);
   }

@@ -15,34 +15,40 @@
 namespace raisc {
 
 using simd::kLanes;
+using simd::kPairLanes;
+using simd::PairVec;
 using simd::Vec;
 
-int lane_count() { return kLanes; }
+int lane_count() { return kPairLanes; }
 
 namespace {
 
-/// A struct of T members, one lane per scalar struct: S<double> x kLanes -> S<Vec>.
-template <template <class> class S>
-S<Vec> gather(const std::array<const S<double>*, kLanes>& p) {
+/// The lanes of a vector type: kLanes for Vec, 2 kLanes for PairVec.
+template <class W>
+inline constexpr int kWidth = static_cast<int>(sizeof(W) / sizeof(double));
+
+/// A struct of T members, one lane per scalar struct: S<double> x lanes -> S<W>.
+template <template <class> class S, class W>
+S<W> gather(const std::array<const S<double>*, kWidth<W>>& p) {
   constexpr std::size_t n = sizeof(S<double>) / sizeof(double);
-  static_assert(sizeof(S<Vec>) == n * sizeof(Vec), "a struct of T members only");
+  static_assert(sizeof(S<W>) == n * sizeof(W), "a struct of T members only");
   double tmp[n];
-  Vec out[n];
-  for (int l = 0; l < kLanes; ++l) {
-    std::memcpy(tmp, p[l], sizeof tmp);
+  W out[n];
+  for (int l = 0; l < kWidth<W>; ++l) {
+    std::memcpy(tmp, p[static_cast<std::size_t>(l)], sizeof tmp);
     for (std::size_t j = 0; j < n; ++j) out[j][l] = tmp[j];
   }
-  S<Vec> r;
+  S<W> r;
   std::memcpy(&r, out, sizeof r);
   return r;
 }
 
-/// Lane l of a struct of T members: S<Vec> -> S<double> (gather's inverse).
-template <template <class> class S>
-S<double> lane_of(const S<Vec>& v, int l) {
+/// Lane l of a struct of T members: S<W> -> S<double> (gather's inverse).
+template <template <class> class S, class W>
+S<double> lane_of(const S<W>& v, int l) {
   constexpr std::size_t n = sizeof(S<double>) / sizeof(double);
-  static_assert(sizeof(S<Vec>) == n * sizeof(Vec), "a struct of T members only");
-  Vec in[n];
+  static_assert(sizeof(S<W>) == n * sizeof(W), "a struct of T members only");
+  W in[n];
   double tmp[n];
   std::memcpy(in, &v, sizeof in);
   for (std::size_t j = 0; j < n; ++j) tmp[j] = in[j][l];
@@ -51,17 +57,18 @@ S<double> lane_of(const S<Vec>& v, int l) {
   return r;
 }
 
-/// One group of up to kLanes setups (lanes past `count` repeat lane 0 and
-/// start dead).
+/// One group of up to kPairLanes setups (lanes past `count` repeat lane 0
+/// and start dead); up to kLanes run as one Vec, more as a PairVec.
 struct Group {
-  std::array<const SimulationSetup*, kLanes> su{};
+  std::array<const SimulationSetup*, kPairLanes> su{};
   int count = 0;
 };
 
 /// Whether HOSM-NSTSM's law runs in lanes: every lane a hosm controller.
-std::array<const HosmNstsmController*, kLanes> hosm_lanes(const Group& g) {
-  std::array<const HosmNstsmController*, kLanes> h{};
-  for (int l = 0; l < kLanes; ++l) {
+template <int L>
+std::array<const HosmNstsmController*, L> hosm_lanes(const Group& g) {
+  std::array<const HosmNstsmController*, L> h{};
+  for (std::size_t l = 0; l < L; ++l) {
     h[l] = dynamic_cast<const HosmNstsmController*>(g.su[l]->controller);
     if (!h[l]) return {};
   }
@@ -70,14 +77,17 @@ std::array<const HosmNstsmController*, kLanes> hosm_lanes(const Group& g) {
 
 /// Whether every lane's controller reads the true state (the ideal,
 /// noiseless suite): then the measurement is the lanes' state itself.
-bool true_state(const Group& g) {
-  for (int l = 0; l < kLanes; ++l)
-    if (!g.su[l]->sensors.ideal() || !g.su[l]->sensor.noiseless()) return false;
+bool true_state(const Group& g, int lanes) {
+  for (int l = 0; l < lanes; ++l)
+    if (!g.su[static_cast<std::size_t>(l)]->sensors.ideal() || !g.su[static_cast<std::size_t>(l)]->sensor.noiseless())
+      return false;
   return true;
 }
 
-template <bool kActuator>
+/// The group's runs with W = Vec (kLanes) or PairVec (2 kLanes lanes).
+template <bool kActuator, class W>
 void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<std::size_t>& index) {
+  constexpr int L = kWidth<W>;
   const SimulationSetup& first = *g.su[0];
   const SimulationParams& sp = first.sim;
   const long nsteps = sp.steps();
@@ -87,8 +97,8 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
 
   // The road of each lane on the RK4 stage grid, one table per distinct road.
   std::map<const RoadSignal*, std::vector<double>> tables;
-  std::array<const double*, kLanes> xf_tab{};
-  for (int l = 0; l < kLanes; ++l) {
+  std::array<const double*, L> xf_tab{};
+  for (std::size_t l = 0; l < L; ++l) {
     auto [it, fresh] = tables.try_emplace(g.su[l]->road);
     if (fresh) {
       const RoadSampler xf(*g.su[l]->road, 0.5 * h);
@@ -100,57 +110,57 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   // Lanes on one road realisation (particles of a swarm) read it once.
   const bool one_road = tables.size() == 1;
   auto road = [&](long k) {
-    if (one_road) return simd::broadcast(xf_tab[0][k], Vec{});
-    Vec v;
-    for (int l = 0; l < kLanes; ++l) v[l] = xf_tab[l][k];
+    if (one_road) return simd::broadcast(xf_tab[0][k], W{});
+    W v;
+    for (int l = 0; l < L; ++l) v[l] = xf_tab[static_cast<std::size_t>(l)][k];
     return v;
   };
 
-  std::array<const PlantCoeffs<double>*, kLanes> pc{};
-  Vec umax{};
-  for (int l = 0; l < kLanes; ++l) {
-    pc[l] = &g.su[l]->plant->coeffs();
-    umax[l] = g.su[l]->plant->actuator().max_valve_opening;
+  std::array<const PlantCoeffs<double>*, L> pc{};
+  W umax{};
+  for (int l = 0; l < L; ++l) {
+    pc[static_cast<std::size_t>(l)] = &g.su[static_cast<std::size_t>(l)]->plant->coeffs();
+    umax[l] = g.su[static_cast<std::size_t>(l)]->plant->actuator().max_valve_opening;
   }
-  const PlantCoeffs<Vec> c = gather<PlantCoeffs>(pc);
+  const PlantCoeffs<W> c = gather<PlantCoeffs, W>(pc);
 
   // The controller: HOSM-NSTSM's law in lanes, or each lane's scalar sample.
-  const auto hosm = hosm_lanes(g);
+  const auto hosm = hosm_lanes<L>(g);
   const bool vector_law = kActuator && hosm[0] != nullptr;
-  std::optional<HosmCoeffs<Vec>> hc;
+  std::optional<HosmCoeffs<W>> hc;
   if (vector_law) {
-    std::array<const HosmCoeffs<double>*, kLanes> p{};
-    for (int l = 0; l < kLanes; ++l) p[l] = &hosm[l]->coeffs();
-    hc = gather<HosmCoeffs>(p);
+    std::array<const HosmCoeffs<double>*, L> p{};
+    for (std::size_t l = 0; l < L; ++l) p[l] = &hosm[l]->coeffs();
+    hc = gather<HosmCoeffs, W>(p);
   }
-  Vec i1{}, i2{};  // the law's integrals (vector_law)
-  std::vector<std::unique_ptr<ControlSample>> sample(kLanes);
-  std::array<ControllerState, kLanes> cs{};
+  W i1{}, i2{};  // the law's integrals (vector_law)
+  std::vector<std::unique_ptr<ControlSample>> sample(L);
+  std::array<ControllerState, L> cs{};
   // Sensors and estimators stay scalar, one per lane (their own state and
   // noise streams); with the vector law only the measurement crosses over.
-  const bool measured_lanes = kActuator && !(vector_law && true_state(g));
-  for (int l = 0; l < kLanes; ++l) {
+  const bool measured_lanes = kActuator && !(vector_law && true_state(g, L));
+  for (std::size_t l = 0; l < L; ++l) {
     g.su[l]->controller->reset(cs[l]);
     if (measured_lanes) sample[l] = std::make_unique<ControlSample>(*g.su[l]);
   }
 
-  PlantStateT<Vec> s;
+  PlantStateT<W> s;
   {
-    const Vec x0 = road(0);
-    Vec init{};
-    for (int l = 0; l < kLanes; ++l) init[l] = g.su[l]->sim.initial_stroke;
+    const W x0 = road(0);
+    W init{};
+    for (int l = 0; l < L; ++l) init[l] = g.su[static_cast<std::size_t>(l)]->sim.initial_stroke;
     s.xb = x0 + init;
     s.xw = x0;
   }
   const WkFilter wk(1.0 / h);
   const auto& sections = wk.sections();
-  Vec z1[4] = {}, z2[4] = {};
-  RunAccumulator<Vec> acc;
-  Vec u{}, max_u{}, saturated{};
+  W z1[4] = {}, z2[4] = {};
+  RunAccumulator<W> acc;
+  W u{}, max_u{}, saturated{};
   long samples = 0;
-  std::array<bool, kLanes> live{};
+  std::array<bool, L> live{};
   int live_count = 0;
-  for (int l = 0; l < g.count; ++l) live[l] = true, ++live_count;
+  for (std::size_t l = 0; l < static_cast<std::size_t>(g.count); ++l) live[l] = true, ++live_count;
 
   auto finish = [&](int l, SimStatus status, std::string message, double t_end, long steps) {
     SimResult r;
@@ -158,23 +168,24 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     r.message = std::move(message);
     r.t_end = t_end;
     r.steps = steps;
-    r.metrics = finish_metrics(lane_of<RunAccumulator>(acc, l), max_u[l], samples ? saturated[l] / samples : 0.0,
-                               g.su[l]->limits, status == SimStatus::ok);
-    out[index[l]] = std::move(r);
-    live[l] = false;
+    const auto ul = static_cast<std::size_t>(l);
+    r.metrics = finish_metrics(lane_of<RunAccumulator, W>(acc, l), max_u[l], samples ? saturated[l] / samples : 0.0,
+                               g.su[ul]->limits, status == SimStatus::ok);
+    out[index[ul]] = std::move(r);
+    live[ul] = false;
     --live_count;
     // Masked from here on: a benign state, its sums never read again.
     s.xb[l] = s.vb[l] = s.xw[l] = s.vw[l] = s.fa[l] = 0.0;
     u[l] = i1[l] = i2[l] = 0.0;
   };
 
-  auto record = [&](long n, Vec xfn) {
-    const Vec ab = plant_body_acc(c, s);
-    Vec wab = ab;
+  auto record = [&](long n, W xfn) {
+    const W ab = plant_body_acc(c, s);
+    W wab = ab;
     for (int i = 0; i < 4; ++i) wab = sections[static_cast<std::size_t>(i)].step(wab, z1[i], z2[i]);
     if (n >= settle_step) {
-      const Vec d = s.stroke();
-      const Vec tlr = plant_tire_load_ratio(c, s, xfn);
+      const W d = s.stroke();
+      const W tlr = plant_tire_load_ratio(c, s, xfn);
       acc.add(ab, wab, d, s.fa, tlr, plant_wheel_acc(c, s, xfn));
     }
   };
@@ -182,40 +193,45 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   long control_in = 0;  // steps to the next controller sample (no integer division per step)
   for (long n = 0; n < nsteps && live_count > 0; ++n) {
     const double t = h * static_cast<double>(n);
-    const Vec xf0 = road(2 * n);
+    const W xf0 = road(2 * n);
     if (control_in-- == 0) {
       control_in = every - 1;
       if constexpr (kActuator) {
-        Vec raw;
+        W raw;
         if (vector_law) {
-          Vec stroke = s.xb - s.xw, rate = s.vb - s.vw, force = s.fa, tire = s.xw - xf0;
+          W stroke = s.xb - s.xw, rate = s.vb - s.vw, force = s.fa, tire = s.xw - xf0;
           if (measured_lanes)
-            for (int l = 0; l < kLanes; ++l)
-              if (live[l]) {
-                const Measurement m = sample[l]->measure(lane_of<PlantStateT>(s, l), xf0[l], t);
+            for (int l = 0; l < L; ++l)
+              if (live[static_cast<std::size_t>(l)]) {
+                const Measurement m =
+                    sample[static_cast<std::size_t>(l)]->measure(lane_of<PlantStateT, W>(s, l), xf0[l], t);
                 stroke[l] = m.stroke, rate[l] = m.stroke_rate, force[l] = m.force, tire[l] = m.tire_deflection;
               }
-          const HosmTermsT<Vec> terms = hosm_terms(*hc, stroke, rate, force, tire, i1, i2);
+          const HosmTermsT<W> terms = hosm_terms(*hc, stroke, rate, force, tire, i1, i2);
           hosm_integrate(*hc, terms, sp.control_period, i1, i2);
           raw = terms.u;
         } else {
-          raw = Vec{};
-          for (int l = 0; l < kLanes; ++l)
-            if (live[l]) raw[l] = sample[l]->command(lane_of<PlantStateT>(s, l), xf0[l], t, cs[l]);
+          raw = W{};
+          for (int l = 0; l < L; ++l) {
+            const auto ul = static_cast<std::size_t>(l);
+            if (live[ul]) raw[l] = sample[ul]->command(lane_of<PlantStateT, W>(s, l), xf0[l], t, cs[ul]);
+          }
         }
         const auto ok = simd::finite(raw);
         if (simd::any(~ok)) {
-          for (int l = 0; l < kLanes; ++l)
-            if (live[l] && !ok[l]) finish(l, SimStatus::diverged, nonfinite_command_message(t, *g.su[l]->controller), t, n);
-          raw = ok ? raw : Vec{};
+          for (int l = 0; l < L; ++l) {
+            const auto ul = static_cast<std::size_t>(l);
+            if (live[ul] && !ok[l]) finish(l, SimStatus::diverged, nonfinite_command_message(t, *g.su[ul]->controller), t, n);
+          }
+          raw = simd::select(ok, raw, W{});
         }
         // std::clamp(raw, -umax, umax): (v < lo) ? lo : (hi < v) ? hi : v
-        u = raw < -umax ? -umax : (umax < raw ? umax : raw);
+        u = simd::select(raw < -umax, -umax, simd::select(umax < raw, umax, raw));
         if (measured_lanes)
-          for (int l = 0; l < kLanes; ++l)
-            if (live[l]) sample[l]->applied(u[l]);
+          for (int l = 0; l < L; ++l)
+            if (live[static_cast<std::size_t>(l)]) sample[static_cast<std::size_t>(l)]->applied(u[l]);
         ++samples;
-        saturated = simd::abs(u) >= umax ? saturated + 1.0 : saturated;
+        saturated = simd::select(simd::abs(u) >= umax, saturated + 1.0, saturated);
         max_u = simd::max(max_u, simd::abs(u));
       }
     }
@@ -225,16 +241,17 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     if (simd::any(bad)) {
       const double t1 = h * static_cast<double>(n + 1);
       const auto finite = plant_finite(s);
-      for (int l = 0; l < kLanes; ++l)
-        if (live[l] && bad[l])
-          finish(l, SimStatus::diverged, plant_divergence_message(t1, finite[l] != 0, *g.su[l]->controller, h), t1,
+      for (int l = 0; l < L; ++l)
+        if (live[static_cast<std::size_t>(l)] && bad[l])
+          finish(l, SimStatus::diverged,
+                 plant_divergence_message(t1, finite[l] != 0, *g.su[static_cast<std::size_t>(l)]->controller, h), t1,
                  n + 1);
     }
   }
   if (live_count == 0) return;
   record(nsteps, road(2 * nsteps));
-  for (int l = 0; l < kLanes; ++l)
-    if (live[l]) finish(l, SimStatus::ok, {}, h * static_cast<double>(nsteps), nsteps);
+  for (int l = 0; l < L; ++l)
+    if (live[static_cast<std::size_t>(l)]) finish(l, SimStatus::ok, {}, h * static_cast<double>(nsteps), nsteps);
 }
 
 }  // namespace
@@ -256,18 +273,21 @@ std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups
       done[i] = true;
       continue;
     }
-    // The next kLanes compatible setups from i on, in order.
+    // The next kPairLanes compatible setups from i on, in order.
     Group g;
     std::vector<std::size_t> index;
-    for (std::size_t j = i; j < setups.size() && g.count < kLanes; ++j)
+    for (std::size_t j = i; j < setups.size() && g.count < kPairLanes; ++j)
       if (!done[j] && lane_compatible(setups[i], setups[j])) {
         g.su[static_cast<std::size_t>(g.count++)] = &setups[j];
         index.push_back(j);
         done[j] = true;
       }
-    for (int l = g.count; l < kLanes; ++l) g.su[static_cast<std::size_t>(l)] = g.su[0], index.push_back(index[0]);
-    if (setups[i].controller->uses_actuator()) run_group<true>(g, out, index);
-    else run_group<false>(g, out, index);
+    const bool pair = g.count > kLanes;
+    for (int l = g.count; l < (pair ? kPairLanes : kLanes); ++l)
+      g.su[static_cast<std::size_t>(l)] = g.su[0], index.push_back(index[0]);
+    const bool actuator = setups[i].controller->uses_actuator();
+    if (pair) actuator ? run_group<true, PairVec>(g, out, index) : run_group<false, PairVec>(g, out, index);
+    else actuator ? run_group<true, Vec>(g, out, index) : run_group<false, Vec>(g, out, index);
   }
   return out;
 }

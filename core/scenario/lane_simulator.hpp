@@ -1,6 +1,7 @@
 #pragma once
-// The lane simulator (issue 18): simd::kLanes closed-loop runs advanced in
-// lockstep, one scenario per lane (particles x road realisations x plant
+// The lane simulator (issue 18): up to 2 simd::kLanes closed-loop runs
+// advanced in lockstep (one vector, or a simd::Pair of two whose
+// operations alternate so that their latencies overlap), one scenario per lane (particles x road realisations x plant
 // scatter), the plant, the road lookup, the metrics and, for HOSM-NSTSM on
 // the ideal suite, the controller law all in vector lanes. Other designs,
 // and every design on noisy or realistic sensors, sample their controller
@@ -22,12 +23,14 @@ namespace raisc {
 /// parameters, both with or both without the actuator, no trace observer).
 bool lane_compatible(const SimulationSetup& first, const SimulationSetup& other);
 
-/// Runs every setup (any number; compatible ones in groups of kLanes, the
+/// Runs every setup (any number; compatible ones in groups of up to
+/// 2 kLanes, one vector for kLanes or fewer, a pair above; the
 /// rest one by one with simulate()) and returns their results in order.
 /// Throws ConfigError for an invalid setup, as simulate() does.
 std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups);
 
-/// The lane count of this build (simd::kLanes).
+/// The widest lane group of this build (simd::kPairLanes = 2 kLanes): the
+/// batch evaluator's group size.
 int lane_count();
 
 }  // namespace raisc

@@ -22,6 +22,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #ifndef RAISC_LANES
 #define RAISC_LANES 4
@@ -101,12 +102,85 @@ RAISC_KERNEL bool any(IVec m) {
 RAISC_KERNEL double lane(double x, int) { return x; }
 RAISC_KERNEL double lane(Vec x, int i) { return x[i]; }
 
+// ---- a pair of vectors: 2 kLanes scenarios as one value -------------------
+/// Two vectors advanced as one value (a lane group of 2 kLanes scenarios,
+/// lane i < kLanes in a, the others in b). Every operation is applied to a
+/// and then to b, so the two halves' dependency chains alternate in the
+/// instruction stream and the core overlaps their latencies: HOSM-NSTSM's
+/// law is a chain of eight dependent exp and log (each ending in a
+/// division), which leaves a single vector's execution units mostly idle.
+/// Each half runs exactly the operations of a Vec, so a lane's bits do not
+/// change. (A 16-double GCC vector does the same arithmetic, but GCC builds
+/// its broadcasts through the stack, lane by lane: half the throughput of 8
+/// lanes on this project's VM.)
+template <class V>
+struct Pair {
+  V a, b;
+  static constexpr int kHalf = static_cast<int>(sizeof(V) / sizeof(double));
+  RAISC_KERNEL auto& operator[](int i) { return i < kHalf ? a[i] : b[i - kHalf]; }
+  RAISC_KERNEL auto operator[](int i) const { return i < kHalf ? a[i] : b[i - kHalf]; }
+  RAISC_KERNEL Pair& operator+=(const Pair& o) { return a += o.a, b += o.b, *this; }
+  RAISC_KERNEL Pair operator-() const { return {-a, -b}; }
+  RAISC_KERNEL Pair operator~() const { return {~a, ~b}; }
+};
+using PairVec = Pair<Vec>;
+using PairIVec = Pair<IVec>;
+inline constexpr int kPairLanes = 2 * kLanes;
+
+template <class T> inline constexpr bool is_pair = false;
+template <class V> inline constexpr bool is_pair<Pair<V>> = true;
+/// A scalar operand of a pair's operator (a constant of the law, a shift).
+template <class S> concept PairScalar = std::is_arithmetic_v<S>;
+
+#define RAISC_PAIR_OPERATOR(op)                                                                     \
+  template <class V> RAISC_KERNEL auto operator op(const Pair<V>& x, const Pair<V>& y) {            \
+    return Pair<decltype(x.a op y.a)>{x.a op y.a, x.b op y.b};                                      \
+  }                                                                                                 \
+  template <class V, PairScalar S> RAISC_KERNEL auto operator op(const Pair<V>& x, S y) {           \
+    return Pair<decltype(x.a op y)>{x.a op y, x.b op y};                                            \
+  }                                                                                                 \
+  template <class V, PairScalar S> RAISC_KERNEL auto operator op(S x, const Pair<V>& y) {           \
+    return Pair<decltype(x op y.a)>{x op y.a, x op y.b};                                            \
+  }
+RAISC_PAIR_OPERATOR(+)
+RAISC_PAIR_OPERATOR(-)
+RAISC_PAIR_OPERATOR(*)
+RAISC_PAIR_OPERATOR(/)
+RAISC_PAIR_OPERATOR(<)
+RAISC_PAIR_OPERATOR(>)
+RAISC_PAIR_OPERATOR(<=)
+RAISC_PAIR_OPERATOR(>=)
+RAISC_PAIR_OPERATOR(==)
+RAISC_PAIR_OPERATOR(!=)
+RAISC_PAIR_OPERATOR(&)
+RAISC_PAIR_OPERATOR(|)
+RAISC_PAIR_OPERATOR(<<)
+RAISC_PAIR_OPERATOR(>>)
+#undef RAISC_PAIR_OPERATOR
+
+template <class V> RAISC_KERNEL Pair<V> broadcast(double x, Pair<V>) { return {broadcast(x, V{}), broadcast(x, V{})}; }
+template <class M, class V> RAISC_KERNEL Pair<V> select(Pair<M> m, Pair<V> a, Pair<V> b) {
+  return {select(m.a, a.a, b.a), select(m.b, a.b, b.b)};
+}
+template <class V> RAISC_KERNEL Pair<V> abs(Pair<V> x) { return {abs(x.a), abs(x.b)}; }
+template <class V> RAISC_KERNEL Pair<V> max(Pair<V> a, Pair<V> b) { return {max(a.a, b.a), max(a.b, b.b)}; }
+template <class V> RAISC_KERNEL Pair<V> min(Pair<V> a, Pair<V> b) { return {min(a.a, b.a), min(a.b, b.b)}; }
+template <class V> RAISC_KERNEL Pair<V> sign(Pair<V> x) { return {sign(x.a), sign(x.b)}; }
+template <class V> RAISC_KERNEL Pair<V> sqrt(Pair<V> x) { return {sqrt(x.a), sqrt(x.b)}; }
+template <class V> RAISC_KERNEL auto finite(Pair<V> x) { return Pair<decltype(finite(x.a))>{finite(x.a), finite(x.b)}; }
+template <class M> RAISC_KERNEL bool any(Pair<M> m) { return any(m.a | m.b); }
+template <class V> RAISC_KERNEL double lane(Pair<V> x, int i) { return x[i]; }
+
 // ---- bit-level helpers (exact operations) ---------------------------------
 namespace detail {
 RAISC_KERNEL std::int64_t bits(double x) { return std::bit_cast<std::int64_t>(x); }
 RAISC_KERNEL IVec bits(Vec x) { return (IVec)x; }
 RAISC_KERNEL double from_bits(std::int64_t b, double) { return std::bit_cast<double>(b); }
 RAISC_KERNEL Vec from_bits(IVec b, Vec) { return (Vec)b; }
+template <class V> RAISC_KERNEL auto bits(Pair<V> x) { return Pair<decltype(bits(x.a))>{bits(x.a), bits(x.b)}; }
+template <class M, class V> RAISC_KERNEL Pair<V> from_bits(Pair<M> b, Pair<V>) {
+  return {from_bits(b.a, V{}), from_bits(b.b, V{})};
+}
 template <class T> using Int = decltype(bits(T{}));
 
 /// round(x) for |x| < 2^51 by the 1.5 * 2^52 trick (round half to even), exact.

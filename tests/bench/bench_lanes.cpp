@@ -8,7 +8,8 @@
 // 2. the passive car, the whole loop (simulate vs simulate_lanes);
 // 3. HOSM-NSTSM closed loop at the default 5 kHz sampling, every scenario
 //    its own gains and its own road (simulate vs simulate_lanes), and the
-//    same with the roads shared (particles on one realisation);
+//    same with the roads shared (particles on one realisation); with more
+//    than kLanes scenarios the lanes run as pair groups (simd::Pair);
 // 4. the road table (make_road) against one run's cost: what sharing it saves.
 // The lane results are checked equal to the scalar ones (bits) before the
 // figures are printed.
@@ -74,7 +75,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_lanes [seconds 0..1000] [scenarios 1..1024]\n");
     return 2;
   }
-  std::printf("bench_lanes: %d lanes, %d scenarios of %g s, dt 1e-4 s, one core\n", kLanes, n, duration);
+  std::printf("bench_lanes: %d lanes a vector, groups of up to %d (two vectors), %d scenarios of %g s, dt 1e-4 s, one core\n",
+              kLanes, simd::kPairLanes, n, duration);
 
   // 1. The raw plant kernels.
   {
