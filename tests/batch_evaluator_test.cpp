@@ -17,7 +17,7 @@ struct Throwing final : Problem {
   std::size_t constraint_count() const override { return 0; }
   Evaluation evaluate(const std::vector<double>& x) const override {
     if (x[0] > 0.5) throw std::runtime_error("boom at " + std::to_string(x[0]));
-    return {x[0], {}};
+    return {x[0], {}, true, "ok", {}};
   }
 };
 }  // namespace

@@ -106,10 +106,14 @@ TEST_CASE("lane simulator: every controller on every road class gives the scalar
   for (const std::string controller : {"passive", "hosm", "ihosm", "ann", "skyhook", "lqr", "raisc"}) {
     for (const char rc : std::string("ABCDEFGH")) {
       std::vector<ScenarioConfig> cfgs;
-      // Classes A-D: a pair group of 2 kLanes and a padded group of 3;
-      // E-H: one padded group of kLanes + 2 (a pair group, b half partly
-      // dead). The hosm lanes carry different gains, as a swarm's particles do.
-      const int n = controller == "raisc" ? 2 : (rc <= 'D' ? simd::kPairLanes + 3 : simd::kLanes + 2);
+      // Classes A-D: a pair group of 2 kLanes and a padded vector of 3;
+      // E-H: a pair group whose second vector is mostly dead (kLanes + 2,
+      // kLanes + 3). The hosm lanes carry different gains, as a swarm's
+      // particles do.
+      const int n = controller == "raisc" ? 2
+                    : rc <= 'D'          ? simd::kPairLanes + 3
+                    : rc <= 'F'          ? simd::kLanes + 2
+                                         : simd::kLanes + 3;
       for (int k = 0; k < n; ++k) {
         ScenarioConfig c = base(controller, std::string(1, rc), 11 + static_cast<std::uint64_t>(k % 3));
         if (controller == "hosm") {
@@ -166,6 +170,20 @@ TEST_CASE("lane simulator: sensor noise, realistic sensors and the estimators, p
       ScenarioConfig c = base(k % 2 ? "hosm" : (estimator == "kalman" ? "skyhook" : "hosm"), "C", 5 + static_cast<std::uint64_t>(k));
       c.sensors.suite = "realistic";
       c.sensors.estimator = estimator;
+      cfgs.push_back(c);
+    }
+    compare(cfgs);
+  }
+  // Skyhook's and LQR's state feedback and I-HOSM's law in lanes on measured channels: every
+  // lane of a group the same design (a pair group, then a vector group).
+  for (const std::string controller : {"skyhook", "lqr", "ihosm"}) {
+    std::vector<ScenarioConfig> cfgs;
+    for (int k = 0; k < simd::kPairLanes + 3; ++k) {
+      ScenarioConfig c = base(controller, "C", 61 + static_cast<std::uint64_t>(k));
+      c.sensors.suite = "realistic";
+      c.sensors.estimator = "kalman";  // direct and levant cannot give the velocities
+      if (k % 3 == 0) c.sensors.stroke.delay_s = 4e-4;
+      if (controller == "skyhook") c.controller.skyhook.c_sky = 1000.0 + 250.0 * k;
       cfgs.push_back(c);
     }
     compare(cfgs);

@@ -205,8 +205,8 @@ TEST_CASE("the design front problem's objectives and constraints are its runs' m
   std::vector<std::string> pieces;
   for (std::size_t k = 0; k < p.pieces(); ++k) pieces.push_back(p.evaluate_piece(x, k));
   CHECK(evaluation_bytes(p.combine(x, pieces)) == evaluation_bytes(e));
-  CHECK_THROWS_WITH(DesignFrontProblem(TuningScenario{c, seeds}, {"rms_body_acc"}), Catch::Contains("at least 2"));
-  CHECK_THROWS_WITH(DesignFrontProblem(TuningScenario{c, seeds}, {"rms_body_acc", "comfort"}),
+  CHECK_THROWS_WITH(DesignFrontProblem(TuningScenario{c, seeds, "rms_body_acc", {}}, {"rms_body_acc"}), Catch::Contains("at least 2"));
+  CHECK_THROWS_WITH(DesignFrontProblem(TuningScenario{c, seeds, "rms_body_acc", {}}, {"rms_body_acc", "comfort"}),
                     Catch::Contains("'comfort' is not an objective"));
 }
 

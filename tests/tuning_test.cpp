@@ -52,7 +52,7 @@ TEST_CASE("a diverged run is infeasible with a finite worst fitness", "[tuning]"
   ScenarioConfig c = short_scenario("skyhook");
   c.simulation.dt = 0.01;  // RK4 unstable on the hydraulic mode
   c.simulation.control_period = 0.01;
-  TuningScenario s{c, {1}, "rms_body_acc"};
+  TuningScenario s{c, {1}, "rms_body_acc", {}};
   const TuningProblem p(s);
   const Evaluation e = p.evaluate({2500.0, 0.0});
   CHECK_FALSE(e.ok);
@@ -61,12 +61,12 @@ TEST_CASE("a diverged run is infeasible with a finite worst fitness", "[tuning]"
   CHECK(std::isfinite(e.violation()));
   CHECK_THAT(e.status, Catch::StartsWith("diverged at t = "));
   // A feasible real run beats it.
-  TuningScenario good{short_scenario("skyhook"), {1}, "rms_body_acc"};
+  TuningScenario good{short_scenario("skyhook"), {1}, "rms_body_acc", {}};
   CHECK(better(TuningProblem(good).evaluate({2500.0, 0.0}), e));
 }
 
 TEST_CASE("constraints are g(x) <= 0 against the limits", "[tuning]") {
-  TuningScenario s{short_scenario("skyhook"), {1}, "rms_body_acc"};
+  TuningScenario s{short_scenario("skyhook"), {1}, "rms_body_acc", {}};
   const TuningProblem p(s);
   const GainScore g = p.score({2500.0, 0.0});
   REQUIRE(g.runs.size() == 1);
@@ -74,7 +74,7 @@ TEST_CASE("constraints are g(x) <= 0 against the limits", "[tuning]") {
   CHECK(g.evaluation.constraints[1] == Approx(g.runs[0].max_abs_force / 1500.0 - 1.0));
   CHECK(g.evaluation.constraints[2] == Approx(g.runs[0].max_tire_load_ratio - 1.0));
   CHECK(g.evaluation.objective == Approx(g.runs[0].rms_body_acc));
-  CHECK_THROWS_WITH(TuningProblem(TuningScenario{short_scenario("passive"), {1}, "rms_body_acc"}),
+  CHECK_THROWS_WITH(TuningProblem(TuningScenario{short_scenario("passive"), {1}, "rms_body_acc", {}}),
                     Catch::Contains("has no tuned gains"));
 }
 
@@ -116,7 +116,7 @@ TEST_CASE("the tuning problem aggregates each constraint over its realisations",
   // Each realisation on its own: its g_3 (S_c).
   std::vector<double> g3;
   for (auto s : seeds) {
-    const GainScore one = TuningProblem(TuningScenario{base, {s}, "rms_body_acc"}).score({2500.0, 0.0});
+    const GainScore one = TuningProblem(TuningScenario{base, {s}, "rms_body_acc", {}}).score({2500.0, 0.0});
     g3.push_back(one.evaluation.constraints[2]);
   }
   std::vector<double> sorted = g3;

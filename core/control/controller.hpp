@@ -14,6 +14,9 @@
 
 namespace raisc {
 
+template <class T>
+struct StateFeedbackCoeffs;  // state_feedback.hpp
+
 /// Evolving quantities of a controller (integrals, filters, network state).
 /// Fixed size so that a run allocates nothing per step.
 struct ControllerState {
@@ -40,6 +43,11 @@ class Controller {
   virtual double command(const Measurement& m, double dt, ControllerState& s) const = 0;
   /// A design's discrete mode for traces (RAISC: the gain set in use), -1 if none.
   virtual int mode(const ControllerState&) const { return -1; }
+  /// The design's law when it is linear state feedback through the force
+  /// loop (skyhook, LQR; state_feedback.hpp), whose command() is exactly
+  /// state_feedback_command of these coefficients: the lane simulator then
+  /// runs the law in lanes. nullptr for every other design.
+  virtual const StateFeedbackCoeffs<double>* state_feedback() const { return nullptr; }
 };
 
 /// Spring and damper alone (Table 4 "Passive"): the actuator is absent.

@@ -10,20 +10,51 @@
 // linearisation of the valve; Alleyne & Hedrick's force-tracking loop).
 // lambda_1 is evaluated for the sign of U, which is the sign of the bracket.
 // F_d is first limited to +-force_limit.
-#include "core/sensor/measurement.hpp"
+//
+// Written once as a template over the value type (T = double for the
+// controllers, simd::Vec or simd::PairVec for the lane simulator's
+// state-feedback law, state_feedback.hpp), so both paths give the same bits.
 #include "core/model/actuator_params.hpp"
+#include "core/sensor/measurement.hpp"
+#include "core/simd/lanes.hpp"
 
 namespace raisc {
+
+/// The loop's constants, per lane when T is a lane vector.
+template <class T>
+struct ForceLoopCoeffs {
+  T kf;              ///< bandwidth k_f [1/s]
+  T fmax;            ///< |F_d| limit [N]
+  T valve_k, ps;     ///< A_p C_d w alpha / sqrt(rho) of eq (35), P_s [Pa]
+  T inv_ap;          ///< 1/A_p [1/m^2]
+  T leak, hyd_k;     ///< C_tp alpha [1/s], A_p^2 alpha [N s/m^2 ... N/m per m/s]
+};
+
+/// Valve opening U [m] that drives the measured force [N] to f_desired [N]
+/// with the measured stroke rate [m/s] (the bracket above over lambda_1 of
+/// eq (35), |dp| floored at 1e-3 P_s).
+template <class T>
+RAISC_KERNEL T force_loop_command(const ForceLoopCoeffs<T>& c, T force, T stroke_rate, T f_desired) {
+  using namespace simd;
+  // std::clamp(F_d, -fmax, fmax): (v < lo) ? lo : (hi < v) ? hi : v
+  const T fd = select(f_desired < -c.fmax, -c.fmax, select(c.fmax < f_desired, c.fmax, f_desired));
+  const T n = c.leak * force + c.hyd_k * stroke_rate + c.kf * (fd - force);
+  const T lam = c.valve_k * sqrt(max(abs(c.ps - sign(n) * force * c.inv_ap), 1e-3 * c.ps));
+  return n / lam;
+}
 
 class ForceLoop {
  public:
   ForceLoop(const ActuatorParams& model, double bandwidth, double force_limit);
   /// Valve opening [m] that drives the measured force m.force to f_desired.
-  double command(const Measurement& m, double f_desired) const;
-  double bandwidth() const { return kf_; }
+  double command(const Measurement& m, double f_desired) const {
+    return force_loop_command(c_, m.force, m.stroke_rate, f_desired);
+  }
+  double bandwidth() const { return c_.kf; }
+  const ForceLoopCoeffs<double>& coeffs() const { return c_; }
 
  private:
-  double kf_, fmax_, valve_k_, ps_, inv_ap_, leak_, hyd_k_;
+  ForceLoopCoeffs<double> c_;
 };
 
 }  // namespace raisc

@@ -34,42 +34,30 @@ std::string IhosmParams::validate() const {
 
 IhosmController::IhosmController(const IhosmParams& p, const VehicleParams& v, const ActuatorParams& a) : p_(p) {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
-  mb_ = v.sprung_mass;
-  ks_ = v.spring_stiffness;
-  kn_ = v.spring_cubic;
-  cp_ = v.damping;
-  leak_ = a.leakage * a.alpha;
-  hyd_k_ = a.piston_area * a.piston_area * a.alpha;
-  valve_k_ = a.valve_coefficient();
-  ps_ = a.supply_pressure;
-  inv_ap_ = 1.0 / a.piston_area;
+  c_ = {p.k1,
+        p.c1,
+        p.k_x,
+        1.5 * std::sqrt(p.L),
+        1.1 * p.L,
+        p.k2,
+        p.force_limit,
+        v.sprung_mass,
+        v.spring_stiffness,
+        v.spring_cubic,
+        v.damping,
+        a.leakage * a.alpha,
+        a.piston_area * a.piston_area * a.alpha,
+        a.valve_coefficient(),
+        a.supply_pressure,
+        1.0 / a.piston_area};
 }
 
 double IhosmController::command(const Measurement& m, double dt, ControllerState& s) const {
   // State: v[0] = q = int xb', v[1] = int z, v[2] = int sign(sigma).
-  const IhosmParams& p = p_;
-  const double x1 = m.stroke, x2 = m.stroke_rate, vb = m.body_vel, fa = m.force;
-  const double q = s.v[0];
-  const double fs = ks_ * x1 + kn_ * x1 * x1 * x1;
-  const double ab = (fa - fs - cp_ * x2) / mb_;  // body acceleration on the model
-  const double s1 = vb + p.c1 * q;
-  const double fd_raw = fs - mb_ * (p.c1 * vb + p.k1 * s1) - p.k_x * x1;
-  const double fd = std::clamp(fd_raw, -p.force_limit, p.force_limit);
-  // F_d' on the model: s1' = ab + c1 xb', F_s' = (k_s + 3 k_n x1^2) x1'.
-  const double fd_dot = std::abs(fd_raw) < p.force_limit
-                            ? (ks_ + 3.0 * kn_ * x1 * x1) * x2 - mb_ * ((p.c1 + p.k1) * ab + p.k1 * p.c1 * vb) - p.k_x * x2
-                            : 0.0;
-  const double z = fa - fd;
-  const double sigma = z + p.k2 * s.v[1];
-  const double sg = (sigma > 0.0) - (sigma < 0.0);
-  const double k3 = 1.5 * std::sqrt(p.L), k4 = 1.1 * p.L;
-  const double n = leak_ * fa + hyd_k_ * x2 + fd_dot - p.k2 * z - k3 * std::sqrt(std::abs(sigma)) * sg - k4 * s.v[2];
-  const double su = (n > 0.0) - (n < 0.0);
-  const double lam = valve_k_ * std::sqrt(std::max(std::abs(ps_ - su * fa * inv_ap_), 1e-3 * ps_));
-  s.v[0] += dt * vb;
-  s.v[1] += dt * z;
-  s.v[2] += dt * sg;
-  return n / lam;
+  IhosmStateT<double> st{s.v[0], s.v[1], s.v[2]};
+  const double u = ihosm_command(c_, m.stroke, m.stroke_rate, m.body_vel, m.force, dt, st);
+  s.v[0] = st.q, s.v[1] = st.iz, s.v[2] = st.isg;
+  return u;
 }
 
 }  // namespace raisc

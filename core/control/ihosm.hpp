@@ -24,6 +24,7 @@
 #include "core/config/field_registry.hpp"
 #include "core/control/controller.hpp"
 #include "core/control/gain_range.hpp"
+#include "core/control/ihosm_law.hpp"
 #include "core/model/actuator_params.hpp"
 #include "core/model/vehicle_params.hpp"
 
@@ -48,10 +49,12 @@ class IhosmController final : public Controller {
   IhosmController(const IhosmParams& p, const VehicleParams& v, const ActuatorParams& a);
   std::string name() const override { return "ihosm"; }
   double command(const Measurement& m, double dt, ControllerState& s) const override;
+  /// The law's constants (ihosm_law.hpp), for the lane simulator.
+  const IhosmCoeffs<double>& coeffs() const { return c_; }
 
  private:
   IhosmParams p_;
-  double mb_, ks_, kn_, cp_, leak_, hyd_k_, valve_k_, ps_, inv_ap_;
+  IhosmCoeffs<double> c_;
 };
 
 }  // namespace raisc

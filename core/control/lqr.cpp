@@ -138,14 +138,14 @@ std::array<double, 4> lqr_gain(const VehicleParams& v, const LqrParams& p) {
 }
 
 LqrController::LqrController(const LqrParams& p, const VehicleParams& v, const ActuatorParams& a)
-    : p_(p), loop_(a, p.force_bandwidth, p.force_limit) {
+    : p_(p) {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
   k_ = lqr_gain(v, p);
+  law_ = {k_[0], k_[1], k_[2], k_[3], ForceLoop(a, p.force_bandwidth, p.force_limit).coeffs()};
 }
 
 double LqrController::command(const Measurement& m, double, ControllerState&) const {
-  const double f = -(k_[0] * m.stroke + k_[1] * m.body_vel + k_[2] * m.tire_deflection + k_[3] * m.wheel_vel);
-  return loop_.command(m, f);
+  return state_feedback_command(law_, m);
 }
 
 }  // namespace raisc

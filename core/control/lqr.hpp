@@ -20,7 +20,7 @@
 
 #include "core/config/field_registry.hpp"
 #include "core/control/controller.hpp"
-#include "core/control/force_loop.hpp"
+#include "core/control/state_feedback.hpp"
 #include "core/control/gain_range.hpp"
 #include "core/model/actuator_params.hpp"
 #include "core/model/vehicle_params.hpp"
@@ -82,11 +82,12 @@ class LqrController final : public Controller {
   std::string name() const override { return "lqr"; }
   double command(const Measurement& m, double dt, ControllerState& s) const override;
   const std::array<double, 4>& gain() const { return k_; }
+  const StateFeedbackCoeffs<double>* state_feedback() const override { return &law_; }
 
  private:
   LqrParams p_;
   std::array<double, 4> k_;
-  ForceLoop loop_;
+  StateFeedbackCoeffs<double> law_;
 };
 
 }  // namespace raisc

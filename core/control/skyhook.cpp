@@ -27,12 +27,12 @@ std::string SkyhookParams::validate() const {
 }
 
 SkyhookController::SkyhookController(const SkyhookParams& p, const ActuatorParams& model)
-    : p_(p), loop_(model, p.force_bandwidth, p.force_limit) {
+    : p_(p), law_{0.0, p.c_sky, 0.0, p.c_ground, ForceLoop(model, p.force_bandwidth, p.force_limit).coeffs()} {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
 }
 
 double SkyhookController::command(const Measurement& m, double, ControllerState&) const {
-  return loop_.command(m, -p_.c_sky * m.body_vel - p_.c_ground * m.wheel_vel);
+  return state_feedback_command(law_, m);
 }
 
 }  // namespace raisc

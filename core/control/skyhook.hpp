@@ -1,13 +1,15 @@
 #pragma once
 // Skyhook (Karnopp): a damper to the inertial "sky" on the body,
-//   F_d = -c_sky xb' - c_ground xw'   (groundhook term optional, default 0)
+//   F_d = -(c_sky xb' + c_ground xw')   (groundhook term optional, default 0)
 // on top of the passive spring and damper, realised by the inner force loop
-// (force_loop.hpp). Needs the body (and wheel) velocity as measurements.
+// (force_loop.hpp): the linear state feedback of state_feedback.hpp with
+// k = (0, c_sky, 0, c_ground). Needs the body (and wheel) velocity as
+// measurements.
 #include <vector>
 
 #include "core/config/field_registry.hpp"
 #include "core/control/controller.hpp"
-#include "core/control/force_loop.hpp"
+#include "core/control/state_feedback.hpp"
 #include "core/control/gain_range.hpp"
 
 namespace raisc {
@@ -29,10 +31,11 @@ class SkyhookController final : public Controller {
   SkyhookController(const SkyhookParams& p, const ActuatorParams& model);
   std::string name() const override { return "skyhook"; }
   double command(const Measurement& m, double dt, ControllerState& s) const override;
+  const StateFeedbackCoeffs<double>* state_feedback() const override { return &law_; }
 
  private:
   SkyhookParams p_;
-  ForceLoop loop_;
+  StateFeedbackCoeffs<double> law_;
 };
 
 }  // namespace raisc

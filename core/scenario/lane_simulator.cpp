@@ -8,6 +8,8 @@
 
 #include "core/config/config_error.hpp"
 #include "core/control/hosm_nstsm.hpp"
+#include "core/control/ihosm.hpp"
+#include "core/control/state_feedback.hpp"
 #include "core/scenario/loop_parts.hpp"
 #include "core/signal/wk_weighting.hpp"
 #include "core/simd/lanes.hpp"
@@ -75,6 +77,28 @@ std::array<const HosmNstsmController*, L> hosm_lanes(const Group& g) {
   return h;
 }
 
+/// Whether I-HOSM's law runs in lanes: every lane an ihosm controller.
+template <int L>
+std::array<const IhosmCoeffs<double>*, L> ihosm_lanes(const Group& g) {
+  std::array<const IhosmCoeffs<double>*, L> c{};
+  for (std::size_t l = 0; l < L; ++l) {
+    const auto* p = dynamic_cast<const IhosmController*>(g.su[l]->controller);
+    if (!p) return {};
+    c[l] = &p->coeffs();
+  }
+  return c;
+}
+
+/// Whether the state-feedback law (skyhook, LQR) runs in lanes: every lane
+/// offers it (Controller::state_feedback).
+template <int L>
+std::array<const StateFeedbackCoeffs<double>*, L> feedback_lanes(const Group& g) {
+  std::array<const StateFeedbackCoeffs<double>*, L> f{};
+  for (std::size_t l = 0; l < L; ++l)
+    if (!(f[l] = g.su[l]->controller->state_feedback())) return {};
+  return f;
+}
+
 /// Whether every lane's controller reads the true state (the ideal,
 /// noiseless suite): then the measurement is the lanes' state itself.
 bool true_state(const Group& g, int lanes) {
@@ -134,11 +158,22 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     hc = gather<HosmCoeffs, W>(p);
   }
   W i1{}, i2{};  // the law's integrals (vector_law)
+  // Or skyhook's and LQR's state feedback in lanes.
+  const auto feedback = feedback_lanes<L>(g);
+  const bool feedback_law = kActuator && !vector_law && feedback[0] != nullptr;
+  std::optional<StateFeedbackCoeffs<W>> fc;
+  if (feedback_law) fc = gather<StateFeedbackCoeffs, W>(feedback);
+  // Or I-HOSM's, with its integrals.
+  const auto ihosm = ihosm_lanes<L>(g);
+  const bool ihosm_law = kActuator && ihosm[0] != nullptr;
+  std::optional<IhosmCoeffs<W>> ic;
+  if (ihosm_law) ic = gather<IhosmCoeffs, W>(ihosm);
+  IhosmStateT<W> is;
   std::vector<std::unique_ptr<ControlSample>> sample(L);
   std::array<ControllerState, L> cs{};
   // Sensors and estimators stay scalar, one per lane (their own state and
   // noise streams); with the vector law only the measurement crosses over.
-  const bool measured_lanes = kActuator && !(vector_law && true_state(g, L));
+  const bool measured_lanes = kActuator && !((vector_law || feedback_law || ihosm_law) && true_state(g, L));
   for (std::size_t l = 0; l < L; ++l) {
     g.su[l]->controller->reset(cs[l]);
     if (measured_lanes) sample[l] = std::make_unique<ControlSample>(*g.su[l]);
@@ -176,7 +211,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     --live_count;
     // Masked from here on: a benign state, its sums never read again.
     s.xb[l] = s.vb[l] = s.xw[l] = s.vw[l] = s.fa[l] = 0.0;
-    u[l] = i1[l] = i2[l] = 0.0;
+    u[l] = i1[l] = i2[l] = is.q[l] = is.iz[l] = is.isg[l] = 0.0;
   };
 
   auto record = [&](long n, W xfn) {
@@ -198,18 +233,28 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
       control_in = every - 1;
       if constexpr (kActuator) {
         W raw;
-        if (vector_law) {
-          W stroke = s.xb - s.xw, rate = s.vb - s.vw, force = s.fa, tire = s.xw - xf0;
+        if (vector_law || feedback_law || ihosm_law) {
+          // What the lanes' law reads: the ideal suite's measurement
+          // (measure_plant) of the lanes' state, or each live lane's own.
+          W stroke = s.xb - s.xw, rate = s.vb - s.vw, force = s.fa, tire = s.xw - xf0, body_vel = s.vb,
+            wheel_vel = s.vw;
           if (measured_lanes)
             for (int l = 0; l < L; ++l)
               if (live[static_cast<std::size_t>(l)]) {
                 const Measurement m =
                     sample[static_cast<std::size_t>(l)]->measure(lane_of<PlantStateT, W>(s, l), xf0[l], t);
                 stroke[l] = m.stroke, rate[l] = m.stroke_rate, force[l] = m.force, tire[l] = m.tire_deflection;
+                body_vel[l] = m.body_vel, wheel_vel[l] = m.wheel_vel;
               }
-          const HosmTermsT<W> terms = hosm_terms(*hc, stroke, rate, force, tire, i1, i2);
-          hosm_integrate(*hc, terms, sp.control_period, i1, i2);
-          raw = terms.u;
+          if (vector_law) {
+            const HosmTermsT<W> terms = hosm_terms(*hc, stroke, rate, force, tire, i1, i2);
+            hosm_integrate(*hc, terms, sp.control_period, i1, i2);
+            raw = terms.u;
+          } else if (feedback_law) {
+            raw = state_feedback_command(*fc, stroke, rate, force, body_vel, tire, wheel_vel);
+          } else {
+            raw = ihosm_command(*ic, stroke, rate, body_vel, force, sp.control_period, is);
+          }
         } else {
           raw = W{};
           for (int l = 0; l < L; ++l) {
@@ -282,12 +327,14 @@ std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups
         index.push_back(j);
         done[j] = true;
       }
-    const bool pair = g.count > kLanes;
-    for (int l = g.count; l < (pair ? kPairLanes : kLanes); ++l)
-      g.su[static_cast<std::size_t>(l)] = g.su[0], index.push_back(index[0]);
-    const bool actuator = setups[i].controller->uses_actuator();
-    if (pair) actuator ? run_group<true, PairVec>(g, out, index) : run_group<false, PairVec>(g, out, index);
-    else actuator ? run_group<true, Vec>(g, out, index) : run_group<false, Vec>(g, out, index);
+    // One vector, or a pair of them (its padding lanes dead).
+    auto run = [&]<class W>(W) {
+      for (int l = g.count; l < kWidth<W>; ++l) g.su[static_cast<std::size_t>(l)] = g.su[0], index.push_back(index[0]);
+      if (setups[i].controller->uses_actuator()) run_group<true, W>(g, out, index);
+      else run_group<false, W>(g, out, index);
+    };
+    if (g.count <= kLanes) run(Vec{});
+    else run(PairVec{});
   }
   return out;
 }

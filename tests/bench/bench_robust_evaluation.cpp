@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   // N single evaluations of the same roads, one after the other (each is one piece).
   double t_single = 0, sum = 0;
   for (auto s : seeds) {
-    const TuningProblem one(TuningScenario{base, {s}, "rms_body_acc"});
+    const TuningProblem one(TuningScenario{base, {s}, "rms_body_acc", {}});
     t_single += time([&] { sum += one.combine(x, eval.pieces(one, x)).objective; });
   }
   std::printf("robust evaluation (N = %d roads of %.0f s, pieces over the threads): %.3f s; %d single evaluations: %.3f s; "
