@@ -10,6 +10,7 @@
 //    its own gains and its own road (simulate vs simulate_lanes), and the
 //    same with the roads shared (particles on one realisation); with more
 //    than kLanes scenarios the lanes run as pair groups (simd::Pair);
+//    skyhook and I-HOSM on one road (their laws in lanes too);
 // 4. the road table (make_road) against one run's cost: what sharing it saves.
 // The lane results are checked equal to the scalar ones (bits) before the
 // figures are printed.
@@ -121,7 +122,7 @@ int main(int argc, char** argv) {
   }
 
   // 2. and 3. Whole loops.
-  std::vector<ScenarioConfig> passive, hosm;
+  std::vector<ScenarioConfig> passive, hosm, skyhook, ihosm;
   for (int k = 0; k < n; ++k) {
     ScenarioConfig c;
     c.road.road_class = "C";
@@ -130,13 +131,21 @@ int main(int argc, char** argv) {
     c.controller.type = "passive";
     passive.push_back(c);
     c.controller.type = "hosm";
-    c.controller.hosm.kappa1 = 300.0 + 20.0 * k;
-    c.controller.hosm.beta1 = 20.0 + k;
+    c.controller.hosm.kappa1 = 300.0 + 20.0 * (k % 30);  // within the gain ranges for any n
+    c.controller.hosm.beta1 = 20.0 + k % 30;
     hosm.push_back(c);
+    c.controller.type = "skyhook";
+    c.controller.skyhook.c_sky = 1000.0 + 100.0 * (k % 30);
+    skyhook.push_back(c);
+    c.controller.type = "ihosm";
+    c.controller.ihosm.k1 = 2.0 + 0.2 * (k % 30);
+    ihosm.push_back(c);
   }
   print("passive car, whole loop (own roads)", time_runs(passive, false));
   print("HOSM-NSTSM closed loop, 5 kHz (own roads)", time_runs(hosm, false));
   print("HOSM-NSTSM closed loop, 5 kHz (one road)", time_runs(hosm, true));
+  print("skyhook closed loop, 5 kHz (one road)", time_runs(skyhook, true));
+  print("I-HOSM closed loop, 5 kHz (one road)", time_runs(ihosm, true));
 
   // 4. The road table against a run.
   auto t0 = Clock::now();
