@@ -176,13 +176,15 @@ TEST_CASE("lane simulator: sensor noise, realistic sensors and the estimators, p
   }
   // Skyhook's and LQR's state feedback and I-HOSM's law in lanes on measured channels: every
   // lane of a group the same design (a pair group, then a vector group).
-  for (const std::string controller : {"skyhook", "lqr", "ihosm"}) {
+  // Without a delay the filters are plain and of one recursion: they run in
+  // lanes too (skyhook's groups have delayed lanes: each lane's own filter).
+  for (const std::string controller : {"skyhook", "lqr", "ihosm", "hosm"}) {
     std::vector<ScenarioConfig> cfgs;
     for (int k = 0; k < simd::kPairLanes + 3; ++k) {
       ScenarioConfig c = base(controller, "C", 61 + static_cast<std::uint64_t>(k));
       c.sensors.suite = "realistic";
       c.sensors.estimator = "kalman";  // direct and levant cannot give the velocities
-      if (k % 3 == 0) c.sensors.stroke.delay_s = 4e-4;
+      if (controller == "skyhook" && k % 3 == 0) c.sensors.stroke.delay_s = 4e-4;
       if (controller == "skyhook") c.controller.skyhook.c_sky = 1000.0 + 250.0 * k;
       cfgs.push_back(c);
     }

@@ -66,6 +66,17 @@ class KalmanEstimator final : public Estimator {
     applied(0.0);
   }
   std::string name() const override { return "kalman"; }
+  std::optional<KalmanLanes> kalman_lanes() const override {
+    const QuarterCarKalman::Step* s = kf_.plain_step();
+    if (!s) return std::nullopt;
+    KalmanLanes k;
+    k.step = s;
+    for (int c = 0; c < QuarterCarKalman::kChannels; ++c) k.fitted[static_cast<std::size_t>(c)] = fitted_[c];
+    k.valve_k = valve_.coeffs().valve_k;
+    k.ps = valve_.coeffs().ps;
+    k.inv_ap = valve_.coeffs().inv_ap;
+    return k;
+  }
   // The valve's term of eq (6) for the command held until the next sample,
   // at the force estimated now: formed here, as soon as the command is
   // known, rather than in update(), so it is ready when the readings come

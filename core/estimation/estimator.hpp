@@ -19,9 +19,11 @@
 // accelerometer, noisy and band-limited.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/estimation/kalman_estimator.hpp"
 #include "core/sensor/measurement.hpp"
 #include "core/model/actuator_params.hpp"
 #include "core/model/vehicle_params.hpp"
@@ -29,6 +31,17 @@
 #include "core/sensor/sensor_suite.hpp"
 
 namespace raisc {
+
+/// What a lane simulator needs to run plain Kalman filters (kalman) in
+/// lanes: the recursion x+ = F x + g q + K y (QuarterCarKalman::Step,
+/// the state from zero), which readings y holds (by QuarterCarKalman::Channel,
+/// in that order) and the design model's valve law for q = lambda_1(F_a, U) U
+/// (eq 35 with the flow's sign kept, QuarterCar::lambda1).
+struct KalmanLanes {
+  const QuarterCarKalman::Step* step = nullptr;
+  std::array<bool, QuarterCarKalman::kChannels> fitted{};
+  double valve_k = 0.0, ps = 0.0, inv_ap = 0.0;  ///< lambda_1 = valve_k sign(dp) sqrt|dp|, dp = ps - sign(U) F_a inv_ap
+};
 
 class Estimator {
  public:
@@ -39,6 +52,10 @@ class Estimator {
   /// The valve opening U [m] applied after this sample (held until the
   /// next one): an estimator with an actuator model predicts the force from it.
   virtual void applied(double /*u*/) {}
+  /// The plain Kalman filter's parts (KalmanLanes), whose update() and
+  /// applied() are exactly that recursion and read-out; nullopt for every
+  /// other estimator or configuration (a delay, sensors at their own rates).
+  virtual std::optional<KalmanLanes> kalman_lanes() const { return std::nullopt; }
 };
 
 /// The estimators by name: the one list `sensors.estimator` accepts. A new

@@ -152,7 +152,9 @@ class QuarterCarKalman {
   /// that a sample's readings wait only for g q + K y (no time difference
   /// measurable on this VM either way). Each x+_i is summed in one fixed order,
   /// ((F_i0 x_0 + ... + F_i,n-1 x_n-1) + g_i q) + K_i0 y_0 + ... + K_i,m-1 y_m-1,
-  /// whatever the vector width, so the bits do not depend on the build's lanes.
+  /// whatever the vector width, so the bits do not depend on the build's lanes;
+  /// the lane simulator's `kalman_step_lanes` (many filters of one Step, one
+  /// per lane) sums in the same order (tests/lane_simulator_test.cpp).
   static constexpr int kPad = kMaxStates + kMaxStates % 2;  ///< whole pairs (simd::Vec2)
   struct Step {
     alignas(16) double F[kMaxStates][kPad] = {};  ///< F[j][i] = F(i, j)
@@ -164,6 +166,10 @@ class QuarterCarKalman {
   /// (the next sample's Step; s itself without phases) (kalman_step.cpp, in
   /// pairs of doubles). x and fx have kPad entries (those past n stay 0), y m.
   static void step(const Step& s, const Step& next, double* x, double* fx, const double* y, double q);
+  /// The recursion of the plain filter (no delay, every reading fresh at
+  /// every sample), nullptr otherwise: what a lane simulator runs for many
+  /// filters at once (their state starts at zero, as this one's).
+  const Step* plain_step() const { return delay_ == 0 && phases_.empty() ? &step_ : nullptr; }
   /// The model's step without a reading, x <- Ad x + Bd q, by padded columns
   /// (kalman_step.cpp): x+_i = (Ad_i0 x_0 + ... + Ad_i,n-1 x_n-1) + Bd_i q.
   struct Predict {

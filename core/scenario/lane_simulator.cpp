@@ -99,6 +99,43 @@ std::array<const StateFeedbackCoeffs<double>*, L> feedback_lanes(const Group& g)
   return f;
 }
 
+/// Whether two plain Kalman filters run the same recursion (the same F, g,
+/// K and fitted channels): a group's filters run in lanes only then.
+bool same_recursion(const KalmanLanes& a, const KalmanLanes& b) {
+  const QuarterCarKalman::Step &p = *a.step, &q = *b.step;
+  return a.fitted == b.fitted && p.n == q.n && p.m == q.m && std::memcmp(p.F, q.F, sizeof p.F) == 0 &&
+         std::memcmp(p.K, q.K, sizeof p.K) == 0 && std::memcmp(p.g, q.g, sizeof p.g) == 0;
+}
+
+/// Every lane's estimator a plain Kalman filter with one recursion: its
+/// parts per lane (the valve laws may differ), or nullopt.
+template <int L>
+std::optional<std::array<KalmanLanes, L>> kalman_lanes(const std::vector<std::unique_ptr<ControlSample>>& sample) {
+  std::array<KalmanLanes, L> k{};
+  for (std::size_t l = 0; l < L; ++l) {
+    const Estimator* e = sample[l] ? sample[l]->estimator() : nullptr;
+    const auto kl = e ? e->kalman_lanes() : std::nullopt;
+    if (!kl || (l > 0 && !same_recursion(k[0], *kl))) return std::nullopt;
+    k[l] = *kl;
+  }
+  return k;
+}
+
+/// The plain filter's step in lanes, QuarterCarKalman::step's sums in its
+/// order for each lane (kalman_step.cpp): x <- (F x) + g q + K y, then
+/// fx <- F x for the next sample; x, fx hold the n states, y the m readings.
+template <class W>
+RAISC_KERNEL void kalman_step_lanes(const QuarterCarKalman::Step& s, W* x, W* fx, const W* y, W q) {
+  W a[QuarterCarKalman::kPad];
+  for (int i = 0; i < s.n; ++i) a[i] = fx[i] + s.g[i] * q;
+  for (int c = 0; c < s.m; ++c)
+    for (int i = 0; i < s.n; ++i) a[i] = a[i] + s.K[c][i] * y[c];
+  for (int i = 0; i < s.n; ++i) x[i] = a[i], a[i] = W{};
+  for (int j = 0; j < s.n; ++j)
+    for (int i = 0; i < s.n; ++i) a[i] = a[i] + s.F[j][i] * x[j];
+  for (int i = 0; i < s.n; ++i) fx[i] = a[i];
+}
+
 /// Whether every lane's controller reads the true state (the ideal,
 /// noiseless suite): then the measurement is the lanes' state itself.
 bool true_state(const Group& g, int lanes) {
@@ -178,6 +215,18 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     g.su[l]->controller->reset(cs[l]);
     if (measured_lanes) sample[l] = std::make_unique<ControlSample>(*g.su[l]);
   }
+  // A lanes' law on measured channels through plain Kalman filters of one
+  // recursion: the filters in lanes too (each lane's sensor bank stays its own).
+  const bool lane_law = vector_law || feedback_law || ihosm_law;
+  const auto kl = lane_law && measured_lanes ? kalman_lanes<L>(sample) : std::nullopt;
+  const bool kalman = kl.has_value();
+  W kx[QuarterCarKalman::kPad] = {}, kfx[QuarterCarKalman::kPad] = {}, ky[QuarterCarKalman::kChannels] = {};
+  W kq{}, kvalve{}, kps{}, kinv_ap{};  // q = lambda_1 U of the held command; the valve laws
+  if (kalman)
+    for (int l = 0; l < L; ++l) {
+      const KalmanLanes& k = (*kl)[static_cast<std::size_t>(l)];
+      kvalve[l] = k.valve_k, kps[l] = k.ps, kinv_ap[l] = k.inv_ap;
+    }
 
   PlantStateT<W> s;
   {
@@ -233,12 +282,27 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
       control_in = every - 1;
       if constexpr (kActuator) {
         W raw;
-        if (vector_law || feedback_law || ihosm_law) {
+        if (lane_law) {
           // What the lanes' law reads: the ideal suite's measurement
-          // (measure_plant) of the lanes' state, or each live lane's own.
+          // (measure_plant) of the lanes' state, the lanes' Kalman
+          // estimates, or each live lane's own.
           W stroke = s.xb - s.xw, rate = s.vb - s.vw, force = s.fa, tire = s.xw - xf0, body_vel = s.vb,
             wheel_vel = s.vw;
-          if (measured_lanes)
+          if (kalman) {
+            const KalmanLanes& k0 = (*kl)[0];
+            for (int l = 0; l < L; ++l)
+              if (live[static_cast<std::size_t>(l)]) {
+                const SensorReadings r =
+                    sample[static_cast<std::size_t>(l)]->readings(lane_of<PlantStateT, W>(s, l), xf0[l], t);
+                const double reading[QuarterCarKalman::kChannels] = {r.body_acc, r.wheel_acc, r.stroke, r.force};
+                for (int c = 0, i = 0; c < QuarterCarKalman::kChannels; ++c)
+                  if (k0.fitted[static_cast<std::size_t>(c)]) ky[i++][l] = reading[c];
+              }
+            kalman_step_lanes(*k0.step, kx, kfx, ky, kq);
+            stroke = kx[QuarterCarKalman::kD], body_vel = kx[QuarterCarKalman::kVb], tire = kx[QuarterCarKalman::kE];
+            wheel_vel = kx[QuarterCarKalman::kVw], force = kx[QuarterCarKalman::kF];
+            rate = kx[QuarterCarKalman::kVb] - kx[QuarterCarKalman::kVw];
+          } else if (measured_lanes)
             for (int l = 0; l < L; ++l)
               if (live[static_cast<std::size_t>(l)]) {
                 const Measurement m =
@@ -272,7 +336,12 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
         }
         // std::clamp(raw, -umax, umax): (v < lo) ? lo : (hi < v) ? hi : v
         u = simd::select(raw < -umax, -umax, simd::select(umax < raw, umax, raw));
-        if (measured_lanes)
+        if (kalman) {
+          // q = lambda_1(F_a, U) U at the force estimated now (QuarterCar::lambda1):
+          // lambda_1 = valve_k sign(dp) sqrt|dp|, dp = P_s - sign(U) F_a / A_p.
+          const W dp = kps - simd::sign(u) * kx[QuarterCarKalman::kF] * kinv_ap;
+          kq = kvalve * simd::select(dp >= 0.0, simd::sqrt(dp), -simd::sqrt(-dp)) * u;
+        } else if (measured_lanes)
           for (int l = 0; l < L; ++l)
             if (live[static_cast<std::size_t>(l)]) sample[static_cast<std::size_t>(l)]->applied(u[l]);
         ++samples;

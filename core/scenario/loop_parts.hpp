@@ -60,6 +60,14 @@ class ControlSample {
   void applied(double u) {
     if (estimator_) estimator_->applied(u);
   }
+  /// A realistic suite's estimator (nullptr for the ideal suite).
+  const Estimator* estimator() const { return estimator_.get(); }
+  /// A realistic suite's readings at this sample, from its sensor bank: what
+  /// measure() feeds the estimator, for a lane simulator that runs the
+  /// estimators in lanes (then measure() is not called for this run).
+  SensorReadings readings(const PlantState& s, double xf, double t) {
+    return bank_->sample(measure_plant(*su_.plant, s, xf, t));
+  }
 
  private:
   const SimulationSetup& su_;
