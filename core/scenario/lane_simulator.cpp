@@ -185,7 +185,8 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   }
   const PlantCoeffs<W> c = gather<PlantCoeffs, W>(pc);
 
-  // The controller: HOSM-NSTSM's law in lanes, or each lane's scalar sample.
+  // The controller: HOSM-NSTSM's, skyhook's and LQR's, or I-HOSM's law in
+  // lanes, or each lane's scalar sample.
   const auto hosm = hosm_lanes<L>(g);
   const bool vector_law = kActuator && hosm[0] != nullptr;
   std::optional<HosmCoeffs<W>> hc;
@@ -208,8 +209,9 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   IhosmStateT<W> is;
   std::vector<std::unique_ptr<ControlSample>> sample(L);
   std::array<ControllerState, L> cs{};
-  // Sensors and estimators stay scalar, one per lane (their own state and
-  // noise streams); with the vector law only the measurement crosses over.
+  // Sensors stay scalar, one bank per lane (their own state and noise
+  // streams), and so do estimators other than the plain Kalman filter
+  // (below): with a lanes' law only their measurement crosses over.
   const bool measured_lanes = kActuator && !((vector_law || feedback_law || ihosm_law) && true_state(g, L));
   for (std::size_t l = 0; l < L; ++l) {
     g.su[l]->controller->reset(cs[l]);

@@ -1,12 +1,13 @@
 #pragma once
 // The lane simulator (issue 18): up to 2 simd::kLanes closed-loop runs
 // advanced in lockstep (one vector, or a simd::Pair of two whose
-// operations alternate so that their latencies overlap), one scenario per lane (particles x road realisations x plant
-// scatter), the plant, the road lookup, the metrics and, for HOSM-NSTSM on
-// the ideal suite, the controller law all in vector lanes. Other designs,
-// and every design on noisy or realistic sensors, sample their controller
-// lane by lane with the scalar code (ControlSample) while the plant runs in
-// lanes. A lane that diverges keeps its result and is masked (its state
+// operations alternate so that their latencies overlap), one scenario per
+// lane (particles x road realisations x plant scatter): the plant, the road
+// lookup, the metrics and the laws of HOSM-NSTSM, I-HOSM, skyhook and LQR
+// in vector lanes; on a realistic suite each lane's sensor bank runs scalar,
+// and its plain Kalman filter in lanes when every lane's is the same one.
+// The ANN and RAISC sample their controller lane by lane with the scalar
+// code (ControlSample) while the plant runs in lanes. A lane that diverges keeps its result and is masked (its state
 // zeroed, its sums no longer read); the loop ends when every lane is done.
 //
 // Each lane's SimResult equals simulate() of its setup bit for bit: the same

@@ -124,11 +124,8 @@ struct Pair {
   RAISC_KERNEL Pair operator~() const { return {~a, ~b}; }
 };
 using PairVec = Pair<Vec>;
-using PairIVec = Pair<IVec>;
 inline constexpr int kPairLanes = 2 * kLanes;
 
-template <class T> inline constexpr bool is_pair = false;
-template <class V> inline constexpr bool is_pair<Pair<V>> = true;
 /// A scalar operand of a pair's operator (a constant of the law, a shift).
 template <class S> concept PairScalar = std::is_arithmetic_v<S>;
 
