@@ -52,9 +52,9 @@ ControlSample::ControlSample(const SimulationSetup& su)
 }
 
 Measurement ControlSample::measure(const PlantState& s, double xf, double t) {
+  if (estimator_) return estimator_->update(readings(s, xf, t));  // the controller sees estimates only
   Measurement m = measure_plant(*su_.plant, s, xf, t);
-  if (estimator_) m = estimator_->update(bank_->sample(m));  // the controller sees estimates only
-  else if (noisy_) m = su_.sensor.measure(m, noise_);
+  if (noisy_) m = su_.sensor.measure(m, noise_);
   return m;
 }
 
