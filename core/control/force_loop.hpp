@@ -30,16 +30,27 @@ struct ForceLoopCoeffs {
   T leak, hyd_k;     ///< C_tp alpha [1/s], A_p^2 alpha [N s/m^2 ... N/m per m/s]
 };
 
+/// lambda_1 of eq (35) as the controllers' design model has it [N/(s m)]:
+/// valve_k sqrt(max(|dp|, 1e-3 P_s)), dp = P_s - sign(n) F_a / A_p, for a
+/// command of the sign of n at force fa [N] (|dp| floored so that U = n /
+/// lambda_1 stays finite at |F_a| = A_p P_s). The plant keeps dp's sign
+/// (plant_lambda1, quarter_car.hpp); the controllers believe the paper.
+/// The one home of the floored form: force_loop_command and ihosm_command.
+template <class T>
+RAISC_KERNEL T model_lambda1(T valve_k, T ps, T inv_ap, T fa, T n) {
+  using namespace simd;
+  return valve_k * sqrt(max(abs(ps - sign(n) * fa * inv_ap), 1e-3 * ps));
+}
+
 /// Valve opening U [m] that drives the measured force [N] to f_desired [N]
-/// with the measured stroke rate [m/s] (the bracket above over lambda_1 of
-/// eq (35), |dp| floored at 1e-3 P_s).
+/// with the measured stroke rate [m/s] (the bracket above over model_lambda1).
 template <class T>
 RAISC_KERNEL T force_loop_command(const ForceLoopCoeffs<T>& c, T force, T stroke_rate, T f_desired) {
   using namespace simd;
   // std::clamp(F_d, -fmax, fmax): (v < lo) ? lo : (hi < v) ? hi : v
   const T fd = select(f_desired < -c.fmax, -c.fmax, select(c.fmax < f_desired, c.fmax, f_desired));
   const T n = c.leak * force + c.hyd_k * stroke_rate + c.kf * (fd - force);
-  const T lam = c.valve_k * sqrt(max(abs(c.ps - sign(n) * force * c.inv_ap), 1e-3 * c.ps));
+  const T lam = model_lambda1(c.valve_k, c.ps, c.inv_ap, force, n);
   return n / lam;
 }
 

@@ -3,6 +3,7 @@
 // over the value type: T = double for IhosmController, a lane vector for
 // the lane simulator (one scenario, with its own gains, per lane). Only
 // + - * /, sqrt and selects, so both paths give the same bits.
+#include "core/control/force_loop.hpp"
 #include "core/simd/lanes.hpp"
 
 namespace raisc {
@@ -44,8 +45,7 @@ RAISC_KERNEL T ihosm_command(const IhosmCoeffs<T>& c, T x1, T x2, T vb, T fa, do
   const T sigma = z + c.k2 * s.iz;
   const T sg = sign(sigma);
   const T n = c.leak * fa + c.hyd_k * x2 + fd_dot - c.k2 * z - c.k3 * sqrt(abs(sigma)) * sg - c.k4 * s.isg;
-  const T su = sign(n);
-  const T lam = c.valve_k * sqrt(max(abs(c.ps - su * fa * c.inv_ap), 1e-3 * c.ps));
+  const T lam = model_lambda1(c.valve_k, c.ps, c.inv_ap, fa, n);
   s.q = s.q + dt * vb;
   s.iz = s.iz + dt * z;
   s.isg = s.isg + dt * sg;

@@ -72,9 +72,7 @@ class KalmanEstimator final : public Estimator {
     KalmanLanes k;
     k.step = s;
     for (int c = 0; c < QuarterCarKalman::kChannels; ++c) k.fitted[static_cast<std::size_t>(c)] = fitted_[c];
-    k.valve_k = valve_.coeffs().valve_k;
-    k.ps = valve_.coeffs().ps;
-    k.inv_ap = valve_.coeffs().inv_ap;
+    k.model = valve_.coeffs();
     return k;
   }
   // The valve's term of eq (6) for the command held until the next sample,

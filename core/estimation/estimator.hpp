@@ -26,6 +26,7 @@
 #include "core/estimation/kalman_estimator.hpp"
 #include "core/sensor/measurement.hpp"
 #include "core/model/actuator_params.hpp"
+#include "core/model/quarter_car.hpp"
 #include "core/model/vehicle_params.hpp"
 #include "core/road/road_config.hpp"
 #include "core/sensor/sensor_suite.hpp"
@@ -36,11 +37,11 @@ namespace raisc {
 /// lanes: the recursion x+ = F x + g q + K y (QuarterCarKalman::Step,
 /// the state from zero), which readings y holds (by QuarterCarKalman::Channel,
 /// in that order) and the design model's valve law for q = lambda_1(F_a, U) U
-/// (eq 35 with the flow's sign kept, QuarterCar::lambda1).
+/// (eq 35 with the flow's sign kept, plant_lambda1).
 struct KalmanLanes {
   const QuarterCarKalman::Step* step = nullptr;
   std::array<bool, QuarterCarKalman::kChannels> fitted{};
-  double valve_k = 0.0, ps = 0.0, inv_ap = 0.0;  ///< lambda_1 = valve_k sign(dp) sqrt|dp|, dp = ps - sign(U) F_a inv_ap
+  PlantCoeffs<double> model{};  ///< the design model's car and valve, for plant_lambda1
 };
 
 class Estimator {

@@ -52,6 +52,21 @@ struct PlantCoeffs {
   T leak, hyd_k;           ///< C_tp alpha [1/s], A_p^2 alpha [N s/m^2 ... N/m per m/s]
 };
 
+/// lambda_1 of eq (35) in force form [N/(s m)] at force fa [N] and valve
+/// opening u [m]: valve_k sign(dp) sqrt(|dp|), dp = P_s - sign(U) F_a / A_p
+/// (U's sign picks the port). Eq (35) writes sqrt(|dp|), which would let the
+/// valve push the load pressure past the supply pressure; the plant keeps
+/// the sign of dp (Merritt: the flow reverses when |P_L| > P_s). Controllers,
+/// which believe eq (35), use the paper's form (model_lambda1, force_loop.hpp).
+/// The one home of the plant's valve law: plant_derivative, QuarterCar::lambda1
+/// and the lane simulator's Kalman filters call it.
+template <class T>
+RAISC_KERNEL T plant_lambda1(const PlantCoeffs<T>& c, T fa, T u) {
+  const T dp = c.ps - simd::sign(u) * fa * c.inv_ap;
+  const T root = simd::sqrt(simd::abs(dp));
+  return c.valve_k * simd::select(dp >= 0.0, root, -root);
+}
+
 /// Time derivative of the state (eqs 1, 2, 6, 7, 35 with the flow's sign
 /// kept) for road elevation xf [m] and valve opening u [m]. The one home of
 /// the plant's equations: QuarterCar and the lane simulator both call it.
@@ -70,10 +85,7 @@ RAISC_KERNEL PlantStateT<T> plant_derivative(const PlantCoeffs<T>& c, const Plan
   r.xw = s.vw;
   if constexpr (kActuator) {
     r.vw = (fs - s.fa - c.kt * (s.xw - xf)) * c.inv_mw;
-    // sign(dp) sqrt(|dp|), dp = P_s - sign(U) F_a / A_p
-    const T dp = c.ps - simd::sign(u) * s.fa * c.inv_ap;
-    const T root = simd::sqrt(simd::abs(dp));
-    r.fa = c.valve_k * simd::select(dp >= 0.0, root, -root) * u - c.leak * s.fa - c.hyd_k * dv;
+    r.fa = plant_lambda1(c, s.fa, u) * u - c.leak * s.fa - c.hyd_k * dv;
   } else {
     r.vw = (fs - 0.0 - c.kt * (s.xw - xf)) * c.inv_mw;
     r.fa = T{};
@@ -141,17 +153,8 @@ class QuarterCar {
   double wheel_acc(const PlantState& s, double xf) const { return plant_wheel_acc(c_, s, xf); }
   /// S_c = k_t |x_w - x_f| / ((m_b + m_w) g), end of Sect 2 [-].
   double tire_load_ratio(const PlantState& s, double xf) const { return plant_tire_load_ratio(c_, s, xf); }
-  /// lambda_1 of eq (35) in force form [N/(s m)]; U's sign picks the port.
-  /// The pressure drop across the metering edge is dp = P_s - sign(U) F_a/A_p;
-  /// eq (35) writes sqrt(|dp|), which would let the valve push the load
-  /// pressure past the supply pressure. The plant keeps the sign of dp
-  /// (Merritt: the flow reverses when |P_L| > P_s), sign(dp) sqrt(|dp|).
-  /// Controllers, which believe eq (35), use the paper's sqrt(|dp|).
-  double lambda1(double fa, double u) const {
-    const double sgn = (u > 0.0) - (u < 0.0);
-    return c_.valve_k * signed_sqrt(c_.ps - sgn * fa * c_.inv_ap);
-  }
-  static double signed_sqrt(double x) { return x >= 0.0 ? std::sqrt(x) : -std::sqrt(-x); }
+  /// lambda_1 of eq (35) with the flow's sign kept (plant_lambda1) [N/(s m)].
+  double lambda1(double fa, double u) const { return plant_lambda1(c_, fa, u); }
 
   /// Time derivative of the state for road elevation xf and valve opening u.
   template <bool kActuator>

@@ -223,12 +223,13 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   const auto kl = lane_law && measured_lanes ? kalman_lanes<L>(sample) : std::nullopt;
   const bool kalman = kl.has_value();
   W kx[QuarterCarKalman::kPad] = {}, kfx[QuarterCarKalman::kPad] = {}, ky[QuarterCarKalman::kChannels] = {};
-  W kq{}, kvalve{}, kps{}, kinv_ap{};  // q = lambda_1 U of the held command; the valve laws
-  if (kalman)
-    for (int l = 0; l < L; ++l) {
-      const KalmanLanes& k = (*kl)[static_cast<std::size_t>(l)];
-      kvalve[l] = k.valve_k, kps[l] = k.ps, kinv_ap[l] = k.inv_ap;
-    }
+  W kq{};  // q = lambda_1 U of the held command, on each filter's design model
+  std::optional<PlantCoeffs<W>> kmodel;
+  if (kalman) {
+    std::array<const PlantCoeffs<double>*, L> p{};
+    for (std::size_t l = 0; l < L; ++l) p[l] = &(*kl)[l].model;
+    kmodel = gather<PlantCoeffs, W>(p);
+  }
 
   PlantStateT<W> s;
   {
@@ -339,10 +340,8 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
         // std::clamp(raw, -umax, umax): (v < lo) ? lo : (hi < v) ? hi : v
         u = simd::select(raw < -umax, -umax, simd::select(umax < raw, umax, raw));
         if (kalman) {
-          // q = lambda_1(F_a, U) U at the force estimated now (QuarterCar::lambda1):
-          // lambda_1 = valve_k sign(dp) sqrt|dp|, dp = P_s - sign(U) F_a / A_p.
-          const W dp = kps - simd::sign(u) * kx[QuarterCarKalman::kF] * kinv_ap;
-          kq = kvalve * simd::select(dp >= 0.0, simd::sqrt(dp), -simd::sqrt(-dp)) * u;
+          // q = lambda_1(F_a, U) U at the force estimated now (KalmanEstimator::applied).
+          kq = plant_lambda1(*kmodel, kx[QuarterCarKalman::kF], u) * u;
         } else if (measured_lanes)
           for (int l = 0; l < L; ++l)
             if (live[static_cast<std::size_t>(l)]) sample[static_cast<std::size_t>(l)]->applied(u[l]);
