@@ -5,6 +5,7 @@
 // neighbours do. Also the lanes' exp and log against the C library.
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -12,6 +13,7 @@
 #include "core/control/hosm_nstsm.hpp"
 #include "core/scenario/lane_simulator.hpp"
 #include "core/scenario/run_scenario.hpp"
+#include "core/sensor/sensor_lanes.hpp"
 #include "core/simd/lanes.hpp"
 
 using namespace raisc;
@@ -99,6 +101,95 @@ TEST_CASE("lanes: exp and log within 2 ulp of the C library, the same bits in a 
   CHECK(std::isnan(simd::exp(NAN)));
   CHECK(ulps(simd::log(4.9e-324), std::log(4.9e-324)) <= 2.0);
   CHECK(ulps(simd::log(1e-310), std::log(1e-310)) <= 2.0);
+}
+
+TEST_CASE("lanes: round_half_away and copysign give std::round's and std::copysign's bits", "[lanes]") {
+  using simd::PairVec;
+  using simd::Vec;
+  std::mt19937_64 rng(11);
+  long differ = 0, signs = 0;
+  for (int i = 0; i < 100000; ++i) {
+    Vec x{};
+    for (int l = 0; l < simd::kLanes; ++l) {
+      // Halves, their neighbours, zeros of both signs and random magnitudes 2^-20..2^60.
+      const double k = std::uniform_int_distribution<int>(-5000, 5000)(rng) + 0.5;
+      const double m = std::ldexp(std::uniform_real_distribution<double>(-1, 1)(rng),
+                                  std::uniform_int_distribution<int>(-20, 60)(rng));
+      const double pick[5] = {k, std::nextafter(k, 0.0), std::nextafter(k, 1e9), (i + l) % 2 ? -0.0 : 0.0, m};
+      x[l] = pick[(i + l) % 5];
+    }
+    const Vec r = simd::round_half_away(x), c = simd::copysign(Vec{} + 1.5, x);
+    for (int l = 0; l < simd::kLanes; ++l) {
+      differ += std::bit_cast<std::uint64_t>(r[l]) != std::bit_cast<std::uint64_t>(std::round(x[l]));
+      signs += std::bit_cast<std::uint64_t>(c[l]) != std::bit_cast<std::uint64_t>(std::copysign(1.5, x[l]));
+    }
+    const PairVec p{x, -x}, rp = simd::round_half_away(p);
+    for (int l = 0; l < simd::kPairLanes; ++l)
+      differ += std::bit_cast<std::uint64_t>(rp[l]) != std::bit_cast<std::uint64_t>(std::round(p[l]));
+  }
+  CHECK(differ == 0);
+  CHECK(signs == 0);
+}
+
+TEST_CASE("lanes: the sensors in lanes give each lane's SensorBank readings bit for bit", "[lanes]") {
+  using W = simd::PairVec;
+  constexpr int L = simd::kPairLanes;
+  SensorSuite s;
+  s.suite = "realistic";
+  s.wheel_acc.fitted = false;     // a channel not fitted: 0, no draws
+  s.stroke.bandwidth_hz = 0.0;    // no filter on one channel
+  s.load_pressure.quantisation = 0.0;
+  const double T = 2e-4;
+  std::vector<std::unique_ptr<SensorBank>> scalar, lanes;
+  std::array<SensorBank*, L> banks{};
+  std::array<const SensorSuite*, L> suites{};
+  W area{};
+  for (int l = 0; l < L; ++l) {
+    scalar.push_back(std::make_unique<SensorBank>(s, T, 2e-4 + 1e-5 * l, 100 + l));
+    lanes.push_back(std::make_unique<SensorBank>(s, T, 2e-4 + 1e-5 * l, 100 + l));
+    banks[static_cast<std::size_t>(l)] = lanes.back().get();
+    suites[static_cast<std::size_t>(l)] = &s;
+    area[l] = 2e-4 + 1e-5 * l;
+  }
+  REQUIRE(SensorLanes<W, L>::applies(suites, banks));
+  SensorLanes<W, L> sl(s, T, area, banks);
+  std::array<bool, L> live{};
+  live.fill(true);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n;
+  long differ = 0;
+  for (int k = 0; k < 5000; ++k) {
+    if (k == 2500) live[3] = false;  // a finished lane draws no more; the others keep their streams
+    W ba{}, wa{}, st{}, f{};
+    std::vector<SensorReadings> ref(L);
+    for (int l = 0; l < L; ++l) {
+      Measurement m;
+      m.body_acc = ba[l] = 3 * n(rng);
+      m.wheel_acc = wa[l] = 30 * n(rng);
+      m.stroke = st[l] = 0.02 * n(rng);
+      m.force = f[l] = 800 * n(rng);
+      if (live[static_cast<std::size_t>(l)]) ref[static_cast<std::size_t>(l)] = scalar[static_cast<std::size_t>(l)]->sample(m);
+    }
+    W out[4];
+    sl.sample(ba, wa, st, f, live, out);
+    for (int l = 0; l < L; ++l) {
+      if (!live[static_cast<std::size_t>(l)]) continue;
+      const SensorReadings& r = ref[static_cast<std::size_t>(l)];
+      differ += r.body_acc != out[0][l] || r.wheel_acc != out[1][l] || r.stroke != out[2][l] || r.force != out[3][l];
+    }
+  }
+  CHECK(differ == 0);
+  // Lanes whose channels differ, or a delayed channel, are not run here.
+  SensorSuite other = s;
+  other.stroke.noise *= 2;
+  suites[5] = &other;
+  CHECK_FALSE(SensorLanes<W, L>::applies(suites, banks));
+  suites[5] = &s;
+  SensorSuite delayed = s;
+  delayed.stroke.delay_s = 4e-4;
+  SensorBank late(delayed, T, 2e-4, 1);
+  banks[2] = &late;
+  CHECK_FALSE(SensorLanes<W, L>::applies(suites, banks));
 }
 
 TEST_CASE("lane simulator: every controller on every road class gives the scalar run's bits", "[lanes]") {

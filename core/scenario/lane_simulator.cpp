@@ -11,6 +11,7 @@
 #include "core/control/ihosm.hpp"
 #include "core/control/state_feedback.hpp"
 #include "core/scenario/loop_parts.hpp"
+#include "core/sensor/sensor_lanes.hpp"
 #include "core/signal/wk_weighting.hpp"
 #include "core/simd/lanes.hpp"
 
@@ -225,10 +226,22 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   W kx[QuarterCarKalman::kPad] = {}, kfx[QuarterCarKalman::kPad] = {}, ky[QuarterCarKalman::kChannels] = {};
   W kq{};  // q = lambda_1 U of the held command, on each filter's design model
   std::optional<PlantCoeffs<W>> kmodel;
+  // And, beside them, the sensors in lanes when every lane's are the same and plain.
+  std::optional<SensorLanes<W, L>> sensors;
+  static_assert(SensorLanes<W, L>::kChannels == QuarterCarKalman::kChannels, "one channel order");
   if (kalman) {
     std::array<const PlantCoeffs<double>*, L> p{};
-    for (std::size_t l = 0; l < L; ++l) p[l] = &(*kl)[l].model;
+    std::array<const SensorSuite*, L> suites{};
+    std::array<SensorBank*, L> banks{};
+    W area{};
+    for (std::size_t l = 0; l < L; ++l) {
+      p[l] = &(*kl)[l].model;
+      suites[l] = &g.su[l]->sensors;
+      banks[l] = sample[l]->bank();
+      area[static_cast<int>(l)] = g.su[l]->plant->actuator().piston_area;
+    }
     kmodel = gather<PlantCoeffs, W>(p);
+    if (SensorLanes<W, L>::applies(suites, banks)) sensors.emplace(first.sensors, sp.control_period, area, banks);
   }
 
   PlantStateT<W> s;
@@ -293,14 +306,21 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
             wheel_vel = s.vw;
           if (kalman) {
             const KalmanLanes& k0 = (*kl)[0];
-            for (int l = 0; l < L; ++l)
-              if (live[static_cast<std::size_t>(l)]) {
-                const SensorReadings r =
-                    sample[static_cast<std::size_t>(l)]->readings(lane_of<PlantStateT, W>(s, l), xf0[l], t);
-                const double reading[QuarterCarKalman::kChannels] = {r.body_acc, r.wheel_acc, r.stroke, r.force};
-                for (int c = 0, i = 0; c < QuarterCarKalman::kChannels; ++c)
-                  if (k0.fitted[static_cast<std::size_t>(c)]) ky[i++][l] = reading[c];
-              }
+            if (sensors) {
+              // measure_plant's true values in lanes, then the lanes' sensors.
+              W reading[QuarterCarKalman::kChannels];
+              sensors->sample(plant_body_acc(c, s), plant_wheel_acc(c, s, xf0), s.stroke(), s.fa, live, reading);
+              for (int ch = 0, i = 0; ch < QuarterCarKalman::kChannels; ++ch)
+                if (k0.fitted[static_cast<std::size_t>(ch)]) ky[i++] = reading[ch];
+            } else
+              for (int l = 0; l < L; ++l)
+                if (live[static_cast<std::size_t>(l)]) {
+                  const SensorReadings r =
+                      sample[static_cast<std::size_t>(l)]->readings(lane_of<PlantStateT, W>(s, l), xf0[l], t);
+                  const double reading[QuarterCarKalman::kChannels] = {r.body_acc, r.wheel_acc, r.stroke, r.force};
+                  for (int c = 0, i = 0; c < QuarterCarKalman::kChannels; ++c)
+                    if (k0.fitted[static_cast<std::size_t>(c)]) ky[i++][l] = reading[c];
+                }
             kalman_step_lanes(*k0.step, kx, kfx, ky, kq);
             stroke = kx[QuarterCarKalman::kD], body_vel = kx[QuarterCarKalman::kVb], tire = kx[QuarterCarKalman::kE];
             wheel_vel = kx[QuarterCarKalman::kVw], force = kx[QuarterCarKalman::kF];

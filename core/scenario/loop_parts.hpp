@@ -62,6 +62,9 @@ class ControlSample {
   }
   /// A realistic suite's estimator (nullptr for the ideal suite).
   const Estimator* estimator() const { return estimator_.get(); }
+  /// A realistic suite's sensor bank (nullptr for the ideal suite), for a
+  /// lane simulator that runs the sensors in lanes on its draws.
+  SensorBank* bank() { return bank_.get(); }
   /// A realistic suite's readings at this sample, from its sensor bank: what
   /// measure() feeds the estimator, for a lane simulator that runs the
   /// estimators in lanes (then measure() is not called for this run).

@@ -8,6 +8,7 @@
 #include <boost/random/normal_distribution.hpp>
 
 #include "core/config/value_rules.hpp"
+#include "core/sensor/sensor_law.hpp"
 
 namespace raisc {
 namespace {
@@ -104,23 +105,6 @@ SensorBank::SensorBank(const SensorSuite& s, double T, double piston_area, std::
   }
 }
 
-namespace {
-/// std::round (halves away from zero) without the library call the
-/// baseline instruction set needs, and without a branch on the fraction (a
-/// noisy reading's fraction is random, so such a branch mispredicts):
-/// trunc(x + copysign(0.5 - 2^-54, x)). The addition rounds to nearest, so
-/// it carries x past the next whole number exactly when |frac x| >= 0.5;
-/// copysign keeps the sign of a zero. The same bits as std::round (checked
-/// against it on 2.4e8 values: random magnitudes 2^-60..2^60, random bit
-/// patterns, every k + 0.5 for |k| <= 5e6 and its neighbours, and the
-/// spacings 0.25..1 near 2^40..2^63).
-double round_half_away(double x) {
-  if (!(std::abs(x) < 4.5e15)) return std::round(x);  // already whole, inf or NaN
-  const double t = static_cast<double>(static_cast<long long>(x + std::copysign(0.49999999999999994, x)));
-  return std::copysign(t, x);
-}
-}  // namespace
-
 void SensorBank::Normals::refill() {
   // Boost.Random's ziggurat: a few ns per draw against ~25-50 for
   // Box-Muller (Rng::normal), four channels every controller sample.
@@ -142,15 +126,18 @@ void SensorBank::Normals::refill() {
     lp = delayed;
     primed = true;
   }
-  lp = alpha == 1.0 ? delayed : lp + alpha * (delayed - lp);  // no filter: the value itself
+  lp = sensor_lowpass(lp, delayed, alpha);
   if (until_hold-- == 0) {  // every hold-th sample, the first one included
     until_hold = hold - 1;
-    double y = lp + c->bias;
-    if (c->noise > 0) y += c->noise * normals.next();
-    if (c->quantisation > 0) y = c->quantisation * round_half_away(y / c->quantisation);
-    held = y;
+    held = sensor_output(*c, lp, c->noise > 0 ? normals.next() : 0.0);
   }
   return held;
+}
+
+bool SensorBank::plain() const {
+  for (const Live& l : live_)
+    if (l.c->fitted && (l.delay != 0 || l.hold != 1)) return false;
+  return true;
 }
 
 SensorReadings SensorBank::sample(const Measurement& m) {

@@ -44,6 +44,7 @@ struct SensorChannel {
 
   /// First rule broken, naming `path` (e.g. "sensors.stroke"), "" if none.
   std::string validate(const std::string& path, double control_period) const;
+  bool operator==(const SensorChannel&) const = default;
 };
 
 /// Settings of the Kalman estimator (core/estimation/kalman_estimator.hpp).
@@ -110,6 +111,13 @@ class SensorBank {
   SensorBank(const SensorSuite& s, double control_period, double piston_area, std::uint64_t seed);
   /// The readings at this controller sample, from the true measurement.
   SensorReadings sample(const Measurement& truth);
+  /// Whether every fitted channel reads at every controller sample without
+  /// a delay: then a reading is sensor_law.hpp's arithmetic alone, which
+  /// SensorLanes (sensor_lanes.hpp) runs in lanes on the draws of normal().
+  bool plain() const;
+  /// The next standard normal draw of this bank's stream (the one sample()
+  /// takes for the next fitted channel with noise), for SensorLanes.
+  double normal() { return normals_.next(); }
 
  private:
   /// The standard normal draws of the noise, in the order the channels use

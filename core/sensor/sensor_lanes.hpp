@@ -1,0 +1,76 @@
+#pragma once
+// A lane group's realistic sensors in lanes (issue 18): one scenario per
+// lane, every lane with the same channels (SensorChannel ==), each fitted
+// channel plain (no delay, read at every controller sample: SensorBank::plain).
+// The arithmetic is sensor_law.hpp's, the draws each lane's own bank's in
+// its order (channel by channel, those with noise), so lane l's readings
+// are bit for bit what its SensorBank::sample would have returned.
+#include <array>
+
+#include "core/sensor/sensor_law.hpp"
+#include "core/sensor/sensor_suite.hpp"
+#include "core/simd/lanes.hpp"
+
+namespace raisc {
+
+template <class W, int L>
+class SensorLanes {
+ public:
+  static constexpr int kChannels = 4;  ///< SensorSuite::channels()' order
+
+  /// suite: the lanes' common channels; area: each lane's piston area
+  /// [m^2]; banks: each lane's sensor bank (its normal draws only).
+  SensorLanes(const SensorSuite& suite, double control_period, W area, const std::array<SensorBank*, L>& banks)
+      : area_(area), banks_(banks) {
+    const auto ch = suite.channels();
+    for (int i = 0; i < kChannels; ++i) {
+      ch_[i] = *ch[static_cast<std::size_t>(i)];
+      alpha_[i] = sensor_lowpass_step(ch_[i], control_period);
+    }
+  }
+
+  /// Whether the lanes' sensors can run here: the same channels in every
+  /// lane and each bank plain.
+  static bool applies(const std::array<const SensorSuite*, L>& suites, const std::array<SensorBank*, L>& banks) {
+    for (int l = 0; l < L; ++l) {
+      const auto ul = static_cast<std::size_t>(l);
+      if (!banks[ul] || !banks[ul]->plain()) return false;
+      const auto a = suites[0]->channels(), b = suites[ul]->channels();
+      for (std::size_t i = 0; i < a.size(); ++i)
+        if (!(*a[i] == *b[i])) return false;
+    }
+    return true;
+  }
+
+  /// The readings (body_acc, wheel_acc, stroke [SI], force = P_L A_p [N];
+  /// 0 for a channel not fitted) from the true values; live lanes draw.
+  void sample(W body_acc, W wheel_acc, W stroke, W force, const std::array<bool, L>& live, W out[kChannels]) {
+    const W truth[kChannels] = {body_acc, wheel_acc, stroke, force / area_};
+    for (int i = 0; i < kChannels; ++i) {
+      const SensorChannel& c = ch_[i];
+      if (!c.fitted) {
+        out[i] = W{};
+        continue;
+      }
+      W z{};
+      if (c.noise > 0)
+        for (int l = 0; l < L; ++l)
+          if (live[static_cast<std::size_t>(l)]) z[l] = banks_[static_cast<std::size_t>(l)]->normal();
+      if (!primed_) lp_[i] = truth[i];
+      lp_[i] = sensor_lowpass(lp_[i], truth[i], alpha_[i]);
+      out[i] = sensor_output(c, lp_[i], z);
+    }
+    out[3] = out[3] * area_;
+    primed_ = true;
+  }
+
+ private:
+  SensorChannel ch_[kChannels];
+  double alpha_[kChannels];
+  W lp_[kChannels] = {};
+  bool primed_ = false;
+  W area_;
+  std::array<SensorBank*, L> banks_;
+};
+
+}  // namespace raisc

@@ -1,0 +1,30 @@
+#pragma once
+// One sensor channel's arithmetic at a controller sample (sensor_suite.hpp:
+// y = Q(LP(x) + bias + noise)), written once as a template over the value
+// type: T = double for SensorBank, a lane vector for the lane simulator's
+// sensors (SensorLanes, sensor_lanes.hpp). Only + - * /, selects and
+// round_half_away, so both paths give the same bits.
+#include "core/sensor/sensor_suite.hpp"
+#include "core/simd/lanes.hpp"
+
+namespace raisc {
+
+/// The first-order low-pass l_k = l_{k-1} + alpha (x_k - l_{k-1}), alpha
+/// from sensor_lowpass_step; alpha = 1 (no filter) passes x itself.
+template <class T>
+RAISC_KERNEL T sensor_lowpass(T lp, T x, double alpha) {
+  return alpha == 1.0 ? x : lp + alpha * (x - lp);
+}
+
+/// A fresh reading from the filtered value lp: plus the bias and z standard
+/// normal draws times the noise (z unused without noise), rounded to the
+/// quantisation step (halves away from zero; none for a step of 0).
+template <class T>
+RAISC_KERNEL T sensor_output(const SensorChannel& c, T lp, T z) {
+  T y = lp + c.bias;
+  if (c.noise > 0) y = y + c.noise * z;
+  if (c.quantisation > 0) y = c.quantisation * simd::round_half_away(y / c.quantisation);
+  return y;
+}
+
+}  // namespace raisc
