@@ -10,7 +10,10 @@
 //    its own gains and its own road (simulate vs simulate_lanes), and the
 //    same with the roads shared (particles on one realisation); with more
 //    than kLanes scenarios the lanes run as pair groups (simd::Pair);
-//    skyhook and I-HOSM on one road (their laws in lanes too);
+//    skyhook and I-HOSM on one road (their laws in lanes too); HOSM-NSTSM
+//    and skyhook on one road through the realistic suite's sensors and the
+//    Kalman filter (sensors, filter and law in lanes), beside the true-state
+//    lines: what estimation costs in lanes (issue 13);
 // 4. the road table (make_road) against one run's cost: what sharing it saves.
 // The lane results are checked equal to the scalar ones (bits) before the
 // figures are printed.
@@ -146,6 +149,13 @@ int main(int argc, char** argv) {
   print("HOSM-NSTSM closed loop, 5 kHz (one road)", time_runs(hosm, true));
   print("skyhook closed loop, 5 kHz (one road)", time_runs(skyhook, true));
   print("I-HOSM closed loop, 5 kHz (one road)", time_runs(ihosm, true));
+  // The same designs on what a car measures: the realistic suite's sensors
+  // and the Kalman filter (in lanes too), against the true-state lines above.
+  auto hosm_measured = hosm, skyhook_measured = skyhook;
+  for (auto* set : {&hosm_measured, &skyhook_measured})
+    for (ScenarioConfig& c : *set) c.sensors.suite = "realistic", c.sensors.estimator = "kalman";
+  print("HOSM-NSTSM, realistic sensors + Kalman (one road)", time_runs(hosm_measured, true));
+  print("skyhook, realistic sensors + Kalman (one road)", time_runs(skyhook_measured, true));
 
   // 4. The road table against a run.
   auto t0 = Clock::now();
