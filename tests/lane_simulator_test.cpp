@@ -9,10 +9,13 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <stdexcept>
+#include <utility>
 
 #include "core/control/hosm_nstsm.hpp"
 #include "core/scenario/lane_simulator.hpp"
 #include "core/scenario/run_scenario.hpp"
+#include "core/random/normal_lanes.hpp"
 #include "core/sensor/sensor_lanes.hpp"
 #include "core/simd/lanes.hpp"
 
@@ -131,6 +134,38 @@ TEST_CASE("lanes: round_half_away and copysign give std::round's and std::copysi
   CHECK(signs == 0);
 }
 
+TEST_CASE("lanes: NormalLanes draws Boost's ziggurat normals of each lane's own stream", "[lanes]") {
+  auto check = [](auto w) {
+    using W = decltype(w);
+    constexpr int L = static_cast<int>(sizeof(W) / sizeof(double));
+    std::array<Rng, L> streams = [&]<std::size_t... I>(std::index_sequence<I...>) {
+      return std::array<Rng, L>{Rng(derive_seed(17, "lane", I))...};
+    }(std::make_index_sequence<L>{});
+    auto reference = streams;
+    NormalLanes<W, L> lanes(streams);
+    long differ = 0, tails = 0;
+    for (int k = 0; k < 100000; ++k) {
+      const W z = lanes.next();
+      for (int l = 0; l < L; ++l) {
+        const double r = boost::random::normal_distribution<double>{}(reference[static_cast<std::size_t>(l)]);
+        differ += std::bit_cast<std::uint64_t>(r) != std::bit_cast<std::uint64_t>(z[l]);
+        tails += std::abs(r) > 3.4426198558966521214;  // past the ziggurat's first layer: Boost's tail
+      }
+    }
+    CHECK(differ == 0);
+    CHECK(tails > 0);  // the rejection paths were exercised
+  };
+  check(simd::Vec{});
+  check(simd::PairVec{});
+  // A bank hands its stream over only before it has drawn.
+  SensorSuite s;
+  s.suite = "realistic";
+  SensorBank bank(s, 2e-4, 2e-4, 9);
+  CHECK(bank.normal_stream().state() == Rng(9).state());
+  bank.sample(Measurement{});
+  CHECK_THROWS_AS(bank.normal_stream(), std::logic_error);
+}
+
 TEST_CASE("lanes: the sensors in lanes give each lane's SensorBank readings bit for bit", "[lanes]") {
   using W = simd::PairVec;
   constexpr int L = simd::kPairLanes;
@@ -159,7 +194,7 @@ TEST_CASE("lanes: the sensors in lanes give each lane's SensorBank readings bit 
   std::normal_distribution<double> n;
   long differ = 0;
   for (int k = 0; k < 5000; ++k) {
-    if (k == 2500) live[3] = false;  // a finished lane draws no more; the others keep their streams
+    if (k == 2500) live[3] = false;  // a finished lane: its readings are not read, the others keep their streams
     W ba{}, wa{}, st{}, f{};
     std::vector<SensorReadings> ref(L);
     for (int l = 0; l < L; ++l) {
@@ -171,7 +206,7 @@ TEST_CASE("lanes: the sensors in lanes give each lane's SensorBank readings bit 
       if (live[static_cast<std::size_t>(l)]) ref[static_cast<std::size_t>(l)] = scalar[static_cast<std::size_t>(l)]->sample(m);
     }
     W out[4];
-    sl.sample(ba, wa, st, f, live, out);
+    sl.sample(ba, wa, st, f, out);
     for (int l = 0; l < L; ++l) {
       if (!live[static_cast<std::size_t>(l)]) continue;
       const SensorReadings& r = ref[static_cast<std::size_t>(l)];

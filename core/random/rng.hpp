@@ -6,6 +6,7 @@
 // here, not taken from <random>, because the standard library's
 // distributions are implementation-defined: the same seed must give the same
 // road and the same sensor noise on every compiler and every thread count.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string_view>
@@ -55,6 +56,16 @@ class Rng {
     s_[2] ^= t;
     s_[3] = rotl(s_[3], 45);
     return result;
+  }
+
+  /// The generator's state (xoshiro256**'s four words), and a generator
+  /// from one: how the sensors in lanes carry each lane's stream
+  /// (core/random/normal_lanes.hpp). The Box-Muller cache is not part of it.
+  std::array<std::uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  static Rng from_state(const std::array<std::uint64_t, 4>& s) {
+    Rng r(0);
+    for (int i = 0; i < 4; ++i) r.s_[i] = s[static_cast<std::size_t>(i)];
+    return r;
   }
 
   /// UniformRandomBitGenerator, for Boost.Random's distributions (the

@@ -309,7 +309,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
             if (sensors) {
               // measure_plant's true values in lanes, then the lanes' sensors.
               W reading[QuarterCarKalman::kChannels];
-              sensors->sample(plant_body_acc(c, s), plant_wheel_acc(c, s, xf0), s.stroke(), s.fa, live, reading);
+              sensors->sample(plant_body_acc(c, s), plant_wheel_acc(c, s, xf0), s.stroke(), s.fa, reading);
               for (int ch = 0, i = 0; ch < QuarterCarKalman::kChannels; ++ch)
                 if (k0.fitted[static_cast<std::size_t>(ch)]) ky[i++] = reading[ch];
             } else

@@ -2,11 +2,14 @@
 // A lane group's realistic sensors in lanes (issue 18): one scenario per
 // lane, every lane with the same channels (SensorChannel ==), each fitted
 // channel plain (no delay, read at every controller sample: SensorBank::plain).
-// The arithmetic is sensor_law.hpp's, the draws each lane's own bank's in
-// its order (channel by channel, those with noise), so lane l's readings
-// are bit for bit what its SensorBank::sample would have returned.
+// The arithmetic is sensor_law.hpp's, the draws each lane's own bank's
+// stream continued in lanes (NormalLanes: Boost's ziggurat, the same doubles)
+// in the bank's order (channel by channel, those with noise), so lane l's
+// readings are bit for bit what its SensorBank::sample would have returned.
 #include <array>
+#include <utility>
 
+#include "core/random/normal_lanes.hpp"
 #include "core/sensor/sensor_law.hpp"
 #include "core/sensor/sensor_suite.hpp"
 #include "core/simd/lanes.hpp"
@@ -19,9 +22,10 @@ class SensorLanes {
   static constexpr int kChannels = 4;  ///< SensorSuite::channels()' order
 
   /// suite: the lanes' common channels; area: each lane's piston area
-  /// [m^2]; banks: each lane's sensor bank (its normal draws only).
+  /// [m^2]; banks: each lane's sensor bank, not yet drawn from (its noise
+  /// stream is continued here).
   SensorLanes(const SensorSuite& suite, double control_period, W area, const std::array<SensorBank*, L>& banks)
-      : area_(area), banks_(banks) {
+      : area_(area), normals_(streams(banks)) {
     const auto ch = suite.channels();
     for (int i = 0; i < kChannels; ++i) {
       ch_[i] = *ch[static_cast<std::size_t>(i)];
@@ -43,8 +47,9 @@ class SensorLanes {
   }
 
   /// The readings (body_acc, wheel_acc, stroke [SI], force = P_L A_p [N];
-  /// 0 for a channel not fitted) from the true values; live lanes draw.
-  void sample(W body_acc, W wheel_acc, W stroke, W force, const std::array<bool, L>& live, W out[kChannels]) {
+  /// 0 for a channel not fitted) from the true values. Every lane draws (a
+  /// finished lane's draws are never read: its stream is its own).
+  void sample(W body_acc, W wheel_acc, W stroke, W force, W out[kChannels]) {
     const W truth[kChannels] = {body_acc, wheel_acc, stroke, force / area_};
     for (int i = 0; i < kChannels; ++i) {
       const SensorChannel& c = ch_[i];
@@ -52,10 +57,7 @@ class SensorLanes {
         out[i] = W{};
         continue;
       }
-      W z{};
-      if (c.noise > 0)
-        for (int l = 0; l < L; ++l)
-          if (live[static_cast<std::size_t>(l)]) z[l] = banks_[static_cast<std::size_t>(l)]->normal();
+      const W z = c.noise > 0 ? normals_.next() : W{};
       if (!primed_) lp_[i] = truth[i];
       lp_[i] = sensor_lowpass(lp_[i], truth[i], alpha_[i]);
       out[i] = sensor_output(c, lp_[i], z);
@@ -69,8 +71,14 @@ class SensorLanes {
   double alpha_[kChannels];
   W lp_[kChannels] = {};
   bool primed_ = false;
+  static std::array<Rng, L> streams(const std::array<SensorBank*, L>& banks) {
+    return [&]<std::size_t... I>(std::index_sequence<I...>) {
+      return std::array<Rng, L>{banks[I]->normal_stream()...};
+    }(std::make_index_sequence<L>{});
+  }
+
   W area_;
-  std::array<SensorBank*, L> banks_;
+  NormalLanes<W, L> normals_;
 };
 
 }  // namespace raisc

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 
 #include <boost/random/normal_distribution.hpp>
@@ -110,6 +111,7 @@ void SensorBank::Normals::refill() {
   // Box-Muller (Rng::normal), four channels every controller sample.
   for (double& x : block_) x = boost::random::normal_distribution<double>{}(rng_);
   i_ = 0;
+  drawn_ = true;
 }
 
 // Inlined into sample(), its one caller: four calls per controller sample
@@ -138,6 +140,11 @@ bool SensorBank::plain() const {
   for (const Live& l : live_)
     if (l.c->fitted && (l.delay != 0 || l.hold != 1)) return false;
   return true;
+}
+
+Rng SensorBank::normal_stream() const {
+  if (!normals_.untouched()) throw std::logic_error("SensorBank::normal_stream: the bank has drawn already");
+  return normals_.rng();
 }
 
 SensorReadings SensorBank::sample(const Measurement& m) {

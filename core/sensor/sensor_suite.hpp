@@ -115,9 +115,11 @@ class SensorBank {
   /// a delay: then a reading is sensor_law.hpp's arithmetic alone, which
   /// SensorLanes (sensor_lanes.hpp) runs in lanes on the draws of normal().
   bool plain() const;
-  /// The next standard normal draw of this bank's stream (the one sample()
-  /// takes for the next fitted channel with noise), for SensorLanes.
-  double normal() { return normals_.next(); }
+  /// The generator of this bank's noise before its first draw (sample()
+  /// draws Boost's ziggurat normal from it, channel by channel, those with
+  /// noise), for SensorLanes to continue in lanes (NormalLanes). Throws
+  /// std::logic_error once the bank has drawn.
+  Rng normal_stream() const;
 
  private:
   /// The standard normal draws of the noise, in the order the channels use
@@ -131,12 +133,15 @@ class SensorBank {
       if (i_ == kBlock) refill();
       return block_[i_++];
     }
+    bool untouched() const { return i_ == kBlock && !drawn_; }
+    const Rng& rng() const { return rng_; }
 
    private:
     static constexpr int kBlock = 256;
     void refill();
     Rng rng_;
     int i_ = kBlock;
+    bool drawn_ = false;
     double block_[kBlock];
   };
   struct Live {

@@ -53,6 +53,7 @@ using Vec = double __attribute__((vector_size(8 * kLanes)));
 /// 128-bit vectors (build/bench_vector_clock, one run).
 using Vec2 = double __attribute__((vector_size(16)));
 using IVec = std::int64_t __attribute__((vector_size(8 * kLanes)));  ///< also a lane mask: -1 true, 0 false
+using UVec = std::uint64_t __attribute__((vector_size(8 * kLanes)));  ///< 64-bit words mod 2^64 (random streams)
 
 // ---- the operations both types share -------------------------------------
 
@@ -96,6 +97,14 @@ RAISC_KERNEL bool any(IVec m) {
   std::int64_t r = 0;
   for (int i = 0; i < kLanes; ++i) r |= m[i];
   return r != 0;
+}
+
+/// table[index[l]] in each lane l (index < the table's length), one load
+/// per lane (AVX-512F's gather instruction measured no faster here).
+RAISC_KERNEL Vec gather(const double* table, UVec index, Vec) {
+  Vec r;
+  for (int l = 0; l < kLanes; ++l) r[l] = table[index[l]];
+  return r;
 }
 
 /// Lane i of a vector (the scalar itself).
@@ -151,6 +160,7 @@ RAISC_PAIR_OPERATOR(==)
 RAISC_PAIR_OPERATOR(!=)
 RAISC_PAIR_OPERATOR(&)
 RAISC_PAIR_OPERATOR(|)
+RAISC_PAIR_OPERATOR(^)
 RAISC_PAIR_OPERATOR(<<)
 RAISC_PAIR_OPERATOR(>>)
 #undef RAISC_PAIR_OPERATOR
@@ -164,6 +174,9 @@ template <class V> RAISC_KERNEL Pair<V> max(Pair<V> a, Pair<V> b) { return {max(
 template <class V> RAISC_KERNEL Pair<V> min(Pair<V> a, Pair<V> b) { return {min(a.a, b.a), min(a.b, b.b)}; }
 template <class V> RAISC_KERNEL Pair<V> sign(Pair<V> x) { return {sign(x.a), sign(x.b)}; }
 template <class V> RAISC_KERNEL Pair<V> sqrt(Pair<V> x) { return {sqrt(x.a), sqrt(x.b)}; }
+template <class U, class V> RAISC_KERNEL Pair<V> gather(const double* table, Pair<U> index, Pair<V>) {
+  return {gather(table, index.a, V{}), gather(table, index.b, V{})};
+}
 template <class V> RAISC_KERNEL auto finite(Pair<V> x) { return Pair<decltype(finite(x.a))>{finite(x.a), finite(x.b)}; }
 template <class M> RAISC_KERNEL bool any(Pair<M> m) { return any(m.a | m.b); }
 template <class V> RAISC_KERNEL double lane(Pair<V> x, int i) { return x[i]; }
@@ -179,6 +192,17 @@ template <class M, class V> RAISC_KERNEL Pair<V> from_bits(Pair<M> b, Pair<V>) {
   return {from_bits(b.a, V{}), from_bits(b.b, V{})};
 }
 template <class T> using Int = decltype(bits(T{}));
+
+/// The unsigned 64-bit words of a lane type (UVec for Vec, a pair of them
+/// for PairVec), and a lane type's doubles from such words' bits.
+template <class T> struct UnsignedOf;
+template <> struct UnsignedOf<Vec> { using type = UVec; };
+template <class V> struct UnsignedOf<Pair<V>> { using type = Pair<typename UnsignedOf<V>::type>; };
+template <class T> using UInt = typename UnsignedOf<T>::type;
+RAISC_KERNEL Vec from_word_bits(UVec b, Vec) { return (Vec)b; }
+template <class U, class V> RAISC_KERNEL Pair<V> from_word_bits(Pair<U> b, Pair<V>) {
+  return {from_word_bits(b.a, V{}), from_word_bits(b.b, V{})};
+}
 
 /// round(x) for |x| < 2^51 by the 1.5 * 2^52 trick (round half to even), exact.
 template <class T> RAISC_KERNEL T round_int(T x) {
