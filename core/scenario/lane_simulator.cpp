@@ -219,7 +219,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     if (measured_lanes) sample[l] = std::make_unique<ControlSample>(*g.su[l]);
   }
   // A lanes' law on measured channels through plain Kalman filters of one
-  // recursion: the filters in lanes too (each lane's sensor bank stays its own).
+  // recursion: the filters in lanes too.
   const bool lane_law = vector_law || feedback_law || ihosm_law;
   const auto kl = lane_law && measured_lanes ? kalman_lanes<L>(sample) : std::nullopt;
   const bool kalman = kl.has_value();

@@ -4,8 +4,10 @@
 // operations alternate so that their latencies overlap), one scenario per
 // lane (particles x road realisations x plant scatter): the plant, the road
 // lookup, the metrics and the laws of HOSM-NSTSM, I-HOSM, skyhook and LQR
-// in vector lanes; on a realistic suite each lane's sensor bank runs scalar,
-// and its plain Kalman filter in lanes when every lane's is the same one.
+// in vector lanes; on a realistic suite, when every lane's estimator is the
+// same plain Kalman filter, the filters run in lanes, and so do the sensors
+// and their noise draws when every lane's channels are the same and plain
+// (SensorLanes); otherwise each lane's sensor bank and estimator run scalar.
 // The ANN and RAISC sample their controller lane by lane with the scalar
 // code (ControlSample) while the plant runs in lanes. A lane that diverges keeps its result and is masked (its state
 // zeroed, its sums no longer read); the loop ends when every lane is done.
