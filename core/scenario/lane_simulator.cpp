@@ -306,21 +306,23 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
             wheel_vel = s.vw;
           if (kalman) {
             const KalmanLanes& k0 = (*kl)[0];
-            if (sensors) {
-              // measure_plant's true values in lanes, then the lanes' sensors.
-              W reading[QuarterCarKalman::kChannels];
+            // The readings by channel: the lanes' sensors on measure_plant's
+            // true values in lanes, or each live lane's own bank.
+            W reading[QuarterCarKalman::kChannels] = {};
+            if (sensors)
               sensors->sample(plant_body_acc(c, s), plant_wheel_acc(c, s, xf0), s.stroke(), s.fa, reading);
-              for (int ch = 0, i = 0; ch < QuarterCarKalman::kChannels; ++ch)
-                if (k0.fitted[static_cast<std::size_t>(ch)]) ky[i++] = reading[ch];
-            } else
+            else
               for (int l = 0; l < L; ++l)
                 if (live[static_cast<std::size_t>(l)]) {
                   const SensorReadings r =
                       sample[static_cast<std::size_t>(l)]->readings(lane_of<PlantStateT, W>(s, l), xf0[l], t);
-                  const double reading[QuarterCarKalman::kChannels] = {r.body_acc, r.wheel_acc, r.stroke, r.force};
-                  for (int c = 0, i = 0; c < QuarterCarKalman::kChannels; ++c)
-                    if (k0.fitted[static_cast<std::size_t>(c)]) ky[i++][l] = reading[c];
+                  reading[QuarterCarKalman::body_acc][l] = r.body_acc;
+                  reading[QuarterCarKalman::wheel_acc][l] = r.wheel_acc;
+                  reading[QuarterCarKalman::stroke][l] = r.stroke;
+                  reading[QuarterCarKalman::force][l] = r.force;
                 }
+            for (int ch = 0, i = 0; ch < QuarterCarKalman::kChannels; ++ch)
+              if (k0.fitted[static_cast<std::size_t>(ch)]) ky[i++] = reading[ch];
             kalman_step_lanes(*k0.step, kx, kfx, ky, kq);
             stroke = kx[QuarterCarKalman::kD], body_vel = kx[QuarterCarKalman::kVb], tire = kx[QuarterCarKalman::kE];
             wheel_vel = kx[QuarterCarKalman::kVw], force = kx[QuarterCarKalman::kF];

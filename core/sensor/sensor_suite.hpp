@@ -113,7 +113,8 @@ class SensorBank {
   SensorReadings sample(const Measurement& truth);
   /// Whether every fitted channel reads at every controller sample without
   /// a delay: then a reading is sensor_law.hpp's arithmetic alone, which
-  /// SensorLanes (sensor_lanes.hpp) runs in lanes on the draws of normal().
+  /// SensorLanes (sensor_lanes.hpp) runs in lanes on this bank's stream
+  /// (normal_stream).
   bool plain() const;
   /// The generator of this bank's noise before its first draw (sample()
   /// draws Boost's ziggurat normal from it, channel by channel, those with
@@ -133,7 +134,7 @@ class SensorBank {
       if (i_ == kBlock) refill();
       return block_[i_++];
     }
-    bool untouched() const { return i_ == kBlock && !drawn_; }
+    bool untouched() const { return !drawn_; }  ///< no block drawn yet
     const Rng& rng() const { return rng_; }
 
    private:
