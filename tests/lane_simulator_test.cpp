@@ -17,6 +17,7 @@
 #include "core/scenario/run_scenario.hpp"
 #include "core/random/normal_lanes.hpp"
 #include "core/sensor/sensor_lanes.hpp"
+#include "core/control/ann.hpp"
 #include "core/simd/lanes.hpp"
 
 using namespace raisc;
@@ -104,6 +105,38 @@ TEST_CASE("lanes: exp and log within 2 ulp of the C library, the same bits in a 
   CHECK(std::isnan(simd::exp(NAN)));
   CHECK(ulps(simd::log(4.9e-324), std::log(4.9e-324)) <= 2.0);
   CHECK(ulps(simd::log(1e-310), std::log(1e-310)) <= 2.0);
+}
+
+TEST_CASE("lanes: tanh within 2 ulp of the C library, the same bits in a lane and a scalar", "[lanes]") {
+  using simd::Vec;
+  std::mt19937_64 rng(11);
+  double worst = 0, worst_small = 0;
+  long differ = 0;
+  for (int i = 0; i < 400000; ++i) {
+    // Magnitudes 1e-8..50 log-uniform (both branches, the cut at 0.625 and
+    // the saturation), either sign.
+    const double m = std::exp(std::uniform_real_distribution<double>(std::log(1e-8), std::log(50.0))(rng));
+    const double x = i % 2 ? m : -m;
+    const double e = ulps(simd::tanh(x), std::tanh(x));
+    worst = std::max(worst, e);
+    if (m < 0.625) worst_small = std::max(worst_small, e);
+    Vec v = simd::broadcast(x, Vec{});
+    v[simd::kLanes - 1] = 0.7 * x;
+    const Vec t = simd::tanh(v);
+    differ += t[0] != simd::tanh(x) || t[simd::kLanes - 1] != simd::tanh(0.7 * x);
+  }
+  // Near the cut between the branches, lane by lane.
+  for (double x = 0.6; x < 0.65; x += 1e-6) worst = std::max(worst, ulps(simd::tanh(x), std::tanh(x)));
+  INFO("largest error: " << worst << " ulp (" << worst_small << " below 0.625)");
+  CHECK(worst <= 2.0);
+  CHECK(differ == 0);
+  CHECK(simd::tanh(25.0) == 1.0);
+  CHECK(simd::tanh(-1e300) == -1.0);
+  CHECK(simd::tanh(INFINITY) == 1.0);
+  CHECK(std::signbit(simd::tanh(-0.0)));
+  CHECK(simd::tanh(0.0) == 0.0);
+  CHECK(std::isnan(simd::tanh(NAN)));
+  CHECK(simd::tanh(1e-300) == 1e-300);
 }
 
 TEST_CASE("lanes: round_half_away and copysign give std::round's and std::copysign's bits", "[lanes]") {
@@ -246,6 +279,11 @@ TEST_CASE("lane simulator: every controller on every road class gives the scalar
           c.controller.hosm.kappa1 = 100.0 + 150.0 * (k % 6);
           c.controller.hosm.beta1 = 5.0 + 7.0 * (k % 6);
         }
+        if (controller == "ann") {  // the body-velocity weight and a second hidden unit's
+          c.controller.ann.w[2] = 0.3 + 0.1 * (k % 6);
+          c.controller.ann.w[5] = -1.0 + 0.4 * (k % 5);
+          c.controller.ann.w[AnnParams::kHidden * AnnParams::kInputs + AnnParams::kHidden + 1] = 1.5;
+        }
         cfgs.push_back(c);
       }
       diverged += compare(cfgs);
@@ -300,11 +338,11 @@ TEST_CASE("lane simulator: sensor noise, realistic sensors and the estimators, p
     }
     compare(cfgs);
   }
-  // Skyhook's and LQR's state feedback and I-HOSM's law in lanes on measured channels: every
+  // Skyhook's and LQR's state feedback, I-HOSM's, HOSM-NSTSM's and the ANN's law in lanes on measured channels: every
   // lane of a group the same design (a pair group, then a vector group).
   // Without a delay the filters are plain and of one recursion: they run in
   // lanes too (skyhook's groups have delayed lanes: each lane's own filter).
-  for (const std::string controller : {"skyhook", "lqr", "ihosm", "hosm"}) {
+  for (const std::string controller : {"skyhook", "lqr", "ihosm", "hosm", "ann"}) {
     std::vector<ScenarioConfig> cfgs;
     for (int k = 0; k < simd::kPairLanes + 3; ++k) {
       ScenarioConfig c = base(controller, "C", 61 + static_cast<std::uint64_t>(k));

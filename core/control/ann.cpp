@@ -1,6 +1,6 @@
 #include "core/control/ann.hpp"
 
-#include <cmath>
+#include <algorithm>
 
 #include "core/config/config_error.hpp"
 #include "core/config/value_rules.hpp"
@@ -47,26 +47,19 @@ std::string AnnParams::validate() const {
   return {};
 }
 
-AnnController::AnnController(const AnnParams& p, const ActuatorParams& model)
-    : p_(p), loop_(model, p.force_bandwidth, p.force_limit) {
+AnnController::AnnController(const AnnParams& p, const ActuatorParams& model) {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
+  std::copy(p.w.begin(), p.w.end(), c_.w);
+  c_.force_limit = p.force_limit;
+  c_.loop = ForceLoop(model, p.force_bandwidth, p.force_limit).coeffs();
 }
 
 double AnnController::desired_force(const Measurement& m) const {
-  constexpr int I = AnnParams::kInputs, H = AnnParams::kHidden;
-  const double u[I] = {m.stroke / 0.02, m.stroke_rate / 0.2, m.body_vel / 0.2, m.wheel_vel / 0.5};
-  const double* w = p_.w.data();
-  double out = w[H * I + 2 * H];
-  for (int i = 0; i < H; ++i) {
-    double a = w[H * I + i];
-    for (int j = 0; j < I; ++j) a += w[i * I + j] * u[j];
-    out += w[H * I + H + i] * std::tanh(a);
-  }
-  return p_.force_limit * std::tanh(out);
+  return ann_desired_force(c_, m.stroke, m.stroke_rate, m.body_vel, m.wheel_vel);
 }
 
 double AnnController::command(const Measurement& m, double, ControllerState&) const {
-  return loop_.command(m, desired_force(m));
+  return ann_command(c_, m.stroke, m.stroke_rate, m.force, m.body_vel, m.wheel_vel);
 }
 
 }  // namespace raisc

@@ -2,7 +2,7 @@
 // ANN baseline (the paper's ref [10] family): a fixed-architecture
 // feed-forward network whose weights are tuned by the same optimiser as the
 // other designs (no training data, no back-propagation: the closed-loop
-// objective is the loss).
+// objective is the loss). The law (ann_law.hpp):
 //
 //   inputs  u = [x1/0.02 m, x1'/0.2 m/s, xb'/0.2 m/s, xw'/0.5 m/s]
 //   hidden  h_i = tanh(sum_j w_h{i}_{j} u_j + b_h{i}),  i = 0..3
@@ -15,17 +15,17 @@
 #include <vector>
 
 #include "core/config/field_registry.hpp"
+#include "core/control/ann_law.hpp"
 #include "core/control/controller.hpp"
-#include "core/control/force_loop.hpp"
 #include "core/control/gain_range.hpp"
 
 namespace raisc {
 
 struct AnnParams {
-  static constexpr int kInputs = 4;
-  static constexpr int kHidden = 4;
-  static constexpr int kWeights = kHidden * kInputs + kHidden + kHidden + 1;
-  /// Layout: w_h (row-major hidden x input), b_h, w_o, b_o.
+  static constexpr int kInputs = AnnShape::kInputs;
+  static constexpr int kHidden = AnnShape::kHidden;
+  static constexpr int kWeights = AnnShape::kWeights;
+  /// Layout: w_h (row-major hidden x input), b_h, w_o, b_o (AnnShape).
   std::array<double, kWeights> w{};
   double force_bandwidth = 300.0;  ///< k_f of the force loop [1/s]
   double force_limit = 1500.0;     ///< output scale and |F_d| limit [N]
@@ -44,10 +44,11 @@ class AnnController final : public Controller {
   double command(const Measurement& m, double dt, ControllerState& s) const override;
   /// The network's desired force for a measurement [N].
   double desired_force(const Measurement& m) const;
+  /// The law's constants (the lane simulator runs it in lanes).
+  const AnnCoeffs<double>& coeffs() const { return c_; }
 
  private:
-  AnnParams p_;
-  ForceLoop loop_;
+  AnnCoeffs<double> c_;
 };
 
 }  // namespace raisc

@@ -5,8 +5,11 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <type_traits>
+#include <utility>
 
 #include "core/config/config_error.hpp"
+#include "core/control/ann.hpp"
 #include "core/control/hosm_nstsm.hpp"
 #include "core/control/ihosm.hpp"
 #include "core/control/state_feedback.hpp"
@@ -67,24 +70,15 @@ struct Group {
   int count = 0;
 };
 
-/// Whether HOSM-NSTSM's law runs in lanes: every lane a hosm controller.
-template <int L>
-std::array<const HosmNstsmController*, L> hosm_lanes(const Group& g) {
-  std::array<const HosmNstsmController*, L> h{};
+/// Whether a design's own law runs in lanes (HOSM-NSTSM's, I-HOSM's, the ANN's): every
+/// lane a controller of class C; their constants (C::coeffs), or nulls.
+template <class C, int L>
+auto coeff_lanes(const Group& g) {
+  using Coeffs = std::remove_cvref_t<decltype(std::declval<const C&>().coeffs())>;
+  std::array<const Coeffs*, L> c{};
   for (std::size_t l = 0; l < L; ++l) {
-    h[l] = dynamic_cast<const HosmNstsmController*>(g.su[l]->controller);
-    if (!h[l]) return {};
-  }
-  return h;
-}
-
-/// Whether I-HOSM's law runs in lanes: every lane an ihosm controller.
-template <int L>
-std::array<const IhosmCoeffs<double>*, L> ihosm_lanes(const Group& g) {
-  std::array<const IhosmCoeffs<double>*, L> c{};
-  for (std::size_t l = 0; l < L; ++l) {
-    const auto* p = dynamic_cast<const IhosmController*>(g.su[l]->controller);
-    if (!p) return {};
+    const auto* p = dynamic_cast<const C*>(g.su[l]->controller);
+    if (!p) return std::array<const Coeffs*, L>{};
     c[l] = &p->coeffs();
   }
   return c;
@@ -186,16 +180,12 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   }
   const PlantCoeffs<W> c = gather<PlantCoeffs, W>(pc);
 
-  // The controller: HOSM-NSTSM's, skyhook's and LQR's, or I-HOSM's law in
-  // lanes, or each lane's scalar sample.
-  const auto hosm = hosm_lanes<L>(g);
+  // The controller: HOSM-NSTSM's, skyhook's and LQR's, I-HOSM's or the
+  // ANN's law in lanes, or each lane's scalar sample.
+  const auto hosm = coeff_lanes<HosmNstsmController, L>(g);
   const bool vector_law = kActuator && hosm[0] != nullptr;
   std::optional<HosmCoeffs<W>> hc;
-  if (vector_law) {
-    std::array<const HosmCoeffs<double>*, L> p{};
-    for (std::size_t l = 0; l < L; ++l) p[l] = &hosm[l]->coeffs();
-    hc = gather<HosmCoeffs, W>(p);
-  }
+  if (vector_law) hc = gather<HosmCoeffs, W>(hosm);
   W i1{}, i2{};  // the law's integrals (vector_law)
   // Or skyhook's and LQR's state feedback in lanes.
   const auto feedback = feedback_lanes<L>(g);
@@ -203,24 +193,30 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   std::optional<StateFeedbackCoeffs<W>> fc;
   if (feedback_law) fc = gather<StateFeedbackCoeffs, W>(feedback);
   // Or I-HOSM's, with its integrals.
-  const auto ihosm = ihosm_lanes<L>(g);
+  const auto ihosm = coeff_lanes<IhosmController, L>(g);
   const bool ihosm_law = kActuator && ihosm[0] != nullptr;
   std::optional<IhosmCoeffs<W>> ic;
   if (ihosm_law) ic = gather<IhosmCoeffs, W>(ihosm);
   IhosmStateT<W> is;
+  // Or the ANN's.
+  const auto ann = coeff_lanes<AnnController, L>(g);
+  const bool ann_law = kActuator && ann[0] != nullptr;
+  std::optional<AnnCoeffs<W>> ac;
+  if (ann_law) ac = gather<AnnCoeffs, W>(ann);
   std::vector<std::unique_ptr<ControlSample>> sample(L);
   std::array<ControllerState, L> cs{};
-  // Sensors stay scalar, one bank per lane (their own state and noise
-  // streams), and so do estimators other than the plain Kalman filter
-  // (below): with a lanes' law only their measurement crosses over.
-  const bool measured_lanes = kActuator && !((vector_law || feedback_law || ihosm_law) && true_state(g, L));
+  // A lanes' law on measured channels reads each lane's own sample (its
+  // sensor bank and estimator, their own state and noise streams), unless
+  // the filters and the sensors run in lanes too (below): then only the
+  // measurement crosses over.
+  const bool lane_law = vector_law || feedback_law || ihosm_law || ann_law;
+  const bool measured_lanes = kActuator && !(lane_law && true_state(g, L));
   for (std::size_t l = 0; l < L; ++l) {
     g.su[l]->controller->reset(cs[l]);
     if (measured_lanes) sample[l] = std::make_unique<ControlSample>(*g.su[l]);
   }
   // A lanes' law on measured channels through plain Kalman filters of one
   // recursion: the filters in lanes too.
-  const bool lane_law = vector_law || feedback_law || ihosm_law;
   const auto kl = lane_law && measured_lanes ? kalman_lanes<L>(sample) : std::nullopt;
   const bool kalman = kl.has_value();
   W kx[QuarterCarKalman::kPad] = {}, kfx[QuarterCarKalman::kPad] = {}, ky[QuarterCarKalman::kChannels] = {};
@@ -341,8 +337,10 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
             raw = terms.u;
           } else if (feedback_law) {
             raw = state_feedback_command(*fc, stroke, rate, force, body_vel, tire, wheel_vel);
-          } else {
+          } else if (ihosm_law) {
             raw = ihosm_command(*ic, stroke, rate, body_vel, force, sp.control_period, is);
+          } else {
+            raw = ann_command(*ac, stroke, rate, force, body_vel, wheel_vel);
           }
         } else {
           raw = W{};

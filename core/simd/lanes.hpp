@@ -11,7 +11,7 @@
 // Bit-identity of the two paths: + - * / and sqrt are IEEE-rounded the same
 // in a vector lane and in a scalar register, the build has
 // -ffp-contract=off (no fused multiply-add anywhere), and the only
-// transcendental functions, exp and log below, are the same sequence of
+// transcendental functions, exp, log and tanh below, are the same sequence of
 // those operations for both types. So a lane reproduces the scalar run of
 // its scenario bit for bit (tests/lanes_test.cpp, tests/lane_simulator_test.cpp).
 //
@@ -288,6 +288,23 @@ template <class T> RAISC_KERNEL T log(T x) {
 template <class T> RAISC_KERNEL T abs_pow(T x, double g) {
   const T a = abs(x);
   return select(a == 0.0, T{}, exp(g * log(a)));
+}
+
+/// tanh x (Cephes tanh.c): x + x^3 P(x^2)/Q(x^2) for |x| < 0.625, else
+/// sign(x) (1 - 2/(e^{2|x|} + 1)), which is exactly +-1 from |x| ~ 19.1 on
+/// (Cephes' own cut at 0.5 MAXLOG, 44.01, gives the same); within 2 ulp of
+/// the C library's (tests/lane_simulator_test.cpp); tanh(-0) = -0, NaN
+/// propagates. Both branches are computed and one selected per lane. The
+/// ANN baseline's law (ann_law.hpp), in both of its paths.
+template <class T> RAISC_KERNEL T tanh(T x) {
+  static constexpr double P[] = {-9.64399179425052238628e-1, -9.92877231001918586564e1, -1.61468768441708447952e3};
+  static constexpr double Q[] = {1.12811678491632931402e2, 2.23548839060100448583e3, 4.84406305325125486048e3};
+  const T z = abs(x);
+  const T s = x * x;
+  const T small = x + (x * s) * (detail::polevl(s, P, 2) / detail::p1evl(s, Q, 3));
+  T large = 1.0 - 2.0 / (exp(2.0 * z) + 1.0);
+  large = select(x < 0.0, -large, large);
+  return select(z >= 0.625, large, select(z == 0.0, x, small));  // x + (+0) would lose -0's sign
 }
 
 /// |x| with the sign bit of s (std::copysign, per lane).

@@ -10,7 +10,7 @@
 //    its own gains and its own road (simulate vs simulate_lanes), and the
 //    same with the roads shared (particles on one realisation); with more
 //    than kLanes scenarios the lanes run as pair groups (simd::Pair);
-//    skyhook and I-HOSM on one road (their laws in lanes too); HOSM-NSTSM
+//    skyhook, I-HOSM and the ANN on one road (their laws in lanes too); HOSM-NSTSM
 //    and skyhook on one road through the realistic suite's sensors and the
 //    Kalman filter (sensors, filter and law in lanes), beside the true-state
 //    lines: what estimation costs in lanes (issue 13);
@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
   }
 
   // 2. and 3. Whole loops.
-  std::vector<ScenarioConfig> passive, hosm, skyhook, ihosm;
+  std::vector<ScenarioConfig> passive, hosm, skyhook, ihosm, ann;
   for (int k = 0; k < n; ++k) {
     ScenarioConfig c;
     c.road.road_class = "C";
@@ -143,12 +143,16 @@ int main(int argc, char** argv) {
     c.controller.type = "ihosm";
     c.controller.ihosm.k1 = 2.0 + 0.2 * (k % 30);
     ihosm.push_back(c);
+    c.controller.type = "ann";
+    c.controller.ann.w[2] = 0.3 + 0.02 * (k % 30);  // the body-velocity weight
+    ann.push_back(c);
   }
   print("passive car, whole loop (own roads)", time_runs(passive, false));
   print("HOSM-NSTSM closed loop, 5 kHz (own roads)", time_runs(hosm, false));
   print("HOSM-NSTSM closed loop, 5 kHz (one road)", time_runs(hosm, true));
   print("skyhook closed loop, 5 kHz (one road)", time_runs(skyhook, true));
   print("I-HOSM closed loop, 5 kHz (one road)", time_runs(ihosm, true));
+  print("ANN closed loop, 5 kHz (one road)", time_runs(ann, true));
   // The same designs on what a car measures: the realistic suite's sensors
   // and the Kalman filter (in lanes too), against the true-state lines above.
   auto hosm_measured = hosm, skyhook_measured = skyhook;
