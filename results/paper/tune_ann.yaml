@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ann
 description: tuned by study paper, stage tune_ann
 provenance:
-  stage_hash: 3752b386c10fd07b
+  stage_hash: d74f6cf57b9a0a77
   tune_seed: 5917054126987476635
   optimizer: pso
 sets:
@@ -34,18 +34,18 @@ sets:
       w_o3: 1.4833249102981094
       b_o: 2.5522938539882802
     metrics:
-      objective: 0.10526998740489463
+      objective: 0.10526998740489465
       g_stroke: -0.1491711177653069
-      g_force: -0.05575709530787576
+      g_force: -0.055757095307875426
       g_tire_load: -0.5676331485833261
       feasible: true
       status: ok
-      held_out_rms_body_acc: 0.09703298381613051
+      held_out_rms_body_acc: 0.09703298381613056
       held_out_passive_rms_body_acc: 0.2408097089721847
-      held_out_decrease_pct: 59.705535034163205
+      held_out_decrease_pct: 59.705535034163184
       held_out_constraints_ok: true
-      held_out_rms_body_acc_ci95: 0.00739302258437274
-      held_out_rms_body_acc_worst: 0.1001356407220573
+      held_out_rms_body_acc_ci95: 0.007393022584372863
+      held_out_rms_body_acc_worst: 0.1001356407220574
       held_out_roads: 3
       held_out_violations: 0
       held_out_violation_fraction: 0
@@ -90,18 +90,18 @@ sets:
       w_o3: -2.1630456464885057
       b_o: 0.11504229314649651
     metrics:
-      objective: 0.32551678468317047
-      g_stroke: -0.0069631142831079185
-      g_force: -0.01653739783430308
-      g_tire_load: -0.4089105600977272
+      objective: 0.3255167846831704
+      g_stroke: -0.006963114283107696
+      g_force: -0.01653739783430319
+      g_tire_load: -0.4089105600977274
       feasible: true
       status: ok
       held_out_rms_body_acc: 0.3102518045095674
       held_out_passive_rms_body_acc: 0.4816202239344696
       held_out_decrease_pct: 35.58164938028412
       held_out_constraints_ok: false
-      held_out_rms_body_acc_ci95: 0.013782740969329299
-      held_out_rms_body_acc_worst: 0.31346424921351607
+      held_out_rms_body_acc_ci95: 0.013782740969329257
+      held_out_rms_body_acc_worst: 0.313464249213516
       held_out_roads: 3
       held_out_violations: 2
       held_out_violation_fraction: 0.6666666666666666
@@ -146,18 +146,18 @@ sets:
       w_o3: 3.3584774205710994
       b_o: 3.5591079298245063
     metrics:
-      objective: 0.7615810540917508
-      g_stroke: -0.42944803493307204
-      g_force: -0.11840518986015713
-      g_tire_load: -0.006221984957041737
+      objective: 0.7615810540917511
+      g_stroke: -0.42944803493307193
+      g_force: -0.11840518986015736
+      g_tire_load: -0.006221984957041293
       feasible: true
       status: ok
       held_out_rms_body_acc: 0.781028104246221
       held_out_passive_rms_body_acc: 0.9632468958310311
       held_out_decrease_pct: 18.91714288137961
       held_out_constraints_ok: false
-      held_out_rms_body_acc_ci95: 0.04785829471864494
-      held_out_rms_body_acc_worst: 0.8023755781352029
+      held_out_rms_body_acc_ci95: 0.04785829471864517
+      held_out_rms_body_acc_worst: 0.8023755781352028
       held_out_roads: 3
       held_out_violations: 3
       held_out_violation_fraction: 1

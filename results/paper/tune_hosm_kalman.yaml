@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_kalman
 provenance:
-  stage_hash: 9099270c8d43c766
+  stage_hash: baa837fdaf85dcbe
   tune_seed: 15069181346411525248
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_robust
 provenance:
-  stage_hash: f6245abef8170e27
+  stage_hash: db3ad153d29dbe43
   tune_seed: 6988840579919031025
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ihosm
 description: tuned by study paper, stage tune_ihosm
 provenance:
-  stage_hash: 43f6f56a280c7fa7
+  stage_hash: cc056efe65dcbfc3
   tune_seed: 13967970938237579679
   optimizer: pso
 sets:
