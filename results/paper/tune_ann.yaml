@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ann
 description: tuned by study paper, stage tune_ann
 provenance:
-  stage_hash: d74f6cf57b9a0a77
+  stage_hash: 98d8305bb734e801
   tune_seed: 5917054126987476635
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm
 provenance:
-  stage_hash: 611c363b5e40be4f
+  stage_hash: 873804cd2cd72019
   tune_seed: 14798907750049369695
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ihosm
 description: tuned by study paper, stage tune_ihosm
 provenance:
-  stage_hash: cc056efe65dcbfc3
+  stage_hash: 31c1607dc7bd0365
   tune_seed: 13967970938237579679
   optimizer: pso
 sets:

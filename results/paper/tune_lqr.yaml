@@ -2,7 +2,7 @@ raisc: controller_database
 controller: lqr
 description: tuned by study paper, stage tune_lqr
 provenance:
-  stage_hash: 860797dc4369d56b
+  stage_hash: aa318b2c1c8914ed
   tune_seed: 3424094344541981489
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: skyhook
 description: tuned by study paper, stage tune_skyhook
 provenance:
-  stage_hash: ac4cf50e77a5ab23
+  stage_hash: ca86734823d589c5
   tune_seed: 4053410476078150120
   optimizer: pso
 sets:
