@@ -98,6 +98,7 @@ message(STATUS "raisc: ${RAISC_LANES} lanes, lane flags ${RAISC_LANE_FLAGS}")
 # The version and the git commit recorded in every result's provenance are
 # read at each build (core/config/build_info.cmake).
 
+include(GNUInstallDirs)  # before optimize/: the pagmo module's install path
 add_subdirectory(core)
 add_subdirectory(optimize)
 add_subdirectory(studies)
@@ -108,9 +109,9 @@ add_subdirectory(studies)
 #   find_package(raisc REQUIRED)
 #   target_link_libraries(app PRIVATE raisc::raisc_studies)
 # (tests/install checks this on every run of the suite).
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS raisc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS raisc_pagmo LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/raisc)
 install(TARGETS raisc_core raisc_optimize raisc_studies EXPORT raiscTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY core optimize studies DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/raisc

@@ -4,14 +4,10 @@
 #include <chrono>
 #include <cmath>
 
-#include <pagmo/algorithms/nsga2.hpp>
-#include <pagmo/bfe.hpp>
-#include <pagmo/population.hpp>
-#include <pagmo/problem.hpp>
-
 #include "core/config/config_error.hpp"
 #include "core/config/work_limits.hpp"
 #include "core/random/rng.hpp"
+#include "optimize/algorithm/pagmo_calls.hpp"
 #include "optimize/algorithm/pareto_front.hpp"
 
 namespace raisc {
@@ -36,44 +32,6 @@ std::vector<double> nsga2_fitness(const Evaluation& e, std::size_t objectives) {
 }
 
 namespace {
-
-// pagmo's view of the problem: bounds and the number of objectives. Its
-// fitness is only a fallback (pagmo evaluates through the batch evaluator
-// below); it scores x the same way.
-struct PagmoProblem {
-  const Problem* p = nullptr;
-  std::size_t nobj = 2;
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const { return nsga2_fitness(p->evaluate(x), nobj); }
-  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
-    return {p->lower_bounds(), p->upper_bounds()};
-  }
-  pagmo::vector_double::size_type get_nobj() const { return nobj; }
-  std::string get_name() const { return "raisc problem"; }
-};
-
-// The batch: every decision vector pagmo hands over, scored by the
-// BatchEvaluator in one call, each evaluation kept in the archive.
-struct PagmoBatch {
-  const Problem* p = nullptr;
-  const BatchEvaluator* eval = nullptr;
-  std::vector<FrontPoint>* archive = nullptr;
-  pagmo::vector_double operator()(const pagmo::problem& prob, const pagmo::vector_double& dvs) const {
-    const std::size_t dim = prob.get_nx(), nobj = prob.get_nobj();
-    const std::size_t n = dvs.size() / dim;
-    std::vector<std::vector<double>> xs(n);
-    for (std::size_t i = 0; i < n; ++i) xs[i].assign(dvs.begin() + i * dim, dvs.begin() + (i + 1) * dim);
-    const std::vector<Evaluation> es = eval->evaluate(*p, xs);
-    pagmo::vector_double fit;
-    fit.reserve(n * nobj);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::vector<double> f = nsga2_fitness(es[i], nobj);
-      fit.insert(fit.end(), f.begin(), f.end());
-      archive->push_back({xs[i], es[i]});
-    }
-    return fit;
-  }
-  std::string get_name() const { return "raisc batch evaluator"; }
-};
 
 // The archive's front, kept up to date batch by batch: the front of all
 // points equals the front of (the previous front + the new points), since a
@@ -123,24 +81,46 @@ ParetoResult nsga2_optimize(const Problem& p, const Nsga2Options& o, const Batch
   if (p.dimension() < 1) throw ConfigError("nsga2: the problem has no decision variables");
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<FrontPoint> archive;
-  const pagmo::problem prob{PagmoProblem{&p, nobj}};
-  const pagmo::bfe batch{PagmoBatch{&p, &eval, &archive}};
+  ArchiveFront front(archive);
+  PagmoNsga2Job job;
+  job.lower = p.lower_bounds();
+  job.upper = p.upper_bounds();
+  job.objectives = nobj;
+  job.population = static_cast<std::size_t>(o.population);
+  job.generations = o.generations;
+  job.crossover = o.crossover;
+  job.eta_crossover = o.eta_crossover;
+  job.mutation = o.mutation > 0 ? o.mutation : 1.0 / static_cast<double>(p.dimension());
+  job.eta_mutation = o.eta_mutation;
   // pagmo's seeds are 32 bits; both derive from the one recorded seed.
   const auto seed32 = [&](const char* purpose) {
     return static_cast<unsigned>(derive_seed(o.seed, purpose, 0) & 0xffffffffu);
   };
-  pagmo::population pop{prob, batch, static_cast<pagmo::population::size_type>(o.population), seed32("nsga2-population")};
-  const double m = o.mutation > 0 ? o.mutation : 1.0 / static_cast<double>(p.dimension());
-  pagmo::nsga2 algo{1u, o.crossover, o.eta_crossover, m, o.eta_mutation, seed32("nsga2")};
-  algo.set_bfe(batch);
-  ArchiveFront front(archive);
-  front.update();
-  if (on_generation) on_generation(0, static_cast<long>(archive.size()), front.size());
-  for (int g = 1; g <= o.generations; ++g) {
-    pop = algo.evolve(pop);
+  job.population_seed = seed32("nsga2-population");
+  job.algorithm_seed = seed32("nsga2");
+  // The batch: every decision vector pagmo hands over, scored by the
+  // BatchEvaluator in one call, each evaluation kept in the archive.
+  job.batch = [&](const std::vector<double>& dvs) {
+    const std::size_t dim = p.dimension();
+    const std::size_t n = dvs.size() / dim;
+    std::vector<std::vector<double>> xs(n);
+    for (std::size_t i = 0; i < n; ++i)
+      xs[i].assign(dvs.begin() + static_cast<std::ptrdiff_t>(i * dim), dvs.begin() + static_cast<std::ptrdiff_t>((i + 1) * dim));
+    const std::vector<Evaluation> es = eval.evaluate(p, xs);
+    std::vector<double> fit;
+    fit.reserve(n * nobj);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::vector<double> f = nsga2_fitness(es[i], nobj);
+      fit.insert(fit.end(), f.begin(), f.end());
+      archive.push_back({xs[i], es[i]});
+    }
+    return fit;
+  };
+  job.on_generation = [&](int g) {
     front.update();
     if (on_generation) on_generation(g, static_cast<long>(archive.size()), front.size());
-  }
+  };
+  pagmo_calls().nsga2(job);
   ParetoResult r;
   r.front = front.points();
   r.feasible = front.feasible();

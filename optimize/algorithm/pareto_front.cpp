@@ -3,23 +3,20 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include <pagmo/utils/hypervolume.hpp>
-#include <pagmo/utils/multi_objective.hpp>
+#include "optimize/algorithm/pagmo_calls.hpp"
 
 namespace raisc {
 
 bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() != b.size() || a.empty()) throw std::invalid_argument("dominates: points of different sizes");
-  return pagmo::pareto_dominance(a, b);
+  return pagmo_calls().pareto_dominance(a, b);
 }
 
 std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& points) {
   if (points.empty()) return {};
   if (points.size() == 1) return {0};
   // Two objectives: pagmo's O(N log N) front; more: its fast non-dominated sorting.
-  const auto first = points.front().size() == 2 ? pagmo::non_dominated_front_2d(points)
-                                                : std::get<0>(pagmo::fast_non_dominated_sorting(points)).at(0);
-  std::vector<std::size_t> idx(first.begin(), first.end());
+  std::vector<std::size_t> idx = pagmo_calls().first_front(points);
   std::sort(idx.begin(), idx.end());
   std::vector<std::size_t> out;
   for (std::size_t i : idx)
@@ -41,7 +38,7 @@ double hypervolume(const std::vector<std::vector<double>>& points, const std::ve
     for (const auto& p : inside) best = std::min(best, p[0]);
     return reference[0] - best;
   }
-  return pagmo::hypervolume(inside, true).compute(reference);
+  return pagmo_calls().hypervolume(inside, reference);
 }
 
 }  // namespace raisc

@@ -4,7 +4,8 @@
 // true states) and through each estimator of the realistic suite (sensors +
 // direct / kalman / levant), the cases
 // interleaved and repeated; the best of the repeats as steps per second, and
-// the median ratio to the ideal run of the same repeat, all in this one run;
+// the median ratio to the ideal run of the same repeat, and the Kalman
+// filter's against direct's (the same sensors without an estimator), all in this one run;
 // then the sensor noise's normal draw,
 // Box-Muller (Rng::normal) beside Boost.Random's ziggurat (the sensor bank's).
 //   build/bench_estimators [simulated seconds, default 10] [repeats, default 21]
@@ -78,13 +79,19 @@ int main(int argc, char** argv) {
       }
       cases.push_back({std::string("sensors + ") + est + std::string(10 - std::strlen(est), ' '), c, 1e300, 0, {}});
     }
+    // And the filter against `direct` on the same sensors (the same run
+    // without an estimator: the readings as they are), repeat by repeat.
+    std::vector<double> kalman_over_direct;
     for (int rep = 0; rep < reps; ++rep) {
-      double ideal = 0.0;
+      double ideal = 0.0, direct = 0.0;
       for (auto& k : cases) {
         const double t = seconds(k.cfg, k.steps);
         k.best = std::min(k.best, t);
         if (&k == &cases.front()) ideal = t;
         else k.ratio.push_back(t / ideal);
+        if (k.cfg.sensors.estimator == "direct" && &k != &cases.front()) direct = t;
+        if (k.cfg.sensors.estimator == "kalman" && &k != &cases.front() && direct > 0.0)
+          kalman_over_direct.push_back(t / direct);
       }
     }
     for (auto& k : cases) {
@@ -96,6 +103,12 @@ int main(int argc, char** argv) {
                     100.0 * (k.ratio.back() - 1.0));
       }
       std::printf("\n");
+    }
+    if (!kalman_over_direct.empty()) {
+      std::sort(kalman_over_direct.begin(), kalman_over_direct.end());
+      std::printf("%-8s the Kalman filter against direct (same sensors): cost %+.1f %% (median of %zu; %+.1f to %+.1f)\n",
+                  type, 100.0 * (kalman_over_direct[kalman_over_direct.size() / 2] - 1.0), kalman_over_direct.size(),
+                  100.0 * (kalman_over_direct.front() - 1.0), 100.0 * (kalman_over_direct.back() - 1.0));
     }
   }
   const int n = 10000000;
