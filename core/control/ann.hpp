@@ -2,15 +2,10 @@
 // ANN baseline (the paper's ref [10] family): a fixed-architecture
 // feed-forward network whose weights are tuned by the same optimiser as the
 // other designs (no training data, no back-propagation: the closed-loop
-// objective is the loss). The law (ann_law.hpp):
-//
-//   inputs  u = [x1/0.02 m, x1'/0.2 m/s, xb'/0.2 m/s, xw'/0.5 m/s]
-//   hidden  h_i = tanh(sum_j w_h{i}_{j} u_j + b_h{i}),  i = 0..3
-//   output  F_d = force_limit * tanh(sum_i w_o{i} h_i + b_o)
-//
-// 25 weights, each in [-5, 5]; F_d is realised by the inner force loop.
-// The default weights make the network a saturating skyhook
-// (F_d ~ -1500 tanh(0.5 xb'/0.2)).
+// objective is the loss). The law (the 4-4-1 tanh network, its inputs'
+// scales and the force loop) is written once in ann_law.hpp. 25 weights,
+// each in [-5, 5]. The default weights make the network a saturating
+// skyhook (F_d ~ -1500 tanh(0.5 xb'/0.2)).
 #include <array>
 #include <vector>
 
