@@ -1,5 +1,6 @@
 #include "core/scenario/lane_simulator.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <map>
@@ -163,10 +164,31 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     }
     xf_tab[l] = it->second.data();
   }
-  // Lanes on one road realisation (particles of a swarm) read it once.
-  const bool one_road = tables.size() == 1;
+  // Lanes on one road realisation (particles of a swarm) read it once; on a
+  // few (a group of a robust tuning's batch straddles two realisations),
+  // one broadcast each, chosen per lane by a mask; on more, lane by lane.
+  constexpr int kFewRoads = 4;
+  std::array<const double*, kFewRoads> few{};
+  int roads = 0;
+  W road_of{};  // each lane's index into `few`
+  for (int l = 0; l < L && roads <= kFewRoads; ++l) {
+    const double* t = xf_tab[static_cast<std::size_t>(l)];
+    int r = 0;
+    while (r < roads && few[static_cast<std::size_t>(r)] != t) ++r;
+    if (r == roads && roads++ < kFewRoads) few[static_cast<std::size_t>(r)] = t;
+    road_of[l] = r;
+  }
+  using Mask = decltype(road_of == 0.0);
+  std::array<Mask, kFewRoads> on_road{};
+  for (int r = 0; r < std::min(roads, kFewRoads); ++r) on_road[static_cast<std::size_t>(r)] = road_of == static_cast<double>(r);
   auto road = [&](long k) {
-    if (one_road) return simd::broadcast(xf_tab[0][k], W{});
+    if (roads == 1) return simd::broadcast(few[0][k], W{});
+    if (roads <= kFewRoads) {
+      W v = simd::broadcast(few[0][k], W{});
+      for (int r = 1; r < roads; ++r)
+        v = simd::select(on_road[static_cast<std::size_t>(r)], simd::broadcast(few[static_cast<std::size_t>(r)][k], W{}), v);
+      return v;
+    }
     W v;
     for (int l = 0; l < L; ++l) v[l] = xf_tab[static_cast<std::size_t>(l)][k];
     return v;
