@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
-#include <map>
 #include <memory>
 #include <optional>
 #include <type_traits>
@@ -152,35 +151,34 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   const double h = sp.dt;
   const long settle_step = std::lround(std::ceil(sp.settle_time / h - 1e-9));
 
-  // The road of each lane on the RK4 stage grid, one table per distinct road.
-  std::map<const RoadSignal*, std::vector<double>> tables;
+  // The road of each lane on the RK4 stage grid: one table per distinct
+  // road, in the order of their first lanes, and each lane's index into them.
+  std::vector<std::pair<const RoadSignal*, std::vector<double>>> tables;
   std::array<const double*, L> xf_tab{};
+  W road_of{};
   for (std::size_t l = 0; l < L; ++l) {
-    auto [it, fresh] = tables.try_emplace(g.su[l]->road);
-    if (fresh) {
+    std::size_t r = 0;
+    while (r < tables.size() && tables[r].first != g.su[l]->road) ++r;
+    if (r == tables.size()) {
       const RoadSampler xf(*g.su[l]->road, 0.5 * h);
-      it->second.resize(static_cast<std::size_t>(2 * nsteps + 3));
-      for (long k = 0; k < 2 * nsteps + 3; ++k) it->second[static_cast<std::size_t>(k)] = xf(k);
+      std::vector<double> t(static_cast<std::size_t>(2 * nsteps + 3));
+      for (long k = 0; k < 2 * nsteps + 3; ++k) t[static_cast<std::size_t>(k)] = xf(k);
+      tables.emplace_back(g.su[l]->road, std::move(t));  // a moved table keeps its buffer
     }
-    xf_tab[l] = it->second.data();
+    xf_tab[l] = tables[r].second.data();
+    road_of[static_cast<int>(l)] = static_cast<double>(r);
   }
   // Lanes on one road realisation (particles of a swarm) read it once; on a
   // few (a group of a robust tuning's batch straddles two realisations),
   // one broadcast each, chosen per lane by a mask; on more, lane by lane.
   constexpr int kFewRoads = 4;
+  const int roads = static_cast<int>(tables.size());
   std::array<const double*, kFewRoads> few{};
-  int roads = 0;
-  W road_of{};  // each lane's index into `few`
-  for (int l = 0; l < L && roads <= kFewRoads; ++l) {
-    const double* t = xf_tab[static_cast<std::size_t>(l)];
-    int r = 0;
-    while (r < roads && few[static_cast<std::size_t>(r)] != t) ++r;
-    if (r == roads && roads++ < kFewRoads) few[static_cast<std::size_t>(r)] = t;
-    road_of[l] = r;
+  std::array<decltype(road_of == 0.0), kFewRoads> on_road{};
+  for (int r = 0; r < std::min(roads, kFewRoads); ++r) {
+    few[static_cast<std::size_t>(r)] = tables[static_cast<std::size_t>(r)].second.data();
+    on_road[static_cast<std::size_t>(r)] = road_of == static_cast<double>(r);
   }
-  using Mask = decltype(road_of == 0.0);
-  std::array<Mask, kFewRoads> on_road{};
-  for (int r = 0; r < std::min(roads, kFewRoads); ++r) on_road[static_cast<std::size_t>(r)] = road_of == static_cast<double>(r);
   auto road = [&](long k) {
     if (roads == 1) return simd::broadcast(few[0][k], W{});
     if (roads <= kFewRoads) {
