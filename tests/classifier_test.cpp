@@ -3,13 +3,16 @@
 // online classifier against the batch one, and a short training run.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/classify/classification_score.hpp"
 #include "optimize/classifier/classifier_training.hpp"
 #include "core/classify/frame_features.hpp"
 #include "core/classify/mrmr.hpp"
 #include "core/classify/pnn.hpp"
+#include "core/scenario/lane_simulator.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/random/rng.hpp"
 #include "tests/support/short_training.hpp"
@@ -148,6 +151,49 @@ ClassifierModel paper_car_iso_psd() {
 }
 
 }  // namespace
+
+TEST_CASE("signals captured together in lanes are capture_signal's, a failed run says why", "[classify][lanes]") {
+  const ClassifierModel m = paper_car_iso_psd();
+  std::vector<ScenarioConfig> cfgs;
+  for (int k = 0; k < 5; ++k) {
+    ScenarioConfig s;
+    s.controller.type = k % 2 ? "skyhook" : "hosm";
+    s.road.type = "iso";
+    s.road.road_class = std::string(1, "ABCDE"[k]);
+    s.road.speed_kmh = 30.0 + 10.0 * k;
+    s.simulation.duration = 3.0;
+    s.simulation.seed = 70 + static_cast<std::uint64_t>(k);
+    cfgs.push_back(s);
+  }
+  cfgs[3].simulation.dt = 3e-4;  // 3333.3 Hz: the classifier rate does not divide it
+  cfgs[3].simulation.control_period = 6e-4;
+  cfgs[4].vehicle.tire_stiffness *= 1e6;  // its RK4 diverges at dt = 1e-4 s
+  cfgs.push_back(cfgs[0]);
+  cfgs[5].simulation.control_period = 2.5e-4;  // not a multiple of dt: a bad configuration, reported, not thrown
+  const std::vector<CapturedSignal> together = capture_signals(cfgs, m);
+  CHECK(together[5].failure.find("must be an integer multiple of simulation.dt") != std::string::npos);
+  REQUIRE(together.size() == cfgs.size());
+  INFO(together[3].failure);
+  CHECK(together[3].failure.find("must divide the simulation rate") != std::string::npos);
+  CHECK(together[4].failure.find("classifier data run diverged") != std::string::npos);
+  CHECK_THROWS_AS(capture_signal(cfgs[4], m), ConfigError);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const CapturedSignal alone = capture_signal(cfgs[i], m);
+    INFO("run " << i);
+    CHECK(together[i].failure.empty());
+    REQUIRE(together[i].in.wheel_acc.size() == alone.in.wheel_acc.size());
+    CHECK(std::memcmp(together[i].in.wheel_acc.data(), alone.in.wheel_acc.data(), alone.in.wheel_acc.size() * 8) == 0);
+    CHECK(std::memcmp(together[i].in.body_acc.data(), alone.in.body_acc.data(), alone.in.body_acc.size() * 8) == 0);
+    CHECK(together[i].label == alone.label);
+    CHECK(together[i].in.speed == alone.in.speed);
+    CHECK(together[i].constraints_ok == alone.constraints_ok);
+    CHECK(together[i].max_tire_load_ratio == alone.max_tire_load_ratio);
+  }
+  // The lane group bound: the lane width for short runs, 1 above 2^25 doubles of tables.
+  CHECK(classifier_lane_group(100000) == static_cast<std::size_t>(lane_count()));
+  CHECK(classifier_lane_group(std::int64_t{1} << 24) == 1);
+  CHECK(classifier_lane_group(1 << 21) == std::min<std::size_t>(7, lane_count()));  // 2^25 / (2^22 + 3)
+}
 
 TEST_CASE("iso_psd: the road PSD of any design at any speed, without training", "[classify][iso_psd]") {
   const ClassifierModel m = paper_car_iso_psd();

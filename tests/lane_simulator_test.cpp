@@ -327,6 +327,65 @@ TEST_CASE("lane simulator: a diverging lane is masked, its neighbours and its ow
   }
 }
 
+TEST_CASE("lane simulator: each lane's step observer sees simulate()'s calls, and none after its lane diverges", "[lanes]") {
+  // A pair group (2 kLanes) and one more run (alone: the scalar path) on a
+  // road of two classes, so that the label changes; lane 1's tyre 1e6 times
+  // stiffer (its RK4 diverges at dt = 1e-4 s); lane 2 without an observer.
+  struct Call {
+    double t, ab, aw;
+    char cls;
+    bool operator==(const Call& o) const {
+      return std::bit_cast<std::uint64_t>(t) == std::bit_cast<std::uint64_t>(o.t) &&
+             std::bit_cast<std::uint64_t>(ab) == std::bit_cast<std::uint64_t>(o.ab) &&
+             std::bit_cast<std::uint64_t>(aw) == std::bit_cast<std::uint64_t>(o.aw) && cls == o.cls;
+    }
+  };
+  for (const std::string controller : {"hosm", "raisc", "passive"}) {
+    const int n = controller == "raisc" ? 3 : simd::kPairLanes + 1;
+    std::vector<ScenarioConfig> cfgs;
+    for (int k = 0; k < n; ++k) {
+      ScenarioConfig c = base(controller, "B", 20 + static_cast<std::uint64_t>(k));
+      c.road.type = "sequence";
+      c.road.sequence = {{"A", 0.5 * c.simulation.duration}, {k % 2 ? "D" : "C", 0.5 * c.simulation.duration}};
+      if (controller == "hosm") c.controller.hosm.kappa1 = 100.0 + 50.0 * k;
+      cfgs.push_back(c);
+    }
+    cfgs[1].vehicle.tire_stiffness *= 1e6;
+    const DesignModel design{ScenarioConfig{}.vehicle, ScenarioConfig{}.actuator};
+    std::vector<std::vector<Call>> lanes(cfgs.size());
+    std::vector<std::unique_ptr<PreparedRun>> runs;
+    for (std::size_t i = 0; i < cfgs.size(); ++i) {
+      runs.push_back(prepare_run(cfgs[i], design));
+      if (i != 2)
+        runs.back()->setup.on_step = [&lanes, i](double t, double ab, double aw, char cls) {
+          lanes[i].push_back({t, ab, aw, cls});
+        };
+    }
+    run_prepared(runs);
+    for (std::size_t i = 0; i < cfgs.size(); ++i) {
+      std::vector<Call> scalar;
+      const ScenarioRun r = run_scenario(cfgs[i], nullptr, design, [&](double t, double ab, double aw, char cls) {
+        scalar.push_back({t, ab, aw, cls});
+      });
+      INFO(controller << " run " << i << ": " << r.result.message);
+      check_same(runs[i]->run.result, r.result);
+      if (i == 2) {
+        CHECK(lanes[i].empty());
+        continue;
+      }
+      CHECK(lanes[i].size() == scalar.size());
+      CHECK(lanes[i] == scalar);
+      CHECK(scalar.size() == static_cast<std::size_t>(r.result.steps + (r.result.status == SimStatus::ok ? 1 : 0)));
+      if (i == 0) {  // both classes seen
+        CHECK(scalar.front().cls == 'A');
+        CHECK(scalar.back().cls == 'C');
+      }
+    }
+    CHECK(runs[1]->run.result.status == SimStatus::diverged);
+    CHECK(runs[1]->run.result.steps < runs[0]->run.result.steps);
+  }
+}
+
 TEST_CASE("lane simulator: sensor noise, realistic sensors and the estimators, plant scatter", "[lanes]") {
   for (const std::string estimator : {"direct", "kalman", "levant"}) {
     std::vector<ScenarioConfig> cfgs;

@@ -4,6 +4,8 @@
 // realisation each) equal to the whole, bit for bit.
 #include <catch2/catch.hpp>
 
+#include <mutex>
+
 #include <cstring>
 #include <map>
 #include <stdexcept>
@@ -93,6 +95,40 @@ TEST_CASE("the task pool on one process: results by index, errors, load", "[para
                       "disk full");
     CHECK(delivered < 50);
   }
+}
+
+TEST_CASE("task groups: consecutive items, every item once by index, sizes as even as the workers need", "[parallel]") {
+  const Ranks& self = Ranks::self();
+  for (int threads : {1, 2, 3})
+    for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{5}, std::size_t{37}})
+      for (std::size_t group : {std::size_t{1}, std::size_t{4}, std::size_t{16}}) {
+        std::vector<std::pair<std::size_t, std::size_t>> seen;  // (first, count) of every group
+        std::mutex m;
+        const auto all = map_task_groups(self, n, group, threads, [&](std::size_t first, std::size_t count) {
+          {
+            std::lock_guard<std::mutex> lock(m);
+            seen.push_back({first, count});
+          }
+          std::vector<std::string> b;
+          for (std::size_t i = first; i < first + count; ++i) b.push_back(std::to_string(i * 7));
+          return b;
+        });
+        INFO(n << " items, groups of " << group << ", " << threads << " threads");
+        REQUIRE(all.size() == n);
+        for (std::size_t i = 0; i < n; ++i) CHECK(all[i] == std::to_string(i * 7));
+        // ceil(n / group) groups, or one per thread when that is more; none
+        // larger than `group`, sizes within one of each other.
+        const std::size_t want = n == 0 ? 0 : std::max((n + group - 1) / group, std::min<std::size_t>(n, threads));
+        CHECK(seen.size() == want);
+        std::size_t lo = n, hi = 0, total = 0;
+        for (const auto& [first, count] : seen) lo = std::min(lo, count), hi = std::max(hi, count), total += count;
+        CHECK(total == n);
+        CHECK(hi <= group);
+        if (!seen.empty()) CHECK(hi - lo <= 1);
+      }
+  // A group that gives the wrong number of items is an error, not a shifted result.
+  CHECK_THROWS_AS(map_task_groups(self, 6, 3, 1, [](std::size_t, std::size_t) { return std::vector<std::string>(1); }),
+                  std::logic_error);
 }
 
 TEST_CASE("load reports add up and measure imbalance", "[parallel]") {

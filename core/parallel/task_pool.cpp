@@ -253,4 +253,27 @@ std::vector<std::string> map_tasks(const Ranks& ranks, std::size_t n, int thread
   return results;
 }
 
+std::vector<std::string> map_task_groups(const Ranks& ranks, std::size_t n, std::size_t group, int threads,
+                                         const GroupFunction& run, LoadReport* load) {
+  const std::size_t per = std::max<std::size_t>(group, 1);
+  const std::size_t workers = static_cast<std::size_t>(std::max(threads, 1)) * static_cast<std::size_t>(ranks.size());
+  const std::size_t G = n == 0 ? 0 : std::max((n + per - 1) / per, std::min(n, workers));
+  auto first_of = [&](std::size_t k) { return n * k / G; };  // group k: [first_of(k), first_of(k + 1))
+  const auto packed = map_tasks(ranks, G, threads, [&](std::size_t k) {
+    const std::size_t first = first_of(k), count = first_of(k + 1) - first;
+    const std::vector<std::string> items = run(first, count);
+    if (items.size() != count) throw std::logic_error("map_task_groups: a group gave the wrong number of items");
+    ByteWriter w;
+    for (const auto& b : items) w.put_text(b);
+    return w.take();
+  }, load);
+  std::vector<std::string> out;
+  out.reserve(n);
+  for (const auto& p : packed) {
+    ByteReader r(p);
+    while (!r.done()) out.push_back(r.get_text());
+  }
+  return out;
+}
+
 }  // namespace raisc

@@ -63,4 +63,15 @@ LoadReport run_tasks(const Ranks& ranks, std::size_t n, int threads, const TaskF
 std::vector<std::string> map_tasks(const Ranks& ranks, std::size_t n, int threads, const TaskFunction& run,
                                    LoadReport* load = nullptr);
 
+/// Items 0..n-1 in groups of at most `group` consecutive items, a group a
+/// task of map_tasks (items that run together: closed-loop runs sharing
+/// simulator lanes): run(first, count) gives items first .. first + count
+/// - 1's bytes in order. ceil(n / group) groups, or one per worker (threads
+/// x ranks) when that is more, their sizes as even as can be. Every item's
+/// bytes on every rank, by index; as map_tasks, an item's bytes must not
+/// depend on its group.
+using GroupFunction = std::function<std::vector<std::string>(std::size_t first, std::size_t count)>;
+std::vector<std::string> map_task_groups(const Ranks& ranks, std::size_t n, std::size_t group, int threads,
+                                         const GroupFunction& run, LoadReport* load = nullptr);
+
 }  // namespace raisc

@@ -295,10 +295,23 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     u[l] = i1[l] = i2[l] = is.q[l] = is.iz[l] = is.isg[l] = 0.0;
   };
 
+  // Each live lane's observer (SimulationSetup::on_step) sees its own
+  // steps, called lane by lane with simulate()'s values.
+  bool observe = false;
+  for (int l = 0; l < g.count; ++l) observe = observe || static_cast<bool>(g.su[static_cast<std::size_t>(l)]->on_step);
+
   auto record = [&](long n, W xfn) {
     const W ab = plant_body_acc(c, s);
     W wab = ab;
     for (int i = 0; i < 4; ++i) wab = sections[static_cast<std::size_t>(i)].step(wab, z1[i], z2[i]);
+    if (observe) {
+      const double t = h * static_cast<double>(n);
+      const W aw = plant_wheel_acc(c, s, xfn);
+      for (int l = 0; l < L; ++l) {
+        const SimulationSetup& su = *g.su[static_cast<std::size_t>(l)];
+        if (live[static_cast<std::size_t>(l)] && su.on_step) su.on_step(t, ab[l], aw[l], su.road->label_at(t));
+      }
+    }
     if (n >= settle_step) {
       const W d = s.stroke();
       const W tlr = plant_tire_load_ratio(c, s, xfn);
@@ -412,7 +425,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
 }  // namespace
 
 bool lane_compatible(const SimulationSetup& a, const SimulationSetup& b) {
-  return !a.on_step && !b.on_step && a.controller->uses_actuator() == b.controller->uses_actuator() &&
+  return a.controller->uses_actuator() == b.controller->uses_actuator() &&
          a.sim.dt == b.sim.dt && a.sim.steps() == b.sim.steps() && a.sim.control_period == b.sim.control_period &&
          a.sim.settle_time == b.sim.settle_time;
 }
@@ -423,11 +436,6 @@ std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups
   std::vector<bool> done(setups.size(), false);
   for (std::size_t i = 0; i < setups.size(); ++i) {
     if (done[i]) continue;
-    if (setups[i].on_step) {  // observers see one run's steps: the scalar path
-      out[i] = simulate(setups[i]);
-      done[i] = true;
-      continue;
-    }
     // The next kPairLanes compatible setups from i on, in order.
     Group g;
     std::vector<std::size_t> index;
@@ -437,7 +445,12 @@ std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups
         index.push_back(j);
         done[j] = true;
       }
-    // One vector, or a pair of them (its padding lanes dead).
+    // A run alone goes scalar (faster than one live lane, and no road table);
+    // else one vector, or a pair of them (its padding lanes dead).
+    if (g.count == 1) {
+      out[i] = simulate(setups[i]);
+      continue;
+    }
     auto run = [&]<class W>(W) {
       for (int l = g.count; l < kWidth<W>; ++l) g.su[static_cast<std::size_t>(l)] = g.su[0], index.push_back(index[0]);
       if (setups[i].controller->uses_actuator()) run_group<true, W>(g, out, index);

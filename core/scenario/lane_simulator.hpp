@@ -9,8 +9,11 @@
 // and their noise draws when every lane's channels are the same and plain
 // (SensorLanes); otherwise each lane's sensor bank and estimator run scalar.
 // The ANN and RAISC sample their controller lane by lane with the scalar
-// code (ControlSample) while the plant runs in lanes. A lane that diverges keeps its result and is masked (its state
-// zeroed, its sums no longer read); the loop ends when every lane is done.
+// code (ControlSample) while the plant runs in lanes. A lane's step observer
+// (SimulationSetup::on_step: the classifier's signal capture) is called
+// lane by lane with the values simulate() gives it. A lane that diverges
+// keeps its result and is masked (its state zeroed, its sums no longer read,
+// its observer no longer called); the loop ends when every lane is done.
 //
 // Each lane's SimResult equals simulate() of its setup bit for bit: the same
 // operations in the same order (loop_parts.hpp, the templates of
@@ -23,12 +26,14 @@
 namespace raisc {
 
 /// Whether a setup can share a lane group with `first` (same simulation
-/// parameters, both with or both without the actuator, no trace observer).
+/// parameters, both with or both without the actuator; step observers are
+/// called lane by lane, so they do not matter).
 bool lane_compatible(const SimulationSetup& first, const SimulationSetup& other);
 
 /// Runs every setup (any number; compatible ones in groups of up to
-/// 2 kLanes, one vector for kLanes or fewer, a pair above; the
-/// rest one by one with simulate()) and returns their results in order.
+/// 2 kLanes, one vector for kLanes or fewer, a pair above; a setup with no
+/// compatible company alone with simulate(), which tabulates no road) and
+/// returns their results in order.
 /// Throws ConfigError for an invalid setup, as simulate() does.
 std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups);
 

@@ -52,8 +52,7 @@ std::vector<RobustnessCell> evaluate_robustness(const ScenarioConfig& base, cons
     }
   };
   // Per cell: the run's status, then per model the counts.
-  const auto results = map_tasks(g.ranks ? *g.ranks : Ranks::self(), N, g.threads > 0 ? g.threads : omp_get_max_threads(),
-                                 [&](std::size_t i) {
+  auto cell_cfg = [&](std::size_t i) {
     const std::size_t d = i / (V * R), v = (i / R) % V, r = i % R;
     ScenarioConfig s = designs[d];
     s.road.type = "iso";
@@ -61,31 +60,44 @@ std::vector<RobustnessCell> evaluate_robustness(const ScenarioConfig& base, cons
     s.road.speed_kmh = g.speeds[v];
     s.simulation.duration = g.duration;
     s.simulation.seed = derive_seed(g.seed, "robustness", i);
-    ByteWriter w;
-    CapturedSignal sig;
-    try {
-      sig = capture_signal(s, first);
-    } catch (const ConfigError& e) {
-      w.put_text(e.what());
-      tick();
-      return w.take();
-    }
-    w.put_text("ok");
-    w.put<std::int32_t>(sig.constraints_ok ? 1 : 0).put<double>(sig.max_tire_load_ratio);
-    for (const ClassifierModel* m : models) {
-      int frames = 0, right = 0, wrong = 0, unknown = 0;
-      for (const auto& o : classify_frames(*m, sig.in)) {
-        if (o.status == FrameStatus::none) continue;
-        ++frames;
-        if (o.status == FrameStatus::unknown) ++unknown;
-        else if (m->class_names[static_cast<std::size_t>(o.cls)] == g.classes[r]) ++right;
-        else ++wrong;
-      }
-      w.put<std::int32_t>(frames).put<std::int32_t>(right).put<std::int32_t>(wrong).put<std::int32_t>(unknown);
-    }
-    tick();
-    return w.take();
-  }, g.load);
+    return s;
+  };
+  // The cells' runs in lane groups (their signals captured together).
+  const auto results = map_task_groups(
+      g.ranks ? *g.ranks : Ranks::self(), N, classifier_lane_group(cell_cfg(0).simulation.steps()),
+      g.threads > 0 ? g.threads : omp_get_max_threads(), [&](std::size_t begin, std::size_t count) {
+        std::vector<ScenarioConfig> cfgs;
+        for (std::size_t i = begin; i < begin + count; ++i) cfgs.push_back(cell_cfg(i));
+        const std::vector<CapturedSignal> sigs = capture_signals(cfgs, first);
+        std::vector<std::string> bytes;
+        for (std::size_t i = begin; i < begin + count; ++i) {
+          const CapturedSignal& sig = sigs[i - begin];
+          const std::size_t r = i % R;
+          ByteWriter w;
+          if (!sig.failure.empty()) {
+            w.put_text(sig.failure);
+            tick();
+            bytes.push_back(w.take());
+            continue;
+          }
+          w.put_text("ok");
+          w.put<std::int32_t>(sig.constraints_ok ? 1 : 0).put<double>(sig.max_tire_load_ratio);
+          for (const ClassifierModel* m : models) {
+            int frames = 0, right = 0, wrong = 0, unknown = 0;
+            for (const auto& o : classify_frames(*m, sig.in)) {
+              if (o.status == FrameStatus::none) continue;
+              ++frames;
+              if (o.status == FrameStatus::unknown) ++unknown;
+              else if (m->class_names[static_cast<std::size_t>(o.cls)] == g.classes[r]) ++right;
+              else ++wrong;
+            }
+            w.put<std::int32_t>(frames).put<std::int32_t>(right).put<std::int32_t>(wrong).put<std::int32_t>(unknown);
+          }
+          tick();
+          bytes.push_back(w.take());
+        }
+        return bytes;
+      }, g.load);
   // Rows model-major; each cell's bytes read once.
   std::vector<RobustnessCell> out(models.size() * N);
   for (std::size_t i = 0; i < N; ++i) {

@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "core/parallel/bytes.hpp"
 #include "core/road/harmonic_road.hpp"
 #include "core/road/iso8608.hpp"
+#include "core/scenario/lane_simulator.hpp"
 #include "core/scenario/run_scenario.hpp"
 
 namespace raisc {
@@ -52,19 +54,21 @@ struct RunCounter {
   }
 };
 
-/// Runs f(0..n-1) (each a closed-loop run giving bytes) over the threads
-/// and, when configured, the MPI ranks; every rank gets every result.
-/// Progress counts this process's runs as they end and the rest at the end.
+/// The n closed-loop runs over the threads and, when configured, the MPI
+/// ranks, in groups of at most `lanes` runs that share simulator lanes
+/// (map_task_groups): group(first, count) gives their bytes. Progress
+/// counts this process's runs as their groups end and the rest at the end.
 template <class F>
-std::vector<std::string> spread(std::size_t n, const ClassifierTrainingConfig& cfg, F&& f, RunCounter& runs) {
+std::vector<std::string> spread_groups(std::size_t n, std::size_t lanes, const ClassifierTrainingConfig& cfg, F&& group,
+                                       RunCounter& runs) {
   std::atomic<std::size_t> local{0};
-  const int t = cfg.threads > 0 ? cfg.threads : omp_get_max_threads();
-  auto out = map_tasks(cfg.ranks ? *cfg.ranks : Ranks::self(), n, t, [&](std::size_t i) {
-    std::string b = f(i);
-    ++local;
-    runs.tick();
-    return b;
-  }, cfg.load);
+  auto out = map_task_groups(cfg.ranks ? *cfg.ranks : Ranks::self(), n, lanes,
+                             cfg.threads > 0 ? cfg.threads : omp_get_max_threads(),
+                             [&](std::size_t first, std::size_t count) {
+                               auto b = group(first, count);
+                               for (std::size_t i = 0; i < count; ++i) ++local, runs.tick();
+                               return b;
+                             }, cfg.load);
   for (std::size_t k = local; k < n; ++k) runs.tick();
   return out;
 }
@@ -92,6 +96,20 @@ CapturedSignal signal_from_bytes(const std::string& b) {
   const std::string l = r.get_text();
   s.label.assign(l.begin(), l.end());
   return s;
+}
+
+/// The signals of configurations make(first) .. make(first + count - 1),
+/// captured together, as bytes; a failed run throws, as capture_signal.
+template <class Make>
+std::vector<std::string> capture_group(std::size_t first, std::size_t count, const ClassifierModel& m, Make&& make) {
+  std::vector<ScenarioConfig> cfgs;
+  for (std::size_t i = first; i < first + count; ++i) cfgs.push_back(make(i));
+  std::vector<std::string> bytes;
+  for (const CapturedSignal& s : capture_signals(cfgs, m)) {
+    if (!s.failure.empty()) throw ConfigError(s.failure);
+    bytes.push_back(signal_bytes(s));
+  }
+  return bytes;
 }
 
 /// Features (as the model reads them: speed-scaled) and labels of every complete frame.
@@ -142,30 +160,73 @@ ScenarioConfig with_design(const ScenarioConfig& base, const ControllerDatabase&
   }
 }
 
-CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& m) {
-  const double fs = 1.0 / cfg.simulation.dt;
-  const long ratio = std::lround(fs / m.rate);
-  if (ratio < 1 || std::abs(ratio * m.rate - fs) > 1e-6 * fs)
-    throw ConfigError("classifier rate " + std::to_string(m.rate) + " Hz must divide the simulation rate " +
-                      std::to_string(fs) + " Hz");
-  ButterworthLowpass wheel(m.filter_order, m.cutoff, fs), body(m.filter_order, m.cutoff, fs);
-  CapturedSignal out;
-  out.rate = m.rate;
-  out.in.speed = cfg.road.speed();
-  out.in.filter_rate = fs;
-  long k = 0;
-  const ScenarioRun r = run_scenario(cfg, nullptr, std::nullopt, [&](double, double ab, double aw, char cls) {
-    const double yw = wheel.step(aw), yb = body.step(ab);
-    if (k++ % ratio == 0) {
-      out.in.wheel_acc.push_back(yw);
-      out.in.body_acc.push_back(yb);
-      out.label.push_back(cls);
+std::vector<CapturedSignal> capture_signals(const std::vector<ScenarioConfig>& cfgs, const ClassifierModel& m) {
+  // Each run's filters and signal, at a fixed address for its observer.
+  struct Capture {
+    ButterworthLowpass wheel, body;
+    long ratio = 1, k = 0;
+    CapturedSignal out;
+    Capture(const ClassifierModel& m, double fs, long ratio)
+        : wheel(m.filter_order, m.cutoff, fs), body(m.filter_order, m.cutoff, fs), ratio(ratio) {}
+  };
+  std::vector<std::unique_ptr<Capture>> caps(cfgs.size());
+  std::vector<CapturedSignal> out(cfgs.size());
+  std::vector<std::unique_ptr<PreparedRun>> runs;
+  std::vector<std::size_t> of_run;
+  for (std::size_t i = 0; i < cfgs.size(); ++i) {
+    const ScenarioConfig& cfg = cfgs[i];
+    try {
+      if (auto e = cfg.validate(); !e.empty()) throw ConfigError(e);
+      const double fs = 1.0 / cfg.simulation.dt;
+      const long ratio = std::lround(fs / m.rate);
+      if (ratio < 1 || std::abs(ratio * m.rate - fs) > 1e-6 * fs)
+        throw ConfigError("classifier rate " + std::to_string(m.rate) + " Hz must divide the simulation rate " +
+                          std::to_string(fs) + " Hz");
+      auto run = prepare_run(cfg);
+      auto c = std::make_unique<Capture>(m, fs, ratio);
+      c->out.rate = m.rate;
+      c->out.in.speed = cfg.road.speed();
+      c->out.in.filter_rate = fs;
+      run->setup.on_step = [p = c.get()](double, double ab, double aw, char cls) {
+        const double yw = p->wheel.step(aw), yb = p->body.step(ab);
+        if (p->k++ % p->ratio == 0) {
+          p->out.in.wheel_acc.push_back(yw);
+          p->out.in.body_acc.push_back(yb);
+          p->out.label.push_back(cls);
+        }
+      };
+      caps[i] = std::move(c);
+      runs.push_back(std::move(run));
+      of_run.push_back(i);
+    } catch (const ConfigError& e) {
+      out[i].failure = e.what();
     }
-  });
-  if (r.result.status != SimStatus::ok) throw ConfigError("classifier data run diverged: " + r.result.message);
-  out.constraints_ok = r.result.metrics.constraints_ok;
-  out.max_tire_load_ratio = r.result.metrics.max_tire_load_ratio;
+  }
+  run_prepared(runs);
+  for (std::size_t j = 0; j < runs.size(); ++j) {
+    const SimResult& r = runs[j]->run.result;
+    CapturedSignal& s = out[of_run[j]];
+    if (r.status != SimStatus::ok) {
+      s.failure = "classifier data run diverged: " + r.message;
+      continue;
+    }
+    s = std::move(caps[of_run[j]]->out);
+    s.constraints_ok = r.metrics.constraints_ok;
+    s.max_tire_load_ratio = r.metrics.max_tire_load_ratio;
+  }
   return out;
+}
+
+CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& m) {
+  CapturedSignal s = std::move(capture_signals({cfg}, m)[0]);
+  if (!s.failure.empty()) throw ConfigError(s.failure);
+  return s;
+}
+
+std::size_t classifier_lane_group(long steps) {
+  constexpr double kTableDoubles = 33554432.0;  // 2^25 doubles, 256 MB
+  const double per_run = 2.0 * static_cast<double>(steps) + 3.0;
+  return static_cast<std::size_t>(std::clamp(std::floor(kTableDoubles / per_run), 1.0, static_cast<double>(lane_count())));
 }
 
 DatasetScore evaluate_classifier(const ClassifierModel& m, const CapturedSignal& s, const std::string& name) {
@@ -229,15 +290,18 @@ void test_and_validate(const ClassifierTrainingConfig& cfg, const ClassifierMode
                        const std::vector<std::string>& classes, const std::vector<std::string>& sets,
                        const std::vector<ScenarioConfig>& ctrl_cfg, RunCounter& runs, ClassifierTrainingReport& rep) {
   const std::size_t S = sets.size();
-  const auto test_signals = spread(classes.size() * S, cfg, [&](std::size_t i) {
+  auto test_cfg = [&](std::size_t i) {
     const std::size_t r = i / S, c = i % S;
     ScenarioConfig s = ctrl_cfg[c];
     s.road.type = "iso";
     s.road.road_class = classes[r];
     s.simulation.duration = cfg.test_duration;
     s.simulation.seed = derive_seed(cfg.seed, "classifier-test", i);
-    return signal_bytes(capture_signal(s, m));
-  }, runs);
+    return s;
+  };
+  const auto test_signals =
+      spread_groups(classes.size() * S, classifier_lane_group(test_cfg(0).simulation.steps()), cfg,
+                    [&](std::size_t first, std::size_t count) { return capture_group(first, count, m, test_cfg); }, runs);
   std::vector<DatasetScore> tests(test_signals.size());
   map_tasks(Ranks::self(), tests.size(), cfg.threads > 0 ? cfg.threads : omp_get_max_threads(), [&](std::size_t i) {
     tests[i] = evaluate_classifier(m, signal_from_bytes(test_signals[i]), classes[i / S] + "-" + sets[i % S]);
@@ -335,28 +399,44 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
   const std::size_t records = classes.size() * speeds.size() * designs.size();
   // Runs: the excitations, the training records, the test pairs and the validation run.
   RunCounter runs{&cfg.progress, 0, jobs.size() + records + classes.size() * S + 1};  // jobs: classes x SI x P
-  const auto excitation = spread(jobs.size(), cfg, [&](std::size_t j) {
-    const Job& job = jobs[j];
-    const ScenarioConfig& c = index_cfg[job.ctrl];
-    const double f = f1 + (job.p + 0.5) * df;
-    const double a = std::sqrt(2.0 * iso8608_temporal_psd(iso8608_gq0(classes[job.road][0]), f, c.road.speed(),
-                                                          c.road.waviness) * df);
-    RoadSignal road;
-    road.dt = 1.0 / c.road.sample_rate;
-    const std::size_t n = static_cast<std::size_t>(cfg.excitation_duration * c.road.sample_rate) + 3;
-    road.x = synthesize_harmonics({{f, a, 0.0}}, road.dt, n);
-    const QuarterCar plant(c.vehicle, c.actuator);
-    const auto ctrl = make_scenario_controller(c.controller, DesignModel{c.vehicle, c.actuator});
-    SimulationSetup su;
-    su.plant = &plant;
-    su.road = &road;
-    su.controller = ctrl.get();
-    su.sim = c.simulation;
-    su.sim.duration = cfg.excitation_duration;
-    su.sim.settle_time = 0.5 * cfg.excitation_duration;
-    su.limits = c.limits;
-    const SimResult r = simulate(su);
-    return ByteWriter().put<double>(r.metrics.rms_wheel_acc).put<double>(r.metrics.rms_body_acc).take();
+  // One sine road a job (eq 36), its runs in lane groups.
+  const long excitation_steps = [&] {
+    SimulationParams sp = index_cfg[0].simulation;
+    sp.duration = cfg.excitation_duration;
+    return sp.steps();
+  }();
+  const auto excitation = spread_groups(jobs.size(), classifier_lane_group(excitation_steps), cfg,
+                                        [&](std::size_t first, std::size_t count) {
+    std::vector<RoadSignal> roads(count);
+    std::vector<std::unique_ptr<QuarterCar>> plants;
+    std::vector<std::unique_ptr<Controller>> ctrls;
+    std::vector<SimulationSetup> setups;
+    for (std::size_t j = first; j < first + count; ++j) {
+      const Job& job = jobs[j];
+      const ScenarioConfig& c = index_cfg[job.ctrl];
+      const double f = f1 + (job.p + 0.5) * df;
+      const double a = std::sqrt(2.0 * iso8608_temporal_psd(iso8608_gq0(classes[job.road][0]), f, c.road.speed(),
+                                                            c.road.waviness) * df);
+      RoadSignal& road = roads[j - first];
+      road.dt = 1.0 / c.road.sample_rate;
+      const std::size_t n = static_cast<std::size_t>(cfg.excitation_duration * c.road.sample_rate) + 3;
+      road.x = synthesize_harmonics({{f, a, 0.0}}, road.dt, n);
+      plants.push_back(std::make_unique<QuarterCar>(c.vehicle, c.actuator));
+      ctrls.push_back(make_scenario_controller(c.controller, DesignModel{c.vehicle, c.actuator}));
+      SimulationSetup su;
+      su.plant = plants.back().get();
+      su.road = &road;
+      su.controller = ctrls.back().get();
+      su.sim = c.simulation;
+      su.sim.duration = cfg.excitation_duration;
+      su.sim.settle_time = 0.5 * cfg.excitation_duration;
+      su.limits = c.limits;
+      setups.push_back(su);
+    }
+    std::vector<std::string> bytes;
+    for (const SimResult& r : simulate_lanes(setups))
+      bytes.push_back(ByteWriter().put<double>(r.metrics.rms_wheel_acc).put<double>(r.metrics.rms_body_acc).take());
+    return bytes;
   }, runs);
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     ByteReader r(excitation[j]);
@@ -441,17 +521,21 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
     }
     return n;
   };
+  auto train_cfg = [&](std::size_t i) {
+    const std::size_t c = i % classes.size(), sd = i / classes.size();
+    ScenarioConfig s = design_cfg[sd % D];
+    s.road.type = "iso";
+    s.road.road_class = classes[c];
+    s.road.speed_kmh = speeds[sd / D];
+    s.simulation.duration = cfg.train_duration;
+    s.simulation.seed = derive_seed(cfg.seed, "classifier-train", i);
+    return s;
+  };
   std::vector<CapturedSignal> train;
-  for (const auto& b : spread(records, cfg, [&](std::size_t i) {
-         const std::size_t c = i % classes.size(), sd = i / classes.size();
-         ScenarioConfig s = design_cfg[sd % D];
-         s.road.type = "iso";
-         s.road.road_class = classes[c];
-         s.road.speed_kmh = speeds[sd / D];
-         s.simulation.duration = cfg.train_duration;
-         s.simulation.seed = derive_seed(cfg.seed, "classifier-train", i);
-         return signal_bytes(capture_signal(s, m));
-       }, runs))
+  for (const auto& b : spread_groups(records, classifier_lane_group(train_cfg(0).simulation.steps()), cfg,
+                                     [&](std::size_t first, std::size_t count) {
+                                       return capture_group(first, count, m, train_cfg);
+                                     }, runs))
     train.push_back(signal_from_bytes(b));
   for (std::size_t i = 0; i < records; ++i)
     rep.seeds.push_back({record_name(i), road_seed_of(derive_seed(cfg.seed, "classifier-train", i))});
