@@ -5,7 +5,7 @@
 # and speeds, and the model-based iso_psd. Writes results/classifier_robustness/
 # (robustness.csv, robustness_pnn_paper.csv, the two models and their scores)
 # and a heat map beside each robustness table; prints the goals.
-#   scripts/classifier_robustness_study.sh      (~30 s on 2 cores)
+#   scripts/classifier_robustness_study.sh      (~40 s on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
