@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <mutex>
+#include <thread>
 
 #include <cstring>
 #include <map>
@@ -12,6 +13,7 @@
 
 #include "core/parallel/bytes.hpp"
 #include "core/parallel/ranks.hpp"
+#include "core/parallel/task_batcher.hpp"
 #include "core/parallel/task_pool.hpp"
 #include "optimize/evaluation/batch_evaluator.hpp"
 #include "optimize/tuning/tuning_problem.hpp"
@@ -129,6 +131,51 @@ TEST_CASE("task groups: consecutive items, every item once by index, sizes as ev
   // A group that gives the wrong number of items is an error, not a shifted result.
   CHECK_THROWS_AS(map_task_groups(self, 6, 3, 1, [](std::size_t, std::size_t) { return std::vector<std::string>(1); }),
                   std::logic_error);
+}
+
+TEST_CASE("task batcher: clients' maps run together, each gets its own results and errors", "[parallel]") {
+  // Three clients with different numbers of rounds and sizes; client 1
+  // throws in its second round, client 2 leaves early. Each must see exactly
+  // what map_tasks alone gives it.
+  for (int threads : {1, 2, 3}) {
+    LoadReport load;
+    TaskBatcher batcher(3, threads, &load);
+    std::vector<std::vector<std::vector<std::string>>> got(3);
+    std::vector<std::string> error(3);
+    auto client = [&](std::size_t c) {
+      const std::size_t rounds = c == 2 ? 2 : 5;
+      try {
+        for (std::size_t r = 0; r < rounds; ++r) {
+          const std::size_t n = (c * 7 + r * 3) % 11;
+          got[c].push_back(batcher.map(n, [c, r](std::size_t i) -> std::string {
+            if (c == 1 && r == 1 && i >= 2) throw std::out_of_range("client 1 task " + std::to_string(i));
+            return std::to_string(c) + "/" + std::to_string(r) + "/" + std::to_string(i);
+          }));
+        }
+      } catch (const std::out_of_range& e) {
+        error[c] = e.what();
+      }
+      batcher.leave();
+    };
+    std::vector<std::thread> ts;
+    for (std::size_t c = 0; c < 3; ++c) ts.emplace_back(client, c);
+    for (auto& t : ts) t.join();
+    INFO(threads << " threads");
+    CHECK(error[0].empty());
+    CHECK(error[1] == "client 1 task 2");  // its lowest failing task, its own type
+    CHECK(error[2].empty());
+    CHECK(got[0].size() == 5);
+    CHECK(got[1].size() == 1);
+    CHECK(got[2].size() == 2);
+    for (std::size_t c = 0; c < 3; ++c)
+      for (std::size_t r = 0; r < got[c].size(); ++r) {
+        const std::size_t n = (c * 7 + r * 3) % 11;
+        REQUIRE(got[c][r].size() == n);
+        for (std::size_t i = 0; i < n; ++i)
+          CHECK(got[c][r][i] == std::to_string(c) + "/" + std::to_string(r) + "/" + std::to_string(i));
+      }
+    CHECK(load.batches() >= 5);  // one pool batch per round (rounds of all three, then of the rest)
+  }
 }
 
 TEST_CASE("load reports add up and measure imbalance", "[parallel]") {

@@ -7,6 +7,7 @@
 
 #include "core/scenario/controller_database.hpp"
 #include "optimize/tuning/tune_controller.hpp"
+#include "studies/workflow/tune_workflow.hpp"
 
 using namespace raisc;
 
@@ -19,18 +20,23 @@ ScenarioConfig short_scenario(const std::string& type) {
   c.simulation.settle_time = 0.5;
   return c;
 }
+/// A small tuning: a swarm of 6, 2 tuning realisations.
+TuneOptions small_tuning(const char* optimizer, int iterations, int held_out, std::uint64_t seed, int threads) {
+  TuneOptions o;
+  o.optimizer = optimizer;
+  o.pso.swarm = 6;
+  o.pso.iterations = iterations;
+  o.realisations = 2;
+  o.held_out = held_out;
+  o.seed = seed;
+  o.threads = threads;
+  return o;
+}
 }  // namespace
 
 TEST_CASE("tuning a short scenario is identical for 1 and 2 threads", "[tuning]") {
   for (const char* optimizer : {"pso", "nlopt:GN_ISRES"}) {
-    TuneOptions o;
-    o.optimizer = optimizer;
-    o.pso.swarm = 6;
-    o.pso.iterations = 4;
-    o.realisations = 2;
-    o.held_out = 1;
-    o.seed = 3;
-    o.threads = 1;
+    TuneOptions o = small_tuning(optimizer, 4, 1, 3, 1);
     const TunedSet a = tune_controller(short_scenario("hosm"), o);
     o.threads = 2;
     const TunedSet b = tune_controller(short_scenario("hosm"), o);
@@ -196,4 +202,37 @@ TEST_CASE("lane evaluator: a batch's evaluations equal the scalar path's bytes, 
   for (const auto& e : reference) infeasible += !e.feasible();
   CHECK(infeasible >= 1);
   CHECK(infeasible < static_cast<int>(xs.size()));
+}
+
+TEST_CASE("roads tuned side by side (one batcher) give each road's one-by-one result", "[tuning]") {
+  for (const char* optimizer : {"pso", "nlopt:GN_ISRES"})
+    for (int threads : {1, 2}) {
+      const TuneOptions o = small_tuning(optimizer, 3, 2, 5, threads);
+      const ScenarioConfig base = short_scenario("hosm");
+      const std::vector<std::string> roads = {"A", "C", "E"};
+      std::vector<std::size_t> order;
+      std::vector<int> iterations(roads.size(), 0);
+      const auto together = tune_roads(
+          base, roads, o, [&](std::size_t k, const IterationRecord&, int) { ++iterations[k]; },
+          [&](std::size_t k, const TunedRoad&) { order.push_back(k); });
+      REQUIRE(together.size() == roads.size());
+      std::sort(order.begin(), order.end());
+      CHECK(order == std::vector<std::size_t>{0, 1, 2});  // each road reported once
+      for (std::size_t k = 0; k < roads.size(); ++k) {
+        const TunedRoad alone = tune_road(base, roads[k], o);
+        INFO(optimizer << ", " << threads << " threads, road " << roads[k]);
+        CHECK(together[k].road == roads[k]);
+        CHECK(together[k].table_row == alone.table_row);
+        CHECK(together[k].log_rows == alone.log_rows);
+        CHECK(together[k].gains_rows == alone.gains_rows);
+        CHECK(iterations[k] > 0);
+      }
+    }
+  // A road that cannot be tuned fails the call; the others do not wait for it forever.
+  TuneOptions o;
+  o.pso.swarm = 4;
+  o.pso.iterations = 2;
+  o.threads = 2;
+  ScenarioConfig bad = short_scenario("hosm");
+  CHECK_THROWS_AS(tune_roads(bad, {"A", "Z"}, o), ConfigError);
 }

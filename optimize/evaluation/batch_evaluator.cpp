@@ -11,6 +11,7 @@ namespace raisc {
 int BatchEvaluator::threads() const { return threads_ > 0 ? threads_ : omp_get_max_threads(); }
 
 std::vector<std::string> BatchEvaluator::map(std::size_t n, const TaskFunction& run) const {
+  if (batcher_) return batcher_->map(n, run);
   return map_tasks(ranks_ ? *ranks_ : Ranks::self(), n, threads(), run, load_);
 }
 

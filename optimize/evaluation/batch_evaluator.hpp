@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/parallel/ranks.hpp"
+#include "core/parallel/task_batcher.hpp"
 #include "core/parallel/task_pool.hpp"
 #include "optimize/problem/problem.hpp"
 
@@ -20,8 +21,11 @@ class BatchEvaluator {
   /// over these ranks (every rank must then evaluate the same batches in the
   /// same order); nullptr: this process alone. `load`, when given, adds up
   /// where the work went.
-  explicit BatchEvaluator(int threads = 0, const Ranks* ranks = nullptr, LoadReport* load = nullptr)
-      : threads_(threads), ranks_(ranks), load_(load) {}
+  /// `batcher`: run every map through it instead (one process; the
+  /// batches of several evaluators together, core/parallel/task_batcher.hpp).
+  explicit BatchEvaluator(int threads = 0, const Ranks* ranks = nullptr, LoadReport* load = nullptr,
+                          TaskBatcher* batcher = nullptr)
+      : threads_(threads), ranks_(ranks), load_(load), batcher_(batcher) {}
   std::vector<Evaluation> evaluate(const Problem& p, const std::vector<std::vector<double>>& xs) const;
   /// The pieces of one evaluation of x (Problem::pieces), in order.
   std::vector<std::string> pieces(const Problem& p, const std::vector<double>& x) const;
@@ -38,6 +42,7 @@ class BatchEvaluator {
   int threads_;
   const Ranks* ranks_;
   LoadReport* load_;
+  TaskBatcher* batcher_;
 };
 
 }  // namespace raisc

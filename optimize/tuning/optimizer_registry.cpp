@@ -14,7 +14,7 @@ const std::vector<OptimizerKind>& optimizer_kinds() {
        [](const Problem& p, const TuneOptions& o, const IterationCallback& cb) {
          PsoOptions po = o.pso;
          po.seed = o.seed;
-         return pso_optimize(p, po, BatchEvaluator(o.threads, o.ranks, o.load), cb);
+         return pso_optimize(p, po, BatchEvaluator(o.threads, o.ranks, o.load, o.batcher), cb);
        }},
       {"nlopt:", "any NLopt algorithm by name (e.g. nlopt:GN_ISRES, nlopt:LN_COBYLA), budget evaluations",
        [](const std::string& spec) {
@@ -28,7 +28,7 @@ const std::vector<OptimizerKind>& optimizer_kinds() {
          no.seed = o.seed;
          no.max_evaluations = o.budget > 0 ? o.budget : static_cast<long>(o.pso.swarm) * o.pso.iterations;
          no.time_budget_s = o.pso.time_budget_s;
-         return nlopt_optimize(p, no, cb, BatchEvaluator(o.threads, o.ranks, o.load));
+         return nlopt_optimize(p, no, cb, BatchEvaluator(o.threads, o.ranks, o.load, o.batcher));
        }},
   };
   return v;

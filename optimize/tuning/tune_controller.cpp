@@ -74,7 +74,7 @@ TunedSet tune_controller(const ScenarioConfig& base, const TuneOptions& o, const
   t.result = run_optimizer(problem, o, cb);
   t.gains = t.result.x;
   // The final scores, realisations in parallel (threads and ranks).
-  const BatchEvaluator eval(o.threads, o.ranks, o.load);
+  const BatchEvaluator eval(o.threads, o.ranks, o.load, o.batcher);
   t.tuning = problem.score_of(eval.pieces(problem, t.gains));
   if (!t.held_out_seeds.empty()) {
     const TuningProblem held_out(

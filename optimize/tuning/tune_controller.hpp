@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/parallel/ranks.hpp"
+#include "core/parallel/task_batcher.hpp"
 #include "core/parallel/task_pool.hpp"
 #include "optimize/algorithm/nlopt_optimizer.hpp"
 #include "optimize/algorithm/pso.hpp"
@@ -34,9 +35,11 @@ struct TuneOptions {
   std::string objective = "rms_body_acc";
   // Not keys: where the evaluations run. `ranks`: spread them over these MPI
   // ranks (every rank then runs the same tuning; nullptr: this process);
-  // `load`: add up where the work went.
+  // `load`: add up where the work went; `batcher`: hand the batches to
+  // this TaskBatcher, which runs them with other tunings' (tune_roads).
   const Ranks* ranks = nullptr;
   LoadReport* load = nullptr;
+  TaskBatcher* batcher = nullptr;
 
   std::string validate() const;
 };

@@ -97,10 +97,19 @@ void add_tune(CLI::App& app, int& exit_code) {
     db.provenance = prov;
     std::vector<TunedRoad> roads;
     bool all_feasible = true;
-    for (const auto& road : opt->workflow.roads) {
+    const std::string display =
+        !world.root() ? "off" : opt->display == "auto" ? (isatty(2) ? "live" : "final") : opt->display;
+    if (display == "off" || display == "final") {
+      // Nothing follows one optimiser: every road side by side (tune_roads),
+      // each summary as it ends.
+      roads = tune_roads(base, opt->workflow.roads, t, {}, [&](std::size_t, const TunedRoad& r) {
+        if (display != "off") std::cerr << "raisc tune " << r.summary << "\n";
+      });
+      for (const auto& r : roads) all_feasible = all_feasible && r.feasible;
+    }
+    // A display that follows the optimiser: one road at a time.
+    for (const auto& road : display == "off" || display == "final" ? std::vector<std::string>{} : opt->workflow.roads) {
       ProgressLine progress;
-      const std::string display =
-          !world.root() ? "off" : opt->display == "auto" ? (isatty(2) ? "live" : "final") : opt->display;
       if (display == "iter")
         std::fprintf(stderr, "[tune %s %s]\n %9s %9s %14s %14s %6s %10s\n", db.controller.c_str(), road.c_str(), "Iteration",
                      "f-count", "Best f(x)", "Mean f(x)", "Stall", "Feasible %");

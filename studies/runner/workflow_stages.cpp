@@ -73,18 +73,28 @@ StageOutcome run_tune(StageContext& cx, const StudyStage& st, const std::string&
   const ScenarioConfig base = stage_config(cx, st);
   out.cases = roads.size();
   if (cx.opt.progress) cx.opt.progress(st.name, 0, roads.size());
-  std::vector<TunedRoad> tuned;
-  for (std::size_t ri = 0; ri < roads.size(); ++ri) {
+  // The journal's roads as they were; the others tuned side by side
+  // (tune_roads), each journaled as it ends.
+  std::vector<TunedRoad> tuned(roads.size());
+  std::vector<std::size_t> todo;
+  std::vector<std::string> todo_roads;
+  for (std::size_t ri = 0; ri < roads.size(); ++ri)
     if (const auto it = rows.find(ri); it != rows.end()) {
-      tuned.push_back(TunedRoad::from_payload(it->second));
+      tuned[ri] = TunedRoad::from_payload(it->second);
       ++out.resumed;
     } else {
-      tuned.push_back(tune_road(base, roads[ri], t));
-      if (journal) journal->append(ri, tuned.back().payload());
+      todo.push_back(ri);
+      todo_roads.push_back(roads[ri]);
     }
-    if (!tuned.back().feasible) ++out.failed;
-    if (cx.opt.progress) cx.opt.progress(st.name, ri + 1, roads.size());
-  }
+  std::size_t finished = out.resumed;
+  if (cx.opt.progress && finished > 0) cx.opt.progress(st.name, finished, roads.size());
+  const auto fresh = tune_roads(base, todo_roads, t, {}, [&](std::size_t k, const TunedRoad& r) {
+    if (journal) journal->append(todo[k], r.payload());
+    if (cx.opt.progress) cx.opt.progress(st.name, ++finished, roads.size());
+  });
+  for (std::size_t k = 0; k < todo.size(); ++k) tuned[todo[k]] = fresh[k];
+  for (const auto& r : tuned)
+    if (!r.feasible) ++out.failed;
   if (!cx.ranks.root()) return out;  // the root writes the stage's files
   ControllerDatabase db;
   db.controller = base.controller.type;

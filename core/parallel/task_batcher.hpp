@@ -1,0 +1,62 @@
+#pragma once
+// Several independent loops, each in its own thread, that hand their task
+// lists to one pool together (issue 18): a tuning of three road classes runs
+// its three optimisers side by side, and each batch of the pool holds every
+// optimiser's particles, so that the lane groups fill both cores (one swarm
+// of 20 is a group of 16 and one of 4; three swarms are four groups of 15).
+//
+// Each client calls map() as it would map_tasks; the call waits until every
+// client still running has called (or left), then the last one to arrive
+// runs the union as one map_tasks over the pool's threads, in client order,
+// and every client gets its own results (or the exception of its lowest
+// failing task) back. A task's bytes do not depend on which batch or which
+// position it ran in (map_tasks' contract), so each client's results are the
+// ones it would get alone, and so are the files.
+//
+// One process only (Ranks::self()): the ranks of a distributed run must make
+// their collective calls in one order, which threads in turn cannot promise.
+#include <condition_variable>
+#include <cstddef>
+#include <exception>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "core/parallel/task_pool.hpp"
+
+namespace raisc {
+
+class TaskBatcher {
+ public:
+  /// `clients` loops will call map() and finally leave() (each exactly once).
+  TaskBatcher(std::size_t clients, int threads, LoadReport* load = nullptr);
+  TaskBatcher(const TaskBatcher&) = delete;
+  TaskBatcher& operator=(const TaskBatcher&) = delete;
+
+  /// map_tasks(Ranks::self(), n, threads, run, load) for this client, run
+  /// together with the other clients' calls of the same round.
+  std::vector<std::string> map(std::size_t n, const TaskFunction& run);
+  /// This client makes no more calls (the others no longer wait for it).
+  void leave();
+
+ private:
+  struct Request {
+    std::size_t n = 0;
+    const TaskFunction* run = nullptr;
+    std::vector<std::string> out;
+    std::exception_ptr error;
+    bool done = false;
+  };
+  /// Runs the pending round (called with the lock held; releases it while
+  /// the tasks run).
+  void run_round(std::unique_lock<std::mutex>& lock);
+
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::size_t active_;
+  int threads_;
+  LoadReport* load_;
+  std::vector<Request*> pending_;
+};
+
+}  // namespace raisc
