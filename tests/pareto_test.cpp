@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <tuple>
 #include <numbers>
 
 #include "core/control/lqr.hpp"
@@ -295,6 +296,21 @@ TEST_CASE("raisc pareto writes the front, summary and log, the same bytes on 1 a
   CHECK(bad.code == 2);
   CHECK_THAT(bad.out, Catch::Contains("'comfort' is not"));
   CHECK_FALSE(std::filesystem::exists(dir / "bad.csv"));
+  // Two roads side by side (no live display): each road's rows as its own run writes them.
+  const std::string any_road =
+      "pareto --controller skyhook --duration 1.5 --population 8 --generations 2 --objectives "
+      "rms_body_acc,max_tire_load_ratio --threads 2 ";
+  const auto ab = test::raisc_cli(any_road + "--road A,C --out ac.csv --summary acs.csv --log acl.csv", dir.string());
+  REQUIRE(ab.code == 0);
+  const auto only_a = test::raisc_cli(any_road + "--road A --out oa.csv --summary oas.csv --log oal.csv", dir.string());
+  REQUIRE(only_a.code == 0);
+  auto without_header = [](const std::string& text) { return text.substr(text.find('\n') + 1); };
+  for (const auto& [both, one_a, one_c] : {std::tuple{"ac.csv", "oa.csv", "a.csv"}, std::tuple{"acs.csv", "oas.csv", "as.csv"},
+                                          std::tuple{"acl.csv", "oal.csv", "al.csv"}}) {
+    INFO(both);
+    CHECK(test::slurp((dir / both).string()) ==
+          test::slurp((dir / one_a).string()) + without_header(test::slurp((dir / one_c).string())));
+  }
   const auto h2 = test::raisc_cli("pareto --model h2 --road C --objectives rms_body_acc,max_abs_stroke --out h.csv", dir.string());
   CHECK(h2.code == 2);
   CHECK_THAT(h2.out, Catch::Contains("no closed form"));

@@ -18,8 +18,10 @@
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/parallel/task_pool.hpp"
@@ -58,5 +60,43 @@ class TaskBatcher {
   LoadReport* load_;
   std::vector<Request*> pending_;
 };
+
+/// run(k, batcher) for k = 0 .. n-1, each in its own thread, with one
+/// TaskBatcher over `threads` (and `load`) for their evaluators; done(k,
+/// result) is called one at a time as each ends. The results by index; the
+/// first exception by index is rethrown once every loop has ended. Without
+/// `together` (or for one loop) one after the other, run(k, nullptr).
+template <class T>
+std::vector<T> side_by_side(std::size_t n, bool together, int threads, LoadReport* load,
+                            const std::function<T(std::size_t, TaskBatcher*)>& run,
+                            const std::function<void(std::size_t, const T&)>& done = {}) {
+  std::vector<T> out(n);
+  if (!together || n < 2) {
+    for (std::size_t k = 0; k < n; ++k) {
+      out[k] = run(k, nullptr);
+      if (done) done(k, out[k]);
+    }
+    return out;
+  }
+  std::vector<std::exception_ptr> errors(n);
+  TaskBatcher batcher(n, threads, load);
+  std::mutex m;
+  std::vector<std::thread> loops;
+  for (std::size_t k = 0; k < n; ++k)
+    loops.emplace_back([&, k] {
+      try {
+        out[k] = run(k, &batcher);
+        std::lock_guard<std::mutex> lock(m);
+        if (done) done(k, out[k]);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+      batcher.leave();
+    });
+  for (auto& t : loops) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return out;
+}
 
 }  // namespace raisc

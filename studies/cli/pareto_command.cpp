@@ -69,9 +69,15 @@ void add_pareto(CLI::App& app, int& exit_code) {
     o.load = &load;
     std::vector<FrontRoad> roads;
     bool all_found = true;
-    for (const auto& road : o.roads) {
+    const bool live = world.root() && isatty(2);
+    if (!live) {  // no display follows one front: every road side by side
+      roads = pareto_roads(base, o.roads, o, [&](std::size_t, const FrontRoad& f) {
+        if (world.root()) std::cerr << "raisc pareto " << f.summary << "\n";
+      });
+      for (const auto& f : roads) all_found = all_found && f.found;
+    }
+    for (const auto& road : live ? o.roads : std::vector<std::string>{}) {
       ProgressLine progress;
-      const bool live = world.root() && isatty(2);
       const GenerationCallback cb = [&](int g, long evals, std::size_t points) {
         if (!live) return;
         std::ostringstream os;

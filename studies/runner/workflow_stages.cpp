@@ -34,18 +34,27 @@ StageOutcome run_pareto(StageContext& cx, const StudyStage& st, const std::strin
   const ScenarioConfig base = stage_config(cx, st);
   out.cases = o.roads.size();
   if (cx.opt.progress) cx.opt.progress(st.name, 0, o.roads.size());
-  std::vector<FrontRoad> fronts;
-  for (std::size_t ri = 0; ri < o.roads.size(); ++ri) {
+  // The journal's roads as they were; the others side by side (pareto_roads).
+  std::vector<FrontRoad> fronts(o.roads.size());
+  std::vector<std::size_t> todo;
+  std::vector<std::string> todo_roads;
+  for (std::size_t ri = 0; ri < o.roads.size(); ++ri)
     if (const auto it = rows.find(ri); it != rows.end()) {
-      fronts.push_back(FrontRoad::from_payload(it->second));
+      fronts[ri] = FrontRoad::from_payload(it->second);
       ++out.resumed;
     } else {
-      fronts.push_back(pareto_road(base, o.roads[ri], o));
-      if (journal) journal->append(ri, fronts.back().payload());
+      todo.push_back(ri);
+      todo_roads.push_back(o.roads[ri]);
     }
-    if (!fronts.back().found) ++out.failed;
-    if (cx.opt.progress) cx.opt.progress(st.name, ri + 1, o.roads.size());
-  }
+  std::size_t finished = out.resumed;
+  if (cx.opt.progress && finished > 0) cx.opt.progress(st.name, finished, o.roads.size());
+  const auto fresh = pareto_roads(base, todo_roads, o, [&](std::size_t k, const FrontRoad& f) {
+    if (journal) journal->append(todo[k], f.payload());
+    if (cx.opt.progress) cx.opt.progress(st.name, ++finished, o.roads.size());
+  });
+  for (std::size_t k = 0; k < todo.size(); ++k) fronts[todo[k]] = fresh[k];
+  for (const auto& f : fronts)
+    if (!f.found) ++out.failed;
   if (!cx.ranks.root()) return out;  // the root writes the stage's files
   const std::string stem = cx.dir + "/" + st.name;
   const ParetoFiles paths{stem + ".csv", stem + "_summary.csv", stem + "_log.csv"};

@@ -1,5 +1,7 @@
 #include "studies/workflow/pareto_workflow.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -110,7 +112,7 @@ FrontRoad pareto_road(const ScenarioConfig& base, const std::string& road, const
   cfg.road.type = "iso";
   cfg.road.road_class = road;
   const ConstraintAggregate agg = ConstraintAggregate::parse(o.aggregate);
-  const BatchEvaluator eval(o.threads, o.ranks, o.load);
+  const BatchEvaluator eval(o.threads, o.ranks, o.load, o.batcher);
   std::unique_ptr<Problem> problem;
   std::vector<double> passive;  // empty when the passive car could not run
   std::string design;
@@ -193,6 +195,20 @@ FrontRoad pareto_road(const ScenarioConfig& base, const std::string& road, const
     out.summary += "no point is as good as passive in " + std::string(o.objectives.size() > 2 ? "the other objectives" : o.objectives[1]);
   }
   return out;
+}
+
+std::vector<FrontRoad> pareto_roads(const ScenarioConfig& base, const std::vector<std::string>& roads,
+                                    const ParetoWorkflowOptions& o,
+                                    const std::function<void(std::size_t, const FrontRoad&)>& done) {
+  return side_by_side<FrontRoad>(
+      roads.size(), !(o.ranks && o.ranks->distributed()) && !o.batcher, o.threads > 0 ? o.threads : omp_get_max_threads(),
+      o.load,
+      [&](std::size_t k, TaskBatcher* batcher) {
+        ParetoWorkflowOptions own = o;
+        if (batcher) own.batcher = batcher;
+        return pareto_road(base, roads[k], own);
+      },
+      done);
 }
 
 std::string FrontRoad::payload() const {

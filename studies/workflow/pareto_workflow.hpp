@@ -21,6 +21,7 @@
 #include "core/config/field_registry.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/parallel/ranks.hpp"
+#include "core/parallel/task_batcher.hpp"
 #include "core/parallel/task_pool.hpp"
 #include "core/scenario/scenario_config.hpp"
 #include "optimize/algorithm/nsga2.hpp"
@@ -38,10 +39,12 @@ struct ParetoWorkflowOptions {
   std::string evaluator = "lanes";         ///< lanes | scalar (TuningScenario::lanes)
   double reference_scale = 2.0;            ///< hypervolume reference point = this x the passive point
   std::uint64_t seed = 1;
-  // Not keys: where the evaluations run.
+  // Not keys: where the evaluations run (`batcher`: with other fronts',
+  // pareto_roads).
   int threads = 0;
   const Ranks* ranks = nullptr;
   LoadReport* load = nullptr;
+  TaskBatcher* batcher = nullptr;
 
   /// The workflow's keys (a study's `pareto:` section; raisc pareto's flags).
   void describe(FieldRegistry& r);
@@ -69,6 +72,13 @@ struct FrontRoad {
 /// options or configuration.
 FrontRoad pareto_road(const ScenarioConfig& base, const std::string& road, const ParetoWorkflowOptions& o,
                       const GenerationCallback& cb = {});
+
+/// pareto_road of each road, in order; several roads in one process side by
+/// side, their batches run together (side_by_side, as tune_roads): the same
+/// fronts as one by one. done(k, front) as each ends, one call at a time.
+std::vector<FrontRoad> pareto_roads(const ScenarioConfig& base, const std::vector<std::string>& roads,
+                                    const ParetoWorkflowOptions& o,
+                                    const std::function<void(std::size_t, const FrontRoad&)>& done = {});
 
 struct ParetoFiles {
   std::string front, summary, log;  ///< "" = not written

@@ -4,11 +4,9 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <exception>
 #include <limits>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "core/road/iso8608.hpp"
 #include "core/stats/sample_summary.hpp"
@@ -183,42 +181,22 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
 std::vector<TunedRoad> tune_roads(const ScenarioConfig& base, const std::vector<std::string>& roads, const TuneOptions& o,
                                   const std::function<void(std::size_t, const IterationRecord&, int)>& cb,
                                   const std::function<void(std::size_t, const TunedRoad&)>& done) {
-  std::vector<TunedRoad> out(roads.size());
-  std::mutex m;  // the callbacks, one at a time
-  auto road_cb = [&](std::size_t k) -> IterationCallback {
-    if (!cb) return {};
-    return [&, k](const IterationRecord& r, int max_it) {
-      std::lock_guard<std::mutex> lock(m);
-      cb(k, r, max_it);
-    };
-  };
-  if (roads.size() < 2 || (o.ranks && o.ranks->distributed()) || o.batcher) {
-    for (std::size_t k = 0; k < roads.size(); ++k) {
-      out[k] = tune_road(base, roads[k], o, road_cb(k));
-      if (done) done(k, out[k]);
-    }
-    return out;
-  }
-  TaskBatcher batcher(roads.size(), o.threads > 0 ? o.threads : omp_get_max_threads(), o.load);
-  TuneOptions shared = o;
-  shared.batcher = &batcher;
-  std::vector<std::exception_ptr> errors(roads.size());
-  std::vector<std::thread> threads;
-  for (std::size_t k = 0; k < roads.size(); ++k)
-    threads.emplace_back([&, k] {
-      try {
-        out[k] = tune_road(base, roads[k], shared, road_cb(k));
-        std::lock_guard<std::mutex> lock(m);
-        if (done) done(k, out[k]);
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-      batcher.leave();
-    });
-  for (auto& t : threads) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);  // the first road's (by index)
-  return out;
+  std::mutex m;  // the iteration callbacks, one at a time
+  return side_by_side<TunedRoad>(
+      roads.size(), !(o.ranks && o.ranks->distributed()) && !o.batcher, o.threads > 0 ? o.threads : omp_get_max_threads(),
+      o.load,
+      [&](std::size_t k, TaskBatcher* batcher) {
+        TuneOptions own = o;
+        if (batcher) own.batcher = batcher;
+        IterationCallback road_cb;
+        if (cb)
+          road_cb = [&, k](const IterationRecord& r, int max_it) {
+            std::lock_guard<std::mutex> lock(m);
+            cb(k, r, max_it);
+          };
+        return tune_road(base, roads[k], own, road_cb);
+      },
+      done);
 }
 
 std::string TunedRoad::payload() const {
