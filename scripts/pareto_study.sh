@@ -3,7 +3,7 @@
 # fronts"): RMS body acceleration against 3 x RMS S_c and against 3 x RMS
 # stroke on A, B, C by NSGA-II, the H2 reference front and the passive car;
 # one plot per objective pair (scripts/plot_pareto.py). Writes results/pareto/.
-#   scripts/pareto_study.sh      (~3 min on 2 cores, after the build)
+#   scripts/pareto_study.sh      (~2.5 min on 2 cores, after the build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
