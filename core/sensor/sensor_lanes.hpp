@@ -50,7 +50,7 @@ class SensorLanes {
   /// 0 for a channel not fitted) from the true values. Every lane draws (a
   /// finished lane's draws are never read: its stream is its own).
   void sample(W body_acc, W wheel_acc, W stroke, W force, W out[kChannels]) {
-    const W truth[kChannels] = {body_acc, wheel_acc, stroke, force / area_};
+    const W truth[kChannels] = {body_acc, wheel_acc, stroke, load_pressure_of_force(force, area_)};
     for (int i = 0; i < kChannels; ++i) {
       const SensorChannel& c = ch_[i];
       if (!c.fitted) {
@@ -62,7 +62,7 @@ class SensorLanes {
       lp_[i] = sensor_lowpass(lp_[i], truth[i], alpha_[i]);
       out[i] = sensor_output(c, lp_[i], z);
     }
-    out[3] = out[3] * area_;
+    out[3] = force_of_load_pressure(out[3], area_);
     primed_ = true;
   }
 

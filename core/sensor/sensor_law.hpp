@@ -9,6 +9,18 @@
 
 namespace raisc {
 
+/// The load-pressure channel's true value from the actuator force, P_L =
+/// F / A_p [Pa] (force [N], piston area A_p [m^2]), and the force a pressure
+/// reading stands for, F = P_L A_p [N]: what the sensors read and report.
+template <class T, class A>
+RAISC_KERNEL T load_pressure_of_force(T force, A piston_area) {
+  return force / piston_area;
+}
+template <class T, class A>
+RAISC_KERNEL T force_of_load_pressure(T pressure, A piston_area) {
+  return pressure * piston_area;
+}
+
 /// The first-order low-pass l_k = l_{k-1} + alpha (x_k - l_{k-1}), alpha
 /// from sensor_lowpass_step; alpha = 1 (no filter) passes x itself.
 template <class T>

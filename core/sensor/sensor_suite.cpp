@@ -150,14 +150,14 @@ Rng SensorBank::normal_stream() const {
 SensorReadings SensorBank::sample(const Measurement& m) {
   SensorReadings r;
   r.t = m.t;
-  const double truth[4] = {m.body_acc, m.wheel_acc, m.stroke, m.force / area_};
+  const double truth[4] = {m.body_acc, m.wheel_acc, m.stroke, load_pressure_of_force(m.force, area_)};
   double out[4];
 #pragma GCC unroll 4  // four independent chains the core can overlap
   for (int i = 0; i < 4; ++i) out[i] = live_[i].c->fitted ? live_[i].step(truth[i], normals_) : 0.0;
   r.body_acc = out[0];
   r.wheel_acc = out[1];
   r.stroke = out[2];
-  r.force = out[3] * area_;
+  r.force = force_of_load_pressure(out[3], area_);
   r.has_body_acc = live_[0].c->fitted;
   r.has_wheel_acc = live_[1].c->fitted;
   r.has_stroke = live_[2].c->fitted;
