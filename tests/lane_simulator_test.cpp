@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -324,6 +325,31 @@ TEST_CASE("lane simulator: a diverging lane is masked, its neighbours and its ow
     CHECK(bad == (lanes > simd::kLanes ? 3 : 2));
     CHECK(runs[1]->run.result.t_end != runs[2]->run.result.t_end);  // masked at different steps
     CHECK(runs[0]->run.result.status == SimStatus::ok);
+  }
+}
+
+TEST_CASE("lane simulator: RAISC's law in lanes switches each lane's gain set when its classifier does", "[lanes]") {
+  // A road of class A, then E (its class maps to set C), so that every
+  // lane's classifier switches sets during the run; lanes of different
+  // seeds and speeds switch at different samples. The trace of each scalar
+  // run shows the switch happened in the runs compared.
+  std::vector<ScenarioConfig> cfgs;
+  for (int k = 0; k < simd::kLanes + 3; ++k) {
+    ScenarioConfig c = base("raisc", "B", 40 + static_cast<std::uint64_t>(k));
+    c.road.type = "sequence";
+    c.road.sequence = {{"A", 3.0}, {"E", 3.0}};
+    c.road.speed_kmh = 30.0 + 5.0 * k;
+    c.simulation.duration = 6.0;
+    cfgs.push_back(c);
+  }
+  CHECK(compare(cfgs) == 0);
+  for (std::size_t i = 0; i < cfgs.size(); i += 4) {
+    Trace tr;
+    run_scenario(cfgs[i], &tr);
+    std::set<int> modes;
+    for (const auto& row : tr.rows) modes.insert(row.controller_mode);
+    INFO("run " << i);
+    CHECK(modes.size() >= 2);
   }
 }
 

@@ -76,12 +76,16 @@ void RaiscController::reset(ControllerState& s) const {
   s.mode = default_;
 }
 
-double RaiscController::command(const Measurement& m, double dt, ControllerState& s) const {
+void RaiscController::select(double wheel_acc, double body_acc, double dt, ControllerState& s) const {
   if (!s.ext) s.ext = std::make_shared<OnlineClassifier>(model_, 1.0 / dt, speed_);
   auto& online = *static_cast<OnlineClassifier*>(s.ext.get());
   // An 'unknown' frame keeps the set in use (current_class is the last ok frame's).
-  if (online.push(m.wheel_acc, m.body_acc) && online.current_class() >= 0)
+  if (online.push(wheel_acc, body_acc) && online.current_class() >= 0)
     s.mode = law_of_[static_cast<std::size_t>(online.current_class())];
+}
+
+double RaiscController::command(const Measurement& m, double dt, ControllerState& s) const {
+  select(m.wheel_acc, m.body_acc, dt, s);
   // The law of the current set; integrals v[0], v[1] are shared by every set.
   return laws_[static_cast<std::size_t>(s.mode)]->command(m, dt, s);
 }

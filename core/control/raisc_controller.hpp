@@ -48,6 +48,14 @@ class RaiscController final : public Controller {
   double command(const Measurement& m, double dt, ControllerState& s) const override;
   int mode(const ControllerState& s) const override { return s.mode; }
   const ClassifierModel& classifier() const { return model_; }
+  /// The classifier's part of a sample: feeds it the measured wheel and
+  /// body accelerations [m/s^2] at controller period dt [s] and, at an ok
+  /// frame, sets s.mode to its class's law. command() is select() and then
+  /// the law of s.mode; the lane simulator runs select() lane by lane and the
+  /// law (coeffs_of) in lanes.
+  void select(double wheel_acc, double body_acc, double dt, ControllerState& s) const;
+  /// The HOSM-NSTSM law of mode k (s.mode), its constants.
+  const HosmCoeffs<double>& coeffs_of(int mode) const { return laws_[static_cast<std::size_t>(mode)]->coeffs(); }
 
  private:
   ClassifierModel model_;

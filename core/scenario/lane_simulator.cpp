@@ -12,6 +12,7 @@
 #include "core/control/ann.hpp"
 #include "core/control/hosm_nstsm.hpp"
 #include "core/control/ihosm.hpp"
+#include "core/control/raisc_controller.hpp"
 #include "core/control/state_feedback.hpp"
 #include "core/scenario/loop_parts.hpp"
 #include "core/sensor/sensor_lanes.hpp"
@@ -61,6 +62,19 @@ S<double> lane_of(const S<W>& v, int l) {
   S<double> r;
   std::memcpy(&r, tmp, sizeof r);
   return r;
+}
+
+/// Lane l of a struct of T members set from x (the other lanes kept).
+template <template <class> class S, class W>
+void set_lane(S<W>& v, int l, const S<double>& x) {
+  constexpr std::size_t n = sizeof(S<double>) / sizeof(double);
+  static_assert(sizeof(S<W>) == n * sizeof(W), "a struct of T members only");
+  W all[n];
+  double tmp[n];
+  std::memcpy(all, &v, sizeof all);
+  std::memcpy(tmp, &x, sizeof tmp);
+  for (std::size_t j = 0; j < n; ++j) all[j][l] = tmp[j];
+  std::memcpy(&v, all, sizeof all);
 }
 
 /// One group of up to kPairLanes setups (lanes past `count` repeat lane 0
@@ -203,10 +217,26 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   // The controller: HOSM-NSTSM's, skyhook's and LQR's, I-HOSM's or the
   // ANN's law in lanes, or each lane's scalar sample.
   const auto hosm = coeff_lanes<HosmNstsmController, L>(g);
-  const bool vector_law = kActuator && hosm[0] != nullptr;
+  // Or RAISC's: the same law, each lane's constants those of the set its
+  // classifier (scalar, lane by lane: RaiscController::select) has chosen,
+  // on the true states (with measured or noisy ones each lane samples its
+  // scalar controller).
+  std::array<const RaiscController*, L> raisc{};
+  bool raisc_law = kActuator && hosm[0] == nullptr && true_state(g, L);
+  for (std::size_t l = 0; l < L && raisc_law; ++l) raisc_law = (raisc[l] = dynamic_cast<const RaiscController*>(g.su[l]->controller));
+  const bool vector_law = kActuator && (hosm[0] != nullptr || raisc_law);
   std::optional<HosmCoeffs<W>> hc;
-  if (vector_law) hc = gather<HosmCoeffs, W>(hosm);
-  W i1{}, i2{};  // the law's integrals (vector_law)
+  std::array<ControllerState, L> cs{};
+  if (raisc_law) {
+    std::array<const HosmCoeffs<double>*, L> set{};
+    for (std::size_t l = 0; l < L; ++l) {
+      g.su[l]->controller->reset(cs[l]);
+      set[l] = &raisc[l]->coeffs_of(cs[l].mode);
+    }
+    hc = gather<HosmCoeffs, W>(set);
+  } else if (vector_law)
+    hc = gather<HosmCoeffs, W>(hosm);
+  W i1{}, i2{};  // the law's integrals (vector_law; RAISC's sets share them)
   // Or skyhook's and LQR's state feedback in lanes.
   const auto feedback = feedback_lanes<L>(g);
   const bool feedback_law = kActuator && !vector_law && feedback[0] != nullptr;
@@ -224,7 +254,6 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   std::optional<AnnCoeffs<W>> ac;
   if (ann_law) ac = gather<AnnCoeffs, W>(ann);
   std::vector<std::unique_ptr<ControlSample>> sample(L);
-  std::array<ControllerState, L> cs{};
   // A lanes' law on measured channels reads each lane's own sample (its
   // sensor bank and estimator, their own state and noise streams), unless
   // the filters and the sensors run in lanes too (below): then only the
@@ -364,6 +393,18 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
                 stroke[l] = m.stroke, rate[l] = m.stroke_rate, force[l] = m.force, tire[l] = m.tire_deflection;
                 body_vel[l] = m.body_vel, wheel_vel[l] = m.wheel_vel;
               }
+          if (raisc_law) {
+            // Each live lane's classifier reads the sample's accelerations
+            // (measure_plant's); a new set changes that lane's constants.
+            const W ab = plant_body_acc(c, s), aw = plant_wheel_acc(c, s, xf0);
+            for (int l = 0; l < L; ++l) {
+              const auto ul = static_cast<std::size_t>(l);
+              if (!live[ul]) continue;
+              const int was = cs[ul].mode;
+              raisc[ul]->select(aw[l], ab[l], sp.control_period, cs[ul]);
+              if (cs[ul].mode != was) set_lane(*hc, l, raisc[ul]->coeffs_of(cs[ul].mode));
+            }
+          }
           if (vector_law) {
             const HosmTermsT<W> terms = hosm_terms(*hc, stroke, rate, force, tire, i1, i2);
             hosm_integrate(*hc, terms, sp.control_period, i1, i2);

@@ -3,13 +3,15 @@
 // advanced in lockstep (one vector, or a simd::Pair of two whose
 // operations alternate so that their latencies overlap), one scenario per
 // lane (particles x road realisations x plant scatter): the plant, the road
-// lookup, the metrics and the laws of HOSM-NSTSM, I-HOSM, skyhook and LQR
-// in vector lanes; on a realistic suite, when every lane's estimator is the
-// same plain Kalman filter, the filters run in lanes, and so do the sensors
-// and their noise draws when every lane's channels are the same and plain
-// (SensorLanes); otherwise each lane's sensor bank and estimator run scalar.
-// The ANN and RAISC sample their controller lane by lane with the scalar
-// code (ControlSample) while the plant runs in lanes. A lane's step observer
+// lookup, the metrics and the laws of HOSM-NSTSM, I-HOSM, skyhook, LQR and
+// the ANN in vector lanes; on a realistic suite, when every lane's estimator
+// is the same plain Kalman filter, the filters run in lanes, and so do the
+// sensors and their noise draws when every lane's channels are the same and
+// plain (SensorLanes); otherwise each lane's sensor bank and estimator run
+// scalar. RAISC on true states runs HOSM-NSTSM's law in lanes, each lane's
+// constants those of the set its own classifier (scalar, lane by lane)
+// chose; on measured or noisy states it samples its scalar controller lane
+// by lane (ControlSample) while the plant runs in lanes. A lane's step observer
 // (SimulationSetup::on_step: the classifier's signal capture) is called
 // lane by lane with the values simulate() gives it. A lane that diverges
 // keeps its result and is masked (its state zeroed, its sums no longer read,

@@ -23,6 +23,7 @@ endif()
 # The lane benchmark instantiates the lane kernels itself: the lane flags.
 add_executable(bench_lanes bench_lanes.cpp)
 target_link_libraries(bench_lanes PRIVATE raisc_core)
+target_compile_definitions(bench_lanes PRIVATE RAISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # RAISC's database and classifier
 set_target_properties(bench_lanes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 set_source_files_properties(bench_lanes.cpp PROPERTIES COMPILE_OPTIONS "${RAISC_LANE_FLAGS}")
 add_executable(bench_vector_clock bench_vector_clock.cpp)

@@ -10,7 +10,8 @@
 //    its own gains and its own road (simulate vs simulate_lanes), and the
 //    same with the roads shared (particles on one realisation); with more
 //    than kLanes scenarios the lanes run as pair groups (simd::Pair);
-//    skyhook, I-HOSM and the ANN on one road (their laws in lanes too); HOSM-NSTSM
+//    skyhook, I-HOSM, the ANN and RAISC on one road (their laws in lanes too;
+//    RAISC's classifier lane by lane); HOSM-NSTSM
 //    and skyhook on one road through the realistic suite's sensors and the
 //    Kalman filter (sensors, filter and law in lanes), beside the true-state
 //    lines: what estimation costs in lanes (issue 13);
@@ -125,7 +126,7 @@ int main(int argc, char** argv) {
   }
 
   // 2. and 3. Whole loops.
-  std::vector<ScenarioConfig> passive, hosm, skyhook, ihosm, ann;
+  std::vector<ScenarioConfig> passive, hosm, skyhook, ihosm, ann, raisc;
   for (int k = 0; k < n; ++k) {
     ScenarioConfig c;
     c.road.road_class = "C";
@@ -146,6 +147,10 @@ int main(int argc, char** argv) {
     c.controller.type = "ann";
     c.controller.ann.w[2] = 0.3 + 0.02 * (k % 30);  // the body-velocity weight
     ann.push_back(c);
+    c.controller.type = "raisc";  // the paper's Table 2 sets, the iso_psd classifier of results/paper
+    c.controller.raisc.database = std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml";
+    c.controller.raisc.classifier = std::string(RAISC_SOURCE_DIR) + "/results/paper/classifier_iso_psd.yaml";
+    raisc.push_back(c);
   }
   print("passive car, whole loop (own roads)", time_runs(passive, false));
   print("HOSM-NSTSM closed loop, 5 kHz (own roads)", time_runs(hosm, false));
@@ -153,6 +158,7 @@ int main(int argc, char** argv) {
   print("skyhook closed loop, 5 kHz (one road)", time_runs(skyhook, true));
   print("I-HOSM closed loop, 5 kHz (one road)", time_runs(ihosm, true));
   print("ANN closed loop, 5 kHz (one road)", time_runs(ann, true));
+  print("RAISC online (classifier + sets), one road", time_runs(raisc, true));
   // The same designs on what a car measures: the realistic suite's sensors
   // and the Kalman filter (in lanes too), against the true-state lines above.
   auto hosm_measured = hosm, skyhook_measured = skyhook;
