@@ -116,7 +116,14 @@ TEST_CASE("bad optimiser options are rejected", "[optimizers]") {
 }
 
 TEST_CASE("feasibility rules", "[optimizers]") {
-  Evaluation feas{5.0, {-1.0}}, feas_better{4.0, {0.0}}, infeas{0.1, {0.5}}, infeas_worse{0.0, {2.0}};
+  auto point = [](double objective, double g) {
+    Evaluation e;
+    e.objective = objective;
+    e.constraints = {g};
+    return e;
+  };
+  const Evaluation feas = point(5.0, -1.0), feas_better = point(4.0, 0.0), infeas = point(0.1, 0.5),
+                   infeas_worse = point(0.0, 2.0);
   CHECK(better(feas_better, feas));
   CHECK(better(feas, infeas));
   CHECK_FALSE(better(infeas, feas));
