@@ -2,8 +2,9 @@
 // Several independent loops, each in its own thread, that hand their task
 // lists to one pool together (issue 18): a tuning of three road classes runs
 // its three optimisers side by side, and each batch of the pool holds every
-// optimiser's particles, so that the lane groups fill both cores (one swarm
-// of 20 is a group of 16 and one of 4; three swarms are four groups of 15).
+// optimiser's particles, so that the lane groups keep both cores busy (one
+// swarm of 20 is a group of 16 and one of 4, and the core with the 4 then
+// waits; three swarms are six such groups in one batch).
 //
 // Each client calls map() as it would map_tasks; the call waits until every
 // client still running has called (or left), then the last one to arrive
@@ -15,6 +16,8 @@
 //
 // One process only (Ranks::self()): the ranks of a distributed run must make
 // their collective calls in one order, which threads in turn cannot promise.
+#include <omp.h>
+
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
@@ -62,24 +65,26 @@ class TaskBatcher {
 };
 
 /// run(k, batcher) for k = 0 .. n-1, each in its own thread, with one
-/// TaskBatcher over `threads` (and `load`) for their evaluators; done(k,
-/// result) is called one at a time as each ends. The results by index; the
-/// first exception by index is rethrown once every loop has ended. Without
-/// `together` (or for one loop) one after the other, run(k, nullptr).
+/// TaskBatcher over `threads` (0: OpenMP's default) and `load` for their
+/// evaluators; done(k, result) is called one at a time as each ends. The
+/// results by index; the first exception by index is rethrown once every
+/// loop has ended. One after the other, run(k, outer), for one loop, when
+/// `ranks` is distributed (the batcher is one process's) or when the loops
+/// already run inside an `outer` batcher.
 template <class T>
-std::vector<T> side_by_side(std::size_t n, bool together, int threads, LoadReport* load,
+std::vector<T> side_by_side(std::size_t n, const Ranks* ranks, TaskBatcher* outer, int threads, LoadReport* load,
                             const std::function<T(std::size_t, TaskBatcher*)>& run,
                             const std::function<void(std::size_t, const T&)>& done = {}) {
   std::vector<T> out(n);
-  if (!together || n < 2) {
+  if (n < 2 || (ranks && ranks->distributed()) || outer) {
     for (std::size_t k = 0; k < n; ++k) {
-      out[k] = run(k, nullptr);
+      out[k] = run(k, outer);
       if (done) done(k, out[k]);
     }
     return out;
   }
   std::vector<std::exception_ptr> errors(n);
-  TaskBatcher batcher(n, threads, load);
+  TaskBatcher batcher(n, threads > 0 ? threads : omp_get_max_threads(), load);
   std::mutex m;
   std::vector<std::thread> loops;
   for (std::size_t k = 0; k < n; ++k)

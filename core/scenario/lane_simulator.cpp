@@ -225,17 +225,8 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   bool raisc_law = kActuator && hosm[0] == nullptr && true_state(g, L);
   for (std::size_t l = 0; l < L && raisc_law; ++l) raisc_law = (raisc[l] = dynamic_cast<const RaiscController*>(g.su[l]->controller));
   const bool vector_law = kActuator && (hosm[0] != nullptr || raisc_law);
-  std::optional<HosmCoeffs<W>> hc;
-  std::array<ControllerState, L> cs{};
-  if (raisc_law) {
-    std::array<const HosmCoeffs<double>*, L> set{};
-    for (std::size_t l = 0; l < L; ++l) {
-      g.su[l]->controller->reset(cs[l]);
-      set[l] = &raisc[l]->coeffs_of(cs[l].mode);
-    }
-    hc = gather<HosmCoeffs, W>(set);
-  } else if (vector_law)
-    hc = gather<HosmCoeffs, W>(hosm);
+  std::optional<HosmCoeffs<W>> hc;  // RAISC's: once the states are reset (below)
+  if (vector_law && !raisc_law) hc = gather<HosmCoeffs, W>(hosm);
   W i1{}, i2{};  // the law's integrals (vector_law; RAISC's sets share them)
   // Or skyhook's and LQR's state feedback in lanes.
   const auto feedback = feedback_lanes<L>(g);
@@ -254,6 +245,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   std::optional<AnnCoeffs<W>> ac;
   if (ann_law) ac = gather<AnnCoeffs, W>(ann);
   std::vector<std::unique_ptr<ControlSample>> sample(L);
+  std::array<ControllerState, L> cs{};
   // A lanes' law on measured channels reads each lane's own sample (its
   // sensor bank and estimator, their own state and noise streams), unless
   // the filters and the sensors run in lanes too (below): then only the
@@ -263,6 +255,11 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   for (std::size_t l = 0; l < L; ++l) {
     g.su[l]->controller->reset(cs[l]);
     if (measured_lanes) sample[l] = std::make_unique<ControlSample>(*g.su[l]);
+  }
+  if (raisc_law) {  // each lane's set at the start (its reset mode: the default set)
+    std::array<const HosmCoeffs<double>*, L> set{};
+    for (std::size_t l = 0; l < L; ++l) set[l] = &raisc[l]->coeffs_of(cs[l].mode);
+    hc = gather<HosmCoeffs, W>(set);
   }
   // A lanes' law on measured channels through plain Kalman filters of one
   // recursion: the filters in lanes too.

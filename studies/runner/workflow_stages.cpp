@@ -8,6 +8,8 @@
 #include <optional>
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/config/config_error.hpp"
 #include "core/io/atomic_file.hpp"
@@ -20,6 +22,38 @@
 #include "studies/workflow/tune_workflow.hpp"
 
 namespace raisc {
+
+namespace {
+
+/// A per-road stage's roads: those the journal holds as they were
+/// (T::from_payload, counted as resumed), the others by run_roads(roads
+/// left, done) side by side, each journaled and reported as it ends.
+template <class T, class RunRoads>
+std::vector<T> resume_or_run(StageContext& cx, const StudyStage& st, const std::vector<std::string>& roads,
+                             const std::map<std::size_t, std::string>& rows, std::optional<StageJournal>& journal,
+                             StageOutcome& out, RunRoads&& run_roads) {
+  std::vector<T> all(roads.size());
+  std::vector<std::size_t> todo;
+  std::vector<std::string> todo_roads;
+  for (std::size_t ri = 0; ri < roads.size(); ++ri)
+    if (const auto it = rows.find(ri); it != rows.end()) {
+      all[ri] = T::from_payload(it->second);
+      ++out.resumed;
+    } else {
+      todo.push_back(ri);
+      todo_roads.push_back(roads[ri]);
+    }
+  std::size_t finished = out.resumed;
+  if (cx.opt.progress && finished > 0) cx.opt.progress(st.name, finished, roads.size());
+  const std::vector<T> fresh = run_roads(todo_roads, [&](std::size_t k, const T& r) {
+    if (journal) journal->append(todo[k], r.payload());
+    if (cx.opt.progress) cx.opt.progress(st.name, ++finished, roads.size());
+  });
+  for (std::size_t k = 0; k < todo.size(); ++k) all[todo[k]] = fresh[k];
+  return all;
+}
+
+}  // namespace
 
 StageOutcome run_pareto(StageContext& cx, const StudyStage& st, const std::string& hash) {
   StageOutcome out = outcome_of(st);
@@ -34,25 +68,9 @@ StageOutcome run_pareto(StageContext& cx, const StudyStage& st, const std::strin
   const ScenarioConfig base = stage_config(cx, st);
   out.cases = o.roads.size();
   if (cx.opt.progress) cx.opt.progress(st.name, 0, o.roads.size());
-  // The journal's roads as they were; the others side by side (pareto_roads).
-  std::vector<FrontRoad> fronts(o.roads.size());
-  std::vector<std::size_t> todo;
-  std::vector<std::string> todo_roads;
-  for (std::size_t ri = 0; ri < o.roads.size(); ++ri)
-    if (const auto it = rows.find(ri); it != rows.end()) {
-      fronts[ri] = FrontRoad::from_payload(it->second);
-      ++out.resumed;
-    } else {
-      todo.push_back(ri);
-      todo_roads.push_back(o.roads[ri]);
-    }
-  std::size_t finished = out.resumed;
-  if (cx.opt.progress && finished > 0) cx.opt.progress(st.name, finished, o.roads.size());
-  const auto fresh = pareto_roads(base, todo_roads, o, [&](std::size_t k, const FrontRoad& f) {
-    if (journal) journal->append(todo[k], f.payload());
-    if (cx.opt.progress) cx.opt.progress(st.name, ++finished, o.roads.size());
+  const auto fronts = resume_or_run<FrontRoad>(cx, st, o.roads, rows, journal, out, [&](const auto& left, const auto& done) {
+    return pareto_roads(base, left, o, done);
   });
-  for (std::size_t k = 0; k < todo.size(); ++k) fronts[todo[k]] = fresh[k];
   for (const auto& f : fronts)
     if (!f.found) ++out.failed;
   if (!cx.ranks.root()) return out;  // the root writes the stage's files
@@ -82,26 +100,9 @@ StageOutcome run_tune(StageContext& cx, const StudyStage& st, const std::string&
   const ScenarioConfig base = stage_config(cx, st);
   out.cases = roads.size();
   if (cx.opt.progress) cx.opt.progress(st.name, 0, roads.size());
-  // The journal's roads as they were; the others tuned side by side
-  // (tune_roads), each journaled as it ends.
-  std::vector<TunedRoad> tuned(roads.size());
-  std::vector<std::size_t> todo;
-  std::vector<std::string> todo_roads;
-  for (std::size_t ri = 0; ri < roads.size(); ++ri)
-    if (const auto it = rows.find(ri); it != rows.end()) {
-      tuned[ri] = TunedRoad::from_payload(it->second);
-      ++out.resumed;
-    } else {
-      todo.push_back(ri);
-      todo_roads.push_back(roads[ri]);
-    }
-  std::size_t finished = out.resumed;
-  if (cx.opt.progress && finished > 0) cx.opt.progress(st.name, finished, roads.size());
-  const auto fresh = tune_roads(base, todo_roads, t, {}, [&](std::size_t k, const TunedRoad& r) {
-    if (journal) journal->append(todo[k], r.payload());
-    if (cx.opt.progress) cx.opt.progress(st.name, ++finished, roads.size());
+  const auto tuned = resume_or_run<TunedRoad>(cx, st, roads, rows, journal, out, [&](const auto& left, const auto& done) {
+    return tune_roads(base, left, t, {}, done);
   });
-  for (std::size_t k = 0; k < todo.size(); ++k) tuned[todo[k]] = fresh[k];
   for (const auto& r : tuned)
     if (!r.feasible) ++out.failed;
   if (!cx.ranks.root()) return out;  // the root writes the stage's files

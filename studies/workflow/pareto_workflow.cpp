@@ -1,7 +1,5 @@
 #include "studies/workflow/pareto_workflow.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -201,11 +199,10 @@ std::vector<FrontRoad> pareto_roads(const ScenarioConfig& base, const std::vecto
                                     const ParetoWorkflowOptions& o,
                                     const std::function<void(std::size_t, const FrontRoad&)>& done) {
   return side_by_side<FrontRoad>(
-      roads.size(), !(o.ranks && o.ranks->distributed()) && !o.batcher, o.threads > 0 ? o.threads : omp_get_max_threads(),
-      o.load,
+      roads.size(), o.ranks, o.batcher, o.threads, o.load,
       [&](std::size_t k, TaskBatcher* batcher) {
         ParetoWorkflowOptions own = o;
-        if (batcher) own.batcher = batcher;
+        own.batcher = batcher;
         return pareto_road(base, roads[k], own);
       },
       done);

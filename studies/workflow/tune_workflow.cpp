@@ -1,7 +1,5 @@
 #include "studies/workflow/tune_workflow.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <limits>
@@ -183,11 +181,10 @@ std::vector<TunedRoad> tune_roads(const ScenarioConfig& base, const std::vector<
                                   const std::function<void(std::size_t, const TunedRoad&)>& done) {
   std::mutex m;  // the iteration callbacks, one at a time
   return side_by_side<TunedRoad>(
-      roads.size(), !(o.ranks && o.ranks->distributed()) && !o.batcher, o.threads > 0 ? o.threads : omp_get_max_threads(),
-      o.load,
+      roads.size(), o.ranks, o.batcher, o.threads, o.load,
       [&](std::size_t k, TaskBatcher* batcher) {
         TuneOptions own = o;
-        if (batcher) own.batcher = batcher;
+        own.batcher = batcher;
         IterationCallback road_cb;
         if (cb)
           road_cb = [&, k](const IterationRecord& r, int max_it) {

@@ -60,9 +60,9 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
 
 /// tune_road of each road, in order. Several roads in one process run side
 /// by side, one thread each, their batches run together by one TaskBatcher
-/// over o.threads (a swarm of 20 fills a lane group of 16 and one of 4;
-/// three fill four of 15): the same results as one by one. Under MPI (o.ranks
-/// distributed) one road at a time. cb(k, record, max) sees road k's
+/// over o.threads (side_by_side: a swarm of 20 alone is a lane group of 16
+/// and one of 4, which leaves a core waiting): the same results as one by
+/// one. Under MPI (o.ranks distributed) one road at a time. cb(k, record, max) sees road k's
 /// iterations and done(k, road) each road as it ends, one call at a time.
 std::vector<TunedRoad> tune_roads(
     const ScenarioConfig& base, const std::vector<std::string>& roads, const TuneOptions& o,
