@@ -324,6 +324,16 @@ TEST_CASE("several outputs of one command are all written or none", "[hardening]
   const auto b = raisc_cli("bench-data --out b.csv --truth file/t.yaml", d.string());
   CHECK(b.code == 1);
   CHECK_FALSE(fs::exists(d / "b.csv"));
+  // The table's path is a directory (the staged files all written, the
+  // last rename would fail): none of the files is replaced.
+  fs::create_directories(d / "dir.csv");
+  const auto t = raisc_cli("tune --controller skyhook --road A --swarm 2 --iterations 1 --held-out 0 --duration 3 "
+                           "--out db.yaml --table dir.csv",
+                           d.string());
+  INFO(t.out);
+  CHECK(t.code == 1);
+  CHECK_THAT(t.out, Catch::Contains("dir.csv: cannot replace the file: it is a directory"));
+  CHECK_FALSE(fs::exists(d / "db.yaml"));
 }
 
 TEST_CASE("YAML inputs: duplicate keys, self-referring aliases and deep nesting are refused with a location",

@@ -180,28 +180,59 @@ TEST_CASE("a journal write that fails (full disk) stops the stage with the reaso
   CHECK_FALSE(fs::exists(out / "mc.csv"));
 }
 
-TEST_CASE("tune stage: killed after a road class and resumed, and a changed tune parameter is not resumed", "[resume]") {
+namespace {
+
+/// Leaves `out`'s journal of the tune study holding its first road class
+/// only: the stage runs to its end with a directory where its table goes
+/// (the files cannot be committed, so the journal stays), then the journal
+/// is cut after its first row, as a kill between two roads' ends leaves it.
+/// A kill cannot promise that state: the roads run side by side and end
+/// within milliseconds of each other.
+void journal_with_first_road(const std::string& study, const fs::path& out, const fs::path& dir) {
+  fs::remove_all(out);
+  fs::create_directories(out / "tu.csv");
+  const auto r = raisc_cli("run " + study + " --out " + out.string(), dir.string());
+  INFO(r.out);
+  REQUIRE(r.code != 0);
+  fs::remove(out / "tu.csv");
+  const std::string journal = (out / ".journal" / "tu.csv").string();
+  REQUIRE(journal_rows(journal) == 3);
+  const std::string t = slurp(journal);
+  const std::size_t header = t.find('\n');
+  put(journal, t.substr(0, t.find('\n', header + 1) + 1));
+  REQUIRE(journal_rows(journal) == 1);
+}
+
+}  // namespace
+
+TEST_CASE("tune stage: resumed after a road class or a kill, and a changed tune parameter is not resumed", "[resume]") {
   const fs::path d = raisc::test::scratch("resume_tune");
   const std::string study = (d / "tu.yaml").string();
   put(study, tune_study(3));
   fs::remove_all(d / "ref");
   REQUIRE(raisc_cli("run " + study + " --out ref", d.string()).code == 0);
+  const std::vector<std::string> files = {"tu.csv", "tu.yaml", "tu_log.csv", "tu_gains.csv"};
+
   const fs::path cut = d / "cut";
-  fs::remove_all(cut);
-  const std::string journal = (cut / ".journal" / "tu.csv").string();
-  kill_when(start(study, cut.string()), [&] { return journal_rows(journal) >= 1; });
-  REQUIRE(journal_rows(journal) >= 1);
+  journal_with_first_road(study, cut, d);
   const auto r = raisc_cli("run " + study + " --out " + cut.string() + " --resume", d.string());
   INFO(r.out);
   REQUIRE(r.code == 0);
-  CHECK_THAT(r.out, Catch::Contains("from the journal"));
-  same_files(d / "ref", cut, {"tu.csv", "tu.yaml"});
+  CHECK_THAT(r.out, Catch::Contains("3 cases (1 from the journal)"));
+  same_files(d / "ref", cut, files);
+
+  // Killed wherever the kill lands (a road's end or not): the same files.
+  const fs::path killed = d / "killed";
+  fs::remove_all(killed);
+  const std::string jk = (killed / ".journal" / "tu.csv").string();
+  kill_when(start(study, killed.string()), [&] { return journal_rows(jk) >= 1 || fs::exists(killed / "tu.csv"); });
+  const auto rk = raisc_cli("run " + study + " --out " + killed.string() + " --resume", d.string());
+  INFO(rk.out);
+  REQUIRE(rk.code == 0);
+  same_files(d / "ref", killed, files);
 
   const fs::path cut2 = d / "cut2";
-  fs::remove_all(cut2);
-  const std::string j2 = (cut2 / ".journal" / "tu.csv").string();
-  kill_when(start(study, cut2.string()), [&] { return journal_rows(j2) >= 1; });
-  REQUIRE(journal_rows(j2) >= 1);
+  journal_with_first_road(study, cut2, d);
   put(study, tune_study(4));
   const auto r2 = raisc_cli("run " + study + " --out " + cut2.string() + " --resume", d.string());
   INFO(r2.out);
@@ -209,7 +240,7 @@ TEST_CASE("tune stage: killed after a road class and resumed, and a changed tune
   CHECK_THAT(r2.out, Catch::Contains("another version of this stage"));
   fs::remove_all(d / "ref4");
   REQUIRE(raisc_cli("run " + study + " --out ref4", d.string()).code == 0);
-  same_files(d / "ref4", cut2, {"tu.csv", "tu.yaml"});
+  same_files(d / "ref4", cut2, files);
 }
 
 TEST_CASE("fit-actuator and train-classifier stages: killed mid-stage, rerun identical, and a lost output is redone",

@@ -75,6 +75,12 @@ void AtomicFileSet::add(const std::string& path, const std::string& content) {
 }
 
 void AtomicFileSet::commit() {
+  // A rename fails on a target that is a directory: refused before any
+  // file is replaced, so the set stays all or none.
+  for (const auto& [tmp, path] : staged_) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw std::runtime_error(path + ": cannot replace the file: it is a directory");
+  }
   for (const auto& [tmp, path] : staged_) rename_into_place(tmp, path);
   staged_.clear();
 }
