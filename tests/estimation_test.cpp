@@ -348,3 +348,112 @@ TEST_CASE("Levant's differentiator: the derivative error on a noisy sine scales 
   INFO("log-log slope " << slope << " (theory 2/3)");
   CHECK(std::abs(slope - 2.0 / 3.0) < 0.2 * 2.0 / 3.0);
 }
+
+namespace {
+
+/// The stroke readings of a bank whose stroke sensor reads every `hold`
+/// periods, each the stroke `delay` periods earlier, of f(t) = a sin(w t),
+/// fed to `e`; the RMS errors of its stroke and stroke rate against the
+/// present f and f' after the first second.
+struct TimedErrors {
+  double stroke = 0, rate = 0, max_rate = 0;
+};
+constexpr double kStrokeAmp = 0.01, kStrokeW = 2 * std::numbers::pi * 5.0;  // [m], [rad/s]
+
+TimedErrors timed_stroke_errors(Estimator& e, int delay, int hold, double T) {
+  const double a = kStrokeAmp, w = kStrokeW;
+  TimedErrors out;
+  long n = 0;
+  for (long k = 0; k < static_cast<long>(3.0 / T); ++k) {
+    SensorReadings y;
+    y.t = k * T;
+    y.has_stroke = true;
+    y.stroke = a * std::sin(w * std::max(0L, k - k % hold - delay) * T);
+    const Measurement m = e.update(y);
+    if (y.t > 1.0) {
+      const double ds = m.stroke - a * std::sin(w * y.t), dr = m.stroke_rate - a * w * std::cos(w * y.t);
+      out.stroke += ds * ds;
+      out.rate += dr * dr;
+      out.max_rate = std::max(out.max_rate, std::abs(m.stroke_rate));
+      ++n;
+    }
+  }
+  out.stroke = std::sqrt(out.stroke / n);
+  out.rate = std::sqrt(out.rate / n);
+  return out;
+}
+
+SensorSuite stroke_suite(const std::string& estimator, double delay_s, double rate_hz) {
+  SensorSuite s;
+  s.suite = "realistic";
+  s.estimator = estimator;
+  s.stroke.delay_s = delay_s;
+  s.stroke.sample_rate_hz = rate_hz;
+  s.levant.lipschitz = 1.2 * kStrokeAmp * kStrokeW * kStrokeW * kStrokeW;  // >= |f^(3)|, as Levant's theory asks
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("direct and Levant are told of the stroke's delay and own rate", "[estimation][levant]") {
+  const double T = 2e-4;
+  const VehicleParams v;
+  const ActuatorParams a;
+  const RoadConfig road;
+  auto errors = [&](const std::string& est, double delay_s, double rate_hz, int delay, int hold) {
+    const auto e = make_estimator(stroke_suite(est, delay_s, rate_hz), v, a, road, T);
+    return timed_stroke_errors(*e, delay, hold, T);
+  };
+  SECTION("no delay, the controller's rate: the estimate describes the present sample") {
+    // The differentiator's z after the step on f(t_k) describes t_k + T
+    // (explicit Euler); the estimator carries it back to t_k.
+    const SensorSuite s = stroke_suite("levant", 0, 0);
+    LevantDifferentiator d(s.levant.order, s.levant.lipschitz, T);
+    const auto e = make_estimator(s, v, a, road, T);
+    double raw = 0, est = 0;
+    for (long k = 0; k < static_cast<long>(3.0 / T); ++k) {
+      SensorReadings y;
+      y.has_stroke = true;
+      y.stroke = kStrokeAmp * std::sin(kStrokeW * k * T);
+      const Measurement m = e->update(y);
+      const auto& z = d.update(y.stroke);
+      if (k * T > 1.0) {
+        raw += (z[0] - y.stroke) * (z[0] - y.stroke);
+        est += (m.stroke - y.stroke) * (m.stroke - y.stroke);
+      }
+    }
+    INFO("RMS stroke error " << std::sqrt(est) << " against the raw z_0's " << std::sqrt(raw) << " (sums)");
+    CHECK(est < 0.1 * raw);
+  }
+  SECTION("a delay of 5 periods (1 ms): Levant carries its estimate over it") {
+    const TimedErrors told = errors("levant", 5 * T, 0, 5, 1), untold = errors("levant", 0, 0, 5, 1);
+    const TimedErrors none = errors("levant", 0, 0, 0, 1);  // the differentiator's own error
+    INFO("stroke " << told.stroke << " against " << untold.stroke << " m (" << none.stroke << " without the delay), rate "
+                   << told.rate << " against " << untold.rate << " m/s (" << none.rate << ")");
+    // Told, the delay adds nothing measurable to the differentiator's own
+    // error; not told, it dominates.
+    CHECK(told.stroke < 0.01 * untold.stroke);
+    CHECK(told.rate < 1.05 * none.rate);
+    CHECK(untold.rate > 5 * none.rate);
+  }
+  SECTION("a stroke sensor at 1 kHz (held 5 periods): fresh readings only") {
+    const TimedErrors lt = errors("levant", 0, 1000, 0, 5), lu = errors("levant", 0, 0, 0, 5);
+    const TimedErrors dt = errors("direct", 0, 1000, 0, 5), du = errors("direct", 0, 0, 0, 5);
+    const double peak = kStrokeAmp * kStrokeW;  // |f'| at most
+    INFO("Levant stroke " << lt.stroke << " against " << lu.stroke << " m, rate " << lt.rate << " against " << lu.rate << " m/s; direct rate " << dt.rate << " against "
+                        << du.rate << " m/s, its largest " << dt.max_rate << " against " << du.max_rate);
+    CHECK(lt.rate < 0.25 * lu.rate);
+    CHECK(lt.stroke < 0.25 * lu.stroke);
+    // Direct: the difference of fresh readings over their period, not a
+    // zero then the whole change in one period.
+    CHECK(dt.max_rate < 1.01 * peak);
+    CHECK(du.max_rate > 4 * peak);
+    CHECK(dt.rate < 0.25 * du.rate);
+    // Both: 1 kHz and a delay of 3 periods.
+    const TimedErrors bt = errors("levant", 3 * T, 1000, 3, 5), bu = errors("levant", 0, 0, 3, 5);
+    INFO("delayed and held: Levant stroke " << bt.stroke << " against " << bu.stroke << " m, rate " << bt.rate
+                                            << " against " << bu.rate << " m/s");
+    CHECK(bt.stroke < 0.25 * bu.stroke);
+    CHECK(bt.rate < 0.25 * bu.rate);
+  }
+}

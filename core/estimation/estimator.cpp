@@ -23,37 +23,82 @@ Measurement measured(const SensorReadings& y) {
   return m;
 }
 
+/// When the measured stroke is news (sensor_suite.hpp): the bank makes a
+/// new reading every `hold` controller periods, at its samples 0, hold,
+/// 2 hold, ..., each the stroke `delay` periods before (sensor_delay_samples,
+/// sensor_hold_samples). Counted from the estimator's first sample.
+class StrokeClock {
+ public:
+  StrokeClock(const SensorSuite& s, double T)
+      : delay_(sensor_delay_samples(s.stroke, T)), hold_(sensor_hold_samples(s.stroke, T)) {}
+  /// Advances to this sample: true when its stroke reading is fresh.
+  bool tick() {
+    const bool fresh = until_fresh_ == 0;
+    until_fresh_ = fresh ? hold_ - 1 : until_fresh_ - 1;
+    age_ = fresh ? delay_ : age_ + 1;
+    return fresh;
+  }
+  int hold() const { return hold_; }
+  /// How many controller periods ago the reading in hand described the car.
+  int age() const { return age_; }
+
+ private:
+  int delay_, hold_, until_fresh_ = 0, age_ = 0;
+};
+
 class DirectEstimator final : public Estimator {
  public:
-  explicit DirectEstimator(double T) : T_(T) {}
+  DirectEstimator(const SensorSuite& s, double T) : clock_(s, T), period_(clock_.hold() * T) {}
   std::string name() const override { return "direct"; }
   Measurement update(const SensorReadings& y) override {
     Measurement m = measured(y);
-    m.stroke_rate = started_ ? (y.stroke - last_) / T_ : 0.0;  // backward difference
-    last_ = y.stroke;
-    started_ = true;
+    // Backward difference over the last two fresh readings, held in between
+    // (a held stroke carries no news: its difference would read 0, then the
+    // whole change in one period). The readings as they are otherwise.
+    if (clock_.tick()) {
+      rate_ = started_ ? (y.stroke - last_) / period_ : 0.0;
+      last_ = y.stroke;
+      started_ = true;
+    }
+    m.stroke_rate = rate_;
     return m;
   }
 
  private:
-  double T_, last_ = 0.0;
+  StrokeClock clock_;
+  double period_, last_ = 0.0, rate_ = 0.0;
   bool started_ = false;
 };
 
 class LevantEstimator final : public Estimator {
  public:
-  LevantEstimator(const LevantSettings& s, double T) : d_(s.order, s.lipschitz, T) {}
+  LevantEstimator(const SensorSuite& s, double T)
+      : clock_(s, T), d_(s.levant.order, s.levant.lipschitz, clock_.hold() * T), T_(T) {}
   std::string name() const override { return "levant"; }
   Measurement update(const SensorReadings& y) override {
-    const auto& z = d_.update(y.stroke);
+    if (clock_.tick()) d_.update(y.stroke);  // fed fresh readings only, at the sensor's own period
+    // After its Euler step on the reading of t_k - d T the differentiator's
+    // z describes one own period h T later (z_(k+1) = z_k + h T v_k); the
+    // present is tau = (age - h) T after that (age: periods since the
+    // reading's instant, d at a fresh one; tau = -T with neither delay nor
+    // hold). Carried by its own derivatives (Taylor to its order n, Horner's
+    // form): stroke = sum_i z_i tau^i / i!, rate = sum_(i>=1) z_i tau^(i-1) / (i-1)!.
+    const auto& z = d_.z();
+    const double tau = (clock_.age() - clock_.hold()) * T_;
+    const int n = static_cast<int>(z.size()) - 1;
+    double p = z[static_cast<std::size_t>(n)], r = p;
+    for (int i = n - 1; i >= 0; --i) p = z[static_cast<std::size_t>(i)] + tau / (i + 1) * p;
+    for (int i = n - 1; i >= 1; --i) r = z[static_cast<std::size_t>(i)] + tau / i * r;
     Measurement m = measured(y);
-    m.stroke = z[0];
-    m.stroke_rate = z[1];
+    m.stroke = p;
+    m.stroke_rate = r;
     return m;
   }
 
  private:
+  StrokeClock clock_;
   LevantDifferentiator d_;
+  double T_;
 };
 
 class KalmanEstimator final : public Estimator {
@@ -136,12 +181,12 @@ class KalmanEstimator final : public Estimator {
 
 const std::vector<EstimatorKind>& estimator_kinds() {
   static const std::vector<EstimatorKind> v = {
-      {"direct", "the readings as they are; stroke rate by backward difference",
+      {"direct", "the readings as they are; stroke rate by backward difference of the fresh stroke readings",
        [](const SensorSuite& s) {
          return s.stroke.fitted ? std::vector<std::string>{"stroke_rate"} : std::vector<std::string>{};
        },
-       [](const SensorSuite&, const VehicleParams&, const ActuatorParams&, const RoadConfig&, double T) -> std::unique_ptr<Estimator> {
-         return std::make_unique<DirectEstimator>(T);
+       [](const SensorSuite& s, const VehicleParams&, const ActuatorParams&, const RoadConfig&, double T) -> std::unique_ptr<Estimator> {
+         return std::make_unique<DirectEstimator>(s, T);
        }},
       {"kalman", "steady-state Kalman filter on the linear quarter car with the force, sensor offsets and sensor low-pass as states",
        [](const SensorSuite& s) {
@@ -156,12 +201,12 @@ const std::vector<EstimatorKind>& estimator_kinds() {
           double T) -> std::unique_ptr<Estimator> {
          return std::make_unique<KalmanEstimator>(s, v, a, road, T);
        }},
-      {"levant", "Levant's robust exact differentiator on the stroke (stroke rate = z_1)",
+      {"levant", "Levant's robust exact differentiator on the fresh stroke readings (stroke rate = z_1), carried over the reading's delay",
        [](const SensorSuite& s) {
          return s.stroke.fitted ? std::vector<std::string>{"stroke_rate"} : std::vector<std::string>{};
        },
        [](const SensorSuite& s, const VehicleParams&, const ActuatorParams&, const RoadConfig&, double T) -> std::unique_ptr<Estimator> {
-         return std::make_unique<LevantEstimator>(s.levant, T);
+         return std::make_unique<LevantEstimator>(s, T);
        }},
   };
   return v;
