@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study sensor_noise, stage tune_ideal
 provenance:
-  stage_hash: f563907fd4a96924
+  stage_hash: 92ec9bd564fc787d
   tune_seed: 15827324744475299884
   optimizer: pso
 sets:

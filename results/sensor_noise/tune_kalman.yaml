@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study sensor_noise, stage tune_kalman
 provenance:
-  stage_hash: 9fd00654d98394aa
+  stage_hash: 795a9172e45ebe07
   tune_seed: 3302480278229645670
   optimizer: pso
 sets:
