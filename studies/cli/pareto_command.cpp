@@ -75,20 +75,20 @@ void add_pareto(CLI::App& app, int& exit_code) {
         if (world.root()) std::cerr << "raisc pareto " << f.summary << "\n";
       });
       for (const auto& f : roads) all_found = all_found && f.found;
-    }
-    for (const auto& road : live ? o.roads : std::vector<std::string>{}) {
-      ProgressLine progress;
-      const GenerationCallback cb = [&](int g, long evals, std::size_t points) {
-        if (!live) return;
-        std::ostringstream os;
-        os << "[pareto " << base.controller.type << " " << road << "] generation " << g << "/" << o.nsga2.generations
-           << "  evaluations " << evals << "  front " << points;
-        progress.show(os.str());
-      };
-      roads.push_back(pareto_road(base, road, o, cb));
-      progress.finish();
-      all_found = all_found && roads.back().found;
-      if (world.root()) std::cerr << "raisc pareto " << roads.back().summary << "\n";
+    } else {  // the display follows each front: one road at a time
+      for (const auto& road : o.roads) {
+        ProgressLine progress;
+        const GenerationCallback cb = [&](int g, long evals, std::size_t points) {
+          std::ostringstream os;
+          os << "[pareto " << base.controller.type << " " << road << "] generation " << g << "/" << o.nsga2.generations
+             << "  evaluations " << evals << "  front " << points;
+          progress.show(os.str());
+        };
+        roads.push_back(pareto_road(base, road, o, cb));
+        progress.finish();
+        all_found = all_found && roads.back().found;
+        std::cerr << "raisc pareto " << roads.back().summary << "\n";
+      }
     }
     if (!world.root()) return;
     AtomicFileSet files;  // every file, or none of them

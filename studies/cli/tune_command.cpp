@@ -106,32 +106,32 @@ void add_tune(CLI::App& app, int& exit_code) {
         if (display != "off") std::cerr << "raisc tune " << r.summary << "\n";
       });
       for (const auto& r : roads) all_feasible = all_feasible && r.feasible;
-    }
-    // A display that follows the optimiser: one road at a time.
-    for (const auto& road : display == "off" || display == "final" ? std::vector<std::string>{} : opt->workflow.roads) {
-      ProgressLine progress;
-      if (display == "iter")
-        std::fprintf(stderr, "[tune %s %s]\n %9s %9s %14s %14s %6s %10s\n", db.controller.c_str(), road.c_str(), "Iteration",
-                     "f-count", "Best f(x)", "Mean f(x)", "Stall", "Feasible %");
-      const IterationCallback cb = [&](const IterationRecord& r, int max_it) {
-        if (display == "iter") {
-          std::fprintf(stderr, " %9d %9ld %14.6g %14.6g %6d %10.1f%s\n", r.iteration, r.evaluations, r.best, r.mean, r.stall,
-                       100.0 * r.feasible_fraction, r.best_violation > 0 ? "  (best infeasible)" : "");
-          return;
-        }
-        if (display != "live") return;
-        const double remaining = r.iteration > 0 ? r.elapsed_s * (max_it - r.iteration) / r.iteration : 0.0;
-        std::ostringstream os;
-        os << "[tune " << db.controller << " " << road << "] iter " << r.iteration << "/" << max_it << "  best "
-           << std::setprecision(5) << r.best << (r.best_violation > 0 ? " (infeasible)" : "") << "  feasible "
-           << std::setprecision(3) << 100.0 * r.feasible_fraction << " %  elapsed " << format_seconds(r.elapsed_s)
-           << "  remaining " << format_seconds(remaining);
-        progress.show(os.str());
-      };
-      roads.push_back(tune_road(base, road, t, cb));
-      progress.finish();
-      all_feasible = all_feasible && roads.back().feasible;
-      if (display != "off") std::cerr << "raisc tune " << roads.back().summary << "\n";
+    } else {  // a display that follows the optimiser: one road at a time
+      for (const auto& road : opt->workflow.roads) {
+        ProgressLine progress;
+        if (display == "iter")
+          std::fprintf(stderr, "[tune %s %s]\n %9s %9s %14s %14s %6s %10s\n", db.controller.c_str(), road.c_str(), "Iteration",
+                       "f-count", "Best f(x)", "Mean f(x)", "Stall", "Feasible %");
+        const IterationCallback cb = [&](const IterationRecord& r, int max_it) {
+          if (display == "iter") {
+            std::fprintf(stderr, " %9d %9ld %14.6g %14.6g %6d %10.1f%s\n", r.iteration, r.evaluations, r.best, r.mean, r.stall,
+                         100.0 * r.feasible_fraction, r.best_violation > 0 ? "  (best infeasible)" : "");
+            return;
+          }
+          if (display != "live") return;
+          const double remaining = r.iteration > 0 ? r.elapsed_s * (max_it - r.iteration) / r.iteration : 0.0;
+          std::ostringstream os;
+          os << "[tune " << db.controller << " " << road << "] iter " << r.iteration << "/" << max_it << "  best "
+             << std::setprecision(5) << r.best << (r.best_violation > 0 ? " (infeasible)" : "") << "  feasible "
+             << std::setprecision(3) << 100.0 * r.feasible_fraction << " %  elapsed " << format_seconds(r.elapsed_s)
+             << "  remaining " << format_seconds(remaining);
+          progress.show(os.str());
+        };
+        roads.push_back(tune_road(base, road, t, cb));
+        progress.finish();
+        all_feasible = all_feasible && roads.back().feasible;
+        std::cerr << "raisc tune " << roads.back().summary << "\n";
+      }
     }
     if (!world.root()) return;
     if (world.distributed()) {  // where the work went (docs/scaling.md)

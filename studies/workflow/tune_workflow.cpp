@@ -157,12 +157,12 @@ TunedRoad tune_road(const ScenarioConfig& base, const std::string& road, const T
   for (auto s : t.held_out_seeds) p["held_out_seeds"].push_back(s);
   set["provenance"] = p;
   out.set = set;
+  char held[128] = "no held-out roads";
+  if (hs.n > 0) std::snprintf(held, sizeof held, "held-out %.5g vs passive %.5g (%.1f %%)", hs.mean, ps.mean, dec);
   char line[512];
-  std::snprintf(line, sizeof line,
-                "%s %s: objective %.5g m/s^2 (%s), held-out %.5g vs passive %.5g (%.1f %%), %ld evaluations, %.1f s, "
-                "stop: %s",
+  std::snprintf(line, sizeof line, "%s %s: objective %.5g m/s^2 (%s), %s, %ld evaluations, %.1f s, stop: %s",
                 controller.c_str(), road.c_str(), t.tuning.evaluation.objective, out.feasible ? "feasible" : "INFEASIBLE",
-                hs.mean, ps.mean, dec, t.result.evaluations, t.result.wall_time_s, t.result.stop_text().c_str());
+                held, t.result.evaluations, t.result.wall_time_s, t.result.stop_text().c_str());
   out.summary = line;
   if (ho_roads > 0) {
     // The statement the held-out roads support (Clopper-Pearson, 95 %).
