@@ -353,6 +353,55 @@ TEST_CASE("lane simulator: RAISC's law in lanes switches each lane's gain set wh
   }
 }
 
+TEST_CASE("lane simulator: RAISC's law in lanes on measured states, its classifiers on the measured accelerations",
+          "[lanes]") {
+  // The A-then-E road, every lane at one speed (the filters then share one
+  // recursion: filters and sensors in lanes), then with every third lane's
+  // stroke delayed (each lane's own filter and bank), through direct and
+  // Levant, and on the ideal suite with stroke noise on every other lane.
+  auto raisc_cfg = [](int k, const std::string& suite, const std::string& estimator) {
+    ScenarioConfig c = base("raisc", "B", 70 + static_cast<std::uint64_t>(k));
+    c.road.type = "sequence";
+    c.road.sequence = {{"A", 3.0}, {"E", 3.0}};
+    c.road.speed_kmh = 40.0;
+    c.simulation.duration = 6.0;
+    c.sensors.suite = suite;
+    c.sensors.estimator = estimator;
+    return c;
+  };
+  std::vector<ScenarioConfig> kalman, delayed, direct, levant, noisy;
+  for (int k = 0; k < simd::kPairLanes + 3; ++k) {
+    // A wheel accelerometer noisy enough (50 m/s^2) to mislead the
+    // classifier: the sets its readings choose are not those of a quiet one
+    // (checked below), so lanes that fed it anything but the readings differ.
+    kalman.push_back(raisc_cfg(k, "realistic", "kalman"));
+    kalman.back().sensors.wheel_acc.noise = 50.0;
+    delayed.push_back(raisc_cfg(k, "realistic", "kalman"));
+    if (k % 3 == 0) delayed.back().sensors.stroke.delay_s = 4e-4;
+  }
+  for (int k = 0; k < simd::kLanes + 1; ++k) {
+    direct.push_back(raisc_cfg(k, "realistic", "direct"));
+    levant.push_back(raisc_cfg(k, "realistic", "levant"));
+    noisy.push_back(raisc_cfg(k, "ideal", "kalman"));
+    if (k % 2) noisy.back().sensor.stroke_noise = 1e-5;
+  }
+  for (const auto* cfgs : {&kalman, &delayed, &direct, &levant, &noisy}) compare(*cfgs);
+  // The measured classifier switches sets in the runs compared, and not as
+  // it does on a quiet wheel accelerometer.
+  auto modes = [](const ScenarioConfig& c) {
+    Trace tr;
+    run_scenario(c, &tr);
+    std::vector<int> m;
+    for (const auto& row : tr.rows) m.push_back(row.controller_mode);
+    return m;
+  };
+  ScenarioConfig quiet = kalman[0];
+  quiet.sensors.wheel_acc.noise = SensorSuite{}.wheel_acc.noise;
+  const std::vector<int> loud = modes(kalman[0]);
+  CHECK(std::set<int>(loud.begin(), loud.end()).size() >= 2);
+  CHECK(loud != modes(quiet));
+}
+
 TEST_CASE("lane simulator: each lane's step observer sees simulate()'s calls, and none after its lane diverges", "[lanes]") {
   // A pair group (2 kLanes) and one more run (alone: the scalar path) on a
   // road of two classes, so that the label changes; lane 1's tyre 1e6 times

@@ -218,11 +218,11 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   // ANN's law in lanes, or each lane's scalar sample.
   const auto hosm = coeff_lanes<HosmNstsmController, L>(g);
   // Or RAISC's: the same law, each lane's constants those of the set its
-  // classifier (scalar, lane by lane: RaiscController::select) has chosen,
-  // on the true states (with measured or noisy ones each lane samples its
-  // scalar controller).
+  // classifier (scalar, lane by lane: RaiscController::select) has chosen
+  // from the accelerations the scalar law's measurement holds (true,
+  // noisy, or the sensors' readings).
   std::array<const RaiscController*, L> raisc{};
-  bool raisc_law = kActuator && hosm[0] == nullptr && true_state(g, L);
+  bool raisc_law = kActuator && hosm[0] == nullptr;
   for (std::size_t l = 0; l < L && raisc_law; ++l) raisc_law = (raisc[l] = dynamic_cast<const RaiscController*>(g.su[l]->controller));
   const bool vector_law = kActuator && (hosm[0] != nullptr || raisc_law);
   std::optional<HosmCoeffs<W>> hc;  // RAISC's: once the states are reset (below)
@@ -359,6 +359,8 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
           // estimates, or each live lane's own.
           W stroke = s.xb - s.xw, rate = s.vb - s.vw, force = s.fa, tire = s.xw - xf0, body_vel = s.vb,
             wheel_vel = s.vw;
+          W body_acc{}, wheel_acc{};  // the measurement's accelerations, for RAISC's classifiers
+          if (raisc_law && !measured_lanes) body_acc = plant_body_acc(c, s), wheel_acc = plant_wheel_acc(c, s, xf0);
           if (kalman) {
             const KalmanLanes& k0 = (*kl)[0];
             // The readings by channel: the lanes' sensors on measure_plant's
@@ -382,6 +384,8 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
             stroke = kx[QuarterCarKalman::kD], body_vel = kx[QuarterCarKalman::kVb], tire = kx[QuarterCarKalman::kE];
             wheel_vel = kx[QuarterCarKalman::kVw], force = kx[QuarterCarKalman::kF];
             rate = kx[QuarterCarKalman::kVb] - kx[QuarterCarKalman::kVw];
+            // The estimator passes the accelerometers on as read (KalmanEstimator::update).
+            body_acc = reading[QuarterCarKalman::body_acc], wheel_acc = reading[QuarterCarKalman::wheel_acc];
           } else if (measured_lanes)
             for (int l = 0; l < L; ++l)
               if (live[static_cast<std::size_t>(l)]) {
@@ -389,16 +393,17 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
                     sample[static_cast<std::size_t>(l)]->measure(lane_of<PlantStateT, W>(s, l), xf0[l], t);
                 stroke[l] = m.stroke, rate[l] = m.stroke_rate, force[l] = m.force, tire[l] = m.tire_deflection;
                 body_vel[l] = m.body_vel, wheel_vel[l] = m.wheel_vel;
+                body_acc[l] = m.body_acc, wheel_acc[l] = m.wheel_acc;
               }
           if (raisc_law) {
-            // Each live lane's classifier reads the sample's accelerations
-            // (measure_plant's); a new set changes that lane's constants.
-            const W ab = plant_body_acc(c, s), aw = plant_wheel_acc(c, s, xf0);
+            // Each live lane's classifier reads the accelerations of its
+            // measurement (RaiscController::command's); a new set changes
+            // that lane's constants.
             for (int l = 0; l < L; ++l) {
               const auto ul = static_cast<std::size_t>(l);
               if (!live[ul]) continue;
               const int was = cs[ul].mode;
-              raisc[ul]->select(aw[l], ab[l], sp.control_period, cs[ul]);
+              raisc[ul]->select(wheel_acc[l], body_acc[l], sp.control_period, cs[ul]);
               if (cs[ul].mode != was) set_lane(*hc, l, raisc[ul]->coeffs_of(cs[ul].mode));
             }
           }

@@ -8,10 +8,10 @@
 // is the same plain Kalman filter, the filters run in lanes, and so do the
 // sensors and their noise draws when every lane's channels are the same and
 // plain (SensorLanes); otherwise each lane's sensor bank and estimator run
-// scalar. RAISC on true states runs HOSM-NSTSM's law in lanes, each lane's
-// constants those of the set its own classifier (scalar, lane by lane)
-// chose; on measured or noisy states it samples its scalar controller lane
-// by lane (ControlSample) while the plant runs in lanes. A lane's step observer
+// scalar. RAISC runs HOSM-NSTSM's law in lanes, each lane's constants
+// those of the set its own classifier (scalar, lane by lane) chose from the
+// accelerations of that lane's measurement (true, noisy, or the sensors'
+// readings, as RaiscController::command reads them). A lane's step observer
 // (SimulationSetup::on_step: the classifier's signal capture) is called
 // lane by lane with the values simulate() gives it. A lane that diverges
 // keeps its result and is masked (its state zeroed, its sums no longer read,

@@ -11,9 +11,9 @@
 //    same with the roads shared (particles on one realisation); with more
 //    than kLanes scenarios the lanes run as pair groups (simd::Pair);
 //    skyhook, I-HOSM, the ANN and RAISC on one road (their laws in lanes too;
-//    RAISC's classifier lane by lane); HOSM-NSTSM
-//    and skyhook on one road through the realistic suite's sensors and the
-//    Kalman filter (sensors, filter and law in lanes), beside the true-state
+//    RAISC's classifier lane by lane); HOSM-NSTSM, skyhook and RAISC on one
+//    road through the realistic suite's sensors and the Kalman filter
+//    (sensors, filter and law in lanes), beside the true-state
 //    lines: what estimation costs in lanes (issue 13);
 // 4. the road table (make_road) against one run's cost: what sharing it saves.
 // The lane results are checked equal to the scalar ones (bits) before the
@@ -161,11 +161,12 @@ int main(int argc, char** argv) {
   print("RAISC online (classifier + sets), one road", time_runs(raisc, true));
   // The same designs on what a car measures: the realistic suite's sensors
   // and the Kalman filter (in lanes too), against the true-state lines above.
-  auto hosm_measured = hosm, skyhook_measured = skyhook;
-  for (auto* set : {&hosm_measured, &skyhook_measured})
+  auto hosm_measured = hosm, skyhook_measured = skyhook, raisc_measured = raisc;
+  for (auto* set : {&hosm_measured, &skyhook_measured, &raisc_measured})
     for (ScenarioConfig& c : *set) c.sensors.suite = "realistic", c.sensors.estimator = "kalman";
   print("HOSM-NSTSM, realistic sensors + Kalman (one road)", time_runs(hosm_measured, true));
   print("skyhook, realistic sensors + Kalman (one road)", time_runs(skyhook_measured, true));
+  print("RAISC, realistic sensors + Kalman (one road)", time_runs(raisc_measured, true));
 
   // 4. The road table against a run.
   auto t0 = Clock::now();
