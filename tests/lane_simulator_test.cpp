@@ -468,6 +468,8 @@ TEST_CASE("lane simulator: sensor noise, realistic sensors and the estimators, p
       ScenarioConfig c = base(k % 2 ? "hosm" : (estimator == "kalman" ? "skyhook" : "hosm"), "C", 5 + static_cast<std::uint64_t>(k));
       c.sensors.suite = "realistic";
       c.sensors.estimator = estimator;
+      if (estimator != "kalman" && k % 2) c.sensors.stroke.delay_s = 6e-4;  // direct and Levant told of it
+      if (estimator != "kalman" && k % 3 == 0) c.sensors.stroke.sample_rate_hz = 1000;
       cfgs.push_back(c);
     }
     compare(cfgs);
