@@ -203,61 +203,81 @@ TEST_CASE("lanes: NormalLanes draws Boost's ziggurat normals of each lane's own 
 TEST_CASE("lanes: the sensors in lanes give each lane's SensorBank readings bit for bit", "[lanes]") {
   using W = simd::PairVec;
   constexpr int L = simd::kPairLanes;
+  const double T = 2e-4;
+  // Plain channels, delayed ones, ones at their own rates, and both.
+  for (int timing = 0; timing < 4; ++timing) {
+    SensorSuite s;
+    s.suite = "realistic";
+    s.wheel_acc.fitted = false;     // a channel not fitted: 0, no draws
+    s.stroke.bandwidth_hz = 0.0;    // no filter on one channel
+    s.load_pressure.quantisation = 0.0;
+    if (timing & 1) s.stroke.delay_s = 4e-4, s.body_acc.delay_s = 2e-4;
+    if (timing & 2) s.body_acc.sample_rate_hz = 1000, s.load_pressure.sample_rate_hz = 2500;
+    INFO("timing " << timing);
+    std::vector<std::unique_ptr<SensorBank>> scalar, lanes;
+    std::array<SensorBank*, L> banks{};
+    std::array<const SensorSuite*, L> suites{};
+    W area{};
+    for (int l = 0; l < L; ++l) {
+      scalar.push_back(std::make_unique<SensorBank>(s, T, 2e-4 + 1e-5 * l, 100 + l));
+      lanes.push_back(std::make_unique<SensorBank>(s, T, 2e-4 + 1e-5 * l, 100 + l));
+      banks[static_cast<std::size_t>(l)] = lanes.back().get();
+      suites[static_cast<std::size_t>(l)] = &s;
+      area[l] = 2e-4 + 1e-5 * l;
+    }
+    REQUIRE(SensorLanes<W, L>::applies(suites, banks));
+    SensorLanes<W, L> sl(s, T, area, banks);
+    std::array<bool, L> live{};
+    live.fill(true);
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> n;
+    long differ = 0, held = 0;
+    double last_body = 0.0;
+    for (int k = 0; k < 5000; ++k) {
+      if (k == 2500) live[3] = false;  // a finished lane: its readings are not read, the others keep their streams
+      W ba{}, wa{}, st{}, f{};
+      std::vector<SensorReadings> ref(L);
+      for (int l = 0; l < L; ++l) {
+        Measurement m;
+        m.body_acc = ba[l] = 3 * n(rng);
+        m.wheel_acc = wa[l] = 30 * n(rng);
+        m.stroke = st[l] = 0.02 * n(rng);
+        m.force = f[l] = 800 * n(rng);
+        if (live[static_cast<std::size_t>(l)]) ref[static_cast<std::size_t>(l)] = scalar[static_cast<std::size_t>(l)]->sample(m);
+      }
+      W out[4];
+      sl.sample(ba, wa, st, f, out);
+      for (int l = 0; l < L; ++l) {
+        if (!live[static_cast<std::size_t>(l)]) continue;
+        const SensorReadings& r = ref[static_cast<std::size_t>(l)];
+        differ += r.body_acc != out[0][l] || r.wheel_acc != out[1][l] || r.stroke != out[2][l] || r.force != out[3][l];
+      }
+      held += k > 0 && out[0][0] == last_body;
+      last_body = out[0][0];
+    }
+    CHECK(differ == 0);
+    INFO(held << " body readings held");
+    if (timing & 2) CHECK(held > 3900);  // at 1 kHz four of five (3999 of the 4999)
+    else CHECK(held < 100);
+  }
+  // Lanes whose channels differ, or a lane without a bank, are not run here.
   SensorSuite s;
   s.suite = "realistic";
-  s.wheel_acc.fitted = false;     // a channel not fitted: 0, no draws
-  s.stroke.bandwidth_hz = 0.0;    // no filter on one channel
-  s.load_pressure.quantisation = 0.0;
-  const double T = 2e-4;
-  std::vector<std::unique_ptr<SensorBank>> scalar, lanes;
-  std::array<SensorBank*, L> banks{};
   std::array<const SensorSuite*, L> suites{};
-  W area{};
+  suites.fill(&s);
+  std::vector<std::unique_ptr<SensorBank>> own;
+  std::array<SensorBank*, L> banks{};
   for (int l = 0; l < L; ++l) {
-    scalar.push_back(std::make_unique<SensorBank>(s, T, 2e-4 + 1e-5 * l, 100 + l));
-    lanes.push_back(std::make_unique<SensorBank>(s, T, 2e-4 + 1e-5 * l, 100 + l));
-    banks[static_cast<std::size_t>(l)] = lanes.back().get();
-    suites[static_cast<std::size_t>(l)] = &s;
-    area[l] = 2e-4 + 1e-5 * l;
+    own.push_back(std::make_unique<SensorBank>(s, T, 2e-4, 1 + l));
+    banks[static_cast<std::size_t>(l)] = own.back().get();
   }
   REQUIRE(SensorLanes<W, L>::applies(suites, banks));
-  SensorLanes<W, L> sl(s, T, area, banks);
-  std::array<bool, L> live{};
-  live.fill(true);
-  std::mt19937_64 rng(3);
-  std::normal_distribution<double> n;
-  long differ = 0;
-  for (int k = 0; k < 5000; ++k) {
-    if (k == 2500) live[3] = false;  // a finished lane: its readings are not read, the others keep their streams
-    W ba{}, wa{}, st{}, f{};
-    std::vector<SensorReadings> ref(L);
-    for (int l = 0; l < L; ++l) {
-      Measurement m;
-      m.body_acc = ba[l] = 3 * n(rng);
-      m.wheel_acc = wa[l] = 30 * n(rng);
-      m.stroke = st[l] = 0.02 * n(rng);
-      m.force = f[l] = 800 * n(rng);
-      if (live[static_cast<std::size_t>(l)]) ref[static_cast<std::size_t>(l)] = scalar[static_cast<std::size_t>(l)]->sample(m);
-    }
-    W out[4];
-    sl.sample(ba, wa, st, f, out);
-    for (int l = 0; l < L; ++l) {
-      if (!live[static_cast<std::size_t>(l)]) continue;
-      const SensorReadings& r = ref[static_cast<std::size_t>(l)];
-      differ += r.body_acc != out[0][l] || r.wheel_acc != out[1][l] || r.stroke != out[2][l] || r.force != out[3][l];
-    }
-  }
-  CHECK(differ == 0);
-  // Lanes whose channels differ, or a delayed channel, are not run here.
   SensorSuite other = s;
   other.stroke.noise *= 2;
   suites[5] = &other;
   CHECK_FALSE(SensorLanes<W, L>::applies(suites, banks));
   suites[5] = &s;
-  SensorSuite delayed = s;
-  delayed.stroke.delay_s = 4e-4;
-  SensorBank late(delayed, T, 2e-4, 1);
-  banks[2] = &late;
+  banks[2] = nullptr;
   CHECK_FALSE(SensorLanes<W, L>::applies(suites, banks));
 }
 
@@ -489,6 +509,24 @@ TEST_CASE("lane simulator: sensor noise, realistic sensors and the estimators, p
       cfgs.push_back(c);
     }
     compare(cfgs);
+  }
+  // Every lane's suite the same, with delays and sensors at their own rates:
+  // the filters (their phases, held-back readings and forward prediction)
+  // in lanes, each lane's sensor bank its own.
+  for (const std::string controller : {"hosm", "skyhook", "raisc"}) {
+    for (int timing = 0; timing < 3; ++timing) {
+      std::vector<ScenarioConfig> cfgs;
+      for (int k = 0; k < simd::kPairLanes + 1; ++k) {
+        ScenarioConfig c = base(controller, "B", 91 + static_cast<std::uint64_t>(k));
+        c.sensors.suite = "realistic";
+        c.sensors.estimator = "kalman";
+        if (timing != 1) c.sensors.stroke.delay_s = 6e-4, c.sensors.body_acc.delay_s = 2e-4;
+        if (timing != 0) c.sensors.body_acc.sample_rate_hz = 1000, c.sensors.load_pressure.sample_rate_hz = 2500;
+        cfgs.push_back(c);
+      }
+      INFO(controller << ", timing " << timing);
+      compare(cfgs);
+    }
   }
   {  // the filter told of a transport delay and of the sensors' own rates (periodic gains)
     std::vector<ScenarioConfig> cfgs;

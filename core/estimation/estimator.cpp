@@ -112,10 +112,8 @@ class KalmanEstimator final : public Estimator {
   }
   std::string name() const override { return "kalman"; }
   std::optional<KalmanLanes> kalman_lanes() const override {
-    const QuarterCarKalman::Step* s = kf_.plain_step();
-    if (!s) return std::nullopt;
     KalmanLanes k;
-    k.step = s;
+    k.filter = &kf_;
     for (int c = 0; c < QuarterCarKalman::kChannels; ++c) k.fitted[static_cast<std::size_t>(c)] = fitted_[c];
     k.model = valve_.coeffs();
     return k;

@@ -33,13 +33,14 @@
 
 namespace raisc {
 
-/// What a lane simulator needs to run plain Kalman filters (kalman) in
-/// lanes: the recursion x+ = F x + g q + K y (QuarterCarKalman::Step,
-/// the state from zero), which readings y holds (by QuarterCarKalman::Channel,
-/// in that order) and the design model's valve law for q = lambda_1(F_a, U) U
-/// (eq 35 with the flow's sign kept, plant_lambda1).
+/// What a lane simulator needs to run Kalman filters (kalman) in lanes:
+/// the filter, whose recursion (QuarterCarKalman::phase_step, the delay's
+/// held_back and predictor) the lanes run, the state from zero; which
+/// readings y holds (by QuarterCarKalman::Channel, in that order); and the
+/// design model's valve law for q = lambda_1(F_a, U) U at the force the
+/// filter reports (eq 35 with the flow's sign kept, plant_lambda1).
 struct KalmanLanes {
-  const QuarterCarKalman::Step* step = nullptr;
+  const QuarterCarKalman* filter = nullptr;
   std::array<bool, QuarterCarKalman::kChannels> fitted{};
   PlantCoeffs<double> model{};  ///< the design model's car and valve, for plant_lambda1
 };
@@ -53,9 +54,9 @@ class Estimator {
   /// The valve opening U [m] applied after this sample (held until the
   /// next one): an estimator with an actuator model predicts the force from it.
   virtual void applied(double /*u*/) {}
-  /// The plain Kalman filter's parts (KalmanLanes), whose update() and
-  /// applied() are exactly that recursion and read-out; nullopt for every
-  /// other estimator or configuration (a delay, sensors at their own rates).
+  /// The Kalman filter's parts (KalmanLanes), whose update() and applied()
+  /// are exactly that recursion and read-out; nullopt for every other
+  /// estimator.
   virtual std::optional<KalmanLanes> kalman_lanes() const { return std::nullopt; }
 };
 

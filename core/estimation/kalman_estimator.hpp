@@ -166,10 +166,6 @@ class QuarterCarKalman {
   /// (the next sample's Step; s itself without phases) (kalman_step.cpp, in
   /// pairs of doubles). x and fx have kPad entries (those past n stay 0), y m.
   static void step(const Step& s, const Step& next, double* x, double* fx, const double* y, double q);
-  /// The recursion of the plain filter (no delay, every reading fresh at
-  /// every sample), nullptr otherwise: what a lane simulator runs for many
-  /// filters at once (their state starts at zero, as this one's).
-  const Step* plain_step() const { return delay_ == 0 && phases_.empty() ? &step_ : nullptr; }
   /// The model's step without a reading, x <- Ad x + Bd q, by padded columns
   /// (kalman_step.cpp): x+_i = (Ad_i0 x_0 + ... + Ad_i,n-1 x_n-1) + Bd_i q.
   struct Predict {
@@ -178,6 +174,17 @@ class QuarterCarKalman {
     int n = 0;
   };
   static void predict(const Predict& p, double* x, double q);
+  /// The recursion, for a lane simulator that runs many filters of one
+  /// recursion at once (their state starts at zero, as this one's), sample
+  /// k as update() runs it: the Step of phase k mod P (phase_step; every
+  /// sample phase_step(0) without phases), and with a delay D each reading i
+  /// held back held_back(i) = D - d_i samples (the first reading standing
+  /// for those before it), the filter fed the input of period k - D - 1, and
+  /// the estimate carried forward by D predictor() steps with the inputs of
+  /// periods k - D .. k - 1.
+  const Step& phase_step(std::size_t j) const { return phases_.empty() ? step_ : phases_[j]; }
+  const Predict& predictor() const { return predict_; }
+  int held_back(int i) const { return delay_ == 0 ? 0 : static_cast<int>(hold_[static_cast<std::size_t>(i)].ring.size()) - 1; }
 
  private:
   const double* now() const { return delay_ == 0 ? x_ : xp_; }

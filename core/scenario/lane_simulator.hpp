@@ -5,9 +5,10 @@
 // lane (particles x road realisations x plant scatter): the plant, the road
 // lookup, the metrics and the laws of HOSM-NSTSM, I-HOSM, skyhook, LQR and
 // the ANN in vector lanes; on a realistic suite, when every lane's estimator
-// is the same plain Kalman filter, the filters run in lanes, and so do the
-// sensors and their noise draws when every lane's channels are the same and
-// plain (SensorLanes); otherwise each lane's sensor bank and estimator run
+// is a Kalman filter of one recursion (its phases, delays and prediction
+// too), the filters run in lanes, and so do the sensors and their noise
+// draws when every lane's channels are the same (SensorLanes, delay lines
+// and holds too); otherwise each lane's sensor bank and estimator run
 // scalar. RAISC runs HOSM-NSTSM's law in lanes, each lane's constants
 // those of the set its own classifier (scalar, lane by lane) chose from the
 // accelerations of that lane's measurement (true, noisy, or the sensors'

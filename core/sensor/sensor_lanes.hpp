@@ -1,11 +1,14 @@
 #pragma once
 // A lane group's realistic sensors in lanes (issue 18): one scenario per
-// lane, every lane with the same channels (SensorChannel ==), each fitted
-// channel plain (no delay, read at every controller sample: SensorBank::plain).
-// The arithmetic is sensor_law.hpp's, the draws each lane's own bank's
-// stream continued in lanes (NormalLanes: Boost's ziggurat, the same doubles)
-// in the bank's order (channel by channel, those with noise), so lane l's
-// readings are bit for bit what its SensorBank::sample would have returned.
+// lane, every lane with the same channels (SensorChannel ==), so the same
+// delays and own rates: every lane's channel takes a new reading at the
+// same samples. The arithmetic is sensor_law.hpp's and the bank's
+// (SensorBank::Live::step: the delay line, the low-pass, the hold), the
+// draws each lane's own bank's stream continued in lanes (NormalLanes:
+// Boost's ziggurat, the same doubles) in the bank's order (channel by
+// channel, those with noise, at their new readings), so lane l's readings
+// are bit for bit what its SensorBank::sample would have returned.
+#include <vector>
 #include <array>
 #include <utility>
 
@@ -30,15 +33,17 @@ class SensorLanes {
     for (int i = 0; i < kChannels; ++i) {
       ch_[i] = *ch[static_cast<std::size_t>(i)];
       alpha_[i] = sensor_lowpass_step(ch_[i], control_period);
+      line_[i].resize(static_cast<std::size_t>(sensor_delay_samples(ch_[i], control_period)) + 1);
+      hold_[i] = sensor_hold_samples(ch_[i], control_period);
     }
   }
 
   /// Whether the lanes' sensors can run here: the same channels in every
-  /// lane and each bank plain.
+  /// lane, each with its bank.
   static bool applies(const std::array<const SensorSuite*, L>& suites, const std::array<SensorBank*, L>& banks) {
     for (int l = 0; l < L; ++l) {
       const auto ul = static_cast<std::size_t>(l);
-      if (!banks[ul] || !banks[ul]->plain()) return false;
+      if (!banks[ul]) return false;
       const auto a = suites[0]->channels(), b = suites[ul]->channels();
       for (std::size_t i = 0; i < a.size(); ++i)
         if (!(*a[i] == *b[i])) return false;
@@ -57,10 +62,20 @@ class SensorLanes {
         out[i] = W{};
         continue;
       }
-      const W z = c.noise > 0 ? normals_.next() : W{};
-      if (!primed_) lp_[i] = truth[i];
-      lp_[i] = sensor_lowpass(lp_[i], truth[i], alpha_[i]);
-      out[i] = sensor_output(c, lp_[i], z);
+      W x = truth[i];
+      if (std::vector<W>& line = line_[i]; line.size() > 1) {  // the value `delay` samples ago
+        if (!primed_) line.assign(line.size(), x);  // the first value until then
+        line[head_[i]] = x;
+        if (++head_[i] == line.size()) head_[i] = 0;
+        x = line[head_[i]];
+      }
+      if (!primed_) lp_[i] = x;
+      lp_[i] = sensor_lowpass(lp_[i], x, alpha_[i]);
+      if (until_hold_[i]-- == 0) {  // every hold-th sample, the first one included
+        until_hold_[i] = hold_[i] - 1;
+        held_[i] = sensor_output(c, lp_[i], c.noise > 0 ? normals_.next() : W{});
+      }
+      out[i] = held_[i];
     }
     out[3] = force_of_load_pressure(out[3], area_);
     primed_ = true;
@@ -69,7 +84,10 @@ class SensorLanes {
  private:
   SensorChannel ch_[kChannels];
   double alpha_[kChannels];
-  W lp_[kChannels] = {};
+  W lp_[kChannels] = {}, held_[kChannels] = {};
+  std::vector<W> line_[kChannels];         ///< ring of the last delay + 1 true values
+  std::size_t head_[kChannels] = {};
+  int hold_[kChannels] = {}, until_hold_[kChannels] = {};
   bool primed_ = false;
   static std::array<Rng, L> streams(const std::array<SensorBank*, L>& banks) {
     return [&]<std::size_t... I>(std::index_sequence<I...>) {

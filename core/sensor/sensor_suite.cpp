@@ -136,12 +136,6 @@ void SensorBank::Normals::refill() {
   return held;
 }
 
-bool SensorBank::plain() const {
-  for (const Live& l : live_)
-    if (l.c->fitted && (l.delay != 0 || l.hold != 1)) return false;
-  return true;
-}
-
 Rng SensorBank::normal_stream() const {
   if (!normals_.untouched()) throw std::logic_error("SensorBank::normal_stream: the bank has drawn already");
   return normals_.rng();

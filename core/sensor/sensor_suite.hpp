@@ -111,15 +111,11 @@ class SensorBank {
   SensorBank(const SensorSuite& s, double control_period, double piston_area, std::uint64_t seed);
   /// The readings at this controller sample, from the true measurement.
   SensorReadings sample(const Measurement& truth);
-  /// Whether every fitted channel reads at every controller sample without
-  /// a delay: then a reading is sensor_law.hpp's arithmetic alone, which
-  /// SensorLanes (sensor_lanes.hpp) runs in lanes on this bank's stream
-  /// (normal_stream).
-  bool plain() const;
   /// The generator of this bank's noise before its first draw (sample()
   /// draws Boost's ziggurat normal from it, channel by channel, those with
-  /// noise), for SensorLanes to continue in lanes (NormalLanes). Throws
-  /// std::logic_error once the bank has drawn.
+  /// noise, at their new readings), for SensorLanes (sensor_lanes.hpp) to
+  /// continue in lanes (NormalLanes). Throws std::logic_error once the bank
+  /// has drawn.
   Rng normal_stream() const;
 
  private:

@@ -13,7 +13,9 @@
 //    skyhook, I-HOSM, the ANN and RAISC on one road (their laws in lanes too;
 //    RAISC's classifier lane by lane); HOSM-NSTSM, skyhook and RAISC on one
 //    road through the realistic suite's sensors and the Kalman filter
-//    (sensors, filter and law in lanes), beside the true-state
+//    (sensors, filter and law in lanes), and HOSM-NSTSM with a late stroke
+//    sensor and a slow body accelerometer (the filter in lanes, the sensor
+//    banks lane by lane), beside the true-state
 //    lines: what estimation costs in lanes (issue 13);
 // 4. the road table (make_road) against one run's cost: what sharing it saves.
 // The lane results are checked equal to the scalar ones (bits) before the
@@ -167,6 +169,12 @@ int main(int argc, char** argv) {
   print("HOSM-NSTSM, realistic sensors + Kalman (one road)", time_runs(hosm_measured, true));
   print("skyhook, realistic sensors + Kalman (one road)", time_runs(skyhook_measured, true));
   print("RAISC, realistic sensors + Kalman (one road)", time_runs(raisc_measured, true));
+  // The filter told of a delay and of a sensor's own rate (its held-back
+  // readings, forward prediction and periodic gains in lanes; the sensor
+  // banks lane by lane).
+  auto hosm_timed = hosm_measured;
+  for (ScenarioConfig& c : hosm_timed) c.sensors.stroke.delay_s = 1e-3, c.sensors.body_acc.sample_rate_hz = 1000;
+  print("HOSM-NSTSM, sensors 1 ms late / 1 kHz + Kalman (one road)", time_runs(hosm_timed, true));
 
   // 4. The road table against a run.
   auto t0 = Clock::now();
