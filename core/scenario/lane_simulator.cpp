@@ -339,8 +339,8 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     for (std::size_t l = 0; l < L; ++l) set[l] = &raisc[l]->coeffs_of(cs[l].mode);
     hc = gather<HosmCoeffs, W>(set);
   }
-  // A lanes' law on measured channels through plain Kalman filters of one
-  // recursion: the filters in lanes too.
+  // A lanes' law on measured channels through Kalman filters of one
+  // recursion (phases, delays and all): the filters in lanes too.
   const auto kl = lane_law && measured_lanes ? kalman_lanes<L>(sample) : std::nullopt;
   const bool kalman = kl.has_value();
   std::optional<KalmanFilterLanes<W>> filters;
