@@ -112,6 +112,8 @@ TEST_CASE("the fitted actuator file plugs into simulate and tune unchanged", "[c
   const Run t = run("tune --controller skyhook --road B --swarm 3 --iterations 2 --duration 1.5 --held-out 0 --config " +
                     fitted + " --out " + tmp("fit_db.yaml"));
   CHECK(t.code == 0);
+  // Nothing held out: the summary says so, not NaN.
+  CHECK_THAT(t.out, Catch::Contains("no held-out roads") && !Catch::Contains("nan"));
   std::ifstream in(fitted);
   std::stringstream ss;
   ss << in.rdbuf();
