@@ -2,13 +2,12 @@
 // A lane group's realistic sensors in lanes (issue 18): one scenario per
 // lane, every lane with the same channels (SensorChannel ==), so the same
 // delays and own rates: every lane's channel takes a new reading at the
-// same samples. The arithmetic is sensor_law.hpp's and the bank's
-// (SensorBank::Live::step: the delay line, the low-pass, the hold), the
+// same samples. The arithmetic is the bank's own (sensor_law.hpp,
+// SensorTrack::step: the delay line, the low-pass, the hold), the
 // draws each lane's own bank's stream continued in lanes (NormalLanes:
 // Boost's ziggurat, the same doubles) in the bank's order (channel by
 // channel, those with noise, at their new readings), so lane l's readings
 // are bit for bit what its SensorBank::sample would have returned.
-#include <vector>
 #include <array>
 #include <utility>
 
@@ -32,9 +31,7 @@ class SensorLanes {
     const auto ch = suite.channels();
     for (int i = 0; i < kChannels; ++i) {
       ch_[i] = *ch[static_cast<std::size_t>(i)];
-      alpha_[i] = sensor_lowpass_step(ch_[i], control_period);
-      line_[i].resize(static_cast<std::size_t>(sensor_delay_samples(ch_[i], control_period)) + 1);
-      hold_[i] = sensor_hold_samples(ch_[i], control_period);
+      track_[i] = SensorTrack<W>(ch_[i], control_period);
     }
   }
 
@@ -62,33 +59,14 @@ class SensorLanes {
         out[i] = W{};
         continue;
       }
-      W x = truth[i];
-      if (std::vector<W>& line = line_[i]; line.size() > 1) {  // the value `delay` samples ago
-        if (!primed_) line.assign(line.size(), x);  // the first value until then
-        line[head_[i]] = x;
-        if (++head_[i] == line.size()) head_[i] = 0;
-        x = line[head_[i]];
-      }
-      if (!primed_) lp_[i] = x;
-      lp_[i] = sensor_lowpass(lp_[i], x, alpha_[i]);
-      if (until_hold_[i]-- == 0) {  // every hold-th sample, the first one included
-        until_hold_[i] = hold_[i] - 1;
-        held_[i] = sensor_output(c, lp_[i], c.noise > 0 ? normals_.next() : W{});
-      }
-      out[i] = held_[i];
+      out[i] = track_[i].step(c, truth[i], [this] { return normals_.next(); });
     }
     out[3] = force_of_load_pressure(out[3], area_);
-    primed_ = true;
   }
 
  private:
   SensorChannel ch_[kChannels];
-  double alpha_[kChannels];
-  W lp_[kChannels] = {}, held_[kChannels] = {};
-  std::vector<W> line_[kChannels];         ///< ring of the last delay + 1 true values
-  std::size_t head_[kChannels] = {};
-  int hold_[kChannels] = {}, until_hold_[kChannels] = {};
-  bool primed_ = false;
+  SensorTrack<W> track_[kChannels];
   static std::array<Rng, L> streams(const std::array<SensorBank*, L>& banks) {
     return [&]<std::size_t... I>(std::index_sequence<I...>) {
       return std::array<Rng, L>{banks[I]->normal_stream()...};

@@ -1,8 +1,9 @@
 #pragma once
 // One sensor channel's arithmetic at a controller sample (sensor_suite.hpp:
-// y = Q(LP(x) + bias + noise)), written once as a template over the value
-// type: T = double for SensorBank, a lane vector for the lane simulator's
-// sensors (SensorLanes, sensor_lanes.hpp). Only + - * /, selects and
+// y = Q(H(LP(x(t - delay))) + bias + noise)), written once as templates over
+// the value type: T = double for SensorBank, a lane vector for the lane
+// simulator's sensors (SensorLanes, sensor_lanes.hpp), SensorTrack::step
+// the channel's state across samples. Only + - * /, selects and
 // round_half_away, so both paths give the same bits.
 #include "core/sensor/sensor_suite.hpp"
 #include "core/simd/lanes.hpp"
@@ -37,6 +38,27 @@ RAISC_KERNEL T sensor_output(const SensorChannel& c, T lp, T z) {
   if (c.noise > 0) y = y + c.noise * z;
   if (c.quantisation > 0) y = c.quantisation * simd::round_half_away(y / c.quantisation);
   return y;
+}
+
+template <class V>
+template <class Draw>
+RAISC_KERNEL V SensorTrack<V>::step(const SensorChannel& c, V x, Draw&& draw) {
+  if (delay > 0) {
+    if (line.empty()) line.assign(delay + 1, x);  // the first value until `delay` samples have passed
+    line[head] = x;
+    if (++head == line.size()) head = 0;
+    x = line[head];  // written `delay` samples ago
+  }
+  if (!primed) {
+    lp = x;
+    primed = true;
+  }
+  lp = sensor_lowpass(lp, x, alpha);
+  if (until_hold-- == 0) {  // every hold-th sample, the first one included
+    until_hold = hold - 1;
+    held = sensor_output(c, lp, c.noise > 0 ? draw() : V{});
+  }
+  return held;
 }
 
 }  // namespace raisc

@@ -98,11 +98,8 @@ SensorBank::SensorBank(const SensorSuite& s, double T, double piston_area, std::
     : area_(piston_area), normals_(seed) {
   const auto ch = s.channels();
   for (int i = 0; i < 4; ++i) {
-    Live& l = live_[i];
-    l.c = ch[i];
-    l.delay = static_cast<std::size_t>(sensor_delay_samples(*ch[i], T));
-    l.hold = static_cast<std::size_t>(sensor_hold_samples(*ch[i], T));
-    l.alpha = sensor_lowpass_step(*ch[i], T);
+    live_[i].c = ch[i];
+    live_[i].track = SensorTrack<double>(*ch[i], T);
   }
 }
 
@@ -112,28 +109,6 @@ void SensorBank::Normals::refill() {
   for (double& x : block_) x = boost::random::normal_distribution<double>{}(rng_);
   i_ = 0;
   drawn_ = true;
-}
-
-// Inlined into sample(), its one caller: four calls per controller sample
-// were a visible part of the bank's cost.
-[[gnu::always_inline]] inline double SensorBank::Live::step(double x, Normals& normals) {
-  double delayed = x;
-  if (delay > 0) {
-    if (line.empty()) line.assign(delay + 1, x);  // the first value until `delay` samples have passed
-    line[head] = x;
-    if (++head == line.size()) head = 0;
-    delayed = line[head];  // written `delay` samples ago
-  }
-  if (!primed) {
-    lp = delayed;
-    primed = true;
-  }
-  lp = sensor_lowpass(lp, delayed, alpha);
-  if (until_hold-- == 0) {  // every hold-th sample, the first one included
-    until_hold = hold - 1;
-    held = sensor_output(*c, lp, c->noise > 0 ? normals.next() : 0.0);
-  }
-  return held;
 }
 
 Rng SensorBank::normal_stream() const {
@@ -147,7 +122,8 @@ SensorReadings SensorBank::sample(const Measurement& m) {
   const double truth[4] = {m.body_acc, m.wheel_acc, m.stroke, load_pressure_of_force(m.force, area_)};
   double out[4];
 #pragma GCC unroll 4  // four independent chains the core can overlap
-  for (int i = 0; i < 4; ++i) out[i] = live_[i].c->fitted ? live_[i].step(truth[i], normals_) : 0.0;
+  for (int i = 0; i < 4; ++i)
+    out[i] = live_[i].c->fitted ? live_[i].track.step(*live_[i].c, truth[i], [this] { return normals_.next(); }) : 0.0;
   r.body_acc = out[0];
   r.wheel_acc = out[1];
   r.stroke = out[2];

@@ -76,6 +76,34 @@ int sensor_delay_samples(const SensorChannel& c, double T);
 /// The channel's own sample period in whole controller periods T [s]
 /// (1: a new reading at every controller sample), max(1, round(1 / (rate T))).
 int sensor_hold_samples(const SensorChannel& c, double T);
+/// One channel's running state across controller samples, y = H(LP(x(t -
+/// delay))) with the bias, noise and quantiser of sensor_output: the delay
+/// line (a ring of the last delay + 1 true values, filled with the first one
+/// at the start), the low-pass (started at its first input) and the hold (a
+/// new reading every `hold` samples, the first one included). V = double
+/// for the sensor bank, a lane vector for the lanes' sensors (SensorLanes,
+/// every lane's channel the same); step() is defined in sensor_law.hpp, the
+/// one home of a channel's arithmetic.
+template <class V>
+struct SensorTrack {
+  SensorTrack() = default;
+  SensorTrack(const SensorChannel& c, double T)
+      : delay(static_cast<std::size_t>(sensor_delay_samples(c, T))),
+        hold(static_cast<std::size_t>(sensor_hold_samples(c, T))),
+        alpha(sensor_lowpass_step(c, T)) {}
+  /// The reading at this sample from the true value x of channel c;
+  /// draw() gives the standard normal draw of each new reading of a noisy
+  /// channel (and is not called otherwise).
+  template <class Draw>
+  V step(const SensorChannel& c, V x, Draw&& draw);
+
+  std::size_t delay = 0, hold = 1, until_hold = 0, head = 0;  ///< until_hold: samples before the next new reading
+  double alpha = 1.0;
+  V lp{}, held{};
+  bool primed = false;
+  std::vector<V> line;
+};
+
 /// The most phases the Kalman filter's periodic gain may have: the fitted
 /// sensors' hold periods (sensor_hold_samples) must have a common multiple
 /// of at most this many controller periods (SensorSuite::validate).
@@ -143,11 +171,7 @@ class SensorBank {
   };
   struct Live {
     const SensorChannel* c = nullptr;
-    std::size_t delay = 0, hold = 1, until_hold = 0, head = 0;  ///< until_hold: samples before the next new reading
-    double alpha = 1.0, lp = 0.0, held = 0.0;
-    bool primed = false;
-    std::vector<double> line;  ///< ring of the last delay + 1 true values
-    double step(double x, Normals& normals);
+    SensorTrack<double> track;
   };
   Live live_[4];
   double area_;
