@@ -319,6 +319,55 @@ TEST_CASE("the Kalman filter told about the sensors' own rates corrects with fre
   CHECK_THROWS_WITH(QuarterCarKalman(v, T, road_phi("B", 40), odd), Catch::Contains("more than 1000"));
 }
 
+TEST_CASE("the Kalman filter with a delay and own rates drives its model with each period's own valve input", "[estimation][kalman]") {
+  // The truth is the filter's own linear model (x_k = Ad x_(k-1) + Bd q_(k-1),
+  // readings C x, no road), driven by a valve input q that changes every
+  // period, read through delays of 5, 5, 3 and 5 periods and, in a second
+  // filter, a stroke at its own rate too. Each period's input must reach the
+  // filter's step and its forward predictions in its own period: then the
+  // estimate is the present state to rounding (both start at zero, so the
+  // observer's error never leaves zero), whatever the delays; one period off
+  // and it is not.
+  const VehicleParams v;
+  const ActuatorParams a;
+  const double T = 2e-4;
+  const int delay[4] = {5, 5, 3, 5};
+  for (const int stroke_hold : {1, 2}) {
+    QuarterCarKalman::Channels ch;
+    const double var[4] = {1e-6, 1e-6, 1e-12, 1e-6};
+    for (int c = 0; c < 4; ++c) ch.sensor[c] = {true, var[c], 1.0, 0.0, delay[c], c == 2 ? stroke_hold : 1};
+    QuarterCarKalman kf(v, T, road_phi("B", 40), ch, &a);
+    REQUIRE(kf.delay() == 5);
+    REQUIRE(kf.phases() == stroke_hold);
+    const int n = kf.states();
+    Rng rng(11);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+    std::vector<Eigen::VectorXd> past;  // x_0 .. x_k
+    std::array<double, 4> held{};
+    double q = 0.0, err2 = 0.0, ref2 = 0.0;
+    for (int k = 0; k < 4000; ++k) {
+      if (k > 0) x = kf.Ad() * x + kf.Bd() * q;  // the period that ended at k, under last period's input
+      past.push_back(x);
+      QuarterCarKalman::YVec y(4);
+      for (int c = 0; c < 4; ++c) {
+        const Eigen::VectorXd& xd = past[static_cast<std::size_t>(std::max(0, k - delay[c]))];
+        if (c != 2 || k % stroke_hold == 0) held[static_cast<std::size_t>(c)] = kf.C().row(c).dot(xd);
+        y(c) = held[static_cast<std::size_t>(c)];
+      }
+      kf.update(y, q);
+      q = 2e5 * (2.0 * rng.uniform() - 1.0);  // this period's input, applied after the sample
+      if (k < 100) continue;
+      for (int i = 0; i < QuarterCarKalman::kPhysical; ++i) {
+        err2 += (kf.state(i) - x(i)) * (kf.state(i) - x(i)) / (x.squaredNorm() + 1e-300);
+        ref2 += 1.0;
+      }
+    }
+    const double rel = std::sqrt(err2 / ref2);
+    INFO("stroke hold " << stroke_hold << ": RMS error of the physical states over the state's norm " << rel);
+    CHECK(rel < 1e-9);
+  }
+}
+
 TEST_CASE("Levant's differentiator: the derivative error on a noisy sine scales as noise^(2/3) (n = 2)", "[estimation][levant]") {
   // Theory (Levant 2003): |z_1 - f'| <= mu eps^((n+1-1)/(n+1)) = mu eps^(2/3) for n = 2.
   const double T = 1e-5, w = 2 * std::numbers::pi * 2.0, a = 0.01;

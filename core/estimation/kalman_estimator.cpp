@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <numeric>
 #include <string>
 #include <utility>
@@ -261,44 +260,10 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
       predict_.b[i] = Bd_(i);
       for (int j = 0; j < n; ++j) predict_.A[j][i] = Ad_(i, j);
     }
-    q_ring_.assign(static_cast<std::size_t>(delay_) + 1, 0.0);
     for (int c = 0, i = 0; c < kChannels; ++c)
-      if (sn[c].fitted) hold_[static_cast<std::size_t>(i++)].ring.resize(static_cast<std::size_t>(delay_ - sn[c].delay) + 1);
+      if (sn[c].fitted) held_back_[static_cast<std::size_t>(i++)] = delay_ - sn[c].delay;
   }
-}
-
-void QuarterCarKalman::update_general(const YVec& y, double q) {
-  // This sample's Step and the next one's (phases), or the one Step.
-  const Step* now = &step_;
-  const Step* next = &step_;
-  if (!phases_.empty()) {
-    now = &phases_[phase_];
-    if (++phase_ == phases_.size()) phase_ = 0;
-    next = &phases_[phase_];
-  }
-  if (delay_ == 0) {
-    step(*now, *next, x_, fx_, y.data(), q);
-    return;
-  }
-  const int m = step_.m;
-  if (!primed_) {  // the first readings stand for the ones before them, as in the sensor bank
-    for (int i = 0; i < m; ++i) hold_[static_cast<std::size_t>(i)].ring.assign(hold_[static_cast<std::size_t>(i)].ring.size(), y(i));
-    primed_ = true;
-  }
-  double yd[kChannels];
-  for (int i = 0; i < m; ++i) {
-    Hold& h = hold_[static_cast<std::size_t>(i)];
-    h.ring[h.head] = y(i);
-    if (++h.head == h.ring.size()) h.head = 0;
-    yd[i] = h.ring[h.head];  // written D - d_c samples ago
-  }
-  // The inputs of periods k-D-1 .. k-1; the oldest drives the filter's own step.
-  const std::size_t nq = q_ring_.size();
-  q_ring_[q_head_] = q;
-  if (++q_head_ == nq) q_head_ = 0;
-  step(*now, *next, x_, fx_, yd, q_ring_[q_head_]);
-  std::memcpy(xp_, x_, sizeof xp_);
-  for (std::size_t j = 1; j < nq; ++j) predict(predict_, xp_, q_ring_[(q_head_ + j) % nq]);
+  run_ = Recursion<double>(*this);
 }
 
 }  // namespace raisc

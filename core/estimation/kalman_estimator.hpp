@@ -65,6 +65,7 @@
 // covariances recorded are the filter's, at k - D. With no delay the
 // filter is the plain one above, step for step.
 #include <array>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -119,10 +120,7 @@ class QuarterCarKalman {
   /// x+ = F x + g q + K y (Step below).
   /// With a transport delay, y is this sample's readings as the delayed
   /// sensors give them and q the input of the last period, as without.
-  void update(const YVec& y, double q = 0.0) {
-    if (delay_ == 0 && phases_.empty()) step(step_, step_, x_, fx_, y.data(), q);  // the plain filter
-    else update_general(y, q);
-  }
+  void update(const YVec& y, double q = 0.0) { run_.update(*this, y.data(), q); }
   /// D, the largest fitted channel's delay [controller periods].
   int delay() const { return delay_; }
   /// P, the period of the fresh-reading pattern [controller periods] (1: every reading every sample).
@@ -132,8 +130,8 @@ class QuarterCarKalman {
   int readings() const { return static_cast<int>(C_.rows()); }
 
   /// The estimate at this sample (with a delay, carried forward from k - D).
-  Eigen::Map<const Eigen::VectorXd> state() const { return {now(), step_.n}; }
-  double state(int i) const { return now()[i]; }
+  Eigen::Map<const Eigen::VectorXd> state() const { return {run_.estimate(), step_.n}; }
+  double state(int i) const { return run_.estimate()[i]; }
   // With sensors at their own rates these three are phase 0's; with a
   // delay they are the filter's own, at k - D (header).
   const Mat& covariance() const { return P_; }         ///< steady-state a-posteriori
@@ -174,41 +172,114 @@ class QuarterCarKalman {
     int n = 0;
   };
   static void predict(const Predict& p, double* x, double q);
-  /// The recursion, for a lane simulator that runs many filters of one
-  /// recursion at once (their state starts at zero, as this one's), sample
-  /// k as update() runs it: the Step of phase k mod P (phase_step; every
-  /// sample phase_step(0) without phases), and with a delay D each reading i
-  /// held back held_back(i) = D - d_i samples (the first reading standing
-  /// for those before it), the filter fed the input of period k - D - 1, and
-  /// the estimate carried forward by D predictor() steps with the inputs of
-  /// periods k - D .. k - 1.
+  /// The filter's recursion as update() runs it, sample k: the Step of
+  /// phase k mod P (phase_step; every sample phase_step(0) without phases),
+  /// and with a delay D each reading i held back held_back(i) = D - d_i
+  /// samples (the first reading standing for those before it), the filter
+  /// fed the input of period k - D - 1, and the estimate carried forward by
+  /// D predictor() steps with the inputs of periods k - D .. k - 1.
   const Step& phase_step(std::size_t j) const { return phases_.empty() ? step_ : phases_[j]; }
   const Predict& predictor() const { return predict_; }
-  int held_back(int i) const { return delay_ == 0 ? 0 : static_cast<int>(hold_[static_cast<std::size_t>(i)].ring.size()) - 1; }
+  int held_back(int i) const { return held_back_[static_cast<std::size_t>(i)]; }
+
+  /// That recursion's running part over the value type W, written once:
+  /// W = double is this filter's own (update()), W = a lane vector many
+  /// filters of one recursion, one per lane (the lane simulator; the same
+  /// sums in the same order for each lane, so a lane has this filter's
+  /// bits). The state starts at zero.
+  template <class W>
+  class Recursion {
+   public:
+    Recursion() = default;
+    /// Sized for filter f's delay, hold-backs and phases.
+    explicit Recursion(const QuarterCarKalman& f) : delay_(f.delay()), phases_(static_cast<std::size_t>(f.phases())) {
+      if (delay_ == 0) return;
+      for (int i = 0; i < f.readings(); ++i) ring_[i].resize(static_cast<std::size_t>(f.held_back(i)) + 1);
+      q_ring_.assign(static_cast<std::size_t>(delay_) + 1, W{});
+    }
+    /// One sample of filter f (the one this was sized for): the fitted
+    /// readings y (m of them, Channel order) and the input q of the last
+    /// period; returns the estimate at this sample (kPad entries).
+    const W* update(const QuarterCarKalman& f, const W* y, W q) {
+      const Step& now = f.phase_step(phase_);
+      if (++phase_ == phases_) phase_ = 0;
+      const Step& next = f.phase_step(phase_);
+      if (delay_ == 0) {
+        step_of(now, next, x_, fx_, y, q);
+        return x_;
+      }
+      const int m = now.m;
+      if (!primed_) {  // the first readings stand for the ones before them, as in the sensor bank
+        for (int i = 0; i < m; ++i) ring_[i].assign(ring_[i].size(), y[i]);
+        primed_ = true;
+      }
+      W yd[kChannels];
+      for (int i = 0; i < m; ++i) {
+        ring_[i][head_[i]] = y[i];
+        if (++head_[i] == ring_[i].size()) head_[i] = 0;
+        yd[i] = ring_[i][head_[i]];  // written D - d_i samples ago
+      }
+      // The inputs of periods k-D-1 .. k-1; the oldest drives the filter's own step.
+      const std::size_t nq = q_ring_.size();
+      q_ring_[q_head_] = q;
+      if (++q_head_ == nq) q_head_ = 0;
+      step_of(now, next, x_, fx_, yd, q_ring_[q_head_]);
+      for (int i = 0; i < kPad; ++i) xp_[i] = x_[i];
+      for (std::size_t j = 1; j < nq; ++j) predict_of(f.predictor(), xp_, q_ring_[(q_head_ + j) % nq]);
+      return xp_;
+    }
+    /// The estimate at the last sample (with a delay, carried forward).
+    const W* estimate() const { return delay_ == 0 ? x_ : xp_; }
+
+   private:
+    // The kernels: step() and predict() (pairs of doubles) for the filter
+    // itself, the same sums lane by lane for vectors.
+    static void step_of(const Step& s, const Step& next, W* x, W* fx, const W* y, W q) {
+      if constexpr (std::is_same_v<W, double>) {
+        step(s, next, x, fx, y, q);
+      } else {
+        W a[kPad];
+        for (int i = 0; i < s.n; ++i) a[i] = fx[i] + s.g[i] * q;
+        for (int c = 0; c < s.m; ++c)
+          for (int i = 0; i < s.n; ++i) a[i] = a[i] + s.K[c][i] * y[c];
+        for (int i = 0; i < s.n; ++i) x[i] = a[i], a[i] = W{};
+        for (int j = 0; j < s.n; ++j)
+          for (int i = 0; i < s.n; ++i) a[i] = a[i] + next.F[j][i] * x[j];
+        for (int i = 0; i < s.n; ++i) fx[i] = a[i];
+      }
+    }
+    static void predict_of(const Predict& p, W* x, W q) {
+      if constexpr (std::is_same_v<W, double>) {
+        predict(p, x, q);
+      } else {
+        W a[kPad];
+        for (int i = 0; i < p.n; ++i) a[i] = W{};
+        for (int j = 0; j < p.n; ++j)
+          for (int i = 0; i < p.n; ++i) a[i] = a[i] + p.A[j][i] * x[j];
+        for (int i = 0; i < p.n; ++i) x[i] = a[i] + p.b[i] * q;
+      }
+    }
+    int delay_ = 0;
+    std::size_t phases_ = 1, phase_ = 0;
+    W x_[kPad] = {};   ///< the filter's state, padded with zeros
+    W fx_[kPad] = {};  ///< F x of the current state
+    W xp_[kPad] = {};  ///< x carried forward to this sample (a delay)
+    std::vector<W> ring_[kChannels];    ///< reading i held back D - d_i samples, by reading index
+    std::size_t head_[kChannels] = {};
+    std::vector<W> q_ring_;             ///< the last D + 1 inputs q, the oldest at q_head_
+    std::size_t q_head_ = 0;
+    bool primed_ = false;
+  };
 
  private:
-  const double* now() const { return delay_ == 0 ? x_ : xp_; }
-  void update_general(const YVec& y, double q);
   Mat Ad_, Qd_, P_, Pm_;
   Vec Bd_;
   Step step_;
-  alignas(16) double x_[kPad] = {};   ///< the state, padded with zeros (it starts at 0)
-  alignas(16) double fx_[kPad] = {};  ///< F x of the current state
-  // Transport delay (none: delay_ = 0 and nothing below is used).
-  int delay_ = 0;
-  Predict predict_;
-  alignas(16) double xp_[kPad] = {};  ///< x carried forward to this sample
-  std::vector<double> q_ring_;        ///< the last D + 1 inputs q, the oldest at q_head_
-  std::size_t q_head_ = 0;
-  struct Hold {                       ///< a reading held back D - d_c samples
-    std::vector<double> ring;
-    std::size_t head = 0;
-  };
-  std::array<Hold, kChannels> hold_;  ///< by reading index
-  bool primed_ = false;
-  // Sensors at their own rates (none: phases_ empty).
-  std::vector<Step> phases_;          ///< the Step of each phase k mod P
-  std::size_t phase_ = 0;
+  int delay_ = 0;                      ///< D (none: 0)
+  Predict predict_;                    ///< a delay's forward prediction
+  std::array<int, kChannels> held_back_{};  ///< D - d_i by reading index
+  std::vector<Step> phases_;           ///< sensors at their own rates: the Step of each phase k mod P (none: empty)
+  Recursion<double> run_;
   CMat C_;
   KMat K_;
   RMat R_;

@@ -142,87 +142,6 @@ std::optional<std::array<KalmanLanes, L>> kalman_lanes(const std::vector<std::un
   return k;
 }
 
-/// The filter's step in lanes, QuarterCarKalman::step's sums in its order
-/// for each lane (kalman_step.cpp): x <- fx + g q + K y with s's g and K,
-/// then fx <- F x with next's F (the next sample's phase); x, fx hold the n
-/// states, y the m readings.
-template <class W>
-RAISC_KERNEL void kalman_step_lanes(const QuarterCarKalman::Step& s, const QuarterCarKalman::Step& next, W* x, W* fx,
-                                    const W* y, W q) {
-  W a[QuarterCarKalman::kPad];
-  for (int i = 0; i < s.n; ++i) a[i] = fx[i] + s.g[i] * q;
-  for (int c = 0; c < s.m; ++c)
-    for (int i = 0; i < s.n; ++i) a[i] = a[i] + s.K[c][i] * y[c];
-  for (int i = 0; i < s.n; ++i) x[i] = a[i], a[i] = W{};
-  for (int j = 0; j < s.n; ++j)
-    for (int i = 0; i < s.n; ++i) a[i] = a[i] + next.F[j][i] * x[j];
-  for (int i = 0; i < s.n; ++i) fx[i] = a[i];
-}
-
-/// The model's step without a reading in lanes, QuarterCarKalman::predict's
-/// sums in its order: x <- (Ad x) + Bd q.
-template <class W>
-RAISC_KERNEL void kalman_predict_lanes(const QuarterCarKalman::Predict& p, W* x, W q) {
-  W a[QuarterCarKalman::kPad];
-  for (int i = 0; i < p.n; ++i) a[i] = W{};
-  for (int j = 0; j < p.n; ++j)
-    for (int i = 0; i < p.n; ++i) a[i] = a[i] + p.A[j][i] * x[j];
-  for (int i = 0; i < p.n; ++i) x[i] = a[i] + p.b[i] * q;
-}
-
-/// Many filters of one recursion (same_recursion) in lanes, sample by
-/// sample as QuarterCarKalman::update runs one: the phase's Step, and with
-/// a delay the readings held back, the oldest input, the forward prediction.
-template <class W>
-class KalmanFilterLanes {
- public:
-  explicit KalmanFilterLanes(const QuarterCarKalman& f) : f_(f), delay_(f.delay()), phases_(static_cast<std::size_t>(f.phases())) {
-    if (delay_ == 0) return;
-    for (int i = 0; i < f.readings(); ++i) ring_[i].resize(static_cast<std::size_t>(f.held_back(i)) + 1);
-    q_ring_.resize(static_cast<std::size_t>(delay_) + 1);
-  }
-  /// One sample: the fitted readings y (m of them) and the input q of the
-  /// last period; returns the estimate at this sample (kPad entries).
-  const W* update(const W* y, W q) {
-    const QuarterCarKalman::Step& now = f_.phase_step(phase_);
-    if (++phase_ == phases_) phase_ = 0;
-    const QuarterCarKalman::Step& next = f_.phase_step(phase_);
-    if (delay_ == 0) {
-      kalman_step_lanes(now, next, x_, fx_, y, q);
-      return x_;
-    }
-    const int m = now.m;
-    if (!primed_) {  // the first readings stand for the ones before them
-      for (int i = 0; i < m; ++i) ring_[i].assign(ring_[i].size(), y[i]);
-      primed_ = true;
-    }
-    W yd[QuarterCarKalman::kChannels];
-    for (int i = 0; i < m; ++i) {
-      ring_[i][head_[i]] = y[i];
-      if (++head_[i] == ring_[i].size()) head_[i] = 0;
-      yd[i] = ring_[i][head_[i]];
-    }
-    const std::size_t nq = q_ring_.size();
-    q_ring_[q_head_] = q;
-    if (++q_head_ == nq) q_head_ = 0;
-    kalman_step_lanes(now, next, x_, fx_, yd, q_ring_[q_head_]);
-    for (int i = 0; i < QuarterCarKalman::kPad; ++i) xp_[i] = x_[i];
-    for (std::size_t j = 1; j < nq; ++j) kalman_predict_lanes(f_.predictor(), xp_, q_ring_[(q_head_ + j) % nq]);
-    return xp_;
-  }
-
- private:
-  const QuarterCarKalman& f_;
-  int delay_;
-  std::size_t phases_, phase_ = 0;
-  W x_[QuarterCarKalman::kPad] = {}, fx_[QuarterCarKalman::kPad] = {}, xp_[QuarterCarKalman::kPad] = {};
-  std::vector<W> ring_[QuarterCarKalman::kChannels];
-  std::size_t head_[QuarterCarKalman::kChannels] = {};
-  std::vector<W> q_ring_;
-  std::size_t q_head_ = 0;
-  bool primed_ = false;
-};
-
 /// Whether every lane's controller reads the true state (the ideal,
 /// noiseless suite): then the measurement is the lanes' state itself.
 bool true_state(const Group& g, int lanes) {
@@ -343,7 +262,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   // recursion (phases, delays and all): the filters in lanes too.
   const auto kl = lane_law && measured_lanes ? kalman_lanes<L>(sample) : std::nullopt;
   const bool kalman = kl.has_value();
-  std::optional<KalmanFilterLanes<W>> filters;
+  std::optional<QuarterCarKalman::Recursion<W>> filters;  // the recursion of (*kl)[0].filter, in lanes
   if (kalman) filters.emplace(*(*kl)[0].filter);
   const W* kx = nullptr;  // the filters' estimate at this sample
   W ky[QuarterCarKalman::kChannels] = {};
@@ -461,7 +380,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
                 }
             for (int ch = 0, i = 0; ch < QuarterCarKalman::kChannels; ++ch)
               if (k0.fitted[static_cast<std::size_t>(ch)]) ky[i++] = reading[ch];
-            kx = filters->update(ky, kq);
+            kx = filters->update(*(*kl)[0].filter, ky, kq);
             stroke = kx[QuarterCarKalman::kD], body_vel = kx[QuarterCarKalman::kVb], tire = kx[QuarterCarKalman::kE];
             wheel_vel = kx[QuarterCarKalman::kVw], force = kx[QuarterCarKalman::kF];
             rate = kx[QuarterCarKalman::kVb] - kx[QuarterCarKalman::kVw];
