@@ -82,17 +82,22 @@ TEST_CASE("help explains the options with units", "[cli]") {
 
 TEST_CASE("raisc tune writes a database that simulate --gains reads", "[cli][tune]") {
   const std::string db = tmp("tuned.yaml"), table = tmp("table.csv"), log = tmp("log.csv");
-  const Run t = run("tune --controller skyhook --road A,B --swarm 4 --iterations 3 --duration 1.5 "
+  const Run t = run("tune --controller skyhook --road B,A --swarm 4 --iterations 3 --duration 1.5 "
                     "--set simulation.settle_time=0.5 --held-out 1 --out " + db + " --table " + table + " --log " + log);
   REQUIRE(t.code == 0);
-  CHECK_THAT(t.out, Catch::Contains("raisc tune skyhook A:") && Catch::Contains("raisc tune skyhook B:"));
+  // Not a terminal: one summary per road, in the order of --road (the
+  // roads run side by side and end in any order; the log does not).
+  const auto at_b = t.out.find("raisc tune skyhook B:"), at_a = t.out.find("raisc tune skyhook A:");
+  REQUIRE(at_b != std::string::npos);
+  REQUIRE(at_a != std::string::npos);
+  CHECK(at_b < at_a);
   const Run s = run("simulate --road B --duration 1.5 --gains " + db);
   CHECK(s.code == 0);
   CHECK_THAT(s.out, Catch::Contains("\nskyhook,B,"));
   std::ifstream in(table);
   std::stringstream ss;
   ss << in.rdbuf();
-  CHECK_THAT(ss.str(), Catch::StartsWith("controller,road,parameter,range_lo,range_hi,ours,paper\nskyhook,A,c_sky,0,20000,"));
+  CHECK_THAT(ss.str(), Catch::StartsWith("controller,road,parameter,range_lo,range_hi,ours,paper\nskyhook,B,c_sky,0,20000,"));
   // Bad options: nothing written.
   const std::string never = tmp("never_db.yaml");
   CHECK(run("tune --controller passive --out " + never).code == 2);

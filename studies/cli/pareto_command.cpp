@@ -70,11 +70,12 @@ void add_pareto(CLI::App& app, int& exit_code) {
     std::vector<FrontRoad> roads;
     bool all_found = true;
     const bool live = world.root() && isatty(2);
-    if (!live) {  // no display follows one front: every road side by side
-      roads = pareto_roads(base, o.roads, o, [&](std::size_t, const FrontRoad& f) {
+    if (!live) {  // no display follows one front: every road side by side, the summaries in road order at the end
+      roads = pareto_roads(base, o.roads, o, {});
+      for (const auto& f : roads) {
         if (world.root()) std::cerr << "raisc pareto " << f.summary << "\n";
-      });
-      for (const auto& f : roads) all_found = all_found && f.found;
+        all_found = all_found && f.found;
+      }
     } else {  // the display follows each front: one road at a time
       for (const auto& road : o.roads) {
         ProgressLine progress;

@@ -101,11 +101,13 @@ void add_tune(CLI::App& app, int& exit_code) {
         !world.root() ? "off" : opt->display == "auto" ? (isatty(2) ? "live" : "final") : opt->display;
     if (display == "off" || display == "final") {
       // Nothing follows one optimiser: every road side by side (tune_roads),
-      // each summary as it ends.
-      roads = tune_roads(base, opt->workflow.roads, t, {}, [&](std::size_t, const TunedRoad& r) {
+      // the summaries in the order of the roads once all have ended (roads
+      // side by side end in any order: the log does not).
+      roads = tune_roads(base, opt->workflow.roads, t, {}, {});
+      for (const auto& r : roads) {
         if (display != "off") std::cerr << "raisc tune " << r.summary << "\n";
-      });
-      for (const auto& r : roads) all_feasible = all_feasible && r.feasible;
+        all_feasible = all_feasible && r.feasible;
+      }
     } else {  // a display that follows the optimiser: one road at a time
       for (const auto& road : opt->workflow.roads) {
         ProgressLine progress;
