@@ -17,7 +17,11 @@
 //    sensor and a slow body accelerometer (the filter in lanes, the sensor
 //    banks lane by lane), beside the true-state
 //    lines: what estimation costs in lanes (issue 13);
-// 4. the road table (make_road) against one run's cost: what sharing it saves.
+// 4. the road table (make_road) against one run's cost: what sharing it saves;
+// 5. where a HOSM-NSTSM lane-step goes: its law alone in lanes (the default
+//    gains, inputs like a run's, per lane-step at the 5 kHz control rate)
+//    and the lanes' exp and log per vector, beside the closed loop's
+//    lane-step of line 3 (what a cheaper exp/log could save, issue 18).
 // The lane results are checked equal to the scalar ones (bits) before the
 // figures are printed.
 #include <chrono>
@@ -25,6 +29,11 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <cmath>
+#include <vector>
+
+#include "core/control/hosm_law.hpp"
+#include "core/control/hosm_nstsm.hpp"
 #include "core/scenario/lane_simulator.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/simd/lanes.hpp"
@@ -156,7 +165,8 @@ int main(int argc, char** argv) {
   }
   print("passive car, whole loop (own roads)", time_runs(passive, false));
   print("HOSM-NSTSM closed loop, 5 kHz (own roads)", time_runs(hosm, false));
-  print("HOSM-NSTSM closed loop, 5 kHz (one road)", time_runs(hosm, true));
+  const Timing hosm_one = time_runs(hosm, true);
+  print("HOSM-NSTSM closed loop, 5 kHz (one road)", hosm_one);
   print("skyhook closed loop, 5 kHz (one road)", time_runs(skyhook, true));
   print("I-HOSM closed loop, 5 kHz (one road)", time_runs(ihosm, true));
   print("ANN closed loop, 5 kHz (one road)", time_runs(ann, true));
@@ -186,5 +196,55 @@ int main(int argc, char** argv) {
   const double t_run = since(t0);
   std::printf("road table (make_road, %g s): %.4f s = %.0f %% of one scalar HOSM-NSTSM run (%.4f s, %s)\n", duration,
               t_road, 100.0 * t_road / t_run, t_run, to_string(r.status));
+
+  // 5. The law alone in pair groups (as line 3's runs), and exp / log per vector.
+  {
+    using simd::PairVec;
+    const HosmNstsmController law(HosmParams{}, VehicleParams{}, ActuatorParams{});
+    static_assert(sizeof(HosmCoeffs<PairVec>) == 2 * kLanes * sizeof(HosmCoeffs<double>), "HosmCoeffs: doubles only");
+    HosmCoeffs<PairVec> cv;
+    const auto* from = reinterpret_cast<const double*>(&law.coeffs());
+    auto* to = reinterpret_cast<PairVec*>(&cv);
+    for (std::size_t i = 0; i < sizeof(HosmCoeffs<double>) / sizeof(double); ++i) to[i] = {Vec{} + from[i], Vec{} + from[i]};
+    const std::size_t n = 4096;  // a run's range: strokes to 10 mm, rates to 0.2 m/s, forces to 300 N
+    std::vector<PairVec> x1(n), x2(n), fa(n), td(n);
+    std::vector<Vec> pos(n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int l = 0; l < 2 * kLanes; ++l) {
+        const double k = static_cast<double>(i) + l;
+        Vec& v1 = l < kLanes ? x1[i].a : x1[i].b;
+        Vec& v2 = l < kLanes ? x2[i].a : x2[i].b;
+        Vec& v3 = l < kLanes ? fa[i].a : fa[i].b;
+        Vec& v4 = l < kLanes ? td[i].a : td[i].b;
+        const int j = l % kLanes;
+        v1[j] = 0.01 * std::sin(0.1 * k), v2[j] = 0.2 * std::cos(0.07 * k);
+        v3[j] = 300.0 * std::sin(0.03 * k), v4[j] = 1e-3 * std::sin(0.2 * k);
+        if (l < kLanes) pos[i][j] = 1e-3 + 0.3 * std::fabs(std::sin(0.37 * k));
+      }
+    const int reps = 100;
+    PairVec i1{}, i2{}, sum{};
+    auto t = Clock::now();
+    for (int r = 0; r < reps; ++r)
+      for (std::size_t i = 0; i < n; ++i) {
+        const HosmTermsT<PairVec> tt = hosm_terms(cv, x1[i], x2[i], fa[i], td[i], i1, i2);
+        hosm_integrate(cv, tt, 2e-4, i1, i2);
+        sum += tt.u;
+      }
+    const double law_ns = since(t) / (reps * static_cast<double>(n) * 2 * kLanes) * 1e9 / 2.0;  // control every 2 steps
+    Vec vsum{};
+    auto per_vector = [&](auto f) {
+      const auto t0 = Clock::now();
+      for (int r = 0; r < reps; ++r)
+        for (std::size_t i = 0; i < n; ++i) vsum += f(pos[i]);
+      return since(t0) / (reps * static_cast<double>(n)) * 1e9;
+    };
+    const double exp_ns = per_vector([](Vec v) { return simd::exp(-3.0 * v); });
+    const double log_ns = per_vector([](Vec v) { return simd::log(v); });
+    const double step_ns = 1e9 / (hosm_one.steps / hosm_one.lanes_s);
+    const bool finite = std::isfinite(sum.a[0] + sum.b[0] + i1.a[0] + i2.a[0] + vsum[0]);
+    std::printf("HOSM-NSTSM law alone, pair groups: %.1f ns a lane-step (%.0f %% of the closed loop's %.1f above); per vector "
+                "exp %.1f ns, log %.1f ns (the law: 5 exp and 4 log a sample)%s\n",
+                law_ns, 100.0 * law_ns / step_ns, step_ns, exp_ns, log_ns, finite ? "" : " (non-finite!)");
+  }
   return 0;
 }
