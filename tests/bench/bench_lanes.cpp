@@ -20,8 +20,9 @@
 // 4. the road table (make_road) against one run's cost: what sharing it saves;
 // 5. where a HOSM-NSTSM lane-step goes: its law alone in lanes (the default
 //    gains, inputs like a run's, per lane-step at the 5 kHz control rate)
-//    and the lanes' exp and log per vector, beside the closed loop's
-//    lane-step of line 3 (what a cheaper exp/log could save, issue 18).
+//    and the lanes' exp and log per vector, beside Eigen's packet exp and
+//    log and the closed loop's lane-step of line 3 (what a cheaper exp/log
+//    could save, issue 18).
 // The lane results are checked equal to the scalar ones (bits) before the
 // figures are printed.
 #include <chrono>
@@ -31,6 +32,8 @@
 
 #include <cmath>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "core/control/hosm_law.hpp"
 #include "core/control/hosm_nstsm.hpp"
@@ -240,11 +243,27 @@ int main(int argc, char** argv) {
     };
     const double exp_ns = per_vector([](Vec v) { return simd::exp(-3.0 * v); });
     const double log_ns = per_vector([](Vec v) { return simd::log(v); });
+    // Eigen's packet exp and log (the issue's other candidate), per kLanes
+    // doubles: its widest packet for this build, as many as make a Vec.
+    using Packet = Eigen::internal::packet_traits<double>::type;
+    constexpr int kPer = static_cast<int>(sizeof(Vec) / sizeof(Packet));
+    static_assert(kPer >= 1 && sizeof(Vec) % sizeof(Packet) == 0, "a Vec holds whole packets");
+    auto eigen = [](Vec v, auto f) {
+      Packet p[kPer];
+      std::memcpy(p, &v, sizeof v);
+      for (Packet& q : p) q = f(q);
+      std::memcpy(&v, p, sizeof v);
+      return v;
+    };
+    const double eigen_exp_ns =
+        per_vector([&](Vec v) { return eigen(-3.0 * v, [](Packet q) { return Eigen::internal::pexp(q); }); });
+    const double eigen_log_ns = per_vector([&](Vec v) { return eigen(v, [](Packet q) { return Eigen::internal::plog(q); }); });
     const double step_ns = 1e9 / (hosm_one.steps / hosm_one.lanes_s);
     const bool finite = std::isfinite(sum.a[0] + sum.b[0] + i1.a[0] + i2.a[0] + vsum[0]);
     std::printf("HOSM-NSTSM law alone, pair groups: %.1f ns a lane-step (%.0f %% of the closed loop's %.1f above); per vector "
-                "exp %.1f ns, log %.1f ns (the law: 5 exp and 4 log a sample)%s\n",
-                law_ns, 100.0 * law_ns / step_ns, step_ns, exp_ns, log_ns, finite ? "" : " (non-finite!)");
+                "exp %.1f ns, log %.1f ns (the law: 5 exp and 4 log a sample), Eigen's pexp %.1f ns, plog %.1f ns%s\n",
+                law_ns, 100.0 * law_ns / step_ns, step_ns, exp_ns, log_ns, eigen_exp_ns, eigen_log_ns,
+                finite ? "" : " (non-finite!)");
   }
   return 0;
 }
