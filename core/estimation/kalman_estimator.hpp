@@ -233,8 +233,9 @@ class QuarterCarKalman {
 
    private:
     // The kernels: step() and predict() (pairs of doubles) for the filter
-    // itself, the same sums lane by lane for vectors.
-    static void step_of(const Step& s, const Step& next, W* x, W* fx, const W* y, W q) {
+    // itself, the same sums lane by lane for vectors (always inlined, as the
+    // lane kernels are: a vector passed by value goes through memory).
+    [[gnu::always_inline]] static void step_of(const Step& s, const Step& next, W* x, W* fx, const W* y, W q) {
       if constexpr (std::is_same_v<W, double>) {
         step(s, next, x, fx, y, q);
       } else {
@@ -248,7 +249,7 @@ class QuarterCarKalman {
         for (int i = 0; i < s.n; ++i) fx[i] = a[i];
       }
     }
-    static void predict_of(const Predict& p, W* x, W q) {
+    [[gnu::always_inline]] static void predict_of(const Predict& p, W* x, W q) {
       if constexpr (std::is_same_v<W, double>) {
         predict(p, x, q);
       } else {
