@@ -50,6 +50,7 @@ profiles:
       t4r_passive: &q4r {sweep: {replicates: 2}}
       t4r_raisc: *q4r
       t4r_raisc_paper_gains: *q4r
+      t5n_raisc_kalman_robust: *q5
       tables: {tables: {t4_replicates: 2, t5_replicates: 1, t4r_replicates: 2}}
 
 stages:
@@ -149,11 +150,17 @@ stages:
   - {name: t4r_raisc, gains_from: tune_hosm_robust, classifier_from: classifier_iso_psd, seed_stage: t4r_passive, sweep: *t4r}
   - {name: t4r_raisc_paper_gains, gains_from: tune_hosm, classifier_from: classifier_iso_psd, seed_stage: t4r_passive,
      sweep: *t4r}
+  # Table 5's stroke-noise rows once more with those robust sets, switched by
+  # the same model-based classifier, through the realistic sensors and the
+  # Kalman filter, on the t5n roads: what a car with the sensors it carries
+  # gets from sets tuned to keep their constraints on roads they never saw.
+  - {name: t5n_raisc_kalman_robust, gains_from: tune_hosm_robust, classifier_from: classifier_iso_psd, seed_stage: t5n_passive,
+     set: {sensors.suite: realistic, sensors.estimator: kalman}, sweep: *t5n}
 
   - name: tables
     kind: paper-tables
     needs: [tune_hosm, classifier_lambda_1, classifier_lambda_0_5, classifier_lambda_2, classifier_lambda_5, classifier_cs2,
             classifier_cs3, t4_passive, t4_ann, t4_ihosm, t4_skyhook, t4_lqr, t4_raisc, t5_passive, t5_raisc,
             tune_hosm_kalman, t5n_passive, t5n_raisc_kalman, t5n_raisc_kalman_tuned, tune_hosm_robust, t4r_passive,
-            t4r_raisc, t4r_raisc_paper_gains]
+            t4r_raisc, t4r_raisc_paper_gains, t5n_raisc_kalman_robust]
     tables: {t4_replicates: 5, t5_replicates: 3, t4r_replicates: 20}

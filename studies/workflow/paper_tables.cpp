@@ -81,7 +81,8 @@ const std::vector<std::pair<std::string, std::string>>& paper_tables_inputs() {
       {"t5n_raisc_kalman_tuned", "simulate"},
       {"classifier_iso_psd", "train-classifier"}, {"t4_raisc_iso_psd", "simulate"},
       {"tune_hosm_robust", "tune"},   {"t4r_passive", "simulate"},
-      {"t4r_raisc", "simulate"},      {"t4r_raisc_paper_gains", "simulate"}};
+      {"t4r_raisc", "simulate"},      {"t4r_raisc_paper_gains", "simulate"},
+      {"t5n_raisc_kalman_robust", "simulate"}};
   return v;
 }
 
@@ -164,7 +165,9 @@ std::vector<std::string> write_paper_tables(const std::string& dir, const PaperT
     // The noise rows through the Kalman estimator (realistic sensor suite),
     // appended so that the rows above keep their place.
     for (const auto& [stage, param] : std::vector<std::pair<std::string, std::string>>{
-             {"t5n_raisc_kalman", "stroke_noise_kalman"}, {"t5n_raisc_kalman_tuned", "stroke_noise_kalman_tuned"}}) {
+             {"t5n_raisc_kalman", "stroke_noise_kalman"},
+             {"t5n_raisc_kalman_tuned", "stroke_noise_kalman_tuned"},
+             {"t5n_raisc_kalman_robust", "stroke_noise_kalman_robust"}}) {
       const TextCsv k = read(dir + "/" + stage + ".csv"), kp = read(dir + "/t5n_passive.csv");
       const char* noise[] = {"2.5e-3", "5e-3"};
       for (int road = 0; road < 3; ++road)
