@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm
 provenance:
-  stage_hash: 873804cd2cd72019
+  stage_hash: 386820bec32fa85d
   tune_seed: 14798907750049369695
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ihosm
 description: tuned by study paper, stage tune_ihosm
 provenance:
-  stage_hash: 31c1607dc7bd0365
+  stage_hash: d5c8f791e924d719
   tune_seed: 13967970938237579679
   optimizer: pso
 sets:
