@@ -88,6 +88,18 @@ void same_files(const fs::path& a, const fs::path& b, const std::vector<std::str
   }
 }
 
+/// The 40-case simulate study written to `study`, its run into d/cut killed
+/// once the journal holds `rows` cases; returns d/cut.
+fs::path killed_with_rows(const fs::path& d, const std::string& study, std::size_t rows) {
+  put(study, sim_study(40));
+  const fs::path cut = d / "cut";
+  fs::remove_all(cut);
+  const std::string journal = (cut / ".journal" / "mc.csv").string();
+  kill_when(start(study, cut.string(), "--threads 1"), [&] { return journal_rows(journal) >= rows; });
+  REQUIRE(journal_rows(journal) >= rows);
+  return cut;
+}
+
 }  // namespace
 
 TEST_CASE("simulate stage: killed at several points and resumed, the tables equal a clean run", "[resume]") {
@@ -112,15 +124,38 @@ TEST_CASE("simulate stage: killed at several points and resumed, the tables equa
   }
 }
 
+TEST_CASE("a journal written with another C math library is not resumed", "[resume]") {
+  // glibc's math variants without FMA (its tunables) stand for another
+  // machine: the journal's rows were computed with other bits, so a resume
+  // there starts the stage afresh and gives that machine's own files.
+  const char* tunables = "glibc.cpu.hwcaps=-AVX2,-FMA";
+  const auto plain = raisc_cli("--version");
+  setenv("GLIBC_TUNABLES", tunables, 1);
+  const auto other = raisc_cli("--version");
+  unsetenv("GLIBC_TUNABLES");
+  if (plain.out == other.out) {
+    WARN("skipped: this CPU's C math library gives the same bits with and without " << tunables);
+    return;
+  }
+  const fs::path d = raisc::test::scratch("resume_libm");
+  const std::string study = (d / "mc.yaml").string();
+  const fs::path cut = killed_with_rows(d, study, 5);
+  setenv("GLIBC_TUNABLES", tunables, 1);
+  const auto r = raisc_cli("run " + study + " --out " + cut.string() + " --resume", d.string());
+  fs::remove_all(d / "ref");
+  const auto ref = raisc_cli("run " + study + " --out ref", d.string());
+  unsetenv("GLIBC_TUNABLES");
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  REQUIRE(ref.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("another version of this stage") && Catch::Contains("C math"));
+  same_files(d / "ref", cut, {"mc.csv", "mc_summary.csv"});
+}
+
 TEST_CASE("a study changed between kill and resume never mixes rows of the two", "[resume]") {
   const fs::path d = raisc::test::scratch("resume_changed");
   const std::string study = (d / "mc.yaml").string();
-  put(study, sim_study(40));
-  const fs::path cut = d / "cut";
-  fs::remove_all(cut);
-  const std::string journal = (cut / ".journal" / "mc.csv").string();
-  kill_when(start(study, cut.string(), "--threads 1"), [&] { return journal_rows(journal) >= 5; });
-  REQUIRE(journal_rows(journal) >= 5);
+  const fs::path cut = killed_with_rows(d, study, 5);
   // The user edits the study (fewer replicates, another seed) and resumes.
   put(study, sim_study(12));
   {

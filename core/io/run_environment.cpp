@@ -1,5 +1,7 @@
 #include "core/io/run_environment.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <ctime>
 #include <fstream>
@@ -8,6 +10,9 @@
 
 #include "core/io/content_hash.hpp"
 #include <elf.h>
+#ifdef __GLIBC__
+#include <gnu/libc-version.h>
+#endif
 #include <link.h>
 #include <unistd.h>
 
@@ -75,6 +80,39 @@ const std::string& binary_identity() {
     while (in.read(buf.data(), static_cast<std::streamsize>(buf.size())) || in.gcount() > 0)
       h.update(std::string_view(buf.data(), static_cast<std::size_t>(in.gcount())));
     return h.hex();
+  }();
+  return id;
+}
+
+const std::string& math_library_identity() {
+  static const std::string id = [] {
+    // Arguments from a fixed linear congruential sequence, read through a
+    // volatile so that no call is evaluated at compile time.
+    volatile std::uint64_t seed = 0x9e3779b97f4a7c15ULL;
+    std::uint64_t x = seed;
+    auto next = [&x] {  // in [0, 1)
+      x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+      return static_cast<double>(x >> 11) * 0x1.0p-53;
+    };
+    Fnv1a h;
+    auto add = [&h](double r) { h.update(std::string_view(reinterpret_cast<const char*>(&r), sizeof r)); };
+    for (int i = 0; i < 4096; ++i) {
+      const double a = 20.0 * next() - 10.0, b = 3.0 * next() + 1e-3, c = 100.0 * next();
+      add(std::exp(a));
+      add(std::log(b * c));
+      add(std::pow(b, 0.3 * a));
+      add(std::sin(1000.0 * c));
+      add(std::cos(1000.0 * c));
+      add(std::tan(a));
+      add(std::atan2(a, b));
+      add(std::log10(b * c));
+    }
+#ifdef __GLIBC__
+    const std::string lib = std::string("glibc-") + gnu_get_libc_version();
+#else
+    const std::string lib = "libm";
+#endif
+    return lib + "/" + h.hex();  // no spaces: a journal header field
   }();
   return id;
 }

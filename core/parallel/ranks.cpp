@@ -8,6 +8,9 @@
 
 #include <sys/prctl.h>
 
+#include "core/io/content_hash.hpp"
+#include "core/io/run_environment.hpp"
+
 #ifdef RAISC_WITH_MPI
 #include <mpi.h>
 #endif
@@ -117,6 +120,27 @@ ParallelSession::ParallelSession(int& argc, char**& argv) {
   }
   MPI_Comm_rank(MPI_COMM_WORLD, &mutable_world().rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &mutable_world().size_);
+  // Every rank's C math library must give the root's bits (another CPU's
+  // variants of exp, sin, ... would make a task's result depend on the rank
+  // that ran it): the lowest rank whose identity differs, or size.
+  {
+    Fnv1a mine;
+    mine.update(math_library_identity());
+    std::uint64_t root = mine.value();
+    MPI_Bcast(&root, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+    const int me = mutable_world().rank_, n = mutable_world().size_;
+    int odd = root == mine.value() ? n : me, first = n;
+    MPI_Allreduce(&odd, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    if (first < n) {
+      MPI_Finalize();
+      mpi_started = false;
+      throw ParallelLaunchError(
+          "MPI rank " + std::to_string(first) + "'s C math library gives other bits than rank 0's (" +
+          (me == first ? "this rank: " + math_library_identity() : "rank 0: " + math_library_identity()) +
+          "): a task's results would depend on the rank that ran it. Run every rank on one kind of CPU, or give "
+          "every rank the same glibc variants (GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA on each; docs/hardening.md)");
+    }
+  }
   // The counter: 8 bytes on the root, one passive-target epoch for the
   // whole run (lock_all now, unlock_all at the end).
   void* base = nullptr;

@@ -1,4 +1,5 @@
 // raisc: road-adaptive active suspension design studies.
+#include <functional>
 #include <iostream>
 #include <new>
 #include <optional>
@@ -9,6 +10,7 @@
 #include "core/config/build_info.hpp"
 #include "core/config/config_error.hpp"
 #include "core/config/field_registry.hpp"
+#include "core/io/run_environment.hpp"
 #include "core/parallel/ranks.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/provenance.hpp"
@@ -38,7 +40,10 @@ int run_cli(int argc, char** argv) {
       "baseline controllers). Units are SI unless an option says otherwise; every\n"
       "config key is listed by 'raisc keys'."};
   raisc::cli::set_command_line(argc, argv);
-  app.set_version_flag("--version", std::string("raisc ") + raisc::raisc_version() + " (" + raisc::raisc_git_commit() + ")");
+  app.set_version_flag("--version", std::function<std::string()>([] {
+    return std::string("raisc ") + raisc::raisc_version() + " (" + raisc::raisc_git_commit() + "), C math library " +
+           raisc::math_library_identity();
+  }));
   app.require_subcommand(1);
   int exit_code = 0;
   raisc::cli::add_simulate(app, exit_code);
@@ -106,7 +111,7 @@ int main(int argc, char** argv) {
   try {
     session.emplace(argc, argv);
   } catch (const raisc::ParallelLaunchError& e) {
-    std::cerr << "raisc: error: " << e.what() << "\n";
+    if (raisc::Ranks::world().root()) std::cerr << "raisc: error: " << e.what() << "\n";  // said once
     return raisc::cli::kExitBadInput;
   }
   return run_cli(argc, argv);

@@ -34,6 +34,7 @@ YAML::Node provenance_node(int threads) {
   n["command"] = command_line();
   n["time_utc"] = utc_now();
   n["host"] = host_name();
+  n["math_library"] = math_library_identity();
   n["threads"] = threads;
   n["mpi_ranks"] = Ranks::world().size();
   return n;

@@ -87,6 +87,7 @@ void write_sidecar(const StageContext& cx, const StudyStage& st, const std::stri
   j["raisc_version"] = raisc_version();
   j["git_commit"] = raisc_git_commit();
   j["binary"] = binary_identity();
+  j["math_library"] = math_library_identity();
   j["study_file"] = cx.spec.file;
   j["study_hash"] = cx.study_hash;
   j["study"] = cx.spec.name;

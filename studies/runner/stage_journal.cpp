@@ -55,7 +55,8 @@ StageJournal::StageJournal(std::string path, const std::string& stage, const std
     }
     if (notice_.empty() && text.compare(0, header_.size(), header_) != 0) {
       notice_ = text.rfind("raisc-journal ", 0) == 0
-                    ? "journal written for another version of this stage (changed study, profile, inputs or binary); "
+                    ? "journal written for another version of this stage (changed study, profile, inputs, binary or C math "
+                      "library); "
                       "its rows are discarded and the stage starts afresh"
                     : "journal has no valid header; its rows are discarded and the stage starts afresh";
     } else if (notice_.empty()) {

@@ -41,9 +41,10 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
   const std::string base_text = yaml_text(resolved_yaml(base));
   for (const auto& st : s.stages) {
     // The binary is part of the key (FNV-1a of its bytes): any change of
-    // the code that computes a stage, committed or not, recomputes it.
+    // the code that computes a stage, committed or not, recomputes it; so
+    // is the C library's math (another CPU's variants of exp, sin, ...).
     std::string key = yaml_text(st.node) + "\n" + base_text + "\n" + s.profile + "\n" + raisc_version() + "\n" +
-                      binary_identity();
+                      binary_identity() + "\n" + math_library_identity();
     for (const auto& d : st.needs) key += "\n" + cx.hashes[d];
     if (!st.gains_file.empty()) key += "\n" + content_hash(read_file(st.gains_file));  // an edited database recomputes
     const std::string hash = content_hash(key);

@@ -15,6 +15,9 @@
 # MODE more-ranks: 4 ranks on a stage of 2 cases: the message, and the files.
 # MODE bad-input: a one-process subcommand, a bad study, a locked output
 #              directory, each on 2 ranks: exit 2, the message once.
+# MODE math-library: two ranks whose C math libraries give other bits
+#              (glibc's variants without FMA on one): refused, exit 2, the
+#              message once; skipped where the variants agree.
 # Running as root needs Open MPI's consent: OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM).
 set -euo pipefail
 raisc=$1 mpiexec=$2 work=$3 mode=$4
@@ -156,6 +159,29 @@ bad-input)
   kill "$holder" 2> /dev/null || true
   [ "$rc" -eq 2 ] || { echo "FAIL: a locked directory on 2 ranks exited $rc"; cat lock.err; exit 1; }
   grep -q "locked" lock.err || { echo "FAIL: a locked directory: no message"; cat lock.err; exit 1; }
+  ;;
+math-library)
+  # Rank 1 with the C library's math variants without FMA (glibc's
+  # tunables), rank 0 with this CPU's: their bits differ, so the launch is
+  # refused, exit 2, the message once, nothing written. On a CPU whose
+  # variants are the same either way there is nothing to refuse.
+  tun=glibc.cpu.hwcaps=-AVX2,-FMA
+  if [ "$("$raisc" --version)" = "$(GLIBC_TUNABLES=$tun "$raisc" --version)" ]; then
+    echo "skipped: this CPU's C math library gives the same bits with and without $tun"
+    exit 0
+  fi
+  set +e
+  "$mpiexec" --oversubscribe -n 1 "$raisc" run "$here/mpi_study.yaml" --out mixed : \
+    -n 1 env GLIBC_TUNABLES=$tun "$raisc" run "$here/mpi_study.yaml" --out mixed > mixed.out 2> mixed.err
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || { echo "FAIL: ranks with other math libraries exited $rc"; cat mixed.err; exit 1; }
+  [ "$(grep -c "MPI rank 1's C math library gives other bits than rank 0's" mixed.err)" -eq 1 ] ||
+    { echo "FAIL: mixed math libraries: message missing or repeated"; cat mixed.err; exit 1; }
+  [ ! -e mixed ] || { echo "FAIL: mixed math libraries wrote mixed/"; exit 1; }
+  # Both ranks with the same variants (both without FMA): accepted.
+  GLIBC_TUNABLES=$tun mpi 2 "$raisc" run "$here/mpi_study.yaml" --out same --threads 1 2> same.log
+  [ -e same/evaluate.csv ] || { echo "FAIL: ranks with one math library did not run"; cat same.log; exit 1; }
   ;;
 *) echo "unknown mode $mode"; exit 2 ;;
 esac
