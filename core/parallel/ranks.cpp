@@ -8,11 +8,11 @@
 
 #include <sys/prctl.h>
 
-#include "core/io/content_hash.hpp"
-#include "core/io/run_environment.hpp"
-
 #ifdef RAISC_WITH_MPI
 #include <mpi.h>
+
+#include "core/io/content_hash.hpp"
+#include "core/io/run_environment.hpp"  // the ranks' math libraries, compared at launch
 #endif
 
 namespace raisc {
