@@ -135,7 +135,7 @@ ParallelSession::ParallelSession(int& argc, char**& argv) {
       MPI_Finalize();
       mpi_started = false;
       throw ParallelLaunchError(
-          "MPI rank " + std::to_string(first) + "'s C math library gives other bits than rank 0's (" +
+          "MPI rank " + std::to_string(first) + "'s C math library is not rank 0's (another version, or other bits on its CPU; " +
           (me == first ? "this rank: " + math_library_identity() : "rank 0: " + math_library_identity()) +
           "): a task's results would depend on the rank that ran it. Run every rank on one kind of CPU, or give "
           "every rank the same glibc variants (GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA on each; docs/hardening.md)");

@@ -176,7 +176,7 @@ math-library)
   rc=$?
   set -e
   [ "$rc" -eq 2 ] || { echo "FAIL: ranks with other math libraries exited $rc"; cat mixed.err; exit 1; }
-  [ "$(grep -c "MPI rank 1's C math library gives other bits than rank 0's" mixed.err)" -eq 1 ] ||
+  [ "$(grep -c "MPI rank 1's C math library is not rank 0's" mixed.err)" -eq 1 ] ||
     { echo "FAIL: mixed math libraries: message missing or repeated"; cat mixed.err; exit 1; }
   [ ! -e mixed ] || { echo "FAIL: mixed math libraries wrote mixed/"; exit 1; }
   # Both ranks with the same variants (both without FMA): accepted.
