@@ -138,7 +138,7 @@ ParallelSession::ParallelSession(int& argc, char**& argv) {
           "MPI rank " + std::to_string(first) + "'s C math library is not rank 0's (another version, or other bits on its CPU; " +
           (me == first ? "this rank: " + math_library_identity() : "rank 0: " + math_library_identity()) +
           "): a task's results would depend on the rank that ran it. Run every rank on one kind of CPU, or give "
-          "every rank the same glibc variants (GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA on each; docs/hardening.md)");
+          "every rank glibc's SSE2 variants (GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-FMA4 on each; docs/hardening.md)");
     }
   }
   // The counter: 8 bytes on the root, one passive-target epoch for the
