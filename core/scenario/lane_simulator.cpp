@@ -25,57 +25,14 @@ using simd::kLanes;
 using simd::kPairLanes;
 using simd::PairVec;
 using simd::Vec;
+using simd::gather;
+using simd::kWidth;
+using simd::lane_of;
+using simd::set_lane;
 
 int lane_count() { return kPairLanes; }
 
 namespace {
-
-/// The lanes of a vector type: kLanes for Vec, 2 kLanes for PairVec.
-template <class W>
-inline constexpr int kWidth = static_cast<int>(sizeof(W) / sizeof(double));
-
-/// A struct of T members, one lane per scalar struct: S<double> x lanes -> S<W>.
-template <template <class> class S, class W>
-S<W> gather(const std::array<const S<double>*, kWidth<W>>& p) {
-  constexpr std::size_t n = sizeof(S<double>) / sizeof(double);
-  static_assert(sizeof(S<W>) == n * sizeof(W), "a struct of T members only");
-  double tmp[n];
-  W out[n];
-  for (int l = 0; l < kWidth<W>; ++l) {
-    std::memcpy(tmp, p[static_cast<std::size_t>(l)], sizeof tmp);
-    for (std::size_t j = 0; j < n; ++j) out[j][l] = tmp[j];
-  }
-  S<W> r;
-  std::memcpy(&r, out, sizeof r);
-  return r;
-}
-
-/// Lane l of a struct of T members: S<W> -> S<double> (gather's inverse).
-template <template <class> class S, class W>
-S<double> lane_of(const S<W>& v, int l) {
-  constexpr std::size_t n = sizeof(S<double>) / sizeof(double);
-  static_assert(sizeof(S<W>) == n * sizeof(W), "a struct of T members only");
-  W in[n];
-  double tmp[n];
-  std::memcpy(in, &v, sizeof in);
-  for (std::size_t j = 0; j < n; ++j) tmp[j] = in[j][l];
-  S<double> r;
-  std::memcpy(&r, tmp, sizeof r);
-  return r;
-}
-
-/// Lane l of a struct of T members set from x (the other lanes kept).
-template <template <class> class S, class W>
-void set_lane(S<W>& v, int l, const S<double>& x) {
-  constexpr std::size_t n = sizeof(S<double>) / sizeof(double);
-  static_assert(sizeof(S<W>) == n * sizeof(W), "a struct of T members only");
-  W all[n];
-  double tmp[n];
-  std::memcpy(all, &v, sizeof all);
-  std::memcpy(tmp, &x, sizeof tmp);
-  for (std::size_t j = 0; j < n; ++j) all[j][l] = tmp[j];
-  std::memcpy(&v, all, sizeof all);
-}
 
 /// One group of up to kPairLanes setups (lanes past `count` repeat lane 0
 /// and start dead); up to kLanes run as one Vec, more as a PairVec.

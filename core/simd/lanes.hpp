@@ -19,9 +19,11 @@
 // Library, exp.c and log.c), within 1 ulp of the correctly rounded value on
 // their range (tested against the C library to <= 2 ulp); normal results only
 // (exp's argument below -708 gives 0, above 709.78 +inf; log's subnormal inputs are scaled first), NaN propagates.
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #ifndef RAISC_LANES
@@ -342,6 +344,58 @@ template <class T> RAISC_KERNEL T round_half_away(T x) {
   const T n = detail::round_int(v);
   const T t = select(abs(n) > abs(v), n - sign(v), n);
   return copysign(t, x);
+}
+
+// ---- structs of lanes: S<double> per lane <-> S<W> ------------------------
+// S is a struct template whose members are all T (a law's coefficients, a
+// run's sums): one scalar struct per lane gathers into one struct of lane
+// vectors, and back.
+
+/// The lanes of a vector type: kLanes for Vec, 2 kLanes for PairVec.
+template <class W>
+inline constexpr int kWidth = static_cast<int>(sizeof(W) / sizeof(double));
+
+/// A struct of T members, one lane per scalar struct: S<double> x lanes -> S<W>.
+template <template <class> class S, class W>
+S<W> gather(const std::array<const S<double>*, kWidth<W>>& p) {
+  constexpr std::size_t n = sizeof(S<double>) / sizeof(double);
+  static_assert(sizeof(S<W>) == n * sizeof(W), "a struct of T members only");
+  double tmp[n];
+  W out[n];
+  for (int l = 0; l < kWidth<W>; ++l) {
+    std::memcpy(tmp, p[static_cast<std::size_t>(l)], sizeof tmp);
+    for (std::size_t j = 0; j < n; ++j) out[j][l] = tmp[j];
+  }
+  S<W> r;
+  std::memcpy(&r, out, sizeof r);
+  return r;
+}
+
+/// Lane l of a struct of T members: S<W> -> S<double> (gather's inverse).
+template <template <class> class S, class W>
+S<double> lane_of(const S<W>& v, int l) {
+  constexpr std::size_t n = sizeof(S<double>) / sizeof(double);
+  static_assert(sizeof(S<W>) == n * sizeof(W), "a struct of T members only");
+  W in[n];
+  double tmp[n];
+  std::memcpy(in, &v, sizeof in);
+  for (std::size_t j = 0; j < n; ++j) tmp[j] = in[j][l];
+  S<double> r;
+  std::memcpy(&r, tmp, sizeof r);
+  return r;
+}
+
+/// Lane l of a struct of T members set from x (the other lanes kept).
+template <template <class> class S, class W>
+void set_lane(S<W>& v, int l, const S<double>& x) {
+  constexpr std::size_t n = sizeof(S<double>) / sizeof(double);
+  static_assert(sizeof(S<W>) == n * sizeof(W), "a struct of T members only");
+  W all[n];
+  double tmp[n];
+  std::memcpy(all, &v, sizeof all);
+  std::memcpy(tmp, &x, sizeof tmp);
+  for (std::size_t j = 0; j < n; ++j) all[j][l] = tmp[j];
+  std::memcpy(&v, all, sizeof all);
 }
 
 }  // namespace raisc::simd

@@ -25,6 +25,7 @@
 //    could save, issue 18).
 // The lane results are checked equal to the scalar ones (bits) before the
 // figures are printed.
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -204,25 +205,18 @@ int main(int argc, char** argv) {
   {
     using simd::PairVec;
     const HosmNstsmController law(HosmParams{}, VehicleParams{}, ActuatorParams{});
-    static_assert(sizeof(HosmCoeffs<PairVec>) == 2 * kLanes * sizeof(HosmCoeffs<double>), "HosmCoeffs: doubles only");
-    HosmCoeffs<PairVec> cv;
-    const auto* from = reinterpret_cast<const double*>(&law.coeffs());
-    auto* to = reinterpret_cast<PairVec*>(&cv);
-    for (std::size_t i = 0; i < sizeof(HosmCoeffs<double>) / sizeof(double); ++i) to[i] = {Vec{} + from[i], Vec{} + from[i]};
+    std::array<const HosmCoeffs<double>*, simd::kPairLanes> every{};
+    every.fill(&law.coeffs());
+    const HosmCoeffs<PairVec> cv = simd::gather<HosmCoeffs, PairVec>(every);
     const std::size_t n = 4096;  // a run's range: strokes to 10 mm, rates to 0.2 m/s, forces to 300 N
     std::vector<PairVec> x1(n), x2(n), fa(n), td(n);
     std::vector<Vec> pos(n);
     for (std::size_t i = 0; i < n; ++i)
-      for (int l = 0; l < 2 * kLanes; ++l) {
+      for (int l = 0; l < simd::kPairLanes; ++l) {
         const double k = static_cast<double>(i) + l;
-        Vec& v1 = l < kLanes ? x1[i].a : x1[i].b;
-        Vec& v2 = l < kLanes ? x2[i].a : x2[i].b;
-        Vec& v3 = l < kLanes ? fa[i].a : fa[i].b;
-        Vec& v4 = l < kLanes ? td[i].a : td[i].b;
-        const int j = l % kLanes;
-        v1[j] = 0.01 * std::sin(0.1 * k), v2[j] = 0.2 * std::cos(0.07 * k);
-        v3[j] = 300.0 * std::sin(0.03 * k), v4[j] = 1e-3 * std::sin(0.2 * k);
-        if (l < kLanes) pos[i][j] = 1e-3 + 0.3 * std::fabs(std::sin(0.37 * k));
+        x1[i][l] = 0.01 * std::sin(0.1 * k), x2[i][l] = 0.2 * std::cos(0.07 * k);
+        fa[i][l] = 300.0 * std::sin(0.03 * k), td[i][l] = 1e-3 * std::sin(0.2 * k);
+        if (l < kLanes) pos[i][l] = 1e-3 + 0.3 * std::fabs(std::sin(0.37 * k));
       }
     const int reps = 100;
     PairVec i1{}, i2{}, sum{};
@@ -233,7 +227,7 @@ int main(int argc, char** argv) {
         hosm_integrate(cv, tt, 2e-4, i1, i2);
         sum += tt.u;
       }
-    const double law_ns = since(t) / (reps * static_cast<double>(n) * 2 * kLanes) * 1e9 / 2.0;  // control every 2 steps
+    const double law_ns = since(t) / (reps * static_cast<double>(n) * simd::kPairLanes) * 1e9 / 2.0;  // control every 2 steps
     Vec vsum{};
     auto per_vector = [&](auto f) {
       const auto t0 = Clock::now();
