@@ -163,6 +163,9 @@ TEST_CASE("lanes: round_half_away and copysign give std::round's and std::copysi
     const PairVec p{x, -x}, rp = simd::round_half_away(p);
     for (int l = 0; l < simd::kPairLanes; ++l)
       differ += std::bit_cast<std::uint64_t>(rp[l]) != std::bit_cast<std::uint64_t>(std::round(p[l]));
+    const simd::TripleVec t{-x, p}, rt = simd::round_half_away(t);
+    for (int l = 0; l < simd::kTripleLanes; ++l)
+      differ += std::bit_cast<std::uint64_t>(rt[l]) != std::bit_cast<std::uint64_t>(std::round(t[l]));
   }
   CHECK(differ == 0);
   CHECK(signs == 0);
@@ -191,6 +194,7 @@ TEST_CASE("lanes: NormalLanes draws Boost's ziggurat normals of each lane's own 
   };
   check(simd::Vec{});
   check(simd::PairVec{});
+  check(simd::TripleVec{});
   // A bank hands its stream over only before it has drawn.
   SensorSuite s;
   s.suite = "realistic";
@@ -201,84 +205,89 @@ TEST_CASE("lanes: NormalLanes draws Boost's ziggurat normals of each lane's own 
 }
 
 TEST_CASE("lanes: the sensors in lanes give each lane's SensorBank readings bit for bit", "[lanes]") {
-  using W = simd::PairVec;
-  constexpr int L = simd::kPairLanes;
-  const double T = 2e-4;
-  // Plain channels, delayed ones, ones at their own rates, and both.
-  for (int timing = 0; timing < 4; ++timing) {
+  // A pair group, then a triple (a vector and a pair).
+  auto check = [](auto w) {
+    using W = decltype(w);
+    constexpr int L = simd::kWidth<W>;
+    const double T = 2e-4;
+    // Plain channels, delayed ones, ones at their own rates, and both.
+    for (int timing = 0; timing < 4; ++timing) {
+      SensorSuite s;
+      s.suite = "realistic";
+      s.wheel_acc.fitted = false;     // a channel not fitted: 0, no draws
+      s.stroke.bandwidth_hz = 0.0;    // no filter on one channel
+      s.load_pressure.quantisation = 0.0;
+      if (timing & 1) s.stroke.delay_s = 4e-4, s.body_acc.delay_s = 2e-4;
+      if (timing & 2) s.body_acc.sample_rate_hz = 1000, s.load_pressure.sample_rate_hz = 2500;
+      INFO("timing " << timing);
+      std::vector<std::unique_ptr<SensorBank>> scalar, lanes;
+      std::array<SensorBank*, L> banks{};
+      std::array<const SensorSuite*, L> suites{};
+      W area{};
+      for (int l = 0; l < L; ++l) {
+        scalar.push_back(std::make_unique<SensorBank>(s, T, 2e-4 + 1e-5 * l, 100 + l));
+        lanes.push_back(std::make_unique<SensorBank>(s, T, 2e-4 + 1e-5 * l, 100 + l));
+        banks[static_cast<std::size_t>(l)] = lanes.back().get();
+        suites[static_cast<std::size_t>(l)] = &s;
+        area[l] = 2e-4 + 1e-5 * l;
+      }
+      REQUIRE(SensorLanes<W, L>::applies(suites, banks));
+      SensorLanes<W, L> sl(s, T, area, banks);
+      std::array<bool, L> live{};
+      live.fill(true);
+      std::mt19937_64 rng(3);
+      std::normal_distribution<double> n;
+      long differ = 0, held = 0;
+      double last_body = 0.0;
+      for (int k = 0; k < 5000; ++k) {
+        if (k == 2500) live[3] = false;  // a finished lane: its readings are not read, the others keep their streams
+        W ba{}, wa{}, st{}, f{};
+        std::vector<SensorReadings> ref(L);
+        for (int l = 0; l < L; ++l) {
+          Measurement m;
+          m.body_acc = ba[l] = 3 * n(rng);
+          m.wheel_acc = wa[l] = 30 * n(rng);
+          m.stroke = st[l] = 0.02 * n(rng);
+          m.force = f[l] = 800 * n(rng);
+          if (live[static_cast<std::size_t>(l)]) ref[static_cast<std::size_t>(l)] = scalar[static_cast<std::size_t>(l)]->sample(m);
+        }
+        W out[4];
+        sl.sample(ba, wa, st, f, out);
+        for (int l = 0; l < L; ++l) {
+          if (!live[static_cast<std::size_t>(l)]) continue;
+          const SensorReadings& r = ref[static_cast<std::size_t>(l)];
+          differ += r.body_acc != out[0][l] || r.wheel_acc != out[1][l] || r.stroke != out[2][l] || r.force != out[3][l];
+        }
+        held += k > 0 && out[0][0] == last_body;
+        last_body = out[0][0];
+      }
+      CHECK(differ == 0);
+      INFO(held << " body readings held");
+      if (timing & 2) CHECK(held > 3900);  // at 1 kHz four of five (3999 of the 4999)
+      else CHECK(held < 100);
+    }
+    // Lanes whose channels differ, or a lane without a bank, are not run here.
     SensorSuite s;
     s.suite = "realistic";
-    s.wheel_acc.fitted = false;     // a channel not fitted: 0, no draws
-    s.stroke.bandwidth_hz = 0.0;    // no filter on one channel
-    s.load_pressure.quantisation = 0.0;
-    if (timing & 1) s.stroke.delay_s = 4e-4, s.body_acc.delay_s = 2e-4;
-    if (timing & 2) s.body_acc.sample_rate_hz = 1000, s.load_pressure.sample_rate_hz = 2500;
-    INFO("timing " << timing);
-    std::vector<std::unique_ptr<SensorBank>> scalar, lanes;
-    std::array<SensorBank*, L> banks{};
     std::array<const SensorSuite*, L> suites{};
-    W area{};
+    suites.fill(&s);
+    std::vector<std::unique_ptr<SensorBank>> own;
+    std::array<SensorBank*, L> banks{};
     for (int l = 0; l < L; ++l) {
-      scalar.push_back(std::make_unique<SensorBank>(s, T, 2e-4 + 1e-5 * l, 100 + l));
-      lanes.push_back(std::make_unique<SensorBank>(s, T, 2e-4 + 1e-5 * l, 100 + l));
-      banks[static_cast<std::size_t>(l)] = lanes.back().get();
-      suites[static_cast<std::size_t>(l)] = &s;
-      area[l] = 2e-4 + 1e-5 * l;
+      own.push_back(std::make_unique<SensorBank>(s, T, 2e-4, 1 + l));
+      banks[static_cast<std::size_t>(l)] = own.back().get();
     }
     REQUIRE(SensorLanes<W, L>::applies(suites, banks));
-    SensorLanes<W, L> sl(s, T, area, banks);
-    std::array<bool, L> live{};
-    live.fill(true);
-    std::mt19937_64 rng(3);
-    std::normal_distribution<double> n;
-    long differ = 0, held = 0;
-    double last_body = 0.0;
-    for (int k = 0; k < 5000; ++k) {
-      if (k == 2500) live[3] = false;  // a finished lane: its readings are not read, the others keep their streams
-      W ba{}, wa{}, st{}, f{};
-      std::vector<SensorReadings> ref(L);
-      for (int l = 0; l < L; ++l) {
-        Measurement m;
-        m.body_acc = ba[l] = 3 * n(rng);
-        m.wheel_acc = wa[l] = 30 * n(rng);
-        m.stroke = st[l] = 0.02 * n(rng);
-        m.force = f[l] = 800 * n(rng);
-        if (live[static_cast<std::size_t>(l)]) ref[static_cast<std::size_t>(l)] = scalar[static_cast<std::size_t>(l)]->sample(m);
-      }
-      W out[4];
-      sl.sample(ba, wa, st, f, out);
-      for (int l = 0; l < L; ++l) {
-        if (!live[static_cast<std::size_t>(l)]) continue;
-        const SensorReadings& r = ref[static_cast<std::size_t>(l)];
-        differ += r.body_acc != out[0][l] || r.wheel_acc != out[1][l] || r.stroke != out[2][l] || r.force != out[3][l];
-      }
-      held += k > 0 && out[0][0] == last_body;
-      last_body = out[0][0];
-    }
-    CHECK(differ == 0);
-    INFO(held << " body readings held");
-    if (timing & 2) CHECK(held > 3900);  // at 1 kHz four of five (3999 of the 4999)
-    else CHECK(held < 100);
-  }
-  // Lanes whose channels differ, or a lane without a bank, are not run here.
-  SensorSuite s;
-  s.suite = "realistic";
-  std::array<const SensorSuite*, L> suites{};
-  suites.fill(&s);
-  std::vector<std::unique_ptr<SensorBank>> own;
-  std::array<SensorBank*, L> banks{};
-  for (int l = 0; l < L; ++l) {
-    own.push_back(std::make_unique<SensorBank>(s, T, 2e-4, 1 + l));
-    banks[static_cast<std::size_t>(l)] = own.back().get();
-  }
-  REQUIRE(SensorLanes<W, L>::applies(suites, banks));
-  SensorSuite other = s;
-  other.stroke.noise *= 2;
-  suites[5] = &other;
-  CHECK_FALSE(SensorLanes<W, L>::applies(suites, banks));
-  suites[5] = &s;
-  banks[2] = nullptr;
-  CHECK_FALSE(SensorLanes<W, L>::applies(suites, banks));
+    SensorSuite other = s;
+    other.stroke.noise *= 2;
+    suites[5] = &other;
+    CHECK_FALSE(SensorLanes<W, L>::applies(suites, banks));
+    suites[5] = &s;
+    banks[2] = nullptr;
+    CHECK_FALSE(SensorLanes<W, L>::applies(suites, banks));
+  };
+  check(simd::PairVec{});
+  check(simd::TripleVec{});
 }
 
 TEST_CASE("lane simulator: every controller on every road class gives the scalar run's bits", "[lanes]") {
@@ -286,12 +295,14 @@ TEST_CASE("lane simulator: every controller on every road class gives the scalar
   for (const std::string controller : {"passive", "hosm", "ihosm", "ann", "skyhook", "lqr", "raisc"}) {
     for (const char rc : std::string("ABCDEFGH")) {
       std::vector<ScenarioConfig> cfgs;
-      // Classes A-D: a pair group of 2 kLanes and a padded vector of 3;
-      // E-H: a pair group whose second vector is mostly dead (kLanes + 2,
-      // kLanes + 3). The hosm lanes carry different gains, as a swarm's
-      // particles do.
+      // Classes A-C: a triple group of 3 kLanes and a padded vector of 3;
+      // D: a triple group whose last two vectors are mostly dead (kLanes + 1
+      // of 3 kLanes); E-H: a pair group whose second vector is mostly dead
+      // (kLanes + 2, kLanes + 3). The hosm lanes carry different gains, as a
+      // swarm's particles do.
       const int n = controller == "raisc" ? 2
-                    : rc <= 'D'          ? simd::kPairLanes + 3
+                    : rc <= 'C'          ? simd::kTripleLanes + 3
+                    : rc == 'D'          ? simd::kPairLanes + 1
                     : rc <= 'F'          ? simd::kLanes + 2
                                          : simd::kLanes + 3;
       for (int k = 0; k < n; ++k) {
@@ -319,8 +330,9 @@ TEST_CASE("lane simulator: a diverging lane is masked, its neighbours and its ow
   // dt = 2 ms: stable for the nominal car, unstable (RK4) for a much stiffer
   // tyre or hydraulic mode, which lanes 1 and 2 carry.
   // With 2 kLanes scenarios (one pair group) lane kLanes + 2, in the second
-  // vector, diverges as well.
-  for (const int lanes : {simd::kLanes, simd::kPairLanes})
+  // vector, diverges as well; with 3 kLanes (a triple group) also lane
+  // 2 kLanes + 2, in the third.
+  for (const int lanes : {simd::kLanes, simd::kPairLanes, simd::kTripleLanes})
   for (const std::string controller : {"hosm", "skyhook", "passive"}) {
     std::vector<ScenarioConfig> cfgs;
     for (int k = 0; k < lanes; ++k) {
@@ -331,6 +343,7 @@ TEST_CASE("lane simulator: a diverging lane is masked, its neighbours and its ow
     cfgs[1].vehicle.tire_stiffness *= 1000.0;
     cfgs[2].vehicle.tire_stiffness *= 500.0;
     if (lanes > simd::kLanes) cfgs[static_cast<std::size_t>(simd::kLanes + 2)].vehicle.tire_stiffness *= 700.0;
+    if (lanes > simd::kPairLanes) cfgs[static_cast<std::size_t>(simd::kPairLanes + 2)].vehicle.tire_stiffness *= 600.0;
     std::vector<std::unique_ptr<PreparedRun>> runs;
     for (const auto& c : cfgs) runs.push_back(prepare_run(c, DesignModel{ScenarioConfig{}.vehicle, c.actuator}));
     run_prepared(runs);
@@ -342,7 +355,7 @@ TEST_CASE("lane simulator: a diverging lane is masked, its neighbours and its ow
       bad += scalar.result.status != SimStatus::ok;
     }
     INFO(controller << ", " << lanes << " lanes");
-    CHECK(bad == (lanes > simd::kLanes ? 3 : 2));
+    CHECK(bad == (lanes > simd::kPairLanes ? 4 : lanes > simd::kLanes ? 3 : 2));
     CHECK(runs[1]->run.result.t_end != runs[2]->run.result.t_end);  // masked at different steps
     CHECK(runs[0]->run.result.status == SimStatus::ok);
   }

@@ -30,14 +30,15 @@ using simd::kWidth;
 using simd::lane_of;
 using simd::set_lane;
 
-int lane_count() { return kPairLanes; }
+int lane_count() { return simd::kGroupLanes; }
 
 namespace {
 
-/// One group of up to kPairLanes setups (lanes past `count` repeat lane 0
-/// and start dead); up to kLanes run as one Vec, more as a PairVec.
+/// One group of up to simd::kGroupLanes setups (lanes past `count` repeat
+/// lane 0 and start dead); up to kLanes run as one Vec, up to 2 kLanes as a
+/// PairVec, more as a TripleVec.
 struct Group {
-  std::array<const SimulationSetup*, kPairLanes> su{};
+  std::array<const SimulationSetup*, simd::kGroupLanes> su{};
   int count = 0;
 };
 
@@ -108,7 +109,7 @@ bool true_state(const Group& g, int lanes) {
   return true;
 }
 
-/// The group's runs with W = Vec (kLanes) or PairVec (2 kLanes lanes).
+/// The group's runs with W = Vec (kLanes), PairVec (2 kLanes lanes) or TripleVec (3 kLanes).
 template <bool kActuator, class W>
 void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<std::size_t>& index) {
   constexpr int L = kWidth<W>;
@@ -436,17 +437,17 @@ std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups
   std::vector<bool> done(setups.size(), false);
   for (std::size_t i = 0; i < setups.size(); ++i) {
     if (done[i]) continue;
-    // The next kPairLanes compatible setups from i on, in order.
+    // The next kGroupLanes compatible setups from i on, in order.
     Group g;
     std::vector<std::size_t> index;
-    for (std::size_t j = i; j < setups.size() && g.count < kPairLanes; ++j)
+    for (std::size_t j = i; j < setups.size() && g.count < simd::kGroupLanes; ++j)
       if (!done[j] && lane_compatible(setups[i], setups[j])) {
         g.su[static_cast<std::size_t>(g.count++)] = &setups[j];
         index.push_back(j);
         done[j] = true;
       }
     // A run alone goes scalar (faster than one live lane, and no road table);
-    // else one vector, or a pair of them (its padding lanes dead).
+    // else one vector, a pair or a triple of them (the padding lanes dead).
     if (g.count == 1) {
       out[i] = simulate(setups[i]);
       continue;
@@ -457,7 +458,8 @@ std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups
       else run_group<false, W>(g, out, index);
     };
     if (g.count <= kLanes) run(Vec{});
-    else run(PairVec{});
+    else if (g.count <= kPairLanes) run(PairVec{});
+    else run(simd::GroupVec{});
   }
   return out;
 }

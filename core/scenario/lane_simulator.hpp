@@ -1,6 +1,6 @@
 #pragma once
-// The lane simulator (issue 18): up to 2 simd::kLanes closed-loop runs
-// advanced in lockstep (one vector, or a simd::Pair of two whose
+// The lane simulator (issue 18): up to simd::kGroupLanes closed-loop runs
+// advanced in lockstep (one vector, or a simd::Pair of two or three whose
 // operations alternate so that their latencies overlap), one scenario per
 // lane (particles x road realisations x plant scatter): the plant, the road
 // lookup, the metrics and the laws of HOSM-NSTSM, I-HOSM, skyhook, LQR and
@@ -34,14 +34,15 @@ namespace raisc {
 bool lane_compatible(const SimulationSetup& first, const SimulationSetup& other);
 
 /// Runs every setup (any number; compatible ones in groups of up to
-/// 2 kLanes, one vector for kLanes or fewer, a pair above; a setup with no
+/// kGroupLanes, one vector for kLanes or fewer, a pair for 2 kLanes or
+/// fewer, a triple above; a setup with no
 /// compatible company alone with simulate(), which tabulates no road) and
 /// returns their results in order.
 /// Throws ConfigError for an invalid setup, as simulate() does.
 std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups);
 
-/// The widest lane group of this build (simd::kPairLanes = 2 kLanes): the
-/// batch evaluator's group size.
+/// The widest lane group of this build (simd::kGroupLanes: 3 kLanes with
+/// vectors of 4 lanes or fewer, 2 kLanes with 8): the batch evaluator's group size.
 int lane_count();
 
 }  // namespace raisc

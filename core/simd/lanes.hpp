@@ -113,9 +113,10 @@ RAISC_KERNEL Vec gather(const double* table, UVec index, Vec) {
 RAISC_KERNEL double lane(double x, int) { return x; }
 RAISC_KERNEL double lane(Vec x, int i) { return x[i]; }
 
-// ---- a pair of vectors: 2 kLanes scenarios as one value -------------------
-/// Two vectors advanced as one value (a lane group of 2 kLanes scenarios,
-/// lane i < kLanes in a, the others in b). Every operation is applied to a
+// ---- pairs of lane values: 2 or 3 kLanes scenarios as one value -----------
+/// Two lane values advanced as one (a lane group: the lanes of a first,
+/// then b's; a and b are vectors, or b is itself a pair, which makes a
+/// triple of vectors). Every operation is applied to a
 /// and then to b, so the two halves' dependency chains alternate in the
 /// instruction stream and the core overlaps their latencies: HOSM-NSTSM's
 /// law is a chain of eight dependent exp and log (each ending in a
@@ -124,10 +125,11 @@ RAISC_KERNEL double lane(Vec x, int i) { return x[i]; }
 /// change. (A 16-double GCC vector does the same arithmetic, but GCC builds
 /// its broadcasts through the stack, lane by lane: half the throughput of 8
 /// lanes on this project's VM.)
-template <class V>
+template <class A, class B = A>
 struct Pair {
-  V a, b;
-  static constexpr int kHalf = static_cast<int>(sizeof(V) / sizeof(double));
+  A a;
+  B b;
+  static constexpr int kHalf = static_cast<int>(sizeof(A) / sizeof(double));
   RAISC_KERNEL auto& operator[](int i) { return i < kHalf ? a[i] : b[i - kHalf]; }
   RAISC_KERNEL auto operator[](int i) const { return i < kHalf ? a[i] : b[i - kHalf]; }
   RAISC_KERNEL Pair& operator+=(const Pair& o) { return a += o.a, b += o.b, *this; }
@@ -136,19 +138,34 @@ struct Pair {
 };
 using PairVec = Pair<Vec>;
 inline constexpr int kPairLanes = 2 * kLanes;
+/// Three vectors as one value (a vector, then a pair): 3 kLanes scenarios,
+/// three chains in turn.
+using TripleVec = Pair<Vec, PairVec>;
+inline constexpr int kTripleLanes = 3 * kLanes;
+/// The vectors of the widest lane group. Three where a vector has 4 lanes
+/// or fewer (AVX2 or SSE2, 16 vector registers): on the EPYC VM (AVX2) a
+/// triple advanced HOSM-NSTSM's closed loop on one road at 31.9-32.4 M
+/// lane-steps/s against a pair's 27.1-27.2 (build/bench_lanes 2 12 against
+/// 2 8, interleaved), and a swarm of 20 is then one group per core (12 + 8)
+/// instead of 8 + 8 + 4. Two with 8-lane vectors (AVX-512): a third vector
+/// was not measured there (docs/tuning.md).
+inline constexpr int kGroupVectors = kLanes <= 4 ? 3 : 2;
+inline constexpr int kGroupLanes = kGroupVectors * kLanes;
+/// The widest lane group's value type.
+using GroupVec = std::conditional_t<kGroupVectors == 3, TripleVec, PairVec>;
 
 /// A scalar operand of a pair's operator (a constant of the law, a shift).
 template <class S> concept PairScalar = std::is_arithmetic_v<S>;
 
 #define RAISC_PAIR_OPERATOR(op)                                                                     \
-  template <class V> RAISC_KERNEL auto operator op(const Pair<V>& x, const Pair<V>& y) {            \
-    return Pair<decltype(x.a op y.a)>{x.a op y.a, x.b op y.b};                                      \
+  template <class A, class B> RAISC_KERNEL auto operator op(const Pair<A, B>& x, const Pair<A, B>& y) { \
+    return Pair<decltype(x.a op y.a), decltype(x.b op y.b)>{x.a op y.a, x.b op y.b};                \
   }                                                                                                 \
-  template <class V, PairScalar S> RAISC_KERNEL auto operator op(const Pair<V>& x, S y) {           \
-    return Pair<decltype(x.a op y)>{x.a op y, x.b op y};                                            \
+  template <class A, class B, PairScalar S> RAISC_KERNEL auto operator op(const Pair<A, B>& x, S y) { \
+    return Pair<decltype(x.a op y), decltype(x.b op y)>{x.a op y, x.b op y};                        \
   }                                                                                                 \
-  template <class V, PairScalar S> RAISC_KERNEL auto operator op(S x, const Pair<V>& y) {           \
-    return Pair<decltype(x op y.a)>{x op y.a, x op y.b};                                            \
+  template <class A, class B, PairScalar S> RAISC_KERNEL auto operator op(S x, const Pair<A, B>& y) { \
+    return Pair<decltype(x op y.a), decltype(x op y.b)>{x op y.a, x op y.b};                        \
   }
 RAISC_PAIR_OPERATOR(+)
 RAISC_PAIR_OPERATOR(-)
@@ -167,21 +184,27 @@ RAISC_PAIR_OPERATOR(<<)
 RAISC_PAIR_OPERATOR(>>)
 #undef RAISC_PAIR_OPERATOR
 
-template <class V> RAISC_KERNEL Pair<V> broadcast(double x, Pair<V>) { return {broadcast(x, V{}), broadcast(x, V{})}; }
-template <class M, class V> RAISC_KERNEL Pair<V> select(Pair<M> m, Pair<V> a, Pair<V> b) {
+template <class A, class B> RAISC_KERNEL Pair<A, B> broadcast(double x, Pair<A, B>) {
+  return {broadcast(x, A{}), broadcast(x, B{})};
+}
+template <class M, class N, class A, class B> RAISC_KERNEL Pair<A, B> select(Pair<M, N> m, Pair<A, B> a, Pair<A, B> b) {
   return {select(m.a, a.a, b.a), select(m.b, a.b, b.b)};
 }
-template <class V> RAISC_KERNEL Pair<V> abs(Pair<V> x) { return {abs(x.a), abs(x.b)}; }
-template <class V> RAISC_KERNEL Pair<V> max(Pair<V> a, Pair<V> b) { return {max(a.a, b.a), max(a.b, b.b)}; }
-template <class V> RAISC_KERNEL Pair<V> min(Pair<V> a, Pair<V> b) { return {min(a.a, b.a), min(a.b, b.b)}; }
-template <class V> RAISC_KERNEL Pair<V> sign(Pair<V> x) { return {sign(x.a), sign(x.b)}; }
-template <class V> RAISC_KERNEL Pair<V> sqrt(Pair<V> x) { return {sqrt(x.a), sqrt(x.b)}; }
-template <class U, class V> RAISC_KERNEL Pair<V> gather(const double* table, Pair<U> index, Pair<V>) {
-  return {gather(table, index.a, V{}), gather(table, index.b, V{})};
+template <class A, class B> RAISC_KERNEL Pair<A, B> abs(Pair<A, B> x) { return {abs(x.a), abs(x.b)}; }
+template <class A, class B> RAISC_KERNEL Pair<A, B> max(Pair<A, B> x, Pair<A, B> y) { return {max(x.a, y.a), max(x.b, y.b)}; }
+template <class A, class B> RAISC_KERNEL Pair<A, B> min(Pair<A, B> x, Pair<A, B> y) { return {min(x.a, y.a), min(x.b, y.b)}; }
+template <class A, class B> RAISC_KERNEL Pair<A, B> sign(Pair<A, B> x) { return {sign(x.a), sign(x.b)}; }
+template <class A, class B> RAISC_KERNEL Pair<A, B> sqrt(Pair<A, B> x) { return {sqrt(x.a), sqrt(x.b)}; }
+template <class U, class V, class A, class B>
+RAISC_KERNEL Pair<A, B> gather(const double* table, Pair<U, V> index, Pair<A, B>) {
+  return {gather(table, index.a, A{}), gather(table, index.b, B{})};
 }
-template <class V> RAISC_KERNEL auto finite(Pair<V> x) { return Pair<decltype(finite(x.a))>{finite(x.a), finite(x.b)}; }
+template <class A, class B> RAISC_KERNEL auto finite(Pair<A, B> x) {
+  return Pair<decltype(finite(x.a)), decltype(finite(x.b))>{finite(x.a), finite(x.b)};
+}
 template <class M> RAISC_KERNEL bool any(Pair<M> m) { return any(m.a | m.b); }
-template <class V> RAISC_KERNEL double lane(Pair<V> x, int i) { return x[i]; }
+template <class M, class N> RAISC_KERNEL bool any(Pair<M, N> m) { return any(m.a) || any(m.b); }
+template <class A, class B> RAISC_KERNEL double lane(Pair<A, B> x, int i) { return x[i]; }
 
 // ---- bit-level helpers (exact operations) ---------------------------------
 namespace detail {
@@ -189,9 +212,11 @@ RAISC_KERNEL std::int64_t bits(double x) { return std::bit_cast<std::int64_t>(x)
 RAISC_KERNEL IVec bits(Vec x) { return (IVec)x; }
 RAISC_KERNEL double from_bits(std::int64_t b, double) { return std::bit_cast<double>(b); }
 RAISC_KERNEL Vec from_bits(IVec b, Vec) { return (Vec)b; }
-template <class V> RAISC_KERNEL auto bits(Pair<V> x) { return Pair<decltype(bits(x.a))>{bits(x.a), bits(x.b)}; }
-template <class M, class V> RAISC_KERNEL Pair<V> from_bits(Pair<M> b, Pair<V>) {
-  return {from_bits(b.a, V{}), from_bits(b.b, V{})};
+template <class A, class B> RAISC_KERNEL auto bits(Pair<A, B> x) {
+  return Pair<decltype(bits(x.a)), decltype(bits(x.b))>{bits(x.a), bits(x.b)};
+}
+template <class M, class N, class A, class B> RAISC_KERNEL Pair<A, B> from_bits(Pair<M, N> b, Pair<A, B>) {
+  return {from_bits(b.a, A{}), from_bits(b.b, B{})};
 }
 template <class T> using Int = decltype(bits(T{}));
 
@@ -199,11 +224,13 @@ template <class T> using Int = decltype(bits(T{}));
 /// for PairVec), and a lane type's doubles from such words' bits.
 template <class T> struct UnsignedOf;
 template <> struct UnsignedOf<Vec> { using type = UVec; };
-template <class V> struct UnsignedOf<Pair<V>> { using type = Pair<typename UnsignedOf<V>::type>; };
+template <class A, class B> struct UnsignedOf<Pair<A, B>> {
+  using type = Pair<typename UnsignedOf<A>::type, typename UnsignedOf<B>::type>;
+};
 template <class T> using UInt = typename UnsignedOf<T>::type;
 RAISC_KERNEL Vec from_word_bits(UVec b, Vec) { return (Vec)b; }
-template <class U, class V> RAISC_KERNEL Pair<V> from_word_bits(Pair<U> b, Pair<V>) {
-  return {from_word_bits(b.a, V{}), from_word_bits(b.b, V{})};
+template <class U, class V, class A, class B> RAISC_KERNEL Pair<A, B> from_word_bits(Pair<U, V> b, Pair<A, B>) {
+  return {from_word_bits(b.a, A{}), from_word_bits(b.b, B{})};
 }
 
 /// round(x) for |x| < 2^51 by the 1.5 * 2^52 trick (round half to even), exact.
@@ -351,7 +378,7 @@ template <class T> RAISC_KERNEL T round_half_away(T x) {
 // run's sums): one scalar struct per lane gathers into one struct of lane
 // vectors, and back.
 
-/// The lanes of a vector type: kLanes for Vec, 2 kLanes for PairVec.
+/// The lanes of a vector type: kLanes for Vec, 2 kLanes for PairVec, 3 kLanes for TripleVec.
 template <class W>
 inline constexpr int kWidth = static_cast<int>(sizeof(W) / sizeof(double));
 

@@ -9,7 +9,8 @@
 // 3. HOSM-NSTSM closed loop at the default 5 kHz sampling, every scenario
 //    its own gains and its own road (simulate vs simulate_lanes), and the
 //    same with the roads shared (particles on one realisation); with more
-//    than kLanes scenarios the lanes run as pair groups (simd::Pair);
+//    than kLanes scenarios the lanes run as pair groups (simd::Pair), with more
+//    than 2 kLanes as triples where the build's groups have three vectors;
 //    skyhook, I-HOSM, the ANN and RAISC on one road (their laws in lanes too;
 //    RAISC's classifier lane by lane); HOSM-NSTSM, skyhook and RAISC on one
 //    road through the realistic suite's sensors and the Kalman filter
@@ -95,8 +96,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_lanes [seconds 0..1000] [scenarios 1..1024]\n");
     return 2;
   }
-  std::printf("bench_lanes: %d lanes a vector, groups of up to %d (two vectors), %d scenarios of %g s, dt 1e-4 s, one core\n",
-              kLanes, simd::kPairLanes, n, duration);
+  std::printf("bench_lanes: %d lanes a vector, groups of up to %d (%d vectors), %d scenarios of %g s, dt 1e-4 s, one core\n",
+              kLanes, simd::kGroupLanes, simd::kGroupVectors, n, duration);
 
   // 1. The raw plant kernels.
   {
@@ -201,33 +202,34 @@ int main(int argc, char** argv) {
   std::printf("road table (make_road, %g s): %.4f s = %.0f %% of one scalar HOSM-NSTSM run (%.4f s, %s)\n", duration,
               t_road, 100.0 * t_road / t_run, t_run, to_string(r.status));
 
-  // 5. The law alone in pair groups (as line 3's runs), and exp / log per vector.
+  // 5. The law alone in the widest groups (as line 3's runs with as many
+  // scenarios), and exp / log per vector.
   {
-    using simd::PairVec;
+    using W = simd::GroupVec;
     const HosmNstsmController law(HosmParams{}, VehicleParams{}, ActuatorParams{});
-    std::array<const HosmCoeffs<double>*, simd::kPairLanes> every{};
+    std::array<const HosmCoeffs<double>*, simd::kGroupLanes> every{};
     every.fill(&law.coeffs());
-    const HosmCoeffs<PairVec> cv = simd::gather<HosmCoeffs, PairVec>(every);
+    const HosmCoeffs<W> cv = simd::gather<HosmCoeffs, W>(every);
     const std::size_t n = 4096;  // a run's range: strokes to 10 mm, rates to 0.2 m/s, forces to 300 N
-    std::vector<PairVec> x1(n), x2(n), fa(n), td(n);
+    std::vector<W> x1(n), x2(n), fa(n), td(n);
     std::vector<Vec> pos(n);
     for (std::size_t i = 0; i < n; ++i)
-      for (int l = 0; l < simd::kPairLanes; ++l) {
+      for (int l = 0; l < simd::kGroupLanes; ++l) {
         const double k = static_cast<double>(i) + l;
         x1[i][l] = 0.01 * std::sin(0.1 * k), x2[i][l] = 0.2 * std::cos(0.07 * k);
         fa[i][l] = 300.0 * std::sin(0.03 * k), td[i][l] = 1e-3 * std::sin(0.2 * k);
         if (l < kLanes) pos[i][l] = 1e-3 + 0.3 * std::fabs(std::sin(0.37 * k));
       }
     const int reps = 100;
-    PairVec i1{}, i2{}, sum{};
+    W i1{}, i2{}, sum{};
     auto t = Clock::now();
     for (int r = 0; r < reps; ++r)
       for (std::size_t i = 0; i < n; ++i) {
-        const HosmTermsT<PairVec> tt = hosm_terms(cv, x1[i], x2[i], fa[i], td[i], i1, i2);
+        const HosmTermsT<W> tt = hosm_terms(cv, x1[i], x2[i], fa[i], td[i], i1, i2);
         hosm_integrate(cv, tt, 2e-4, i1, i2);
         sum += tt.u;
       }
-    const double law_ns = since(t) / (reps * static_cast<double>(n) * simd::kPairLanes) * 1e9 / 2.0;  // control every 2 steps
+    const double law_ns = since(t) / (reps * static_cast<double>(n) * simd::kGroupLanes) * 1e9 / 2.0;  // control every 2 steps
     Vec vsum{};
     auto per_vector = [&](auto f) {
       const auto t0 = Clock::now();
@@ -253,10 +255,10 @@ int main(int argc, char** argv) {
         per_vector([&](Vec v) { return eigen(-3.0 * v, [](Packet q) { return Eigen::internal::pexp(q); }); });
     const double eigen_log_ns = per_vector([&](Vec v) { return eigen(v, [](Packet q) { return Eigen::internal::plog(q); }); });
     const double step_ns = 1e9 / (hosm_one.steps / hosm_one.lanes_s);
-    const bool finite = std::isfinite(sum.a[0] + sum.b[0] + i1.a[0] + i2.a[0] + vsum[0]);
-    std::printf("HOSM-NSTSM law alone, pair groups: %.1f ns a lane-step (%.0f %% of the closed loop's %.1f above); per vector "
+    const bool finite = std::isfinite(sum[0] + sum[simd::kGroupLanes - 1] + i1[0] + i2[0] + vsum[0]);
+    std::printf("HOSM-NSTSM law alone, groups of %d: %.1f ns a lane-step (%.0f %% of the closed loop's %.1f above); per vector "
                 "exp %.1f ns, log %.1f ns (the law: 5 exp and 4 log a sample), Eigen's pexp %.1f ns, plog %.1f ns%s\n",
-                law_ns, 100.0 * law_ns / step_ns, step_ns, exp_ns, log_ns, eigen_exp_ns, eigen_log_ns,
+                simd::kGroupLanes, law_ns, 100.0 * law_ns / step_ns, step_ns, exp_ns, log_ns, eigen_exp_ns, eigen_log_ns,
                 finite ? "" : " (non-finite!)");
   }
   return 0;
