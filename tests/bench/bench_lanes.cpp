@@ -1,7 +1,7 @@
 // Benchmark (issue 18): the scalar simulator beside the lane simulator, in
 // one run, on one core, steps per second per core (scenario steps / wall).
 //
-//   bench_lanes [seconds simulated per scenario] [scenarios]
+//   bench_lanes [seconds simulated per scenario] [scenarios, default simd::kGroupLanes]
 //
 // 1. the raw plant (RK4, actuator present, a fixed valve command, the road
 //    table on the stage grid): one scenario at a time vs simd::kLanes at once;
@@ -91,7 +91,7 @@ void print(const char* what, const Timing& t) {
 
 int main(int argc, char** argv) {
   const double duration = argc > 1 ? std::atof(argv[1]) : 20.0;
-  const int n = argc > 2 ? std::atoi(argv[2]) : 2 * kLanes;
+  const int n = argc > 2 ? std::atoi(argv[2]) : simd::kGroupLanes;  // one group of the widest kind
   if (!(duration > 0 && duration <= 1000) || n < 1 || n > 1024) {
     std::fprintf(stderr, "usage: bench_lanes [seconds 0..1000] [scenarios 1..1024]\n");
     return 2;
