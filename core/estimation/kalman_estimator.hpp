@@ -239,14 +239,19 @@ class QuarterCarKalman {
       if constexpr (std::is_same_v<W, double>) {
         step(s, next, x, fx, y, q);
       } else {
-        W a[kPad];
-        for (int i = 0; i < s.n; ++i) a[i] = fx[i] + s.g[i] * q;
-        for (int c = 0; c < s.m; ++c)
-          for (int i = 0; i < s.n; ++i) a[i] = a[i] + s.K[c][i] * y[c];
-        for (int i = 0; i < s.n; ++i) x[i] = a[i], a[i] = W{};
-        for (int j = 0; j < s.n; ++j)
-          for (int i = 0; i < s.n; ++i) a[i] = a[i] + next.F[j][i] * x[j];
-        for (int i = 0; i < s.n; ++i) fx[i] = a[i];
+        // Row by row, each row's sum in one accumulator (a lane group's
+        // rows do not fit in registers; a row's sum does): the same terms
+        // in the same order as step()'s.
+        for (int i = 0; i < s.n; ++i) {
+          W a = fx[i] + s.g[i] * q;
+          for (int c = 0; c < s.m; ++c) a = a + s.K[c][i] * y[c];
+          x[i] = a;
+        }
+        for (int i = 0; i < s.n; ++i) {
+          W a{};
+          for (int j = 0; j < s.n; ++j) a = a + next.F[j][i] * x[j];
+          fx[i] = a;
+        }
       }
     }
     [[gnu::always_inline]] static void predict_of(const Predict& p, W* x, W q) {
@@ -254,9 +259,11 @@ class QuarterCarKalman {
         predict(p, x, q);
       } else {
         W a[kPad];
-        for (int i = 0; i < p.n; ++i) a[i] = W{};
-        for (int j = 0; j < p.n; ++j)
-          for (int i = 0; i < p.n; ++i) a[i] = a[i] + p.A[j][i] * x[j];
+        for (int i = 0; i < p.n; ++i) {
+          W r{};
+          for (int j = 0; j < p.n; ++j) r = r + p.A[j][i] * x[j];
+          a[i] = r;
+        }
         for (int i = 0; i < p.n; ++i) x[i] = a[i] + p.b[i] * q;
       }
     }

@@ -16,7 +16,6 @@
 // Boost's exactly. tests/lane_simulator_test.cpp checks it draw by draw.
 #include <array>
 #include <cstdint>
-#include <cstring>
 
 #include <boost/random/normal_distribution.hpp>
 
@@ -33,6 +32,10 @@ class NormalLanes {
     for (int l = 0; l < L; ++l) {
       const auto st = streams[static_cast<std::size_t>(l)].state();
       for (int k = 0; k < 4; ++k) s_[k][l] = st[static_cast<std::size_t>(k)];
+      only_[l] = U{};
+      only_[l][l] = ~std::uint64_t{0};
+      only_bits_[l] = I{};
+      only_bits_[l][l] = -1;
     }
   }
 
@@ -44,6 +47,7 @@ class NormalLanes {
 
  private:
   using U = simd::detail::UInt<W>;
+  using I = simd::detail::Int<W>;
   static constexpr int kBlock = 32;  ///< draws made ahead per lane (no draw depends on a reading)
 
   static U rotl(U x, int k) { return (x << k) | (x >> (64 - k)); }
@@ -87,22 +91,21 @@ class NormalLanes {
       const auto ok = x < xi1;
       W z = (x * sign) * 1.0 + 0.0;
       if (simd::any(~ok)) {
-        // Through memory, once: a vector's lanes written one by one cost a
-        // store-forwarding stall each.
-        std::uint64_t was[4][L], now[4][L];
-        double draw[L];
-        std::memcpy(was, before, sizeof was);
-        std::memcpy(now, s_, sizeof now);
-        std::memcpy(draw, &z, sizeof draw);
+        // The lane's new state words and draw are blended in with its lane
+        // mask (in registers): written lane by lane into memory, a vector
+        // costs a store-forwarding stall when next read whole, and copying
+        // the states through arrays (memcpy: rep movs) cost more than the
+        // fast path.
         for (int l = 0; l < L; ++l) {
           if (ok[l]) continue;
-          Rng rng = Rng::from_state({was[0][l], was[1][l], was[2][l], was[3][l]});
-          draw[l] = boost::random::normal_distribution<double>{}(rng);
+          Rng rng = Rng::from_state({before[0][l], before[1][l], before[2][l], before[3][l]});
+          const double draw = boost::random::normal_distribution<double>{}(rng);
           const auto st = rng.state();
-          for (int j = 0; j < 4; ++j) now[j][l] = st[static_cast<std::size_t>(j)];
+          const U m = only_[l];
+          for (int j = 0; j < 4; ++j) s_[j] = (s_[j] & ~m) | ((U{} + st[static_cast<std::size_t>(j)]) & m);
+          const I mb = only_bits_[l];
+          z = simd::detail::from_bits((simd::detail::bits(z) & ~mb) | (simd::detail::bits(W{} + draw) & mb), W{});
         }
-        std::memcpy(s_, now, sizeof now);
-        std::memcpy(&z, draw, sizeof draw);
       }
       block_[k] = z;
     }
@@ -110,6 +113,8 @@ class NormalLanes {
   }
 
   U s_[4];
+  U only_[L];       ///< only_[l]: every bit of lane l set, the other lanes 0
+  I only_bits_[L];  ///< the same as signed words (a double lane's bits)
   W block_[kBlock];
   int i_ = kBlock;
 };
