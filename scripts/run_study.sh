@@ -3,7 +3,7 @@
 # whole paper from nothing, studies/paper.yaml -> results/paper/ (tuning of
 # every design, the classifier, RAISC online, Tables 2, 4, 5, Figs 6, 7-8, 9,
 # 10 as CSV beside the paper's numbers), then renders the figures (PNG).
-#   scripts/run_study.sh            # the full study (about 6.5 min on 2 cores, after the build)
+#   scripts/run_study.sh            # the full study (about 4 min on 2 cores, after the build)
 #   scripts/run_study.sh --quick    # the quick profile into results/quick/paper (under a minute)
 set -euo pipefail
 cd "$(dirname "$0")/.."
