@@ -151,8 +151,8 @@ class QuarterCarKalman {
   /// measurable on this VM either way). Each x+_i is summed in one fixed order,
   /// ((F_i0 x_0 + ... + F_i,n-1 x_n-1) + g_i q) + K_i0 y_0 + ... + K_i,m-1 y_m-1,
   /// whatever the vector width, so the bits do not depend on the build's lanes;
-  /// the lane simulator's `kalman_step_lanes` (many filters of one Step, one
-  /// per lane) sums in the same order (tests/lane_simulator_test.cpp).
+  /// Recursion<W> below for lane vectors (many filters of one Step, one
+  /// per lane; the lane simulator's) sums in the same order (tests/lane_simulator_test.cpp).
   static constexpr int kPad = kMaxStates + kMaxStates % 2;  ///< whole pairs (simd::Vec2)
   struct Step {
     alignas(16) double F[kMaxStates][kPad] = {};  ///< F[j][i] = F(i, j)
