@@ -92,8 +92,16 @@ endif()
 if(RAISC_LANES STREQUAL "auto")  # RAISC_SIMD off: the portable width
   set(RAISC_LANES 4)
 endif()
-add_compile_definitions(RAISC_LANES=${RAISC_LANES})
-message(STATUS "raisc: ${RAISC_LANES} lanes, lane flags ${RAISC_LANE_FLAGS}")
+# The vectors of the widest lane group (core/simd/lanes.hpp, kGroupVectors):
+# three where the lane kernels are AVX2's 4-lane registers (measured faster
+# per lane than two, docs/tuning.md), two otherwise (AVX-512, SSE2 halves:
+# not measured with three).
+set(RAISC_GROUP_VECTORS 2)
+if(RAISC_SIMD AND RAISC_HAVE_AVX2 AND RAISC_LANES EQUAL 4)
+  set(RAISC_GROUP_VECTORS 3)
+endif()
+add_compile_definitions(RAISC_LANES=${RAISC_LANES} RAISC_GROUP_VECTORS=${RAISC_GROUP_VECTORS})
+message(STATUS "raisc: ${RAISC_LANES} lanes, groups of ${RAISC_GROUP_VECTORS} vectors, lane flags ${RAISC_LANE_FLAGS}")
 
 # The version and the git commit recorded in every result's provenance are
 # read at each build (core/config/build_info.cmake).

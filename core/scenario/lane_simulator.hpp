@@ -42,7 +42,7 @@ bool lane_compatible(const SimulationSetup& first, const SimulationSetup& other)
 std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups);
 
 /// The widest lane group of this build (simd::kGroupLanes: 3 kLanes with
-/// vectors of 4 lanes or fewer, 2 kLanes with 8): the batch evaluator's group size.
+/// AVX2's 4 lanes, else 2 kLanes; CMake's RAISC_GROUP_VECTORS): the batch evaluator's group size.
 int lane_count();
 
 }  // namespace raisc

@@ -29,6 +29,9 @@
 #ifndef RAISC_LANES
 #define RAISC_LANES 4
 #endif
+#ifndef RAISC_GROUP_VECTORS  // CMakeLists.txt: 3 with AVX2's 4 lanes, else 2
+#define RAISC_GROUP_VECTORS 2
+#endif
 
 // Vec passed by value has a different ABI with and without AVX: the lane
 // kernels are compiled with the lane flags only (CMake RAISC_SIMD), and a
@@ -142,14 +145,16 @@ inline constexpr int kPairLanes = 2 * kLanes;
 /// three chains in turn.
 using TripleVec = Pair<Vec, PairVec>;
 inline constexpr int kTripleLanes = 3 * kLanes;
-/// The vectors of the widest lane group. Three where a vector has 4 lanes
-/// or fewer (AVX2 or SSE2, 16 vector registers): on the EPYC VM (AVX2) a
-/// triple advanced HOSM-NSTSM's closed loop on one road at 31.9-32.4 M
-/// lane-steps/s against a pair's 27.1-27.2 (build/bench_lanes 2 12 against
-/// 2 8, interleaved), and a swarm of 20 is then one group per core (12 + 8)
-/// instead of 8 + 8 + 4. Two with 8-lane vectors (AVX-512): a third vector
-/// was not measured there (docs/tuning.md).
-inline constexpr int kGroupVectors = kLanes <= 4 ? 3 : 2;
+/// The vectors of the widest lane group (CMake's RAISC_GROUP_VECTORS, one
+/// value for every translation unit). Three where the lane kernels are
+/// AVX2's 4-lane registers: on the EPYC VM a triple advanced HOSM-NSTSM's
+/// closed loop on one road at 31.9-32.4 M lane-steps/s against a pair's
+/// 27.1-27.2 (build/bench_lanes 2 12 against 2 8, interleaved), and a swarm
+/// of 20 is then one group per core (12 + 8) instead of 8 + 8 + 4; four
+/// vectors were slower still. Two otherwise (AVX-512's 8 lanes, SSE2
+/// halves): three were not measured there (docs/tuning.md).
+inline constexpr int kGroupVectors = RAISC_GROUP_VECTORS;
+static_assert(kGroupVectors == 2 || kGroupVectors == 3, "RAISC_GROUP_VECTORS must be 2 or 3");
 inline constexpr int kGroupLanes = kGroupVectors * kLanes;
 /// The widest lane group's value type.
 using GroupVec = std::conditional_t<kGroupVectors == 3, TripleVec, PairVec>;
