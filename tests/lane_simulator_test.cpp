@@ -295,11 +295,12 @@ TEST_CASE("lane simulator: every controller on every road class gives the scalar
   for (const std::string controller : {"passive", "hosm", "ihosm", "ann", "skyhook", "lqr", "raisc"}) {
     for (const char rc : std::string("ABCDEFGH")) {
       std::vector<ScenarioConfig> cfgs;
-      // Classes A-C: a triple group of 3 kLanes and a padded vector of 3;
-      // D: a triple group whose last two vectors are mostly dead (kLanes + 1
-      // of 3 kLanes); E-H: a pair group whose second vector is mostly dead
-      // (kLanes + 2, kLanes + 3). The hosm lanes carry different gains, as a
-      // swarm's particles do.
+      // Classes A-C: 3 kLanes + 3 runs (a triple group and a padded vector
+      // of 3 where groups have three vectors; else a full pair and a pair
+      // of kLanes + 3); D: 2 kLanes + 1 (a triple whose last two vectors are
+      // mostly dead, or a full pair and a run alone); E-H: a pair group whose
+      // second vector is mostly dead (kLanes + 2, kLanes + 3). The hosm lanes
+      // carry different gains, as a swarm's particles do.
       const int n = controller == "raisc" ? 2
                     : rc <= 'C'          ? simd::kTripleLanes + 3
                     : rc == 'D'          ? simd::kPairLanes + 1
