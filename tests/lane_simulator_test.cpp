@@ -297,8 +297,8 @@ TEST_CASE("lane simulator: every controller on every road class gives the scalar
       std::vector<ScenarioConfig> cfgs;
       // Classes A-C: 3 kLanes + 3 runs (a triple group and a padded vector
       // of 3 where groups have three vectors; else a full pair and a pair
-      // of kLanes + 3); D: 2 kLanes + 1 (a triple whose last two vectors are
-      // mostly dead, or a full pair and a run alone); E-H: a pair group whose
+      // of kLanes + 3); D: 2 kLanes + 1 (a triple whose third vector holds
+      // one live lane, or a full pair and a run alone); E-H: a pair group whose
       // second vector is mostly dead (kLanes + 2, kLanes + 3). The hosm lanes
       // carry different gains, as a swarm's particles do.
       const int n = controller == "raisc" ? 2
