@@ -34,8 +34,6 @@ class NormalLanes {
       for (int k = 0; k < 4; ++k) s_[k][l] = st[static_cast<std::size_t>(k)];
       only_[l] = U{};
       only_[l][l] = ~std::uint64_t{0};
-      only_bits_[l] = I{};
-      only_bits_[l][l] = -1;
     }
   }
 
@@ -47,7 +45,6 @@ class NormalLanes {
 
  private:
   using U = simd::detail::UInt<W>;
-  using I = simd::detail::Int<W>;
   static constexpr int kBlock = 32;  ///< draws made ahead per lane (no draw depends on a reading)
 
   static U rotl(U x, int k) { return (x << k) | (x >> (64 - k)); }
@@ -103,7 +100,7 @@ class NormalLanes {
           const auto st = rng.state();
           const U m = only_[l];
           for (int j = 0; j < 4; ++j) s_[j] = (s_[j] & ~m) | ((U{} + st[static_cast<std::size_t>(j)]) & m);
-          const I mb = only_bits_[l];
+          const auto mb = simd::detail::bits(simd::detail::from_word_bits(m, W{}));  // the same mask, signed words
           z = simd::detail::from_bits((simd::detail::bits(z) & ~mb) | (simd::detail::bits(W{} + draw) & mb), W{});
         }
       }
@@ -113,8 +110,7 @@ class NormalLanes {
   }
 
   U s_[4];
-  U only_[L];       ///< only_[l]: every bit of lane l set, the other lanes 0
-  I only_bits_[L];  ///< the same as signed words (a double lane's bits)
+  U only_[L];  ///< only_[l]: every bit of lane l set, the other lanes 0
   W block_[kBlock];
   int i_ = kBlock;
 };
