@@ -6,6 +6,7 @@
 #include "core/config/config_error.hpp"
 #include "core/estimation/kalman_estimator.hpp"
 #include "core/estimation/levant_differentiator.hpp"
+#include "core/estimation/stroke_difference.hpp"
 #include "core/model/quarter_car.hpp"
 #include "core/road/iso8608.hpp"
 
@@ -48,26 +49,18 @@ class StrokeClock {
 
 class DirectEstimator final : public Estimator {
  public:
-  DirectEstimator(const SensorSuite& s, double T) : clock_(s, T), period_(clock_.hold() * T) {}
+  DirectEstimator(const SensorSuite& s, double T)
+      : rate_(StrokeDifferenceClock{sensor_hold_samples(s.stroke, T), sensor_hold_samples(s.stroke, T) * T}) {}
   std::string name() const override { return "direct"; }
   Measurement update(const SensorReadings& y) override {
-    Measurement m = measured(y);
-    // Backward difference over the last two fresh readings, held in between
-    // (a held stroke carries no news: its difference would read 0, then the
-    // whole change in one period). The readings as they are otherwise.
-    if (clock_.tick()) {
-      rate_ = started_ ? (y.stroke - last_) / period_ : 0.0;
-      last_ = y.stroke;
-      started_ = true;
-    }
-    m.stroke_rate = rate_;
+    Measurement m = measured(y);  // the readings as they are, and the stroke's difference
+    m.stroke_rate = rate_.update(y.stroke);
     return m;
   }
+  std::optional<StrokeDifferenceClock> direct_lanes() const override { return rate_.clock(); }
 
  private:
-  StrokeClock clock_;
-  double period_, last_ = 0.0, rate_ = 0.0;
-  bool started_ = false;
+  StrokeDifference<double> rate_;
 };
 
 class LevantEstimator final : public Estimator {

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/estimation/kalman_estimator.hpp"
+#include "core/estimation/stroke_difference.hpp"
 #include "core/sensor/measurement.hpp"
 #include "core/model/actuator_params.hpp"
 #include "core/model/quarter_car.hpp"
@@ -58,6 +59,10 @@ class Estimator {
   /// are exactly that recursion and read-out; nullopt for every other
   /// estimator.
   virtual std::optional<KalmanLanes> kalman_lanes() const { return std::nullopt; }
+  /// `direct`'s stroke clock, whose StrokeDifference is its update() on
+  /// the readings (the readings passed on as they are); nullopt for every
+  /// other estimator.
+  virtual std::optional<StrokeDifferenceClock> direct_lanes() const { return std::nullopt; }
 };
 
 /// The estimators by name: the one list `sensors.estimator` accepts. A new

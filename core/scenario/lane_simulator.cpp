@@ -14,6 +14,8 @@
 #include "core/control/ihosm.hpp"
 #include "core/control/raisc_controller.hpp"
 #include "core/control/state_feedback.hpp"
+#include "core/estimation/estimator.hpp"
+#include "core/estimation/stroke_difference.hpp"
 #include "core/scenario/loop_parts.hpp"
 #include "core/sensor/sensor_lanes.hpp"
 #include "core/signal/wk_weighting.hpp"
@@ -98,6 +100,19 @@ std::optional<std::array<KalmanLanes, L>> kalman_lanes(const std::vector<std::un
     k[l] = *kl;
   }
   return k;
+}
+
+/// Every lane's estimator `direct` with one stroke clock: that clock, or nullopt.
+template <int L>
+std::optional<StrokeDifferenceClock> direct_lanes(const std::vector<std::unique_ptr<ControlSample>>& sample) {
+  std::optional<StrokeDifferenceClock> clock;
+  for (std::size_t l = 0; l < L; ++l) {
+    const Estimator* e = sample[l] ? sample[l]->estimator() : nullptr;
+    const auto c = e ? e->direct_lanes() : std::nullopt;
+    if (!c || (clock && !(*clock == *c))) return std::nullopt;
+    clock = c;
+  }
+  return clock;
 }
 
 /// Whether every lane's controller reads the true state (the ideal,
@@ -226,23 +241,30 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   W ky[QuarterCarKalman::kChannels] = {};
   W kq{};  // q = lambda_1 U of the held command, on each filter's design model
   std::optional<PlantCoeffs<W>> kmodel;
+  if (kalman) {
+    std::array<const PlantCoeffs<double>*, L> p{};
+    for (std::size_t l = 0; l < L; ++l) p[l] = &(*kl)[l].model;
+    kmodel = gather<PlantCoeffs, W>(p);
+  }
+  // Or `direct` (the readings as they are, the stroke differenced) of one
+  // stroke clock, in lanes when the sensors are (below).
+  const auto dl = lane_law && measured_lanes && !kalman ? direct_lanes<L>(sample) : std::nullopt;
   // And, beside them, the sensors in lanes when every lane's are the same and plain.
   std::optional<SensorLanes<W, L>> sensors;
   static_assert(SensorLanes<W, L>::kChannels == QuarterCarKalman::kChannels, "one channel order");
-  if (kalman) {
-    std::array<const PlantCoeffs<double>*, L> p{};
+  if (kalman || dl) {
     std::array<const SensorSuite*, L> suites{};
     std::array<SensorBank*, L> banks{};
     W area{};
     for (std::size_t l = 0; l < L; ++l) {
-      p[l] = &(*kl)[l].model;
       suites[l] = &g.su[l]->sensors;
       banks[l] = sample[l]->bank();
       area[static_cast<int>(l)] = g.su[l]->plant->actuator().piston_area;
     }
-    kmodel = gather<PlantCoeffs, W>(p);
     if (SensorLanes<W, L>::applies(suites, banks)) sensors.emplace(first.sensors, sp.control_period, area, banks);
   }
+  const bool direct = dl && sensors;  // else each lane's own sample measures
+  StrokeDifference<W> difference(direct ? *dl : StrokeDifferenceClock{});
 
   PlantStateT<W> s;
   {
@@ -344,6 +366,15 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
             rate = kx[QuarterCarKalman::kVb] - kx[QuarterCarKalman::kVw];
             // The estimator passes the accelerometers on as read (KalmanEstimator::update).
             body_acc = reading[QuarterCarKalman::body_acc], wheel_acc = reading[QuarterCarKalman::wheel_acc];
+          } else if (direct) {
+            // DirectEstimator::update in lanes: the readings as they are
+            // (no velocities, no tyre deflection), the stroke differenced.
+            W reading[QuarterCarKalman::kChannels] = {};
+            sensors->sample(plant_body_acc(c, s), plant_wheel_acc(c, s, xf0), s.stroke(), s.fa, reading);
+            stroke = reading[QuarterCarKalman::stroke], force = reading[QuarterCarKalman::force];
+            rate = difference.update(stroke);
+            tire = body_vel = wheel_vel = W{};
+            body_acc = reading[QuarterCarKalman::body_acc], wheel_acc = reading[QuarterCarKalman::wheel_acc];
           } else if (measured_lanes)
             for (int l = 0; l < L; ++l)
               if (live[static_cast<std::size_t>(l)]) {
@@ -396,7 +427,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
         if (kalman) {
           // q = lambda_1(F_a, U) U at the force estimated now (KalmanEstimator::applied).
           kq = plant_lambda1(*kmodel, kx[QuarterCarKalman::kF], u) * u;
-        } else if (measured_lanes)
+        } else if (measured_lanes && !direct)  // (direct's applied() does nothing)
           for (int l = 0; l < L; ++l)
             if (live[static_cast<std::size_t>(l)]) sample[static_cast<std::size_t>(l)]->applied(u[l]);
         ++samples;

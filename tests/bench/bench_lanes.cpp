@@ -17,7 +17,9 @@
 //    (sensors, filter and law in lanes), and HOSM-NSTSM with a late stroke
 //    sensor and a slow body accelerometer (the filter in lanes, the sensor
 //    banks lane by lane), beside the true-state
-//    lines: what estimation costs in lanes (issue 13);
+//    lines; what estimation costs in lanes (issue 13): true states, the
+//    realistic sensors read directly and through the Kalman filter, five
+//    interleaved rounds, median ratios;
 // 4. the road table (make_road) against one run's cost: what sharing it saves;
 // 5. where a HOSM-NSTSM lane-step goes: its law alone in lanes (the default
 //    gains, inputs like a run's, per lane-step at the 5 kHz control rate)
@@ -26,6 +28,7 @@
 //    could save, issue 18).
 // The lane results are checked equal to the scalar ones (bits) before the
 // figures are printed.
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -80,6 +83,22 @@ Timing time_runs(const std::vector<ScenarioConfig>& cfgs, bool share_road) {
     }
   }
   return t;
+}
+
+/// Lanes only: run_prepared's time for the configurations (prepared outside it).
+double lanes_seconds(const std::vector<ScenarioConfig>& cfgs, const std::shared_ptr<const RoadSignal>& road) {
+  std::vector<std::unique_ptr<PreparedRun>> runs;
+  for (const auto& c : cfgs) runs.push_back(prepare_run(c, std::nullopt, road));
+  const auto t0 = Clock::now();
+  run_prepared(runs);
+  return since(t0);
+}
+
+/// "median (lowest to highest)" of ratios - 1, in per cent.
+void print_cost(const char* what, std::vector<double> ratio) {
+  std::sort(ratio.begin(), ratio.end());
+  std::printf("  %-46s %+6.1f %% (median of %zu; %+.1f to %+.1f)\n", what, 100.0 * (ratio[ratio.size() / 2] - 1.0),
+              ratio.size(), 100.0 * (ratio.front() - 1.0), 100.0 * (ratio.back() - 1.0));
 }
 
 void print(const char* what, const Timing& t) {
@@ -184,6 +203,25 @@ int main(int argc, char** argv) {
   print("HOSM-NSTSM, realistic sensors + Kalman (one road)", time_runs(hosm_measured, true));
   print("skyhook, realistic sensors + Kalman (one road)", time_runs(skyhook_measured, true));
   print("RAISC, realistic sensors + Kalman (one road)", time_runs(raisc_measured, true));
+  // What estimation costs in lanes (issue 13's goal: the estimator <= 30 %):
+  // the same group, true states / the realistic sensors read directly / the
+  // same sensors through the Kalman filter, interleaved round by round (the
+  // VM's speed drifts), each ratio against the true-state run of its round.
+  {
+    auto hosm_direct = hosm_measured;
+    for (ScenarioConfig& c : hosm_direct) c.sensors.estimator = "direct";
+    const auto road = scenario_road(hosm[0]);
+    std::vector<double> direct_cost, kalman_cost, filter_cost;
+    for (int round = 0; round < 5; ++round) {
+      const double ideal = lanes_seconds(hosm, road), direct = lanes_seconds(hosm_direct, road),
+                   kalman = lanes_seconds(hosm_measured, road);
+      direct_cost.push_back(direct / ideal), kalman_cost.push_back(kalman / ideal), filter_cost.push_back(kalman / direct);
+    }
+    std::printf("HOSM-NSTSM in lanes (one road), time against the true-state run:\n");
+    print_cost("realistic sensors, read directly", direct_cost);
+    print_cost("realistic sensors + Kalman", kalman_cost);
+    print_cost("the Kalman filter against direct (same sensors)", filter_cost);
+  }
   // The filter told of a delay and of a sensor's own rate (its held-back
   // readings, forward prediction and periodic gains in lanes; the sensor
   // banks lane by lane).
