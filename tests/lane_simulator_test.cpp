@@ -542,25 +542,28 @@ TEST_CASE("lane simulator: sensor noise, realistic sensors and the estimators, p
       compare(cfgs);
     }
   }
-  // `direct` in lanes where every lane's suite is the same (the readings as
-  // they are, the stroke differenced in lanes: StrokeDifference), plain and
-  // with the stroke late and at its own rate (a fresh reading every 5th
-  // sample), in a vector, a pair with one live lane in its second vector and
-  // the widest group.
-  for (const std::string controller : {"hosm", "raisc"})
-    for (int timing = 0; timing < 2; ++timing)
-      for (const int count : {simd::kLanes, simd::kLanes + 1, simd::kGroupLanes}) {
-        std::vector<ScenarioConfig> cfgs;
-        for (int k = 0; k < count; ++k) {
-          ScenarioConfig c = base(controller, k % 2 ? "C" : "B", 131 + static_cast<std::uint64_t>(k));
-          c.sensors.suite = "realistic";
-          c.sensors.estimator = "direct";
-          if (timing == 1) c.sensors.stroke.delay_s = 6e-4, c.sensors.stroke.sample_rate_hz = 1000;
-          cfgs.push_back(c);
+  // `direct` and `levant` in lanes where every lane's suite is the same
+  // (the readings as they are, the stroke differenced in lanes:
+  // StrokeDifference; Levant's differentiators, each lane's L its own:
+  // levant_update, levant_carry), plain and with the stroke late and at its
+  // own rate (a fresh reading every 5th sample), in a vector, a pair with
+  // one live lane in its second vector and the widest group.
+  for (const std::string estimator : {"direct", "levant"})
+    for (const std::string controller : {"hosm", "raisc"})
+      for (int timing = 0; timing < 2; ++timing)
+        for (const int count : {simd::kLanes, simd::kLanes + 1, simd::kGroupLanes}) {
+          std::vector<ScenarioConfig> cfgs;
+          for (int k = 0; k < count; ++k) {
+            ScenarioConfig c = base(controller, k % 2 ? "C" : "B", 131 + static_cast<std::uint64_t>(k));
+            c.sensors.suite = "realistic";
+            c.sensors.estimator = estimator;
+            c.sensors.levant.lipschitz = 2e3 + 500.0 * k;
+            if (timing == 1) c.sensors.stroke.delay_s = 6e-4, c.sensors.stroke.sample_rate_hz = 1000;
+            cfgs.push_back(c);
+          }
+          INFO(controller << " " << estimator << ", timing " << timing << ", " << count << " runs");
+          compare(cfgs);
         }
-        INFO(controller << " direct, timing " << timing << ", " << count << " runs");
-        compare(cfgs);
-      }
   {  // the filter told of a transport delay and of the sensors' own rates (periodic gains)
     std::vector<ScenarioConfig> cfgs;
     for (int k = 0; k < simd::kLanes + 1; ++k) {

@@ -6,7 +6,7 @@
 #include "core/config/config_error.hpp"
 #include "core/estimation/kalman_estimator.hpp"
 #include "core/estimation/levant_differentiator.hpp"
-#include "core/estimation/stroke_difference.hpp"
+#include "core/estimation/stroke_clock.hpp"
 #include "core/model/quarter_car.hpp"
 #include "core/road/iso8608.hpp"
 
@@ -24,49 +24,31 @@ Measurement measured(const SensorReadings& y) {
   return m;
 }
 
-/// When the measured stroke is news (sensor_suite.hpp): the bank makes a
-/// new reading every `hold` controller periods, at its samples 0, hold,
-/// 2 hold, ..., each the stroke `delay` periods before (sensor_delay_samples,
-/// sensor_hold_samples). Counted from the estimator's first sample.
-class StrokeClock {
- public:
-  StrokeClock(const SensorSuite& s, double T)
-      : delay_(sensor_delay_samples(s.stroke, T)), hold_(sensor_hold_samples(s.stroke, T)) {}
-  /// Advances to this sample: true when its stroke reading is fresh.
-  bool tick() {
-    const bool fresh = until_fresh_ == 0;
-    until_fresh_ = fresh ? hold_ - 1 : until_fresh_ - 1;
-    age_ = fresh ? delay_ : age_ + 1;
-    return fresh;
-  }
-  int hold() const { return hold_; }
-  /// How many controller periods ago the reading in hand described the car.
-  int age() const { return age_; }
-
- private:
-  int delay_, hold_, until_fresh_ = 0, age_ = 0;
-};
+/// The stroke sensor's timing at controller period T (stroke_clock.hpp).
+StrokeTiming stroke_timing(const SensorSuite& s, double T) {
+  return {sensor_delay_samples(s.stroke, T), sensor_hold_samples(s.stroke, T)};
+}
 
 class DirectEstimator final : public Estimator {
  public:
-  DirectEstimator(const SensorSuite& s, double T)
-      : rate_(StrokeDifferenceClock{sensor_hold_samples(s.stroke, T), sensor_hold_samples(s.stroke, T) * T}) {}
+  DirectEstimator(const SensorSuite& s, double T) : rate_(stroke_timing(s, T), T), timing_(stroke_timing(s, T)) {}
   std::string name() const override { return "direct"; }
   Measurement update(const SensorReadings& y) override {
     Measurement m = measured(y);  // the readings as they are, and the stroke's difference
     m.stroke_rate = rate_.update(y.stroke);
     return m;
   }
-  std::optional<StrokeDifferenceClock> direct_lanes() const override { return rate_.clock(); }
+  std::optional<StrokeTiming> direct_lanes() const override { return timing_; }
 
  private:
   StrokeDifference<double> rate_;
+  StrokeTiming timing_;
 };
 
 class LevantEstimator final : public Estimator {
  public:
   LevantEstimator(const SensorSuite& s, double T)
-      : clock_(s, T), d_(s.levant.order, s.levant.lipschitz, clock_.hold() * T), T_(T) {}
+      : clock_(stroke_timing(s, T)), d_(s.levant.order, s.levant.lipschitz, clock_.hold() * T), T_(T) {}
   std::string name() const override { return "levant"; }
   Measurement update(const SensorReadings& y) override {
     if (clock_.tick()) d_.update(y.stroke);  // fed fresh readings only, at the sensor's own period
@@ -74,19 +56,12 @@ class LevantEstimator final : public Estimator {
     // z describes one own period h T later (z_(k+1) = z_k + h T v_k); the
     // present is tau = (age - h) T after that (age: periods since the
     // reading's instant, d at a fresh one; tau = -T with neither delay nor
-    // hold). Carried by its own derivatives (Taylor to its order n, Horner's
-    // form): stroke = sum_i z_i tau^i / i!, rate = sum_(i>=1) z_i tau^(i-1) / (i-1)!.
-    const auto& z = d_.z();
-    const double tau = (clock_.age() - clock_.hold()) * T_;
-    const int n = static_cast<int>(z.size()) - 1;
-    double p = z[static_cast<std::size_t>(n)], r = p;
-    for (int i = n - 1; i >= 0; --i) p = z[static_cast<std::size_t>(i)] + tau / (i + 1) * p;
-    for (int i = n - 1; i >= 1; --i) r = z[static_cast<std::size_t>(i)] + tau / i * r;
+    // hold), carried by its own derivatives (levant_carry).
     Measurement m = measured(y);
-    m.stroke = p;
-    m.stroke_rate = r;
+    levant_carry(d_.state(), d_.coeffs().order, (clock_.age() - clock_.hold()) * T_, m.stroke, m.stroke_rate);
     return m;
   }
+  std::optional<LevantLanes> levant_lanes() const override { return LevantLanes{clock_.timing(), d_.coeffs()}; }
 
  private:
   StrokeClock clock_;

@@ -24,7 +24,8 @@
 #include <vector>
 
 #include "core/estimation/kalman_estimator.hpp"
-#include "core/estimation/stroke_difference.hpp"
+#include "core/estimation/levant_differentiator.hpp"
+#include "core/estimation/stroke_clock.hpp"
 #include "core/sensor/measurement.hpp"
 #include "core/model/actuator_params.hpp"
 #include "core/model/quarter_car.hpp"
@@ -46,6 +47,13 @@ struct KalmanLanes {
   PlantCoeffs<double> model{};  ///< the design model's car and valve, for plant_lambda1
 };
 
+/// What a lane simulator needs to run `levant` in lanes: the stroke's
+/// timing (its clock) and the differentiator's constants, from zero.
+struct LevantLanes {
+  StrokeTiming timing;
+  LevantCoeffs coeffs;
+};
+
 class Estimator {
  public:
   virtual ~Estimator() = default;
@@ -59,10 +67,13 @@ class Estimator {
   /// are exactly that recursion and read-out; nullopt for every other
   /// estimator.
   virtual std::optional<KalmanLanes> kalman_lanes() const { return std::nullopt; }
-  /// `direct`'s stroke clock, whose StrokeDifference is its update() on
+  /// `direct`'s stroke timing, whose StrokeDifference is its update() on
   /// the readings (the readings passed on as they are); nullopt for every
   /// other estimator.
-  virtual std::optional<StrokeDifferenceClock> direct_lanes() const { return std::nullopt; }
+  virtual std::optional<StrokeTiming> direct_lanes() const { return std::nullopt; }
+  /// `levant`'s parts (LevantLanes), whose StrokeClock, levant_update and
+  /// levant_carry are its update(); nullopt for every other estimator.
+  virtual std::optional<LevantLanes> levant_lanes() const { return std::nullopt; }
 };
 
 /// The estimators by name: the one list `sensors.estimator` accepts. A new

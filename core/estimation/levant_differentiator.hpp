@@ -8,10 +8,74 @@
 // tracks f^(i); with measurement noise of magnitude eps the error of z_i is
 // O(eps^((n+1-i)/(n+1))) (and O(L T^(n+1-i)) from the sampling period T).
 // Integrated by explicit Euler at the sampling period.
+//
+// The step is written once over the value type (levant_update: double for
+// LevantDifferentiator, a lane vector for the lane simulator), its
+// fractional powers exp(p log|x|) with the lanes' exp and log
+// (core/simd/lanes.hpp), so both paths give the same bits.
+#include <array>
 #include <vector>
+
+#include "core/simd/lanes.hpp"
 
 namespace raisc {
 
+constexpr int kLevantMaxOrder = 5;
+
+/// The differentiator's constants: its order n in [1, 5], the gains
+/// lambda_(n-i) L^(1/(n-i+1)) of v_i (i = 0..n) and the period T [s].
+struct LevantCoeffs {
+  int order = 2;
+  std::array<double, kLevantMaxOrder + 1> gain{};
+  double period = 0.0;
+  /// Throws std::invalid_argument unless order in [1, 5], L > 0, T > 0.
+  LevantCoeffs(int order, double lipschitz, double period);
+  LevantCoeffs() = default;
+};
+
+/// The state z_0..z_n (z_i ~ f^(i)) and whether a sample has come.
+template <class T>
+struct LevantStateT {
+  std::array<T, kLevantMaxOrder + 1> z{};
+  bool started = false;
+};
+
+/// One sample f: z_0 = f at the first, then one Euler step of the
+/// recursion above. gain: c.gain as T (each lane its own L).
+template <class T>
+RAISC_KERNEL void levant_update(const LevantCoeffs& c, const T* gain, LevantStateT<T>& s, const T& f) {
+  using namespace simd;
+  if (!s.started) {
+    s.z[0] = f;
+    s.started = true;
+    return;
+  }
+  const int n = c.order;
+  T v[kLevantMaxOrder + 1];
+  T prev = f;  // the quantity z_i tracks: f for i = 0, v_(i-1) after
+  for (int i = 0; i < n; ++i) {
+    const double p = static_cast<double>(n - i) / (n - i + 1);
+    const T e = s.z[static_cast<std::size_t>(i)] - prev;
+    const T spow = select(e == 0.0, T{}, sign(e) * exp(p * log(abs(e))));  // |e|^p sign(e)
+    v[i] = -gain[i] * spow + s.z[static_cast<std::size_t>(i) + 1];
+    prev = v[i];
+  }
+  v[n] = -gain[n] * sign(s.z[static_cast<std::size_t>(n)] - prev);
+  for (int i = 0; i <= n; ++i) s.z[static_cast<std::size_t>(i)] += c.period * v[i];
+}
+
+/// The differentiator's z carried tau [s] on by its own derivatives (Taylor
+/// to its order n, Horner's form): stroke = sum_i z_i tau^i / i!,
+/// rate = sum_(i>=1) z_i tau^(i-1) / (i-1)!.
+template <class T>
+RAISC_KERNEL void levant_carry(const LevantStateT<T>& s, int n, double tau, T& stroke, T& rate) {
+  T p = s.z[static_cast<std::size_t>(n)], r = p;
+  for (int i = n - 1; i >= 0; --i) p = s.z[static_cast<std::size_t>(i)] + tau / (i + 1) * p;
+  for (int i = n - 1; i >= 1; --i) r = s.z[static_cast<std::size_t>(i)] + tau / i * r;
+  stroke = p, rate = r;
+}
+
+/// The scalar differentiator.
 class LevantDifferentiator {
  public:
   /// order n in [1, 5]; L > 0; period T > 0.
@@ -19,12 +83,13 @@ class LevantDifferentiator {
   /// Feeds one sample f(t_k); returns z (z[0] ~ f, z[1] ~ f', ...).
   const std::vector<double>& update(double f);
   const std::vector<double>& z() const { return z_; }
+  const LevantCoeffs& coeffs() const { return c_; }
+  const LevantStateT<double>& state() const { return s_; }
 
  private:
-  int n_;
-  double L_, T_;
-  std::vector<double> z_, v_, gain_;
-  bool started_ = false;
+  LevantCoeffs c_;
+  LevantStateT<double> s_;
+  std::vector<double> z_;  // s_.z[0..n], for update()'s callers
 };
 
 }  // namespace raisc

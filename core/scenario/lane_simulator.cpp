@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <type_traits>
@@ -15,7 +16,8 @@
 #include "core/control/raisc_controller.hpp"
 #include "core/control/state_feedback.hpp"
 #include "core/estimation/estimator.hpp"
-#include "core/estimation/stroke_difference.hpp"
+#include "core/estimation/levant_differentiator.hpp"
+#include "core/estimation/stroke_clock.hpp"
 #include "core/scenario/loop_parts.hpp"
 #include "core/sensor/sensor_lanes.hpp"
 #include "core/signal/wk_weighting.hpp"
@@ -88,31 +90,20 @@ bool same_recursion(const KalmanLanes& a, const KalmanLanes& b) {
   return true;
 }
 
-/// Every lane's estimator a Kalman filter with one recursion: its parts
-/// per lane (the valve laws may differ), or nullopt.
-template <int L>
-std::optional<std::array<KalmanLanes, L>> kalman_lanes(const std::vector<std::unique_ptr<ControlSample>>& sample) {
-  std::array<KalmanLanes, L> k{};
+/// Every lane's estimator's parts for running it in lanes (part: the
+/// Estimator's kalman_lanes, direct_lanes or levant_lanes), each lane's
+/// `same` as lane 0's (one recursion, one timing): per lane, or nullopt.
+template <int L, class Part, class Same>
+auto estimator_lanes(const std::vector<std::unique_ptr<ControlSample>>& sample, Part part, Same same)
+    -> std::optional<std::array<typename std::invoke_result_t<Part, const Estimator&>::value_type, L>> {
+  std::array<typename std::invoke_result_t<Part, const Estimator&>::value_type, L> p{};
   for (std::size_t l = 0; l < L; ++l) {
     const Estimator* e = sample[l] ? sample[l]->estimator() : nullptr;
-    const auto kl = e ? e->kalman_lanes() : std::nullopt;
-    if (!kl || (l > 0 && !same_recursion(k[0], *kl))) return std::nullopt;
-    k[l] = *kl;
+    const auto pl = e ? part(*e) : std::nullopt;
+    if (!pl || (l > 0 && !same(p[0], *pl))) return std::nullopt;
+    p[l] = *pl;
   }
-  return k;
-}
-
-/// Every lane's estimator `direct` with one stroke clock: that clock, or nullopt.
-template <int L>
-std::optional<StrokeDifferenceClock> direct_lanes(const std::vector<std::unique_ptr<ControlSample>>& sample) {
-  std::optional<StrokeDifferenceClock> clock;
-  for (std::size_t l = 0; l < L; ++l) {
-    const Estimator* e = sample[l] ? sample[l]->estimator() : nullptr;
-    const auto c = e ? e->direct_lanes() : std::nullopt;
-    if (!c || (clock && !(*clock == *c))) return std::nullopt;
-    clock = c;
-  }
-  return clock;
+  return p;
 }
 
 /// Whether every lane's controller reads the true state (the ideal,
@@ -233,7 +224,9 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   }
   // A lanes' law on measured channels through Kalman filters of one
   // recursion (phases, delays and all): the filters in lanes too.
-  const auto kl = lane_law && measured_lanes ? kalman_lanes<L>(sample) : std::nullopt;
+  const auto kl = lane_law && measured_lanes
+                      ? estimator_lanes<L>(sample, [](const Estimator& e) { return e.kalman_lanes(); }, same_recursion)
+                      : std::nullopt;
   const bool kalman = kl.has_value();
   std::optional<QuarterCarKalman::Recursion<W>> filters;  // the recursion of (*kl)[0].filter, in lanes
   if (kalman) filters.emplace(*(*kl)[0].filter);
@@ -246,13 +239,23 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     for (std::size_t l = 0; l < L; ++l) p[l] = &(*kl)[l].model;
     kmodel = gather<PlantCoeffs, W>(p);
   }
-  // Or `direct` (the readings as they are, the stroke differenced) of one
-  // stroke clock, in lanes when the sensors are (below).
-  const auto dl = lane_law && measured_lanes && !kalman ? direct_lanes<L>(sample) : std::nullopt;
+  // Or `direct` (the readings as they are, the stroke differenced) or
+  // `levant` of one stroke timing, in lanes when the sensors are (below).
+  const auto dl = lane_law && measured_lanes && !kalman
+                      ? estimator_lanes<L>(sample, [](const Estimator& e) { return e.direct_lanes(); },
+                                           std::equal_to<StrokeTiming>{})
+                      : std::nullopt;
+  // (Levant's: one timing, order and period; each lane its own L.)
+  auto same_levant = [](const LevantLanes& a, const LevantLanes& b) {
+    return a.timing == b.timing && a.coeffs.order == b.coeffs.order && a.coeffs.period == b.coeffs.period;
+  };
+  const auto ll = lane_law && measured_lanes && !kalman && !dl
+                      ? estimator_lanes<L>(sample, [](const Estimator& e) { return e.levant_lanes(); }, same_levant)
+                      : std::nullopt;
   // And, beside them, the sensors in lanes when every lane's are the same and plain.
   std::optional<SensorLanes<W, L>> sensors;
   static_assert(SensorLanes<W, L>::kChannels == QuarterCarKalman::kChannels, "one channel order");
-  if (kalman || dl) {
+  if (kalman || dl || ll) {
     std::array<const SensorSuite*, L> suites{};
     std::array<SensorBank*, L> banks{};
     W area{};
@@ -263,8 +266,16 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     }
     if (SensorLanes<W, L>::applies(suites, banks)) sensors.emplace(first.sensors, sp.control_period, area, banks);
   }
-  const bool direct = dl && sensors;  // else each lane's own sample measures
-  StrokeDifference<W> difference(direct ? *dl : StrokeDifferenceClock{});
+  const bool direct = dl && sensors, levant = ll && sensors;  // else each lane's own sample measures
+  StrokeDifference<W> difference(direct ? (*dl)[0] : StrokeTiming{}, sp.control_period);
+  // Levant's differentiators: one clock and order, each lane's gains.
+  StrokeClock levant_clock(levant ? (*ll)[0].timing : StrokeTiming{});
+  const LevantCoeffs levant_coeffs = levant ? (*ll)[0].coeffs : LevantCoeffs{};
+  W levant_gain[kLevantMaxOrder + 1] = {};
+  if (levant)
+    for (int i = 0; i <= kLevantMaxOrder; ++i)
+      for (int l = 0; l < L; ++l) levant_gain[i][l] = (*ll)[static_cast<std::size_t>(l)].coeffs.gain[static_cast<std::size_t>(i)];
+  LevantStateT<W> levant_state;
 
   PlantStateT<W> s;
   {
@@ -375,6 +386,18 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
             rate = difference.update(stroke);
             tire = body_vel = wheel_vel = W{};
             body_acc = reading[QuarterCarKalman::body_acc], wheel_acc = reading[QuarterCarKalman::wheel_acc];
+          } else if (levant) {
+            // LevantEstimator::update in lanes: the differentiators fed the
+            // fresh stroke readings, carried to the present; the force and
+            // accelerations as read.
+            W reading[QuarterCarKalman::kChannels] = {};
+            sensors->sample(plant_body_acc(c, s), plant_wheel_acc(c, s, xf0), s.stroke(), s.fa, reading);
+            if (levant_clock.tick()) levant_update(levant_coeffs, levant_gain, levant_state, reading[QuarterCarKalman::stroke]);
+            levant_carry(levant_state, levant_coeffs.order, (levant_clock.age() - levant_clock.hold()) * sp.control_period,
+                         stroke, rate);
+            force = reading[QuarterCarKalman::force];
+            tire = body_vel = wheel_vel = W{};
+            body_acc = reading[QuarterCarKalman::body_acc], wheel_acc = reading[QuarterCarKalman::wheel_acc];
           } else if (measured_lanes)
             for (int l = 0; l < L; ++l)
               if (live[static_cast<std::size_t>(l)]) {
@@ -427,7 +450,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
         if (kalman) {
           // q = lambda_1(F_a, U) U at the force estimated now (KalmanEstimator::applied).
           kq = plant_lambda1(*kmodel, kx[QuarterCarKalman::kF], u) * u;
-        } else if (measured_lanes && !direct)  // (direct's applied() does nothing)
+        } else if (measured_lanes && !direct && !levant)  // (theirs do nothing)
           for (int l = 0; l < L; ++l)
             if (live[static_cast<std::size_t>(l)]) sample[static_cast<std::size_t>(l)]->applied(u[l]);
         ++samples;

@@ -18,8 +18,8 @@
 //    sensor and a slow body accelerometer (the filter in lanes, the sensor
 //    banks lane by lane), beside the true-state
 //    lines; what estimation costs in lanes (issue 13): true states, the
-//    realistic sensors read directly and through the Kalman filter, five
-//    interleaved rounds, median ratios;
+//    realistic sensors read directly, through the Kalman filter and
+//    through Levant's differentiator, five interleaved rounds, median ratios;
 // 4. the road table (make_road) against one run's cost: what sharing it saves;
 // 5. where a HOSM-NSTSM lane-step goes: its law alone in lanes (the default
 //    gains, inputs like a run's, per lane-step at the 5 kHz control rate)
@@ -205,22 +205,27 @@ int main(int argc, char** argv) {
   print("RAISC, realistic sensors + Kalman (one road)", time_runs(raisc_measured, true));
   // What estimation costs in lanes (issue 13's goal: the estimator <= 30 %):
   // the same group, true states / the realistic sensors read directly / the
-  // same sensors through the Kalman filter, interleaved round by round (the
+  // same sensors through the Kalman filter / through Levant's
+  // differentiator, interleaved round by round (the
   // VM's speed drifts), each ratio against the true-state run of its round.
   {
-    auto hosm_direct = hosm_measured;
+    auto hosm_direct = hosm_measured, hosm_levant = hosm_measured;
     for (ScenarioConfig& c : hosm_direct) c.sensors.estimator = "direct";
+    for (ScenarioConfig& c : hosm_levant) c.sensors.estimator = "levant";
     const auto road = scenario_road(hosm[0]);
-    std::vector<double> direct_cost, kalman_cost, filter_cost;
+    std::vector<double> direct_cost, kalman_cost, filter_cost, levant_cost, differentiator_cost;
     for (int round = 0; round < 5; ++round) {
       const double ideal = lanes_seconds(hosm, road), direct = lanes_seconds(hosm_direct, road),
-                   kalman = lanes_seconds(hosm_measured, road);
+                   kalman = lanes_seconds(hosm_measured, road), levant = lanes_seconds(hosm_levant, road);
       direct_cost.push_back(direct / ideal), kalman_cost.push_back(kalman / ideal), filter_cost.push_back(kalman / direct);
+      levant_cost.push_back(levant / ideal), differentiator_cost.push_back(levant / direct);
     }
     std::printf("HOSM-NSTSM in lanes (one road), time against the true-state run:\n");
     print_cost("realistic sensors, read directly", direct_cost);
     print_cost("realistic sensors + Kalman", kalman_cost);
+    print_cost("realistic sensors + Levant", levant_cost);
     print_cost("the Kalman filter against direct (same sensors)", filter_cost);
+    print_cost("Levant against direct (same sensors)", differentiator_cost);
   }
   // The filter told of a delay and of a sensor's own rate (its held-back
   // readings, forward prediction and periodic gains in lanes; the sensor
