@@ -12,7 +12,8 @@
 // The step is written once over the value type (levant_update: double for
 // LevantDifferentiator, a lane vector for the lane simulator), its
 // fractional powers exp(p log|x|) with the lanes' exp and log
-// (core/simd/lanes.hpp), so both paths give the same bits.
+// (core/simd/lanes.hpp, abs_pow) and the last, |x|^(1/2), a square root,
+// so both paths give the same bits.
 #include <array>
 #include <vector>
 
@@ -54,10 +55,11 @@ RAISC_KERNEL void levant_update(const LevantCoeffs& c, const T* gain, LevantStat
   T v[kLevantMaxOrder + 1];
   T prev = f;  // the quantity z_i tracks: f for i = 0, v_(i-1) after
   for (int i = 0; i < n; ++i) {
-    const double p = static_cast<double>(n - i) / (n - i + 1);
+    // |e|^p sign(e), p = (n - i)/(n - i + 1): the last (p = 1/2) a square
+    // root (correctly rounded, and cheaper than exp and log).
     const T e = s.z[static_cast<std::size_t>(i)] - prev;
-    const T spow = select(e == 0.0, T{}, sign(e) * exp(p * log(abs(e))));  // |e|^p sign(e)
-    v[i] = -gain[i] * spow + s.z[static_cast<std::size_t>(i) + 1];
+    const T mag = n - i == 1 ? sqrt(abs(e)) : abs_pow(e, static_cast<double>(n - i) / (n - i + 1));
+    v[i] = -gain[i] * (sign(e) * mag) + s.z[static_cast<std::size_t>(i) + 1];
     prev = v[i];
   }
   v[n] = -gain[n] * sign(s.z[static_cast<std::size_t>(n)] - prev);
