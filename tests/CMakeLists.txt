@@ -70,10 +70,19 @@ if(RAISC_MPI)
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} --oversubscribe $<TARGET_FILE:task_pool_check>)
     set_tests_properties(mpi_task_pool_${n}_ranks PROPERTIES ENVIRONMENT "${RAISC_MPI_TEST_ENV}")
   endforeach()
+  # Each mode runs raisc several times on up to 3 ranks (10 s in a release
+  # build on 2 cores); under the sanitizers a run is many times slower
+  # (mpi_study and mpi_resume took more than 300 s there), so they get longer.
+  if(RAISC_SANITIZE)
+    set(RAISC_MPI_TEST_TIMEOUT 1800)
+  else()
+    set(RAISC_MPI_TEST_TIMEOUT 300)
+  endif()
   foreach(mode study tune pareto resume more-ranks bad-input math-library)
     add_test(NAME mpi_${mode} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_mpi.sh $<TARGET_FILE:raisc> ${MPIEXEC_EXECUTABLE}
                                       ${CMAKE_CURRENT_BINARY_DIR}/mpi_${mode} ${mode})
-    set_tests_properties(mpi_${mode} PROPERTIES TIMEOUT 300 ENVIRONMENT "${RAISC_MPI_TEST_ENV}" SKIP_REGULAR_EXPRESSION "skipped: ")
+    set_tests_properties(mpi_${mode} PROPERTIES TIMEOUT ${RAISC_MPI_TEST_TIMEOUT} ENVIRONMENT "${RAISC_MPI_TEST_ENV}"
+                                                SKIP_REGULAR_EXPRESSION "skipped: ")
   endforeach()
 else()
   foreach(t task_pool study tune pareto resume more-ranks bad-input math-library)
