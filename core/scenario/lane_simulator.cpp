@@ -352,10 +352,9 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
             wheel_vel = s.vw;
           W body_acc{}, wheel_acc{};  // the measurement's accelerations, for RAISC's classifiers
           if (raisc_law && !measured_lanes) body_acc = plant_body_acc(c, s), wheel_acc = plant_wheel_acc(c, s, xf0);
-          if (kalman) {
-            const KalmanLanes& k0 = (*kl)[0];
+          if (kalman || direct || levant) {
             // The readings by channel: the lanes' sensors on measure_plant's
-            // true values in lanes, or each live lane's own bank.
+            // true values in lanes, or (the filter's only) each live lane's own bank.
             W reading[QuarterCarKalman::kChannels] = {};
             if (sensors)
               sensors->sample(plant_body_acc(c, s), plant_wheel_acc(c, s, xf0), s.stroke(), s.fa, reading);
@@ -369,34 +368,32 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
                   reading[QuarterCarKalman::stroke][l] = r.stroke;
                   reading[QuarterCarKalman::force][l] = r.force;
                 }
-            for (int ch = 0, i = 0; ch < QuarterCarKalman::kChannels; ++ch)
-              if (k0.fitted[static_cast<std::size_t>(ch)]) ky[i++] = reading[ch];
-            kx = filters->update(*(*kl)[0].filter, ky, kq);
-            stroke = kx[QuarterCarKalman::kD], body_vel = kx[QuarterCarKalman::kVb], tire = kx[QuarterCarKalman::kE];
-            wheel_vel = kx[QuarterCarKalman::kVw], force = kx[QuarterCarKalman::kF];
-            rate = kx[QuarterCarKalman::kVb] - kx[QuarterCarKalman::kVw];
-            // The estimator passes the accelerometers on as read (KalmanEstimator::update).
-            body_acc = reading[QuarterCarKalman::body_acc], wheel_acc = reading[QuarterCarKalman::wheel_acc];
-          } else if (direct) {
-            // DirectEstimator::update in lanes: the readings as they are
-            // (no velocities, no tyre deflection), the stroke differenced.
-            W reading[QuarterCarKalman::kChannels] = {};
-            sensors->sample(plant_body_acc(c, s), plant_wheel_acc(c, s, xf0), s.stroke(), s.fa, reading);
-            stroke = reading[QuarterCarKalman::stroke], force = reading[QuarterCarKalman::force];
-            rate = difference.update(stroke);
-            tire = body_vel = wheel_vel = W{};
-            body_acc = reading[QuarterCarKalman::body_acc], wheel_acc = reading[QuarterCarKalman::wheel_acc];
-          } else if (levant) {
-            // LevantEstimator::update in lanes: the differentiators fed the
-            // fresh stroke readings, carried to the present; the force and
-            // accelerations as read.
-            W reading[QuarterCarKalman::kChannels] = {};
-            sensors->sample(plant_body_acc(c, s), plant_wheel_acc(c, s, xf0), s.stroke(), s.fa, reading);
-            if (levant_clock.tick()) levant_update(levant_coeffs, levant_gain, levant_state, reading[QuarterCarKalman::stroke]);
-            levant_carry(levant_state, levant_coeffs.order, (levant_clock.age() - levant_clock.hold()) * sp.control_period,
-                         stroke, rate);
-            force = reading[QuarterCarKalman::force];
-            tire = body_vel = wheel_vel = W{};
+            if (kalman) {
+              const KalmanLanes& k0 = (*kl)[0];
+              for (int ch = 0, i = 0; ch < QuarterCarKalman::kChannels; ++ch)
+                if (k0.fitted[static_cast<std::size_t>(ch)]) ky[i++] = reading[ch];
+              kx = filters->update(*(*kl)[0].filter, ky, kq);
+              stroke = kx[QuarterCarKalman::kD], body_vel = kx[QuarterCarKalman::kVb], tire = kx[QuarterCarKalman::kE];
+              wheel_vel = kx[QuarterCarKalman::kVw], force = kx[QuarterCarKalman::kF];
+              rate = kx[QuarterCarKalman::kVb] - kx[QuarterCarKalman::kVw];
+            } else {
+              // DirectEstimator::update or LevantEstimator::update in lanes:
+              // the stroke differenced, or the differentiators fed its fresh
+              // readings and carried to the present; the force as read, no
+              // velocities, no tyre deflection.
+              if (direct) {
+                stroke = reading[QuarterCarKalman::stroke];
+                rate = difference.update(stroke);
+              } else {
+                if (levant_clock.tick())
+                  levant_update(levant_coeffs, levant_gain, levant_state, reading[QuarterCarKalman::stroke]);
+                levant_carry(levant_state, levant_coeffs.order,
+                             (levant_clock.age() - levant_clock.hold()) * sp.control_period, stroke, rate);
+              }
+              force = reading[QuarterCarKalman::force];
+              tire = body_vel = wheel_vel = W{};
+            }
+            // Each passes the accelerometers on as read (KalmanEstimator::update, measured()).
             body_acc = reading[QuarterCarKalman::body_acc], wheel_acc = reading[QuarterCarKalman::wheel_acc];
           } else if (measured_lanes)
             for (int l = 0; l < L; ++l)
