@@ -31,42 +31,35 @@ StrokeTiming stroke_timing(const SensorSuite& s, double T) {
 
 class DirectEstimator final : public Estimator {
  public:
-  DirectEstimator(const SensorSuite& s, double T) : rate_(stroke_timing(s, T), T), timing_(stroke_timing(s, T)) {}
+  DirectEstimator(const SensorSuite& s, double T) : rate_(stroke_timing(s, T), T) {}
   std::string name() const override { return "direct"; }
   Measurement update(const SensorReadings& y) override {
     Measurement m = measured(y);  // the readings as they are, and the stroke's difference
     m.stroke_rate = rate_.update(y.stroke);
     return m;
   }
-  std::optional<StrokeTiming> direct_lanes() const override { return timing_; }
+  std::optional<StrokeTiming> direct_lanes() const override { return rate_.timing(); }
 
  private:
   StrokeDifference<double> rate_;
-  StrokeTiming timing_;
 };
 
 class LevantEstimator final : public Estimator {
  public:
-  LevantEstimator(const SensorSuite& s, double T)
-      : clock_(stroke_timing(s, T)), d_(s.levant.order, s.levant.lipschitz, clock_.hold() * T), T_(T) {}
+  LevantEstimator(const SensorSuite& s, double T) : LevantEstimator(s, stroke_timing(s, T), T) {}
   std::string name() const override { return "levant"; }
   Measurement update(const SensorReadings& y) override {
-    if (clock_.tick()) d_.update(y.stroke);  // fed fresh readings only, at the sensor's own period
-    // After its Euler step on the reading of t_k - d T the differentiator's
-    // z describes one own period h T later (z_(k+1) = z_k + h T v_k); the
-    // present is tau = (age - h) T after that (age: periods since the
-    // reading's instant, d at a fresh one; tau = -T with neither delay nor
-    // hold), carried by its own derivatives (levant_carry).
-    Measurement m = measured(y);
-    levant_carry(d_.state(), d_.coeffs().order, (clock_.age() - clock_.hold()) * T_, m.stroke, m.stroke_rate);
+    Measurement m = measured(y);  // the force and accelerations as read, delays and all
+    d_.update(d_.coeffs().gain.data(), y.stroke, m.stroke, m.stroke_rate);
     return m;
   }
-  std::optional<LevantLanes> levant_lanes() const override { return LevantLanes{clock_.timing(), d_.coeffs()}; }
+  std::optional<LevantLanes> levant_lanes() const override { return LevantLanes{d_.timing(), d_.coeffs()}; }
 
  private:
-  StrokeClock clock_;
-  LevantDifferentiator d_;
-  double T_;
+  // The differentiator runs at the stroke sensor's own period, hold T.
+  LevantEstimator(const SensorSuite& s, const StrokeTiming& t, double T)
+      : d_(t, LevantCoeffs(s.levant.order, s.levant.lipschitz, t.hold * T), T) {}
+  LevantStroke<double> d_;
 };
 
 class KalmanEstimator final : public Estimator {

@@ -17,6 +17,7 @@
 #include <array>
 #include <vector>
 
+#include "core/estimation/stroke_clock.hpp"
 #include "core/simd/lanes.hpp"
 
 namespace raisc {
@@ -76,6 +77,35 @@ RAISC_KERNEL void levant_carry(const LevantStateT<T>& s, int n, double tau, T& s
   for (int i = n - 1; i >= 1; --i) r = s.z[static_cast<std::size_t>(i)] + tau / i * r;
   stroke = p, rate = r;
 }
+
+/// The `levant` estimator's stroke and stroke rate on value type T (double,
+/// or a lane vector with each lane's gains): the differentiator fed the
+/// fresh stroke readings only (StrokeClock), at the sensor's own period
+/// h T, and carried to the present. After its Euler step on the reading of
+/// t_k - d T its z describes one own period later; the present is tau =
+/// (age - h) T after that (age: periods since the reading's instant, d at
+/// a fresh one; tau = -T with neither delay nor hold).
+template <class T>
+class LevantStroke {
+ public:
+  LevantStroke() = default;
+  /// c: the differentiator at period timing.hold T; period: the controller's, T [s].
+  LevantStroke(const StrokeTiming& timing, const LevantCoeffs& c, double period) : clock_(timing), c_(c), T_(period) {}
+  /// This sample's stroke reading y [m] in; the stroke [m] and rate [m/s] out.
+  /// gain: c.gain as T.
+  void update(const T* gain, const T& y, T& stroke, T& rate) {
+    if (clock_.tick()) levant_update(c_, gain, s_, y);
+    levant_carry(s_, c_.order, (clock_.age() - clock_.hold()) * T_, stroke, rate);
+  }
+  const StrokeTiming& timing() const { return clock_.timing(); }
+  const LevantCoeffs& coeffs() const { return c_; }
+
+ private:
+  StrokeClock clock_;
+  LevantCoeffs c_;
+  double T_ = 0.0;
+  LevantStateT<T> s_;
+};
 
 /// The scalar differentiator.
 class LevantDifferentiator {

@@ -56,6 +56,7 @@ class StrokeDifference {
     }
     return rate_;
   }
+  const StrokeTiming& timing() const { return clock_.timing(); }
 
  private:
   StrokeClock clock_;

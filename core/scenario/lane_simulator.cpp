@@ -269,13 +269,12 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   const bool direct = dl && sensors, levant = ll && sensors;  // else each lane's own sample measures
   StrokeDifference<W> difference(direct ? (*dl)[0] : StrokeTiming{}, sp.control_period);
   // Levant's differentiators: one clock and order, each lane's gains.
-  StrokeClock levant_clock(levant ? (*ll)[0].timing : StrokeTiming{});
-  const LevantCoeffs levant_coeffs = levant ? (*ll)[0].coeffs : LevantCoeffs{};
+  LevantStroke<W> levant_stroke = levant ? LevantStroke<W>((*ll)[0].timing, (*ll)[0].coeffs, sp.control_period)
+                                         : LevantStroke<W>();
   W levant_gain[kLevantMaxOrder + 1] = {};
   if (levant)
     for (int i = 0; i <= kLevantMaxOrder; ++i)
       for (int l = 0; l < L; ++l) levant_gain[i][l] = (*ll)[static_cast<std::size_t>(l)].coeffs.gain[static_cast<std::size_t>(i)];
-  LevantStateT<W> levant_state;
 
   PlantStateT<W> s;
   {
@@ -385,10 +384,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
                 stroke = reading[QuarterCarKalman::stroke];
                 rate = difference.update(stroke);
               } else {
-                if (levant_clock.tick())
-                  levant_update(levant_coeffs, levant_gain, levant_state, reading[QuarterCarKalman::stroke]);
-                levant_carry(levant_state, levant_coeffs.order,
-                             (levant_clock.age() - levant_clock.hold()) * sp.control_period, stroke, rate);
+                levant_stroke.update(levant_gain, reading[QuarterCarKalman::stroke], stroke, rate);
               }
               force = reading[QuarterCarKalman::force];
               tire = body_vel = wheel_vel = W{};
