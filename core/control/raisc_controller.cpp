@@ -33,7 +33,8 @@ RaiscController::RaiscController(const RaiscParams& p, const HosmParams& hosm, c
     FieldRegistry keys;
     h.describe(keys, "");
     for (const auto& [k, val] : g->gains) {
-      const bool tuned = std::any_of(ranges.begin(), ranges.end(), [&](const GainRange& r) { return r.key == k; });
+      const std::string& key = k;  // (a structured binding is not captured by clang < 16)
+      const bool tuned = std::any_of(ranges.begin(), ranges.end(), [&](const GainRange& r) { return r.key == key; });
       if (!tuned) throw ConfigError(p.database + ": set " + cls + ": '" + k + "' is not a HOSM-NSTSM gain");
       keys.find(k)->set(YAML::Node(val));
     }
