@@ -16,6 +16,7 @@
 #include "core/model/actuator_force_model.hpp"
 #include "core/signal/cubic_spline.hpp"
 #include "optimize/fitting/actuator_fit.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 using namespace raisc;
 
@@ -26,8 +27,7 @@ ActuatorFitOptions off_by_three() {
   return o;
 }
 std::string write(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "raisc_fit_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = raisc::test::scratch("fit_test");
   const std::string p = (dir / name).string();
   std::ofstream(p) << text;
   return p;

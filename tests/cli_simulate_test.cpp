@@ -10,6 +10,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/support/scratch_dir.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -18,8 +20,7 @@ struct Run {
   std::string out;
 };
 Run run(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / "raisc_cli_test";
-  fs::create_directories(dir);
+  const fs::path dir = raisc::test::scratch("cli_test");
   static int counter = 0;  // CTest runs cases in parallel processes: unique names
   const std::string out = (dir / ("stdout_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".txt")).string();
   const std::string cmd = std::string(RAISC_BINARY) + " " + args + " > " + out + " 2>&1";
@@ -30,7 +31,7 @@ Run run(const std::string& args) {
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, ss.str()};
 }
 std::string tmp(const std::string& name) {
-  return (fs::temp_directory_path() / "raisc_cli_test" / (std::to_string(::getpid()) + "_" + name)).string();
+  return (raisc::test::scratch("cli_test") / name).string();
 }
 }  // namespace
 

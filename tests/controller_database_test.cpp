@@ -6,13 +6,13 @@
 #include <fstream>
 
 #include "core/scenario/controller_database.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 using namespace raisc;
 
 namespace {
 std::string write(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "raisc_db_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = raisc::test::scratch("db_test");
   const std::string p = (dir / name).string();
   std::ofstream(p) << text;
   return p;

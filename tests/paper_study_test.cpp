@@ -9,10 +9,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/support/scratch_dir.hpp"
+
 namespace fs = std::filesystem;
 
 TEST_CASE("studies/paper.yaml --profile quick writes every table and figure", "[paper]") {
-  const std::string out = (fs::temp_directory_path() / ("raisc_paper_quick_" + std::to_string(::getpid()))).string();
+  const std::string out = (raisc::test::scratch("paper_quick") / "out").string();
   fs::remove_all(out);
   const std::string cmd = std::string(RAISC_BINARY) + " run " + RAISC_SOURCE_DIR + "/studies/paper.yaml --profile quick --out " +
                           out + " > " + out + ".log 2>&1";

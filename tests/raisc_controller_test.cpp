@@ -13,6 +13,7 @@
 #include "core/scenario/controller_data.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "tests/support/short_training.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 using namespace raisc;
 namespace fs = std::filesystem;
@@ -54,8 +55,7 @@ std::pair<int, int> agreement(const Trace& tr, const std::function<int(const Tra
 }  // namespace
 
 TEST_CASE("the online classifier switches the HOSM-NSTSM gain set with the road", "[raisc]") {
-  const fs::path dir = fs::temp_directory_path() / ("raisc_online_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = raisc::test::scratch("online");
   const std::string db = std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml";
   const ClassifierTrainingConfig t = raisc::test::short_training(30, 4, 4);
   ClassifierTrainingReport rep;
@@ -76,8 +76,7 @@ TEST_CASE("the online classifier switches the HOSM-NSTSM gain set with the road"
 }
 
 TEST_CASE("RAISC online with the iso_psd classifier: classes without a set take the nearest set", "[raisc][iso_psd]") {
-  const fs::path dir = fs::temp_directory_path() / ("raisc_online_iso_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = raisc::test::scratch("online_iso");
   const VehicleParams car;
   const std::string model = (dir / "iso.yaml").string();
   save_classifier(model, iso_psd_model(car.sprung_mass, car.unsprung_mass, car.tire_stiffness));
@@ -97,8 +96,7 @@ TEST_CASE("RAISC online with the iso_psd classifier: classes without a set take 
 TEST_CASE("RAISC rejects a database or a configuration it cannot use", "[raisc]") {
   RaiscParams p;
   CHECK_THAT(p.validate(), Catch::Contains("controller.database"));
-  const fs::path dir = fs::temp_directory_path() / ("raisc_online_bad_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = raisc::test::scratch("online_bad");
   const std::string sky = (dir / "sky.yaml").string();
   std::ofstream(sky) << "raisc: controller_database\ncontroller: skyhook\nsets: {A: {gains: {c_sky: 1}}}\n";
   p.database = sky;

@@ -16,6 +16,7 @@
 #include "core/road/iso8608.hpp"
 #include "core/road/road_config.hpp"
 #include "core/signal/welch_psd.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 using namespace raisc;
 
@@ -171,8 +172,7 @@ TEST_CASE("a road sequence labels its segments and keeps the variance through jo
 
 TEST_CASE("measured road profile from CSV", "[road][csv]") {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "raisc_road_test";
-  fs::create_directories(dir);
+  const fs::path dir = raisc::test::scratch("road_test");
   const std::string good = (dir / "good.csv").string();
   {
     std::ofstream o(good);

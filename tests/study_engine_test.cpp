@@ -15,15 +15,14 @@
 #include "core/config/config_error.hpp"
 #include "core/random/rng.hpp"
 #include "studies/runner/study_runner.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 using namespace raisc;
 namespace fs = std::filesystem;
 
 namespace {
 fs::path dir() {
-  const fs::path d = fs::temp_directory_path() / ("raisc_study_test_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
+  return raisc::test::scratch("study_test");
 }
 std::string write(const std::string& name, const std::string& text) {
   const std::string p = (dir() / name).string();

@@ -1,6 +1,6 @@
 #pragma once
 // Running the raisc binary from a test as a user would: exit code and the
-// combined output, in a scratch directory of this test process.
+// combined output, in a scratch directory of this test process (scratch_dir.hpp).
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -9,14 +9,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace raisc::test {
+#include "tests/support/scratch_dir.hpp"
 
-/// A directory of this process's own under the system temp dir.
-inline std::filesystem::path scratch(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("raisc_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(d);
-  return d;
-}
+namespace raisc::test {
 
 inline std::string slurp(const std::string& p) {
   std::ifstream in(p, std::ios::binary);
