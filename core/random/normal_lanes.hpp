@@ -69,9 +69,9 @@ class NormalLanes {
   /// 2^52 exponent trick), then one rounding of hi 2^32 + lo, as the
   /// scalar conversion rounds.
   static W to_double(U v) {
-    const U exponent = U{} + 0x4330000000000000ULL;
+    const U exponent = U{} + std::uint64_t{0x4330000000000000};
     const W hi = simd::detail::from_word_bits((v >> 32) | exponent, W{}) - 0x1p52;
-    const W lo = simd::detail::from_word_bits((v & 0xffffffffULL) | exponent, W{}) - 0x1p52;
+    const W lo = simd::detail::from_word_bits((v & std::uint64_t{0xffffffff}) | exponent, W{}) - 0x1p52;
     return hi * 0x1p32 + lo;
   }
 
@@ -81,9 +81,9 @@ class NormalLanes {
       const U before[4] = {s_[0], s_[1], s_[2], s_[3]};
       const U u = next_word();
       const W r = to_double((u & ~(std::uint64_t{1} << 11)) >> 8) * 0x1p-56;
-      const U layer = (u & 0xffULL) >> 1;
+      const U layer = (u & std::uint64_t{0xff}) >> 1;
       const W xi = simd::gather(x_table, layer, W{}), xi1 = simd::gather(x_table + 1, layer, W{});
-      const W sign = simd::select((u & 1ULL) != 0ULL, W{} + 1.0, W{} - 1.0);
+      const W sign = simd::select((u & std::uint64_t{1}) != std::uint64_t{0}, W{} + 1.0, W{} - 1.0);
       const W x = r * xi;
       const auto ok = x < xi1;
       W z = (x * sign) * 1.0 + 0.0;

@@ -25,6 +25,11 @@
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
+#include <utility>
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 #ifndef RAISC_LANES
 #define RAISC_LANES 4
@@ -99,9 +104,13 @@ RAISC_KERNEL IVec finite(Vec x) { return x - x == 0.0; }
 
 RAISC_KERNEL bool any(bool m) { return m; }
 RAISC_KERNEL bool any(IVec m) {
+#if defined(__AVX2__) && RAISC_LANES == 4
+  return !_mm256_testz_si256((__m256i)m, (__m256i)m);
+#else
   std::int64_t r = 0;
   for (int i = 0; i < kLanes; ++i) r |= m[i];
   return r != 0;
+#endif
 }
 
 /// table[index[l]] in each lane l (index < the table's length), one load
@@ -128,13 +137,34 @@ RAISC_KERNEL double lane(Vec x, int i) { return x[i]; }
 /// change. (A 16-double GCC vector does the same arithmetic, but GCC builds
 /// its broadcasts through the stack, lane by lane: half the throughput of 8
 /// lanes on this project's VM.)
+/// A writable lane of a pair: GCC binds a reference to a vector's element,
+/// clang does not, so a pair's lane is written through this.
+template <class P, class E>
+struct LaneRef {
+  P* p;
+  int i;
+  RAISC_KERNEL operator E() const { return static_cast<const P&>(*p)[i]; }
+  RAISC_KERNEL LaneRef& operator=(E x) {
+    p->set(i, x);
+    return *this;
+  }
+  RAISC_KERNEL LaneRef& operator=(const LaneRef& o) { return *this = static_cast<E>(o); }
+};
+
 template <class A, class B = A>
 struct Pair {
   A a;
   B b;
   static constexpr int kHalf = static_cast<int>(sizeof(A) / sizeof(double));
-  RAISC_KERNEL auto& operator[](int i) { return i < kHalf ? a[i] : b[i - kHalf]; }
-  RAISC_KERNEL auto operator[](int i) const { return i < kHalf ? a[i] : b[i - kHalf]; }
+  using Elem = std::remove_cvref_t<decltype(std::declval<const A&>()[0])>;  ///< double, or a word for masks
+  RAISC_KERNEL LaneRef<Pair, Elem> operator[](int i) { return {this, i}; }
+  RAISC_KERNEL Elem operator[](int i) const { return i < kHalf ? a[i] : b[i - kHalf]; }
+  RAISC_KERNEL void set(int i, Elem x) {
+    if (i < kHalf)
+      a[i] = x;
+    else
+      b[i - kHalf] = x;
+  }
   RAISC_KERNEL Pair& operator+=(const Pair& o) { return a += o.a, b += o.b, *this; }
   RAISC_KERNEL Pair operator-() const { return {-a, -b}; }
   RAISC_KERNEL Pair operator~() const { return {~a, ~b}; }
@@ -296,11 +326,11 @@ template <class T> RAISC_KERNEL T log(T x) {
   const auto tiny = x < 2.2250738585072014e-308;
   const T xs = select(tiny, x * 18014398509481984.0, x);
   const I b = bits(xs);
-  const I mant_mask = I{} + 0x000fffffffffffffLL;
-  const I half_exp = I{} + 0x3fe0000000000000LL;
+  const I mant_mask = I{} + std::int64_t{0x000fffffffffffff};
+  const I half_exp = I{} + std::int64_t{0x3fe0000000000000};
   T m = from_bits((b & mant_mask) | half_exp, T{});                 // in [0.5, 1)
   const I ef = (b >> 52) & (I{} + 0x7ff);                           // biased exponent field
-  T e = from_bits(ef | (I{} + 0x4330000000000000LL), T{}) - 4503599627370496.0;  // as a double, exact
+  T e = from_bits(ef | (I{} + std::int64_t{0x4330000000000000}), T{}) - 4503599627370496.0;  // as a double, exact
   e = e - 1022.0 - select(tiny, broadcast(54.0, T{}), T{});
   const auto low = m < SQRTH;
   e = select(low, e - 1.0, e);
@@ -368,8 +398,11 @@ RAISC_KERNEL double round_half_away(double x) {
 /// (or NaN) sends the whole vector through the scalar form, lane by lane.
 template <class T> RAISC_KERNEL T round_half_away(T x) {
   if (any(~(abs(x) < 0x1p50))) {
-    T r = x;
-    for (int l = 0; l < static_cast<int>(sizeof(T) / sizeof(double)); ++l) r[l] = round_half_away(double(x[l]));
+    double v[sizeof(T) / sizeof(double)];
+    std::memcpy(v, &x, sizeof v);
+    for (double& e : v) e = round_half_away(e);
+    T r;
+    std::memcpy(&r, v, sizeof r);
     return r;
   }
   const T v = x + copysign(broadcast(0.49999999999999994, T{}), x);
@@ -389,7 +422,7 @@ inline constexpr int kWidth = static_cast<int>(sizeof(W) / sizeof(double));
 
 /// A struct of T members, one lane per scalar struct: S<double> x lanes -> S<W>.
 template <template <class> class S, class W>
-S<W> gather(const std::array<const S<double>*, kWidth<W>>& p) {
+S<W> gather(const std::array<const S<double>*, static_cast<std::size_t>(kWidth<W>)>& p) {
   constexpr std::size_t n = sizeof(S<double>) / sizeof(double);
   static_assert(sizeof(S<W>) == n * sizeof(W), "a struct of T members only");
   double tmp[n];
