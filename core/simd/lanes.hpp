@@ -4,8 +4,8 @@
 // unit: everything else is written once as a template over the value type
 // T, instantiated with T = double (the scalar path) and T = Vec (lanes).
 //
-// Vec is a GCC/Clang vector extension (portable C++ operators, no
-// intrinsics): without AVX the compiler splits it into SSE2 halves, with
+// Vec is a GCC/Clang vector extension (portable C++ operators; the one
+// intrinsic is any()'s vptest with AVX2): without AVX the compiler splits it into SSE2 halves, with
 // -mavx2 (CMake RAISC_SIMD, the lane kernels only) it is one register.
 //
 // Bit-identity of the two paths: + - * / and sqrt are IEEE-rounded the same
