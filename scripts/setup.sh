@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make git pkg-config libeigen3-dev libnlopt-cxx-dev libceres-dev
           catch2 libyaml-cpp-dev libcli11-dev libboost-math-dev libboost-random-dev nlohmann-json3-dev libpagmo-dev python3 python3-matplotlib
-          python3-scipy python3-pywt libopenmpi-dev openmpi-bin)
+          python3-scipy python3-pywt libopenmpi-dev openmpi-bin clang)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -45,6 +45,23 @@ endif()
 
 add_subdirectory(bench)
 
+# scripts/fuzz.sh builds the library with clang: the lane kernels, whose
+# GCC vector idioms clang refuses most readily (a reference to a vector's
+# element), must stay clang-clean. A syntax check with this build's lane
+# flags; skipped, and says so, where clang++ is not installed.
+find_program(RAISC_CLANGXX NAMES clang++ clang++-14)
+set(RAISC_LANE_SOURCES ${PROJECT_SOURCE_DIR}/core/scenario/lane_simulator.cpp ${PROJECT_SOURCE_DIR}/core/road/harmonic_synthesis.cpp
+                       ${CMAKE_CURRENT_SOURCE_DIR}/lane_simulator_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_lanes.cpp)
+if(RAISC_CLANGXX)
+  add_test(NAME clang_lane_kernels
+           COMMAND ${CMAKE_COMMAND} -DCLANGXX=${RAISC_CLANGXX} "-DFLAGS=${RAISC_LANE_FLAGS}" "-DSOURCES=${RAISC_LANE_SOURCES}"
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DLANES=${RAISC_LANES} -DGROUP_VECTORS=${RAISC_GROUP_VECTORS}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_clang.cmake)
+else()
+  add_test(NAME clang_lane_kernels COMMAND ${CMAKE_COMMAND} -E echo "skipped: clang++ not found (scripts/setup.sh installs it)")
+  set_tests_properties(clang_lane_kernels PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+endif()
+
 # Every include points down the layers (docs/architecture.md).
 add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
 
