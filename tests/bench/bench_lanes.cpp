@@ -25,7 +25,9 @@
 //    gains, inputs like a run's, per lane-step at the 5 kHz control rate)
 //    and the lanes' exp and log per vector, beside Eigen's packet exp and
 //    log and the closed loop's lane-step of line 3 (what a cheaper exp/log
-//    could save, issue 18).
+//    could save, issue 18);
+// 6. the sensors' normal draws: a lane group's (NormalLanes) per lane-draw
+//    against Boost's scalar ziggurat on the same streams (issue 13).
 // The lane results are checked equal to the scalar ones (bits) before the
 // figures are printed.
 #include <algorithm>
@@ -34,6 +36,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 
 #include <cmath>
 #include <vector>
@@ -42,6 +45,7 @@
 
 #include "core/control/hosm_law.hpp"
 #include "core/control/hosm_nstsm.hpp"
+#include "core/random/normal_lanes.hpp"
 #include "core/scenario/lane_simulator.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/simd/lanes.hpp"
@@ -303,6 +307,44 @@ int main(int argc, char** argv) {
                 "exp %.1f ns, log %.1f ns (the law: 5 exp and 4 log a sample), Eigen's pexp %.1f ns, plog %.1f ns%s\n",
                 simd::kGroupLanes, law_ns, 100.0 * law_ns / step_ns, step_ns, exp_ns, log_ns, eigen_exp_ns, eigen_log_ns,
                 finite ? "" : " (non-finite!)");
+  }
+
+  // 6. The realistic sensors' normal draws (issue 13's sensor cost): a lane
+  // group's NormalLanes against Boost's scalar draws from the same streams,
+  // every draw checked equal.
+  {
+    using W = simd::GroupVec;
+    constexpr int L = simd::kGroupLanes;
+    std::array<Rng, L> streams = [&]<std::size_t... I>(std::index_sequence<I...>) {
+      return std::array<Rng, L>{Rng(1000 + I)...};
+    }(std::make_index_sequence<L>{});
+    const long draws = std::max(100000L, static_cast<long>(duration * 200000.0));  // per lane, timed (summed)
+    NormalLanes<W, L> lanes(streams);
+    W acc{};
+    auto t = Clock::now();
+    for (long i = 0; i < draws; ++i) acc += lanes.next();
+    const double lane_ns = since(t) / (static_cast<double>(draws) * L) * 1e9;
+    double scalar_s = 0.0, scalar_acc = 0.0;
+    for (int l = 0; l < L; ++l) {
+      Rng rng = streams[static_cast<std::size_t>(l)];
+      boost::random::normal_distribution<double> normal;
+      t = Clock::now();
+      for (long i = 0; i < draws; ++i) scalar_acc += normal(rng);
+      scalar_s += since(t);
+    }
+    // The first 20 000 draws of every lane, each equal to Boost's.
+    bool same = std::isfinite(acc[0] + scalar_acc);
+    NormalLanes<W, L> check(streams);
+    std::array<Rng, L> ref = streams;
+    for (int i = 0; i < 20000 && same; ++i) {
+      const W z = check.next();
+      for (int l = 0; l < L; ++l) same = same && z[l] == boost::random::normal_distribution<double>{}(ref[static_cast<std::size_t>(l)]);
+    }
+    std::printf("normal draws (the sensors' noise), groups of %d: %.2f ns a lane-draw in lanes, %.2f ns a draw of Boost's "
+                "scalar ziggurat (%.2fx)%s\n",
+                L, lane_ns, scalar_s / (static_cast<double>(draws) * L) * 1e9,
+                scalar_s / (static_cast<double>(draws) * L) * 1e9 / lane_ns, same ? ", every draw equal" : " (DRAWS DIFFER!)");
+    if (!same) return 1;
   }
   return 0;
 }
