@@ -5,8 +5,9 @@
 // T, instantiated with T = double (the scalar path) and T = Vec (lanes).
 //
 // Vec is a GCC/Clang vector extension (portable C++ operators; the one
-// intrinsic is any()'s vptest with AVX2): without AVX the compiler splits it into SSE2 halves, with
-// -mavx2 (CMake RAISC_SIMD, the lane kernels only) it is one register.
+// intrinsic is any()'s vptest with AVX2): without AVX the compiler splits it
+// into SSE2 halves, with -mavx2 (CMake RAISC_SIMD, the lane kernels only) it
+// is one register.
 //
 // Bit-identity of the two paths: + - * / and sqrt are IEEE-rounded the same
 // in a vector lane and in a scalar register, the build has
@@ -126,17 +127,6 @@ RAISC_KERNEL double lane(double x, int) { return x; }
 RAISC_KERNEL double lane(Vec x, int i) { return x[i]; }
 
 // ---- pairs of lane values: 2 or 3 kLanes scenarios as one value -----------
-/// Two lane values advanced as one (a lane group: the lanes of a first,
-/// then b's; a and b are vectors, or b is itself a pair, which makes a
-/// triple of vectors). Every operation is applied to a
-/// and then to b, so the two halves' dependency chains alternate in the
-/// instruction stream and the core overlaps their latencies: HOSM-NSTSM's
-/// law is a chain of eight dependent exp and log (each ending in a
-/// division), which leaves a single vector's execution units mostly idle.
-/// Each half runs exactly the operations of a Vec, so a lane's bits do not
-/// change. (A 16-double GCC vector does the same arithmetic, but GCC builds
-/// its broadcasts through the stack, lane by lane: half the throughput of 8
-/// lanes on this project's VM.)
 /// A writable lane of a pair: GCC binds a reference to a vector's element,
 /// clang does not, so a pair's lane is written through this.
 template <class P, class E>
@@ -151,6 +141,17 @@ struct LaneRef {
   RAISC_KERNEL LaneRef& operator=(const LaneRef& o) { return *this = static_cast<E>(o); }
 };
 
+/// Two lane values advanced as one (a lane group: the lanes of a first,
+/// then b's; a and b are vectors, or b is itself a pair, which makes a
+/// triple of vectors). Every operation is applied to a
+/// and then to b, so the two halves' dependency chains alternate in the
+/// instruction stream and the core overlaps their latencies: HOSM-NSTSM's
+/// law is a chain of eight dependent exp and log (each ending in a
+/// division), which leaves a single vector's execution units mostly idle.
+/// Each half runs exactly the operations of a Vec, so a lane's bits do not
+/// change. (A 16-double GCC vector does the same arithmetic, but GCC builds
+/// its broadcasts through the stack, lane by lane: half the throughput of 8
+/// lanes on this project's VM.)
 template <class A, class B = A>
 struct Pair {
   A a;
