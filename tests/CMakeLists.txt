@@ -53,10 +53,11 @@ find_program(RAISC_CLANGXX NAMES clang++ clang++-14)
 set(RAISC_LANE_SOURCES ${PROJECT_SOURCE_DIR}/core/scenario/lane_simulator.cpp ${PROJECT_SOURCE_DIR}/core/road/harmonic_synthesis.cpp
                        ${CMAKE_CURRENT_SOURCE_DIR}/lane_simulator_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_lanes.cpp)
 if(RAISC_CLANGXX)
+  get_target_property(RAISC_EIGEN_INCLUDE Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
   add_test(NAME clang_lane_kernels
            COMMAND ${CMAKE_COMMAND} -DCLANGXX=${RAISC_CLANGXX} "-DFLAGS=${RAISC_LANE_FLAGS}" "-DSOURCES=${RAISC_LANE_SOURCES}"
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DLANES=${RAISC_LANES} -DGROUP_VECTORS=${RAISC_GROUP_VECTORS}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_clang.cmake)
+                   "-DEIGEN_INCLUDE=${RAISC_EIGEN_INCLUDE}" -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_clang.cmake)
 else()
   add_test(NAME clang_lane_kernels COMMAND ${CMAKE_COMMAND} -E echo "skipped: clang++ not found (scripts/setup.sh installs it)")
   set_tests_properties(clang_lane_kernels PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
