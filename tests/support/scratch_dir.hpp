@@ -27,13 +27,15 @@ class ScratchDirs {
   ScratchDirs(const ScratchDirs&) = delete;
   ScratchDirs& operator=(const ScratchDirs&) = delete;
   ~ScratchDirs() {
-    if (std::getenv("RAISC_KEEP_TEST_DIRS")) return;
+    // (a forked child that exits normally must not take its parent's)
+    if (std::getenv("RAISC_KEEP_TEST_DIRS") || ::getpid() != owner_) return;
     std::error_code ec;  // (nothing to throw from here)
     for (const auto& d : dirs_) std::filesystem::remove_all(d, ec);
   }
 
  private:
   ScratchDirs() = default;
+  pid_t owner_ = ::getpid();
   std::mutex m_;
   std::set<std::filesystem::path> dirs_;
 };
