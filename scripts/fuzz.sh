@@ -7,14 +7,7 @@
 #   scripts/fuzz.sh [SECONDS per target, default 60] [TARGET ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-RAISC_BUILD_DIR=build scripts/setup.sh >/dev/null
-for p in clang libclang-rt-14-dev; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="${missing:-} $p"
-done
-if [ -n "${missing:-}" ]; then
-  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
-  $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends $missing >&2
-fi
+RAISC_EXTRA_PACKAGES="libclang-rt-14-dev" RAISC_BUILD_DIR=build scripts/setup.sh >/dev/null  # (and clang)
 seconds="${1:-60}"; shift || true
 targets=("$@"); [ ${#targets[@]} -eq 0 ] && targets=(config study controller_database classifier_model numeric_csv bench_csv bench_design)
 build="${RAISC_FUZZ_BUILD_DIR:-build-fuzz}"

@@ -12,13 +12,12 @@
 #   RAISC_FUZZ_CASES=5000 scripts/sanitize.sh -R fuzz   # extra ctest arguments pass through
 set -euo pipefail
 cd "$(dirname "$0")/.."
-RAISC_BUILD_DIR=build scripts/setup.sh >/dev/null  # installs the packages (and builds the release tree)
+llvm=14  # LLVM's OpenMP runtime and Archer for the thread mode: libomp-$llvm-dev
+extra=""; [ "${RAISC_SANITIZER:-address}" = thread ] && extra="libomp-$llvm-dev"
+# Installs the packages (and builds the release tree).
+RAISC_EXTRA_PACKAGES="$extra" RAISC_BUILD_DIR=build scripts/setup.sh >/dev/null
 if [ "${RAISC_SANITIZER:-address}" = thread ]; then
-  dpkg-query -W -f='${Status}' libomp-14-dev 2>/dev/null | grep -q "install ok installed" || {
-    SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
-    $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends libomp-14-dev >&2
-  }
-  llvm_lib=/usr/lib/llvm-14/lib
+  llvm_lib=/usr/lib/llvm-$llvm/lib
   build="${RAISC_TSAN_BUILD_DIR:-build-tsan}"
   # GCC's OpenMP calls resolved by LLVM's libomp (it implements libgomp's
   # entry points), whose OMPT events Archer turns into TSan's happens-before.

@@ -4,12 +4,15 @@
 #
 #   scripts/setup.sh            # install missing packages, configure, build
 #   RAISC_BUILD_DIR=dir scripts/setup.sh
+#   RAISC_EXTRA_PACKAGES="a b" scripts/setup.sh   # and these too (fuzz.sh, sanitize.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make git pkg-config libeigen3-dev libnlopt-cxx-dev libceres-dev
           catch2 libyaml-cpp-dev libcli11-dev libboost-math-dev libboost-random-dev nlohmann-json3-dev libpagmo-dev python3 python3-matplotlib
           python3-scipy python3-pywt libopenmpi-dev openmpi-bin clang)
+read -r -a extra <<< "${RAISC_EXTRA_PACKAGES:-}"
+packages+=("${extra[@]}")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
