@@ -21,8 +21,8 @@ struct Run {
 };
 Run run(const std::string& args) {
   const fs::path dir = raisc::test::scratch("cli_test");
-  static int counter = 0;  // CTest runs cases in parallel processes: unique names
-  const std::string out = (dir / ("stdout_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".txt")).string();
+  static int counter = 0;  // (the directory is this process's own)
+  const std::string out = (dir / ("stdout_" + std::to_string(counter++) + ".txt")).string();
   const std::string cmd = std::string(RAISC_BINARY) + " " + args + " > " + out + " 2>&1";
   const int st = std::system(cmd.c_str());
   std::ifstream in(out);

@@ -340,10 +340,10 @@ int main(int argc, char** argv) {
       const W z = check.next();
       for (int l = 0; l < L; ++l) same = same && z[l] == boost::random::normal_distribution<double>{}(ref[static_cast<std::size_t>(l)]);
     }
+    const double scalar_ns = scalar_s / (static_cast<double>(draws) * L) * 1e9;
     std::printf("normal draws (the sensors' noise), groups of %d: %.2f ns a lane-draw in lanes, %.2f ns a draw of Boost's "
                 "scalar ziggurat (%.2fx)%s\n",
-                L, lane_ns, scalar_s / (static_cast<double>(draws) * L) * 1e9,
-                scalar_s / (static_cast<double>(draws) * L) * 1e9 / lane_ns, same ? ", every draw equal" : " (DRAWS DIFFER!)");
+                L, lane_ns, scalar_ns, scalar_ns / lane_ns, same ? ", every draw equal" : " (DRAWS DIFFER!)");
     if (!same) return 1;
   }
   return 0;
