@@ -12,11 +12,16 @@
 #   RAISC_FUZZ_CASES=5000 scripts/sanitize.sh -R fuzz   # extra ctest arguments pass through
 set -euo pipefail
 cd "$(dirname "$0")/.."
+sanitizer="${RAISC_SANITIZER:-address}"
+case "$sanitizer" in
+  address | thread) ;;
+  *) echo "scripts/sanitize.sh: RAISC_SANITIZER=$sanitizer: must be address (the default: ASan + UBSan) or thread" >&2; exit 2 ;;
+esac
 llvm=14  # LLVM's OpenMP runtime and Archer for the thread mode: libomp-$llvm-dev
-extra=""; [ "${RAISC_SANITIZER:-address}" = thread ] && extra="libomp-$llvm-dev"
+extra=""; [ "$sanitizer" = thread ] && extra="libomp-$llvm-dev"
 # Installs the packages (and builds the release tree).
 RAISC_EXTRA_PACKAGES="$extra" RAISC_BUILD_DIR=build scripts/setup.sh >/dev/null
-if [ "${RAISC_SANITIZER:-address}" = thread ]; then
+if [ "$sanitizer" = thread ]; then
   llvm_lib=/usr/lib/llvm-$llvm/lib
   build="${RAISC_TSAN_BUILD_DIR:-build-tsan}"
   # GCC's OpenMP calls resolved by LLVM's libomp (it implements libgomp's
