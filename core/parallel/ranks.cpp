@@ -112,14 +112,12 @@ ParallelSession::ParallelSession(int& argc, char**& argv) {
   int provided = 0;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
   mpi_started = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &mutable_world().rank_);  // so that only the root reports an error below
+  MPI_Comm_size(MPI_COMM_WORLD, &mutable_world().size_);
   if (provided < MPI_THREAD_SERIALIZED) {
-    MPI_Finalize();
-    mpi_started = false;
     throw ParallelLaunchError("this MPI library does not offer MPI_THREAD_SERIALIZED (it offers level " +
                               std::to_string(provided) + "); raisc's threads need it");
   }
-  MPI_Comm_rank(MPI_COMM_WORLD, &mutable_world().rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &mutable_world().size_);
   // Every rank's C math library must give the root's bits (another CPU's
   // variants of exp, sin, ... would make a task's result depend on the rank
   // that ran it): the lowest rank whose identity differs, or size.
@@ -132,8 +130,6 @@ ParallelSession::ParallelSession(int& argc, char**& argv) {
     int odd = root == mine.value() ? n : me, first = n;
     MPI_Allreduce(&odd, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
     if (first < n) {
-      MPI_Finalize();
-      mpi_started = false;
       throw ParallelLaunchError(
           "MPI rank " + std::to_string(first) + "'s C math library is not rank 0's (another version, or other bits on its CPU; " +
           (me == first ? "this rank: " + math_library_identity() : "rank 0: " + math_library_identity()) +
@@ -158,6 +154,19 @@ ParallelSession::ParallelSession(int& argc, char**& argv) {
                               " MPI ranks, but this raisc was built without MPI: each rank would run the whole job "
                               "alone and write the same files. Install libopenmpi-dev and rebuild (scripts/setup.sh "
                               "finds it), or run raisc without mpirun");
+#endif
+}
+
+void finish_failed_launch() {
+#ifdef RAISC_WITH_MPI
+  if (!mpi_started) return;
+  // Every rank waits here until the root has reported the error, then all
+  // finalize: a rank that exited with its error first would have the
+  // launcher abort the job, and the root killed before its message
+  // (mpi_math-library caught this under load).
+  MPI_Barrier(MPI_COMM_WORLD);
+  MPI_Finalize();
+  mpi_started = false;
 #endif
 }
 

@@ -67,11 +67,18 @@ struct ParallelLaunchError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// After a ParallelLaunchError, once the root has reported it: every rank
+/// meets the others and ends MPI, so no rank exits (and has the launcher
+/// abort the job) before the root's message is out. Nothing without MPI.
+void finish_failed_launch();
+
 /// Starts MPI for the life of the program (main), or, in a build without
 /// MPI, checks that no launcher started several copies of this process.
 class ParallelSession {
  public:
-  /// Throws ParallelLaunchError when the launch cannot work.
+  /// Throws ParallelLaunchError when the launch cannot work; MPI is then
+  /// still running, for the caller to report on the root and then call
+  /// finish_failed_launch().
   ParallelSession(int& argc, char**& argv);
   ~ParallelSession();
   ParallelSession(const ParallelSession&) = delete;

@@ -111,7 +111,8 @@ int main(int argc, char** argv) {
   try {
     session.emplace(argc, argv);
   } catch (const raisc::ParallelLaunchError& e) {
-    if (raisc::Ranks::world().root()) std::cerr << "raisc: error: " << e.what() << "\n";  // said once
+    if (raisc::Ranks::world().root()) std::cerr << "raisc: error: " << e.what() << std::endl;  // said once
+    raisc::finish_failed_launch();
     return raisc::cli::kExitBadInput;
   }
   return run_cli(argc, argv);
