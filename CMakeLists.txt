@@ -93,12 +93,18 @@ if(RAISC_LANES STREQUAL "auto")  # RAISC_SIMD off: the portable width
   set(RAISC_LANES 4)
 endif()
 # The vectors of the widest lane group (core/simd/lanes.hpp, kGroupVectors):
-# three where the lane kernels are AVX2's 4-lane registers (measured faster
-# per lane than two, docs/tuning.md), two otherwise (AVX-512, SSE2 halves:
-# not measured with three).
-set(RAISC_GROUP_VECTORS 2)
-if(RAISC_SIMD AND RAISC_HAVE_AVX2 AND RAISC_LANES EQUAL 4)
-  set(RAISC_GROUP_VECTORS 3)
+# auto is three with 4 lanes a vector, in AVX2's registers or SSE2's halves
+# (both measured faster per lane than two, docs/tuning.md), two otherwise
+# (AVX-512's 8 lanes, RAISC_LANES=2: not measured with three). Results do
+# not depend on it.
+set(RAISC_GROUP_VECTORS auto CACHE STRING "vectors in the widest lane group: 2, 3, or auto")
+if(RAISC_GROUP_VECTORS STREQUAL "auto")
+  set(RAISC_GROUP_VECTORS 2)
+  if(RAISC_LANES EQUAL 4)
+    set(RAISC_GROUP_VECTORS 3)
+  endif()
+elseif(NOT RAISC_GROUP_VECTORS MATCHES "^[23]$")
+  message(FATAL_ERROR "RAISC_GROUP_VECTORS = ${RAISC_GROUP_VECTORS}: must be 2, 3 or auto")
 endif()
 add_compile_definitions(RAISC_LANES=${RAISC_LANES} RAISC_GROUP_VECTORS=${RAISC_GROUP_VECTORS})
 message(STATUS "raisc: ${RAISC_LANES} lanes, groups of ${RAISC_GROUP_VECTORS} vectors, lane flags ${RAISC_LANE_FLAGS}")

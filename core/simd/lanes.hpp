@@ -177,13 +177,14 @@ inline constexpr int kPairLanes = 2 * kLanes;
 using TripleVec = Pair<Vec, PairVec>;
 inline constexpr int kTripleLanes = 3 * kLanes;
 /// The vectors of the widest lane group (CMake's RAISC_GROUP_VECTORS, one
-/// value for every translation unit). Three where the lane kernels are
-/// AVX2's 4-lane registers: on the EPYC VM a triple advanced HOSM-NSTSM's
-/// closed loop on one road at 31.9-32.4 M lane-steps/s against a pair's
-/// 27.1-27.2 (build/bench_lanes 2 12 against 2 8, interleaved), and a swarm
-/// of 20 is then one group per core (12 + 8) instead of 8 + 8 + 4; four
-/// vectors were slower still. Two otherwise (AVX-512's 8 lanes, SSE2
-/// halves): three were not measured there (docs/tuning.md).
+/// value for every translation unit). By default three with 4 lanes a
+/// vector: on the EPYC VM, in AVX2's registers a triple advanced
+/// HOSM-NSTSM's closed loop on one road at 31.9-32.4 M lane-steps/s against
+/// a pair's 27.1-27.2 (build/bench_lanes 2 12 against 2 8, interleaved), and
+/// a swarm of 20 is then one group per core (12 + 8) instead of 8 + 8 + 4;
+/// four vectors were slower still; on SSE2's halves a triple was as fast a
+/// lane for HOSM-NSTSM and 1.14x for skyhook and I-HOSM. Two otherwise
+/// (AVX-512's 8 lanes, RAISC_LANES=2): three not measured (docs/tuning.md).
 inline constexpr int kGroupVectors = RAISC_GROUP_VECTORS;
 static_assert(kGroupVectors == 2 || kGroupVectors == 3, "RAISC_GROUP_VECTORS must be 2 or 3");
 inline constexpr int kGroupLanes = kGroupVectors * kLanes;
