@@ -9,12 +9,15 @@
 
 #include <cstring>
 #include <map>
+#include <new>
+#include <utility>
 #include <stdexcept>
 
 #include "core/parallel/bytes.hpp"
 #include "core/parallel/ranks.hpp"
 #include "core/parallel/task_batcher.hpp"
 #include "core/parallel/task_pool.hpp"
+#include "core/scenario/metric_columns.hpp"
 #include "optimize/evaluation/batch_evaluator.hpp"
 #include "optimize/tuning/tuning_problem.hpp"
 
@@ -34,6 +37,41 @@ TEST_CASE("launcher_ranks reads what mpirun, srun and hydra set", "[parallel]") 
   CHECK(with({{"OMPI_COMM_WORLD_SIZE", "x"}}) == 1);   // not a number: no launcher
   CHECK(with({{"OMPI_COMM_WORLD_SIZE", "-2"}}) == 1);
   CHECK(with({{"OMPI_COMM_WORLD_SIZE", "99999999999"}}) == 1);
+}
+
+TEST_CASE("a run's outcome as message bytes: every field back, and equal results give equal bytes", "[parallel]") {
+  // Two results alike in every field, built where the memory held other
+  // bytes: Metrics has padding after its bool, and a struct copied whole
+  // into the message carried those bytes (a clang build's lane and scalar
+  // tuning pieces differed so).
+  auto outcome_in = [](unsigned char fill) {
+    alignas(SimResult) static unsigned char buffer[2][sizeof(SimResult)];
+    unsigned char* at = buffer[fill & 1];
+    std::memset(at, fill, sizeof(SimResult));
+    auto* r = new (at) SimResult;
+    r->status = SimStatus::diverged;
+    r->message = "diverged at t = 1.5 s";
+    double v = 0.5;
+    for (const auto& c : metric_columns()) r->metrics.*c.field = (v += 0.25);
+    r->metrics.constraints_ok = true;
+    ByteWriter w;
+    put_run_outcome(w, *r);
+    SimResult copy = *r;
+    r->~SimResult();
+    return std::make_pair(w.take(), copy);
+  };
+  const auto [a, ra] = outcome_in(0x00);
+  const auto [b, rb] = outcome_in(0xAB);
+  CHECK(a == b);
+  ByteReader reader(a);
+  const SimResult back = get_run_outcome(reader);
+  CHECK(reader.done());
+  CHECK(back.status == ra.status);
+  CHECK(back.message == ra.message);
+  CHECK(back.metrics == ra.metrics);
+  const std::string cut = a.substr(0, a.size() - 1);
+  ByteReader short_reader(cut);
+  CHECK_THROWS(get_run_outcome(short_reader));
 }
 
 TEST_CASE("message bytes carry doubles exactly and refuse a short message", "[parallel]") {

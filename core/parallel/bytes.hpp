@@ -1,7 +1,11 @@
 #pragma once
 // Bytes of a message between ranks (core/parallel): values written as their
 // exact bit patterns, so a double sent is the double received. Both ends are
-// the same binary (the journal and the cache key already require it).
+// the same binary (the journal and the cache key already require it). Only
+// numbers and enums are written whole: a struct's padding bytes are
+// indeterminate, so equal structs could give other bytes (Metrics did, after
+// its bool, in a clang build); a struct is written field by field
+// (put_run_outcome, core/scenario/metric_columns.hpp).
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -14,7 +18,7 @@ class ByteWriter {
  public:
   template <class T>
   ByteWriter& put(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
+    static_assert(std::is_arithmetic_v<T> || std::is_enum_v<T>, "write a struct field by field (its padding)");
     bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
     return *this;
   }
@@ -36,7 +40,7 @@ class ByteReader {
   explicit ByteReader(std::string&&) = delete;  // it reads in place: the bytes must outlive it
   template <class T>
   T get() {
-    static_assert(std::is_trivially_copyable_v<T>);
+    static_assert(std::is_arithmetic_v<T> || std::is_enum_v<T>, "read a struct field by field");
     need(sizeof(T));
     T v;
     std::memcpy(&v, b_.data() + at_, sizeof v);

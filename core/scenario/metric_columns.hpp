@@ -1,10 +1,12 @@
 #pragma once
 // The metric columns of every table that reports closed-loop runs (raisc
 // simulate, a simulate stage's rows, its summary): one list of name with
-// unit, meaning and accessor, so each metric is spelled once.
+// unit, meaning and field, so each metric is spelled once. The same list
+// writes a run's metrics into a message between ranks, field by field.
 #include <string>
 #include <vector>
 
+#include "core/parallel/bytes.hpp"
 #include "core/scenario/sim_result.hpp"
 
 namespace raisc {
@@ -12,7 +14,7 @@ namespace raisc {
 struct MetricColumn {
   const char* name;  ///< column name, the unit as its suffix (_m_s2, _m, _N; ratios bare)
   const char* doc;
-  double (*get)(const Metrics&);
+  double Metrics::*field;
 };
 
 /// The numeric metrics, in table order; `constraints_ok` follows them.
@@ -23,6 +25,12 @@ std::string metric_columns_header();
 std::string metric_columns_row(const Metrics& m);
 /// The row of a run that produced no metrics: empty fields, constraints_ok false.
 std::string metric_columns_blank();
+/// A run's status, message and metrics as message bytes (t_end and steps
+/// are not sent): every metric of metric_columns() and constraints_ok,
+/// field by field, so equal results give equal bytes.
+void put_run_outcome(ByteWriter& w, const SimResult& r);
+/// What put_run_outcome wrote (t_end and steps 0).
+SimResult get_run_outcome(ByteReader& r);
 /// The metrics a summary reports (mean and 95 % CI over replicates).
 const std::vector<std::string>& summary_metrics();
 

@@ -2,6 +2,7 @@
 
 #include "core/config/work_limits.hpp"
 #include "core/parallel/bytes.hpp"
+#include "core/scenario/metric_columns.hpp"
 #include "optimize/evaluation/batch_evaluator.hpp"
 #include "optimize/tuning/optimizer_registry.hpp"
 
@@ -48,16 +49,14 @@ std::vector<SimResult> passive_runs(const ScenarioConfig& base, const std::vecto
   passive.controller.type = "passive";
   const auto bytes = eval.map(seeds.size(), [&](std::size_t k) {
     const SimResult r = run_realisation(passive, seeds[k], scatter).result;
-    return ByteWriter().put(r.status).put_text(r.message).put(r.metrics).take();
+    ByteWriter w;
+    put_run_outcome(w, r);
+    return w.take();
   });
   std::vector<SimResult> out;
   for (const auto& b : bytes) {
     ByteReader r(b);
-    SimResult s;
-    s.status = r.get<SimStatus>();
-    s.message = r.get_text();
-    s.metrics = r.get<Metrics>();
-    out.push_back(s);
+    out.push_back(get_run_outcome(r));
   }
   return out;
 }

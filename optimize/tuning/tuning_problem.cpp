@@ -6,6 +6,7 @@
 #include "core/parallel/bytes.hpp"
 #include "core/random/rng.hpp"
 #include "core/scenario/lane_simulator.hpp"
+#include "core/scenario/metric_columns.hpp"
 
 namespace raisc {
 
@@ -91,7 +92,10 @@ namespace {
 enum class PieceKind : std::uint8_t { config_error = 0, ran = 1 };
 
 std::string ran_piece(const SimResult& r) {
-  return ByteWriter().put(PieceKind::ran).put(r.status).put_text(r.message).put(r.metrics).take();
+  ByteWriter w;
+  w.put(PieceKind::ran);
+  put_run_outcome(w, r);
+  return w.take();
 }
 std::string config_error_piece(const ConfigError& err) {
   return ByteWriter().put(PieceKind::config_error).put_text(err.what()).take();
@@ -149,9 +153,10 @@ GainScore TuningProblem::score_of(const std::vector<std::string>& pieces) const 
   for (const std::string& piece : pieces) {
     ByteReader r(piece);
     if (r.get<PieceKind>() == PieceKind::config_error) return fail(r.get_text());
-    const auto status = r.get<SimStatus>();
-    const std::string message = r.get_text();
-    const auto m = r.get<Metrics>();
+    const SimResult run = get_run_outcome(r);
+    const SimStatus status = run.status;
+    const std::string& message = run.message;
+    const Metrics& m = run.metrics;
     out.runs.push_back(m);
     if (status != SimStatus::ok) return fail(message);
     sum += s_.objective == "rms_body_acc" ? m.rms_body_acc : m.rms_body_acc_wk;
