@@ -68,7 +68,8 @@ add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
 
 # cmake --install and find_package(raisc) from another project.
 add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                                       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+                                       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                                       -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 
 # MPI (docs/scaling.md): the task pool on 1-3 ranks and whole runs against
 # the single-process files. Built without MPI, they are skipped and say why.

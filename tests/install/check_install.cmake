@@ -1,6 +1,8 @@
 # Installs the build into a scratch prefix, builds tests/install/consumer
 # against it with find_package(raisc) and runs it. Run as
-#   cmake -DBUILD_DIR=<build> -DSOURCE_DIR=<tree> -DWORK_DIR=<scratch> -P check_install.cmake
+#   cmake -DBUILD_DIR=<build> -DSOURCE_DIR=<tree> -DWORK_DIR=<scratch> -DCXX_COMPILER=<c++> -P check_install.cmake
+# The consumer is built with the build's own C++ compiler: its OpenMP
+# runtime is the library's (GCC's libgomp, clang's libomp).
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
                 RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -17,7 +19,7 @@ foreach(f bin/raisc include/raisc/core/scenario/run_scenario.hpp lib/cmake/raisc
   endif()
 endforeach()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/consumer -B ${WORK_DIR}/consumer
-                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
+                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "configuring the consumer failed:\n${out}\n${err}")
