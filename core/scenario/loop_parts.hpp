@@ -95,10 +95,19 @@ auto plant_finite(const PlantStateT<T>& s) {
 }
 /// The divergence rule of a run: a non-finite or runaway state (|x| > 1e3 m
 /// or |F_a| > 1e9 N); a bool, or a lane mask for simd::Vec.
+/// The terms are joined with | (no short circuit), which lane masks need;
+/// for T = double clang would warn of | on bools, which is meant here.
 template <class T>
 auto plant_diverged(const PlantStateT<T>& s) {
   const auto finite = plant_finite(s);
+#ifdef __clang__
+#pragma clang diagnostic push
+#pragma clang diagnostic ignored "-Wbitwise-instead-of-logical"
+#endif
   return (finite == decltype(finite){}) | (simd::abs(s.xb) > 1e3) | (simd::abs(s.xw) > 1e3) | (simd::abs(s.fa) > 1e9);
+#ifdef __clang__
+#pragma clang diagnostic pop
+#endif
 }
 
 }  // namespace raisc
