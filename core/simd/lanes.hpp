@@ -4,8 +4,9 @@
 // unit: everything else is written once as a template over the value type
 // T, instantiated with T = double (the scalar path) and T = Vec (lanes).
 //
-// Vec is a GCC/Clang vector extension (portable C++ operators; the one
-// intrinsic is any()'s vptest with AVX2): without AVX the compiler splits it
+// Vec is a GCC/Clang vector extension (portable C++ operators; the only
+// intrinsics are any()'s vptest with AVX2 and trunc()'s vroundpd / vrndscalepd
+// with AVX2 or AVX-512): without AVX the compiler splits it
 // into SSE2 halves, with -mavx2 (CMake RAISC_SIMD, the lane kernels only) it
 // is one register.
 //
@@ -395,22 +396,50 @@ RAISC_KERNEL double round_half_away(double x) {
   const double t = static_cast<double>(static_cast<long long>(x + std::copysign(0.49999999999999994, x)));
   return std::copysign(t, x);
 }
-/// The same per lane: the truncation as round_int (exact for |v| < 2^51)
-/// stepped back towards zero where it rounded away; a lane of |x| >= 2^50
-/// (or NaN) sends the whole vector through the scalar form, lane by lane.
+/// Each lane rounded toward zero, exactly (inf and NaN pass): one
+/// vroundpd (vrndscalepd with AVX-512) where the lane kernels have SSE4.1's
+/// rounding instruction, as the AVX2 and AVX-512 builds do; kNativeTrunc
+/// says whether.
+#if defined(__AVX2__) && (RAISC_LANES == 2 || RAISC_LANES == 4 || (RAISC_LANES == 8 && defined(__AVX512F__)))
+inline constexpr bool kNativeTrunc = true;
+RAISC_KERNEL Vec trunc(Vec x) {
+#if RAISC_LANES == 2
+  return (Vec)_mm_round_pd((__m128d)x, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+#elif RAISC_LANES == 4
+  return (Vec)_mm256_round_pd((__m256d)x, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+#else
+  return (Vec)_mm512_roundscale_pd((__m512d)x, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+#endif
+}
+#else
+inline constexpr bool kNativeTrunc = false;
+#endif
+template <class A, class B> RAISC_KERNEL Pair<A, B> trunc(Pair<A, B> x) { return {trunc(x.a), trunc(x.b)}; }
+
+/// The same per lane. With kNativeTrunc, trunc(x + copysign(0.5 - 2^-54,
+/// x)) as written above, for every x (|x| >= 2^52 is whole and the addition
+/// leaves it so; between 2^51 and 2^52 it rounds to the next half as the
+/// scalar form's does); otherwise the truncation as round_int (exact for
+/// |v| < 2^51) stepped back towards zero where it rounded away, and a lane
+/// of |x| >= 2^50 (or NaN) sends the whole vector through the scalar form,
+/// lane by lane.
 template <class T> RAISC_KERNEL T round_half_away(T x) {
-  if (any(~(abs(x) < 0x1p50))) {
-    double v[sizeof(T) / sizeof(double)];
-    std::memcpy(v, &x, sizeof v);
-    for (double& e : v) e = round_half_away(e);
-    T r;
-    std::memcpy(&r, v, sizeof r);
-    return r;
-  }
   const T v = x + copysign(broadcast(0.49999999999999994, T{}), x);
-  const T n = detail::round_int(v);
-  const T t = select(abs(n) > abs(v), n - sign(v), n);
-  return copysign(t, x);
+  if constexpr (kNativeTrunc) {
+    return copysign(trunc(v), x);
+  } else {
+    if (any(~(abs(x) < 0x1p50))) {
+      double w[sizeof(T) / sizeof(double)];
+      std::memcpy(w, &x, sizeof w);
+      for (double& e : w) e = round_half_away(e);
+      T r;
+      std::memcpy(&r, w, sizeof r);
+      return r;
+    }
+    const T n = detail::round_int(v);
+    const T t = select(abs(n) > abs(v), n - sign(v), n);
+    return copysign(t, x);
+  }
 }
 
 // ---- structs of lanes: S<double> per lane <-> S<W> ------------------------
