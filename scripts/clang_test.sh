@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 # OpenMP) and builds the release tree.
 RAISC_EXTRA_PACKAGES="libomp-dev" RAISC_BUILD_DIR=build scripts/setup.sh >/dev/null
 build="${RAISC_CLANG_BUILD_DIR:-build-clang}"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >&2
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ >&2
 cmake --build "$build" -j"$(nproc)" >&2
 cd "$build"
 ctest --output-on-failure -j"$(nproc)" "$@"

@@ -7,7 +7,7 @@
 #   scripts/fuzz.sh [SECONDS per target, default 60] [TARGET ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-RAISC_EXTRA_PACKAGES="libclang-rt-14-dev" RAISC_BUILD_DIR=build scripts/setup.sh >/dev/null  # (and clang)
+RAISC_EXTRA_PACKAGES="libclang-rt-dev" RAISC_BUILD_DIR=build scripts/setup.sh >/dev/null  # (and clang; the default clang's runtimes)
 seconds="${1:-60}"; shift || true
 targets=("$@"); [ ${#targets[@]} -eq 0 ] && targets=(config study controller_database classifier_model numeric_csv bench_csv bench_design)
 build="${RAISC_FUZZ_BUILD_DIR:-build-fuzz}"

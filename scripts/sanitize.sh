@@ -17,12 +17,13 @@ case "$sanitizer" in
   address | thread) ;;
   *) echo "scripts/sanitize.sh: RAISC_SANITIZER=$sanitizer: must be address (the default: ASan + UBSan) or thread" >&2; exit 2 ;;
 esac
-llvm=14  # LLVM's OpenMP runtime and Archer for the thread mode: libomp-$llvm-dev
-extra=""; [ "$sanitizer" = thread ] && extra="libomp-$llvm-dev"
+# The thread mode needs LLVM's OpenMP runtime and Archer: libomp-dev, the
+# default clang's (setup.sh installs that clang).
+extra=""; [ "$sanitizer" = thread ] && extra="libomp-dev"
 # Installs the packages (and builds the release tree).
 RAISC_EXTRA_PACKAGES="$extra" RAISC_BUILD_DIR=build scripts/setup.sh >/dev/null
 if [ "$sanitizer" = thread ]; then
-  llvm_lib=/usr/lib/llvm-$llvm/lib
+  llvm_lib=/usr/lib/llvm-$(clang -dumpversion | cut -d. -f1)/lib
   build="${RAISC_TSAN_BUILD_DIR:-build-tsan}"
   # GCC's OpenMP calls resolved by LLVM's libomp (it implements libgomp's
   # entry points), whose OMPT events Archer turns into TSan's happens-before.
