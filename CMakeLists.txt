@@ -59,11 +59,14 @@ message(STATUS "raisc: MPI ${RAISC_MPI}")
 # vector. With RAISC_SIMD (default ON) the lane translation units (the lane
 # simulator, its test and benchmark) are built for what this machine runs:
 # -mavx512f and 8 lanes, or -mavx2 and 4 (one register per vector);
-# otherwise the same code runs on SSE2 halves. The rest of the build keeps the baseline
+# without either (or with RAISC_SIMD off) auto is 2 lanes, SSE2's own
+# registers, which measured 2.2x faster than 4 lanes on SSE2 halves
+# (docs/tuning.md). A width set by hand wider than the registers runs on
+# halves. The rest of the build keeps the baseline
 # instruction set (Ceres and Eigen's alignment must match the Debian
 # libraries). Results do not depend on either choice (IEEE operations,
 # -ffp-contract=off).
-set(RAISC_LANES auto CACHE STRING "doubles per lane vector: 2, 4, 8, or auto (8 with AVX-512F, else 4)")
+set(RAISC_LANES auto CACHE STRING "doubles per lane vector: 2, 4, 8, or auto (8 with AVX-512F, 4 with AVX2, else 2)")
 option(RAISC_SIMD "build the lane kernels for AVX2 / AVX-512F when this machine has it" ON)
 # A lane translation unit that includes Eigen (a test, a benchmark) keeps the
 # rest of the build's Eigen alignment, so Eigen types have one layout.
@@ -78,9 +81,11 @@ if(RAISC_SIMD)
                         RAISC_HAVE_AVX512F)
   unset(CMAKE_REQUIRED_FLAGS)
   if(RAISC_LANES STREQUAL "auto")
-    set(RAISC_LANES 4)
+    set(RAISC_LANES 2)
     if(RAISC_HAVE_AVX512F)
       set(RAISC_LANES 8)
+    elseif(RAISC_HAVE_AVX2)
+      set(RAISC_LANES 4)
     endif()
   endif()
   if(RAISC_LANES EQUAL 8 AND RAISC_HAVE_AVX512F)  # one 512-bit register per vector
@@ -89,19 +94,19 @@ if(RAISC_SIMD)
     list(APPEND RAISC_LANE_FLAGS -mavx2)
   endif()
 endif()
-if(RAISC_LANES STREQUAL "auto")  # RAISC_SIMD off: the portable width
-  set(RAISC_LANES 4)
+if(RAISC_LANES STREQUAL "auto")  # RAISC_SIMD off: the portable width, SSE2's registers
+  set(RAISC_LANES 2)
 endif()
 # The vectors of the widest lane group (core/simd/lanes.hpp, kGroupVectors):
-# auto is three with 4 lanes a vector, in AVX2's registers or SSE2's halves
-# (both measured faster per lane than two, docs/tuning.md), two otherwise
-# (AVX-512's 8 lanes, RAISC_LANES=2: not measured with three). Results do
-# not depend on it.
+# auto is three with 4 lanes a vector (AVX2's registers or SSE2's halves)
+# and with 2 (SSE2's registers), each measured faster per lane than two
+# (docs/tuning.md); two with AVX-512's 8 lanes (not measured with three).
+# Results do not depend on it.
 set(RAISC_GROUP_VECTORS auto CACHE STRING "vectors in the widest lane group: 2, 3, or auto")
 if(RAISC_GROUP_VECTORS STREQUAL "auto")
-  set(RAISC_GROUP_VECTORS 2)
-  if(RAISC_LANES EQUAL 4)
-    set(RAISC_GROUP_VECTORS 3)
+  set(RAISC_GROUP_VECTORS 3)
+  if(RAISC_LANES EQUAL 8)
+    set(RAISC_GROUP_VECTORS 2)
   endif()
 elseif(NOT RAISC_GROUP_VECTORS MATCHES "^[23]$")
   message(FATAL_ERROR "RAISC_GROUP_VECTORS = ${RAISC_GROUP_VECTORS}: must be 2, 3 or auto")

@@ -240,7 +240,7 @@ TEST_CASE("lanes: the sensors in lanes give each lane's SensorBank readings bit 
       long differ = 0, held = 0;
       double last_body = 0.0;
       for (int k = 0; k < 5000; ++k) {
-        if (k == 2500) live[3] = false;  // a finished lane: its readings are not read, the others keep their streams
+        if (k == 2500) live[L - 1] = false;  // a finished lane: its readings are not read, the others keep their streams
         W ba{}, wa{}, st{}, f{};
         std::vector<SensorReadings> ref(L);
         for (int l = 0; l < L; ++l) {
@@ -280,9 +280,9 @@ TEST_CASE("lanes: the sensors in lanes give each lane's SensorBank readings bit 
     REQUIRE(SensorLanes<W, L>::applies(suites, banks));
     SensorSuite other = s;
     other.stroke.noise *= 2;
-    suites[5] = &other;
+    suites[L - 1] = &other;
     CHECK_FALSE(SensorLanes<W, L>::applies(suites, banks));
-    suites[5] = &s;
+    suites[L - 1] = &s;
     banks[2] = nullptr;
     CHECK_FALSE(SensorLanes<W, L>::applies(suites, banks));
   };
@@ -332,7 +332,9 @@ TEST_CASE("lane simulator: a diverging lane is masked, its neighbours and its ow
   // tyre or hydraulic mode, which lanes 1 and 2 carry.
   // With 2 kLanes scenarios (one pair group) lane kLanes + 2, in the second
   // vector, diverges as well; with 3 kLanes (a triple group) also lane
-  // 2 kLanes + 2, in the third.
+  // 2 kLanes + 2, in the third. Lanes past the group are left out (with 2
+  // lanes a vector, lane 2 is the second vector's and 4 the third's).
+  const std::pair<int, double> stiff[] = {{1, 1000.0}, {2, 500.0}, {simd::kLanes + 2, 700.0}, {simd::kPairLanes + 2, 600.0}};
   for (const int lanes : {simd::kLanes, simd::kPairLanes, simd::kTripleLanes})
   for (const std::string controller : {"hosm", "skyhook", "passive"}) {
     std::vector<ScenarioConfig> cfgs;
@@ -341,10 +343,9 @@ TEST_CASE("lane simulator: a diverging lane is masked, its neighbours and its ow
       c.simulation.dt = c.simulation.control_period = 2e-3;
       cfgs.push_back(c);
     }
-    cfgs[1].vehicle.tire_stiffness *= 1000.0;
-    cfgs[2].vehicle.tire_stiffness *= 500.0;
-    if (lanes > simd::kLanes) cfgs[static_cast<std::size_t>(simd::kLanes + 2)].vehicle.tire_stiffness *= 700.0;
-    if (lanes > simd::kPairLanes) cfgs[static_cast<std::size_t>(simd::kPairLanes + 2)].vehicle.tire_stiffness *= 600.0;
+    int diverging = 0;
+    for (const auto& [lane, factor] : stiff)
+      if (lane < lanes) cfgs[static_cast<std::size_t>(lane)].vehicle.tire_stiffness *= factor, ++diverging;
     std::vector<std::unique_ptr<PreparedRun>> runs;
     for (const auto& c : cfgs) runs.push_back(prepare_run(c, DesignModel{ScenarioConfig{}.vehicle, c.actuator}));
     run_prepared(runs);
@@ -356,8 +357,9 @@ TEST_CASE("lane simulator: a diverging lane is masked, its neighbours and its ow
       bad += scalar.result.status != SimStatus::ok;
     }
     INFO(controller << ", " << lanes << " lanes");
-    CHECK(bad == (lanes > simd::kPairLanes ? 4 : lanes > simd::kLanes ? 3 : 2));
-    CHECK(runs[1]->run.result.t_end != runs[2]->run.result.t_end);  // masked at different steps
+    CHECK(bad == diverging);
+    CHECK(diverging >= (lanes > simd::kPairLanes ? 3 : lanes > simd::kLanes ? 2 : 1));  // one a vector at least
+    if (lanes > 2) CHECK(runs[1]->run.result.t_end != runs[2]->run.result.t_end);  // masked at different steps
     CHECK(runs[0]->run.result.status == SimStatus::ok);
   }
 }

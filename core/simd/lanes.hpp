@@ -36,7 +36,7 @@
 #ifndef RAISC_LANES
 #define RAISC_LANES 4
 #endif
-#ifndef RAISC_GROUP_VECTORS  // CMakeLists.txt: 3 with AVX2's 4 lanes, else 2
+#ifndef RAISC_GROUP_VECTORS  // CMakeLists.txt: 3 with 2 or 4 lanes, 2 with 8
 #define RAISC_GROUP_VECTORS 2
 #endif
 
@@ -178,14 +178,16 @@ inline constexpr int kPairLanes = 2 * kLanes;
 using TripleVec = Pair<Vec, PairVec>;
 inline constexpr int kTripleLanes = 3 * kLanes;
 /// The vectors of the widest lane group (CMake's RAISC_GROUP_VECTORS, one
-/// value for every translation unit). By default three with 4 lanes a
+/// value for every translation unit). By default three with 2 or 4 lanes a
 /// vector: on the EPYC VM, in AVX2's registers a triple advanced
 /// HOSM-NSTSM's closed loop on one road at 31.9-32.4 M lane-steps/s against
 /// a pair's 27.1-27.2 (build/bench_lanes 2 12 against 2 8, interleaved), and
 /// a swarm of 20 is then one group per core (12 + 8) instead of 8 + 8 + 4;
 /// four vectors were slower still; on SSE2's halves a triple was as fast a
-/// lane for HOSM-NSTSM and 1.14x for skyhook and I-HOSM. Two otherwise
-/// (AVX-512's 8 lanes, RAISC_LANES=2): three not measured (docs/tuning.md).
+/// lane for HOSM-NSTSM and 1.14x for skyhook and I-HOSM; with 2 lanes in
+/// SSE2's registers (RAISC_LANES=2, the default without AVX2) a triple was
+/// 1.01-1.20x a pair's per lane for HOSM-NSTSM. Two with AVX-512's 8
+/// lanes: three not measured (docs/tuning.md).
 inline constexpr int kGroupVectors = RAISC_GROUP_VECTORS;
 static_assert(kGroupVectors == 2 || kGroupVectors == 3, "RAISC_GROUP_VECTORS must be 2 or 3");
 inline constexpr int kGroupLanes = kGroupVectors * kLanes;
