@@ -186,7 +186,8 @@ inline constexpr int kTripleLanes = 3 * kLanes;
 /// four vectors were slower still; on SSE2's halves a triple was as fast a
 /// lane for HOSM-NSTSM and 1.14x for skyhook and I-HOSM; with 2 lanes in
 /// SSE2's registers (RAISC_LANES=2, the default without AVX2) a triple was
-/// 1.01-1.20x a pair's per lane for HOSM-NSTSM. Two with AVX-512's 8
+/// 1.01-1.20x a pair's per lane for HOSM-NSTSM (the tuning's wall time
+/// within the VM's noise of a pair's). Two with AVX-512's 8
 /// lanes: three not measured (docs/tuning.md).
 inline constexpr int kGroupVectors = RAISC_GROUP_VECTORS;
 static_assert(kGroupVectors == 2 || kGroupVectors == 3, "RAISC_GROUP_VECTORS must be 2 or 3");
