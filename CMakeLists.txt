@@ -96,11 +96,13 @@ if(RAISC_SIMD)
 endif()
 if(RAISC_LANES STREQUAL "auto")  # RAISC_SIMD off: the portable width, SSE2's registers
   set(RAISC_LANES 2)
+elseif(NOT RAISC_LANES MATCHES "^[248]$")
+  message(FATAL_ERROR "RAISC_LANES = ${RAISC_LANES}: must be 2, 4, 8 or auto")
 endif()
 # The vectors of the widest lane group (core/simd/lanes.hpp, kGroupVectors):
 # auto is three with 4 lanes a vector (AVX2's registers or SSE2's halves)
-# and with 2 (SSE2's registers), each measured faster per lane than two
-# (docs/tuning.md); two with AVX-512's 8 lanes (not measured with three).
+# and with 2 (SSE2's registers), each measured as fast a lane as two or
+# faster (docs/tuning.md); two with AVX-512's 8 lanes (not measured with three).
 # Results do not depend on it.
 set(RAISC_GROUP_VECTORS auto CACHE STRING "vectors in the widest lane group: 2, 3, or auto")
 if(RAISC_GROUP_VECTORS STREQUAL "auto")
