@@ -6,16 +6,17 @@
 //
 // Vec is a GCC/Clang vector extension (portable C++ operators; the only
 // intrinsics are any()'s vptest with AVX2 and trunc()'s vroundpd / vrndscalepd
-// with AVX2 or AVX-512): without AVX the compiler splits it
-// into SSE2 halves, with -mavx2 (CMake RAISC_SIMD, the lane kernels only) it
-// is one register.
+// with AVX2 or AVX-512): it is one register with 4 lanes and -mavx2, 8 and
+// -mavx512f (CMake RAISC_SIMD, the lane kernels only) or 2 and SSE2 alone
+// (CMake's default without AVX2); a wider Vec than the registers (set by
+// hand) is split by the compiler into halves.
 //
 // Bit-identity of the two paths: + - * / and sqrt are IEEE-rounded the same
 // in a vector lane and in a scalar register, the build has
 // -ffp-contract=off (no fused multiply-add anywhere), and the only
 // transcendental functions, exp, log and tanh below, are the same sequence of
 // those operations for both types. So a lane reproduces the scalar run of
-// its scenario bit for bit (tests/lanes_test.cpp, tests/lane_simulator_test.cpp).
+// its scenario bit for bit (tests/lane_simulator_test.cpp).
 //
 // exp and log: Cephes' rational approximations (S. L. Moshier, Cephes Math
 // Library, exp.c and log.c), within 1 ulp of the correctly rounded value on
