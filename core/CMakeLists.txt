@@ -8,10 +8,15 @@ if(RAISC_MPI)  # only core/parallel/ranks.cpp includes mpi.h
   target_link_libraries(raisc_core PRIVATE MPI::MPI_CXX)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/parallel/ranks.cpp PROPERTIES COMPILE_DEFINITIONS RAISC_WITH_MPI)
 endif()
-# The lane kernels: the only objects built with the lane flags (CMakeLists.txt).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/scenario/lane_simulator.cpp
-                            ${CMAKE_CURRENT_SOURCE_DIR}/road/harmonic_synthesis.cpp PROPERTIES
-  COMPILE_OPTIONS "${RAISC_LANE_FLAGS}")
+# The lane kernels: the only objects built with the lane flags (CMakeLists.txt):
+# the closed loop, the road synthesis and each design's laws in every number
+# type (core/control/*_lanes.cpp, law_controller.hpp).
+file(GLOB RAISC_LAW_LANE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control/*_lanes.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/control/scalar_controller.cpp)
+set(RAISC_CORE_LANE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/closed_loop.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/road/harmonic_synthesis.cpp ${RAISC_LAW_LANE_SOURCES})
+set(RAISC_CORE_LANE_SOURCES ${RAISC_CORE_LANE_SOURCES} PARENT_SCOPE)
+set_source_files_properties(${RAISC_CORE_LANE_SOURCES} PROPERTIES COMPILE_OPTIONS "${RAISC_LANE_FLAGS}")
 # binary_identity() (core/io/run_environment.cpp) reads the executable's
 # GNU build ID; link every raisc executable with one (a linker without the
 # flag leaves the slower file hash as the identity).

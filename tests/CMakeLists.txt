@@ -50,7 +50,7 @@ add_subdirectory(bench)
 # element), must stay clang-clean. A syntax check with this build's lane
 # flags; skipped, and says so, where clang++ is not installed.
 find_program(RAISC_CLANGXX NAMES clang++ clang++-14)
-set(RAISC_LANE_SOURCES ${PROJECT_SOURCE_DIR}/core/scenario/lane_simulator.cpp ${PROJECT_SOURCE_DIR}/core/road/harmonic_synthesis.cpp
+set(RAISC_LANE_SOURCES ${RAISC_CORE_LANE_SOURCES}
                        ${CMAKE_CURRENT_SOURCE_DIR}/lane_simulator_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_lanes.cpp)
 if(RAISC_CLANGXX)
   get_target_property(RAISC_EIGEN_INCLUDE Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)

@@ -12,7 +12,7 @@
 #include "core/classify/frame_features.hpp"
 #include "core/classify/mrmr.hpp"
 #include "core/classify/pnn.hpp"
-#include "core/scenario/lane_simulator.hpp"
+#include "core/scenario/closed_loop.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/random/rng.hpp"
 #include "tests/support/short_training.hpp"

@@ -13,7 +13,9 @@
 using namespace raisc;
 
 namespace {
-Measurement measure(const QuarterCar& car, const PlantState& s, double xf) { return measure_plant(car, s, xf, 0.0); }
+LawInput<double> measure(const QuarterCar& car, const PlantState& s, double xf) {
+  return law_input(measure_plant(car, s, xf, 0.0));
+}
 PlantState axpy(const PlantState& s, double h, const PlantState& d) {
   return {s.xb + h * d.xb, s.vb + h * d.vb, s.xw + h * d.xw, s.vw + h * d.vw, s.fa + h * d.fa};
 }
@@ -43,19 +45,19 @@ TEST_CASE("S' of eqs (12)-(14) matches a finite difference of S along the flow",
       p.gamma1 = 3.0;
       p.gamma3 = 0.33;
     }
-    const HosmNstsmController c(p, v, a);
+    const HosmCoeffs<double> c = hosm_coeffs(p, v, a);
     const double M = (v.sprung_mass + v.unsprung_mass) / (v.sprung_mass * v.unsprung_mass);
     int checked = 0, law_checked = 0;
     for (const TraceRow& r : trajectory(p)) {
       const PlantState s{r.xb, r.vb, r.xw, r.vw, r.fa};
       const double xf = r.road, xfd = 0.05, i1 = 0.3, i2 = -0.2;
-      const HosmTerms t = c.terms(measure(car, s, xf), i1, i2);
+      const HosmTerms t = hosm_terms(c, measure(car, s, xf), i1, i2);
       if (std::abs(t.s0d) < 1e-3 || std::abs(t.s1d) < 1e-3) continue;
       const double u = 3e-6;
       const PlantState ds = car.derivative<true>(s, xf, u);
       const double h = 1e-7;
-      const double sp = c.terms(measure(car, axpy(s, h, ds), xf + h * xfd), i1 + h * t.sig_s2, i2).S;
-      const double sm = c.terms(measure(car, axpy(s, -h, ds), xf - h * xfd), i1 - h * t.sig_s2, i2).S;
+      const double sp = hosm_terms(c, measure(car, axpy(s, h, ds), xf + h * xfd), i1 + h * t.sig_s2, i2).S;
+      const double sm = hosm_terms(c, measure(car, axpy(s, -h, ds), xf - h * xfd), i1 - h * t.sig_s2, i2).S;
       const double fd = (sp - sm) / (2 * h);
       const double fu_dot = v.tire_stiffness / v.unsprung_mass * (s.vw - xfd);
       const double s0ddd = M * car.lambda1(s.fa, u) * u + t.phi2 + t.phi1_dot + fu_dot;
@@ -98,19 +100,19 @@ TEST_CASE("disturbance-free regulation from an initial stroke", "[hosm]") {
   p.epsilon = 0.05;
   const VehicleParams v;
   const ActuatorParams a;
-  const HosmNstsmController c(p, v, a);
+  const HosmCoeffs<double> c = hosm_coeffs(p, v, a);
   const QuarterCar car(v, a);
   PlantState s{0.02, 0, 0, 0, 0};
-  ControllerState cs;
+  HosmLaw::State<double> cs;
   const double h = 1e-4;
-  const double s0 = std::abs(c.terms(measure(car, s, 0.0), 0.0, 0.0).S);
+  const double s0 = std::abs(hosm_terms(c, measure(car, s, 0.0), 0.0, 0.0).S);
   const double bound = 0.02 * s0;
   double t_reach = 0.0, max_u = 0.0;  // t_reach: last time |S| was above the bound
   for (long n = 0; n < 100000; ++n) {  // 10 s
-    const HosmTerms t = c.terms(measure(car, s, 0.0), cs.v[0], cs.v[1]);
+    const HosmTerms t = hosm_terms(c, measure(car, s, 0.0), cs.i1, cs.i2);
     if (std::abs(t.S) > bound) t_reach = n * h;
-    const double u = std::clamp(c.command(measure(car, s, 0.0), h, cs), -a.max_valve_opening, a.max_valve_opening);
-    max_u = std::max(max_u, std::abs(c.terms(measure(car, s, 0.0), 0, 0).u));
+    const double u = std::clamp(HosmLaw::command(c, measure(car, s, 0.0), h, cs), -a.max_valve_opening, a.max_valve_opening);
+    max_u = std::max(max_u, std::abs(hosm_terms(c, measure(car, s, 0.0), 0, 0).u));
     car.rk4_step<true>(s, 0.0, 0.0, 0.0, u, h);
     REQUIRE(s.finite());
   }
@@ -140,7 +142,7 @@ TEST_CASE("gains outside Table 2's ranges and broken exponent rules are rejected
   CHECK(HosmParams{}.validate().empty());
   p = HosmParams{};
   p.epsilon = 0;
-  CHECK_THROWS_AS(HosmNstsmController(p, VehicleParams{}, ActuatorParams{}), ConfigError);
+  CHECK_THROWS_AS(hosm_coeffs(p, VehicleParams{}, ActuatorParams{}), ConfigError);
 }
 
 TEST_CASE("class-B figures of the paper's C_B do not depend on the integration step", "[hosm][convergence]") {

@@ -14,7 +14,7 @@
 #include <utility>
 
 #include "core/control/hosm_nstsm.hpp"
-#include "core/scenario/lane_simulator.hpp"
+#include "core/scenario/closed_loop.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/random/normal_lanes.hpp"
 #include "core/sensor/sensor_lanes.hpp"
@@ -290,9 +290,9 @@ TEST_CASE("lanes: the sensors in lanes give each lane's SensorBank readings bit 
   check(simd::TripleVec{});
 }
 
-TEST_CASE("lane simulator: every controller on every road class gives the scalar run's bits", "[lanes]") {
+TEST_CASE("lane simulator: every registered controller on every road class gives the scalar run's bits", "[lanes]") {
   int diverged = 0, runs = 0;
-  for (const std::string controller : {"passive", "hosm", "ihosm", "ann", "skyhook", "lqr", "raisc"}) {
+  for (const std::string& controller : controller_types()) {  // every registered design
     for (const char rc : std::string("ABCDEFGH")) {
       std::vector<ScenarioConfig> cfgs;
       // Classes A-C: 3 kLanes + 3 runs (a triple group and a padded vector
@@ -316,6 +316,10 @@ TEST_CASE("lane simulator: every controller on every road class gives the scalar
           c.controller.ann.w[2] = 0.3 + 0.1 * (k % 6);
           c.controller.ann.w[5] = -1.0 + 0.4 * (k % 5);
           c.controller.ann.w[AnnParams::kHidden * AnnParams::kInputs + AnnParams::kHidden + 1] = 1.5;
+        }
+        if (controller == "hybrid") {
+          c.controller.hybrid.gain = 1000.0 + 500.0 * (k % 6);
+          c.controller.hybrid.alpha = 0.1 + 0.2 * (k % 5);
         }
         cfgs.push_back(c);
       }

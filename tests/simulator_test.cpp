@@ -7,15 +7,16 @@
 #include <sstream>
 
 #include "core/config/config_error.hpp"
+#include "core/control/fixed_command.hpp"
 #include "core/scenario/run_scenario.hpp"
 
 using namespace raisc;
 
 namespace {
-struct NanController final : Controller {
+struct NanController final : ScalarController {
   std::string name() const override { return "nan"; }
-  double command(const Measurement& m, double, ControllerState&) const override {
-    return m.t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+  double command(const LawInput<double>&, double t, double) const override {
+    return t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : 0.0;
   }
 };
 }  // namespace
@@ -63,10 +64,10 @@ TEST_CASE("the controller is sampled at its own period", "[sim]") {
   su.sim.control_period = 1e-3;
   su.sim.settle_time = 0.0;
   // Observe the state through a controller that counts its calls.
-  struct Probe final : Controller {
+  struct Probe final : ScalarController {
     mutable long calls = 0;
     std::string name() const override { return "probe"; }
-    double command(const Measurement&, double dt, ControllerState&) const override {
+    double command(const LawInput<double>&, double, double dt) const override {
       CHECK(dt == 1e-3);
       ++calls;
       return 0.0;
@@ -121,11 +122,11 @@ TEST_CASE("road too short for the run is rejected", "[sim]") {
   const QuarterCar plant{VehicleParams{}, ActuatorParams{}};
   RoadConfig rc;
   const RoadSignal road = make_road(rc, 1.0, 1);
-  PassiveController ctrl;
+  const auto ctrl = make_passive_controller();
   SimulationSetup su;
   su.plant = &plant;
   su.road = &road;
-  su.controller = &ctrl;
+  su.controller = ctrl.get();
   su.sim.duration = 5.0;
   CHECK_THROWS_AS(simulate(su), ConfigError);
 }

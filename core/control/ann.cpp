@@ -47,19 +47,17 @@ std::string AnnParams::validate() const {
   return {};
 }
 
-AnnController::AnnController(const AnnParams& p, const ActuatorParams& model) {
+AnnCoeffs<double> ann_coeffs(const AnnParams& p, const ActuatorParams& model) {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
-  std::copy(p.w.begin(), p.w.end(), c_.w);
-  c_.force_limit = p.force_limit;
-  c_.loop = ForceLoop(model, p.force_bandwidth, p.force_limit).coeffs();
+  AnnCoeffs<double> c{};
+  std::copy(p.w.begin(), p.w.end(), c.w);
+  c.force_limit = p.force_limit;
+  c.loop = ForceLoop(model, p.force_bandwidth, p.force_limit).coeffs();
+  return c;
 }
 
-double AnnController::desired_force(const Measurement& m) const {
-  return ann_desired_force(c_, m.stroke, m.stroke_rate, m.body_vel, m.wheel_vel);
-}
-
-double AnnController::command(const Measurement& m, double, ControllerState&) const {
-  return ann_command(c_, m.stroke, m.stroke_rate, m.force, m.body_vel, m.wheel_vel);
+std::unique_ptr<Controller> make_ann_controller(const AnnParams& p, const ActuatorParams& model) {
+  return std::make_unique<LawController<AnnLaw>>("ann", ann_coeffs(p, model));
 }
 
 }  // namespace raisc

@@ -7,11 +7,12 @@
 // each in [-5, 5]. The default weights make the network a saturating
 // skyhook (F_d ~ -1500 tanh(0.5 xb'/0.2)).
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "core/config/field_registry.hpp"
 #include "core/control/ann_law.hpp"
-#include "core/control/controller.hpp"
+#include "core/control/law_controller.hpp"
 #include "core/control/gain_range.hpp"
 
 namespace raisc {
@@ -32,18 +33,23 @@ struct AnnParams {
   std::string validate() const;
 };
 
-class AnnController final : public Controller {
- public:
-  AnnController(const AnnParams& p, const ActuatorParams& model);
-  std::string name() const override { return "ann"; }
-  double command(const Measurement& m, double dt, ControllerState& s) const override;
-  /// The network's desired force for a measurement [N].
-  double desired_force(const Measurement& m) const;
-  /// The law's constants (the lane simulator runs it in lanes).
-  const AnnCoeffs<double>& coeffs() const { return c_; }
-
- private:
-  AnnCoeffs<double> c_;
+/// The law as the loop runs it (law_controller.hpp, ann_law.hpp): no state.
+struct AnnLaw {
+  template <class T>
+  using Coeffs = AnnCoeffs<T>;
+  template <class T>
+  struct State {};
+  template <class T>
+  RAISC_KERNEL static T command(const Coeffs<T>& c, const LawInput<T>& in, double, State<T>&) {
+    return ann_command(c, in.stroke, in.stroke_rate, in.force, in.body_vel, in.wheel_vel);
+  }
 };
 
+/// The law's constants for p on the design model's actuator; throws ConfigError for invalid p.
+AnnCoeffs<double> ann_coeffs(const AnnParams& p, const ActuatorParams& model);
+/// The design `ann`.
+std::unique_ptr<Controller> make_ann_controller(const AnnParams& p, const ActuatorParams& model);
+
 }  // namespace raisc
+
+RAISC_EXTERN_LAW(raisc::AnnLaw);

@@ -1,34 +1,21 @@
 #pragma once
 // The one controller interface (Drake-style: the configured controller is
-// immutable; everything that evolves lives in ControllerState, so one
-// controller object is shared by many threads).
+// immutable; everything that evolves lives in the state its law owns,
+// control_law.hpp, so one controller object is shared by many threads).
 //
-// A controller is called at its own sample instants with a (possibly noisy)
-// Measurement and returns the valve opening U [m]; the simulator holds U
-// until the next sample (zero-order hold) and applies the valve limit.
-#include <array>
+// A controller's law is called at its own sample instants with what the
+// controller sees (possibly noisy or estimated) and returns the valve
+// opening U [m]; the loop holds U until the next sample (zero-order hold)
+// and applies the valve limit. A design gives its law for every number type
+// the loop runs (Controller::lanes); a design written as a template law is a
+// LawController (law_controller.hpp) and gets all of them from one template.
 #include <memory>
 #include <string>
+#include <typeinfo>
 
-#include "core/sensor/measurement.hpp"
+#include "core/control/control_law.hpp"
 
 namespace raisc {
-
-template <class T>
-struct StateFeedbackCoeffs;  // state_feedback.hpp
-
-/// Evolving quantities of a controller (integrals, filters, network state).
-/// Fixed size so that a run allocates nothing per step.
-struct ControllerState {
-  static constexpr int kSize = 48;
-  std::array<double, kSize> v{};
-  /// A discrete mode (RAISC: the index of the gain set in use, in the
-  /// classifier's class order), -1 for none.
-  int mode = -1;
-  /// Per-run state that does not fit in v (the online classifier's frame
-  /// buffer and filter); owned by the run, never shared between runs.
-  std::shared_ptr<void> ext;
-};
 
 class Controller {
  public:
@@ -37,37 +24,32 @@ class Controller {
   virtual std::string name() const = 0;
   /// False for the passive car: the actuator is absent from the plant.
   virtual bool uses_actuator() const { return true; }
-  /// State at t = 0.
-  virtual void reset(ControllerState& s) const { s = ControllerState{}; }
-  /// Valve opening U [m] for measurement m; dt is the sample period [s].
-  virtual double command(const Measurement& m, double dt, ControllerState& s) const = 0;
-  /// A design's discrete mode for traces (RAISC: the gain set in use), -1 if none.
-  virtual int mode(const ControllerState&) const { return -1; }
-  /// The design's law when it is linear state feedback through the force
-  /// loop (skyhook, LQR; state_feedback.hpp), whose command() is exactly
-  /// state_feedback_command of these coefficients: the lane simulator then
-  /// runs the law in lanes. nullptr for every other design.
-  virtual const StateFeedbackCoeffs<double>* state_feedback() const { return nullptr; }
+  /// The law's identity: lanes of one group have equal law types, and the
+  /// group's law is built by its first lane's lanes().
+  virtual const std::type_info& law_type() const { return typeid(*this); }
+  /// The laws of a lane group, one lane per controller of `c` (each of this
+  /// law type; c[0] may be this), sampled every dt [s], from their initial
+  /// state. One per number type of the loop.
+  virtual std::unique_ptr<LawLanes<double>> lanes(LaneControllers c, double dt, Width<double>) const = 0;
+  virtual std::unique_ptr<LawLanes<simd::Vec>> lanes(LaneControllers c, double dt, Width<simd::Vec>) const = 0;
+  virtual std::unique_ptr<LawLanes<simd::PairVec>> lanes(LaneControllers c, double dt, Width<simd::PairVec>) const = 0;
+  virtual std::unique_ptr<LawLanes<simd::TripleVec>> lanes(LaneControllers c, double dt,
+                                                           Width<simd::TripleVec>) const = 0;
 };
 
-/// Spring and damper alone (Table 4 "Passive"): the actuator is absent.
-class PassiveController final : public Controller {
+/// A design written as a scalar function of one run's input (tests,
+/// prototypes): each lane calls its own controller's command, lane by lane.
+/// Keeps no state of its own between samples; a design with a state is a
+/// LawController.
+class ScalarController : public Controller {
  public:
-  std::string name() const override { return "passive"; }
-  bool uses_actuator() const override { return false; }
-  double command(const Measurement&, double, ControllerState&) const override { return 0.0; }
-};
+  /// U [m] at time t [s] for input in, sampled every dt [s].
+  virtual double command(const LawInput<double>& in, double t, double dt) const = 0;
 
-/// A fixed valve opening (U = 0 is the closed valve, a stiff hydraulic
-/// spring). Used by benchmarks and actuator tests.
-class ConstantCommandController final : public Controller {
- public:
-  explicit ConstantCommandController(double u) : u_(u) {}
-  std::string name() const override { return "constant"; }
-  double command(const Measurement&, double, ControllerState&) const override { return u_; }
-
- private:
-  double u_;
+  std::unique_ptr<LawLanes<double>> lanes(LaneControllers c, double dt, Width<double>) const override;
+  std::unique_ptr<LawLanes<simd::Vec>> lanes(LaneControllers c, double dt, Width<simd::Vec>) const override;
+  std::unique_ptr<LawLanes<simd::PairVec>> lanes(LaneControllers c, double dt, Width<simd::PairVec>) const override;
+  std::unique_ptr<LawLanes<simd::TripleVec>> lanes(LaneControllers c, double dt, Width<simd::TripleVec>) const override;
 };
 
 }  // namespace raisc

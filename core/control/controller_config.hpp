@@ -12,6 +12,7 @@
 #include "core/control/ann.hpp"
 #include "core/control/controller.hpp"
 #include "core/control/hosm_nstsm.hpp"
+#include "core/control/hybrid_hook.hpp"
 #include "core/control/ihosm.hpp"
 #include "core/control/lqr.hpp"
 #include "core/control/raisc_controller.hpp"
@@ -36,6 +37,7 @@ struct ControllerConfig {
   SkyhookParams skyhook;
   LqrParams lqr;
   RaiscParams raisc;  ///< with hosm: the law's exponents (its gains come from the database)
+  HybridHookParams hybrid;
 
   /// Registers controller.type and the keys of the selected design.
   void describe(FieldRegistry& r);

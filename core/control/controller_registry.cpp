@@ -1,6 +1,7 @@
 #include "core/control/controller_registry.hpp"
 
 #include "core/config/config_error.hpp"
+#include "core/control/fixed_command.hpp"
 
 namespace raisc {
 
@@ -39,7 +40,7 @@ std::vector<ControllerKind> build() {
     k.gains = no_gains;
     k.needs = [](const ControllerConfig&) { return std::vector<std::string>{}; };
     k.make = [](const ControllerConfig&, const DesignModel&, const ControllerData&) -> std::unique_ptr<Controller> {
-      return std::make_unique<PassiveController>();
+      return make_passive_controller();
     };
     v.push_back(k);
   }
@@ -53,7 +54,7 @@ std::vector<ControllerKind> build() {
     k.gains = no_gains;
     k.needs = [](const ControllerConfig&) { return std::vector<std::string>{}; };
     k.make = [](const ControllerConfig& c, const DesignModel&, const ControllerData&) -> std::unique_ptr<Controller> {
-      return std::make_unique<ConstantCommandController>(c.constant.valve_command);
+      return make_constant_controller(c.constant.valve_command);
     };
     v.push_back(k);
   }
@@ -62,7 +63,7 @@ std::vector<ControllerKind> build() {
     ControllerKind k = tuned_design(
         "hosm", "HOSM-NSTSM: recursive non-singular terminal sliding mode with super-twisting (eqs 10-22)",
         &ControllerConfig::hosm,
-        [](const HosmParams& p, const DesignModel& d) { return std::make_unique<HosmNstsmController>(p, d.vehicle, d.actuator); },
+        [](const HosmParams& p, const DesignModel& d) { return make_hosm_controller(p, d.vehicle, d.actuator); },
         {});
     k.needs = [](const ControllerConfig& c) {
       std::vector<std::string> n = {"stroke", "stroke_rate", "force"};
@@ -73,19 +74,19 @@ std::vector<ControllerKind> build() {
   }
   v.push_back(tuned_design(
       "ihosm", "I-HOSM baseline: backstepping with an integral higher-order sliding mode (docs/controllers.md)", &ControllerConfig::ihosm,
-      [](const IhosmParams& p, const DesignModel& d) { return std::make_unique<IhosmController>(p, d.vehicle, d.actuator); },
+      [](const IhosmParams& p, const DesignModel& d) { return make_ihosm_controller(p, d.vehicle, d.actuator); },
       {"stroke", "stroke_rate", "body_vel", "force"}));
   v.push_back(tuned_design(
       "ann", "ANN baseline: a feed-forward network whose weights are tuned like gains", &ControllerConfig::ann,
-      [](const AnnParams& p, const DesignModel& d) { return std::make_unique<AnnController>(p, d.actuator); },
+      [](const AnnParams& p, const DesignModel& d) { return make_ann_controller(p, d.actuator); },
       {"stroke", "stroke_rate", "body_vel", "wheel_vel", "force"}));
   v.push_back(tuned_design(
       "skyhook", "skyhook (Karnopp): F_d = -c_sky xb' - c_ground xw' through the force loop", &ControllerConfig::skyhook,
-      [](const SkyhookParams& p, const DesignModel& d) { return std::make_unique<SkyhookController>(p, d.actuator); },
+      [](const SkyhookParams& p, const DesignModel& d) { return make_skyhook_controller(p, d.actuator); },
       {"stroke_rate", "body_vel", "wheel_vel", "force"}));
   v.push_back(tuned_design(
       "lqr", "LQR full-state feedback on the linearised quarter car (ideal force actuator)", &ControllerConfig::lqr,
-      [](const LqrParams& p, const DesignModel& d) { return std::make_unique<LqrController>(p, d.vehicle, d.actuator); },
+      [](const LqrParams& p, const DesignModel& d) { return make_lqr_controller(p, d.vehicle, d.actuator); },
       {"stroke", "stroke_rate", "body_vel", "wheel_vel", "tire_deflection", "force"}));
   {
     ControllerKind k;
@@ -116,6 +117,11 @@ std::vector<ControllerKind> build() {
     k.reads_files = true;
     v.push_back(k);
   }
+  v.push_back(tuned_design(
+      "hybrid", "hybrid skyhook-groundhook: F_d = -G [alpha xb' - (1 - alpha) xw'] through the force loop",
+      &ControllerConfig::hybrid,
+      [](const HybridHookParams& p, const DesignModel& d) { return make_hybrid_hook_controller(p, d.actuator); },
+      {"stroke_rate", "body_vel", "wheel_vel", "force"}));
   return v;
 }
 

@@ -50,26 +50,19 @@ std::string HosmParams::validate() const {
   return {};
 }
 
-HosmNstsmController::HosmNstsmController(const HosmParams& p, const VehicleParams& v, const ActuatorParams& a)
-    : p_(p) {
+HosmCoeffs<double> hosm_coeffs(const HosmParams& p, const VehicleParams& v, const ActuatorParams& a) {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
   const double M = (v.sprung_mass + v.unsprung_mass) / (v.sprung_mass * v.unsprung_mass);
-  c_ = HosmCoeffs<double>{p.kappa1, p.kappa2, p.beta1, p.beta2, p.beta, p.theta, p.gamma1, p.gamma2,
-                          1.0 / p.gamma3, p.Theta, p.epsilon, p.x_d, p.rate_floor,
-                          p.use_tire_deflection ? 1.0 : 0.0, M, v.spring_stiffness, v.spring_cubic, v.damping,
-                          v.tire_stiffness / v.unsprung_mass, a.leakage * a.alpha,
-                          M * a.piston_area * a.piston_area * a.alpha, a.valve_coefficient(), a.supply_pressure,
-                          1.0 / a.piston_area};
+  return HosmCoeffs<double>{p.kappa1, p.kappa2, p.beta1, p.beta2, p.beta, p.theta, p.gamma1, p.gamma2,
+                            1.0 / p.gamma3, p.Theta, p.epsilon, p.x_d, p.rate_floor,
+                            p.use_tire_deflection ? 1.0 : 0.0, M, v.spring_stiffness, v.spring_cubic, v.damping,
+                            v.tire_stiffness / v.unsprung_mass, a.leakage * a.alpha,
+                            M * a.piston_area * a.piston_area * a.alpha, a.valve_coefficient(), a.supply_pressure,
+                            1.0 / a.piston_area};
 }
 
-HosmTerms HosmNstsmController::terms(const Measurement& m, double i1, double i2) const {
-  return hosm_terms(c_, m.stroke, m.stroke_rate, m.force, m.tire_deflection, i1, i2);
-}
-
-double HosmNstsmController::command(const Measurement& m, double dt, ControllerState& s) const {
-  const HosmTerms t = terms(m, s.v[0], s.v[1]);
-  hosm_integrate(c_, t, dt, s.v[0], s.v[1]);
-  return t.u;
+std::unique_ptr<Controller> make_hosm_controller(const HosmParams& p, const VehicleParams& v, const ActuatorParams& a) {
+  return std::make_unique<HosmNstsmController>("hosm", hosm_coeffs(p, v, a));
 }
 
 }  // namespace raisc

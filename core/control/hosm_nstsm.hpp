@@ -32,10 +32,11 @@
 //
 // Units: U [m], S [m/s^(...)]: sigma1 mixes m and (m/s)^gamma1, as in the
 // paper; the gains absorb the units.
+#include <memory>
 #include <vector>
 
 #include "core/config/field_registry.hpp"
-#include "core/control/controller.hpp"
+#include "core/control/law_controller.hpp"
 #include "core/control/gain_range.hpp"
 #include "core/control/hosm_law.hpp"
 #include "core/model/actuator_params.hpp"
@@ -75,24 +76,37 @@ struct HosmParams {
   std::string validate() const;
 };
 
-class HosmNstsmController final : public Controller {
- public:
-  /// The design model is what the controller believes the plant is.
-  HosmNstsmController(const HosmParams& p, const VehicleParams& v, const ActuatorParams& a);
-  std::string name() const override { return "hosm"; }
-  double command(const Measurement& m, double dt, ControllerState& s) const override;
-
-  /// The law at measurement m with integrals I1 = int sig(sigma2)^(1/gamma3)
-  /// and I2 = int sig(S)^theta (state slots 0 and 1).
-  HosmTerms terms(const Measurement& m, double i1, double i2) const;
-  const HosmParams& params() const { return p_; }
-
-  /// The law's coefficients (hosm_law.hpp), for the lane simulator.
-  const HosmCoeffs<double>& coeffs() const { return c_; }
-
- private:
-  HosmParams p_;
-  HosmCoeffs<double> c_;
+/// The law as the loop runs it (law_controller.hpp): eqs (19)-(20) at the
+/// sample, then the integrals I1 = int sig(sigma2)^(1/gamma3) and I2 = int
+/// sig(S)^theta advanced by forward Euler over the period dt [s].
+struct HosmLaw {
+  template <class T>
+  using Coeffs = HosmCoeffs<T>;
+  template <class T>
+  struct State {
+    T i1{}, i2{};
+  };
+  template <class T>
+  RAISC_KERNEL static T command(const Coeffs<T>& c, const LawInput<T>& in, double dt, State<T>& s) {
+    const HosmTermsT<T> t = hosm_terms(c, in.stroke, in.stroke_rate, in.force, in.tire_deflection, s.i1, s.i2);
+    hosm_integrate(c, t, dt, s.i1, s.i2);
+    return t.u;
+  }
 };
 
+/// The law's constants for parameters p on the design model (what the
+/// controller believes the plant is). Throws ConfigError for invalid p.
+HosmCoeffs<double> hosm_coeffs(const HosmParams& p, const VehicleParams& v, const ActuatorParams& a);
+
+/// The law at measurement input `in` with integrals i1, i2 (tests, diagnostics).
+inline HosmTerms hosm_terms(const HosmCoeffs<double>& c, const LawInput<double>& in, double i1, double i2) {
+  return hosm_terms(c, in.stroke, in.stroke_rate, in.force, in.tire_deflection, i1, i2);
+}
+
+using HosmNstsmController = LawController<HosmLaw>;
+/// The design `hosm`. Throws ConfigError for invalid p.
+std::unique_ptr<Controller> make_hosm_controller(const HosmParams& p, const VehicleParams& v, const ActuatorParams& a);
+
 }  // namespace raisc
+
+RAISC_EXTERN_LAW(raisc::HosmLaw);

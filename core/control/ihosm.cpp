@@ -32,32 +32,28 @@ std::string IhosmParams::validate() const {
   return {};
 }
 
-IhosmController::IhosmController(const IhosmParams& p, const VehicleParams& v, const ActuatorParams& a) : p_(p) {
+IhosmCoeffs<double> ihosm_coeffs(const IhosmParams& p, const VehicleParams& v, const ActuatorParams& a) {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
-  c_ = {p.k1,
-        p.c1,
-        p.k_x,
-        1.5 * std::sqrt(p.L),
-        1.1 * p.L,
-        p.k2,
-        p.force_limit,
-        v.sprung_mass,
-        v.spring_stiffness,
-        v.spring_cubic,
-        v.damping,
-        a.leakage * a.alpha,
-        a.piston_area * a.piston_area * a.alpha,
-        a.valve_coefficient(),
-        a.supply_pressure,
-        1.0 / a.piston_area};
+  return {p.k1,
+          p.c1,
+          p.k_x,
+          1.5 * std::sqrt(p.L),
+          1.1 * p.L,
+          p.k2,
+          p.force_limit,
+          v.sprung_mass,
+          v.spring_stiffness,
+          v.spring_cubic,
+          v.damping,
+          a.leakage * a.alpha,
+          a.piston_area * a.piston_area * a.alpha,
+          a.valve_coefficient(),
+          a.supply_pressure,
+          1.0 / a.piston_area};
 }
 
-double IhosmController::command(const Measurement& m, double dt, ControllerState& s) const {
-  // State: v[0] = q = int xb', v[1] = int z, v[2] = int sign(sigma).
-  IhosmStateT<double> st{s.v[0], s.v[1], s.v[2]};
-  const double u = ihosm_command(c_, m.stroke, m.stroke_rate, m.body_vel, m.force, dt, st);
-  s.v[0] = st.q, s.v[1] = st.iz, s.v[2] = st.isg;
-  return u;
+std::unique_ptr<Controller> make_ihosm_controller(const IhosmParams& p, const VehicleParams& v, const ActuatorParams& a) {
+  return std::make_unique<LawController<IhosmLaw>>("ihosm", ihosm_coeffs(p, v, a));
 }
 
 }  // namespace raisc

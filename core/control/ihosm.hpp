@@ -19,10 +19,11 @@
 // F_d' is computed from the model (s1' as above, x1'' with the road term
 // dropped).
 // Tuned: k1, c1, k_x, L.
+#include <memory>
 #include <vector>
 
 #include "core/config/field_registry.hpp"
-#include "core/control/controller.hpp"
+#include "core/control/law_controller.hpp"
 #include "core/control/gain_range.hpp"
 #include "core/control/ihosm_law.hpp"
 #include "core/model/actuator_params.hpp"
@@ -44,17 +45,23 @@ struct IhosmParams {
   std::string validate() const;
 };
 
-class IhosmController final : public Controller {
- public:
-  IhosmController(const IhosmParams& p, const VehicleParams& v, const ActuatorParams& a);
-  std::string name() const override { return "ihosm"; }
-  double command(const Measurement& m, double dt, ControllerState& s) const override;
-  /// The law's constants (ihosm_law.hpp), for the lane simulator.
-  const IhosmCoeffs<double>& coeffs() const { return c_; }
-
- private:
-  IhosmParams p_;
-  IhosmCoeffs<double> c_;
+/// The law as the loop runs it (law_controller.hpp, ihosm_law.hpp).
+struct IhosmLaw {
+  template <class T>
+  using Coeffs = IhosmCoeffs<T>;
+  template <class T>
+  using State = IhosmStateT<T>;
+  template <class T>
+  RAISC_KERNEL static T command(const Coeffs<T>& c, const LawInput<T>& in, double dt, State<T>& s) {
+    return ihosm_command(c, in.stroke, in.stroke_rate, in.body_vel, in.force, dt, s);
+  }
 };
 
+/// The law's constants for p on the design model; throws ConfigError for invalid p.
+IhosmCoeffs<double> ihosm_coeffs(const IhosmParams& p, const VehicleParams& v, const ActuatorParams& a);
+/// The design `ihosm`.
+std::unique_ptr<Controller> make_ihosm_controller(const IhosmParams& p, const VehicleParams& v, const ActuatorParams& a);
+
 }  // namespace raisc
+
+RAISC_EXTERN_LAW(raisc::IhosmLaw);

@@ -137,15 +137,11 @@ std::array<double, 4> lqr_gain(const VehicleParams& v, const LqrParams& p) {
   return {K(0), K(1), K(2), K(3)};
 }
 
-LqrController::LqrController(const LqrParams& p, const VehicleParams& v, const ActuatorParams& a)
-    : p_(p) {
+std::unique_ptr<Controller> make_lqr_controller(const LqrParams& p, const VehicleParams& v, const ActuatorParams& a) {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
-  k_ = lqr_gain(v, p);
-  law_ = {k_[0], k_[1], k_[2], k_[3], ForceLoop(a, p.force_bandwidth, p.force_limit).coeffs()};
-}
-
-double LqrController::command(const Measurement& m, double, ControllerState&) const {
-  return state_feedback_command(law_, m);
+  const std::array<double, 4> k = lqr_gain(v, p);
+  const StateFeedbackCoeffs<double> law{k[0], k[1], k[2], k[3], ForceLoop(a, p.force_bandwidth, p.force_limit).coeffs()};
+  return std::make_unique<LawController<StateFeedbackLaw>>("lqr", law);
 }
 
 }  // namespace raisc

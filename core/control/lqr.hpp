@@ -14,12 +14,12 @@
 // The CARE is solved through the stable invariant subspace of the
 // Hamiltonian. F_d = -K z is realised by the inner force loop.
 #include <array>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "core/config/field_registry.hpp"
-#include "core/control/controller.hpp"
 #include "core/control/state_feedback.hpp"
 #include "core/control/gain_range.hpp"
 #include "core/model/actuator_params.hpp"
@@ -76,18 +76,9 @@ H2Response h2_response(const VehicleParams& v, const std::array<double, 4>& k, d
 /// Throws ConfigError when A - B K is not stable.
 H2Response harmonic_response(const VehicleParams& v, const std::array<double, 4>& k, const std::vector<Harmonic>& road);
 
-class LqrController final : public Controller {
- public:
-  LqrController(const LqrParams& p, const VehicleParams& v, const ActuatorParams& a);
-  std::string name() const override { return "lqr"; }
-  double command(const Measurement& m, double dt, ControllerState& s) const override;
-  const std::array<double, 4>& gain() const { return k_; }
-  const StateFeedbackCoeffs<double>* state_feedback() const override { return &law_; }
-
- private:
-  LqrParams p_;
-  std::array<double, 4> k_;
-  StateFeedbackCoeffs<double> law_;
-};
+/// The design `lqr`: StateFeedbackLaw with k = lqr_gain(v, p) through the
+/// force loop. Throws ConfigError for invalid p or weights with no
+/// stabilising Riccati solution.
+std::unique_ptr<Controller> make_lqr_controller(const LqrParams& p, const VehicleParams& v, const ActuatorParams& a);
 
 }  // namespace raisc

@@ -38,7 +38,7 @@ RaiscController::RaiscController(const RaiscParams& p, const HosmParams& hosm, c
       if (!tuned) throw ConfigError(p.database + ": set " + cls + ": '" + k + "' is not a HOSM-NSTSM gain");
       keys.find(k)->set(YAML::Node(val));
     }
-    laws_.push_back(std::make_unique<HosmNstsmController>(h, v, a));
+    laws_.push_back(hosm_coeffs(h, v, a));
     law_set.push_back(cls);
     return static_cast<int>(laws_.size()) - 1;
   };
@@ -70,25 +70,6 @@ RaiscController::RaiscController(const RaiscParams& p, const HosmParams& hosm, c
     if (law_set[i] == p.default_set) default_ = static_cast<int>(i);
   if (default_ < 0)
     throw ConfigError("controller.default_set = " + p.default_set + ": not a class of the classifier with a gain set");
-}
-
-void RaiscController::reset(ControllerState& s) const {
-  s = ControllerState{};
-  s.mode = default_;
-}
-
-void RaiscController::select(double wheel_acc, double body_acc, double dt, ControllerState& s) const {
-  if (!s.ext) s.ext = std::make_shared<OnlineClassifier>(model_, 1.0 / dt, speed_);
-  auto& online = *static_cast<OnlineClassifier*>(s.ext.get());
-  // An 'unknown' frame keeps the set in use (current_class is the last ok frame's).
-  if (online.push(wheel_acc, body_acc) && online.current_class() >= 0)
-    s.mode = law_of_[static_cast<std::size_t>(online.current_class())];
-}
-
-double RaiscController::command(const Measurement& m, double dt, ControllerState& s) const {
-  select(m.wheel_acc, m.body_acc, dt, s);
-  // The law of the current set; integrals v[0], v[1] are shared by every set.
-  return laws_[static_cast<std::size_t>(s.mode)]->command(m, dt, s);
 }
 
 }  // namespace raisc

@@ -33,6 +33,9 @@ struct RaiscParams {
   std::string validate() const;
 };
 
+/// The design `raisc`. Its lanes (raisc_lanes.cpp) run HOSM-NSTSM's law in
+/// lanes, each lane's constants those of the set its own classifier (scalar,
+/// lane by lane) last named, from the accelerations of that lane's input.
 class RaiscController final : public Controller {
  public:
   /// One HOSM-NSTSM law per class of `model`, with that class's gain set
@@ -44,23 +47,26 @@ class RaiscController final : public Controller {
                   const ClassifierModel& model, const ControllerDatabase& db,
                   double speed = std::numeric_limits<double>::quiet_NaN());
   std::string name() const override { return "raisc"; }
-  void reset(ControllerState& s) const override;
-  double command(const Measurement& m, double dt, ControllerState& s) const override;
-  int mode(const ControllerState& s) const override { return s.mode; }
   const ClassifierModel& classifier() const { return model_; }
-  /// The classifier's part of a sample: feeds it the measured wheel and
-  /// body accelerations [m/s^2] at controller period dt [s] and, at an ok
-  /// frame, sets s.mode to its class's law. command() is select() and then
-  /// the law of s.mode; the lane simulator runs select() lane by lane and the
-  /// law (coeffs_of) in lanes.
-  void select(double wheel_acc, double body_acc, double dt, ControllerState& s) const;
-  /// The HOSM-NSTSM law of mode k (s.mode), its constants.
-  const HosmCoeffs<double>& coeffs_of(int mode) const { return laws_[static_cast<std::size_t>(mode)]->coeffs(); }
+  /// The vehicle speed the classifier is told [m/s] (NaN: not known).
+  double speed() const { return speed_; }
+  /// The set (an index into the laws) at the start: controller.default_set.
+  int default_mode() const { return default_; }
+  /// The set of the classifier's class k (a class without a set of its own
+  /// takes the nearest class's, iso_psd).
+  int mode_of_class(int k) const { return law_of_[static_cast<std::size_t>(k)]; }
+  /// The HOSM-NSTSM law of set `mode`, its constants.
+  const HosmCoeffs<double>& coeffs_of(int mode) const { return laws_[static_cast<std::size_t>(mode)]; }
+
+  std::unique_ptr<LawLanes<double>> lanes(LaneControllers c, double dt, Width<double>) const override;
+  std::unique_ptr<LawLanes<simd::Vec>> lanes(LaneControllers c, double dt, Width<simd::Vec>) const override;
+  std::unique_ptr<LawLanes<simd::PairVec>> lanes(LaneControllers c, double dt, Width<simd::PairVec>) const override;
+  std::unique_ptr<LawLanes<simd::TripleVec>> lanes(LaneControllers c, double dt, Width<simd::TripleVec>) const override;
 
  private:
   ClassifierModel model_;
   double speed_;  ///< [m/s], for the classifier
-  std::vector<std::unique_ptr<HosmNstsmController>> laws_;  ///< one per gain set used
+  std::vector<HosmCoeffs<double>> laws_;  ///< one per gain set used
   /// law_of_[k]: the law of the classifier's class k. A pnn model names only
   /// classes with a set; an iso_psd model names A..H, and a class without a
   /// set takes the set of the nearest class that has one (ties: the rougher).

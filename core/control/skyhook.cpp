@@ -26,13 +26,11 @@ std::string SkyhookParams::validate() const {
   return {};
 }
 
-SkyhookController::SkyhookController(const SkyhookParams& p, const ActuatorParams& model)
-    : p_(p), law_{0.0, p.c_sky, 0.0, p.c_ground, ForceLoop(model, p.force_bandwidth, p.force_limit).coeffs()} {
+std::unique_ptr<Controller> make_skyhook_controller(const SkyhookParams& p, const ActuatorParams& model) {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
-}
-
-double SkyhookController::command(const Measurement& m, double, ControllerState&) const {
-  return state_feedback_command(law_, m);
+  const StateFeedbackCoeffs<double> law{0.0, p.c_sky, 0.0, p.c_ground,
+                                        ForceLoop(model, p.force_bandwidth, p.force_limit).coeffs()};
+  return std::make_unique<LawController<StateFeedbackLaw>>("skyhook", law);
 }
 
 }  // namespace raisc

@@ -5,10 +5,10 @@
 // (force_loop.hpp): the linear state feedback of state_feedback.hpp with
 // k = (0, c_sky, 0, c_ground). Needs the body (and wheel) velocity as
 // measurements.
+#include <memory>
 #include <vector>
 
 #include "core/config/field_registry.hpp"
-#include "core/control/controller.hpp"
 #include "core/control/state_feedback.hpp"
 #include "core/control/gain_range.hpp"
 
@@ -26,16 +26,8 @@ struct SkyhookParams {
   std::string validate() const;
 };
 
-class SkyhookController final : public Controller {
- public:
-  SkyhookController(const SkyhookParams& p, const ActuatorParams& model);
-  std::string name() const override { return "skyhook"; }
-  double command(const Measurement& m, double dt, ControllerState& s) const override;
-  const StateFeedbackCoeffs<double>* state_feedback() const override { return &law_; }
-
- private:
-  SkyhookParams p_;
-  StateFeedbackCoeffs<double> law_;
-};
+/// The design `skyhook`: StateFeedbackLaw with k = (0, c_sky, 0, c_ground).
+/// Throws ConfigError for invalid p.
+std::unique_ptr<Controller> make_skyhook_controller(const SkyhookParams& p, const ActuatorParams& model);
 
 }  // namespace raisc

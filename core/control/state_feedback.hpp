@@ -2,7 +2,7 @@
 // Linear state feedback through the inner force loop, the law of skyhook
 // and LQR, written once over the value type (T = double for the
 // controllers, a lane vector for the lane simulator, which runs it in
-// lanes when every lane's controller offers it, Controller::state_feedback):
+// lanes as StateFeedbackLaw):
 //
 //   F_d = -(k_0 x_1 + k_1 xb' + k_2 (x_w - x_f) + k_3 xw')   [N]
 //   U   = force loop (force_loop.hpp) of F_d                 [m]
@@ -12,6 +12,7 @@
 // N s/m. Skyhook is k = (0, c_sky, 0, c_ground) (skyhook.hpp), LQR the CARE
 // gain K of its weights (lqr.hpp).
 #include "core/control/force_loop.hpp"
+#include "core/control/law_controller.hpp"
 
 namespace raisc {
 
@@ -37,9 +38,20 @@ RAISC_KERNEL T state_feedback_command(const StateFeedbackCoeffs<T>& c, T stroke,
                             state_feedback_force(c, stroke, body_vel, tire_deflection, wheel_vel));
 }
 
-/// The law for a measurement (the controllers' scalar call).
-inline double state_feedback_command(const StateFeedbackCoeffs<double>& c, const Measurement& m) {
-  return state_feedback_command(c, m.stroke, m.stroke_rate, m.force, m.body_vel, m.tire_deflection, m.wheel_vel);
-}
+/// The law as the loop runs it (law_controller.hpp): no state. Skyhook and
+/// LQR are both this law with their own gains, so their lanes share groups.
+struct StateFeedbackLaw {
+  template <class T>
+  using Coeffs = StateFeedbackCoeffs<T>;
+  template <class T>
+  struct State {};
+  template <class T>
+  RAISC_KERNEL static T command(const Coeffs<T>& c, const LawInput<T>& in, double, State<T>&) {
+    return state_feedback_command(c, in.stroke, in.stroke_rate, in.force, in.body_vel, in.tire_deflection,
+                                  in.wheel_vel);
+  }
+};
 
 }  // namespace raisc
+
+RAISC_EXTERN_LAW(raisc::StateFeedbackLaw);

@@ -1,8 +1,8 @@
 #pragma once
-// The pieces of one closed-loop run that the scalar simulator
-// (simulator.cpp) and the lane simulator (lane_simulator.cpp) share, so
-// that both compute a run's metrics and its controller samples the same way
-// (a lane equals the scalar run bit for bit).
+// The pieces of the closed loop (closed_loop.cpp) that are not the loop
+// itself: a run's metric sums, its divergence rule and messages, and what
+// happens at a controller sample of a lane whose sensors and estimator run
+// lane by lane.
 #include <cmath>
 #include <memory>
 
@@ -11,7 +11,7 @@
 #include "core/model/quarter_car.hpp"
 #include "core/random/rng.hpp"
 #include "core/scenario/sim_result.hpp"
-#include "core/scenario/simulator.hpp"
+#include "core/scenario/closed_loop.hpp"
 #include "core/simd/lanes.hpp"
 
 namespace raisc {
@@ -44,18 +44,14 @@ struct RunAccumulator {
 Metrics finish_metrics(const RunAccumulator<double>& a, double max_u, double saturation, const ConstraintLimits& lim,
                        bool ok);
 
-/// What happens at a controller sample of one scenario: the plant measured,
-/// the sensors and the estimator of a realistic suite (or the ideal suite's
-/// additive noise), then the controller's raw command.
+/// What the controller of one scenario sees at a controller sample: the
+/// plant measured, the sensors and the estimator of a realistic suite (or
+/// the ideal suite's additive noise).
 class ControlSample {
  public:
   explicit ControlSample(const SimulationSetup& su);
   /// What the controller sees at time t for plant state s over road xf.
   Measurement measure(const PlantState& s, double xf, double t);
-  /// The controller's command for that measurement.
-  double command(const PlantState& s, double xf, double t, ControllerState& cs) {
-    return su_.controller->command(measure(s, xf, t), su_.sim.control_period, cs);
-  }
   /// The valve opening applied after this sample (clamped), for the estimator.
   void applied(double u) {
     if (estimator_) estimator_->applied(u);

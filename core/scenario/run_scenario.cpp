@@ -11,7 +11,7 @@
 #include "core/road/road_config.hpp"
 #include "core/io/csv_row.hpp"
 #include "core/scenario/controller_data.hpp"
-#include "core/scenario/lane_simulator.hpp"
+#include "core/scenario/closed_loop.hpp"
 #include "core/scenario/metric_columns.hpp"
 
 namespace raisc {

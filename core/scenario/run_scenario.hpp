@@ -8,7 +8,7 @@
 #include <ostream>
 
 #include "core/scenario/scenario_config.hpp"
-#include "core/scenario/simulator.hpp"
+#include "core/scenario/closed_loop.hpp"
 
 namespace raisc {
 

@@ -127,6 +127,18 @@ RAISC_KERNEL Vec gather(const double* table, UVec index, Vec) {
 /// Lane i of a vector (the scalar itself).
 RAISC_KERNEL double lane(double x, int) { return x; }
 RAISC_KERNEL double lane(Vec x, int i) { return x[i]; }
+/// Whether lane i of a mask is set: a comparison's result (a bool, or an
+/// int after | of bools, for one lane; a vector of words, whose type GCC
+/// and clang name differently, or a pair of them).
+template <class M> RAISC_KERNEL bool is_set(const M& m, int i) {
+  if constexpr (std::is_arithmetic_v<M>) return m != 0;
+  else return m[i] != 0;
+}
+RAISC_KERNEL bool lane(IVec m, int i) { return m[i] != 0; }
+
+/// Lane i of a vector set to x (the scalar itself: one lane), the others kept.
+RAISC_KERNEL void set(double& v, int, double x) { v = x; }
+RAISC_KERNEL void set(Vec& v, int i, double x) { v[i] = x; }
 
 // ---- pairs of lane values: 2 or 3 kLanes scenarios as one value -----------
 /// A writable lane of a pair: GCC binds a reference to a vector's element,
@@ -246,7 +258,8 @@ template <class A, class B> RAISC_KERNEL auto finite(Pair<A, B> x) {
 }
 template <class M> RAISC_KERNEL bool any(Pair<M> m) { return any(m.a | m.b); }
 template <class M, class N> RAISC_KERNEL bool any(Pair<M, N> m) { return any(m.a) || any(m.b); }
-template <class A, class B> RAISC_KERNEL double lane(Pair<A, B> x, int i) { return x[i]; }
+template <class A, class B> RAISC_KERNEL double lane(const Pair<A, B>& x, int i) { return x[i]; }
+template <class A, class B> RAISC_KERNEL void set(Pair<A, B>& v, int i, double x) { v.set(i, x); }
 
 // ---- bit-level helpers (exact operations) ---------------------------------
 namespace detail {
@@ -265,11 +278,13 @@ template <class T> using Int = decltype(bits(T{}));
 /// The unsigned 64-bit words of a lane type (UVec for Vec, a pair of them
 /// for PairVec), and a lane type's doubles from such words' bits.
 template <class T> struct UnsignedOf;
+template <> struct UnsignedOf<double> { using type = std::uint64_t; };
 template <> struct UnsignedOf<Vec> { using type = UVec; };
 template <class A, class B> struct UnsignedOf<Pair<A, B>> {
   using type = Pair<typename UnsignedOf<A>::type, typename UnsignedOf<B>::type>;
 };
 template <class T> using UInt = typename UnsignedOf<T>::type;
+RAISC_KERNEL double from_word_bits(std::uint64_t b, double) { return std::bit_cast<double>(b); }
 RAISC_KERNEL Vec from_word_bits(UVec b, Vec) { return (Vec)b; }
 template <class U, class V, class A, class B> RAISC_KERNEL Pair<A, B> from_word_bits(Pair<U, V> b, Pair<A, B>) {
   return {from_word_bits(b.a, A{}), from_word_bits(b.b, B{})};
@@ -451,7 +466,8 @@ template <class T> RAISC_KERNEL T round_half_away(T x) {
 // run's sums): one scalar struct per lane gathers into one struct of lane
 // vectors, and back.
 
-/// The lanes of a vector type: kLanes for Vec, 2 kLanes for PairVec, 3 kLanes for TripleVec.
+/// The lanes of a vector type: 1 for double (one run), kLanes for Vec, 2
+/// kLanes for PairVec, 3 kLanes for TripleVec.
 template <class W>
 inline constexpr int kWidth = static_cast<int>(sizeof(W) / sizeof(double));
 
@@ -464,7 +480,7 @@ S<W> gather(const std::array<const S<double>*, static_cast<std::size_t>(kWidth<W
   W out[n];
   for (int l = 0; l < kWidth<W>; ++l) {
     std::memcpy(tmp, p[static_cast<std::size_t>(l)], sizeof tmp);
-    for (std::size_t j = 0; j < n; ++j) out[j][l] = tmp[j];
+    for (std::size_t j = 0; j < n; ++j) set(out[j], l, tmp[j]);
   }
   S<W> r;
   std::memcpy(&r, out, sizeof r);
@@ -479,7 +495,7 @@ S<double> lane_of(const S<W>& v, int l) {
   W in[n];
   double tmp[n];
   std::memcpy(in, &v, sizeof in);
-  for (std::size_t j = 0; j < n; ++j) tmp[j] = in[j][l];
+  for (std::size_t j = 0; j < n; ++j) tmp[j] = lane(in[j], l);
   S<double> r;
   std::memcpy(&r, tmp, sizeof r);
   return r;
@@ -494,7 +510,7 @@ void set_lane(S<W>& v, int l, const S<double>& x) {
   double tmp[n];
   std::memcpy(all, &v, sizeof all);
   std::memcpy(tmp, &x, sizeof tmp);
-  for (std::size_t j = 0; j < n; ++j) all[j][l] = tmp[j];
+  for (std::size_t j = 0; j < n; ++j) set(all[j], l, tmp[j]);
   std::memcpy(&v, all, sizeof all);
 }
 

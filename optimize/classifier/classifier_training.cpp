@@ -18,7 +18,7 @@
 #include "core/parallel/bytes.hpp"
 #include "core/road/harmonic_road.hpp"
 #include "core/road/iso8608.hpp"
-#include "core/scenario/lane_simulator.hpp"
+#include "core/scenario/closed_loop.hpp"
 #include "core/scenario/run_scenario.hpp"
 
 namespace raisc {

@@ -5,7 +5,7 @@
 #include "core/config/config_error.hpp"
 #include "core/parallel/bytes.hpp"
 #include "core/random/rng.hpp"
-#include "core/scenario/lane_simulator.hpp"
+#include "core/scenario/closed_loop.hpp"
 #include "core/scenario/metric_columns.hpp"
 
 namespace raisc {

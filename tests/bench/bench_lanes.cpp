@@ -46,7 +46,7 @@
 #include "core/control/hosm_law.hpp"
 #include "core/control/hosm_nstsm.hpp"
 #include "core/random/normal_lanes.hpp"
-#include "core/scenario/lane_simulator.hpp"
+#include "core/scenario/closed_loop.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/simd/lanes.hpp"
 
@@ -253,9 +253,9 @@ int main(int argc, char** argv) {
   // scenarios), and exp / log per vector.
   {
     using W = simd::GroupVec;
-    const HosmNstsmController law(HosmParams{}, VehicleParams{}, ActuatorParams{});
+    const HosmCoeffs<double> law = hosm_coeffs(HosmParams{}, VehicleParams{}, ActuatorParams{});
     std::array<const HosmCoeffs<double>*, simd::kGroupLanes> every{};
-    every.fill(&law.coeffs());
+    every.fill(&law);
     const HosmCoeffs<W> cv = simd::gather<HosmCoeffs, W>(every);
     const std::size_t n = 4096;  // a run's range: strokes to 10 mm, rates to 0.2 m/s, forces to 300 N
     std::vector<W> x1(n), x2(n), fa(n), td(n);

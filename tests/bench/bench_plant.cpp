@@ -11,10 +11,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "core/control/controller.hpp"
+#include "core/control/fixed_command.hpp"
 #include "core/model/quarter_car.hpp"
 #include "core/road/road_config.hpp"
-#include "core/scenario/simulator.hpp"
+#include "core/scenario/closed_loop.hpp"
 
 using namespace raisc;
 using Clock = std::chrono::steady_clock;
@@ -43,11 +43,11 @@ int main(int argc, char** argv) {
   std::printf("raw plant (5 states, RK4, road table): %ld steps in %.3f s = %.2f M steps/s (xb=%.3g)\n",
               n, t_raw, n / t_raw / 1e6, s.xb);
 
-  ConstantCommandController ctrl(u);
+  const auto ctrl = make_constant_controller(u);
   SimulationSetup su;
   su.plant = &plant;
   su.road = &road;
-  su.controller = &ctrl;
+  su.controller = ctrl.get();
   su.sim.duration = duration;
   su.sim.dt = dt;
   su.sim.control_period = dt;

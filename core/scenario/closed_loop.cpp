@@ -1,0 +1,476 @@
+#include "core/scenario/closed_loop.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <type_traits>
+#include <typeinfo>
+#include <utility>
+
+#include "core/config/config_error.hpp"
+#include "core/estimation/estimator.hpp"
+#include "core/estimation/levant_differentiator.hpp"
+#include "core/estimation/stroke_clock.hpp"
+#include "core/scenario/loop_parts.hpp"
+#include "core/sensor/sensor_lanes.hpp"
+#include "core/signal/wk_weighting.hpp"
+#include "core/simd/lanes.hpp"
+
+namespace raisc {
+
+using simd::kLanes;
+using simd::kPairLanes;
+using simd::PairVec;
+using simd::Vec;
+using simd::gather;
+using simd::kWidth;
+using simd::lane_of;
+using simd::set_lane;
+
+int lane_count() { return simd::kGroupLanes; }
+
+namespace {
+
+/// One group of up to simd::kGroupLanes setups (lanes past `count` repeat
+/// lane 0 and start dead); one alone runs as a double, up to kLanes as one
+/// Vec, up to 2 kLanes as a PairVec, more as a TripleVec. trace[l]: lane l's
+/// trace, or nullptr.
+struct Group {
+  std::array<const SimulationSetup*, simd::kGroupLanes> su{};
+  std::array<Trace*, simd::kGroupLanes> trace{};
+  int count = 0;
+};
+
+/// Whether two Kalman filters run the same recursion (the same Steps of
+/// every phase, the same delays and predictor, the same fitted channels): a
+/// group's filters run in lanes only then.
+bool same_recursion(const KalmanLanes& a, const KalmanLanes& b) {
+  const QuarterCarKalman &fa = *a.filter, &fb = *b.filter;
+  auto same_step = [](const QuarterCarKalman::Step& p, const QuarterCarKalman::Step& q) {
+    return p.n == q.n && p.m == q.m && std::memcmp(p.F, q.F, sizeof p.F) == 0 && std::memcmp(p.K, q.K, sizeof p.K) == 0 &&
+           std::memcmp(p.g, q.g, sizeof p.g) == 0;
+  };
+  if (a.fitted != b.fitted || fa.phases() != fb.phases() || fa.delay() != fb.delay()) return false;
+  for (int j = 0; j < fa.phases(); ++j)
+    if (!same_step(fa.phase_step(static_cast<std::size_t>(j)), fb.phase_step(static_cast<std::size_t>(j)))) return false;
+  if (fa.delay() == 0) return true;
+  const QuarterCarKalman::Predict &pa = fa.predictor(), &pb = fb.predictor();
+  if (pa.n != pb.n || std::memcmp(pa.A, pb.A, sizeof pa.A) != 0 || std::memcmp(pa.b, pb.b, sizeof pa.b) != 0) return false;
+  for (int i = 0; i < fa.readings(); ++i)
+    if (fa.held_back(i) != fb.held_back(i)) return false;
+  return true;
+}
+
+/// Every lane's estimator's parts for running it in lanes (part: the
+/// Estimator's kalman_lanes, direct_lanes or levant_lanes), each lane's
+/// `same` as lane 0's (one recursion, one timing): per lane, or nullopt.
+template <int L, class Part, class Same>
+auto estimator_lanes(const std::vector<std::unique_ptr<ControlSample>>& sample, Part part, Same same)
+    -> std::optional<std::array<typename std::invoke_result_t<Part, const Estimator&>::value_type, L>> {
+  std::array<typename std::invoke_result_t<Part, const Estimator&>::value_type, L> p{};
+  for (std::size_t l = 0; l < L; ++l) {
+    const Estimator* e = sample[l] ? sample[l]->estimator() : nullptr;
+    const auto pl = e ? part(*e) : std::nullopt;
+    if (!pl || (l > 0 && !same(p[0], *pl))) return std::nullopt;
+    p[l] = *pl;
+  }
+  return p;
+}
+
+/// Whether every lane's controller reads the true state (the ideal,
+/// noiseless suite): then the measurement is the lanes' state itself.
+bool true_state(const Group& g, int lanes) {
+  for (int l = 0; l < lanes; ++l)
+    if (!g.su[static_cast<std::size_t>(l)]->sensors.ideal() || !g.su[static_cast<std::size_t>(l)]->sensor.noiseless())
+      return false;
+  return true;
+}
+
+/// The group's runs with W = double (one run), Vec (kLanes), PairVec (2
+/// kLanes) or TripleVec (3 kLanes).
+template <bool kActuator, class W>
+void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<std::size_t>& index) {
+  using simd::lane;
+  using simd::set;
+  constexpr int L = kWidth<W>;
+  const SimulationSetup& first = *g.su[0];
+  const SimulationParams& sp = first.sim;
+  const long nsteps = sp.steps();
+  const long every = sp.control_every();
+  const double h = sp.dt;
+  const long settle_step = std::lround(std::ceil(sp.settle_time / h - 1e-9));
+
+  // The road of each lane on the RK4 stage grid (t, t + h/2, t + h for every
+  // step). A run alone samples its road as it goes; in a group, one table
+  // per distinct road, in the order of their first lanes, and each lane's
+  // index into them.
+  std::optional<RoadSampler> alone;
+  if constexpr (L == 1) alone.emplace(*first.road, 0.5 * h);
+  std::vector<std::pair<const RoadSignal*, std::vector<double>>> tables;
+  std::array<const double*, L> xf_tab{};
+  W road_of{};
+  if constexpr (L > 1)
+    for (std::size_t l = 0; l < L; ++l) {
+      std::size_t r = 0;
+      while (r < tables.size() && tables[r].first != g.su[l]->road) ++r;
+      if (r == tables.size()) {
+        const RoadSampler xf(*g.su[l]->road, 0.5 * h);
+        std::vector<double> t(static_cast<std::size_t>(2 * nsteps + 3));
+        for (long k = 0; k < 2 * nsteps + 3; ++k) t[static_cast<std::size_t>(k)] = xf(k);
+        tables.emplace_back(g.su[l]->road, std::move(t));  // a moved table keeps its buffer
+      }
+      xf_tab[l] = tables[r].second.data();
+      set(road_of, static_cast<int>(l), static_cast<double>(r));
+    }
+  // Lanes on one road realisation (particles of a swarm) read it once; on a
+  // few (a group of a robust tuning's batch straddles two realisations),
+  // one broadcast each, chosen per lane by a mask; on more, lane by lane.
+  constexpr int kFewRoads = 4;
+  const int roads = static_cast<int>(tables.size());
+  std::array<const double*, kFewRoads> few{};
+  std::array<decltype(road_of == 0.0), kFewRoads> on_road{};
+  for (int r = 0; r < std::min(roads, kFewRoads); ++r) {
+    few[static_cast<std::size_t>(r)] = tables[static_cast<std::size_t>(r)].second.data();
+    on_road[static_cast<std::size_t>(r)] = road_of == static_cast<double>(r);
+  }
+  auto road = [&](long k) {
+    if constexpr (L == 1) {
+      return (*alone)(k);
+    } else {
+      if (roads == 1) return simd::broadcast(few[0][k], W{});
+      if (roads <= kFewRoads) {
+        W v = simd::broadcast(few[0][k], W{});
+        for (int r = 1; r < roads; ++r)
+          v = simd::select(on_road[static_cast<std::size_t>(r)], simd::broadcast(few[static_cast<std::size_t>(r)][k], W{}), v);
+        return v;
+      }
+      W v;
+      for (int l = 0; l < L; ++l) set(v, l, xf_tab[static_cast<std::size_t>(l)][k]);
+      return v;
+    }
+  };
+
+  std::array<const PlantCoeffs<double>*, L> pc{};
+  W umax{};
+  for (int l = 0; l < L; ++l) {
+    pc[static_cast<std::size_t>(l)] = &g.su[static_cast<std::size_t>(l)]->plant->coeffs();
+    set(umax, l, g.su[static_cast<std::size_t>(l)]->plant->actuator().max_valve_opening);
+  }
+  const PlantCoeffs<W> c = gather<PlantCoeffs, W>(pc);
+
+  // The controller: the design's own law for the group (every lane's
+  // controller has the same law type: lane_compatible).
+  std::array<const Controller*, L> ctrl{};
+  for (std::size_t l = 0; l < L; ++l) ctrl[l] = g.su[l]->controller;
+  const std::unique_ptr<LawLanes<W>> law = ctrl[0]->lanes(LaneControllers(ctrl.data(), L), sp.control_period, Width<W>{});
+
+  // What the law reads: the true state in lanes (the ideal, noiseless
+  // suite), or each lane's own sample (its sensor bank and estimator, their
+  // own state and noise streams), unless the filters and the sensors run in
+  // lanes too (below): then only the measurement crosses over.
+  std::vector<std::unique_ptr<ControlSample>> sample(L);
+  const bool measured_lanes = kActuator && !true_state(g, L);
+  if (measured_lanes)
+    for (std::size_t l = 0; l < L; ++l) sample[l] = std::make_unique<ControlSample>(*g.su[l]);
+  // Kalman filters of one recursion (phases, delays and all): the filters
+  // in lanes too (a run alone runs its own estimator).
+  const auto kl = L > 1 && measured_lanes
+                      ? estimator_lanes<L>(sample, [](const Estimator& e) { return e.kalman_lanes(); }, same_recursion)
+                      : std::nullopt;
+  const bool kalman = kl.has_value();
+  std::optional<QuarterCarKalman::Recursion<W>> filters;  // the recursion of (*kl)[0].filter, in lanes
+  if (kalman) filters.emplace(*(*kl)[0].filter);
+  const W* kx = nullptr;  // the filters' estimate at this sample
+  W ky[QuarterCarKalman::kChannels] = {};
+  W kq{};  // q = lambda_1 U of the held command, on each filter's design model
+  std::optional<PlantCoeffs<W>> kmodel;
+  if (kalman) {
+    std::array<const PlantCoeffs<double>*, L> p{};
+    for (std::size_t l = 0; l < L; ++l) p[l] = &(*kl)[l].model;
+    kmodel = gather<PlantCoeffs, W>(p);
+  }
+  // Or `direct` (the readings as they are, the stroke differenced) or
+  // `levant` of one stroke timing, in lanes when the sensors are (below).
+  const auto dl = L > 1 && measured_lanes && !kalman
+                      ? estimator_lanes<L>(sample, [](const Estimator& e) { return e.direct_lanes(); },
+                                           std::equal_to<StrokeTiming>{})
+                      : std::nullopt;
+  // (Levant's: one timing, order and period; each lane its own L.)
+  auto same_levant = [](const LevantLanes& a, const LevantLanes& b) {
+    return a.timing == b.timing && a.coeffs.order == b.coeffs.order && a.coeffs.period == b.coeffs.period;
+  };
+  const auto ll = L > 1 && measured_lanes && !kalman && !dl
+                      ? estimator_lanes<L>(sample, [](const Estimator& e) { return e.levant_lanes(); }, same_levant)
+                      : std::nullopt;
+  // And, beside them, the sensors in lanes when every lane's are the same and plain.
+  std::optional<SensorLanes<W, L>> sensors;
+  static_assert(SensorLanes<W, L>::kChannels == QuarterCarKalman::kChannels, "one channel order");
+  if constexpr (L > 1)
+    if (kalman || dl || ll) {
+      std::array<const SensorSuite*, L> suites{};
+      std::array<SensorBank*, L> banks{};
+      W area{};
+      for (std::size_t l = 0; l < L; ++l) {
+        suites[l] = &g.su[l]->sensors;
+        banks[l] = sample[l]->bank();
+        set(area, static_cast<int>(l), g.su[l]->plant->actuator().piston_area);
+      }
+      if (SensorLanes<W, L>::applies(suites, banks)) sensors.emplace(first.sensors, sp.control_period, area, banks);
+    }
+  const bool direct = dl && sensors, levant = ll && sensors;  // else each lane's own sample measures
+  StrokeDifference<W> difference(direct ? (*dl)[0] : StrokeTiming{}, sp.control_period);
+  // Levant's differentiators: one clock and order, each lane's gains.
+  LevantStroke<W> levant_stroke = levant ? LevantStroke<W>((*ll)[0].timing, (*ll)[0].coeffs, sp.control_period)
+                                         : LevantStroke<W>();
+  W levant_gain[kLevantMaxOrder + 1] = {};
+  if (levant)
+    for (int i = 0; i <= kLevantMaxOrder; ++i)
+      for (int l = 0; l < L; ++l)
+        set(levant_gain[i], l, (*ll)[static_cast<std::size_t>(l)].coeffs.gain[static_cast<std::size_t>(i)]);
+
+  PlantStateT<W> s;
+  {
+    const W x0 = road(0);
+    W init{};
+    for (int l = 0; l < L; ++l) set(init, l, g.su[static_cast<std::size_t>(l)]->sim.initial_stroke);
+    s.xb = x0 + init;
+    s.xw = x0;
+  }
+  const WkFilter wk(1.0 / h);
+  const auto& sections = wk.sections();
+  W z1[4] = {}, z2[4] = {};
+  RunAccumulator<W> acc;
+  W u{}, max_u{}, saturated{};
+  long samples = 0;
+  std::array<bool, L> live{};
+  int live_count = 0;
+  for (std::size_t l = 0; l < static_cast<std::size_t>(g.count); ++l) live[l] = true, ++live_count;
+  for (int l = g.count; l < L; ++l) law->stop(l);  // the padding lanes
+
+  auto finish = [&](int l, SimStatus status, std::string message, double t_end, long steps) {
+    SimResult r;
+    r.status = status;
+    r.message = std::move(message);
+    r.t_end = t_end;
+    r.steps = steps;
+    const auto ul = static_cast<std::size_t>(l);
+    r.metrics = finish_metrics(lane_of<RunAccumulator, W>(acc, l), lane(max_u, l),
+                               samples ? lane(saturated, l) / static_cast<double>(samples) : 0.0, g.su[ul]->limits,
+                               status == SimStatus::ok);
+    out[index[ul]] = std::move(r);
+    live[ul] = false;
+    --live_count;
+    // Masked from here on: a benign state, its sums never read again.
+    set(s.xb, l, 0.0), set(s.vb, l, 0.0), set(s.xw, l, 0.0), set(s.vw, l, 0.0), set(s.fa, l, 0.0);
+    set(u, l, 0.0);
+    law->stop(l);
+  };
+
+  // Each live lane's observer (SimulationSetup::on_step) and trace see its
+  // own steps, lane by lane.
+  bool observe = false, traced = false;
+  for (int l = 0; l < g.count; ++l) {
+    observe = observe || static_cast<bool>(g.su[static_cast<std::size_t>(l)]->on_step);
+    traced = traced || g.trace[static_cast<std::size_t>(l)];
+  }
+  const long decim = sp.trace_decimation;
+  long trace_in = 0;
+
+  // Per step, the work beside the RK4 chain: the metrics (after the settle
+  // time), the observer and the trace.
+  auto record = [&](long n, W xfn) {
+    const W ab = plant_body_acc(c, s);
+    W wab = ab;
+    for (int i = 0; i < 4; ++i) wab = sections[static_cast<std::size_t>(i)].step(wab, z1[i], z2[i]);
+    if (observe) {
+      const double t = h * static_cast<double>(n);
+      const W aw = plant_wheel_acc(c, s, xfn);
+      for (int l = 0; l < L; ++l) {
+        const SimulationSetup& su = *g.su[static_cast<std::size_t>(l)];
+        if (live[static_cast<std::size_t>(l)] && su.on_step) su.on_step(t, lane(ab, l), lane(aw, l), su.road->label_at(t));
+      }
+    }
+    if (n >= settle_step) {
+      const W d = s.stroke();
+      const W tlr = plant_tire_load_ratio(c, s, xfn);
+      acc.add(ab, wab, d, s.fa, tlr, plant_wheel_acc(c, s, xfn));
+    }
+    if (traced && trace_in-- == 0) {
+      trace_in = decim - 1;
+      const double t = h * static_cast<double>(n);
+      const W aw = plant_wheel_acc(c, s, xfn), tlr = plant_tire_load_ratio(c, s, xfn), d = s.stroke();
+      for (int l = 0; l < L; ++l) {
+        const auto ul = static_cast<std::size_t>(l);
+        if (!live[ul] || !g.trace[ul]) continue;
+        g.trace[ul]->rows.push_back({t, lane(xfn, l), lane(s.xb, l), lane(s.vb, l), lane(s.xw, l), lane(s.vw, l),
+                                     lane(s.fa, l), lane(d, l), lane(ab, l), lane(aw, l), lane(u, l), lane(tlr, l),
+                                     g.su[ul]->road->label_at(t), law->mode(l)});
+      }
+    }
+  };
+
+  long control_in = 0;  // steps to the next controller sample (no integer division per step)
+  for (long n = 0; n < nsteps && live_count > 0; ++n) {
+    const double t = h * static_cast<double>(n);
+    const W xf0 = road(2 * n);
+    if constexpr (kActuator) {
+      if (control_in-- == 0) {
+        control_in = every - 1;
+        // What the law reads: the ideal suite's measurement (measure_plant)
+        // of the lanes' state, the lanes' estimates, or each live lane's own.
+        LawInput<W> in{s.xb - s.xw, s.vb - s.vw, s.fa, s.xw - xf0, s.vb, s.vw, W{}, W{}};
+        if (!measured_lanes) in.body_acc = plant_body_acc(c, s), in.wheel_acc = plant_wheel_acc(c, s, xf0);
+        bool in_lanes = false;  // the estimators in lanes (never for a run alone)
+        if constexpr (L > 1) in_lanes = kalman || direct || levant;
+        if constexpr (L > 1) if (in_lanes) {
+          // The readings by channel: the lanes' sensors on measure_plant's
+          // true values in lanes, or (the filter's only) each live lane's own bank.
+          W reading[QuarterCarKalman::kChannels] = {};
+          if (sensors)
+            sensors->sample(plant_body_acc(c, s), plant_wheel_acc(c, s, xf0), s.stroke(), s.fa, reading);
+          else
+            for (int l = 0; l < L; ++l)
+              if (live[static_cast<std::size_t>(l)]) {
+                const SensorReadings r =
+                    sample[static_cast<std::size_t>(l)]->readings(lane_of<PlantStateT, W>(s, l), lane(xf0, l), t);
+                set(reading[QuarterCarKalman::body_acc], l, r.body_acc);
+                set(reading[QuarterCarKalman::wheel_acc], l, r.wheel_acc);
+                set(reading[QuarterCarKalman::stroke], l, r.stroke);
+                set(reading[QuarterCarKalman::force], l, r.force);
+              }
+          if (kalman) {
+            const KalmanLanes& k0 = (*kl)[0];
+            for (int ch = 0, i = 0; ch < QuarterCarKalman::kChannels; ++ch)
+              if (k0.fitted[static_cast<std::size_t>(ch)]) ky[i++] = reading[ch];
+            kx = filters->update(*(*kl)[0].filter, ky, kq);
+            in.stroke = kx[QuarterCarKalman::kD], in.body_vel = kx[QuarterCarKalman::kVb];
+            in.tire_deflection = kx[QuarterCarKalman::kE];
+            in.wheel_vel = kx[QuarterCarKalman::kVw], in.force = kx[QuarterCarKalman::kF];
+            in.stroke_rate = kx[QuarterCarKalman::kVb] - kx[QuarterCarKalman::kVw];
+          } else {
+            // DirectEstimator::update or LevantEstimator::update in lanes:
+            // the stroke differenced, or the differentiators fed its fresh
+            // readings and carried to the present; the force as read, no
+            // velocities, no tyre deflection.
+            if (direct) {
+              in.stroke = reading[QuarterCarKalman::stroke];
+              in.stroke_rate = difference.update(in.stroke);
+            } else {
+              levant_stroke.update(levant_gain, reading[QuarterCarKalman::stroke], in.stroke, in.stroke_rate);
+            }
+            in.force = reading[QuarterCarKalman::force];
+            in.tire_deflection = in.body_vel = in.wheel_vel = W{};
+          }
+          // Each passes the accelerometers on as read (KalmanEstimator::update, measured()).
+          in.body_acc = reading[QuarterCarKalman::body_acc], in.wheel_acc = reading[QuarterCarKalman::wheel_acc];
+        }
+        if (!in_lanes && measured_lanes) {
+          for (int l = 0; l < L; ++l)
+            if (live[static_cast<std::size_t>(l)]) {
+              const Measurement m =
+                  sample[static_cast<std::size_t>(l)]->measure(lane_of<PlantStateT, W>(s, l), lane(xf0, l), t);
+              set(in.stroke, l, m.stroke), set(in.stroke_rate, l, m.stroke_rate), set(in.force, l, m.force);
+              set(in.tire_deflection, l, m.tire_deflection), set(in.body_vel, l, m.body_vel);
+              set(in.wheel_vel, l, m.wheel_vel), set(in.body_acc, l, m.body_acc), set(in.wheel_acc, l, m.wheel_acc);
+            }
+        }
+        W raw;
+        law->command(in, t, raw);
+        const auto ok = simd::finite(raw);
+        if (simd::any(ok == decltype(ok){})) {
+          for (int l = 0; l < L; ++l) {
+            const auto ul = static_cast<std::size_t>(l);
+            if (live[ul] && !simd::is_set(ok, l)) finish(l, SimStatus::diverged, nonfinite_command_message(t, *ctrl[ul]), t, n);
+          }
+          raw = simd::select(ok, raw, W{});
+        }
+        // std::clamp(raw, -umax, umax): (v < lo) ? lo : (hi < v) ? hi : v
+        u = simd::select(raw < -umax, -umax, simd::select(umax < raw, umax, raw));
+        if (kalman) {
+          // q = lambda_1(F_a, U) U at the force estimated now (KalmanEstimator::applied).
+          kq = plant_lambda1(*kmodel, kx[QuarterCarKalman::kF], u) * u;
+        } else if (measured_lanes && !direct && !levant)  // (theirs do nothing)
+          for (int l = 0; l < L; ++l)
+            if (live[static_cast<std::size_t>(l)]) sample[static_cast<std::size_t>(l)]->applied(lane(u, l));
+        ++samples;
+        saturated = simd::select(simd::abs(u) >= umax, saturated + 1.0, saturated);
+        max_u = simd::max(max_u, simd::abs(u));
+        if (live_count == 0) break;
+      }
+    }
+    record(n, xf0);
+    plant_rk4_step<kActuator>(c, s, xf0, road(2 * n + 1), road(2 * n + 2), u, h);
+    const auto bad = plant_diverged(s);
+    if (simd::any(bad)) {
+      const double t1 = h * static_cast<double>(n + 1);
+      const auto finite = plant_finite(s);
+      for (int l = 0; l < L; ++l)
+        if (live[static_cast<std::size_t>(l)] && simd::is_set(bad, l))
+          finish(l, SimStatus::diverged, plant_divergence_message(t1, simd::is_set(finite, l), *ctrl[static_cast<std::size_t>(l)], h),
+                 t1, n + 1);
+    }
+  }
+  if (live_count == 0) return;
+  record(nsteps, road(2 * nsteps));
+  for (int l = 0; l < L; ++l)
+    if (live[static_cast<std::size_t>(l)]) finish(l, SimStatus::ok, {}, h * static_cast<double>(nsteps), nsteps);
+}
+
+}  // namespace
+
+bool lane_compatible(const SimulationSetup& a, const SimulationSetup& b) {
+  return a.controller->law_type() == b.controller->law_type() &&
+         a.controller->uses_actuator() == b.controller->uses_actuator() && a.sim.dt == b.sim.dt &&
+         a.sim.steps() == b.sim.steps() && a.sim.control_period == b.sim.control_period &&
+         a.sim.settle_time == b.sim.settle_time;
+}
+
+SimResult simulate(const SimulationSetup& su, Trace* trace) {
+  check_setup(su);
+  if (trace) trace->rows.reserve(static_cast<std::size_t>(su.sim.steps() / su.sim.trace_decimation + 2));
+  Group g;
+  g.su[0] = &su;
+  g.trace[0] = trace;
+  g.count = 1;
+  std::vector<SimResult> out(1);
+  const std::vector<std::size_t> index{0};
+  if (su.controller->uses_actuator()) run_group<true, double>(g, out, index);
+  else run_group<false, double>(g, out, index);
+  return out[0];
+}
+
+std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups) {
+  for (const auto& su : setups) check_setup(su);
+  std::vector<SimResult> out(setups.size());
+  std::vector<bool> done(setups.size(), false);
+  for (std::size_t i = 0; i < setups.size(); ++i) {
+    if (done[i]) continue;
+    // The next kGroupLanes compatible setups from i on, in order.
+    Group g;
+    std::vector<std::size_t> index;
+    for (std::size_t j = i; j < setups.size() && g.count < simd::kGroupLanes; ++j)
+      if (!done[j] && lane_compatible(setups[i], setups[j])) {
+        g.su[static_cast<std::size_t>(g.count++)] = &setups[j];
+        index.push_back(j);
+        done[j] = true;
+      }
+    // A run alone goes as one lane (faster than one live lane of a vector,
+    // and no road table); else one vector, a pair or a triple of them (the
+    // padding lanes dead).
+    auto run = [&]<class W>(W) {
+      for (int l = g.count; l < kWidth<W>; ++l) g.su[static_cast<std::size_t>(l)] = g.su[0], index.push_back(index[0]);
+      if (setups[i].controller->uses_actuator()) run_group<true, W>(g, out, index);
+      else run_group<false, W>(g, out, index);
+    };
+    if (g.count == 1) run(0.0);
+    else if (g.count <= kLanes) run(Vec{});
+    else if (g.count <= kPairLanes) run(PairVec{});
+    else run(simd::GroupVec{});
+  }
+  return out;
+}
+
+}  // namespace raisc

@@ -1,0 +1,98 @@
+#include "core/scenario/loop_parts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/config/config_error.hpp"
+#include "core/estimation/estimator.hpp"
+
+namespace raisc {
+
+const char* to_string(SimStatus s) {
+  switch (s) {
+    case SimStatus::ok: return "ok";
+    case SimStatus::diverged: return "diverged";
+    case SimStatus::invalid: return "invalid";
+    case SimStatus::error: return "error";
+  }
+  return "unknown";
+}
+
+Metrics finish_metrics(const RunAccumulator<double>& a, double max_u, double sat, const ConstraintLimits& lim,
+                       bool ok) {
+  Metrics m;
+  const double k = a.n > 0 ? 1.0 / a.n : 0.0;
+  m.rms_body_acc = std::sqrt(a.acc2 * k);
+  m.rms_body_acc_wk = std::sqrt(a.wk2 * k);
+  m.rms_stroke = std::sqrt(a.stroke2 * k);
+  m.rms_force = std::sqrt(a.force2 * k);
+  m.rms_tire_load_ratio = std::sqrt(a.tlr2 * k);
+  m.rms_wheel_acc = std::sqrt(a.wacc2 * k);
+  m.max_abs_stroke = a.max_stroke;
+  m.max_abs_force = a.max_force;
+  m.max_tire_load_ratio = a.max_tlr;
+  m.max_abs_command = max_u;
+  m.command_saturation = sat;
+  m.constraints_ok = ok && a.max_stroke <= lim.max_stroke && a.max_force <= lim.max_force &&
+                     a.max_tlr < lim.max_tire_load_ratio;
+  return m;
+}
+
+ControlSample::ControlSample(const SimulationSetup& su)
+    : su_(su), noisy_(!su.sensor.noiseless()), noise_(su.sensor_seed) {
+  if (su.controller->uses_actuator() && !su.sensors.ideal()) {
+    bank_ = std::make_unique<SensorBank>(su.sensors, su.sim.control_period, su.plant->actuator().piston_area,
+                                         su.sensor_seed);
+    estimator_ = make_estimator(su.sensors, su.estimator_model, su.estimator_actuator, su.estimator_road,
+                                su.sim.control_period);
+  }
+}
+
+Measurement ControlSample::measure(const PlantState& s, double xf, double t) {
+  if (estimator_) return estimator_->update(readings(s, xf, t));  // the controller sees estimates only
+  Measurement m = measure_plant(*su_.plant, s, xf, t);
+  if (noisy_) m = su_.sensor.measure(m, noise_);
+  return m;
+}
+
+std::string nonfinite_command_message(double t, const Controller& c) {
+  std::ostringstream os;
+  os << "diverged at t = " << t << " s: controller " << c.name() << " returned a non-finite command";
+  return os.str();
+}
+
+std::string plant_divergence_message(double t, bool finite, const Controller& c, double dt) {
+  std::ostringstream os;
+  os << "diverged at t = " << t << " s: plant state " << (finite ? "ran away" : "became non-finite")
+     << " (controller " << c.name() << ", dt = " << dt << " s)";
+  return os.str();
+}
+
+Measurement measure_plant(const QuarterCar& p, const PlantState& s, double xf, double t) {
+  Measurement m;
+  m.t = t;
+  m.stroke = s.stroke();
+  m.stroke_rate = s.stroke_rate();
+  m.force = s.fa;
+  m.body_vel = s.vb;
+  m.wheel_vel = s.vw;
+  m.body_acc = p.body_acc(s);
+  m.wheel_acc = p.wheel_acc(s, xf);
+  m.tire_deflection = s.xw - xf;
+  return m;
+}
+
+void check_setup(const SimulationSetup& su) {
+  if (!su.plant || !su.road || !su.controller)
+    throw ConfigError("simulate: plant, road and controller must all be given");
+  if (auto e = su.sim.validate(); !e.empty()) throw ConfigError(e);
+  if (auto e = su.limits.validate(); !e.empty()) throw ConfigError(e);
+  if (auto e = su.sensor.validate(); !e.empty()) throw ConfigError(e);
+  if (auto e = su.sensors.validate(su.sim.control_period); !e.empty()) throw ConfigError(e);
+  if (su.road->duration() + 1e-9 < su.sim.dt * static_cast<double>(su.sim.steps()))
+    throw ConfigError("simulate: road covers " + std::to_string(su.road->duration()) +
+                      " s, the run needs " + std::to_string(su.sim.duration) + " s");
+}
+
+}  // namespace raisc
