@@ -1,7 +1,5 @@
 // raisc compare-optimizers: PSO against NLopt algorithms on one tuning
 // problem, several seeds each, the same evaluation budget.
-#include <omp.h>
-
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -11,7 +9,8 @@
 #include "core/io/csv_row.hpp"
 #include "core/road/iso8608.hpp"
 #include "core/stats/sample_summary.hpp"
-#include "optimize/tuning/tune_controller.hpp"
+#include "core/parallel/ranks.hpp"
+#include "studies/workflow/compare_workflow.hpp"
 #include "core/config/work_limits.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/provenance.hpp"
@@ -60,93 +59,22 @@ void add_compare_optimizers(CLI::App& app, int& exit_code) {
   cmd->callback([opt, &exit_code] {
     ConfigSources src;
     const ScenarioConfig base = opt->scenario.resolve(src);
-    if (base.controller.gain_ranges().empty())
-      throw ConfigError("--controller " + base.controller.type + ": has no tuned gains");
-    std::vector<std::string> names = split(opt->optimizers);
-    if (names.empty()) {
-      names.push_back("pso");
-      for (const auto& a : nlopt_wired_algorithms()) names.push_back("nlopt:" + a);
-    }
-    struct Job {
-      std::string optimizer;
-      std::uint64_t seed;
-      TunedSet result;
-    };
-    std::vector<Job> jobs;
-    for (const auto& n : names)
-      for (int s = 0; s < opt->seeds; ++s) {
-        TuneOptions t;
-        t.optimizer = n;
-        if (auto e = t.validate(); !e.empty()) throw ConfigError(e);
-        if (n != "pso") {
-          NloptOptions no;
-          no.algorithm = n.substr(6);
-          if (auto e = no.validate(); !e.empty()) throw ConfigError(e);
-        }
-        jobs.push_back({n, static_cast<std::uint64_t>(s + 1), {}});
-      }
-    // Jobs in parallel, each evaluating serially: the budget is counted
-    // per run and the results do not depend on the thread count.
-    const int threads = opt->threads > 0 ? opt->threads : omp_get_max_threads();
-    std::vector<std::exception_ptr> errors(jobs.size());
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-      try {
-        TuneOptions t;
-        t.optimizer = jobs[i].optimizer;
-        t.seed = jobs[i].seed;
-        t.threads = 1;
-        t.pso.swarm = opt->swarm;
-        t.pso.iterations = static_cast<int>(opt->budget / opt->swarm);
-        t.budget = opt->budget;
-        t.held_out = 0;
-        jobs[i].result = tune_controller(base, t);
-#pragma omp critical
-        std::cerr << "raisc compare-optimizers: " << jobs[i].optimizer << " seed " << jobs[i].seed << ": "
-                  << jobs[i].result.tuning.evaluation.objective << " in " << jobs[i].result.result.wall_time_s << " s\n";
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-    for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);
-    std::ostringstream runs, summary;
-    runs << std::setprecision(8);
-    summary << std::setprecision(8);
-    runs << "controller,road,optimizer,tune_seed,best_objective_m_s2,feasible,violation,evaluations,wall_time_s,stop_reason\n";
-    summary << "controller,road,optimizer,runs,best_objective_m_s2_mean,best_objective_m_s2_sd,best_objective_m_s2_min,"
-               "best_objective_m_s2_max,feasible_runs,evaluations_mean,wall_time_s_mean,budget\n";
-    for (const auto& n : names) {
-      std::vector<double> best, evals, wall;
-      int feasible = 0;
-      for (const auto& j : jobs) {
-        if (j.optimizer != n) continue;
-        const auto& r = j.result;
-        std::string stop = r.result.stop_text();
-        for (auto& c : stop)
-          if (c == ',') c = ';';
-        runs << base.controller.type << ',' << base.road.road_class << ',' << n << ',' << seed_text(j.seed) << ','
-             << r.tuning.evaluation.objective << ',' << (r.tuning.evaluation.feasible() ? "true" : "false") << ','
-             << r.tuning.evaluation.violation() << ',' << r.result.evaluations << ',' << r.result.wall_time_s << ','
-             << stop << '\n';
-        best.push_back(r.tuning.evaluation.objective);
-        evals.push_back(static_cast<double>(r.result.evaluations));
-        wall.push_back(r.result.wall_time_s);
-        feasible += r.tuning.evaluation.feasible();
-      }
-      const auto b = summarize(best);
-      summary << base.controller.type << ',' << base.road.road_class << ',' << n << ',' << b.n << ',' << b.mean << ','
-              << csv_number(b.stddev, 6) << ',' << csv_number(b.min, 6) << ',' << csv_number(b.max, 6) << ',' << feasible << ',' << summarize(evals).mean << ','
-              << summarize(wall).mean << ',' << opt->budget << '\n';
-    }
+    OptimizerComparisonOptions o;
+    o.optimizers = split(opt->optimizers);
+    o.seeds = opt->seeds;
+    o.budget = opt->budget;
+    o.swarm = opt->swarm;
+    o.threads = opt->threads;
+    const std::vector<OptimizerRun> runs = compare_optimizers(base, o, Ranks::self());
+    const std::string summary = optimizer_summary_csv(base, runs, opt->budget);
     std::string sum_path = opt->out;
     const auto dot = sum_path.rfind(".csv");
     sum_path = (dot == std::string::npos ? sum_path : sum_path.substr(0, dot)) + "_summary.csv";
     AtomicFileSet files;  // the runs and their summary, or neither
-    files.add(opt->out, runs.str());
-    files.add(sum_path, summary.str());
+    files.add(opt->out, optimizer_runs_csv(base, runs));
+    files.add(sum_path, summary);
     commit_with_provenance(files, opt->threads);
-    std::cerr << summary.str();
+    std::cerr << summary;
     (void)exit_code;
   });
 }

@@ -12,8 +12,12 @@
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv_row.hpp"
 #include "core/model/linear_passive_response.hpp"
+#include "core/parallel/bytes.hpp"
+#include "core/parallel/ranks.hpp"
+#include "core/parallel/task_pool.hpp"
 #include "core/road/harmonic_road.hpp"
 #include "core/road/road_config.hpp"
+#include "core/scenario/metric_columns.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "core/config/work_limits.hpp"
@@ -71,19 +75,29 @@ void add_passive_study(CLI::App& app, int& exit_code) {
         c.simulation.seed = derive_seed(base.simulation.seed, "realisation", static_cast<std::uint64_t>(i));
         cases.push_back(c);
       }
-    std::vector<ScenarioRun> runs(cases.size());
-    std::vector<double> exact(cases.size(), 0.0);
-    if (opt->threads > 0) omp_set_num_threads(opt->threads);
-#pragma omp parallel for schedule(dynamic)
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      runs[i] = run_scenario(cases[i]);
+    // Each case a task of the pool; its outcome and exact RMS come back as bytes.
+    const int threads = opt->threads > 0 ? opt->threads : omp_get_max_threads();
+    const std::vector<std::string> bytes = map_tasks(Ranks::self(), cases.size(), threads, [&](std::size_t i) {
+      const ScenarioRun run = run_scenario(cases[i]);
+      double exact = 0.0;
       if (cases[i].road.type == "iso") {
         const HarmonicRoadSpec spec = harmonic_spec(cases[i].road, cases[i].road.road_class[0]);
-        Rng rng(runs[i].road_seed);
+        Rng rng(run.road_seed);
         VehicleParams lin = cases[i].vehicle;
         lin.spring_cubic = 0.0;
-        exact[i] = linear_passive_rms(lin, iso8608_harmonics(spec, rng)).body_acc;
+        exact = linear_passive_rms(lin, iso8608_harmonics(spec, rng)).body_acc;
       }
+      ByteWriter w;
+      put_run_outcome(w, run.result);
+      w.put(exact);
+      return w.take();
+    });
+    std::vector<ScenarioRun> runs(cases.size());
+    std::vector<double> exact(cases.size(), 0.0);
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      ByteReader r(bytes[i]);
+      runs[i].result = get_run_outcome(r);
+      exact[i] = r.get<double>();
     }
     std::ostringstream os;
     os << std::setprecision(6);

@@ -45,8 +45,7 @@
 
 #include "core/io/content_hash.hpp"
 #include "core/scenario/scenario_config.hpp"
-#include "optimize/classifier/classifier_robustness.hpp"
-#include "optimize/classifier/classifier_training.hpp"
+#include "studies/workflow/classifier_workflow.hpp"
 #include "studies/workflow/fit_workflow.hpp"
 #include "studies/workflow/paper_tables.hpp"
 #include "studies/workflow/pareto_workflow.hpp"
