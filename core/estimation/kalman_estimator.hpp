@@ -135,7 +135,6 @@ class QuarterCarKalman {
   // With sensors at their own rates these three are phase 0's; with a
   // delay they are the filter's own, at k - D (header).
   const Mat& covariance() const { return P_; }         ///< steady-state a-posteriori
-  const Mat& prior_covariance() const { return Pm_; }  ///< steady-state a-priori
   const KMat& gain() const { return K_; }
   const Mat& Ad() const { return Ad_; }
   const Vec& Bd() const { return Bd_; }  ///< input column of the valve term q

@@ -146,7 +146,6 @@ class QuarterCar {
 
   /// Suspension force on the sprung mass excluding the actuator:
   /// -F_s - c_p (xb_dot - xw_dot) [N].
-  double passive_force(const PlantState& s) const { return plant_passive_force(c_, s); }
   /// Sprung mass acceleration xb_ddot [m/s^2], eq (1).
   double body_acc(const PlantState& s) const { return plant_body_acc(c_, s); }
   /// Unsprung mass acceleration xw_ddot [m/s^2], eq (1).

@@ -1,6 +1,6 @@
 #pragma once
 // Several independent loops, each in its own thread, that hand their task
-// lists to one pool together (issue 18): a tuning of three road classes runs
+// lists to one pool together: a tuning of three road classes runs
 // its three optimisers side by side, and each batch of the pool holds every
 // optimiser's particles, so that the lane groups keep both cores busy (one
 // swarm of 20 is a group of 16 and one of 4, and the core with the 4 then

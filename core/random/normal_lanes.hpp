@@ -1,5 +1,5 @@
 #pragma once
-// Standard normal draws for a lane group (issue 18): lane l gives exactly the
+// Standard normal draws for a lane group: lane l gives exactly the
 // doubles boost::random::normal_distribution<double>{} would draw from lane
 // l's own Rng (the sensor bank's noise, SensorBank::Normals), in order.
 //

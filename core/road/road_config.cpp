@@ -15,10 +15,6 @@
 namespace raisc {
 
 using rules::fmt;
-namespace {
-
-}  // namespace
-
 HarmonicRoadSpec harmonic_spec(const RoadConfig& c, char cls) {
   HarmonicRoadSpec s;
   s.gq0 = iso8608_gq0(cls);

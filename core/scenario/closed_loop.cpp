@@ -313,9 +313,11 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   };
 
   long control_in = 0;  // steps to the next controller sample (no integer division per step)
+  // The road at t is the previous step's road at t + h (the same sample, so
+  // the same bits): two road samples a step, not three.
+  W xf0 = road(0);
   for (long n = 0; n < nsteps && live_count > 0; ++n) {
     const double t = h * static_cast<double>(n);
-    const W xf0 = road(2 * n);
     if constexpr (kActuator) {
       if (control_in-- == 0) {
         control_in = every - 1;
@@ -402,7 +404,9 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
       }
     }
     record(n, xf0);
-    plant_rk4_step<kActuator>(c, s, xf0, road(2 * n + 1), road(2 * n + 2), u, h);
+    const W xf1 = road(2 * n + 2);
+    plant_rk4_step<kActuator>(c, s, xf0, road(2 * n + 1), xf1, u, h);
+    xf0 = xf1;
     const auto bad = plant_diverged(s);
     if (simd::any(bad)) {
       const double t1 = h * static_cast<double>(n + 1);
@@ -414,7 +418,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     }
   }
   if (live_count == 0) return;
-  record(nsteps, road(2 * nsteps));
+  record(nsteps, xf0);
   for (int l = 0; l < L; ++l)
     if (live[static_cast<std::size_t>(l)]) finish(l, SimStatus::ok, {}, h * static_cast<double>(nsteps), nsteps);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// A lane group's realistic sensors in lanes (issue 18): one scenario per
+// A lane group's realistic sensors in lanes: one scenario per
 // lane, every lane with the same channels (SensorChannel ==), so the same
 // delays and own rates: every lane's channel takes a new reading at the
 // same samples. The arithmetic is the bank's own (sensor_law.hpp,

@@ -1,6 +1,6 @@
 #pragma once
 // Lanes: kLanes doubles advanced together, one closed-loop scenario per
-// lane (issue 18). The one header of the project that touches the vector
+// lane. The one header of the project that touches the vector
 // unit: everything else is written once as a template over the value type
 // T, instantiated with T = double (the scalar path) and T = Vec (lanes).
 //
@@ -59,11 +59,9 @@ static_assert(kLanes == 2 || kLanes == 4 || kLanes == 8, "RAISC_LANES must be 2,
 using Vec = double __attribute__((vector_size(8 * kLanes)));
 /// Two doubles, the baseline instruction set's own width (SSE2): for a small
 /// kernel of the scalar path (the Kalman filter's step) in a build whose
-/// other code is scalar. A 512-bit multiply every microsecond keeps an
-/// AVX-512 Xeon at its lower vector clock for the whole loop: on this
-/// project's 2-core VM a chain of scalar multiply-adds takes 37 % longer
-/// beside a small 512-bit kernel and 5 % longer beside the same work in
-/// 128-bit vectors (build/bench_vector_clock, one run).
+/// other code is scalar: a frequent 512-bit multiply keeps an AVX-512 Xeon
+/// at its lower vector clock for the whole loop (measured with
+/// build/bench_vector_clock: docs/tuning.md).
 using Vec2 = double __attribute__((vector_size(16)));
 using IVec = std::int64_t __attribute__((vector_size(8 * kLanes)));  ///< also a lane mask: -1 true, 0 false
 using UVec = std::uint64_t __attribute__((vector_size(8 * kLanes)));  ///< 64-bit words mod 2^64 (random streams)
@@ -191,17 +189,10 @@ inline constexpr int kPairLanes = 2 * kLanes;
 using TripleVec = Pair<Vec, PairVec>;
 inline constexpr int kTripleLanes = 3 * kLanes;
 /// The vectors of the widest lane group (CMake's RAISC_GROUP_VECTORS, one
-/// value for every translation unit). By default three with 2 or 4 lanes a
-/// vector: on the EPYC VM, in AVX2's registers a triple advanced
-/// HOSM-NSTSM's closed loop on one road at 31.9-32.4 M lane-steps/s against
-/// a pair's 27.1-27.2 (build/bench_lanes 2 12 against 2 8, interleaved), and
-/// a swarm of 20 is then one group per core (12 + 8) instead of 8 + 8 + 4;
-/// four vectors were slower still; on SSE2's halves a triple was as fast a
-/// lane for HOSM-NSTSM and 1.14x for skyhook and I-HOSM; with 2 lanes in
-/// SSE2's registers (RAISC_LANES=2, the default without AVX2) a triple was
-/// 1.01-1.20x a pair's per lane for HOSM-NSTSM (the tuning's wall time
-/// within the VM's noise of a pair's). Two with AVX-512's 8
-/// lanes: three not measured (docs/tuning.md).
+/// value for every translation unit): three with 2 or 4 lanes a vector, two
+/// with AVX-512's 8, the faster per lane as measured (docs/tuning.md); more
+/// vectors overlap more of HOSM-NSTSM's chain of exp and log until the
+/// registers run out.
 inline constexpr int kGroupVectors = RAISC_GROUP_VECTORS;
 static_assert(kGroupVectors == 2 || kGroupVectors == 3, "RAISC_GROUP_VECTORS must be 2 or 3");
 inline constexpr int kGroupLanes = kGroupVectors * kLanes;

@@ -80,11 +80,6 @@ std::string bench_csv_text(const BenchRecord& r) {
   return os.str();
 }
 
-void write_bench_csv(const std::string& path, const BenchRecord& r) {
-  const std::string text = bench_csv_text(r);
-  write_file_atomically(path, [&](std::ostream& os) { os << text; });
-}
-
 std::string SyntheticBenchOptions::validate() const {
   using rules::fmt;
   if (!(std::isfinite(duration) && duration > 0)) return "--record (record) = " + fmt(duration) + ": must be a finite number > 0 s";

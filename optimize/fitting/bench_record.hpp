@@ -32,8 +32,6 @@ struct BenchRecord {
 /// A_p, P_s; isolated spikes are left to the robust loss).
 BenchRecord read_bench_csv(const std::string& path, const ActuatorParams& actuator);
 
-/// Writes a record as CSV (atomically).
-void write_bench_csv(const std::string& path, const BenchRecord& r);
 /// The CSV text of a record.
 std::string bench_csv_text(const BenchRecord& r);
 
