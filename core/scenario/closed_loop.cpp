@@ -281,7 +281,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
 
   // Per step, the work beside the RK4 chain: the metrics (after the settle
   // time), the observer and the trace.
-  auto record = [&](long n, W xfn) {
+  auto record_here = [&](long n, W xfn) __attribute__((always_inline)) {
     const W ab = plant_body_acc(c, s);
     W wab = ab;
     for (int i = 0; i < 4; ++i) wab = sections[static_cast<std::size_t>(i)].step(wab, z1[i], z2[i]);
@@ -310,6 +310,13 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
                                      g.su[ul]->road->label_at(t), law->mode(l)});
       }
     }
+  };
+  auto record_call = [&](long n, W xfn) __attribute__((noinline)) { record_here(n, xfn); };
+  // A run alone keeps its state in registers with the record inlined into
+  // the step; a group's compiler-chosen call measured faster (docs/tuning.md).
+  auto record = [&](long n, W xfn) __attribute__((always_inline)) {
+    if constexpr (L == 1) record_here(n, xfn);
+    else record_call(n, xfn);
   };
 
   long control_in = 0;  // steps to the next controller sample (no integer division per step)
