@@ -29,6 +29,8 @@ struct AnnParams {
   AnnParams();
   static const std::vector<GainRange>& gain_ranges();
   std::vector<double> gains() const { return {w.begin(), w.end()}; }
+  /// Sets the tuned weights in gains()' order (the tuner writes them here).
+  void set_gains(const std::vector<double>& x) { std::copy(x.begin(), x.begin() + kWeights, w.begin()); }
   void describe(FieldRegistry& r, const std::string& prefix);
   std::string validate() const;
 };

@@ -51,6 +51,14 @@ std::vector<double> ControllerConfig::gains() const {
   return k ? k->gains(*this) : std::vector<double>{};
 }
 
+void ControllerConfig::set_gains(const std::vector<double>& x) {
+  const ControllerKind& k = controller_kind(type);
+  if (x.size() != k.gain_ranges().size())
+    throw ConfigError("controller.type = " + type + ": " + std::to_string(x.size()) + " gains given, it has " +
+                      std::to_string(k.gain_ranges().size()));
+  k.set_gains(*this, x);
+}
+
 std::unique_ptr<Controller> make_controller(const ControllerConfig& cfg, const DesignModel& m, const ControllerData& data) {
   if (auto e = cfg.validate(); !e.empty()) throw ConfigError(e);
   return controller_kind(cfg.type).make(cfg, m, data);

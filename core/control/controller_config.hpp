@@ -47,6 +47,9 @@ struct ControllerConfig {
   /// `controller.`), with ranges; empty for passive and constant.
   std::vector<GainRange> gain_ranges() const;
   std::vector<double> gains() const;
+  /// Writes the selected design's tuned gains (gain_ranges()' order, each
+  /// already in its range) into its typed parameters.
+  void set_gains(const std::vector<double>& x);
   /// The Measurement channels the selected design reads (stroke,
   /// stroke_rate, force, body_vel, wheel_vel, body_acc, wheel_acc,
   /// tire_deflection); with a realistic sensor suite the estimator must

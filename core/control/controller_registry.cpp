@@ -19,6 +19,7 @@ ControllerKind tuned_design(const std::string& name, const std::string& doc, P C
   k.validate = [m](const ControllerConfig& c) { return (c.*m).validate(); };
   k.gain_ranges = [] { return P::gain_ranges(); };
   k.gains = [m](const ControllerConfig& c) { return (c.*m).gains(); };
+  k.set_gains = [m](ControllerConfig& c, const std::vector<double>& x) { (c.*m).set_gains(x); };
   k.needs = [needs](const ControllerConfig&) { return needs; };
   k.make = [m, make](const ControllerConfig& c, const DesignModel& d, const ControllerData&) -> std::unique_ptr<Controller> {
     return make(c.*m, d);
@@ -30,6 +31,7 @@ std::vector<ControllerKind> build() {
   std::vector<ControllerKind> v;
   const auto nothing = [] { return std::vector<GainRange>{}; };
   const auto no_gains = [](const ControllerConfig&) { return std::vector<double>{}; };
+  const auto set_none = [](ControllerConfig&, const std::vector<double>&) {};
   {
     ControllerKind k;
     k.name = "passive";
@@ -38,6 +40,7 @@ std::vector<ControllerKind> build() {
     k.validate = [](const ControllerConfig&) { return std::string(); };
     k.gain_ranges = nothing;
     k.gains = no_gains;
+    k.set_gains = set_none;
     k.needs = [](const ControllerConfig&) { return std::vector<std::string>{}; };
     k.make = [](const ControllerConfig&, const DesignModel&, const ControllerData&) -> std::unique_ptr<Controller> {
       return make_passive_controller();
@@ -52,6 +55,7 @@ std::vector<ControllerKind> build() {
     k.validate = [](const ControllerConfig& c) { return c.constant.validate(); };
     k.gain_ranges = nothing;
     k.gains = no_gains;
+    k.set_gains = set_none;
     k.needs = [](const ControllerConfig&) { return std::vector<std::string>{}; };
     k.make = [](const ControllerConfig& c, const DesignModel&, const ControllerData&) -> std::unique_ptr<Controller> {
       return make_constant_controller(c.constant.valve_command);
@@ -102,6 +106,7 @@ std::vector<ControllerKind> build() {
     };
     k.gain_ranges = nothing;  // the gains come from the database
     k.gains = no_gains;
+    k.set_gains = set_none;
     k.needs = [](const ControllerConfig& c) {
       std::vector<std::string> n = {"stroke", "stroke_rate", "force"};
       if (c.hosm.use_tire_deflection) n.push_back("tire_deflection");

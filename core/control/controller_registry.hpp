@@ -30,6 +30,8 @@ struct ControllerKind {
   std::function<std::string(const ControllerConfig&)> validate;
   std::function<std::vector<GainRange>()> gain_ranges;  ///< tuned gains; empty: nothing to tune
   std::function<std::vector<double>(const ControllerConfig&)> gains;
+  /// Writes tuned gains (gain_ranges()' order) into the typed parameters.
+  std::function<void(ControllerConfig&, const std::vector<double>&)> set_gains;
   std::function<std::vector<std::string>(const ControllerConfig&)> needs;  ///< Measurement channels
   std::function<std::unique_ptr<Controller>(const ControllerConfig&, const DesignModel&, const ControllerData&)> make;
   bool reads_files = false;  ///< needs ControllerData (controller.database, controller.classifier)

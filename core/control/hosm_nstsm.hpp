@@ -72,6 +72,8 @@ struct HosmParams {
 
   static const std::vector<GainRange>& gain_ranges();
   std::vector<double> gains() const { return {kappa1, kappa2, beta1, beta2}; }
+  /// Sets the tuned gains in gains()' order (the tuner writes them here).
+  void set_gains(const std::vector<double>& x) { kappa1 = x[0]; kappa2 = x[1]; beta1 = x[2]; beta2 = x[3]; }
   void describe(FieldRegistry& r, const std::string& prefix);
   std::string validate() const;
 };

@@ -30,6 +30,8 @@ struct HybridHookParams {
 
   static const std::vector<GainRange>& gain_ranges();
   std::vector<double> gains() const { return {gain, alpha}; }
+  /// Sets the tuned gains in gains()' order (the tuner writes them here).
+  void set_gains(const std::vector<double>& x) { gain = x[0]; alpha = x[1]; }
   void describe(FieldRegistry& r, const std::string& prefix);
   std::string validate() const;
 };

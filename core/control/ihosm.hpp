@@ -41,6 +41,8 @@ struct IhosmParams {
 
   static const std::vector<GainRange>& gain_ranges();
   std::vector<double> gains() const { return {k1, c1, k_x, L}; }
+  /// Sets the tuned gains in gains()' order (the tuner writes them here).
+  void set_gains(const std::vector<double>& x) { k1 = x[0]; c1 = x[1]; k_x = x[2]; L = x[3]; }
   void describe(FieldRegistry& r, const std::string& prefix);
   std::string validate() const;
 };

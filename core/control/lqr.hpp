@@ -37,6 +37,8 @@ struct LqrParams {
 
   static const std::vector<GainRange>& gain_ranges();
   std::vector<double> gains() const { return {w_stroke, w_tire, w_force}; }
+  /// Sets the tuned gains in gains()' order (the tuner writes them here).
+  void set_gains(const std::vector<double>& x) { w_stroke = x[0]; w_tire = x[1]; w_force = x[2]; }
   void describe(FieldRegistry& r, const std::string& prefix);
   std::string validate() const;
 };

@@ -22,6 +22,8 @@ struct SkyhookParams {
 
   static const std::vector<GainRange>& gain_ranges();
   std::vector<double> gains() const { return {c_sky, c_ground}; }
+  /// Sets the tuned gains in gains()' order (the tuner writes them here).
+  void set_gains(const std::vector<double>& x) { c_sky = x[0]; c_ground = x[1]; }
   void describe(FieldRegistry& r, const std::string& prefix);
   std::string validate() const;
 };

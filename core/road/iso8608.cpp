@@ -14,7 +14,13 @@ std::optional<RoadClass> RoadClass::parse(const std::string& s) {
 
 RoadClass RoadClass::of(const std::string& s) {
   if (auto c = parse(s)) return *c;
-  throw ConfigError("road class " + shown_value(s) + ": must be one of A, B, C, D, E, F, G, H (ISO 8608)");
+  throw ConfigError(rule("road class " + shown_value(s)));
+}
+
+std::string RoadClass::rule(const std::string& what) {
+  std::string list;
+  for (const auto& n : names()) list += (list.empty() ? "" : ", ") + n;
+  return what + ": must be one of " + list + " (ISO 8608)";
 }
 
 RoadClass RoadClass::from_index(int i) {
@@ -32,8 +38,7 @@ double RoadClass::gq0() const { return 16e-6 * std::pow(4.0, index()); }
 double iso8608_gq0(char road_class) {
   const auto c = RoadClass::parse(std::string(1, road_class));
   if (!c)
-    throw ConfigError(std::string("road class '") + road_class +
-                      "': must be one of A, B, C, D, E, F, G, H (ISO 8608)");
+    throw ConfigError(RoadClass::rule(std::string("road class '") + road_class + "'"));
   return c->gq0();
 }
 
@@ -47,7 +52,7 @@ double iso8608_spatial_psd(double gq0, double n, double waviness) {
 
 std::string iso8608_classes_rule(const std::vector<std::string>& classes) {
   for (const auto& c : classes)
-    if (!is_iso8608_class(c)) return shown_value(c) + " is not an ISO 8608 class A..H";
+    if (!is_iso8608_class(c)) return RoadClass::rule(shown_value(c));
   return {};
 }
 

@@ -29,6 +29,9 @@ class RoadClass {
   static RoadClass from_index(int i);
   /// "A", "B", ..., "H".
   static const std::vector<std::string>& names();
+  /// The one message for a value that is not a class: "<what>: must be one
+  /// of A, B, C, D, E, F, G, H (ISO 8608)", what naming the key and value.
+  static std::string rule(const std::string& what);
 
   char letter() const { return letter_; }
   int index() const { return letter_ - 'A'; }
@@ -48,8 +51,8 @@ double iso8608_gq0(char road_class);
 /// True for "A".."H" (RoadClass::parse succeeds).
 bool is_iso8608_class(const std::string& s);
 
-/// The rule a list of road classes breaks ("" if none): "'X' is not an ISO
-/// 8608 class A..H" for the first that is not one.
+/// The rule a list of road classes breaks ("" if none): RoadClass::rule of
+/// the first that is not one.
 std::string iso8608_classes_rule(const std::vector<std::string>& classes);
 
 /// "A".."H" (RoadClass::names()).

@@ -46,7 +46,7 @@ std::string RoadConfig::validate() const {
   if (type != "iso" && type != "sequence" && type != "profile" && type != "flat")
     return "road.type = " + type + ": must be one of iso, sequence, profile, flat";
   if (type == "iso" && !is_iso8608_class(road_class))
-    return "road.class = " + road_class + ": must be one of A, B, C, D, E, F, G, H (ISO 8608)";
+    return RoadClass::rule("road.class = " + road_class);
   if (!(std::isfinite(speed_kmh) && speed_kmh > 0.0))
     return "road.speed_kmh = " + fmt(speed_kmh) + ": must be a finite number > 0";
   if (!(std::isfinite(waviness) && waviness > 0.0))
@@ -68,7 +68,7 @@ std::string RoadConfig::validate() const {
       const auto& s = sequence[i];
       const std::string p = "road.sequence[" + std::to_string(i) + "]";
       if (!is_iso8608_class(s.road_class))
-        return p + ".class = " + s.road_class + ": must be one of A, B, C, D, E, F, G, H";
+        return RoadClass::rule(p + ".class = " + s.road_class);
       if (!(std::isfinite(s.duration) && s.duration > 0.0))
         return p + ".duration = " + fmt(s.duration) + ": must be a finite number > 0 s";
     }

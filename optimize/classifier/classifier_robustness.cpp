@@ -20,7 +20,7 @@ std::string RobustnessGrid::validate() const {
   if (auto e = designs_rule(controllers); !e.empty()) return e;
   if (auto e = speeds_rule(speeds); !e.empty()) return e;
   for (const auto& c : classes)
-    if (!is_iso8608_class(c)) return "--classes (classes): " + shown_value(c) + ": must be an ISO 8608 class A..H";
+    if (!is_iso8608_class(c)) return RoadClass::rule("--classes (classes): " + shown_value(c));
   if (!(std::isfinite(duration) && duration > 0)) return "--duration (duration): must be a finite number > 0 s";
   if (auto e = work_limit_message("--duration x cells (duration x controllers x speeds x classes)",
                                   duration * static_cast<double>(cells()), kMaxClassifierSeconds, 0, 1e-4);

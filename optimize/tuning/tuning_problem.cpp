@@ -76,13 +76,12 @@ std::vector<std::string> TuningProblem::variable_names() const {
 }
 
 ScenarioConfig TuningProblem::with_gains(const std::vector<double>& x) const {
+  // Written into the design's typed parameters directly (no key lookup, no
+  // YAML node per gain in the hot loop).
   ScenarioConfig cfg = s_.base;
-  const FieldRegistry reg = cfg.registry();
-  for (std::size_t i = 0; i < ranges_.size(); ++i) {
-    const Field* f = reg.find("controller." + ranges_[i].key);
-    if (!f) throw ConfigError("tuning: controller." + ranges_[i].key + " is not a key of " + cfg.controller.type);
-    f->set(YAML::Node(std::clamp(x[i], ranges_[i].lo, ranges_[i].hi)));
-  }
+  std::vector<double> g(ranges_.size());
+  for (std::size_t i = 0; i < ranges_.size(); ++i) g[i] = std::clamp(x[i], ranges_[i].lo, ranges_[i].hi);
+  cfg.controller.set_gains(g);
   return cfg;
 }
 

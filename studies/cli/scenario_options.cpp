@@ -45,7 +45,7 @@ ScenarioConfig ScenarioOptions::resolve(ConfigSources& src) const {
   if (!controller.empty()) apply_value("controller.type", YAML::Node(controller), {"--controller " + controller, 0, 0}, cfg, src);
   if (!road.empty()) {
     if (!is_iso8608_class(road))
-      throw ConfigError("--road " + road + ": must be one of A, B, C, D, E, F, G, H (ISO 8608)");
+      throw ConfigError(RoadClass::rule("--road " + road));
     apply_value("road.type", YAML::Node("iso"), {"--road " + road, 0, 0}, cfg, src);
     apply_value("road.class", YAML::Node(road), {"--road " + road, 0, 0}, cfg, src);
   }
