@@ -35,16 +35,12 @@ void AnnParams::describe(FieldRegistry& r, const std::string& p) {
   const auto& g = gain_ranges();
   for (int k = 0; k < kWeights; ++k)
     r.number(p + g[static_cast<std::size_t>(k)].key, w[static_cast<std::size_t>(k)], "-", "ANN weight (tuned, [-5, 5])");
-  r.number(p + "force_bandwidth", force_bandwidth, "1/s", "k_f of the inner force loop");
-  r.number(p + "force_limit", force_limit, "N", "output scale and limit of the desired force");
+  ForceLoopParams::describe(r, p, "output scale and limit of the desired force");
 }
 
 std::string AnnParams::validate() const {
   if (auto e = check_gain_ranges(gain_ranges(), gains()); !e.empty()) return e;
-  for (auto e : {rules::positive("controller.force_bandwidth", force_bandwidth),
-                 rules::positive("controller.force_limit", force_limit)})
-    if (!e.empty()) return e;
-  return {};
+  return ForceLoopParams::validate();
 }
 
 AnnCoeffs<double> ann_coeffs(const AnnParams& p, const ActuatorParams& model) {

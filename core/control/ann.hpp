@@ -17,14 +17,12 @@
 
 namespace raisc {
 
-struct AnnParams {
+struct AnnParams : ForceLoopParams {
   static constexpr int kInputs = AnnShape::kInputs;
   static constexpr int kHidden = AnnShape::kHidden;
   static constexpr int kWeights = AnnShape::kWeights;
   /// Layout: w_h (row-major hidden x input), b_h, w_o, b_o (AnnShape).
   std::array<double, kWeights> w{};
-  double force_bandwidth = 300.0;  ///< k_f of the force loop [1/s]
-  double force_limit = 1500.0;     ///< output scale and |F_d| limit [N]
 
   AnnParams();
   static const std::vector<GainRange>& gain_ranges();

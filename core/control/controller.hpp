@@ -37,6 +37,38 @@ class Controller {
                                                            Width<simd::TripleVec>) const = 0;
 };
 
+/// In a class derived from Controller: the four lanes() overrides, defined
+/// in a lane-flag unit by RAISC_DEFINE_LANES.
+#define RAISC_LANES_OVERRIDES                                                                                        \
+  std::unique_ptr<::raisc::LawLanes<double>> lanes(::raisc::LaneControllers c, double dt,                           \
+                                                   ::raisc::Width<double>) const override;                           \
+  std::unique_ptr<::raisc::LawLanes<::raisc::simd::Vec>> lanes(::raisc::LaneControllers c, double dt,               \
+                                                               ::raisc::Width<::raisc::simd::Vec>) const override;   \
+  std::unique_ptr<::raisc::LawLanes<::raisc::simd::PairVec>> lanes(                                                 \
+      ::raisc::LaneControllers c, double dt, ::raisc::Width<::raisc::simd::PairVec>) const override;                 \
+  std::unique_ptr<::raisc::LawLanes<::raisc::simd::TripleVec>> lanes(                                               \
+      ::raisc::LaneControllers c, double dt, ::raisc::Width<::raisc::simd::TripleVec>) const override
+
+/// Defines them: each builds Group<W>(c, dt), Group a class template over the
+/// number type deriving from LawLanes<W>.
+#define RAISC_DEFINE_LANES(Class, Group)                                                                            \
+  std::unique_ptr<::raisc::LawLanes<double>> Class::lanes(::raisc::LaneControllers c, double dt,                    \
+                                                          ::raisc::Width<double>) const {                           \
+    return std::make_unique<Group<double>>(c, dt);                                                                   \
+  }                                                                                                                  \
+  std::unique_ptr<::raisc::LawLanes<::raisc::simd::Vec>> Class::lanes(::raisc::LaneControllers c, double dt,        \
+                                                                      ::raisc::Width<::raisc::simd::Vec>) const {   \
+    return std::make_unique<Group<::raisc::simd::Vec>>(c, dt);                                                       \
+  }                                                                                                                  \
+  std::unique_ptr<::raisc::LawLanes<::raisc::simd::PairVec>> Class::lanes(                                          \
+      ::raisc::LaneControllers c, double dt, ::raisc::Width<::raisc::simd::PairVec>) const {                         \
+    return std::make_unique<Group<::raisc::simd::PairVec>>(c, dt);                                                   \
+  }                                                                                                                  \
+  std::unique_ptr<::raisc::LawLanes<::raisc::simd::TripleVec>> Class::lanes(                                        \
+      ::raisc::LaneControllers c, double dt, ::raisc::Width<::raisc::simd::TripleVec>) const {                       \
+    return std::make_unique<Group<::raisc::simd::TripleVec>>(c, dt);                                                 \
+  }
+
 /// A design written as a scalar function of one run's input (tests,
 /// prototypes): each lane calls its own controller's command, lane by lane.
 /// Keeps no state of its own between samples; a design with a state is a
@@ -46,10 +78,7 @@ class ScalarController : public Controller {
   /// U [m] at time t [s] for input in, sampled every dt [s].
   virtual double command(const LawInput<double>& in, double t, double dt) const = 0;
 
-  std::unique_ptr<LawLanes<double>> lanes(LaneControllers c, double dt, Width<double>) const override;
-  std::unique_ptr<LawLanes<simd::Vec>> lanes(LaneControllers c, double dt, Width<simd::Vec>) const override;
-  std::unique_ptr<LawLanes<simd::PairVec>> lanes(LaneControllers c, double dt, Width<simd::PairVec>) const override;
-  std::unique_ptr<LawLanes<simd::TripleVec>> lanes(LaneControllers c, double dt, Width<simd::TripleVec>) const override;
+  RAISC_LANES_OVERRIDES;
 };
 
 }  // namespace raisc

@@ -14,6 +14,9 @@
 // Written once as a template over the value type (T = double for the
 // controllers, simd::Vec or simd::PairVec for the lane simulator's
 // state-feedback law, state_feedback.hpp), so both paths give the same bits.
+#include <string>
+
+#include "core/config/field_registry.hpp"
 #include "core/model/actuator_params.hpp"
 #include "core/sensor/measurement.hpp"
 #include "core/simd/lanes.hpp"
@@ -53,6 +56,17 @@ RAISC_KERNEL T force_loop_command(const ForceLoopCoeffs<T>& c, T force, T stroke
   const T lam = model_lambda1(c.valve_k, c.ps, c.inv_ap, force, n);
   return n / lam;
 }
+
+/// The force loop's keys, shared by every design that commands a desired
+/// force (skyhook, LQR, the ANN, hybrid): controller.force_bandwidth and
+/// controller.force_limit.
+struct ForceLoopParams {
+  double force_bandwidth = 300.0;  ///< k_f of the force loop [1/s]
+  double force_limit = 1500.0;     ///< |F_d| limit [N]
+  /// limit_doc: what the limit is to the design (the ANN's output scale too).
+  void describe(FieldRegistry& r, const std::string& prefix, const std::string& limit_doc = "limit on the desired force");
+  std::string validate() const;
+};
 
 class ForceLoop {
  public:

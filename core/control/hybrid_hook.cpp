@@ -16,16 +16,12 @@ void HybridHookParams::describe(FieldRegistry& r, const std::string& p) {
   auto range = [](const GainRange& x) { return "tuned, [" + rules::fmt(x.lo) + ", " + rules::fmt(x.hi) + "]"; };
   r.number(p + "gain", gain, "N s/m", "G of F_d = -G [alpha xb' - (1 - alpha) xw'] (" + range(g[0]) + ")");
   r.number(p + "alpha", alpha, "-", "skyhook share alpha: 1 skyhook, 0 groundhook (" + range(g[1]) + ")");
-  r.number(p + "force_bandwidth", force_bandwidth, "1/s", "k_f of the inner force loop");
-  r.number(p + "force_limit", force_limit, "N", "limit on the desired force");
+  ForceLoopParams::describe(r, p);
 }
 
 std::string HybridHookParams::validate() const {
   if (auto e = check_gain_ranges(gain_ranges(), gains()); !e.empty()) return e;
-  for (auto e : {rules::positive("controller.force_bandwidth", force_bandwidth),
-                 rules::positive("controller.force_limit", force_limit)})
-    if (!e.empty()) return e;
-  return {};
+  return ForceLoopParams::validate();
 }
 
 std::unique_ptr<Controller> make_hybrid_hook_controller(const HybridHookParams& p, const ActuatorParams& model) {

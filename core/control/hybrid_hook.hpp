@@ -22,11 +22,9 @@
 
 namespace raisc {
 
-struct HybridHookParams {
+struct HybridHookParams : ForceLoopParams {
   double gain = 3000.0;            ///< G [N s/m], tuned
   double alpha = 0.8;              ///< blend, 1 = skyhook, 0 = groundhook [-], tuned
-  double force_bandwidth = 300.0;  ///< k_f of the force loop [1/s]
-  double force_limit = 1500.0;     ///< |F_d| limit [N]
 
   static const std::vector<GainRange>& gain_ranges();
   std::vector<double> gains() const { return {gain, alpha}; }

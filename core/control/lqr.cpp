@@ -23,16 +23,12 @@ void LqrParams::describe(FieldRegistry& r, const std::string& p) {
   r.number(p + "w_stroke", w_stroke, "-", "weight on (stroke/0.08 m)^2 (tuned, [0, 1000])");
   r.number(p + "w_tire", w_tire, "-", "weight on S_c^2 (tuned, [0, 1000])");
   r.number(p + "w_force", w_force, "-", "weight on (F/1500 N)^2 (tuned, [1e-3, 1000])");
-  r.number(p + "force_bandwidth", force_bandwidth, "1/s", "k_f of the inner force loop");
-  r.number(p + "force_limit", force_limit, "N", "limit on the desired force");
+  ForceLoopParams::describe(r, p);
 }
 
 std::string LqrParams::validate() const {
   if (auto e = check_gain_ranges(gain_ranges(), gains()); !e.empty()) return e;
-  for (auto e : {rules::positive("controller.force_bandwidth", force_bandwidth),
-                 rules::positive("controller.force_limit", force_limit)})
-    if (!e.empty()) return e;
-  return {};
+  return ForceLoopParams::validate();
 }
 
 LinearQuarterCar linear_quarter_car(const VehicleParams& v) {

@@ -28,12 +28,10 @@
 
 namespace raisc {
 
-struct LqrParams {
+struct LqrParams : ForceLoopParams {
   double w_stroke = 0.0;  ///< weight on (stroke / 0.08 m)^2, tuned [0, 1000]
   double w_tire = 5.0;    ///< weight on S_c^2, tuned [0, 1000]
   double w_force = 0.1;   ///< weight on (F / 1500 N)^2, tuned [1e-3, 1000]
-  double force_bandwidth = 300.0;  ///< k_f of the force loop [1/s]
-  double force_limit = 1500.0;     ///< |F_d| limit [N]
 
   static const std::vector<GainRange>& gain_ranges();
   std::vector<double> gains() const { return {w_stroke, w_tire, w_force}; }

@@ -58,10 +58,7 @@ class RaiscController final : public Controller {
   /// The HOSM-NSTSM law of set `mode`, its constants.
   const HosmCoeffs<double>& coeffs_of(int mode) const { return laws_[static_cast<std::size_t>(mode)]; }
 
-  std::unique_ptr<LawLanes<double>> lanes(LaneControllers c, double dt, Width<double>) const override;
-  std::unique_ptr<LawLanes<simd::Vec>> lanes(LaneControllers c, double dt, Width<simd::Vec>) const override;
-  std::unique_ptr<LawLanes<simd::PairVec>> lanes(LaneControllers c, double dt, Width<simd::PairVec>) const override;
-  std::unique_ptr<LawLanes<simd::TripleVec>> lanes(LaneControllers c, double dt, Width<simd::TripleVec>) const override;
+  RAISC_LANES_OVERRIDES;
 
  private:
   ClassifierModel model_;

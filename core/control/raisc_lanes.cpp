@@ -61,19 +61,6 @@ class RaiscLanes final : public LawLanes<W> {
 
 }  // namespace
 
-std::unique_ptr<LawLanes<double>> RaiscController::lanes(LaneControllers c, double dt, Width<double>) const {
-  return std::make_unique<RaiscLanes<double>>(c, dt);
-}
-std::unique_ptr<LawLanes<simd::Vec>> RaiscController::lanes(LaneControllers c, double dt, Width<simd::Vec>) const {
-  return std::make_unique<RaiscLanes<simd::Vec>>(c, dt);
-}
-std::unique_ptr<LawLanes<simd::PairVec>> RaiscController::lanes(LaneControllers c, double dt,
-                                                                Width<simd::PairVec>) const {
-  return std::make_unique<RaiscLanes<simd::PairVec>>(c, dt);
-}
-std::unique_ptr<LawLanes<simd::TripleVec>> RaiscController::lanes(LaneControllers c, double dt,
-                                                                  Width<simd::TripleVec>) const {
-  return std::make_unique<RaiscLanes<simd::TripleVec>>(c, dt);
-}
+RAISC_DEFINE_LANES(RaiscController, RaiscLanes)
 
 }  // namespace raisc

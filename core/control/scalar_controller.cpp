@@ -33,19 +33,6 @@ class ScalarLanes final : public LawLanes<W> {
 
 }  // namespace
 
-std::unique_ptr<LawLanes<double>> ScalarController::lanes(LaneControllers c, double dt, Width<double>) const {
-  return std::make_unique<ScalarLanes<double>>(c, dt);
-}
-std::unique_ptr<LawLanes<simd::Vec>> ScalarController::lanes(LaneControllers c, double dt, Width<simd::Vec>) const {
-  return std::make_unique<ScalarLanes<simd::Vec>>(c, dt);
-}
-std::unique_ptr<LawLanes<simd::PairVec>> ScalarController::lanes(LaneControllers c, double dt,
-                                                                 Width<simd::PairVec>) const {
-  return std::make_unique<ScalarLanes<simd::PairVec>>(c, dt);
-}
-std::unique_ptr<LawLanes<simd::TripleVec>> ScalarController::lanes(LaneControllers c, double dt,
-                                                                   Width<simd::TripleVec>) const {
-  return std::make_unique<ScalarLanes<simd::TripleVec>>(c, dt);
-}
+RAISC_DEFINE_LANES(ScalarController, ScalarLanes)
 
 }  // namespace raisc

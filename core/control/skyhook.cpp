@@ -14,16 +14,12 @@ const std::vector<GainRange>& SkyhookParams::gain_ranges() {
 void SkyhookParams::describe(FieldRegistry& r, const std::string& p) {
   r.number(p + "c_sky", c_sky, "N s/m", "skyhook damping, F_d = -c_sky xb' (tuned, [0, 20000])");
   r.number(p + "c_ground", c_ground, "N s/m", "groundhook damping, - c_ground xw' (tuned, [0, 5000])");
-  r.number(p + "force_bandwidth", force_bandwidth, "1/s", "k_f of the inner force loop");
-  r.number(p + "force_limit", force_limit, "N", "limit on the desired force");
+  ForceLoopParams::describe(r, p);
 }
 
 std::string SkyhookParams::validate() const {
   if (auto e = check_gain_ranges(gain_ranges(), gains()); !e.empty()) return e;
-  for (auto e : {rules::positive("controller.force_bandwidth", force_bandwidth),
-                 rules::positive("controller.force_limit", force_limit)})
-    if (!e.empty()) return e;
-  return {};
+  return ForceLoopParams::validate();
 }
 
 std::unique_ptr<Controller> make_skyhook_controller(const SkyhookParams& p, const ActuatorParams& model) {

@@ -14,11 +14,9 @@
 
 namespace raisc {
 
-struct SkyhookParams {
+struct SkyhookParams : ForceLoopParams {
   double c_sky = 2500.0;      ///< [N s/m], tuned, range [0, 20000]
   double c_ground = 0.0;      ///< [N s/m], tuned, range [0, 5000]
-  double force_bandwidth = 300.0;  ///< k_f of the force loop [1/s]
-  double force_limit = 1500.0;     ///< |F_d| limit [N]
 
   static const std::vector<GainRange>& gain_ranges();
   std::vector<double> gains() const { return {c_sky, c_ground}; }
