@@ -10,6 +10,7 @@
 // same dotted path.
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,21 @@ class FieldRegistry {
  private:
   std::vector<Field> fields_;
 };
+
+/// One number key of a params struct P: its path, member, unit and meaning.
+template <class P>
+struct NumberKey {
+  const char* path;
+  double P::*member;
+  const char* unit;
+  const char* doc;
+};
+
+/// Registers a table of number keys of p.
+template <class P>
+void register_numbers(FieldRegistry& r, P& p, std::initializer_list<NumberKey<P>> keys) {
+  for (const auto& k : keys) r.number(k.path, p.*k.member, k.unit, k.doc);
+}
 
 /// Levenshtein distance (for "did you mean").
 std::size_t edit_distance(const std::string& a, const std::string& b);

@@ -23,11 +23,13 @@ inline std::string fmt(double v) {
   return os.str();
 }
 
-/// "" when v is finite and > 0, else "path = v: must be a finite number > 0".
-inline std::string positive(const char* path, double v) {
+/// "" when v is finite and > 0, else "path = v: must be a finite number > 0"
+/// (and " unit" when one is given).
+inline std::string positive(const char* path, double v, const char* unit = nullptr) {
   if (std::isfinite(v) && v > 0.0) return {};
   std::ostringstream os;
   os << path << " = " << v << ": must be a finite number > 0";
+  if (unit) os << ' ' << unit;
   return os.str();
 }
 

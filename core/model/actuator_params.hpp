@@ -14,6 +14,8 @@
 #include <cmath>
 #include <string>
 
+#include "core/config/field_registry.hpp"
+
 namespace raisc {
 
 struct ActuatorParams {
@@ -45,6 +47,8 @@ struct ActuatorParams {
 
   /// Empty when valid; otherwise "actuator.<field>: <rule>".
   std::string validate() const;
+  /// Registers the actuator.* keys (path, unit, meaning).
+  void describe(FieldRegistry& r);
 };
 
 }  // namespace raisc

@@ -5,6 +5,8 @@
 // upwards from static equilibrium; stroke = x_b - x_w (positive = extension).
 #include <string>
 
+#include "core/config/field_registry.hpp"
+
 namespace raisc {
 
 struct VehicleParams {
@@ -23,6 +25,8 @@ struct VehicleParams {
 
   /// Empty when valid; otherwise "vehicle.<field>: <rule>".
   std::string validate() const;
+  /// Registers the vehicle.* keys (path, unit, meaning).
+  void describe(FieldRegistry& r);
 };
 
 }  // namespace raisc

@@ -1,5 +1,7 @@
 #include "core/scenario/scenario_config.hpp"
 
+#include <initializer_list>
+
 #include <algorithm>
 #include <tuple>
 
@@ -66,24 +68,8 @@ void describe_road_sequence(FieldRegistry& r, std::vector<RoadSegment>& seq) {
 
 FieldRegistry ScenarioConfig::registry() {
   FieldRegistry r;
-  VehicleParams& v = vehicle;
-  r.number("vehicle.sprung_mass", v.sprung_mass, "kg", "m_b, sprung mass (eq 1)");
-  r.number("vehicle.unsprung_mass", v.unsprung_mass, "kg", "m_w, unsprung mass (eq 1)");
-  r.number("vehicle.tire_stiffness", v.tire_stiffness, "N/m", "k_t, tyre stiffness (eq 1)");
-  r.number("vehicle.spring_stiffness", v.spring_stiffness, "N/m", "k_s, linear spring rate (eq 2)");
-  r.number("vehicle.spring_cubic", v.spring_cubic, "N/m^3", "k_n, cubic spring coefficient (eq 2)");
-  r.number("vehicle.damping", v.damping, "N s/m", "c_p, damping coefficient (eq 1)");
-  r.number("vehicle.gravity", v.gravity, "m/s^2", "g, for the static tyre load of S_c");
-
-  ActuatorParams& a = actuator;
-  r.number("actuator.alpha", a.alpha, "N/m^5", "alpha = 4 beta_e / V_t (eq 6-7)");
-  r.number("actuator.leakage", a.leakage, "m^5/(N s)", "C_tp, total leakage coefficient (eq 6-7)");
-  r.number("actuator.supply_pressure", a.supply_pressure, "Pa", "P_s, supply pressure (eq 35)");
-  r.number("actuator.piston_area", a.piston_area, "m^2", "A_p, piston area (eq 6-7)");
-  r.number("actuator.discharge_coefficient", a.discharge_coefficient, "-", "C_d (eq 35)");
-  r.number("actuator.valve_width", a.valve_width, "m", "w, orifice area gradient (eq 35)");
-  r.number("actuator.fluid_density", a.fluid_density, "kg/m^3", "rho (eq 35)");
-  r.number("actuator.max_valve_opening", a.max_valve_opening, "m", "largest |U|, the valve command limit");
+  vehicle.describe(r);
+  actuator.describe(r);
 
   RoadConfig& rd = road;
   r.text("road.type", rd.type, "road kind", {"iso", "sequence", "profile", "flat"});
@@ -109,15 +95,7 @@ FieldRegistry ScenarioConfig::registry() {
 
   controller.describe(r);
 
-  SensorParams& n = sensor;
-  r.number("sensor.stroke_noise", n.stroke_noise, "m", "std of noise on x_b - x_w (Table 5)");
-  r.number("sensor.stroke_rate_noise", n.stroke_rate_noise, "m/s", "std of noise on xb_dot - xw_dot");
-  r.number("sensor.force_noise", n.force_noise, "N", "std of noise on F_a");
-  r.number("sensor.body_vel_noise", n.body_vel_noise, "m/s", "std of noise on xb_dot");
-  r.number("sensor.wheel_vel_noise", n.wheel_vel_noise, "m/s", "std of noise on xw_dot");
-  r.number("sensor.body_acc_noise", n.body_acc_noise, "m/s^2", "std of noise on xb_ddot");
-  r.number("sensor.wheel_acc_noise", n.wheel_acc_noise, "m/s^2", "std of noise on xw_ddot");
-  r.number("sensor.tire_deflection_noise", n.tire_deflection_noise, "m", "std of noise on x_w - x_f");
+  sensor.describe(r);
 
   SensorSuite& ss = sensors;
   r.text("sensors.suite", ss.suite, "ideal: the controller reads the true states (plus sensor.*); realistic: the channels below and the estimator",

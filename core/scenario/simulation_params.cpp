@@ -42,12 +42,9 @@ std::string SimulationParams::validate() const {
 }
 
 std::string ConstraintLimits::validate() const {
-  if (!(std::isfinite(max_stroke) && max_stroke > 0.0))
-    return "limits.max_stroke = " + fmt(max_stroke) + ": must be a finite number > 0 m";
-  if (!(std::isfinite(max_force) && max_force > 0.0))
-    return "limits.max_force = " + fmt(max_force) + ": must be a finite number > 0 N";
-  if (!(std::isfinite(max_tire_load_ratio) && max_tire_load_ratio > 0.0))
-    return "limits.max_tire_load_ratio = " + fmt(max_tire_load_ratio) + ": must be a finite number > 0";
+  for (auto e : {rules::positive("limits.max_stroke", max_stroke, "m"), rules::positive("limits.max_force", max_force, "N"),
+                 rules::positive("limits.max_tire_load_ratio", max_tire_load_ratio)})
+    if (!e.empty()) return e;
   return {};
 }
 

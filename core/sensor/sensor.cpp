@@ -41,4 +41,16 @@ Measurement SensorParams::measure(const Measurement& truth, Rng& rng) const {
   return m;
 }
 
+void SensorParams::describe(FieldRegistry& r) {
+  register_numbers(r, *this,
+      {{"sensor.stroke_noise", &SensorParams::stroke_noise, "m", "std of noise on x_b - x_w (Table 5)"},
+       {"sensor.stroke_rate_noise", &SensorParams::stroke_rate_noise, "m/s", "std of noise on xb_dot - xw_dot"},
+       {"sensor.force_noise", &SensorParams::force_noise, "N", "std of noise on F_a"},
+       {"sensor.body_vel_noise", &SensorParams::body_vel_noise, "m/s", "std of noise on xb_dot"},
+       {"sensor.wheel_vel_noise", &SensorParams::wheel_vel_noise, "m/s", "std of noise on xw_dot"},
+       {"sensor.body_acc_noise", &SensorParams::body_acc_noise, "m/s^2", "std of noise on xb_ddot"},
+       {"sensor.wheel_acc_noise", &SensorParams::wheel_acc_noise, "m/s^2", "std of noise on xw_ddot"},
+       {"sensor.tire_deflection_noise", &SensorParams::tire_deflection_noise, "m", "std of noise on x_w - x_f"}});
+}
+
 }  // namespace raisc

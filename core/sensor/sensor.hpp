@@ -4,6 +4,8 @@
 // each controller sample from a seeded Rng.
 #include <string>
 
+#include "core/config/field_registry.hpp"
+
 #include "core/sensor/measurement.hpp"
 #include "core/random/rng.hpp"
 
@@ -21,6 +23,8 @@ struct SensorParams {
 
   bool noiseless() const;
   std::string validate() const;
+  /// Registers the sensor.* keys (path, unit, meaning).
+  void describe(FieldRegistry& r);
   /// Adds noise to every channel with a non-zero standard deviation (the
   /// draws happen in the channel order above, only for noisy channels).
   Measurement measure(const Measurement& truth, Rng& rng) const;
