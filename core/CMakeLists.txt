@@ -9,9 +9,10 @@ if(RAISC_MPI)  # only core/parallel/ranks.cpp includes mpi.h
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/parallel/ranks.cpp PROPERTIES COMPILE_DEFINITIONS RAISC_WITH_MPI)
 endif()
 # The lane kernels: the only objects built with the lane flags (CMakeLists.txt):
-# the closed loop, the road synthesis and each design's laws in every number
-# type (core/control/*_lanes.cpp, law_controller.hpp).
-file(GLOB RAISC_LAW_LANE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control/*_lanes.cpp
+# the closed loop, the road synthesis, each design's laws in every number
+# type (core/control/*_lanes.cpp, law_controller.hpp) and the estimators in
+# lanes (core/estimation/estimator_lanes.cpp): every core/*/*_lanes.cpp.
+file(GLOB RAISC_LAW_LANE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_lanes.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/control/scalar_controller.cpp)
 set(RAISC_CORE_LANE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scenario/closed_loop.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/road/harmonic_synthesis.cpp ${RAISC_LAW_LANE_SOURCES})

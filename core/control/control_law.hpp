@@ -21,10 +21,7 @@ namespace raisc {
 /// noisy or estimated. Units: m, m/s, N, m/s^2; stroke = x_b - x_w,
 /// tire_deflection = x_w - x_f, positive up.
 template <class T>
-struct LawInput {
-  T stroke{}, stroke_rate{}, force{}, tire_deflection{};
-  T body_vel{}, wheel_vel{}, body_acc{}, wheel_acc{};
-};
+using LawInput = ControllerView<T>;
 
 /// One run's input from a Measurement.
 inline LawInput<double> law_input(const Measurement& m) {
@@ -50,9 +47,6 @@ class LawLanes {
   virtual int mode(int /*lane*/) const { return -1; }
 };
 
-/// A tag naming the number type of a lane group.
-template <class W>
-struct Width {};
 
 class Controller;
 /// A lane group's controllers, one a lane, all of one design (equal

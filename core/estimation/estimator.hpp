@@ -20,6 +20,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -32,26 +33,28 @@
 #include "core/model/vehicle_params.hpp"
 #include "core/road/road_config.hpp"
 #include "core/sensor/sensor_suite.hpp"
+#include "core/simd/lanes.hpp"
 
 namespace raisc {
 
-/// What a lane simulator needs to run Kalman filters (kalman) in lanes:
-/// the filter, whose recursion (QuarterCarKalman::phase_step, the delay's
-/// held_back and predictor) the lanes run, the state from zero; which
-/// readings y holds (by QuarterCarKalman::Channel, in that order); and the
-/// design model's valve law for q = lambda_1(F_a, U) U at the force the
-/// filter reports (eq 35 with the flow's sign kept, plant_lambda1).
-struct KalmanLanes {
-  const QuarterCarKalman* filter = nullptr;
-  std::array<bool, QuarterCarKalman::kChannels> fitted{};
-  PlantCoeffs<double> model{};  ///< the design model's car and valve, for plant_lambda1
-};
+class Estimator;
+/// A lane group's estimators, one a lane, all of one kind (same_lanes).
+using LaneEstimators = std::span<const Estimator* const>;
 
-/// What a lane simulator needs to run `levant` in lanes: the stroke's
-/// timing (its clock) and the differentiator's constants, from zero.
-struct LevantLanes {
-  StrokeTiming timing;
-  LevantCoeffs coeffs;
+/// A lane group's estimators run in lanes (W a lane vector), their states
+/// their own: the same recursion as each lane's scalar update(), bit for bit.
+/// Built and called only in lane-flag translation units (the loop and
+/// estimator_lanes.cpp).
+template <class W>
+class EstimatorLanes {
+ public:
+  virtual ~EstimatorLanes() = default;
+  /// The controller's view at this sample from the readings by channel
+  /// (QuarterCarKalman::Channel order: body_acc, wheel_acc, stroke [SI],
+  /// force = P_L A_p [N]; 0 for a channel not fitted): every field of out.
+  virtual void update(const W* reading, ControllerView<W>& out) = 0;
+  /// The valve opening U [m] applied after this sample.
+  virtual void applied(const W& /*u*/) {}
 };
 
 class Estimator {
@@ -63,17 +66,23 @@ class Estimator {
   /// The valve opening U [m] applied after this sample (held until the
   /// next one): an estimator with an actuator model predicts the force from it.
   virtual void applied(double /*u*/) {}
-  /// The Kalman filter's parts (KalmanLanes), whose update() and applied()
-  /// are exactly that recursion and read-out; nullopt for every other
-  /// estimator.
-  virtual std::optional<KalmanLanes> kalman_lanes() const { return std::nullopt; }
-  /// `direct`'s stroke timing, whose StrokeDifference is its update() on
-  /// the readings (the readings passed on as they are); nullopt for every
-  /// other estimator.
-  virtual std::optional<StrokeTiming> direct_lanes() const { return std::nullopt; }
-  /// `levant`'s parts (LevantLanes), whose StrokeClock, levant_update and
-  /// levant_carry are its update(); nullopt for every other estimator.
-  virtual std::optional<LevantLanes> levant_lanes() const { return std::nullopt; }
+  /// Whether another lane's estimator runs in one lane group with this
+  /// one (the same kind and recursion: phases, delays, timing). False for a
+  /// kind with no lane form.
+  virtual bool same_lanes(const Estimator& /*other*/) const { return false; }
+  /// Whether its lanes need the readings from the sensors in lanes
+  /// (SensorLanes: one timing); false when each lane's own bank may feed them.
+  virtual bool needs_sensor_lanes() const { return true; }
+  /// The group's estimators in lanes, from e (each same_lanes as this, e[0]
+  /// may be this) at their initial state; nullptr for a kind with no lane
+  /// form (the loop then runs each lane's update()).
+  virtual std::unique_ptr<EstimatorLanes<simd::Vec>> lanes(LaneEstimators, Width<simd::Vec>) const { return nullptr; }
+  virtual std::unique_ptr<EstimatorLanes<simd::PairVec>> lanes(LaneEstimators, Width<simd::PairVec>) const {
+    return nullptr;
+  }
+  virtual std::unique_ptr<EstimatorLanes<simd::TripleVec>> lanes(LaneEstimators, Width<simd::TripleVec>) const {
+    return nullptr;
+  }
 };
 
 /// The estimators by name: the one list `sensors.estimator` accepts. A new

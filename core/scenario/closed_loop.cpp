@@ -12,8 +12,6 @@
 
 #include "core/config/config_error.hpp"
 #include "core/estimation/estimator.hpp"
-#include "core/estimation/levant_differentiator.hpp"
-#include "core/estimation/stroke_clock.hpp"
 #include "core/scenario/loop_parts.hpp"
 #include "core/sensor/sensor_lanes.hpp"
 #include "core/signal/wk_weighting.hpp"
@@ -43,42 +41,6 @@ struct Group {
   std::array<Trace*, simd::kGroupLanes> trace{};
   int count = 0;
 };
-
-/// Whether two Kalman filters run the same recursion (the same Steps of
-/// every phase, the same delays and predictor, the same fitted channels): a
-/// group's filters run in lanes only then.
-bool same_recursion(const KalmanLanes& a, const KalmanLanes& b) {
-  const QuarterCarKalman &fa = *a.filter, &fb = *b.filter;
-  auto same_step = [](const QuarterCarKalman::Step& p, const QuarterCarKalman::Step& q) {
-    return p.n == q.n && p.m == q.m && std::memcmp(p.F, q.F, sizeof p.F) == 0 && std::memcmp(p.K, q.K, sizeof p.K) == 0 &&
-           std::memcmp(p.g, q.g, sizeof p.g) == 0;
-  };
-  if (a.fitted != b.fitted || fa.phases() != fb.phases() || fa.delay() != fb.delay()) return false;
-  for (int j = 0; j < fa.phases(); ++j)
-    if (!same_step(fa.phase_step(static_cast<std::size_t>(j)), fb.phase_step(static_cast<std::size_t>(j)))) return false;
-  if (fa.delay() == 0) return true;
-  const QuarterCarKalman::Predict &pa = fa.predictor(), &pb = fb.predictor();
-  if (pa.n != pb.n || std::memcmp(pa.A, pb.A, sizeof pa.A) != 0 || std::memcmp(pa.b, pb.b, sizeof pa.b) != 0) return false;
-  for (int i = 0; i < fa.readings(); ++i)
-    if (fa.held_back(i) != fb.held_back(i)) return false;
-  return true;
-}
-
-/// Every lane's estimator's parts for running it in lanes (part: the
-/// Estimator's kalman_lanes, direct_lanes or levant_lanes), each lane's
-/// `same` as lane 0's (one recursion, one timing): per lane, or nullopt.
-template <int L, class Part, class Same>
-auto estimator_lanes(const std::vector<std::unique_ptr<ControlSample>>& sample, Part part, Same same)
-    -> std::optional<std::array<typename std::invoke_result_t<Part, const Estimator&>::value_type, L>> {
-  std::array<typename std::invoke_result_t<Part, const Estimator&>::value_type, L> p{};
-  for (std::size_t l = 0; l < L; ++l) {
-    const Estimator* e = sample[l] ? sample[l]->estimator() : nullptr;
-    const auto pl = e ? part(*e) : std::nullopt;
-    if (!pl || (l > 0 && !same(p[0], *pl))) return std::nullopt;
-    p[l] = *pl;
-  }
-  return p;
-}
 
 /// Whether every lane's controller reads the true state (the ideal,
 /// noiseless suite): then the measurement is the lanes' state itself.
@@ -175,61 +137,35 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   const bool measured_lanes = kActuator && !true_state(g, L);
   if (measured_lanes)
     for (std::size_t l = 0; l < L; ++l) sample[l] = std::make_unique<ControlSample>(*g.su[l]);
-  // Kalman filters of one recursion (phases, delays and all): the filters
-  // in lanes too (a run alone runs its own estimator).
-  const auto kl = L > 1 && measured_lanes
-                      ? estimator_lanes<L>(sample, [](const Estimator& e) { return e.kalman_lanes(); }, same_recursion)
-                      : std::nullopt;
-  const bool kalman = kl.has_value();
-  std::optional<QuarterCarKalman::Recursion<W>> filters;  // the recursion of (*kl)[0].filter, in lanes
-  if (kalman) filters.emplace(*(*kl)[0].filter);
-  const W* kx = nullptr;  // the filters' estimate at this sample
-  W ky[QuarterCarKalman::kChannels] = {};
-  W kq{};  // q = lambda_1 U of the held command, on each filter's design model
-  std::optional<PlantCoeffs<W>> kmodel;
-  if (kalman) {
-    std::array<const PlantCoeffs<double>*, L> p{};
-    for (std::size_t l = 0; l < L; ++l) p[l] = &(*kl)[l].model;
-    kmodel = gather<PlantCoeffs, W>(p);
-  }
-  // Or `direct` (the readings as they are, the stroke differenced) or
-  // `levant` of one stroke timing, in lanes when the sensors are (below).
-  const auto dl = L > 1 && measured_lanes && !kalman
-                      ? estimator_lanes<L>(sample, [](const Estimator& e) { return e.direct_lanes(); },
-                                           std::equal_to<StrokeTiming>{})
-                      : std::nullopt;
-  // (Levant's: one timing, order and period; each lane its own L.)
-  auto same_levant = [](const LevantLanes& a, const LevantLanes& b) {
-    return a.timing == b.timing && a.coeffs.order == b.coeffs.order && a.coeffs.period == b.coeffs.period;
-  };
-  const auto ll = L > 1 && measured_lanes && !kalman && !dl
-                      ? estimator_lanes<L>(sample, [](const Estimator& e) { return e.levant_lanes(); }, same_levant)
-                      : std::nullopt;
-  // And, beside them, the sensors in lanes when every lane's are the same and plain.
+  // The estimators in lanes when every lane's is of one kind and recursion
+  // (Estimator::same_lanes; a run alone runs its own), beside the sensors
+  // in lanes when every lane's are the same and plain; an estimator whose
+  // lanes need those sensors (direct, levant) runs lane by lane without them.
+  std::unique_ptr<EstimatorLanes<W>> est;
   std::optional<SensorLanes<W, L>> sensors;
   static_assert(SensorLanes<W, L>::kChannels == QuarterCarKalman::kChannels, "one channel order");
   if constexpr (L > 1)
-    if (kalman || dl || ll) {
-      std::array<const SensorSuite*, L> suites{};
-      std::array<SensorBank*, L> banks{};
-      W area{};
-      for (std::size_t l = 0; l < L; ++l) {
-        suites[l] = &g.su[l]->sensors;
-        banks[l] = sample[l]->bank();
-        set(area, static_cast<int>(l), g.su[l]->plant->actuator().piston_area);
+    if (measured_lanes) {
+      std::array<const Estimator*, L> e{};
+      bool same = true;
+      for (std::size_t l = 0; l < L && same; ++l) {
+        e[l] = sample[l]->estimator();
+        same = e[l] && e[0]->same_lanes(*e[l]);
       }
-      if (SensorLanes<W, L>::applies(suites, banks)) sensors.emplace(first.sensors, sp.control_period, area, banks);
+      if (same) est = e[0]->lanes(LaneEstimators(e.data(), L), Width<W>{});
+      if (est) {
+        std::array<const SensorSuite*, L> suites{};
+        std::array<SensorBank*, L> banks{};
+        W area{};
+        for (std::size_t l = 0; l < L; ++l) {
+          suites[l] = &g.su[l]->sensors;
+          banks[l] = sample[l]->bank();
+          set(area, static_cast<int>(l), g.su[l]->plant->actuator().piston_area);
+        }
+        if (SensorLanes<W, L>::applies(suites, banks)) sensors.emplace(first.sensors, sp.control_period, area, banks);
+        if (!sensors && e[0]->needs_sensor_lanes()) est.reset();
+      }
     }
-  const bool direct = dl && sensors, levant = ll && sensors;  // else each lane's own sample measures
-  StrokeDifference<W> difference(direct ? (*dl)[0] : StrokeTiming{}, sp.control_period);
-  // Levant's differentiators: one clock and order, each lane's gains.
-  LevantStroke<W> levant_stroke = levant ? LevantStroke<W>((*ll)[0].timing, (*ll)[0].coeffs, sp.control_period)
-                                         : LevantStroke<W>();
-  W levant_gain[kLevantMaxOrder + 1] = {};
-  if (levant)
-    for (int i = 0; i <= kLevantMaxOrder; ++i)
-      for (int l = 0; l < L; ++l)
-        set(levant_gain[i], l, (*ll)[static_cast<std::size_t>(l)].coeffs.gain[static_cast<std::size_t>(i)]);
 
   PlantStateT<W> s;
   {
@@ -332,11 +268,9 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
         // of the lanes' state, the lanes' estimates, or each live lane's own.
         LawInput<W> in{s.xb - s.xw, s.vb - s.vw, s.fa, s.xw - xf0, s.vb, s.vw, W{}, W{}};
         if (!measured_lanes) in.body_acc = plant_body_acc(c, s), in.wheel_acc = plant_wheel_acc(c, s, xf0);
-        bool in_lanes = false;  // the estimators in lanes (never for a run alone)
-        if constexpr (L > 1) in_lanes = kalman || direct || levant;
-        if constexpr (L > 1) if (in_lanes) {
+        if constexpr (L > 1) if (est) {
           // The readings by channel: the lanes' sensors on measure_plant's
-          // true values in lanes, or (the filter's only) each live lane's own bank.
+          // true values in lanes, or (a Kalman filter's only) each live lane's own bank.
           W reading[QuarterCarKalman::kChannels] = {};
           if (sensors)
             sensors->sample(plant_body_acc(c, s), plant_wheel_acc(c, s, xf0), s.stroke(), s.fa, reading);
@@ -350,33 +284,9 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
                 set(reading[QuarterCarKalman::stroke], l, r.stroke);
                 set(reading[QuarterCarKalman::force], l, r.force);
               }
-          if (kalman) {
-            const KalmanLanes& k0 = (*kl)[0];
-            for (int ch = 0, i = 0; ch < QuarterCarKalman::kChannels; ++ch)
-              if (k0.fitted[static_cast<std::size_t>(ch)]) ky[i++] = reading[ch];
-            kx = filters->update(*(*kl)[0].filter, ky, kq);
-            in.stroke = kx[QuarterCarKalman::kD], in.body_vel = kx[QuarterCarKalman::kVb];
-            in.tire_deflection = kx[QuarterCarKalman::kE];
-            in.wheel_vel = kx[QuarterCarKalman::kVw], in.force = kx[QuarterCarKalman::kF];
-            in.stroke_rate = kx[QuarterCarKalman::kVb] - kx[QuarterCarKalman::kVw];
-          } else {
-            // DirectEstimator::update or LevantEstimator::update in lanes:
-            // the stroke differenced, or the differentiators fed its fresh
-            // readings and carried to the present; the force as read, no
-            // velocities, no tyre deflection.
-            if (direct) {
-              in.stroke = reading[QuarterCarKalman::stroke];
-              in.stroke_rate = difference.update(in.stroke);
-            } else {
-              levant_stroke.update(levant_gain, reading[QuarterCarKalman::stroke], in.stroke, in.stroke_rate);
-            }
-            in.force = reading[QuarterCarKalman::force];
-            in.tire_deflection = in.body_vel = in.wheel_vel = W{};
-          }
-          // Each passes the accelerometers on as read (KalmanEstimator::update, measured()).
-          in.body_acc = reading[QuarterCarKalman::body_acc], in.wheel_acc = reading[QuarterCarKalman::wheel_acc];
+          est->update(reading, in);
         }
-        if (!in_lanes && measured_lanes) {
+        if (!est && measured_lanes) {
           for (int l = 0; l < L; ++l)
             if (live[static_cast<std::size_t>(l)]) {
               const Measurement m =
@@ -398,10 +308,9 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
         }
         // std::clamp(raw, -umax, umax): (v < lo) ? lo : (hi < v) ? hi : v
         u = simd::select(raw < -umax, -umax, simd::select(umax < raw, umax, raw));
-        if (kalman) {
-          // q = lambda_1(F_a, U) U at the force estimated now (KalmanEstimator::applied).
-          kq = plant_lambda1(*kmodel, kx[QuarterCarKalman::kF], u) * u;
-        } else if (measured_lanes && !direct && !levant)  // (theirs do nothing)
+        if (est)
+          est->applied(u);
+        else if (measured_lanes)
           for (int l = 0; l < L; ++l)
             if (live[static_cast<std::size_t>(l)]) sample[static_cast<std::size_t>(l)]->applied(lane(u, l));
         ++samples;

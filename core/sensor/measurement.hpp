@@ -18,4 +18,13 @@ struct Measurement {
   double tire_deflection = 0.0;  ///< x_w - x_f [m]
 };
 
+/// The same channels per lane when T is a lane vector (a double for one
+/// run): what the controller sees at a sample, as the loop, the estimators
+/// in lanes and the laws (control_law.hpp's LawInput) pass it on.
+template <class T>
+struct ControllerView {
+  T stroke{}, stroke_rate{}, force{}, tire_deflection{};
+  T body_vel{}, wheel_vel{}, body_acc{}, wheel_acc{};
+};
+
 }  // namespace raisc

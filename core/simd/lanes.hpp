@@ -457,6 +457,11 @@ template <class T> RAISC_KERNEL T round_half_away(T x) {
 // run's sums): one scalar struct per lane gathers into one struct of lane
 // vectors, and back.
 
+/// A tag naming the number type of a lane group (double: one run), for
+/// overloads that build a group's parts (Controller::lanes, Estimator::lanes).
+template <class W>
+struct Width {};
+
 /// The lanes of a vector type: 1 for double (one run), kLanes for Vec, 2
 /// kLanes for PairVec, 3 kLanes for TripleVec.
 template <class W>
@@ -506,5 +511,9 @@ void set_lane(S<W>& v, int l, const S<double>& x) {
 }
 
 }  // namespace raisc::simd
+
+namespace raisc {
+using simd::Width;
+}  // namespace raisc
 
 #pragma GCC diagnostic pop
