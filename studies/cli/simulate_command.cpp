@@ -11,6 +11,7 @@
 #include "studies/runner/stage_kinds.hpp"
 #include "studies/runner/study_spec.hpp"
 #include "studies/cli/scenario_options.hpp"
+#include "studies/workflow/simulate_workflow.hpp"
 
 namespace raisc::cli {
 
@@ -45,8 +46,9 @@ void add_simulate(CLI::App& app, int& exit_code) {
   cmd->callback([opt, &exit_code] {
     ConfigSources src;
     ScenarioConfig cfg = opt->scenario.resolve(src);
-    Trace trace;
-    const ScenarioRun run = run_scenario(cfg, opt->trace_file.empty() ? nullptr : &trace);
+    const SimulatedRun sim = simulate_run(cfg, std::nullopt, {!opt->trace_file.empty(), false});
+    const ScenarioRun& run = sim.run;
+    const Trace& trace = sim.trace;
     const std::string header = metrics_csv_header();
     const std::string row = metrics_csv_row(cfg, run);
     AtomicFileSet files;  // the trace, the metrics and the configuration, or none of them

@@ -25,13 +25,100 @@
 #include "core/scenario/metric_columns.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/scenario/yaml_config.hpp"
-#include "core/signal/welch_psd.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "studies/runner/stage_journal.hpp"
+#include "studies/workflow/simulate_workflow.hpp"
 
 namespace raisc {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/// Eq (43) per case against the same case of the reference stage
+/// (st.compare_to, same road): a column before each row's message; empty
+/// when either run failed.
+void add_decrease_column(const std::string& dir, const StudyStage& st, std::map<std::size_t, std::string>& rows) {
+  const TextCsv reference = read_text_csv(dir + "/" + st.compare_to + ".csv");
+  std::map<std::size_t, double> ref;
+  for (std::size_t r = 0; r < reference.rows.size(); ++r) {
+    double v, c;
+    if (reference.text(r, "status") == "ok" && parse_csv_number(reference.text(r, "case"), c) &&
+        parse_csv_number(reference.text(r, "rms_body_acc_m_s2"), v) && v > 0)
+      ref[static_cast<std::size_t>(c)] = v;
+  }
+  const std::size_t ours = 4 + st.swept_paths().size();
+  for (auto& [i, r] : rows) {
+    const auto f = split_csv_line(r);
+    double a;
+    CsvRow d(9);
+    if (f.size() > ours && f[3] == "ok" && ref.count(i) && parse_csv_number(f[ours], a)) d << 100.0 * (1.0 - a / ref[i]);
+    else d.blank();
+    const auto last = r.rfind(',');
+    r = r.substr(0, last) + "," + d.str() + r.substr(last);
+  }
+}
+
+/// The summary table: per group of cases (the same values of the grouping
+/// paths, every swept path unless group_by says, in order of first
+/// appearance), the mean and 95 % CI of each summarised metric over its ok rows.
+std::string summary_text(const StudyStage& st, const std::vector<StudyCase>& cases,
+                         const std::map<std::size_t, std::string>& rows) {
+  // Groups: the cases with the same values of the grouping paths (every
+  // swept path unless group_by says), in order of first appearance.
+  const std::vector<std::string> keys = st.group_by ? *st.group_by : st.swept_paths();
+  std::vector<std::pair<std::vector<std::string>, std::vector<std::size_t>>> groups;
+  for (const auto& c : cases) {
+    std::vector<std::string> key;
+    for (const auto& k : keys)
+      for (const auto& [path, v] : c.assignments)
+        if (path == k) key.push_back(value_text(v));
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == key; });
+    if (it == groups.end()) groups.push_back({key, {c.index}});
+    else it->second.push_back(c.index);
+  }
+  std::ostringstream su;
+  su << "group";
+  for (const auto& p : keys) su << ',' << column_name(p);
+  su << ",cases,ok";
+  const auto& names = summary_metrics();
+  for (const auto& m : names) su << ',' << m << "_mean," << m << "_ci95";
+  su << '\n';
+  // The summarised metrics' places in a row: after case, replicate, seed,
+  // status and the swept values, in metric_columns() order.
+  const std::size_t m0 = 4 + st.swept_paths().size();
+  std::vector<std::size_t> idx;
+  for (const auto& name : names)
+    for (std::size_t k = 0; k < metric_columns().size(); ++k)
+      if (name == metric_columns()[k].name) idx.push_back(m0 + k);
+  const std::size_t nm = idx.size(), last = idx.empty() ? m0 : *std::max_element(idx.begin(), idx.end());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    std::vector<std::vector<double>> cols(nm);
+    int ok = 0;
+    for (std::size_t i : groups[g].second) {
+      const std::vector<std::string> f = split_csv_line(rows.at(i));
+      // A row that is not ok, or not a complete row of numbers, is not summarised.
+      if (f.size() <= last || f[3] != "ok") continue;
+      std::vector<double> v(nm);
+      bool numeric = true;
+      for (std::size_t k = 0; k < nm; ++k) numeric = numeric && parse_csv_number(f[idx[k]], v[k]) && std::isfinite(v[k]);
+      if (!numeric) continue;
+      ++ok;
+      for (std::size_t k = 0; k < nm; ++k) cols[k].push_back(v[k]);
+    }
+    su << g;
+    for (const auto& v : groups[g].first) su << ',' << v;
+    su << ',' << groups[g].second.size() << ',' << ok;
+    for (const auto& c : cols) {
+      const auto s = summarize(c);
+      su << ',' << csv_number(s.mean, 9) << ',' << csv_number(s.ci95_half, 9);
+    }
+    su << '\n';
+  }
+  return su.str();
+}
+
+}  // namespace
 
 StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::string& hash) {
   StageOutcome out = outcome_of(st);
@@ -72,27 +159,16 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
       if (st.design_nominal) design = DesignModel{cfg.vehicle, cfg.actuator};
       for (const auto& [k, v] : c.assignments) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
       cfg.simulation.seed = c.seed;
+      // Replicate 0 reports its PSD and trace (the stage's extra files).
       const bool extra = c.replicate == 0 && (st.psd || st.trace);
-      Trace trace;
-      if (extra) cfg.simulation.trace_decimation = std::max(1, static_cast<int>(std::lround(1.0 / (400.0 * cfg.simulation.dt))));
-      const ScenarioRun r = run_scenario(cfg, extra ? &trace : nullptr, design);
+      const SimulatedRun sim = simulate_run(cfg, design, {extra && st.trace, extra && st.psd, extra ? 400.0 : 0.0});
+      const ScenarioRun& r = sim.run;
       if (extra) {
         std::ostringstream ex;
         ex << std::setprecision(7);
-        if (st.psd) {
-          std::vector<double> acc;
-          const double settle = cfg.simulation.settle_time;
-          for (const auto& tr : trace.rows)
-            if (tr.t >= settle) acc.push_back(tr.body_acc);
-          const double fs = 1.0 / (cfg.simulation.dt * cfg.simulation.trace_decimation);
-          if (acc.size() >= 512) {
-            const Psd psd = welch_psd(acc, fs, 512);
-            for (std::size_t k = 1; k < psd.frequency.size() && psd.frequency[k] <= 50.0; ++k)
-              ex << "psd," << c.index << ',' << psd.frequency[k] << ',' << psd.density[k] << '\n';
-          }
-        }
+        for (const PsdPoint& p : sim.psd) ex << "psd," << c.index << ',' << p.frequency_hz << ',' << p.density << '\n';
         if (st.trace)
-          for (const auto& tr : trace.rows) ex << "trace," << c.index << ',' << trace_csv_row(tr, 7) << '\n';
+          for (const auto& tr : sim.trace.rows) ex << "trace," << c.index << ',' << trace_csv_row(tr, 7) << '\n';
         extra_text = ex.str();
       }
       metrics = metric_columns_row(r.result.metrics);
@@ -134,28 +210,7 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
       }));
   if (!cx.ranks.root()) return out;  // the root writes the stage's files
   for (std::size_t i : todo) rows[i] = new_rows[i];
-  if (!st.compare_to.empty()) {
-    // Eq (43) per case against the same case of the reference stage (same
-    // road): a column before the message; empty when either run failed.
-    const TextCsv reference = read_text_csv(cx.dir + "/" + st.compare_to + ".csv");
-    std::map<std::size_t, double> ref;
-    for (std::size_t r = 0; r < reference.rows.size(); ++r) {
-      double v, c;
-      if (reference.text(r, "status") == "ok" && parse_csv_number(reference.text(r, "case"), c) &&
-          parse_csv_number(reference.text(r, "rms_body_acc_m_s2"), v) && v > 0)
-        ref[static_cast<std::size_t>(c)] = v;
-    }
-    const std::size_t ours = 4 + st.swept_paths().size();
-    for (auto& [i, r] : rows) {
-      const auto f = split_csv_line(r);
-      double a;
-      CsvRow d(9);
-      if (f.size() > ours && f[3] == "ok" && ref.count(i) && parse_csv_number(f[ours], a)) d << 100.0 * (1.0 - a / ref[i]);
-      else d.blank();
-      const auto last = r.rfind(',');
-      r = r.substr(0, last) + "," + d.str() + r.substr(last);
-    }
-  }
+  if (!st.compare_to.empty()) add_decrease_column(cx.dir, st, rows);
   std::ostringstream tab;
   tab << simulate_table_header(st) << '\n';
   for (const auto& [i, r] : rows) {
@@ -194,59 +249,9 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
     }
   }
   if (st.summary) {
-    // Groups: the cases with the same values of the grouping paths (every
-    // swept path unless group_by says), in order of first appearance.
-    const std::vector<std::string> keys = st.group_by ? *st.group_by : st.swept_paths();
-    std::vector<std::pair<std::vector<std::string>, std::vector<std::size_t>>> groups;
-    for (const auto& c : cases) {
-      std::vector<std::string> key;
-      for (const auto& k : keys)
-        for (const auto& [path, v] : c.assignments)
-          if (path == k) key.push_back(value_text(v));
-      auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == key; });
-      if (it == groups.end()) groups.push_back({key, {c.index}});
-      else it->second.push_back(c.index);
-    }
-    std::ostringstream su;
-    su << "group";
-    for (const auto& p : keys) su << ',' << column_name(p);
-    su << ",cases,ok";
-    const auto& names = summary_metrics();
-    for (const auto& m : names) su << ',' << m << "_mean," << m << "_ci95";
-    su << '\n';
-    // The summarised metrics' places in a row: after case, replicate, seed,
-    // status and the swept values, in metric_columns() order.
-    const std::size_t m0 = 4 + st.swept_paths().size();
-    std::vector<std::size_t> idx;
-    for (const auto& name : names)
-      for (std::size_t k = 0; k < metric_columns().size(); ++k)
-        if (name == metric_columns()[k].name) idx.push_back(m0 + k);
-    const std::size_t nm = idx.size(), last = idx.empty() ? m0 : *std::max_element(idx.begin(), idx.end());
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      std::vector<std::vector<double>> cols(nm);
-      int ok = 0;
-      for (std::size_t i : groups[g].second) {
-        const std::vector<std::string> f = split_csv_line(rows[i]);
-        // A row that is not ok, or not a complete row of numbers, is not summarised.
-        if (f.size() <= last || f[3] != "ok") continue;
-        std::vector<double> v(nm);
-        bool numeric = true;
-        for (std::size_t k = 0; k < nm; ++k) numeric = numeric && parse_csv_number(f[idx[k]], v[k]) && std::isfinite(v[k]);
-        if (!numeric) continue;
-        ++ok;
-        for (std::size_t k = 0; k < nm; ++k) cols[k].push_back(v[k]);
-      }
-      su << g;
-      for (const auto& v : groups[g].first) su << ',' << v;
-      su << ',' << groups[g].second.size() << ',' << ok;
-      for (const auto& c : cols) {
-        const auto s = summarize(c);
-        su << ',' << csv_number(s.mean, 9) << ',' << csv_number(s.ci95_half, 9);
-      }
-      su << '\n';
-    }
+    const std::string su = summary_text(st, cases, rows);
     const std::string sp = cx.dir + "/" + st.name + "_summary.csv";
-    write_file_atomically(sp, [&](std::ostream& o) { o << su.str(); });
+    write_file_atomically(sp, [&](std::ostream& o) { o << su; });
     write_sidecar(cx, st, sp, hash, start, cases.size(), out.failed, stage_base(cx, st, inputs, ""));
     out.files.push_back(sp);
   }
