@@ -13,6 +13,7 @@
 #include "core/config/config_error.hpp"
 #include "core/estimation/estimator.hpp"
 #include "core/scenario/loop_parts.hpp"
+#include "core/scenario/quarter_car_plant.hpp"
 #include "core/sensor/sensor_lanes.hpp"
 #include "core/signal/wk_weighting.hpp"
 #include "core/simd/lanes.hpp"
@@ -53,7 +54,7 @@ bool true_state(const Group& g, int lanes) {
 
 /// The group's runs with W = double (one run), Vec (kLanes), PairVec (2
 /// kLanes) or TripleVec (3 kLanes).
-template <bool kActuator, class W>
+template <class Plant, bool kActuator, class W>
 void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<std::size_t>& index) {
   using simd::lane;
   using simd::set;
@@ -115,13 +116,14 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     }
   };
 
-  std::array<const PlantCoeffs<double>*, L> pc{};
+  using Coeffs = typename Plant::template Coeffs<double>;
+  std::array<const Coeffs*, L> pc{};
   W umax{};
   for (int l = 0; l < L; ++l) {
-    pc[static_cast<std::size_t>(l)] = &g.su[static_cast<std::size_t>(l)]->plant->coeffs();
-    set(umax, l, g.su[static_cast<std::size_t>(l)]->plant->actuator().max_valve_opening);
+    pc[static_cast<std::size_t>(l)] = &Plant::coeffs(*g.su[static_cast<std::size_t>(l)]);
+    set(umax, l, Plant::max_command(*g.su[static_cast<std::size_t>(l)]));
   }
-  const PlantCoeffs<W> c = gather<PlantCoeffs, W>(pc);
+  const typename Plant::template Coeffs<W> c = gather<Plant::template Coeffs, W>(pc);
 
   // The controller: the design's own law for the group (every lane's
   // controller has the same law type: lane_compatible).
@@ -160,25 +162,23 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
         for (std::size_t l = 0; l < L; ++l) {
           suites[l] = &g.su[l]->sensors;
           banks[l] = sample[l]->bank();
-          set(area, static_cast<int>(l), g.su[l]->plant->actuator().piston_area);
+          set(area, static_cast<int>(l), Plant::piston_area(*g.su[l]));
         }
         if (SensorLanes<W, L>::applies(suites, banks)) sensors.emplace(first.sensors, sp.control_period, area, banks);
         if (!sensors && e[0]->needs_sensor_lanes()) est.reset();
       }
     }
 
-  PlantStateT<W> s;
+  typename Plant::template State<W> s;
   {
-    const W x0 = road(0);
     W init{};
     for (int l = 0; l < L; ++l) set(init, l, g.su[static_cast<std::size_t>(l)]->sim.initial_stroke);
-    s.xb = x0 + init;
-    s.xw = x0;
+    s = Plant::at_rest(road(0), init);
   }
   const WkFilter wk(1.0 / h);
   const auto& sections = wk.sections();
   W z1[4] = {}, z2[4] = {};
-  RunAccumulator<W> acc;
+  typename Plant::template Sums<W> acc;
   W u{}, max_u{}, saturated{};
   long samples = 0;
   std::array<bool, L> live{};
@@ -193,14 +193,14 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     r.t_end = t_end;
     r.steps = steps;
     const auto ul = static_cast<std::size_t>(l);
-    r.metrics = finish_metrics(lane_of<RunAccumulator, W>(acc, l), lane(max_u, l),
+    r.metrics = Plant::metrics(lane_of<Plant::template Sums, W>(acc, l), lane(max_u, l),
                                samples ? lane(saturated, l) / static_cast<double>(samples) : 0.0, g.su[ul]->limits,
                                status == SimStatus::ok);
     out[index[ul]] = std::move(r);
     live[ul] = false;
     --live_count;
     // Masked from here on: a benign state, its sums never read again.
-    set(s.xb, l, 0.0), set(s.vb, l, 0.0), set(s.xw, l, 0.0), set(s.vw, l, 0.0), set(s.fa, l, 0.0);
+    Plant::stop(s, l);
     set(u, l, 0.0);
     law->stop(l);
   };
@@ -218,32 +218,25 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   // Per step, the work beside the RK4 chain: the metrics (after the settle
   // time), the observer and the trace.
   auto record_here = [&](long n, W xfn) __attribute__((always_inline)) {
-    const W ab = plant_body_acc(c, s);
+    const W ab = Plant::comfort(c, s);
     W wab = ab;
     for (int i = 0; i < 4; ++i) wab = sections[static_cast<std::size_t>(i)].step(wab, z1[i], z2[i]);
     if (observe) {
       const double t = h * static_cast<double>(n);
-      const W aw = plant_wheel_acc(c, s, xfn);
+      const W aw = Plant::observed_wheel_acc(c, s, xfn);
       for (int l = 0; l < L; ++l) {
         const SimulationSetup& su = *g.su[static_cast<std::size_t>(l)];
         if (live[static_cast<std::size_t>(l)] && su.on_step) su.on_step(t, lane(ab, l), lane(aw, l), su.road->label_at(t));
       }
     }
-    if (n >= settle_step) {
-      const W d = s.stroke();
-      const W tlr = plant_tire_load_ratio(c, s, xfn);
-      acc.add(ab, wab, d, s.fa, tlr, plant_wheel_acc(c, s, xfn));
-    }
+    if (n >= settle_step) Plant::add(acc, c, s, xfn, ab, wab);
     if (traced && trace_in-- == 0) {
       trace_in = decim - 1;
       const double t = h * static_cast<double>(n);
-      const W aw = plant_wheel_acc(c, s, xfn), tlr = plant_tire_load_ratio(c, s, xfn), d = s.stroke();
       for (int l = 0; l < L; ++l) {
         const auto ul = static_cast<std::size_t>(l);
         if (!live[ul] || !g.trace[ul]) continue;
-        g.trace[ul]->rows.push_back({t, lane(xfn, l), lane(s.xb, l), lane(s.vb, l), lane(s.xw, l), lane(s.vw, l),
-                                     lane(s.fa, l), lane(d, l), lane(ab, l), lane(aw, l), lane(u, l), lane(tlr, l),
-                                     g.su[ul]->road->label_at(t), law->mode(l)});
+        g.trace[ul]->rows.push_back(Plant::trace_row(c, s, xfn, ab, u, l, t, g.su[ul]->road->label_at(t), law->mode(l)));
       }
     }
   };
@@ -266,19 +259,22 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
         control_in = every - 1;
         // What the law reads: the ideal suite's measurement (measure_plant)
         // of the lanes' state, the lanes' estimates, or each live lane's own.
-        LawInput<W> in{s.xb - s.xw, s.vb - s.vw, s.fa, s.xw - xf0, s.vb, s.vw, W{}, W{}};
-        if (!measured_lanes) in.body_acc = plant_body_acc(c, s), in.wheel_acc = plant_wheel_acc(c, s, xf0);
+        LawInput<W> in = Plant::true_view(c, s, xf0, !measured_lanes);
         if constexpr (L > 1) if (est) {
           // The readings by channel: the lanes' sensors on measure_plant's
           // true values in lanes, or (a Kalman filter's only) each live lane's own bank.
           W reading[QuarterCarKalman::kChannels] = {};
           if (sensors)
-            sensors->sample(plant_body_acc(c, s), plant_wheel_acc(c, s, xf0), s.stroke(), s.fa, reading);
+          {
+            W ba, wa, d, f;
+            Plant::sensor_truth(c, s, xf0, ba, wa, d, f);
+            sensors->sample(ba, wa, d, f, reading);
+          }
           else
             for (int l = 0; l < L; ++l)
               if (live[static_cast<std::size_t>(l)]) {
                 const SensorReadings r =
-                    sample[static_cast<std::size_t>(l)]->readings(lane_of<PlantStateT, W>(s, l), lane(xf0, l), t);
+                    sample[static_cast<std::size_t>(l)]->readings(lane_of<Plant::template State, W>(s, l), lane(xf0, l), t);
                 set(reading[QuarterCarKalman::body_acc], l, r.body_acc);
                 set(reading[QuarterCarKalman::wheel_acc], l, r.wheel_acc);
                 set(reading[QuarterCarKalman::stroke], l, r.stroke);
@@ -290,7 +286,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
           for (int l = 0; l < L; ++l)
             if (live[static_cast<std::size_t>(l)]) {
               const Measurement m =
-                  sample[static_cast<std::size_t>(l)]->measure(lane_of<PlantStateT, W>(s, l), lane(xf0, l), t);
+                  sample[static_cast<std::size_t>(l)]->measure(lane_of<Plant::template State, W>(s, l), lane(xf0, l), t);
               set(in.stroke, l, m.stroke), set(in.stroke_rate, l, m.stroke_rate), set(in.force, l, m.force);
               set(in.tire_deflection, l, m.tire_deflection), set(in.body_vel, l, m.body_vel);
               set(in.wheel_vel, l, m.wheel_vel), set(in.body_acc, l, m.body_acc), set(in.wheel_acc, l, m.wheel_acc);
@@ -321,12 +317,12 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     }
     record(n, xf0);
     const W xf1 = road(2 * n + 2);
-    plant_rk4_step<kActuator>(c, s, xf0, road(2 * n + 1), xf1, u, h);
+    Plant::template step<kActuator>(c, s, xf0, road(2 * n + 1), xf1, u, h);
     xf0 = xf1;
-    const auto bad = plant_diverged(s);
+    const auto bad = Plant::diverged(s);
     if (simd::any(bad)) {
       const double t1 = h * static_cast<double>(n + 1);
-      const auto finite = plant_finite(s);
+      const auto finite = Plant::finite(s);
       for (int l = 0; l < L; ++l)
         if (live[static_cast<std::size_t>(l)] && simd::is_set(bad, l))
           finish(l, SimStatus::diverged, plant_divergence_message(t1, simd::is_set(finite, l), *ctrl[static_cast<std::size_t>(l)], h),
@@ -357,8 +353,8 @@ SimResult simulate(const SimulationSetup& su, Trace* trace) {
   g.count = 1;
   std::vector<SimResult> out(1);
   const std::vector<std::size_t> index{0};
-  if (su.controller->uses_actuator()) run_group<true, double>(g, out, index);
-  else run_group<false, double>(g, out, index);
+  if (su.controller->uses_actuator()) run_group<QuarterCarPlant, true, double>(g, out, index);
+  else run_group<QuarterCarPlant, false, double>(g, out, index);
   return out[0];
 }
 
@@ -382,8 +378,8 @@ std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups
     // padding lanes dead).
     auto run = [&]<class W>(W) {
       for (int l = g.count; l < kWidth<W>; ++l) g.su[static_cast<std::size_t>(l)] = g.su[0], index.push_back(index[0]);
-      if (setups[i].controller->uses_actuator()) run_group<true, W>(g, out, index);
-      else run_group<false, W>(g, out, index);
+      if (setups[i].controller->uses_actuator()) run_group<QuarterCarPlant, true, W>(g, out, index);
+      else run_group<QuarterCarPlant, false, W>(g, out, index);
     };
     if (g.count == 1) run(0.0);
     else if (g.count <= kLanes) run(Vec{});

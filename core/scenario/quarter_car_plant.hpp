@@ -1,0 +1,112 @@
+#pragma once
+// The quarter car as the closed loop steps it (closed_loop.cpp's Plant):
+// everything the loop knows of a vehicle, over the number type W (a double
+// for one run, a lane vector for a group). A second vehicle (the half and
+// full car) is another struct with these members; the loop does not change.
+//
+//   State<W>, Coeffs<W>, Sums<W>  the state, one lane's constants, the
+//                                 metric sums (structs of W members only)
+//   coeffs, max_command, piston_area   a lane's constants from its setup
+//   at_rest, stop                 the initial state, a finished lane's benign one
+//   step<kActuator>, diverged, finite  one RK4 step, the divergence rule
+//   comfort                       the signal the Wk filter weights [m/s^2]
+//   add, metrics                  one step's sums after the settle time, the run's metrics
+//   true_view, sensor_truth       what an ideal suite and the sensors read
+//   trace_row, observed           a trace row, the step observer's values
+#include "core/model/quarter_car.hpp"
+#include "core/scenario/closed_loop.hpp"
+#include "core/scenario/loop_parts.hpp"
+#include "core/sensor/measurement.hpp"
+#include "core/simd/lanes.hpp"
+
+namespace raisc {
+
+struct QuarterCarPlant {
+  template <class W>
+  using State = PlantStateT<W>;
+  template <class W>
+  using Coeffs = PlantCoeffs<W>;
+  template <class W>
+  using Sums = RunAccumulator<W>;
+
+  static const PlantCoeffs<double>& coeffs(const SimulationSetup& su) { return su.plant->coeffs(); }
+  /// The valve's largest opening [m].
+  static double max_command(const SimulationSetup& su) { return su.plant->actuator().max_valve_opening; }
+  /// A_p [m^2], for the load-pressure sensor.
+  static double piston_area(const SimulationSetup& su) { return su.plant->actuator().piston_area; }
+
+  /// At rest in static equilibrium over the road elevation xf [m], plus the
+  /// initial stroke on x_b (closed_loop.hpp).
+  template <class W>
+  RAISC_KERNEL static State<W> at_rest(W xf, W initial_stroke) {
+    State<W> s;
+    s.xb = xf + initial_stroke;
+    s.xw = xf;
+    return s;
+  }
+  /// Lane l's state zeroed (a finished lane: benign, never read again).
+  template <class W>
+  static void stop(State<W>& s, int l) {
+    simd::set(s.xb, l, 0.0), simd::set(s.vb, l, 0.0), simd::set(s.xw, l, 0.0), simd::set(s.vw, l, 0.0);
+    simd::set(s.fa, l, 0.0);
+  }
+  /// One RK4 step of h [s] over the road at t, t + h/2, t + h, valve u [m] held.
+  template <bool kActuator, class W>
+  RAISC_KERNEL static void step(const Coeffs<W>& c, State<W>& s, W xf0, W xfm, W xf1, W u, double h) {
+    plant_rk4_step<kActuator>(c, s, xf0, xfm, xf1, u, h);
+  }
+  template <class W>
+  RAISC_KERNEL static auto diverged(const State<W>& s) {
+    return plant_diverged(s);
+  }
+  template <class W>
+  RAISC_KERNEL static auto finite(const State<W>& s) {
+    return plant_finite(s);
+  }
+  /// The body acceleration [m/s^2], the signal of comfort.
+  template <class W>
+  RAISC_KERNEL static W comfort(const Coeffs<W>& c, const State<W>& s) {
+    return plant_body_acc(c, s);
+  }
+  /// One step's sums: ab = comfort(), wab its Wk-weighted value.
+  template <class W>
+  RAISC_KERNEL static void add(Sums<W>& acc, const Coeffs<W>& c, const State<W>& s, W xf, W ab, W wab) {
+    const W d = s.stroke();
+    const W tlr = plant_tire_load_ratio(c, s, xf);
+    acc.add(ab, wab, d, s.fa, tlr, plant_wheel_acc(c, s, xf));
+  }
+  /// The run's metrics from its sums (loop_parts.hpp).
+  static Metrics metrics(const Sums<double>& a, double max_u, double saturation, const ConstraintLimits& lim, bool ok) {
+    return finish_metrics(a, max_u, saturation, lim, ok);
+  }
+  /// What the ideal, noiseless suite reads (measure_plant in lanes); the
+  /// accelerations only when asked for.
+  template <class W>
+  RAISC_KERNEL static ControllerView<W> true_view(const Coeffs<W>& c, const State<W>& s, W xf, bool accelerations) {
+    ControllerView<W> v{s.xb - s.xw, s.vb - s.vw, s.fa, s.xw - xf, s.vb, s.vw, W{}, W{}};
+    if (accelerations) v.body_acc = plant_body_acc(c, s), v.wheel_acc = plant_wheel_acc(c, s, xf);
+    return v;
+  }
+  /// The true values the sensors read: body_acc, wheel_acc, stroke, force.
+  template <class W>
+  RAISC_KERNEL static void sensor_truth(const Coeffs<W>& c, const State<W>& s, W xf, W& body_acc, W& wheel_acc,
+                                        W& stroke, W& force) {
+    body_acc = plant_body_acc(c, s), wheel_acc = plant_wheel_acc(c, s, xf), stroke = s.stroke(), force = s.fa;
+  }
+  /// The step observer's values: body and wheel acceleration.
+  template <class W>
+  RAISC_KERNEL static W observed_wheel_acc(const Coeffs<W>& c, const State<W>& s, W xf) {
+    return plant_wheel_acc(c, s, xf);
+  }
+  /// Lane l's trace row at t [s] (road label and design mode given).
+  template <class W>
+  static TraceRow trace_row(const Coeffs<W>& c, const State<W>& s, W xf, W ab, W u, int l, double t, char label,
+                            int mode) {
+    using simd::lane;
+    const W aw = plant_wheel_acc(c, s, xf), tlr = plant_tire_load_ratio(c, s, xf), d = s.stroke();
+    return {t,           lane(xf, l),  lane(s.xb, l), lane(s.vb, l), lane(s.xw, l),  lane(s.vw, l), lane(s.fa, l),
+            lane(d, l),  lane(ab, l),  lane(aw, l),   lane(u, l),    lane(tlr, l),   label,         mode};
+  }
+};
+
+}  // namespace raisc
