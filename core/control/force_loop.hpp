@@ -12,7 +12,7 @@
 // F_d is first limited to +-force_limit.
 //
 // Written once as a template over the value type (T = double for the
-// controllers, simd::Vec or simd::PairVec for the lane simulator's
+// controllers, simd::Vec or simd::PairVec for the closed loop in lanes's
 // state-feedback law, state_feedback.hpp), so both paths give the same bits.
 #include <string>
 

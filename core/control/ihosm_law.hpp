@@ -1,7 +1,7 @@
 #pragma once
 // I-HOSM's law (ihosm.hpp, docs/controllers.md) written once as a template
 // over the value type: T = double for IhosmController, a lane vector for
-// the lane simulator (one scenario, with its own gains, per lane). Only
+// the closed loop in lanes (one scenario, with its own gains, per lane). Only
 // + - * /, sqrt and selects, so both paths give the same bits.
 #include "core/control/force_loop.hpp"
 #include "core/simd/lanes.hpp"

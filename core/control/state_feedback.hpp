@@ -1,7 +1,7 @@
 #pragma once
 // Linear state feedback through the inner force loop, the law of skyhook
 // and LQR, written once over the value type (T = double for the
-// controllers, a lane vector for the lane simulator, which runs it in
+// controllers, a lane vector for the closed loop in lanes, which runs it in
 // lanes as StateFeedbackLaw):
 //
 //   F_d = -(k_0 x_1 + k_1 xb' + k_2 (x_w - x_f) + k_3 xw')   [N]

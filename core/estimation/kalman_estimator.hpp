@@ -151,7 +151,7 @@ class QuarterCarKalman {
   /// ((F_i0 x_0 + ... + F_i,n-1 x_n-1) + g_i q) + K_i0 y_0 + ... + K_i,m-1 y_m-1,
   /// whatever the vector width, so the bits do not depend on the build's lanes;
   /// Recursion<W> below for lane vectors (many filters of one Step, one
-  /// per lane; the lane simulator's) sums in the same order (tests/lane_simulator_test.cpp).
+  /// per lane; the closed loop in lanes's) sums in the same order (tests/lane_simulator_test.cpp).
   static constexpr int kPad = kMaxStates + kMaxStates % 2;  ///< whole pairs (simd::Vec2)
   struct Step {
     alignas(16) double F[kMaxStates][kPad] = {};  ///< F[j][i] = F(i, j)
@@ -183,7 +183,7 @@ class QuarterCarKalman {
 
   /// That recursion's running part over the value type W, written once:
   /// W = double is this filter's own (update()), W = a lane vector many
-  /// filters of one recursion, one per lane (the lane simulator; the same
+  /// filters of one recursion, one per lane (the closed loop in lanes; the same
   /// sums in the same order for each lane, so a lane has this filter's
   /// bits). The state starts at zero.
   template <class W>

@@ -10,7 +10,7 @@
 // Integrated by explicit Euler at the sampling period.
 //
 // The step is written once over the value type (levant_update: double for
-// LevantDifferentiator, a lane vector for the lane simulator), its
+// LevantDifferentiator, a lane vector for the closed loop in lanes), its
 // fractional powers exp(p log|x|) with the lanes' exp and log
 // (core/simd/lanes.hpp, abs_pow) and the last, |x|^(1/2), a square root,
 // so both paths give the same bits.

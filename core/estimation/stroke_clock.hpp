@@ -1,7 +1,7 @@
 #pragma once
 // When the measured stroke is news, and the `direct` estimator's stroke rate
 // (estimator.hpp). One home for both, on doubles (the estimators) and on
-// lanes (the lane simulator, core/scenario/lane_simulator.cpp), so that each
+// lanes (the closed loop in lanes, core/scenario/closed_loop.cpp), so that each
 // lane's estimate is bit for bit its scalar run's.
 namespace raisc {
 

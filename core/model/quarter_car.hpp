@@ -59,7 +59,7 @@ struct PlantCoeffs {
 /// the sign of dp (Merritt: the flow reverses when |P_L| > P_s). Controllers,
 /// which believe eq (35), use the paper's form (model_lambda1, force_loop.hpp).
 /// The one home of the plant's valve law: plant_derivative, QuarterCar::lambda1
-/// and the lane simulator's Kalman filters call it.
+/// and the closed loop in lanes's Kalman filters call it.
 template <class T>
 RAISC_KERNEL T plant_lambda1(const PlantCoeffs<T>& c, T fa, T u) {
   const T dp = c.ps - simd::sign(u) * fa * c.inv_ap;
@@ -69,7 +69,7 @@ RAISC_KERNEL T plant_lambda1(const PlantCoeffs<T>& c, T fa, T u) {
 
 /// Time derivative of the state (eqs 1, 2, 6, 7, 35 with the flow's sign
 /// kept) for road elevation xf [m] and valve opening u [m]. The one home of
-/// the plant's equations: QuarterCar and the lane simulator both call it.
+/// the plant's equations: QuarterCar and the closed loop in lanes both call it.
 template <bool kActuator, class T>
 RAISC_KERNEL PlantStateT<T> plant_derivative(const PlantCoeffs<T>& c, const PlantStateT<T>& s, T xf, T u) {
   const T d = s.xb - s.xw;

@@ -59,10 +59,10 @@ class ControlSample {
   /// A realistic suite's estimator (nullptr for the ideal suite).
   const Estimator* estimator() const { return estimator_.get(); }
   /// A realistic suite's sensor bank (nullptr for the ideal suite), for a
-  /// lane simulator that runs the sensors in lanes on its draws.
+  /// closed loop in lanes that runs the sensors in lanes on its draws.
   SensorBank* bank() { return bank_.get(); }
   /// A realistic suite's readings at this sample, from its sensor bank: what
-  /// measure() feeds the estimator, for a lane simulator that runs the
+  /// measure() feeds the estimator, for a closed loop in lanes that runs the
   /// estimators in lanes (then measure() is not called for this run).
   SensorReadings readings(const PlantState& s, double xf, double t) {
     return bank_->sample(measure_plant(*su_.plant, s, xf, t));

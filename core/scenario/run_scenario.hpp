@@ -45,7 +45,7 @@ std::shared_ptr<const RoadSignal> scenario_road(const ScenarioConfig& cfg);
 std::unique_ptr<PreparedRun> prepare_run(const ScenarioConfig& cfg, const std::optional<DesignModel>& design = std::nullopt,
                                          std::shared_ptr<const RoadSignal> road = nullptr);
 
-/// Runs prepared runs in simulator lanes (lane_simulator.hpp): each result
+/// Runs prepared runs in simulator lanes (closed_loop.hpp): each result
 /// is the one run_scenario gives, bit for bit. Fills each run's result.
 void run_prepared(std::vector<std::unique_ptr<PreparedRun>>& runs);
 

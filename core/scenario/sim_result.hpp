@@ -26,7 +26,7 @@ struct Metrics {
   double command_saturation = 0.0;   ///< fraction of samples at the valve limit [-]
   bool constraints_ok = false;       ///< stroke, force and S_c limits all met (and status ok)
 
-  /// Every field equal (the lane simulator's bit-identity checks).
+  /// Every field equal (the closed loop in lanes's bit-identity checks).
   bool operator==(const Metrics&) const = default;
 };
 

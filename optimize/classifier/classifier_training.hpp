@@ -118,13 +118,13 @@ struct CapturedSignal {
 /// Throws ConfigError for a bad configuration or a diverged run.
 CapturedSignal capture_signal(const ScenarioConfig& cfg, const ClassifierModel& m);
 /// capture_signal of each configuration, together in simulator lanes
-/// (lane_simulator.hpp: the same signals, bit for bit); a run that cannot
+/// (closed_loop.hpp: the same signals, bit for bit); a run that cannot
 /// give its signal says why in its `failure` instead of throwing. Every
 /// run's road is tabulated at once: see classifier_lane_group for a size.
 std::vector<CapturedSignal> capture_signals(const std::vector<ScenarioConfig>& cfgs, const ClassifierModel& m);
 /// How many runs of `steps` plant steps share a lane group: the lane width,
 /// fewer when their road tables (2 steps + 3 doubles each) would pass 2^25
-/// doubles (256 MB); 1 (the scalar simulator, no table) for a run above it.
+/// doubles (256 MB); 1 (a run alone, no table) for a run above it.
 std::size_t classifier_lane_group(long steps);
 
 /// The rules on a list of speeds (each in (0, 300] km/h) and of designs

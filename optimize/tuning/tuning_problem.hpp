@@ -43,7 +43,7 @@ struct TuningScenario {
   /// nominal car. 0: every realisation has the nominal car.
   double sprung_mass_scatter = 0.0;
   /// Evaluate the realisations in simulator lanes (core/scenario/
-  /// lane_simulator.hpp), each realisation's road built once and shared by
+  /// closed_loop.hpp), each realisation's road built once and shared by
   /// every particle; false: one scalar run per piece, each building its own
   /// road (the reference path). Both give the same bits.
   bool lanes = true;
@@ -58,7 +58,7 @@ inline const std::vector<std::string>& evaluator_names() {
 /// TuningScenario::lanes for an `evaluator` value (lanes: the first name).
 inline bool lanes_evaluator(const std::string& name) { return name == evaluator_names().front(); }
 inline constexpr const char* kEvaluatorDoc =
-    "how the closed-loop runs are evaluated: lanes (the lane simulator, several scenarios per vector, each road "
+    "how the closed-loop runs are evaluated: lanes (the closed loop in lanes, several scenarios per vector, each road "
     "realisation built once) or scalar (one run at a time, each building its road: the reference); same results";
 
 /// The sprung-mass factor 1 + s u of the realisation with run seed `seed`
