@@ -122,6 +122,65 @@ void frames_of(const ClassifierModel& m, const CapturedSignal& s, std::vector<st
   }
 }
 
+/// One excitation of the insensitive index (eq 36): a sine road of class
+/// road's amplitude at frequency f1 + (p + 0.5) df under design ctrl.
+struct ExcitationJob {
+  std::size_t road, ctrl;
+  int p;
+  double wheel = 0, body = 0;  ///< the run's RMS wheel and body acceleration [m/s^2]
+};
+
+/// Runs every job (one sine road each, in lane groups) and fills its RMS
+/// wheel and body acceleration.
+void measure_excitations(std::vector<ExcitationJob>& jobs, const std::vector<ScenarioConfig>& index_cfg,
+                         const std::vector<std::string>& classes, double f1, double df,
+                         const ClassifierTrainingConfig& cfg, RunCounter& runs) {
+  using Job = ExcitationJob;
+  const long excitation_steps = [&] {
+    SimulationParams sp = index_cfg[0].simulation;
+    sp.duration = cfg.excitation_duration;
+    return sp.steps();
+  }();
+  const auto excitation = spread_groups(jobs.size(), classifier_lane_group(excitation_steps), cfg,
+                                        [&](std::size_t first, std::size_t count) {
+    std::vector<RoadSignal> roads(count);
+    std::vector<std::unique_ptr<QuarterCar>> plants;
+    std::vector<std::unique_ptr<Controller>> ctrls;
+    std::vector<SimulationSetup> setups;
+    for (std::size_t j = first; j < first + count; ++j) {
+      const Job& job = jobs[j];
+      const ScenarioConfig& c = index_cfg[job.ctrl];
+      const double f = f1 + (job.p + 0.5) * df;
+      const double a = std::sqrt(2.0 * iso8608_temporal_psd(iso8608_gq0(classes[job.road][0]), f, c.road.speed(),
+                                                            c.road.waviness) * df);
+      RoadSignal& road = roads[j - first];
+      road.dt = 1.0 / c.road.sample_rate;
+      const std::size_t n = static_cast<std::size_t>(cfg.excitation_duration * c.road.sample_rate) + 3;
+      road.x = synthesize_harmonics({{f, a, 0.0}}, road.dt, n);
+      plants.push_back(std::make_unique<QuarterCar>(c.vehicle, c.actuator));
+      ctrls.push_back(make_scenario_controller(c.controller, DesignModel{c.vehicle, c.actuator}));
+      SimulationSetup su;
+      su.plant = plants.back().get();
+      su.road = &road;
+      su.controller = ctrls.back().get();
+      su.sim = c.simulation;
+      su.sim.duration = cfg.excitation_duration;
+      su.sim.settle_time = 0.5 * cfg.excitation_duration;
+      su.limits = c.limits;
+      setups.push_back(su);
+    }
+    std::vector<std::string> bytes;
+    for (const SimResult& r : simulate_lanes(setups))
+      bytes.push_back(ByteWriter().put<double>(r.metrics.rms_wheel_acc).put<double>(r.metrics.rms_body_acc).take());
+    return bytes;
+  }, runs);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    ByteReader r(excitation[j]);
+    jobs[j].wheel = r.get<double>();
+    jobs[j].body = r.get<double>();
+  }
+}
+
 }  // namespace
 
 std::string speeds_rule(const std::vector<double>& speeds_kmh) {
@@ -382,11 +441,7 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
   // 1. Insensitive index (eq 36-39).
   const int P = cfg.excitation_frequencies;
   const double f1 = cfg.base.road.f_min, f2 = cfg.base.road.f_max, df = (f2 - f1) / P;
-  struct Job {
-    std::size_t road, ctrl;
-    int p;
-    double wheel = 0, body = 0;
-  };
+  using Job = ExcitationJob;
   // The index's designs: the gain sets (the paper), or every training design
   // when the training names them (bands insensitive to all of them).
   const bool over_designs = !cfg.controllers.empty();
@@ -399,50 +454,7 @@ ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, Class
   const std::size_t records = classes.size() * speeds.size() * designs.size();
   // Runs: the excitations, the training records, the test pairs and the validation run.
   RunCounter runs{&cfg.progress, 0, jobs.size() + records + classes.size() * S + 1};  // jobs: classes x SI x P
-  // One sine road a job (eq 36), its runs in lane groups.
-  const long excitation_steps = [&] {
-    SimulationParams sp = index_cfg[0].simulation;
-    sp.duration = cfg.excitation_duration;
-    return sp.steps();
-  }();
-  const auto excitation = spread_groups(jobs.size(), classifier_lane_group(excitation_steps), cfg,
-                                        [&](std::size_t first, std::size_t count) {
-    std::vector<RoadSignal> roads(count);
-    std::vector<std::unique_ptr<QuarterCar>> plants;
-    std::vector<std::unique_ptr<Controller>> ctrls;
-    std::vector<SimulationSetup> setups;
-    for (std::size_t j = first; j < first + count; ++j) {
-      const Job& job = jobs[j];
-      const ScenarioConfig& c = index_cfg[job.ctrl];
-      const double f = f1 + (job.p + 0.5) * df;
-      const double a = std::sqrt(2.0 * iso8608_temporal_psd(iso8608_gq0(classes[job.road][0]), f, c.road.speed(),
-                                                            c.road.waviness) * df);
-      RoadSignal& road = roads[j - first];
-      road.dt = 1.0 / c.road.sample_rate;
-      const std::size_t n = static_cast<std::size_t>(cfg.excitation_duration * c.road.sample_rate) + 3;
-      road.x = synthesize_harmonics({{f, a, 0.0}}, road.dt, n);
-      plants.push_back(std::make_unique<QuarterCar>(c.vehicle, c.actuator));
-      ctrls.push_back(make_scenario_controller(c.controller, DesignModel{c.vehicle, c.actuator}));
-      SimulationSetup su;
-      su.plant = plants.back().get();
-      su.road = &road;
-      su.controller = ctrls.back().get();
-      su.sim = c.simulation;
-      su.sim.duration = cfg.excitation_duration;
-      su.sim.settle_time = 0.5 * cfg.excitation_duration;
-      su.limits = c.limits;
-      setups.push_back(su);
-    }
-    std::vector<std::string> bytes;
-    for (const SimResult& r : simulate_lanes(setups))
-      bytes.push_back(ByteWriter().put<double>(r.metrics.rms_wheel_acc).put<double>(r.metrics.rms_body_acc).take());
-    return bytes;
-  }, runs);
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    ByteReader r(excitation[j]);
-    jobs[j].wheel = r.get<double>();
-    jobs[j].body = r.get<double>();
-  }
+  measure_excitations(jobs, index_cfg, classes, f1, df, cfg, runs);
   const int nodes = static_cast<int>(std::floor(f2 / width));
   // theta of eq (37) over the gain sets: |1 - mean over the other sets of
   // sum Gamma_i / sum Gamma_ref| (for the paper's A, B, C: |1 - 0.5 Gamma_A /
