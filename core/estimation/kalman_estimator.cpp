@@ -25,6 +25,54 @@ void passive_car(const VehicleParams& v, Eigen::Matrix4d& A, Eigen::Vector4d& B)
   B << 0, 1 / mb, 0, -1 / mw;
 }
 
+using Mat = QuarterCarKalman::Mat;
+
+/// The triple (A, G, H) stands for the map X -> H + A' X (I + G X)^-1 A;
+/// one filter step (prior to prior) is (Ad', C' R^-1 C, Qd). Map 1 then
+/// map 2 is (A1 W A2, G1 + A1 W G2 A1', H2 + A2' H1 W A2), W = (I + G2 H1)^-1
+/// (G and H kept symmetric).
+struct Triple {
+  Mat A, G, H;
+};
+
+Triple compose(const Triple& t1, const Triple& t2) {
+  const Mat I = Mat::Identity(t1.A.rows(), t1.A.cols());
+  const Mat W = (I + t2.G * t1.H).inverse();
+  const Mat An = t1.A * W * t2.A;
+  const Mat Gn = t1.G + t1.A * W * t2.G * t1.A.transpose();
+  const Mat Hn = t2.H + t2.A.transpose() * t1.H * W * t2.A;
+  return Triple{An, 0.5 * (Gn + Gn.transpose()), 0.5 * (Hn + Hn.transpose())};
+}
+
+/// The doubling composes a map with itself until H, the map of X = 0, is
+/// its fixed point; throws ConfigError(no_solution) when it does not settle.
+Mat doubling(Triple t, const std::string& no_solution) {
+  bool converged = false;
+  for (int it = 0; it < 200 && !converged; ++it) {
+    Triple n2 = compose(t, t);
+    converged = (n2.H - t.H).norm() <= 1e-14 * std::max(1e-300, n2.H.norm());
+    t = std::move(n2);
+  }
+  if (!converged || !t.H.allFinite()) throw ConfigError(no_solution);
+  return t.H;
+}
+
+/// The steady-state a-priori covariance X of the filter DARE
+///   X = Ad X Ad' - Ad X C' (C X C' + R)^-1 C X Ad' + Qd
+/// by the structure-preserving doubling algorithm (quadratic convergence;
+/// the plain recursion needs ~1e5 steps for this car at 5 kHz), checked by
+/// its residual.
+Mat filter_dare(const Mat& Ad, const QuarterCarKalman::CMat& C, const QuarterCarKalman::RMat& R, const Mat& Qd,
+                const std::string& no_solution) {
+  const Mat I = Mat::Identity(Ad.rows(), Ad.cols());
+  const Mat Hk = doubling({Ad.transpose(), C.transpose() * R.inverse() * C, Qd}, no_solution);
+  const QuarterCarKalman::KMat PCt = Hk * C.transpose();
+  const Mat Pp = (I - PCt * (C * PCt + R).inverse() * C) * Hk;
+  const Mat residual = Ad * Pp * Ad.transpose() + Qd - Hk;
+  if (residual.norm() > 1e-8 * Hk.norm()) throw ConfigError(no_solution);
+  return Hk;
+}
+
 }  // namespace
 
 QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi, const Channels& ch,
@@ -117,48 +165,11 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
     R_(i, i) = sn[c].variance;
     ++i;
   }
-  // Steady-state a-priori covariance: the filter DARE
-  //   X = Ad X Ad' - Ad X C' (C X C' + R)^-1 C X Ad' + Qd
-  // by the structure-preserving doubling algorithm (quadratic convergence;
-  // the plain recursion needs ~1e5 steps for this car at 5 kHz), then
-  // checked by its residual.
+  // Steady-state a-priori covariance (filter_dare).
   const Mat I = Mat::Identity(n, n);
   const std::string no_solution =
       "sensors.estimator = kalman: the steady-state Riccati equation has no solution for this car and these sensors";
-  // The triple (A, G, H) stands for the map X -> H + A' X (I + G X)^-1 A;
-  // one filter step (prior to prior) is (Ad', C' R^-1 C, Qd). Map 1 then
-  // map 2 is (A1 W A2, G1 + A1 W G2 A1', H2 + A2' H1 W A2), W = (I + G2 H1)^-1
-  // (G and H kept symmetric).
-  struct Triple {
-    Mat A, G, H;
-  };
-  auto compose = [&](const Triple& t1, const Triple& t2) {
-    const Mat W = (I + t2.G * t1.H).inverse();
-    const Mat An = t1.A * W * t2.A;
-    const Mat Gn = t1.G + t1.A * W * t2.G * t1.A.transpose();
-    const Mat Hn = t2.H + t2.A.transpose() * t1.H * W * t2.A;
-    return Triple{An, 0.5 * (Gn + Gn.transpose()), 0.5 * (Hn + Hn.transpose())};
-  };
-  // The doubling composes a map with itself until H, the map of X = 0, is
-  // its fixed point.
-  auto doubling = [&](Triple t) {
-    bool converged = false;
-    for (int it = 0; it < 200 && !converged; ++it) {
-      Triple n2 = compose(t, t);
-      converged = (n2.H - t.H).norm() <= 1e-14 * std::max(1e-300, n2.H.norm());
-      t = std::move(n2);
-    }
-    if (!converged || !t.H.allFinite()) throw ConfigError(no_solution);
-    return t.H;
-  };
-  auto dare = [&](const RMat& R) {
-    const Mat Hk = doubling({Ad_.transpose(), C_.transpose() * R.inverse() * C_, Qd_});
-    const KMat PCt = Hk * C_.transpose();
-    const Mat Pp = (I - PCt * (C_ * PCt + R).inverse() * C_) * Hk;
-    const Mat residual = Ad_ * Pp * Ad_.transpose() + Qd_ - Hk;
-    if (residual.norm() > 1e-8 * Hk.norm()) throw ConfigError(no_solution);
-    return Hk;
-  };
+  auto dare = [&](const RMat& R) { return filter_dare(Ad_, C_, R, Qd_, no_solution); };
   auto to_step = [&](const KMat& K) {
     const Mat IKC = I - K * C_;
     const Mat F = IKC * Ad_;
@@ -217,7 +228,7 @@ QuarterCarKalman::QuarterCarKalman(const VehicleParams& v, double T, double phi,
     // One period's map, phase 0's step first.
     Triple period_map{Ad_.transpose(), info(0), Qd_};
     for (long j = 1; j < period; ++j) period_map = compose(period_map, {Ad_.transpose(), info(j), Qd_});
-    const Mat Pm0 = doubling(period_map);  // the prior at phase 0 that one period maps to itself
+    const Mat Pm0 = doubling(period_map, no_solution);  // the prior at phase 0 that one period maps to itself
     // Each phase's gain along that period, and the check that it closes.
     Mat Pm = Pm0, P0;
     std::vector<KMat> K(static_cast<std::size_t>(period));
