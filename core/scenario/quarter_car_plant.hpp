@@ -22,12 +22,10 @@
 namespace raisc {
 
 struct QuarterCarPlant {
-  template <class W>
-  using State = PlantStateT<W>;
-  template <class W>
-  using Coeffs = PlantCoeffs<W>;
-  template <class W>
-  using Sums = RunAccumulator<W>;
+  // The state [m, m/s, N], one lane's constants, the metric sums.
+  template <class W> using State = PlantStateT<W>;
+  template <class W> using Coeffs = PlantCoeffs<W>;
+  template <class W> using Sums = RunAccumulator<W>;
 
   static const PlantCoeffs<double>& coeffs(const SimulationSetup& su) { return su.plant->coeffs(); }
   /// The valve's largest opening [m].
