@@ -35,6 +35,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// The road class a case runs on: the last of the study base's, the stage's
+/// `set` and the case's swept values that names road.class (the order
+/// case_config applies them), without building the case's configuration.
+std::string case_road_class(const StudySpec& spec, const StudyStage& st, const StudyCase& c) {
+  std::string rc = spec.base.road.road_class;
+  for (const auto& [k, v] : st.set)
+    if (k == "road.class" && v.IsScalar()) rc = v.Scalar();
+  for (const auto& [k, v] : c.assignments)
+    if (k == "road.class" && v.IsScalar()) rc = v.Scalar();
+  return rc;
+}
+
 /// Eq (43) per case against the same case of the reference stage
 /// (st.compare_to, same road): a column before each row's message; empty
 /// when either run failed.
@@ -147,10 +159,10 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
     row << std::setprecision(9) << c.index << ',' << c.replicate << ',' << seed_text(c.seed) << ',';
     std::string status, message, metrics;
     try {
-      // The gain set follows the case's road class, so the case is resolved
-      // once to find it, then built on the stage base with the gains.
+      // The gain set follows the case's road class: read from the values
+      // that set it, then the case is built on the stage base with the gains.
       std::string road_class;
-      if (!st.database(cx.dir).empty()) road_class = case_config(cx.spec, st, c).road.road_class;
+      if (!st.database(cx.dir).empty()) road_class = case_road_class(cx.spec, st, c);
       ScenarioConfig cfg = stage_base(cx, st, inputs, road_class);
       ConfigSources src;
       for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
