@@ -53,9 +53,10 @@ std::vector<double> ControllerConfig::gains() const {
 
 void ControllerConfig::set_gains(const std::vector<double>& x) {
   const ControllerKind& k = controller_kind(type);
-  if (x.size() != k.gain_ranges().size())
+  const std::size_t n = k.gains(*this).size();  // (not gain_ranges(): no copy of their texts per evaluation)
+  if (x.size() != n)
     throw ConfigError("controller.type = " + type + ": " + std::to_string(x.size()) + " gains given, it has " +
-                      std::to_string(k.gain_ranges().size()));
+                      std::to_string(n));
   k.set_gains(*this, x);
 }
 

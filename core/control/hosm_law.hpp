@@ -1,6 +1,6 @@
 #pragma once
 // HOSM-NSTSM's law (eqs 10-22, hosm_nstsm.hpp) written once as a template
-// over the value type: T = double for HosmNstsmController, T = simd::Vec
+// over the value type: T = double for one run (HosmLaw), T = simd::Vec
 // for the closed loop in lanes (one scenario, with its own gains, per lane). The
 // fractional powers are exp(g log|z|) with the lanes' exp and log
 // (core/simd/lanes.hpp), so both paths give the same bits.

@@ -62,7 +62,7 @@ HosmCoeffs<double> hosm_coeffs(const HosmParams& p, const VehicleParams& v, cons
 }
 
 std::unique_ptr<Controller> make_hosm_controller(const HosmParams& p, const VehicleParams& v, const ActuatorParams& a) {
-  return std::make_unique<HosmNstsmController>("hosm", hosm_coeffs(p, v, a));
+  return std::make_unique<LawController<HosmLaw>>("hosm", hosm_coeffs(p, v, a));
 }
 
 }  // namespace raisc

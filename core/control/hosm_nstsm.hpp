@@ -105,7 +105,6 @@ inline HosmTerms hosm_terms(const HosmCoeffs<double>& c, const LawInput<double>&
   return hosm_terms(c, in.stroke, in.stroke_rate, in.force, in.tire_deflection, i1, i2);
 }
 
-using HosmNstsmController = LawController<HosmLaw>;
 /// The design `hosm`. Throws ConfigError for invalid p.
 std::unique_ptr<Controller> make_hosm_controller(const HosmParams& p, const VehicleParams& v, const ActuatorParams& a);
 

@@ -51,9 +51,6 @@ class LawController final : public Controller {
       : name_(std::move(name)), c_(c), actuator_(actuator) {}
   std::string name() const override { return name_; }
   bool uses_actuator() const override { return actuator_; }
-  const std::type_info& law_type() const override { return typeid(LawController); }
-  /// The law's constants for one run.
-  const Coeffs& coeffs() const { return c_; }
 
   std::unique_ptr<LawLanes<double>> lanes(LaneControllers c, double dt, Width<double>) const override {
     return group<double>(c, dt);

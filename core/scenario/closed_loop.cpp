@@ -287,9 +287,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
             if (live[static_cast<std::size_t>(l)]) {
               const Measurement m =
                   sample[static_cast<std::size_t>(l)]->measure(lane_of<Plant::template State, W>(s, l), lane(xf0, l), t);
-              set(in.stroke, l, m.stroke), set(in.stroke_rate, l, m.stroke_rate), set(in.force, l, m.force);
-              set(in.tire_deflection, l, m.tire_deflection), set(in.body_vel, l, m.body_vel);
-              set(in.wheel_vel, l, m.wheel_vel), set(in.body_acc, l, m.body_acc), set(in.wheel_acc, l, m.wheel_acc);
+              set_lane<LawInput, W>(in, l, law_input(m));
             }
         }
         W raw;

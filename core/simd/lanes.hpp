@@ -59,9 +59,9 @@ static_assert(kLanes == 2 || kLanes == 4 || kLanes == 8, "RAISC_LANES must be 2,
 using Vec = double __attribute__((vector_size(8 * kLanes)));
 /// Two doubles, the baseline instruction set's own width (SSE2): for a small
 /// kernel of the scalar path (the Kalman filter's step) in a build whose
-/// other code is scalar: a frequent 512-bit multiply keeps an AVX-512 Xeon
-/// at its lower vector clock for the whole loop (measured with
-/// build/bench_vector_clock: docs/tuning.md).
+/// other code is scalar: on processors that lower their clock for 512-bit
+/// work, a frequent 512-bit multiply slows the whole loop
+/// (build/bench_vector_clock; figures in docs/tuning.md).
 using Vec2 = double __attribute__((vector_size(16)));
 using IVec = std::int64_t __attribute__((vector_size(8 * kLanes)));  ///< also a lane mask: -1 true, 0 false
 using UVec = std::uint64_t __attribute__((vector_size(8 * kLanes)));  ///< 64-bit words mod 2^64 (random streams)

@@ -44,19 +44,20 @@ std::vector<OptimizerRun> compare_optimizers(const ScenarioConfig& base, const O
     for (const auto& a : nlopt_wired_algorithms()) names.push_back("nlopt:" + a);
   }
   std::vector<OptimizerRun> runs;
-  for (const auto& n : names)
+  for (const auto& n : names) {
+    if (auto e = run_options(o, n, 1).validate(); !e.empty()) throw ConfigError(e);
+    if (n != "pso") {
+      NloptOptions no;
+      no.algorithm = n.substr(6);
+      if (auto e = no.validate(); !e.empty()) throw ConfigError(e);
+    }
     for (int s = 0; s < o.seeds; ++s) {
-      if (auto e = run_options(o, n, 1).validate(); !e.empty()) throw ConfigError(e);
-      if (n != "pso") {
-        NloptOptions no;
-        no.algorithm = n.substr(6);
-        if (auto e = no.validate(); !e.empty()) throw ConfigError(e);
-      }
       OptimizerRun r;
       r.optimizer = n;
       r.seed = static_cast<std::uint64_t>(s + 1);
       runs.push_back(r);
     }
+  }
   std::mutex log;
   const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
   const std::vector<std::string> bytes = map_tasks(ranks, runs.size(), threads, [&](std::size_t i) {
