@@ -70,7 +70,7 @@ TEST_CASE("loop accuracy: every metric at dt within 1e-3 of dt/8, and dt/8 withi
     REQUIRE(finer.status == SimStatus::ok);
     const bool may_not_converge = std::find(sensitive.begin(), sensitive.end(), type) != sensitive.end();
     for (const MetricColumn& m : metric_columns()) {
-      const double a = coarse.metrics.*m.field, b = fine.metrics.*m.field, c = finer.metrics.*m.field;
+      const double a = m.get(coarse.metrics), b = m.get(fine.metrics), c = m.get(finer.metrics);
       INFO(m.name << ": dt " << a << ", dt/8 " << b << ", dt/16 " << c);
       if (relative(b, c) > 1e-4) {
         CHECK(may_not_converge);
@@ -94,7 +94,7 @@ TEST_CASE("loop accuracy: HOSM-NSTSM's class-C run moves by more than 1e-3 for a
   c.simulation.initial_stroke = 1e-12;
   const Metrics b = run_scenario(c).result.metrics;
   double most = 0.0;
-  for (const MetricColumn& m : metric_columns()) most = std::max(most, relative(b.*m.field, a.*m.field));
+  for (const MetricColumn& m : metric_columns()) most = std::max(most, relative(m.get(b), m.get(a)));
   INFO("largest relative change of a metric: " << most);
   CHECK(most > 1e-3);
 }

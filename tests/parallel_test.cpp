@@ -52,7 +52,7 @@ TEST_CASE("a run's outcome as message bytes: every field back, and equal results
     r->status = SimStatus::diverged;
     r->message = "diverged at t = 1.5 s";
     double v = 0.5;
-    for (const auto& c : metric_columns()) r->metrics.*c.field = (v += 0.25);
+    for (const auto& c : metric_columns()) c.ref(r->metrics) = (v += 0.25);
     r->metrics.constraints_ok = true;
     ByteWriter w;
     put_run_outcome(w, *r);

@@ -58,13 +58,18 @@ struct PlantCoeffs {
 /// valve push the load pressure past the supply pressure; the plant keeps
 /// the sign of dp (Merritt: the flow reverses when |P_L| > P_s). Controllers,
 /// which believe eq (35), use the paper's form (model_lambda1, force_loop.hpp).
-/// The one home of the plant's valve law: plant_derivative, QuarterCar::lambda1
-/// and the closed loop in lanes's Kalman filters call it.
+/// The one home of the plant's valve law (valve_lambda1): plant_derivative,
+/// QuarterCar::lambda1, the Kalman filters in lanes and each corner of a
+/// half or full car (car_model.hpp) call it.
+template <class T>
+RAISC_KERNEL T valve_lambda1(T valve_k, T ps, T inv_ap, T fa, T u) {
+  const T dp = ps - simd::sign(u) * fa * inv_ap;
+  const T root = simd::sqrt(simd::abs(dp));
+  return valve_k * simd::select(dp >= 0.0, root, -root);
+}
 template <class T>
 RAISC_KERNEL T plant_lambda1(const PlantCoeffs<T>& c, T fa, T u) {
-  const T dp = c.ps - simd::sign(u) * fa * c.inv_ap;
-  const T root = simd::sqrt(simd::abs(dp));
-  return c.valve_k * simd::select(dp >= 0.0, root, -root);
+  return valve_lambda1(c.valve_k, c.ps, c.inv_ap, fa, u);
 }
 
 /// Time derivative of the state (eqs 1, 2, 6, 7, 35 with the flow's sign

@@ -35,6 +35,9 @@ struct RoadConfig {
   std::vector<RoadSegment> sequence;  ///< for type sequence
   double blend_time = 0.2;      ///< cross-fade between segments [s]
   std::string profile;          ///< CSV file for type profile
+  /// The full car's left and right tracks: identical (one road under both),
+  /// independent (the right track another realisation, seed derived "right track").
+  std::string track_coherence = "identical";
 
   double speed() const { return speed_kmh / 3.6; }  ///< [m/s]
   /// Total length of a sequence [s] (0 for other types).

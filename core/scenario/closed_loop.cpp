@@ -12,6 +12,7 @@
 
 #include "core/config/config_error.hpp"
 #include "core/estimation/estimator.hpp"
+#include "core/scenario/car_plant.hpp"
 #include "core/scenario/loop_parts.hpp"
 #include "core/scenario/quarter_car_plant.hpp"
 #include "core/sensor/sensor_lanes.hpp"
@@ -43,7 +44,7 @@ struct Group {
   int count = 0;
 };
 
-/// Whether every lane's controller reads the true state (the ideal,
+/// Whether every lane's controllers read the true state (the ideal,
 /// noiseless suite): then the measurement is the lanes' state itself.
 bool true_state(const Group& g, int lanes) {
   for (int l = 0; l < lanes; ++l)
@@ -66,54 +67,86 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   const double h = sp.dt;
   const long settle_step = std::lround(std::ceil(sp.settle_time / h - 1e-9));
 
-  // The road of each lane on the RK4 stage grid (t, t + h/2, t + h for every
-  // step). A run alone samples its road as it goes; in a group, one table
-  // per distinct road, in the order of their first lanes, and each lane's
-  // index into them.
-  std::optional<RoadSampler> alone;
-  if constexpr (L == 1) alone.emplace(*first.road, 0.5 * h);
-  std::vector<std::pair<const RoadSignal*, std::vector<double>>> tables;
-  std::array<const double*, L> xf_tab{};
-  W road_of{};
+  // The road under each corner of each lane on the RK4 stage grid (t, t +
+  // h/2, t + h for every step; a corner that runs ahead on its track reads
+  // it from its lead on). A run alone samples its roads as it goes; in a
+  // group, one table per distinct road and lead, in the order of their
+  // first lanes, and each lane's index into them, per corner.
+  constexpr int K = Plant::kCorners;
+  using Roads = typename Plant::template Roads<W>;
+  std::array<std::optional<RoadSampler>, K> alone;
+  if constexpr (L == 1)
+    for (int k = 0; k < K; ++k) {
+      const CornerRoad cr = Plant::road(first, k);
+      alone[static_cast<std::size_t>(k)].emplace(*cr.road, 0.5 * h, cr.lead);
+    }
+  struct Table {
+    const RoadSignal* road;
+    double lead;
+    std::vector<double> x;
+  };
+  std::vector<Table> tables;
+  // Per corner: each lane's table, each lane's index (as W), and a few
+  // tables' rows broadcast with the mask of their lanes (below).
+  constexpr int kFewRoads = 4;
+  struct CornerTables {
+    std::array<const double*, L> tab{};
+    W of{};
+    int count = 0;  ///< distinct tables of this corner
+    std::array<const double*, kFewRoads> few{};
+    std::array<decltype(W{} == 0.0), kFewRoads> on{};
+  };
+  std::array<CornerTables, K> ct{};
   if constexpr (L > 1)
-    for (std::size_t l = 0; l < L; ++l) {
-      std::size_t r = 0;
-      while (r < tables.size() && tables[r].first != g.su[l]->road) ++r;
-      if (r == tables.size()) {
-        const RoadSampler xf(*g.su[l]->road, 0.5 * h);
-        std::vector<double> t(static_cast<std::size_t>(2 * nsteps + 3));
-        for (long k = 0; k < 2 * nsteps + 3; ++k) t[static_cast<std::size_t>(k)] = xf(k);
-        tables.emplace_back(g.su[l]->road, std::move(t));  // a moved table keeps its buffer
+    for (int k = 0; k < K; ++k) {
+      CornerTables& t = ct[static_cast<std::size_t>(k)];
+      std::vector<std::size_t> mine;  // this corner's tables, in order of first lane
+      for (std::size_t l = 0; l < L; ++l) {
+        const CornerRoad cr = Plant::road(*g.su[l], k);
+        std::size_t r = 0;
+        while (r < tables.size() && !(tables[r].road == cr.road && tables[r].lead == cr.lead)) ++r;
+        if (r == tables.size()) {
+          const RoadSampler xf(*cr.road, 0.5 * h, cr.lead);
+          std::vector<double> x(static_cast<std::size_t>(2 * nsteps + 3));
+          for (long j = 0; j < 2 * nsteps + 3; ++j) x[static_cast<std::size_t>(j)] = xf(j);
+          tables.push_back({cr.road, cr.lead, std::move(x)});  // a moved table keeps its buffer
+        }
+        std::size_t m = 0;
+        while (m < mine.size() && mine[m] != r) ++m;
+        if (m == mine.size()) mine.push_back(r);
+        t.tab[l] = tables[r].x.data();
+        set(t.of, static_cast<int>(l), static_cast<double>(m));
       }
-      xf_tab[l] = tables[r].second.data();
-      set(road_of, static_cast<int>(l), static_cast<double>(r));
+      t.count = static_cast<int>(mine.size());
+      for (int r = 0; r < std::min(t.count, kFewRoads); ++r) {
+        t.few[static_cast<std::size_t>(r)] = tables[mine[static_cast<std::size_t>(r)]].x.data();
+        t.on[static_cast<std::size_t>(r)] = t.of == static_cast<double>(r);
+      }
     }
   // Lanes on one road realisation (particles of a swarm) read it once; on a
   // few (a group of a robust tuning's batch straddles two realisations),
   // one broadcast each, chosen per lane by a mask; on more, lane by lane.
-  constexpr int kFewRoads = 4;
-  const int roads = static_cast<int>(tables.size());
-  std::array<const double*, kFewRoads> few{};
-  std::array<decltype(road_of == 0.0), kFewRoads> on_road{};
-  for (int r = 0; r < std::min(roads, kFewRoads); ++r) {
-    few[static_cast<std::size_t>(r)] = tables[static_cast<std::size_t>(r)].second.data();
-    on_road[static_cast<std::size_t>(r)] = road_of == static_cast<double>(r);
-  }
-  auto road = [&](long k) {
+  auto corner_road = [&](int k, long j) {
     if constexpr (L == 1) {
-      return (*alone)(k);
+      return (*alone[static_cast<std::size_t>(k)])(j);
     } else {
-      if (roads == 1) return simd::broadcast(few[0][k], W{});
-      if (roads <= kFewRoads) {
-        W v = simd::broadcast(few[0][k], W{});
-        for (int r = 1; r < roads; ++r)
-          v = simd::select(on_road[static_cast<std::size_t>(r)], simd::broadcast(few[static_cast<std::size_t>(r)][k], W{}), v);
+      const CornerTables& t = ct[static_cast<std::size_t>(k)];
+      if (t.count == 1) return simd::broadcast(t.few[0][j], W{});
+      if (t.count <= kFewRoads) {
+        W v = simd::broadcast(t.few[0][j], W{});
+        for (int r = 1; r < t.count; ++r)
+          v = simd::select(t.on[static_cast<std::size_t>(r)], simd::broadcast(t.few[static_cast<std::size_t>(r)][j], W{}), v);
         return v;
       }
       W v;
-      for (int l = 0; l < L; ++l) set(v, l, xf_tab[static_cast<std::size_t>(l)][k]);
+      for (int l = 0; l < L; ++l) set(v, l, t.tab[static_cast<std::size_t>(l)][j]);
       return v;
     }
+  };
+  auto road = [&](long j) {
+    Roads r;
+    for (int k = 0; k < K; ++k) r[static_cast<std::size_t>(k)] = corner_road(k, j);
+    return r;
   };
 
   using Coeffs = typename Plant::template Coeffs<double>;
@@ -125,66 +158,74 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   }
   const typename Plant::template Coeffs<W> c = gather<Plant::template Coeffs, W>(pc);
 
-  // The controller: the design's own law for the group (every lane's
-  // controller has the same law type: lane_compatible).
-  std::array<const Controller*, L> ctrl{};
-  for (std::size_t l = 0; l < L; ++l) ctrl[l] = g.su[l]->controller;
-  const std::unique_ptr<LawLanes<W>> law = ctrl[0]->lanes(LaneControllers(ctrl.data(), L), sp.control_period, Width<W>{});
+  // The controllers: per corner, the design's own law for the group (every
+  // lane's controller has the same law type: lane_compatible).
+  std::array<std::array<const Controller*, L>, K> ctrl{};
+  std::array<std::unique_ptr<LawLanes<W>>, K> law;
+  for (int k = 0; k < K; ++k) {
+    auto& ck = ctrl[static_cast<std::size_t>(k)];
+    for (std::size_t l = 0; l < L; ++l) ck[l] = Plant::controller(*g.su[l], k);
+    law[static_cast<std::size_t>(k)] = ck[0]->lanes(LaneControllers(ck.data(), L), sp.control_period, Width<W>{});
+  }
 
   // What the law reads: the true state in lanes (the ideal, noiseless
-  // suite), or each lane's own sample (its sensor bank and estimator, their
-  // own state and noise streams), unless the filters and the sensors run in
-  // lanes too (below): then only the measurement crosses over.
-  std::vector<std::unique_ptr<ControlSample>> sample(L);
+  // suite), or each lane's own sample per corner (its sensor bank and
+  // estimator, their own state and noise streams), unless the filters and
+  // the sensors run in lanes too (below): then only the measurement crosses over.
+  std::array<std::vector<std::unique_ptr<ControlSample>>, K> sample;
   const bool measured_lanes = kActuator && !true_state(g, L);
   if (measured_lanes)
-    for (std::size_t l = 0; l < L; ++l) sample[l] = std::make_unique<ControlSample>(*g.su[l]);
+    for (int k = 0; k < K; ++k)
+      for (std::size_t l = 0; l < L; ++l) sample[static_cast<std::size_t>(k)].push_back(std::make_unique<ControlSample>(*g.su[l], k));
   // The estimators in lanes when every lane's is of one kind and recursion
   // (Estimator::same_lanes; a run alone runs its own), beside the sensors
   // in lanes when every lane's are the same and plain; an estimator whose
   // lanes need those sensors (direct, levant) runs lane by lane without them.
-  std::unique_ptr<EstimatorLanes<W>> est;
-  std::optional<SensorLanes<W, L>> sensors;
+  std::array<std::unique_ptr<EstimatorLanes<W>>, K> est;
+  std::array<std::optional<SensorLanes<W, L>>, K> sensors;
   static_assert(SensorLanes<W, L>::kChannels == QuarterCarKalman::kChannels, "one channel order");
   if constexpr (L > 1)
-    if (measured_lanes) {
-      std::array<const Estimator*, L> e{};
-      bool same = true;
-      for (std::size_t l = 0; l < L && same; ++l) {
-        e[l] = sample[l]->estimator();
-        same = e[l] && e[0]->same_lanes(*e[l]);
-      }
-      if (same) est = e[0]->lanes(LaneEstimators(e.data(), L), Width<W>{});
-      if (est) {
-        std::array<const SensorSuite*, L> suites{};
-        std::array<SensorBank*, L> banks{};
-        W area{};
-        for (std::size_t l = 0; l < L; ++l) {
-          suites[l] = &g.su[l]->sensors;
-          banks[l] = sample[l]->bank();
-          set(area, static_cast<int>(l), Plant::piston_area(*g.su[l]));
+    if (measured_lanes)
+      for (std::size_t k = 0; k < K; ++k) {
+        std::array<const Estimator*, L> e{};
+        bool same = true;
+        for (std::size_t l = 0; l < L && same; ++l) {
+          e[l] = sample[k][l]->estimator();
+          same = e[l] && e[0]->same_lanes(*e[l]);
         }
-        if (SensorLanes<W, L>::applies(suites, banks)) sensors.emplace(first.sensors, sp.control_period, area, banks);
-        if (!sensors && e[0]->needs_sensor_lanes()) est.reset();
+        if (same) est[k] = e[0]->lanes(LaneEstimators(e.data(), L), Width<W>{});
+        if (est[k]) {
+          std::array<const SensorSuite*, L> suites{};
+          std::array<SensorBank*, L> banks{};
+          W area{};
+          for (std::size_t l = 0; l < L; ++l) {
+            suites[l] = &g.su[l]->sensors;
+            banks[l] = sample[k][l]->bank();
+            set(area, static_cast<int>(l), Plant::piston_area(*g.su[l]));
+          }
+          if (SensorLanes<W, L>::applies(suites, banks)) sensors[k].emplace(first.sensors, sp.control_period, area, banks);
+          if (!sensors[k] && e[0]->needs_sensor_lanes()) est[k].reset();
+        }
       }
-    }
 
   typename Plant::template State<W> s;
   {
     W init{};
     for (int l = 0; l < L; ++l) set(init, l, g.su[static_cast<std::size_t>(l)]->sim.initial_stroke);
-    s = Plant::at_rest(road(0), init);
+    s = Plant::at_rest(c, road(0), init);
   }
   const WkFilter wk(1.0 / h);
   const auto& sections = wk.sections();
   W z1[4] = {}, z2[4] = {};
   typename Plant::template Sums<W> acc;
-  W u{}, max_u{}, saturated{};
+  Roads u{};
+  W max_u{}, saturated{};
   long samples = 0;
   std::array<bool, L> live{};
   int live_count = 0;
   for (std::size_t l = 0; l < static_cast<std::size_t>(g.count); ++l) live[l] = true, ++live_count;
-  for (int l = g.count; l < L; ++l) law->stop(l);  // the padding lanes
+  for (int l = g.count; l < L; ++l)  // the padding lanes
+    for (auto& lk : law) lk->stop(l);
 
   auto finish = [&](int l, SimStatus status, std::string message, double t_end, long steps) {
     SimResult r;
@@ -194,15 +235,14 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     r.steps = steps;
     const auto ul = static_cast<std::size_t>(l);
     r.metrics = Plant::metrics(lane_of<Plant::template Sums, W>(acc, l), lane(max_u, l),
-                               samples ? lane(saturated, l) / static_cast<double>(samples) : 0.0, g.su[ul]->limits,
+                               samples ? lane(saturated, l) / static_cast<double>(samples * K) : 0.0, g.su[ul]->limits,
                                status == SimStatus::ok);
     out[index[ul]] = std::move(r);
     live[ul] = false;
     --live_count;
     // Masked from here on: a benign state, its sums never read again.
     Plant::stop(s, l);
-    set(u, l, 0.0);
-    law->stop(l);
+    for (int k = 0; k < K; ++k) set(u[static_cast<std::size_t>(k)], l, 0.0), law[static_cast<std::size_t>(k)]->stop(l);
   };
 
   // Each live lane's observer (SimulationSetup::on_step) and trace see its
@@ -217,8 +257,8 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
 
   // Per step, the work beside the RK4 chain: the metrics (after the settle
   // time), the observer and the trace.
-  auto record_here = [&](long n, W xfn) __attribute__((always_inline)) {
-    const W ab = Plant::comfort(c, s);
+  auto record_here = [&](long n, const Roads& xfn) __attribute__((always_inline)) {
+    const W ab = Plant::comfort(c, s, xfn);
     W wab = ab;
     for (int i = 0; i < 4; ++i) wab = sections[static_cast<std::size_t>(i)].step(wab, z1[i], z2[i]);
     if (observe) {
@@ -226,24 +266,26 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
       const W aw = Plant::observed_wheel_acc(c, s, xfn);
       for (int l = 0; l < L; ++l) {
         const SimulationSetup& su = *g.su[static_cast<std::size_t>(l)];
-        if (live[static_cast<std::size_t>(l)] && su.on_step) su.on_step(t, lane(ab, l), lane(aw, l), su.road->label_at(t));
+        if (live[static_cast<std::size_t>(l)] && su.on_step)
+          su.on_step(t, lane(ab, l), lane(aw, l), Plant::road(su, 0).road->label_at(t + Plant::road(su, 0).lead));
       }
     }
     if (n >= settle_step) Plant::add(acc, c, s, xfn, ab, wab);
-    if (traced && trace_in-- == 0) {
-      trace_in = decim - 1;
-      const double t = h * static_cast<double>(n);
-      for (int l = 0; l < L; ++l) {
-        const auto ul = static_cast<std::size_t>(l);
-        if (!live[ul] || !g.trace[ul]) continue;
-        g.trace[ul]->rows.push_back(Plant::trace_row(c, s, xfn, ab, u, l, t, g.su[ul]->road->label_at(t), law->mode(l)));
+    if constexpr (Plant::kTrace)
+      if (traced && trace_in-- == 0) {
+        trace_in = decim - 1;
+        const double t = h * static_cast<double>(n);
+        for (int l = 0; l < L; ++l) {
+          const auto ul = static_cast<std::size_t>(l);
+          if (!live[ul] || !g.trace[ul]) continue;
+          g.trace[ul]->rows.push_back(Plant::trace_row(c, s, xfn, ab, u, l, t, g.su[ul]->road->label_at(t), law[0]->mode(l)));
+        }
       }
-    }
   };
-  auto record_call = [&](long n, W xfn) __attribute__((noinline)) { record_here(n, xfn); };
+  auto record_call = [&](long n, const Roads& xfn) __attribute__((noinline)) { record_here(n, xfn); };
   // A run alone keeps its state in registers with the record inlined into
   // the step; a group's compiler-chosen call measured faster (docs/tuning.md).
-  auto record = [&](long n, W xfn) __attribute__((always_inline)) {
+  auto record = [&](long n, const Roads& xfn) __attribute__((always_inline)) {
     if constexpr (L == 1) record_here(n, xfn);
     else record_call(n, xfn);
   };
@@ -251,70 +293,80 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   long control_in = 0;  // steps to the next controller sample (no integer division per step)
   // The road at t is the previous step's road at t + h (the same sample, so
   // the same bits): two road samples a step, not three.
-  W xf0 = road(0);
+  Roads xf0 = road(0);
+  // What lane l's sensors at corner k would read (a lane whose sensors and
+  // estimator run lane by lane).
+  auto lane_measurement = [&](int l, int k, double t) {
+    std::array<double, K> xr{};
+    for (int j = 0; j < K; ++j) xr[static_cast<std::size_t>(j)] = lane(xf0[static_cast<std::size_t>(j)], l);
+    return Plant::measurement(*pc[static_cast<std::size_t>(l)], lane_of<Plant::template State, W>(s, l), xr, k, t);
+  };
   for (long n = 0; n < nsteps && live_count > 0; ++n) {
     const double t = h * static_cast<double>(n);
     if constexpr (kActuator) {
       if (control_in-- == 0) {
         control_in = every - 1;
-        // What the law reads: the ideal suite's measurement (measure_plant)
-        // of the lanes' state, the lanes' estimates, or each live lane's own.
-        LawInput<W> in = Plant::true_view(c, s, xf0, !measured_lanes);
-        if constexpr (L > 1) if (est) {
-          // The readings by channel: the lanes' sensors on measure_plant's
-          // true values in lanes, or (a Kalman filter's only) each live lane's own bank.
-          W reading[QuarterCarKalman::kChannels] = {};
-          if (sensors)
-          {
-            W ba, wa, d, f;
-            Plant::sensor_truth(c, s, xf0, ba, wa, d, f);
-            sensors->sample(ba, wa, d, f, reading);
+        for (int k = 0; k < K; ++k) {
+          const auto uk = static_cast<std::size_t>(k);
+          // What corner k's law reads: the ideal suite's measurement
+          // (measure_plant) of the lanes' state, the lanes' estimates, or
+          // each live lane's own.
+          LawInput<W> in = Plant::true_view(c, s, xf0, k, !measured_lanes);
+          if constexpr (L > 1) if (est[uk]) {
+            // The readings by channel: the lanes' sensors on measure_plant's
+            // true values in lanes, or (a Kalman filter's only) each live lane's own bank.
+            W reading[QuarterCarKalman::kChannels] = {};
+            if (sensors[uk])
+            {
+              W ba, wa, d, f;
+              Plant::sensor_truth(c, s, xf0, k, ba, wa, d, f);
+              sensors[uk]->sample(ba, wa, d, f, reading);
+            }
+            else
+              for (int l = 0; l < L; ++l)
+                if (live[static_cast<std::size_t>(l)]) {
+                  const SensorReadings r = sample[uk][static_cast<std::size_t>(l)]->readings(lane_measurement(l, k, t));
+                  set(reading[QuarterCarKalman::body_acc], l, r.body_acc);
+                  set(reading[QuarterCarKalman::wheel_acc], l, r.wheel_acc);
+                  set(reading[QuarterCarKalman::stroke], l, r.stroke);
+                  set(reading[QuarterCarKalman::force], l, r.force);
+                }
+            est[uk]->update(reading, in);
           }
-          else
+          if (!est[uk] && measured_lanes) {
             for (int l = 0; l < L; ++l)
               if (live[static_cast<std::size_t>(l)]) {
-                const SensorReadings r =
-                    sample[static_cast<std::size_t>(l)]->readings(lane_of<Plant::template State, W>(s, l), lane(xf0, l), t);
-                set(reading[QuarterCarKalman::body_acc], l, r.body_acc);
-                set(reading[QuarterCarKalman::wheel_acc], l, r.wheel_acc);
-                set(reading[QuarterCarKalman::stroke], l, r.stroke);
-                set(reading[QuarterCarKalman::force], l, r.force);
+                const Measurement m = sample[uk][static_cast<std::size_t>(l)]->measure(lane_measurement(l, k, t));
+                set_lane<LawInput, W>(in, l, law_input(m));
               }
-          est->update(reading, in);
-        }
-        if (!est && measured_lanes) {
-          for (int l = 0; l < L; ++l)
-            if (live[static_cast<std::size_t>(l)]) {
-              const Measurement m =
-                  sample[static_cast<std::size_t>(l)]->measure(lane_of<Plant::template State, W>(s, l), lane(xf0, l), t);
-              set_lane<LawInput, W>(in, l, law_input(m));
-            }
-        }
-        W raw;
-        law->command(in, t, raw);
-        const auto ok = simd::finite(raw);
-        if (simd::any(ok == decltype(ok){})) {
-          for (int l = 0; l < L; ++l) {
-            const auto ul = static_cast<std::size_t>(l);
-            if (live[ul] && !simd::is_set(ok, l)) finish(l, SimStatus::diverged, nonfinite_command_message(t, *ctrl[ul]), t, n);
           }
-          raw = simd::select(ok, raw, W{});
+          W raw;
+          law[uk]->command(in, t, raw);
+          const auto ok = simd::finite(raw);
+          if (simd::any(ok == decltype(ok){})) {
+            for (int l = 0; l < L; ++l) {
+              const auto ul = static_cast<std::size_t>(l);
+              if (live[ul] && !simd::is_set(ok, l)) finish(l, SimStatus::diverged, nonfinite_command_message(t, *ctrl[uk][ul]), t, n);
+            }
+            raw = simd::select(ok, raw, W{});
+          }
+          // std::clamp(raw, -umax, umax): (v < lo) ? lo : (hi < v) ? hi : v
+          W& uc = u[uk];
+          uc = simd::select(raw < -umax, -umax, simd::select(umax < raw, umax, raw));
+          if (est[uk])
+            est[uk]->applied(uc);
+          else if (measured_lanes)
+            for (int l = 0; l < L; ++l)
+              if (live[static_cast<std::size_t>(l)]) sample[uk][static_cast<std::size_t>(l)]->applied(lane(uc, l));
+          saturated = simd::select(simd::abs(uc) >= umax, saturated + 1.0, saturated);
+          max_u = simd::max(max_u, simd::abs(uc));
         }
-        // std::clamp(raw, -umax, umax): (v < lo) ? lo : (hi < v) ? hi : v
-        u = simd::select(raw < -umax, -umax, simd::select(umax < raw, umax, raw));
-        if (est)
-          est->applied(u);
-        else if (measured_lanes)
-          for (int l = 0; l < L; ++l)
-            if (live[static_cast<std::size_t>(l)]) sample[static_cast<std::size_t>(l)]->applied(lane(u, l));
         ++samples;
-        saturated = simd::select(simd::abs(u) >= umax, saturated + 1.0, saturated);
-        max_u = simd::max(max_u, simd::abs(u));
         if (live_count == 0) break;
       }
     }
     record(n, xf0);
-    const W xf1 = road(2 * n + 2);
+    const Roads xf1 = road(2 * n + 2);
     Plant::template step<kActuator>(c, s, xf0, road(2 * n + 1), xf1, u, h);
     xf0 = xf1;
     const auto bad = Plant::diverged(s);
@@ -323,7 +375,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
       const auto finite = Plant::finite(s);
       for (int l = 0; l < L; ++l)
         if (live[static_cast<std::size_t>(l)] && simd::is_set(bad, l))
-          finish(l, SimStatus::diverged, plant_divergence_message(t1, simd::is_set(finite, l), *ctrl[static_cast<std::size_t>(l)], h),
+          finish(l, SimStatus::diverged, plant_divergence_message(t1, simd::is_set(finite, l), *ctrl[0][static_cast<std::size_t>(l)], h),
                  t1, n + 1);
     }
   }
@@ -336,14 +388,34 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
 }  // namespace
 
 bool lane_compatible(const SimulationSetup& a, const SimulationSetup& b) {
-  return a.controller->law_type() == b.controller->law_type() &&
-         a.controller->uses_actuator() == b.controller->uses_actuator() && a.sim.dt == b.sim.dt &&
+  return a.layout() == b.layout() && a.design()->law_type() == b.design()->law_type() &&
+         a.design()->uses_actuator() == b.design()->uses_actuator() && a.sim.dt == b.sim.dt &&
          a.sim.steps() == b.sim.steps() && a.sim.control_period == b.sim.control_period &&
          a.sim.settle_time == b.sim.settle_time;
 }
 
+namespace {
+/// Runs a group of setups of one layout with the plant of that layout.
+template <class W>
+void run_layout(const Group& g, std::vector<SimResult>& out, const std::vector<std::size_t>& index) {
+  const SimulationSetup& su = *g.su[0];
+  const bool act = su.design()->uses_actuator();
+  switch (su.layout()) {
+    case VehicleLayout::quarter:
+      return act ? run_group<QuarterCarPlant, true, W>(g, out, index) : run_group<QuarterCarPlant, false, W>(g, out, index);
+    case VehicleLayout::half:
+      return act ? run_group<CarPlant<2>, true, W>(g, out, index) : run_group<CarPlant<2>, false, W>(g, out, index);
+    case VehicleLayout::full:
+      return act ? run_group<CarPlant<4>, true, W>(g, out, index) : run_group<CarPlant<4>, false, W>(g, out, index);
+  }
+}
+}  // namespace
+
 SimResult simulate(const SimulationSetup& su, Trace* trace) {
   check_setup(su);
+  if (trace && su.layout() != VehicleLayout::quarter)
+    throw ConfigError(std::string("simulate: a trace of vehicle.layout ") + to_string(su.layout()) +
+                      " is not written (traces are the quarter car's columns); run without --trace");
   if (trace) trace->rows.reserve(static_cast<std::size_t>(su.sim.steps() / su.sim.trace_decimation + 2));
   Group g;
   g.su[0] = &su;
@@ -351,8 +423,7 @@ SimResult simulate(const SimulationSetup& su, Trace* trace) {
   g.count = 1;
   std::vector<SimResult> out(1);
   const std::vector<std::size_t> index{0};
-  if (su.controller->uses_actuator()) run_group<QuarterCarPlant, true, double>(g, out, index);
-  else run_group<QuarterCarPlant, false, double>(g, out, index);
+  run_layout<double>(g, out, index);
   return out[0];
 }
 
@@ -376,8 +447,7 @@ std::vector<SimResult> simulate_lanes(const std::vector<SimulationSetup>& setups
     // padding lanes dead).
     auto run = [&]<class W>(W) {
       for (int l = g.count; l < kWidth<W>; ++l) g.su[static_cast<std::size_t>(l)] = g.su[0], index.push_back(index[0]);
-      if (setups[i].controller->uses_actuator()) run_group<QuarterCarPlant, true, W>(g, out, index);
-      else run_group<QuarterCarPlant, false, W>(g, out, index);
+      run_layout<W>(g, out, index);
     };
     if (g.count == 1) run(0.0);
     else if (g.count <= kLanes) run(Vec{});

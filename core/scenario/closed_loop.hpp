@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "core/control/controller.hpp"
+#include "core/model/car_model.hpp"
 #include "core/model/quarter_car.hpp"
 #include "core/road/road_signal.hpp"
 #include "core/road/road_config.hpp"
@@ -48,8 +49,26 @@ namespace raisc {
 /// for the classifier, online monitors).
 using StepObserver = std::function<void(double t, double body_acc, double wheel_acc, char road_class)>;
 
+/// One corner of a half or full car: the track under its wheel and how far
+/// ahead on it the wheel runs, its controller (designed on the corner's
+/// quarter car) and what its estimator is designed on, its sensors' seed.
+struct CornerSetup {
+  const RoadSignal* road = nullptr;   ///< must cover [0, duration + lead]
+  double lead = 0.0;                  ///< [s] (CarParams::lead_time)
+  const Controller* controller = nullptr;
+  VehicleParams estimator_model;      ///< the corner's quarter car (VehicleParams::corner_car)
+  std::uint64_t sensor_seed = 0;
+};
+
+/// A run. The quarter car: plant, road, controller, estimator_model and
+/// sensor_seed. A half or full car: half_car or full_car and one
+/// CornerSetup per corner (its road, controller, estimator model and seed);
+/// the rest is shared by the corners.
 struct SimulationSetup {
   const QuarterCar* plant = nullptr;  ///< actuator presence follows the controller
+  const CarModel<2>* half_car = nullptr;
+  const CarModel<4>* full_car = nullptr;
+  std::vector<CornerSetup> corners;
   const RoadSignal* road = nullptr;   ///< must cover [0, duration]
   const Controller* controller = nullptr;
   SensorParams sensor;                ///< suite ideal: additive noise on the true states
@@ -60,7 +79,13 @@ struct SimulationSetup {
   std::uint64_t sensor_seed = 0;      ///< seed of the sensor noise stream
   SimulationParams sim;
   ConstraintLimits limits;
-  StepObserver on_step;  ///< optional
+  StepObserver on_step;  ///< optional (a half or full car's: corner 0, the front (left) wheel)
+
+  VehicleLayout layout() const {
+    return half_car ? VehicleLayout::half : full_car ? VehicleLayout::full : VehicleLayout::quarter;
+  }
+  /// The controller of corner 0 (the quarter car's own): the run's design.
+  const Controller* design() const { return corners.empty() ? controller : corners[0].controller; }
 };
 
 /// What the sensors would read from plant state s over road elevation xf

@@ -39,21 +39,25 @@ Metrics finish_metrics(const RunAccumulator<double>& a, double max_u, double sat
   return m;
 }
 
-ControlSample::ControlSample(const SimulationSetup& su)
-    : su_(su), noisy_(!su.sensor.noiseless()), noise_(su.sensor_seed) {
-  if (su.controller->uses_actuator() && !su.sensors.ideal()) {
-    bank_ = std::make_unique<SensorBank>(su.sensors, su.sim.control_period, su.plant->actuator().piston_area,
-                                         su.sensor_seed);
-    estimator_ = make_estimator(su.sensors, su.estimator_model, su.estimator_actuator, su.estimator_road,
-                                su.sim.control_period);
+ControlSample::ControlSample(const SimulationSetup& su, int corner)
+    : su_(su), noisy_(!su.sensor.noiseless()),
+      noise_(su.corners.empty() ? su.sensor_seed : su.corners[static_cast<std::size_t>(corner)].sensor_seed) {
+  const Controller& ctrl = su.corners.empty() ? *su.controller : *su.corners[static_cast<std::size_t>(corner)].controller;
+  if (ctrl.uses_actuator() && !su.sensors.ideal()) {
+    const bool car = !su.corners.empty();
+    const CornerSetup* cs = car ? &su.corners[static_cast<std::size_t>(corner)] : nullptr;
+    const ActuatorParams& act = su.half_car ? su.half_car->actuator() : su.full_car ? su.full_car->actuator() : su.plant->actuator();
+    bank_ = std::make_unique<SensorBank>(su.sensors, su.sim.control_period, act.piston_area,
+                                         car ? cs->sensor_seed : su.sensor_seed);
+    estimator_ = make_estimator(su.sensors, car ? cs->estimator_model : su.estimator_model, su.estimator_actuator,
+                                su.estimator_road, su.sim.control_period);
   }
 }
 
-Measurement ControlSample::measure(const PlantState& s, double xf, double t) {
-  if (estimator_) return estimator_->update(readings(s, xf, t));  // the controller sees estimates only
-  Measurement m = measure_plant(*su_.plant, s, xf, t);
-  if (noisy_) m = su_.sensor.measure(m, noise_);
-  return m;
+Measurement ControlSample::measure(const Measurement& truth) {
+  if (estimator_) return estimator_->update(readings(truth));  // the controller sees estimates only
+  if (noisy_) return su_.sensor.measure(truth, noise_);
+  return truth;
 }
 
 std::string nonfinite_command_message(double t, const Controller& c) {
@@ -69,7 +73,7 @@ std::string plant_divergence_message(double t, bool finite, const Controller& c,
   return os.str();
 }
 
-Measurement measure_plant(const QuarterCar& p, const PlantState& s, double xf, double t) {
+Measurement plant_measurement(const PlantCoeffs<double>& c, const PlantState& s, double xf, double t) {
   Measurement m;
   m.t = t;
   m.stroke = s.stroke();
@@ -77,22 +81,41 @@ Measurement measure_plant(const QuarterCar& p, const PlantState& s, double xf, d
   m.force = s.fa;
   m.body_vel = s.vb;
   m.wheel_vel = s.vw;
-  m.body_acc = p.body_acc(s);
-  m.wheel_acc = p.wheel_acc(s, xf);
+  m.body_acc = plant_body_acc(c, s);
+  m.wheel_acc = plant_wheel_acc(c, s, xf);
   m.tire_deflection = s.xw - xf;
   return m;
 }
 
+Measurement measure_plant(const QuarterCar& p, const PlantState& s, double xf, double t) {
+  return plant_measurement(p.coeffs(), s, xf, t);
+}
+
 void check_setup(const SimulationSetup& su) {
-  if (!su.plant || !su.road || !su.controller)
-    throw ConfigError("simulate: plant, road and controller must all be given");
+  const bool car = su.half_car || su.full_car;
+  if (car ? (su.half_car && su.full_car) || su.corners.size() != static_cast<std::size_t>(corner_count(su.layout()))
+          : !su.plant || !su.road || !su.controller)
+    throw ConfigError("simulate: the plant (a quarter car, or a half or full car with one setup per corner), road and "
+                      "controller must all be given");
   if (auto e = su.sim.validate(); !e.empty()) throw ConfigError(e);
   if (auto e = su.limits.validate(); !e.empty()) throw ConfigError(e);
   if (auto e = su.sensor.validate(); !e.empty()) throw ConfigError(e);
   if (auto e = su.sensors.validate(su.sim.control_period); !e.empty()) throw ConfigError(e);
-  if (su.road->duration() + 1e-9 < su.sim.dt * static_cast<double>(su.sim.steps()))
-    throw ConfigError("simulate: road covers " + std::to_string(su.road->duration()) +
-                      " s, the run needs " + std::to_string(su.sim.duration) + " s");
+  const double needs = su.sim.dt * static_cast<double>(su.sim.steps());
+  auto covers = [&](const RoadSignal* road, double lead) {
+    if (!road) throw ConfigError("simulate: a corner has no road");
+    if (road->duration() + 1e-9 < needs + lead)
+      throw ConfigError("simulate: road covers " + std::to_string(road->duration()) + " s, the run needs " +
+                        std::to_string(su.sim.duration + lead) + " s");
+  };
+  if (!car) return covers(su.road, 0.0);
+  for (const CornerSetup& c : su.corners) {
+    if (!c.controller) throw ConfigError("simulate: a corner has no controller");
+    if (c.controller->law_type() != su.corners[0].controller->law_type() ||
+        c.controller->uses_actuator() != su.corners[0].controller->uses_actuator())
+      throw ConfigError("simulate: every corner of a car runs one design");
+    covers(c.road, c.lead);
+  }
 }
 
 }  // namespace raisc

@@ -44,14 +44,17 @@ struct RunAccumulator {
 Metrics finish_metrics(const RunAccumulator<double>& a, double max_u, double saturation, const ConstraintLimits& lim,
                        bool ok);
 
-/// What the controller of one scenario sees at a controller sample: the
-/// plant measured, the sensors and the estimator of a realistic suite (or
-/// the ideal suite's additive noise).
+/// What the controller of one scenario's corner sees at a controller
+/// sample: the plant measured, the sensors and the estimator of a realistic
+/// suite (or the ideal suite's additive noise).
 class ControlSample {
  public:
-  explicit ControlSample(const SimulationSetup& su);
-  /// What the controller sees at time t for plant state s over road xf.
-  Measurement measure(const PlantState& s, double xf, double t);
+  /// Corner `corner` of su (0 for the quarter car): its controller,
+  /// estimator model and sensor seed.
+  explicit ControlSample(const SimulationSetup& su, int corner = 0);
+  /// What the controller sees at time t when the sensors would read `truth`
+  /// (the plant's measurement, before noise).
+  Measurement measure(const Measurement& truth);
   /// The valve opening applied after this sample (clamped), for the estimator.
   void applied(double u) {
     if (estimator_) estimator_->applied(u);
@@ -61,12 +64,10 @@ class ControlSample {
   /// A realistic suite's sensor bank (nullptr for the ideal suite), for a
   /// closed loop in lanes that runs the sensors in lanes on its draws.
   SensorBank* bank() { return bank_.get(); }
-  /// A realistic suite's readings at this sample, from its sensor bank: what
-  /// measure() feeds the estimator, for a closed loop in lanes that runs the
-  /// estimators in lanes (then measure() is not called for this run).
-  SensorReadings readings(const PlantState& s, double xf, double t) {
-    return bank_->sample(measure_plant(*su_.plant, s, xf, t));
-  }
+  /// A realistic suite's readings of `truth` at this sample, from its sensor
+  /// bank: what measure() feeds the estimator, for a closed loop in lanes
+  /// that runs the estimators in lanes (then measure() is not called).
+  SensorReadings readings(const Measurement& truth) { return bank_->sample(truth); }
 
  private:
   const SimulationSetup& su_;
@@ -75,6 +76,10 @@ class ControlSample {
   std::unique_ptr<Estimator> estimator_;
   Rng noise_;
 };
+
+/// What the sensors would read of a quarter car (or a corner as its quarter
+/// car's coefficients c see it) in state s over road xf at time t (before noise).
+Measurement plant_measurement(const PlantCoeffs<double>& c, const PlantState& s, double xf, double t);
 
 /// Throws ConfigError for a setup simulate() cannot run (missing parts,
 /// invalid parameters, a road shorter than the run).

@@ -19,9 +19,51 @@ namespace raisc {
 std::uint64_t road_seed_of(std::uint64_t seed) { return derive_seed(seed, "road"); }
 std::uint64_t sensor_seed_of(std::uint64_t seed) { return derive_seed(seed, "sensor"); }
 
-std::shared_ptr<const RoadSignal> scenario_road(const ScenarioConfig& cfg) {
-  return std::make_shared<const RoadSignal>(make_road(cfg.road, cfg.simulation.duration, road_seed_of(cfg.simulation.seed)));
+double road_lead(const ScenarioConfig& cfg) {
+  if (cfg.vehicle.layout == VehicleLayout::quarter) return 0.0;
+  return cfg.vehicle.car.lead_time(cfg.vehicle.layout, 0, cfg.road.speed());
 }
+
+std::shared_ptr<const RoadSignal> scenario_road(const ScenarioConfig& cfg) {
+  return std::make_shared<const RoadSignal>(
+      make_road(cfg.road, cfg.simulation.duration + road_lead(cfg), road_seed_of(cfg.simulation.seed)));
+}
+
+namespace {
+/// A half or full car's plant, right track and corners (prepare_run).
+void prepare_car(const ScenarioConfig& cfg, const DesignModel& model, PreparedRun& p) {
+  const VehicleLayout l = cfg.vehicle.layout;
+  SimulationSetup& su = p.setup;
+  if (l == VehicleLayout::half) p.half_car = std::make_unique<CarModel<2>>(cfg.vehicle, cfg.actuator);
+  else p.full_car = std::make_unique<CarModel<4>>(cfg.vehicle, cfg.actuator);
+  su.half_car = p.half_car.get();
+  su.full_car = p.full_car.get();
+  const RoadSignal* right = p.road.get();
+  if (l == VehicleLayout::full && cfg.road.track_coherence == "independent") {
+    p.right_road = std::make_shared<const RoadSignal>(make_road(cfg.road, cfg.simulation.duration + road_lead(cfg),
+                                                                derive_seed(p.run.road_seed, "right track")));
+    right = p.right_road.get();
+  }
+  // Each axle's controller is designed on its corners' quarter car (the
+  // design model's, VehicleParams::corner_car).
+  const int rear = corner_count(l) / 2;
+  DesignModel front_model{model.vehicle.corner_car(0), model.actuator, model.speed};
+  DesignModel rear_model{model.vehicle.corner_car(rear), model.actuator, model.speed};
+  p.controller = make_scenario_controller(cfg.controller, front_model);
+  p.rear_controller = make_scenario_controller(cfg.controller, rear_model);
+  for (int i = 0; i < corner_count(l); ++i) {
+    CornerSetup c;
+    const bool front = CarParams::is_front(l, i);
+    const bool left = l != VehicleLayout::full || i % 2 == 0;
+    c.road = left ? p.road.get() : right;
+    c.lead = cfg.vehicle.car.lead_time(l, i, cfg.road.speed());
+    c.controller = front ? p.controller.get() : p.rear_controller.get();
+    c.estimator_model = (front ? front_model : rear_model).vehicle;
+    c.sensor_seed = derive_seed(p.run.sensor_seed, "corner", static_cast<std::uint64_t>(i));
+    su.corners.push_back(std::move(c));
+  }
+}
+}  // namespace
 
 std::unique_ptr<PreparedRun> prepare_run(const ScenarioConfig& cfg, const std::optional<DesignModel>& design,
                                          std::shared_ptr<const RoadSignal> road) {
@@ -29,15 +71,19 @@ std::unique_ptr<PreparedRun> prepare_run(const ScenarioConfig& cfg, const std::o
   auto p = std::make_unique<PreparedRun>();
   p->run.road_seed = road_seed_of(cfg.simulation.seed);
   p->run.sensor_seed = sensor_seed_of(cfg.simulation.seed);
-  p->plant = std::make_unique<QuarterCar>(cfg.vehicle, cfg.actuator);
   p->road = road ? std::move(road) : scenario_road(cfg);
   DesignModel model = design ? *design : DesignModel{cfg.vehicle, cfg.actuator};
   model.speed = cfg.road.speed();
-  p->controller = make_scenario_controller(cfg.controller, model);
   SimulationSetup& su = p->setup;
-  su.plant = p->plant.get();
-  su.road = p->road.get();
-  su.controller = p->controller.get();
+  if (cfg.vehicle.layout == VehicleLayout::quarter) {
+    p->plant = std::make_unique<QuarterCar>(cfg.vehicle, cfg.actuator);
+    p->controller = make_scenario_controller(cfg.controller, model);
+    su.plant = p->plant.get();
+    su.road = p->road.get();
+    su.controller = p->controller.get();
+  } else {
+    prepare_car(cfg, model, *p);
+  }
   su.sensor = cfg.sensor;
   su.sensors = cfg.sensors;
   su.estimator_model = model.vehicle;
@@ -79,15 +125,15 @@ std::string road_label(const RoadConfig& road) {
   return s;
 }
 
-std::string metrics_csv_header() {
-  return "controller,road,speed_kmh,duration_s,dt_s,seed,road_seed,status," + metric_columns_header() + ",message";
+std::string metrics_csv_header(VehicleLayout l) {
+  return "controller,road,speed_kmh,duration_s,dt_s,seed,road_seed,status," + metric_columns_header(l) + ",message";
 }
 
 std::string metrics_csv_row(const ScenarioConfig& cfg, const ScenarioRun& run) {
   CsvRow r(9);
   r << cfg.controller.type << road_label(cfg.road) << cfg.road.speed_kmh << cfg.simulation.duration << cfg.simulation.dt
     << seed_text(cfg.simulation.seed) << seed_text(run.road_seed) << to_string(run.result.status);
-  return r.str() + "," + metric_columns_row(run.result.metrics) + "," + csv_field(run.result.message);
+  return r.str() + "," + metric_columns_row(run.result.metrics, cfg.vehicle.layout) + "," + csv_field(run.result.message);
 }
 
 }  // namespace raisc

@@ -25,9 +25,13 @@ std::uint64_t sensor_seed_of(std::uint64_t seed);
 /// One run made ready: the plant, road and controller it owns and the setup
 /// that points at them (not copyable: the setup holds their addresses).
 struct PreparedRun {
-  std::unique_ptr<QuarterCar> plant;
-  std::shared_ptr<const RoadSignal> road;
-  std::unique_ptr<Controller> controller;
+  std::unique_ptr<QuarterCar> plant;        ///< layout quarter
+  std::unique_ptr<CarModel<2>> half_car;    ///< layout half
+  std::unique_ptr<CarModel<4>> full_car;    ///< layout full
+  std::shared_ptr<const RoadSignal> road;   ///< the (left) track
+  std::shared_ptr<const RoadSignal> right_road;  ///< a full car's independent right track
+  std::unique_ptr<Controller> controller;   ///< the quarter car's, or the front corners'
+  std::unique_ptr<Controller> rear_controller;  ///< a half or full car's rear corners'
   SimulationSetup setup;
   ScenarioRun run;  ///< the seeds; result filled by the simulator
   PreparedRun() = default;
@@ -36,8 +40,12 @@ struct PreparedRun {
 };
 
 /// The road of a run of `cfg` with run seed cfg.simulation.seed (make_road
-/// with the derived road seed): what prepare_run builds when no road is given.
+/// with the derived road seed): what prepare_run builds when no road is
+/// given. A half or full car's covers the run plus the front axle's lead.
 std::shared_ptr<const RoadSignal> scenario_road(const ScenarioConfig& cfg);
+/// How far ahead of the rear wheels the front wheels run [s] (0 for the
+/// quarter car): the road must cover the duration and this.
+double road_lead(const ScenarioConfig& cfg);
 
 /// Builds what run_scenario runs. `road`, when given, must be
 /// scenario_road(cfg) (a road shared by runs on the same realisation: built
@@ -59,7 +67,7 @@ ScenarioRun run_scenario(const ScenarioConfig& cfg, Trace* trace = nullptr,
 std::string road_label(const RoadConfig& road);
 
 /// Metric CSV columns (header line without newline) and one row.
-std::string metrics_csv_header();
+std::string metrics_csv_header(VehicleLayout l = VehicleLayout::quarter);
 std::string metrics_csv_row(const ScenarioConfig& cfg, const ScenarioRun& run);
 
 }  // namespace raisc

@@ -83,6 +83,9 @@ FieldRegistry ScenarioConfig::registry() {
   describe_road_sequence(r, rd.sequence);
   r.number("road.blend_time", rd.blend_time, "s", "cross-fade between sequence segments");
   r.text("road.profile", rd.profile, "CSV file (distance m, elevation m) for road.type profile");
+  if (vehicle.layout == VehicleLayout::full)
+    r.text("road.track_coherence", rd.track_coherence,
+           "the full car's left and right tracks: identical, or independent realisations", {"identical", "independent"});
 
   SimulationParams& s = simulation;
   r.number("simulation.duration", s.duration, "s", "simulated time");

@@ -34,6 +34,17 @@ std::string unknown_key_message(const std::string& path, const ScenarioConfig& c
       return msg + ": not a key of controller type '" + cfg.controller.type +
              "' (it belongs to: " + owners + "; set controller.type first)";
   }
+  if (path.rfind("vehicle.", 0) == 0) {
+    std::string layouts;
+    for (const auto& name : vehicle_layout_names()) {
+      ScenarioConfig probe;
+      probe.vehicle.layout = static_cast<VehicleLayout>(&name - vehicle_layout_names().data());
+      if (probe.registry().find(path)) layouts += (layouts.empty() ? "" : ", ") + name;
+    }
+    if (!layouts.empty())
+      return msg + ": not a key of vehicle.layout " + to_string(cfg.vehicle.layout) + " (it belongs to layout: " +
+             layouts + "; set vehicle.layout first)";
+  }
   const std::string near = reg.nearest(path);
   if (!near.empty()) msg += " (did you mean '" + near + "'?)";
   else msg += " (run 'raisc keys' for the list of keys)";
@@ -92,11 +103,13 @@ void apply_yaml(const YAML::Node& root, const std::string& file, ScenarioConfig&
                 ConfigSources& src) {
   if (!root || root.IsNull()) return;
   if (!root.IsMap()) fail(yaml_mark(root, file), "the top level must be a mapping of sections");
-  // controller.type first: it decides which controller keys exist.
-  if (root["controller"] && root["controller"].IsMap() && root["controller"]["type"]) {
-    const YAML::Node t = root["controller"]["type"];
-    apply_value("controller.type", t, yaml_mark(t, file), cfg, src);
-  }
+  // controller.type and vehicle.layout first: they decide which controller
+  // and vehicle keys exist.
+  for (const auto& [section, key] : {std::pair{"controller", "type"}, std::pair{"vehicle", "layout"}})
+    if (root[section] && root[section].IsMap() && root[section][key]) {
+      const YAML::Node t = root[section][key];
+      apply_value(std::string(section) + "." + key, t, yaml_mark(t, file), cfg, src);
+    }
   YAML::Node body = root;
   if (const YAML::Node weak = root["weak"]) {
     const SourceMark wm = yaml_mark(weak, file);
@@ -116,7 +129,7 @@ void apply_yaml(const YAML::Node& root, const std::string& file, ScenarioConfig&
   std::vector<Leaf> leaves;
   collect(body, "", file, cfg, reg, leaves);
   for (const auto& l : leaves)
-    if (l.path != "controller.type") apply_value(l.path, l.node, l.mark, cfg, src);
+    if (l.path != "controller.type" && l.path != "vehicle.layout") apply_value(l.path, l.node, l.mark, cfg, src);
 }
 
 void load_yaml_file(const std::string& file, ScenarioConfig& cfg, ConfigSources& src) {

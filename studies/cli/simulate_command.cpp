@@ -27,7 +27,7 @@ struct SimulateOptions {
 void add_simulate(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<SimulateOptions>();
   std::string columns;
-  for (const auto& c : metric_columns()) columns += std::string("  ") + c.name + ": " + c.doc + "\n";
+  for (const auto& c : metric_columns()) columns += "  " + c.name + ": " + c.doc + "\n";
   CLI::App* cmd = app.add_subcommand(
       "simulate",
       "Run one closed-loop simulation and report its metrics (the metric columns of every\n"
@@ -49,7 +49,7 @@ void add_simulate(CLI::App& app, int& exit_code) {
     const SimulatedRun sim = simulate_run(cfg, std::nullopt, {!opt->trace_file.empty(), false});
     const ScenarioRun& run = sim.run;
     const Trace& trace = sim.trace;
-    const std::string header = metrics_csv_header();
+    const std::string header = metrics_csv_header(cfg.vehicle.layout);
     const std::string row = metrics_csv_row(cfg, run);
     AtomicFileSet files;  // the trace, the metrics and the configuration, or none of them
     if (!opt->trace_file.empty()) {

@@ -1,0 +1,81 @@
+#include "core/model/linear_car_response.hpp"
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include <Eigen/Dense>
+
+namespace raisc {
+
+CarRms linear_car_rms(const VehicleParams& v, const std::vector<std::vector<Harmonic>>& tracks,
+                      const std::vector<int>& track_of, const std::vector<double>& lead) {
+  using C = std::complex<double>;
+  const VehicleLayout l = v.layout;
+  const int n = v.corners(), dof = 3 + n;
+  const CarBody& b = v.car.body(l);
+  // M, C, K of V1-V4 (k_n = 0): each corner's spring and damper act on
+  // d_i = J_i q - x_w,i with J_i = [1, x_i, y_i]; the anti-roll bar on d_i - d_j.
+  Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(dof, dof), damp = mass, stiff = mass;
+  mass(0, 0) = b.sprung_mass, mass(1, 1) = b.pitch_inertia;
+  mass(2, 2) = l == VehicleLayout::full ? b.roll_inertia : 1.0;  // the half car's phi: a decoupled unit mass at rest
+  std::vector<Eigen::VectorXd> stroke_row(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const auto p = v.car.position(l, i);
+    const CornerParams& c = v.car.corner(l, i);
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(dof);
+    g(0) = 1.0, g(1) = p[0], g(2) = p[1], g(3 + i) = -1.0;
+    stroke_row[static_cast<std::size_t>(i)] = g;
+    stiff += c.spring_stiffness * g * g.transpose();
+    damp += c.damping * g * g.transpose();
+    stiff(3 + i, 3 + i) += c.tire_stiffness;
+    mass(3 + i, 3 + i) = c.unsprung_mass;
+  }
+  if (l == VehicleLayout::full)
+    for (int i = 0; i < n; i += 2) {
+      const double k = CarParams::is_front(l, i) ? b.anti_roll_front : b.anti_roll_rear;
+      const Eigen::VectorXd g = stroke_row[static_cast<std::size_t>(i)] - stroke_row[static_cast<std::size_t>(i + 1)];
+      stiff += k * g * g.transpose();
+    }
+  if (l != VehicleLayout::full) stiff(2, 2) = 1.0;
+
+  std::vector<double> s2(static_cast<std::size_t>(n)), t2 = s2, a2 = s2;
+  double h2 = 0, p2 = 0, r2 = 0;
+  for (std::size_t k = 0; k < tracks.size(); ++k)
+    for (const Harmonic& hk : tracks[k]) {
+      const double w = 2.0 * std::numbers::pi * hk.frequency;
+      Eigen::MatrixXcd a = (-w * w) * mass.cast<C>() + C(0.0, w) * damp.cast<C>() + stiff.cast<C>();
+      Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(dof);
+      std::vector<C> road(static_cast<std::size_t>(n), C(0.0));
+      for (int i = 0; i < n; ++i)
+        if (track_of[static_cast<std::size_t>(i)] == static_cast<int>(k)) {
+          road[static_cast<std::size_t>(i)] = std::exp(C(0.0, w * lead[static_cast<std::size_t>(i)]));
+          rhs(3 + i) = v.car.corner(l, i).tire_stiffness * road[static_cast<std::size_t>(i)];
+        }
+      const Eigen::VectorXcd q = a.partialPivLu().solve(rhs);
+      const double pw = 0.5 * hk.amplitude * hk.amplitude;
+      h2 += std::norm(-w * w * q(0)) * pw;
+      p2 += std::norm(-w * w * q(1)) * pw;
+      if (l == VehicleLayout::full) r2 += std::norm(-w * w * q(2)) * pw;
+      for (int i = 0; i < n; ++i) {
+        const auto ui = static_cast<std::size_t>(i);
+        const C d = stroke_row[ui].cast<C>().dot(q);
+        const C zi = d + q(3 + i);  // the body over the corner
+        s2[ui] += std::norm(d) * pw;
+        t2[ui] += std::norm(q(3 + i) - road[ui]) * pw;
+        a2[ui] += std::norm(-w * w * zi) * pw;
+      }
+    }
+  CarRms r;
+  r.heave_acc = std::sqrt(h2), r.pitch_acc = std::sqrt(p2), r.roll_acc = std::sqrt(r2);
+  for (int i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const VehicleParams q = v.corner_car(i);
+    r.stroke.push_back(std::sqrt(s2[ui]));
+    r.tire_load_ratio.push_back(q.tire_stiffness / q.static_tire_load() * std::sqrt(t2[ui]));
+    r.body_acc.push_back(std::sqrt(a2[ui]));
+  }
+  return r;
+}
+
+}  // namespace raisc
