@@ -84,18 +84,22 @@ RAISC_KERNEL CarAccT<T, N> car_acc(const CarCoeffs<T, N>& c, const CarStateT<T, 
   }
   if constexpr (N == 4)
     for (int i = 0; i < N; ++i) a.fs[i] = a.fs[i] + c.arb[i] * (d[i] - d[i ^ 1]);
-  T fz{}, my{}, mx{};
+  T f[N];
   for (int i = 0; i < N; ++i) {
-    T f = 0.0 - a.fs[i];
-    if constexpr (kActuator) f = f + s.fa[i];
-    fz = fz + f;
-    my = my + c.x[i] * f;
-    if constexpr (N == 4) mx = mx + c.y[i] * f;
-    a.w[i] = (0.0 - f - c.kt[i] * (s.xw[i] - xr[i])) * c.inv_mw[i];
+    f[i] = 0.0 - a.fs[i];
+    if constexpr (kActuator) f[i] = f[i] + s.fa[i];
+    a.w[i] = (0.0 - f[i] - c.kt[i] * (s.xw[i] - xr[i])) * c.inv_mw[i];
   }
-  a.z = fz * c.inv_m;
-  a.th = my * c.inv_iyy;
-  if constexpr (N == 4) a.ph = mx * c.inv_ixx;
+  // The full car sums by axle: a symmetric car on identical tracks then
+  // gives exactly twice the half car's sums (the same bits after 1/M).
+  if constexpr (N == 2) {
+    a.z = (f[0] + f[1]) * c.inv_m;
+    a.th = (c.x[0] * f[0] + c.x[1] * f[1]) * c.inv_iyy;
+  } else {
+    a.z = ((f[0] + f[1]) + (f[2] + f[3])) * c.inv_m;
+    a.th = ((c.x[0] * f[0] + c.x[1] * f[1]) + (c.x[2] * f[2] + c.x[3] * f[3])) * c.inv_iyy;
+    a.ph = ((c.y[0] * f[0] + c.y[1] * f[1]) + (c.y[2] * f[2] + c.y[3] * f[3])) * c.inv_ixx;
+  }
   return a;
 }
 

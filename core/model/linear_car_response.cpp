@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 
+#include "core/config/config_error.hpp"
+
 namespace raisc {
 
 CarRms linear_car_rms(const VehicleParams& v, const std::vector<std::vector<Harmonic>>& tracks,
@@ -41,31 +43,39 @@ CarRms linear_car_rms(const VehicleParams& v, const std::vector<std::vector<Harm
 
   std::vector<double> s2(static_cast<std::size_t>(n)), t2 = s2, a2 = s2;
   double h2 = 0, p2 = 0, r2 = 0;
-  for (std::size_t k = 0; k < tracks.size(); ++k)
-    for (const Harmonic& hk : tracks[k]) {
-      const double w = 2.0 * std::numbers::pi * hk.frequency;
-      Eigen::MatrixXcd a = (-w * w) * mass.cast<C>() + C(0.0, w) * damp.cast<C>() + stiff.cast<C>();
-      Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(dof);
-      std::vector<C> road(static_cast<std::size_t>(n), C(0.0));
-      for (int i = 0; i < n; ++i)
-        if (track_of[static_cast<std::size_t>(i)] == static_cast<int>(k)) {
-          road[static_cast<std::size_t>(i)] = std::exp(C(0.0, w * lead[static_cast<std::size_t>(i)]));
-          rhs(3 + i) = v.car.corner(l, i).tire_stiffness * road[static_cast<std::size_t>(i)];
-        }
-      const Eigen::VectorXcd q = a.partialPivLu().solve(rhs);
-      const double pw = 0.5 * hk.amplitude * hk.amplitude;
-      h2 += std::norm(-w * w * q(0)) * pw;
-      p2 += std::norm(-w * w * q(1)) * pw;
-      if (l == VehicleLayout::full) r2 += std::norm(-w * w * q(2)) * pw;
-      for (int i = 0; i < n; ++i) {
-        const auto ui = static_cast<std::size_t>(i);
-        const C d = stroke_row[ui].cast<C>().dot(q);
-        const C zi = d + q(3 + i);  // the body over the corner
-        s2[ui] += std::norm(d) * pw;
-        t2[ui] += std::norm(q(3 + i) - road[ui]) * pw;
-        a2[ui] += std::norm(-w * w * zi) * pw;
-      }
+  // Harmonic K of every track at once: the tracks share eq (5)'s frequency
+  // grid, so an independent realisation differs in its phases only, and the
+  // wheels see the sum of the tracks' phasors at each frequency.
+  const std::size_t m = tracks.empty() ? 0 : tracks[0].size();
+  for (const auto& t : tracks)
+    if (t.size() != m) throw ConfigError("linear_car_rms: the tracks must share their harmonics' frequencies");
+  for (std::size_t hk = 0; hk < m; ++hk) {
+    const double f = tracks[0][hk].frequency;
+    const double w = 2.0 * std::numbers::pi * f;
+    const Eigen::MatrixXcd a = (-w * w) * mass.cast<C>() + C(0.0, w) * damp.cast<C>() + stiff.cast<C>();
+    Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(dof);
+    std::vector<C> road(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      const Harmonic& h = tracks[static_cast<std::size_t>(track_of[static_cast<std::size_t>(i)])][hk];
+      if (h.frequency != f) throw ConfigError("linear_car_rms: the tracks must share their harmonics' frequencies");
+      // A sin(w (t + lead) + phase) as the phasor A e^{j (w lead + phase)}.
+      road[static_cast<std::size_t>(i)] = h.amplitude * std::exp(C(0.0, w * lead[static_cast<std::size_t>(i)] + h.phase));
+      rhs(3 + i) = v.car.corner(l, i).tire_stiffness * road[static_cast<std::size_t>(i)];
     }
+    const Eigen::VectorXcd q = a.partialPivLu().solve(rhs);
+    const double pw = 0.5;  // the mean square of a unit sinusoid
+    h2 += std::norm(-w * w * q(0)) * pw;
+    p2 += std::norm(-w * w * q(1)) * pw;
+    if (l == VehicleLayout::full) r2 += std::norm(-w * w * q(2)) * pw;
+    for (int i = 0; i < n; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      const C d = stroke_row[ui].cast<C>().dot(q);
+      const C zi = d + q(3 + i);  // the body over the corner
+      s2[ui] += std::norm(d) * pw;
+      t2[ui] += std::norm(q(3 + i) - road[ui]) * pw;
+      a2[ui] += std::norm(-w * w * zi) * pw;
+    }
+  }
   CarRms r;
   r.heave_acc = std::sqrt(h2), r.pitch_acc = std::sqrt(p2), r.roll_acc = std::sqrt(r2);
   for (int i = 0; i < n; ++i) {

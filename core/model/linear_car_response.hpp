@@ -6,10 +6,11 @@
 //
 // Generalised coordinates q = [z, theta, phi, x_w,1 .. x_w,N]; for a
 // harmonic of frequency f on a track, the wheels i on that track see
-// A e^{j 2 pi f (t + lead_i)}: (-w^2 M + j w C + K) Q = B R, solved per
-// harmonic (Eigen). Tracks are independent realisations, so their
-// contributions add in power; the harmonics of one track are at distinct
-// frequencies, so they add in power too.
+// A e^{j (2 pi f (t + lead_i) + Phi)}: (-w^2 M + j w C + K) Q = B R, solved
+// per harmonic (Eigen). The tracks share eq (5)'s frequencies (an
+// independent track differs in its phases), so at each frequency the
+// wheels see every track's phasor; harmonics at distinct frequencies add
+// in power.
 #include <vector>
 
 #include "core/model/vehicle_params.hpp"
@@ -26,7 +27,8 @@ struct CarRms {
   std::vector<double> body_acc;         ///< the body over each corner [m/s^2]
 };
 
-/// `tracks[k]`: the harmonics of track k; `track_of[i]`: the track under
+/// `tracks[k]`: the harmonics of track k (all on one frequency grid;
+/// ConfigError if not); `track_of[i]`: the track under
 /// corner i; `lead[i]`: how far ahead corner i is on its track [s]
 /// (CarParams::lead_time). The layout is v.layout (half or full).
 CarRms linear_car_rms(const VehicleParams& v, const std::vector<std::vector<Harmonic>>& tracks,

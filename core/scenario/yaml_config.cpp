@@ -34,7 +34,7 @@ std::string unknown_key_message(const std::string& path, const ScenarioConfig& c
       return msg + ": not a key of controller type '" + cfg.controller.type +
              "' (it belongs to: " + owners + "; set controller.type first)";
   }
-  if (path.rfind("vehicle.", 0) == 0) {
+  {
     std::string layouts;
     for (const auto& name : vehicle_layout_names()) {
       ScenarioConfig probe;

@@ -28,3 +28,7 @@ set_target_properties(bench_lanes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_
 set_source_files_properties(bench_lanes.cpp PROPERTIES COMPILE_OPTIONS "${RAISC_LANE_FLAGS}")
 add_executable(bench_vector_clock bench_vector_clock.cpp)
 set_target_properties(bench_vector_clock PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The whole vehicle against the quarter car (docs/vehicle.md): build/bench_vehicle.
+add_executable(bench_vehicle bench_vehicle.cpp)
+target_link_libraries(bench_vehicle PRIVATE raisc_core)
+set_target_properties(bench_vehicle PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

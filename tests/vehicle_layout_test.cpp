@@ -1,0 +1,233 @@
+// The half and full car (docs/vehicle.md): the simulator against the exact
+// linear answer (linear_car_response.hpp), the symmetric full car against
+// the half car, the lanes against the run alone, and bad vehicle input.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "core/model/linear_car_response.hpp"
+#include "core/model/linear_passive_response.hpp"
+#include "core/random/rng.hpp"
+#include "core/road/iso8608.hpp"
+#include "core/road/road_config.hpp"
+#include "core/scenario/metric_columns.hpp"
+#include "core/scenario/run_scenario.hpp"
+#include "core/scenario/yaml_config.hpp"
+#include "tests/support/scratch_dir.hpp"
+
+using namespace raisc;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A linear (k_n = 0) passive car of layout l on class B at 40 km/h, 300 s.
+ScenarioConfig linear_car(VehicleLayout l) {
+  ScenarioConfig cfg;
+  cfg.vehicle.layout = l;
+  cfg.vehicle.car.front.spring_cubic = cfg.vehicle.car.rear.spring_cubic = 0.0;
+  cfg.road.road_class = "B";
+  cfg.simulation.duration = 300.0;
+  cfg.simulation.dt = 5e-4;
+  cfg.simulation.control_period = 5e-4;
+  cfg.simulation.settle_time = 5.0;
+  cfg.simulation.seed = 11;
+  return cfg;
+}
+
+std::vector<Harmonic> track(const ScenarioConfig& cfg, std::uint64_t seed) {
+  HarmonicRoadSpec spec = harmonic_spec(cfg.road, cfg.road.road_class[0]);
+  Rng rng(seed);
+  return iso8608_harmonics(spec, rng);
+}
+
+/// The exact answer for cfg's car on its road (the right track independent
+/// when road.track_coherence says so).
+CarRms exact(const ScenarioConfig& cfg, std::uint64_t road_seed) {
+  const VehicleLayout l = cfg.vehicle.layout;
+  std::vector<std::vector<Harmonic>> tracks{track(cfg, road_seed)};
+  const bool two = l == VehicleLayout::full && cfg.road.track_coherence == "independent";
+  if (two) tracks.push_back(track(cfg, derive_seed(road_seed, "right track")));
+  std::vector<int> track_of;
+  std::vector<double> lead;
+  for (int i = 0; i < corner_count(l); ++i) {
+    track_of.push_back(two && i % 2 == 1 ? 1 : 0);
+    lead.push_back(cfg.vehicle.car.lead_time(l, i, cfg.road.speed()));
+  }
+  return linear_car_rms(cfg.vehicle, tracks, track_of, lead);
+}
+
+void check_linear(const ScenarioConfig& cfg) {
+  const ScenarioRun run = run_scenario(cfg);
+  REQUIRE(run.result.status == SimStatus::ok);
+  const CarRms e = exact(cfg, run.road_seed);
+  const Metrics& m = run.result.metrics;
+  INFO(to_string(cfg.vehicle.layout) << ": heave " << m.rms_heave_acc << " exact " << e.heave_acc << ", pitch "
+                                     << m.rms_pitch_acc << " exact " << e.pitch_acc << ", roll " << m.rms_roll_acc
+                                     << " exact " << e.roll_acc);
+  CHECK(m.rms_heave_acc == Approx(e.heave_acc).epsilon(0.03));
+  CHECK(m.rms_pitch_acc == Approx(e.pitch_acc).epsilon(0.03));
+  if (cfg.vehicle.layout == VehicleLayout::full) {
+    CHECK(e.roll_acc > 0.1 * e.pitch_acc);  // independent tracks roll the body
+    CHECK(m.rms_roll_acc == Approx(e.roll_acc).epsilon(0.03));
+  }
+  for (int i = 0; i < cfg.vehicle.corners(); ++i) {
+    const CornerMetrics& c = m.corner[static_cast<std::size_t>(i)];
+    INFO("corner " << corner_name(cfg.vehicle.layout, i) << ": stroke " << c.rms_stroke << " exact "
+                   << e.stroke[static_cast<std::size_t>(i)]);
+    CHECK(c.rms_stroke == Approx(e.stroke[static_cast<std::size_t>(i)]).epsilon(0.03));
+    CHECK(c.rms_tire_load_ratio == Approx(e.tire_load_ratio[static_cast<std::size_t>(i)]).epsilon(0.03));
+    CHECK(c.rms_body_acc == Approx(e.body_acc[static_cast<std::size_t>(i)]).epsilon(0.03));
+  }
+}
+
+struct Cli {
+  int code;
+  std::string out;
+};
+Cli raisc_cli(const std::string& args) {
+  const fs::path dir = test::scratch("vehicle_layout_test");
+  static int counter = 0;
+  const std::string out = (dir / ("out_" + std::to_string(counter++) + ".txt")).string();
+  const int st = std::system((std::string(RAISC_BINARY) + " " + args + " > " + out + " 2>&1").c_str());
+  std::stringstream ss;
+  ss << std::ifstream(out).rdbuf();
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, ss.str()};
+}
+
+}  // namespace
+
+TEST_CASE("vehicle: the linear passive half car (wheelbase delay) within 3 % of the exact answer", "[vehicle]") {
+  check_linear(linear_car(VehicleLayout::half));
+}
+
+TEST_CASE("vehicle: the linear passive full car on independent tracks within 3 % of the exact answer", "[vehicle]") {
+  ScenarioConfig cfg = linear_car(VehicleLayout::full);
+  cfg.road.track_coherence = "independent";
+  cfg.vehicle.car.full.anti_roll_front = 8000.0;  // and an anti-roll bar on one axle
+  check_linear(cfg);
+}
+
+TEST_CASE("vehicle: the exact reference of a half car with no pitch coupling is two quarter cars", "[vehicle]") {
+  // I_yy = M a b decouples the axles (dynamic index 1): each corner is then
+  // the quarter car of its share, whose exact answer linear_passive_rms gives.
+  ScenarioConfig cfg = linear_car(VehicleLayout::half);
+  CarBody& b = cfg.vehicle.car.half;
+  b.pitch_inertia = b.sprung_mass * b.front_distance * b.rear_distance;
+  const CarRms e = exact(cfg, 7);
+  VehicleParams q = cfg.vehicle.corner_car(0);
+  q.spring_cubic = 0.0;
+  const PassiveRms p = linear_passive_rms(q, track(cfg, 7));
+  CHECK(e.stroke[0] == Approx(p.stroke).epsilon(1e-9));
+  CHECK(e.stroke[1] == Approx(p.stroke).epsilon(1e-9));  // the same road, later
+  CHECK(e.body_acc[0] == Approx(p.body_acc).epsilon(1e-9));
+  CHECK(e.tire_load_ratio[1] == Approx(p.tire_load_ratio).epsilon(1e-9));
+}
+
+TEST_CASE("vehicle: a symmetric full car on identical tracks has no roll and the half car's heave and pitch", "[vehicle]") {
+  for (const char* controller : {"passive", "skyhook", "hosm", "lqr"}) {
+    ScenarioConfig full;
+    full.vehicle.layout = VehicleLayout::full;
+    full.controller.type = controller;
+    full.road.road_class = "C";
+    full.simulation.duration = 6.0;
+    ScenarioConfig half = full;
+    half.vehicle.layout = VehicleLayout::half;
+    const Metrics f = run_scenario(full).result.metrics, h = run_scenario(half).result.metrics;
+    INFO(controller);
+    CHECK(f.rms_roll_acc == 0.0);
+    // The full car sums by axle (car_model.hpp), so each sum is exactly
+    // twice the half car's: the same bits, the laws' own included.
+    CHECK(f.rms_heave_acc == h.rms_heave_acc);
+    CHECK(f.rms_body_acc_wk == h.rms_body_acc_wk);
+    CHECK(f.rms_pitch_acc == h.rms_pitch_acc);
+    CHECK(f.corner[0] == h.corner[0]);
+    CHECK(f.corner[1] == h.corner[0]);
+    CHECK(f.corner[2] == h.corner[1]);
+    CHECK(f.corner[3] == h.corner[1]);
+    CHECK(f.max_abs_stroke == std::max(f.corner[0].max_abs_stroke, f.corner[2].max_abs_stroke));
+  }
+}
+
+TEST_CASE("vehicle: half and full cars in lanes give the run alone's bits", "[vehicle][lanes]") {
+  for (const VehicleLayout l : {VehicleLayout::half, VehicleLayout::full})
+    for (const char* controller : {"passive", "skyhook", "hosm", "lqr", "hybrid"}) {
+      std::vector<ScenarioConfig> cfgs;
+      for (int k = 0; k < 11; ++k) {
+        ScenarioConfig c;
+        c.vehicle.layout = l;
+        c.controller.type = controller;
+        c.road.road_class = std::string(1, static_cast<char>('A' + k % 3));
+        c.road.track_coherence = k % 2 ? "independent" : "identical";
+        c.simulation.duration = 2.0;
+        c.simulation.settle_time = 0.5;
+        c.simulation.seed = 3 + static_cast<std::uint64_t>(k % 4);
+        if (k % 3 == 1) {  // a realistic suite: a Kalman filter per corner
+          c.sensors.suite = "realistic";
+          c.sensors.stroke.fitted = c.sensors.body_acc.fitted = c.sensors.wheel_acc.fitted = true;
+          c.sensors.load_pressure.fitted = true;
+        }
+        if (std::string(controller) == "hosm") c.controller.hosm.kappa1 = 100.0 + 150.0 * (k % 5);
+        cfgs.push_back(c);
+      }
+      std::vector<std::unique_ptr<PreparedRun>> runs;
+      for (const auto& c : cfgs) runs.push_back(prepare_run(c));
+      run_prepared(runs);
+      for (std::size_t i = 0; i < cfgs.size(); ++i) {
+        const ScenarioRun alone = run_scenario(cfgs[i]);
+        INFO(to_string(l) << " " << controller << " run " << i << ": " << alone.result.message);
+        CHECK(runs[i]->run.result.status == alone.result.status);
+        CHECK(runs[i]->run.result.metrics == alone.result.metrics);  // every field, exactly
+      }
+    }
+}
+
+TEST_CASE("vehicle: the columns name each corner, the quarter layout keeps the quarter car's", "[vehicle]") {
+  const std::string q = metric_columns_header(VehicleLayout::quarter);
+  CHECK(q.find("front") == std::string::npos);
+  const std::string f = metric_columns_header(VehicleLayout::full);
+  for (const char* col : {"rms_heave_acc_m_s2", "rms_pitch_acc_rad_s2", "rms_roll_acc_rad_s2", "rms_stroke_front_left_m",
+                          "max_tire_load_ratio_rear_right", "max_abs_force_rear_left_N"})
+    CHECK_THAT(f, Catch::Contains(col));
+  const std::string h = metric_columns_header(VehicleLayout::half);
+  CHECK_THAT(h, Catch::Contains("rms_stroke_front_m") && Catch::Contains("max_tire_load_ratio_rear,"));
+  CHECK(h.find("roll") == std::string::npos);
+  CHECK(q == metric_columns_header());
+}
+
+TEST_CASE("vehicle: bad vehicle input exits 2 naming file, line and column, and writes nothing", "[vehicle][cli]") {
+  const fs::path dir = test::scratch("vehicle_layout_test");
+  const std::string metrics = (dir / "never.csv").string();
+  auto bad = [&](const std::string& yaml, const std::string& expect) {
+    const std::string file = (dir / "car.yaml").string();
+    std::ofstream(file) << yaml;
+    fs::remove(metrics);
+    const Cli r = raisc_cli("simulate --config " + file + " --duration 2 --metrics " + metrics);
+    INFO(yaml << "\n-> " << r.out);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.out, Catch::Contains(expect));
+    CHECK_FALSE(fs::exists(metrics));
+  };
+  bad("vehicle:\n  roll_inertia: 500\n", "car.yaml:2:3");  // a full-car key under layout quarter
+  bad("vehicle:\n  roll_inertia: 500\n", "it belongs to layout: full");
+  bad("vehicle:\n  layout: half\n  track_width: 1.5\n", "car.yaml:3:3");
+  bad("vehicle:\n  layout: full\n  pitch_inertia: -3\n", "vehicle.pitch_inertia = -3: must be a finite number > 0");
+  bad("vehicle:\n  layout: full\n  pitch_inertia: -3\n", "car.yaml:3:18");
+  bad("vehicle:\n  layout: full\n  rear_distance: 0\n", "vehicle.rear_distance = 0");
+  bad("vehicle:\n  layout: full\n  front:\n    dampng: 900\n", "did you mean 'vehicle.front.damping'");
+  bad("vehicle:\n  layout: full\n  front:\n    dampng: 900\n", "car.yaml:4:5");
+  bad("vehicle:\n  layout: sedan\n", "car.yaml:2:11");
+  bad("vehicle:\n  layout: half\nroad:\n  track_coherence: independent\n", "it belongs to layout: full");
+  // A good one runs, and writes the layout's columns.
+  const std::string good = (dir / "good.yaml").string();
+  std::ofstream(good) << "vehicle:\n  layout: full\n  front:\n    damping: 1200\nroad:\n  track_coherence: independent\n";
+  const Cli r = raisc_cli("simulate --config " + good + " --duration 2 --metrics " + metrics);
+  CHECK(r.code == 0);
+  std::stringstream ss;
+  ss << std::ifstream(metrics).rdbuf();
+  CHECK_THAT(ss.str(), Catch::Contains("rms_roll_acc_rad_s2") && Catch::Contains(",ok,"));
+}
