@@ -18,6 +18,7 @@
 #include "core/scenario/metric_columns.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/scenario/yaml_config.hpp"
+#include "core/signal/wk_weighting.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 using namespace raisc;
@@ -69,19 +70,25 @@ void check_linear(const ScenarioConfig& cfg) {
   INFO(to_string(cfg.vehicle.layout) << ": heave " << m.rms_heave_acc << " exact " << e.heave_acc << ", pitch "
                                      << m.rms_pitch_acc << " exact " << e.pitch_acc << ", roll " << m.rms_roll_acc
                                      << " exact " << e.roll_acc);
-  CHECK(m.rms_heave_acc == Approx(e.heave_acc).epsilon(0.03));
-  CHECK(m.rms_pitch_acc == Approx(e.pitch_acc).epsilon(0.03));
+  // Within 1 % (the goal is 3 %; the measured gaps are in docs/vehicle.md).
+  CHECK(m.rms_heave_acc == Approx(e.heave_acc).epsilon(0.01));
+  CHECK(m.rms_pitch_acc == Approx(e.pitch_acc).epsilon(0.01));
+  CHECK(m.rms_body_acc_wk == Approx(e.heave_acc_wk).epsilon(0.01));  // the ISO 2631-1 weightings too
+  CHECK(m.rms_pitch_acc_we == Approx(e.pitch_acc_we).epsilon(0.01));
+  CHECK(m.vibration_total_value ==
+        Approx(vibration_total_value(e.heave_acc_wk, e.pitch_acc_we, e.roll_acc_we)).epsilon(0.01));
   if (cfg.vehicle.layout == VehicleLayout::full) {
     CHECK(e.roll_acc > 0.1 * e.pitch_acc);  // independent tracks roll the body
-    CHECK(m.rms_roll_acc == Approx(e.roll_acc).epsilon(0.03));
+    CHECK(m.rms_roll_acc == Approx(e.roll_acc).epsilon(0.01));
+    CHECK(m.rms_roll_acc_we == Approx(e.roll_acc_we).epsilon(0.01));
   }
   for (int i = 0; i < cfg.vehicle.corners(); ++i) {
     const CornerMetrics& c = m.corner[static_cast<std::size_t>(i)];
     INFO("corner " << corner_name(cfg.vehicle.layout, i) << ": stroke " << c.rms_stroke << " exact "
                    << e.stroke[static_cast<std::size_t>(i)]);
-    CHECK(c.rms_stroke == Approx(e.stroke[static_cast<std::size_t>(i)]).epsilon(0.03));
-    CHECK(c.rms_tire_load_ratio == Approx(e.tire_load_ratio[static_cast<std::size_t>(i)]).epsilon(0.03));
-    CHECK(c.rms_body_acc == Approx(e.body_acc[static_cast<std::size_t>(i)]).epsilon(0.03));
+    CHECK(c.rms_stroke == Approx(e.stroke[static_cast<std::size_t>(i)]).epsilon(0.01));
+    CHECK(c.rms_tire_load_ratio == Approx(e.tire_load_ratio[static_cast<std::size_t>(i)]).epsilon(0.01));
+    CHECK(c.rms_body_acc == Approx(e.body_acc[static_cast<std::size_t>(i)]).epsilon(0.01));
   }
 }
 
@@ -145,6 +152,9 @@ TEST_CASE("vehicle: a symmetric full car on identical tracks has no roll and the
     CHECK(f.rms_heave_acc == h.rms_heave_acc);
     CHECK(f.rms_body_acc_wk == h.rms_body_acc_wk);
     CHECK(f.rms_pitch_acc == h.rms_pitch_acc);
+    CHECK(f.rms_pitch_acc_we == h.rms_pitch_acc_we);
+    CHECK(f.vibration_total_value == h.vibration_total_value);
+    CHECK(f.vibration_total_value > f.rms_body_acc_wk);
     CHECK(f.corner[0] == h.corner[0]);
     CHECK(f.corner[1] == h.corner[0]);
     CHECK(f.corner[2] == h.corner[1]);

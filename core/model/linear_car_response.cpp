@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "core/config/config_error.hpp"
+#include "core/signal/wk_weighting.hpp"
 
 namespace raisc {
 
@@ -42,7 +43,7 @@ CarRms linear_car_rms(const VehicleParams& v, const std::vector<std::vector<Harm
   if (l != VehicleLayout::full) stiff(2, 2) = 1.0;
 
   std::vector<double> s2(static_cast<std::size_t>(n)), t2 = s2, a2 = s2;
-  double h2 = 0, p2 = 0, r2 = 0;
+  double h2 = 0, p2 = 0, r2 = 0, hw2 = 0, pw2 = 0, rw2 = 0;
   // Harmonic K of every track at once: the tracks share eq (5)'s frequency
   // grid, so an independent realisation differs in its phases only, and the
   // wheels see the sum of the tracks' phasors at each frequency.
@@ -67,6 +68,10 @@ CarRms linear_car_rms(const VehicleParams& v, const std::vector<std::vector<Harm
     h2 += std::norm(-w * w * q(0)) * pw;
     p2 += std::norm(-w * w * q(1)) * pw;
     if (l == VehicleLayout::full) r2 += std::norm(-w * w * q(2)) * pw;
+    const double wk = wk_gain(f), we = we_gain(f);
+    hw2 += wk * wk * std::norm(-w * w * q(0)) * pw;
+    pw2 += we * we * std::norm(-w * w * q(1)) * pw;
+    if (l == VehicleLayout::full) rw2 += we * we * std::norm(-w * w * q(2)) * pw;
     for (int i = 0; i < n; ++i) {
       const auto ui = static_cast<std::size_t>(i);
       const C d = stroke_row[ui].cast<C>().dot(q);
@@ -78,6 +83,7 @@ CarRms linear_car_rms(const VehicleParams& v, const std::vector<std::vector<Harm
   }
   CarRms r;
   r.heave_acc = std::sqrt(h2), r.pitch_acc = std::sqrt(p2), r.roll_acc = std::sqrt(r2);
+  r.heave_acc_wk = std::sqrt(hw2), r.pitch_acc_we = std::sqrt(pw2), r.roll_acc_we = std::sqrt(rw2);
   for (int i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const VehicleParams q = v.corner_car(i);

@@ -22,6 +22,9 @@ struct CarRms {
   double heave_acc = 0.0;  ///< RMS z_ddot [m/s^2]
   double pitch_acc = 0.0;  ///< RMS theta_ddot [rad/s^2]
   double roll_acc = 0.0;   ///< RMS phi_ddot [rad/s^2]
+  double heave_acc_wk = 0.0;  ///< ISO 2631-1 Wk-weighted RMS z_ddot [m/s^2] (the analog weighting)
+  double pitch_acc_we = 0.0;  ///< We-weighted RMS theta_ddot [rad/s^2]
+  double roll_acc_we = 0.0;   ///< We-weighted RMS phi_ddot [rad/s^2]
   std::vector<double> stroke;           ///< per corner [m]
   std::vector<double> tire_load_ratio;  ///< per corner, against its own static load [-]
   std::vector<double> body_acc;         ///< the body over each corner [m/s^2]

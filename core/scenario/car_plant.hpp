@@ -13,6 +13,7 @@
 #include "core/scenario/loop_parts.hpp"
 #include "core/scenario/quarter_car_plant.hpp"
 #include "core/sensor/measurement.hpp"
+#include "core/signal/wk_weighting.hpp"
 #include "core/simd/lanes.hpp"
 
 namespace raisc {
@@ -20,7 +21,7 @@ namespace raisc {
 /// The sums of an N-corner run after the settle time (a struct of T members only).
 template <class T, int N>
 struct CarSums {
-  T n{}, heave2{}, wk2{}, pitch2{}, roll2{};
+  T n{}, heave2{}, wk2{}, pitch2{}, roll2{}, pitch_we2{}, roll_we2{};
   T bacc2[N]{}, stroke2[N]{}, force2[N]{}, tlr2[N]{}, wacc2[N]{};
   T max_stroke[N]{}, max_force[N]{}, max_tlr[N]{};
 };
@@ -28,11 +29,13 @@ struct CarSums {
 template <int N>
 struct CarPlant {
   static constexpr int kCorners = N;
+  static constexpr int kRotations = N == 4 ? 2 : 1;  ///< pitch (and roll), weighted by We
   static constexpr bool kTrace = false;
   template <class W> using State = CarStateT<W, N>;
   template <class W> using Coeffs = CarCoeffs<W, N>;
   template <class W> using Sums = CarSums<W, N>;
   template <class W> using Roads = std::array<W, N>;
+  template <class W> using Observed = CarAccT<W, N>;
 
   static const CarModel<N>& model(const SimulationSetup& su) {
     if constexpr (N == 2) return *su.half_car;
@@ -102,10 +105,21 @@ struct CarPlant {
 #endif
     return bad;
   }
-  /// The heave acceleration at the CG [m/s^2].
+  /// The accelerations of the state (V3, V4).
   template <class W>
-  RAISC_KERNEL static W comfort(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xr) {
-    return car_acc<true>(c, s, xr).z;
+  RAISC_KERNEL static Observed<W> observe(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xr) {
+    return car_acc<true>(c, s, xr);
+  }
+  /// The heave acceleration at the CG [m/s^2]: the signal Wk weights.
+  template <class W>
+  RAISC_KERNEL static W comfort(const Observed<W>& a) {
+    return a.z;
+  }
+  /// Pitch (and roll) acceleration [rad/s^2]: the signals We weights.
+  template <class W>
+  RAISC_KERNEL static std::array<W, kRotations> rotations(const Observed<W>& a) {
+    if constexpr (N == 4) return {a.th, a.ph};
+    else return {a.th};
   }
   template <class W>
   RAISC_KERNEL static W body_acc_over(const Coeffs<W>& c, const CarAccT<W, N>& a, int i) {
@@ -113,14 +127,20 @@ struct CarPlant {
     if constexpr (N == 4) b = b + c.y[i] * a.ph;
     return b;
   }
+  /// One step's sums: a = observe(), wab the Wk-weighted heave, we the
+  /// We-weighted rotations.
   template <class W>
-  RAISC_KERNEL static void add(Sums<W>& acc, const Coeffs<W>& c, const State<W>& s, const Roads<W>& xr, W ab, W wab) {
-    const CarAccT<W, N> a = car_acc<true>(c, s, xr);
+  RAISC_KERNEL static void add(Sums<W>& acc, const Coeffs<W>& c, const State<W>& s, const Roads<W>& xr,
+                               const Observed<W>& a, W wab, const std::array<W, kRotations>& we) {
     acc.n = acc.n + 1.0;
-    acc.heave2 = acc.heave2 + ab * ab;
+    acc.heave2 = acc.heave2 + a.z * a.z;
     acc.wk2 = acc.wk2 + wab * wab;
     acc.pitch2 = acc.pitch2 + a.th * a.th;
-    if constexpr (N == 4) acc.roll2 = acc.roll2 + a.ph * a.ph;
+    acc.pitch_we2 = acc.pitch_we2 + we[0] * we[0];
+    if constexpr (N == 4) {
+      acc.roll2 = acc.roll2 + a.ph * a.ph;
+      acc.roll_we2 = acc.roll_we2 + we[1] * we[1];
+    }
     for (int i = 0; i < N; ++i) {
       const W bi = body_acc_over(c, a, i), d = car_stroke(c, s, i);
       const W tlr = simd::abs(s.xw[i] - xr[static_cast<std::size_t>(i)]) * c.kt_over_fst[i];
@@ -143,6 +163,9 @@ struct CarPlant {
     m.rms_body_acc_wk = std::sqrt(a.wk2 * k);
     m.rms_pitch_acc = std::sqrt(a.pitch2 * k);
     m.rms_roll_acc = std::sqrt(a.roll2 * k);
+    m.rms_pitch_acc_we = std::sqrt(a.pitch_we2 * k);
+    m.rms_roll_acc_we = std::sqrt(a.roll_we2 * k);
+    m.vibration_total_value = vibration_total_value(m.rms_body_acc_wk, m.rms_pitch_acc_we, m.rms_roll_acc_we);
     m.max_abs_command = max_u;
     m.command_saturation = saturation;
     m.constraints_ok = ok;

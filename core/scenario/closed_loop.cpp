@@ -217,6 +217,11 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   const WkFilter wk(1.0 / h);
   const auto& sections = wk.sections();
   W z1[4] = {}, z2[4] = {};
+  // The body's rotations (a half or full car's) through We.
+  constexpr int R = Plant::kRotations;
+  const WeFilter we(1.0 / h);
+  const auto& we_sections = we.sections();
+  std::array<std::array<W, 3>, R> we_z1{}, we_z2{};
   typename Plant::template Sums<W> acc;
   Roads u{};
   W max_u{}, saturated{};
@@ -258,9 +263,13 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   // Per step, the work beside the RK4 chain: the metrics (after the settle
   // time), the observer and the trace.
   auto record_here = [&](long n, const Roads& xfn) __attribute__((always_inline)) {
-    const W ab = Plant::comfort(c, s, xfn);
+    const auto o = Plant::observe(c, s, xfn);
+    const W ab = Plant::comfort(o);
     W wab = ab;
     for (int i = 0; i < 4; ++i) wab = sections[static_cast<std::size_t>(i)].step(wab, z1[i], z2[i]);
+    std::array<W, R> wrot = Plant::rotations(o);
+    for (std::size_t r = 0; r < static_cast<std::size_t>(R); ++r)
+      for (std::size_t i = 0; i < 3; ++i) wrot[r] = we_sections[i].step(wrot[r], we_z1[r][i], we_z2[r][i]);
     if (observe) {
       const double t = h * static_cast<double>(n);
       const W aw = Plant::observed_wheel_acc(c, s, xfn);
@@ -270,7 +279,7 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
           su.on_step(t, lane(ab, l), lane(aw, l), Plant::road(su, 0).road->label_at(t + Plant::road(su, 0).lead));
       }
     }
-    if (n >= settle_step) Plant::add(acc, c, s, xfn, ab, wab);
+    if (n >= settle_step) Plant::add(acc, c, s, xfn, o, wab, wrot);
     if constexpr (Plant::kTrace)
       if (traced && trace_in-- == 0) {
         trace_in = decim - 1;

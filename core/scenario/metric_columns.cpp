@@ -45,7 +45,7 @@ constexpr Corner kCornerColumns[] = {
 // Every double of Metrics is a column, and constraints_ok follows the
 // quarter car's (its padding after): a new field must be listed here, where
 // the tables and the messages between ranks (put_run_outcome) read it.
-static_assert(sizeof(Metrics) == (std::size(kColumns) + 1 + 3 + 4 * std::size(kCornerColumns)) * sizeof(double),
+static_assert(sizeof(Metrics) == (std::size(kColumns) + 1 + 6 + 4 * std::size(kCornerColumns)) * sizeof(double),
               "a Metrics field missing from kColumns");
 static_assert(sizeof(CornerMetrics) == std::size(kCornerColumns) * sizeof(double), "a CornerMetrics field missing");
 
@@ -56,6 +56,12 @@ std::vector<MetricColumn> columns_of(VehicleLayout l) {
   v.push_back({"rms_heave_acc_m_s2", "RMS heave acceleration at the CG", &Metrics::rms_heave_acc});
   v.push_back({"rms_pitch_acc_rad_s2", "RMS pitch acceleration", &Metrics::rms_pitch_acc});
   if (l == VehicleLayout::full) v.push_back({"rms_roll_acc_rad_s2", "RMS roll acceleration", &Metrics::rms_roll_acc});
+  v.push_back({"rms_pitch_acc_we_rad_s2", "ISO 2631-1 We-weighted RMS pitch acceleration", &Metrics::rms_pitch_acc_we});
+  if (l == VehicleLayout::full)
+    v.push_back({"rms_roll_acc_we_rad_s2", "ISO 2631-1 We-weighted RMS roll acceleration", &Metrics::rms_roll_acc_we});
+  v.push_back({"vibration_total_value_m_s2",
+               "ISO 2631-1 vibration total value: Wk heave, We pitch x 0.40 m/rad and roll x 0.63 m/rad",
+               &Metrics::vibration_total_value});
   for (int i = 0; i < corner_count(l); ++i)
     for (const auto& c : kCornerColumns)
       v.push_back({std::string(c.stem) + "_" + corner_name(l, i) + c.unit, std::string(c.doc) + " (" + corner_name(l, i) + ")",

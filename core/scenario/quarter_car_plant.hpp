@@ -12,7 +12,8 @@
 //   coeffs, max_command, piston_area, road, controller   a lane's parts from its setup
 //   at_rest, stop                 the initial state, a finished lane's benign one
 //   step<kActuator>, diverged, finite  one RK4 step, the divergence rule
-//   comfort                       the signal the Wk filter weights [m/s^2]
+//   Observed<W>, observe          what a step's metrics read of the state
+//   comfort, rotations            the signals Wk weights [m/s^2] and We weights [rad/s^2]
 //   add, metrics                  one step's sums after the settle time, the run's metrics
 //   true_view, sensor_truth, measurement  what an ideal suite and the sensors read at a corner
 //   kTrace, trace_row, observed_wheel_acc  a trace row, the step observer's values
@@ -34,12 +35,15 @@ struct CornerRoad {
 
 struct QuarterCarPlant {
   static constexpr int kCorners = 1;
+  static constexpr int kRotations = 0;  ///< the body rotations weighted by We (none)
   static constexpr bool kTrace = true;
   // The state [m, m/s, N], one lane's constants, the metric sums.
   template <class W> using State = PlantStateT<W>;
   template <class W> using Coeffs = PlantCoeffs<W>;
   template <class W> using Sums = RunAccumulator<W>;
   template <class W> using Roads = std::array<W, 1>;
+  /// What a step's metrics read of the state: the body acceleration.
+  template <class W> using Observed = W;
 
   static const PlantCoeffs<double>& coeffs(const SimulationSetup& su) { return su.plant->coeffs(); }
   /// The valve's largest opening [m].
@@ -78,14 +82,23 @@ struct QuarterCarPlant {
   RAISC_KERNEL static auto finite(const State<W>& s) {
     return plant_finite(s);
   }
-  /// The body acceleration [m/s^2], the signal of comfort.
+  /// The body acceleration [m/s^2]: the signal of comfort.
   template <class W>
-  RAISC_KERNEL static W comfort(const Coeffs<W>& c, const State<W>& s, const Roads<W>&) {
+  RAISC_KERNEL static W observe(const Coeffs<W>& c, const State<W>& s, const Roads<W>&) {
     return plant_body_acc(c, s);
+  }
+  template <class W>
+  RAISC_KERNEL static W comfort(W ab) {
+    return ab;
+  }
+  template <class W>
+  RAISC_KERNEL static std::array<W, 0> rotations(W) {
+    return {};
   }
   /// One step's sums: ab = comfort(), wab its Wk-weighted value.
   template <class W>
-  RAISC_KERNEL static void add(Sums<W>& acc, const Coeffs<W>& c, const State<W>& s, const Roads<W>& xf, W ab, W wab) {
+  RAISC_KERNEL static void add(Sums<W>& acc, const Coeffs<W>& c, const State<W>& s, const Roads<W>& xf, W ab, W wab,
+                               const std::array<W, 0>&) {
     const W d = s.stroke();
     const W tlr = plant_tire_load_ratio(c, s, xf[0]);
     acc.add(ab, wab, d, s.fa, tlr, plant_wheel_acc(c, s, xf[0]));

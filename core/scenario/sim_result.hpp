@@ -48,6 +48,9 @@ struct Metrics {
   double rms_heave_acc = 0.0;        ///< half and full car: RMS z_ddot at the CG [m/s^2]
   double rms_pitch_acc = 0.0;        ///< RMS theta_ddot [rad/s^2]
   double rms_roll_acc = 0.0;         ///< full car: RMS phi_ddot [rad/s^2]
+  double rms_pitch_acc_we = 0.0;     ///< ISO 2631-1 We-weighted RMS theta_ddot [rad/s^2]
+  double rms_roll_acc_we = 0.0;      ///< We-weighted RMS phi_ddot [rad/s^2]
+  double vibration_total_value = 0.0;  ///< ISO 2631-1 a_v of Wk heave, We pitch and roll [m/s^2]
   std::array<CornerMetrics, 4> corner{};  ///< half car: front, rear; full car: FL, FR, RL, RR
 
   /// Every field equal (the closed loop in lanes's bit-identity checks).
