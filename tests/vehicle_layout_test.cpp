@@ -15,6 +15,7 @@
 #include "core/random/rng.hpp"
 #include "core/road/iso8608.hpp"
 #include "core/road/road_config.hpp"
+#include "core/scenario/loop_parts.hpp"
 #include "core/scenario/metric_columns.hpp"
 #include "core/scenario/run_scenario.hpp"
 #include "core/scenario/yaml_config.hpp"
@@ -240,4 +241,14 @@ TEST_CASE("vehicle: bad vehicle input exits 2 naming file, line and column, and 
   std::stringstream ss;
   ss << std::ifstream(metrics).rdbuf();
   CHECK_THAT(ss.str(), Catch::Contains("rms_roll_acc_rad_s2") && Catch::Contains(",ok,"));
+}
+
+TEST_CASE("vehicle: the mode relay hands the corner behind the front's modes a lead later", "[vehicle]") {
+  ModeRelay r({3, 0});
+  // Lane 0: 3 samples late; -1 until the first mode has arrived.
+  const int front[] = {1, 1, 2, 2, 2, 0, 0, 0, 0};
+  std::vector<int> rear;
+  for (long j = 0; j < 9; ++j) rear.push_back(r.pass(0, j, front[j]));
+  CHECK(rear == std::vector<int>{-1, -1, -1, 1, 1, 2, 2, 2, 0});
+  for (long j = 0; j < 4; ++j) CHECK(r.pass(1, j, static_cast<int>(j)) == j);  // lane 1: no lead
 }

@@ -9,6 +9,23 @@
 
 using namespace raisc;
 
+namespace {
+/// The RMS gain of a digital weighting filter on a sine of f Hz at fs (the
+/// second half of 40 s, past the transient).
+template <class Filter>
+double digital_gain(double f, double fs) {
+  Filter w(fs);
+  double s2 = 0, y2 = 0;
+  const long n = static_cast<long>(fs * 40.0);
+  for (long k = 0; k < n; ++k) {
+    const double x = std::sin(2 * M_PI * f * k / fs);
+    const double y = w.step(x);
+    if (k > n / 2) s2 += x * x, y2 += y * y;
+  }
+  return std::sqrt(y2 / s2);
+}
+}  // namespace
+
 TEST_CASE("Wk analog gains match the ISO 2631-1 table", "[wk]") {
   // (f Hz, weighting factor) from ISO 2631-1 Table 3 (Wk).
   const std::pair<double, double> table[] = {{0.5, 0.418}, {1.0, 0.482}, {2.0, 0.531}, {4.0, 0.967},
@@ -23,19 +40,8 @@ TEST_CASE("Wk analog gains match the ISO 2631-1 table", "[wk]") {
 TEST_CASE("digital Wk filter reproduces the analog gain on sines", "[wk]") {
   const double fs = 10000.0;
   for (double f : {1.0, 6.3, 31.5}) {
-    WkFilter w(fs);
-    double s2 = 0, y2 = 0;
-    const long n = static_cast<long>(fs * 40.0);
-    for (long k = 0; k < n; ++k) {
-      const double x = std::sin(2 * M_PI * f * k / fs);
-      const double y = w.step(x);
-      if (k > n / 2) {
-        s2 += x * x;
-        y2 += y * y;
-      }
-    }
     INFO("f = " << f);
-    CHECK(std::sqrt(y2 / s2) == Approx(wk_gain(f)).epsilon(0.01));
+    CHECK(digital_gain<WkFilter>(f, fs) == Approx(wk_gain(f)).epsilon(0.01));
   }
 }
 
@@ -57,16 +63,8 @@ TEST_CASE("We is ISO 2631-1's rotational weighting: its definition's gains, and 
   CHECK(we_gain(10.0) == Approx(0.1).epsilon(0.02));  // 1/f above the transition
   const double fs = 10000.0;
   for (double f : {1.0, 6.3}) {
-    WeFilter w(fs);
-    double s2 = 0, y2 = 0;
-    const long n = static_cast<long>(fs * 40.0);
-    for (long k = 0; k < n; ++k) {
-      const double x = std::sin(2 * M_PI * f * k / fs);
-      const double y = w.step(x);
-      if (k > n / 2) s2 += x * x, y2 += y * y;
-    }
     INFO("f = " << f);
-    CHECK(std::sqrt(y2 / s2) == Approx(we_gain(f)).epsilon(0.01));
+    CHECK(digital_gain<WeFilter>(f, fs) == Approx(we_gain(f)).epsilon(0.01));
   }
   CHECK(vibration_total_value(0.3, 0.5, 0.0) == Approx(std::sqrt(0.09 + 0.04)));
 }

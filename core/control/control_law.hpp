@@ -45,6 +45,12 @@ class LawLanes {
   virtual void stop(int /*lane*/) {}
   /// Lane l's discrete mode for traces (RAISC: the gain set in use), -1 if none.
   virtual int mode(int /*lane*/) const { return -1; }
+  /// The mode the corner ahead on lane l's track (a half or full car's
+  /// front corner) had when it was where this corner is now: called before
+  /// command() at every sample once the corner ahead's modes have arrived.
+  /// A law that follows the corner ahead takes it (RAISC with
+  /// controller.axle_preview); others ignore it.
+  virtual void lead(int /*lane*/, int /*mode*/) {}
 };
 
 

@@ -9,6 +9,8 @@ void RaiscParams::describe(FieldRegistry& r, const std::string& p) {
   r.text(p + "database", database, "controller database with a hosm gain set per road class (raisc tune)");
   r.text(p + "classifier", classifier, "road classifier model (raisc train-classifier)");
   r.text(p + "default_set", default_set, "gain set used until the classifier's first output");
+  r.flag(p + "axle_preview", axle_preview,
+         "half and full car: the rear corners switch to the set the front named, a wheelbase later");
 }
 
 std::string RaiscParams::validate() const {
@@ -20,7 +22,7 @@ std::string RaiscParams::validate() const {
 RaiscController::RaiscController(const RaiscParams& p, const HosmParams& hosm, const VehicleParams& v,
                                  const ActuatorParams& a, const ClassifierModel& model, const ControllerDatabase& db,
                                  double speed)
-    : model_(model), speed_(speed) {
+    : model_(model), speed_(speed), axle_preview_(p.axle_preview) {
   if (auto e = p.validate(); !e.empty()) throw ConfigError(e);
   if (db.controller != "hosm")
     throw ConfigError(p.database + ": RAISC switches HOSM-NSTSM gains, but the database holds " + db.controller + " gains");

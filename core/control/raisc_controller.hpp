@@ -28,6 +28,10 @@ struct RaiscParams {
   std::string database;          ///< controller database of hosm sets per class (A, B, C)
   std::string classifier;        ///< road classifier model (train-classifier)
   std::string default_set = "B"; ///< the set before the first frame
+  /// Half and full car: the rear corners take the set the front corner on
+  /// their track named a wheelbase earlier (LawLanes::lead), so they switch
+  /// as they reach the road the front has read; false: each corner its own.
+  bool axle_preview = true;
 
   void describe(FieldRegistry& r, const std::string& prefix);
   std::string validate() const;
@@ -52,6 +56,8 @@ class RaiscController final : public Controller {
   double speed() const { return speed_; }
   /// The set (an index into the laws) at the start: controller.default_set.
   int default_mode() const { return default_; }
+  /// Whether a rear corner follows the front's set (RaiscParams::axle_preview).
+  bool axle_preview() const { return axle_preview_; }
   /// The set of the classifier's class k (a class without a set of its own
   /// takes the nearest class's, iso_psd).
   int mode_of_class(int k) const { return law_of_[static_cast<std::size_t>(k)]; }
@@ -69,6 +75,7 @@ class RaiscController final : public Controller {
   /// set takes the set of the nearest class that has one (ties: the rougher).
   std::vector<int> law_of_;
   int default_ = 1;  ///< index into laws_
+  bool axle_preview_ = true;
 };
 
 }  // namespace raisc

@@ -33,7 +33,7 @@ class RaiscLanes final : public LawLanes<W> {
     // The integrals are shared by every set (bumpless switching).
     for (int l = 0; l < L; ++l) {
       const auto ul = static_cast<std::size_t>(l);
-      if (!online_[ul]) continue;
+      if (!online_[ul] || led_[ul]) continue;
       OnlineClassifier& o = *online_[ul];
       if (o.push(simd::lane(in.wheel_acc, l), simd::lane(in.body_acc, l)) && o.current_class() >= 0) {
         const int m = r_[ul]->mode_of_class(o.current_class());
@@ -48,11 +48,21 @@ class RaiscLanes final : public LawLanes<W> {
     online_[static_cast<std::size_t>(l)].reset();
   }
   int mode(int l) const override { return mode_[static_cast<std::size_t>(l)]; }
+  /// A rear corner with axle_preview takes the front's set (and its own
+  /// classifier no longer switches it).
+  void lead(int l, int m) override {
+    const auto ul = static_cast<std::size_t>(l);
+    if (!r_[ul]->axle_preview() || !online_[ul] || m < 0) return;
+    led_[ul] = true;
+    if (m != mode_[ul]) simd::set_lane(c_, l, r_[ul]->coeffs_of(m));
+    mode_[ul] = m;
+  }
 
  private:
   static constexpr int L = simd::kWidth<W>;
   std::array<const RaiscController*, L> r_{};
   std::array<int, L> mode_{};
+  std::array<bool, L> led_{};  ///< following the corner ahead (lead)
   std::array<std::optional<OnlineClassifier>, L> online_;
   HosmCoeffs<W> c_;
   HosmLaw::State<W> s_{};

@@ -51,6 +51,8 @@ struct CarPlant {
   static const Controller* controller(const SimulationSetup& su, int i) {
     return su.corners[static_cast<std::size_t>(i)].controller;
   }
+  /// A rear corner's corner ahead: the front corner on its track.
+  static constexpr int ahead(int i) { return i >= N / 2 ? i - N / 2 : -1; }
 
   /// At rest over the roads under the wheels: each wheel on its road, the
   /// body the plane through them (least squares for the full car's four
@@ -217,10 +219,11 @@ struct CarPlant {
     m.body_vel = v.body_vel, m.wheel_vel = v.wheel_vel, m.body_acc = v.body_acc, m.wheel_acc = v.wheel_acc;
     return m;
   }
-  /// The step observer's wheel: corner 0's (the front, or front left).
+  /// The step observer's body and wheel accelerations: corner 0's (the
+  /// front, or front left, wheel and the body over it).
   template <class W>
-  RAISC_KERNEL static W observed_wheel_acc(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xr) {
-    return car_acc<true>(c, s, xr).w[0];
+  RAISC_KERNEL static std::array<W, 2> observed(const Coeffs<W>& c, const State<W>&, const Roads<W>&, const Observed<W>& a) {
+    return {body_acc_over(c, a, 0), a.w[0]};
   }
   template <class W>
   static TraceRow trace_row(const Coeffs<W>&, const State<W>&, const Roads<W>&, W, const Roads<W>&, int, double, char, int) {

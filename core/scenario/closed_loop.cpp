@@ -1,6 +1,7 @@
 #include "core/scenario/closed_loop.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cstring>
 #include <functional>
@@ -168,6 +169,21 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     law[static_cast<std::size_t>(k)] = ck[0]->lanes(LaneControllers(ck.data(), L), sp.control_period, Width<W>{});
   }
 
+  // A corner behind another on its track hears the modes of the one ahead
+  // (LawLanes::lead) as it reaches where they were: after the lead between
+  // them over the controller period, per lane.
+  std::array<std::optional<ModeRelay>, K> relay;
+  for (int k = 0; k < K; ++k)
+    if (const int a = Plant::ahead(k); a >= 0) {
+      std::vector<long> delay(L);
+      for (int l = 0; l < L; ++l) {
+        const SimulationSetup& su = *g.su[static_cast<std::size_t>(l)];
+        const double gap = (Plant::road(su, a).lead - Plant::road(su, k).lead) / sp.control_period;
+        delay[static_cast<std::size_t>(l)] = static_cast<long>(std::min(std::round(gap), static_cast<double>(nsteps)));
+      }
+      relay[static_cast<std::size_t>(k)].emplace(std::move(delay));
+    }
+
   // What the law reads: the true state in lanes (the ideal, noiseless
   // suite), or each lane's own sample per corner (its sensor bank and
   // estimator, their own state and noise streams), unless the filters and
@@ -272,11 +288,11 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
       for (std::size_t i = 0; i < 3; ++i) wrot[r] = we_sections[i].step(wrot[r], we_z1[r][i], we_z2[r][i]);
     if (observe) {
       const double t = h * static_cast<double>(n);
-      const W aw = Plant::observed_wheel_acc(c, s, xfn);
+      const auto [ob, ow] = Plant::observed(c, s, xfn, o);
       for (int l = 0; l < L; ++l) {
         const SimulationSetup& su = *g.su[static_cast<std::size_t>(l)];
         if (live[static_cast<std::size_t>(l)] && su.on_step)
-          su.on_step(t, lane(ab, l), lane(aw, l), Plant::road(su, 0).road->label_at(t + Plant::road(su, 0).lead));
+          su.on_step(t, lane(ob, l), lane(ow, l), Plant::road(su, 0).road->label_at(t + Plant::road(su, 0).lead));
       }
     }
     if (n >= settle_step) Plant::add(acc, c, s, xfn, o, wab, wrot);
@@ -349,6 +365,11 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
                 set_lane<LawInput, W>(in, l, law_input(m));
               }
           }
+          if (relay[uk])
+            for (int l = 0; l < L; ++l) {
+              const int m = relay[uk]->pass(l, samples, law[static_cast<std::size_t>(Plant::ahead(k))]->mode(l));
+              if (m >= 0) law[uk]->lead(l, m);
+            }
           W raw;
           law[uk]->command(in, t, raw);
           const auto ok = simd::finite(raw);

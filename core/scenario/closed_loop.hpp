@@ -79,7 +79,7 @@ struct SimulationSetup {
   std::uint64_t sensor_seed = 0;      ///< seed of the sensor noise stream
   SimulationParams sim;
   ConstraintLimits limits;
-  StepObserver on_step;  ///< optional (a half or full car's: corner 0, the front (left) wheel)
+  StepObserver on_step;  ///< optional (a half or full car's: corner 0's wheel and the body over it)
 
   VehicleLayout layout() const {
     return half_car ? VehicleLayout::half : full_car ? VehicleLayout::full : VehicleLayout::quarter;

@@ -25,6 +25,7 @@ Metrics finish_metrics(const RunAccumulator<double>& a, double max_u, double sat
   const double k = a.n > 0 ? 1.0 / a.n : 0.0;
   m.rms_body_acc = std::sqrt(a.acc2 * k);
   m.rms_body_acc_wk = std::sqrt(a.wk2 * k);
+  m.vibration_total_value = m.rms_body_acc_wk;  // a_v of the one vertical axis (no rotations)
   m.rms_stroke = std::sqrt(a.stroke2 * k);
   m.rms_force = std::sqrt(a.force2 * k);
   m.rms_tire_load_ratio = std::sqrt(a.tlr2 * k);

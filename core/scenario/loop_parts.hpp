@@ -4,7 +4,10 @@
 // happens at a controller sample of a lane whose sensors and estimator run
 // lane by lane.
 #include <cmath>
+#include <deque>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "core/control/controller.hpp"
 #include "core/estimation/estimator.hpp"
@@ -75,6 +78,29 @@ class ControlSample {
   std::unique_ptr<SensorBank> bank_;
   std::unique_ptr<Estimator> estimator_;
   Rng noise_;
+};
+
+/// The modes of a corner ahead (LawLanes::mode) on their way to the corner
+/// behind it on the same track: lane l's arrive delay[l] controller samples
+/// later (the lead between the two corners over the controller period).
+/// Only the changes are kept, so memory follows the switches, not the run.
+class ModeRelay {
+ public:
+  ModeRelay() = default;
+  explicit ModeRelay(std::vector<long> delay) : delay_(std::move(delay)), changes_(delay_.size()) {}
+  /// Lane l's mode at controller sample j in; the mode it had at sample
+  /// j - delay out (-1 before the first one has arrived).
+  int pass(int l, long j, int mode) {
+    auto& c = changes_[static_cast<std::size_t>(l)];
+    if (c.empty() || c.back().second != mode) c.emplace_back(j, mode);
+    const long due = j - delay_[static_cast<std::size_t>(l)];
+    while (c.size() > 1 && c[1].first <= due) c.pop_front();
+    return c.front().first <= due ? c.front().second : -1;
+  }
+
+ private:
+  std::vector<long> delay_;
+  std::vector<std::deque<std::pair<long, int>>> changes_;
 };
 
 /// What the sensors would read of a quarter car (or a corner as its quarter

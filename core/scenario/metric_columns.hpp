@@ -40,7 +40,8 @@ std::string metric_columns_blank(VehicleLayout l = VehicleLayout::quarter);
 void put_run_outcome(ByteWriter& w, const SimResult& r);
 /// What put_run_outcome wrote (t_end and steps 0).
 SimResult get_run_outcome(ByteReader& r);
-/// The metrics a summary reports (mean and 95 % CI over replicates).
-const std::vector<std::string>& summary_metrics();
+/// The metrics a summary reports (mean and 95 % CI over replicates): a
+/// half or full car's add its rotations and vibration total value.
+const std::vector<std::string>& summary_metrics(VehicleLayout l = VehicleLayout::quarter);
 
 }  // namespace raisc

@@ -16,7 +16,7 @@
 //   comfort, rotations            the signals Wk weights [m/s^2] and We weights [rad/s^2]
 //   add, metrics                  one step's sums after the settle time, the run's metrics
 //   true_view, sensor_truth, measurement  what an ideal suite and the sensors read at a corner
-//   kTrace, trace_row, observed_wheel_acc  a trace row, the step observer's values
+//   kTrace, trace_row, observed   a trace row, the step observer's values
 #include <array>
 
 #include "core/model/quarter_car.hpp"
@@ -52,6 +52,8 @@ struct QuarterCarPlant {
   static double piston_area(const SimulationSetup& su) { return su.plant->actuator().piston_area; }
   static CornerRoad road(const SimulationSetup& su, int) { return {su.road, 0.0}; }
   static const Controller* controller(const SimulationSetup& su, int) { return su.controller; }
+  /// The corner ahead of corner k on its track (-1: none).
+  static constexpr int ahead(int) { return -1; }
 
   /// At rest in static equilibrium over the road elevation xf [m], plus the
   /// initial stroke on x_b (closed_loop.hpp).
@@ -127,10 +129,10 @@ struct QuarterCarPlant {
                                  double t) {
     return plant_measurement(c, s, xf[0], t);
   }
-  /// The step observer's wheel acceleration.
+  /// The step observer's body and wheel accelerations [m/s^2].
   template <class W>
-  RAISC_KERNEL static W observed_wheel_acc(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xf) {
-    return plant_wheel_acc(c, s, xf[0]);
+  RAISC_KERNEL static std::array<W, 2> observed(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xf, W ab) {
+    return {ab, plant_wheel_acc(c, s, xf[0])};
   }
   /// Lane l's trace row at t [s] (road label and design mode given).
   template <class W>

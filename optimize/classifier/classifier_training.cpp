@@ -393,8 +393,13 @@ void test_and_validate(const ClassifierTrainingConfig& cfg, const ClassifierMode
 
 }  // namespace
 
-ClassifierModel train_road_classifier(const ClassifierTrainingConfig& cfg, ClassifierTrainingReport& rep) {
+ClassifierModel train_road_classifier(const ClassifierTrainingConfig& given, ClassifierTrainingReport& rep) {
   const auto t0 = std::chrono::steady_clock::now();
+  // A half or full car's classifier reads one corner (its wheel and the
+  // body over it): it is trained on the front corner as its quarter car
+  // (VehicleParams::corner_car; docs/vehicle.md "RAISC on the car").
+  ClassifierTrainingConfig cfg = given;
+  if (given.base.vehicle.layout != VehicleLayout::quarter) cfg.base.vehicle = given.base.vehicle.corner_car(0);
   if (auto e = cfg.validate(); !e.empty()) throw ConfigError(e);
   ClassifierModel m = cfg.model;
   if (cfg.gains.controller != "hosm" && cfg.gains.controller != cfg.base.controller.type)

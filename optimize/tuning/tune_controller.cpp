@@ -33,8 +33,7 @@ std::string TuneOptions::validate() const {
     return e;
   if (!(sprung_mass_scatter >= 0.0 && sprung_mass_scatter <= 0.5))
     return "--sprung-mass-scatter = " + std::to_string(sprung_mass_scatter) + ": must lie in [0, 0.5]";
-  if (objective != "rms_body_acc" && objective != "rms_body_acc_wk")
-    return "--objective " + objective + ": must be rms_body_acc or rms_body_acc_wk";
+  if (auto e = tuning_objective_rule("--objective", objective); !e.empty()) return e;
   return {};
 }
 

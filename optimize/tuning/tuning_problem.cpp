@@ -36,6 +36,37 @@ ScenarioRun run_realisation(ScenarioConfig cfg, std::uint64_t seed, double scatt
   return run_scenario(r.cfg, nullptr, r.design);
 }
 
+namespace {
+struct Objective {
+  const char* name;
+  double Metrics::*field;
+};
+constexpr Objective kObjectives[] = {{"rms_body_acc", &Metrics::rms_body_acc},
+                                     {"rms_body_acc_wk", &Metrics::rms_body_acc_wk},
+                                     {"vibration_total_value", &Metrics::vibration_total_value}};
+}  // namespace
+
+const std::vector<std::string>& tuning_objectives() {
+  static const std::vector<std::string> v = [] {
+    std::vector<std::string> n;
+    for (const auto& o : kObjectives) n.emplace_back(o.name);
+    return n;
+  }();
+  return v;
+}
+
+std::string tuning_objective_rule(const std::string& what, const std::string& name) {
+  for (const auto& o : kObjectives)
+    if (name == o.name) return {};
+  return what + " " + shown_value(name) + ": must be one of " + joined(tuning_objectives());
+}
+
+double objective_value(const Metrics& m, const std::string& name) {
+  for (const auto& o : kObjectives)
+    if (name == o.name) return m.*o.field;
+  throw ConfigError(tuning_objective_rule("tuning objective", name));
+}
+
 TuningProblem::TuningProblem(TuningScenario s) : s_(std::move(s)) {
   if (auto e = s_.base.validate(); !e.empty()) throw ConfigError(e);
   ranges_ = s_.base.controller.gain_ranges();
@@ -44,8 +75,7 @@ TuningProblem::TuningProblem(TuningScenario s) : s_(std::move(s)) {
   if (s_.seeds.empty()) throw ConfigError("tuning: needs at least one road realisation");
   if (!(s_.sprung_mass_scatter >= 0.0 && s_.sprung_mass_scatter <= 0.5))
     throw ConfigError("tuning: sprung_mass_scatter = " + std::to_string(s_.sprung_mass_scatter) + ": must lie in [0, 0.5]");
-  if (s_.objective != "rms_body_acc" && s_.objective != "rms_body_acc_wk")
-    throw ConfigError("tuning objective '" + s_.objective + "': must be rms_body_acc or rms_body_acc_wk");
+  if (auto e = tuning_objective_rule("tuning objective", s_.objective); !e.empty()) throw ConfigError(e);
   roads_.resize(s_.seeds.size());
 }
 
@@ -158,7 +188,7 @@ GainScore TuningProblem::score_of(const std::vector<std::string>& pieces) const 
     const Metrics& m = run.metrics;
     out.runs.push_back(m);
     if (status != SimStatus::ok) return fail(message);
-    sum += s_.objective == "rms_body_acc" ? m.rms_body_acc : m.rms_body_acc_wk;
+    sum += objective_value(m, s_.objective);
     g_stroke.push_back(m.max_abs_stroke / l.max_stroke - 1.0);
     g_force.push_back(m.max_abs_force / l.max_force - 1.0);
     g_sc.push_back(m.max_tire_load_ratio / l.max_tire_load_ratio - 1.0);

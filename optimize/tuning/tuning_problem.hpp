@@ -28,6 +28,16 @@ namespace raisc {
 inline constexpr double kFailedObjective = 1e3;  ///< m/s^2, worse than any real run
 inline constexpr double kFailedViolation = 1e3;
 
+/// What a tuning may minimise (the mean over its realisations):
+/// rms_body_acc (the quarter car's body, a half or full car's heave),
+/// rms_body_acc_wk (Wk-weighted), vibration_total_value (ISO 2631-1's a_v of
+/// Wk heave and We pitch and roll; the quarter car's equals its Wk value).
+const std::vector<std::string>& tuning_objectives();
+/// "" when `name` is one of tuning_objectives(), else "<what> <name>: must be one of ...".
+std::string tuning_objective_rule(const std::string& what, const std::string& name);
+/// The value of objective `name` in a run's metrics.
+double objective_value(const Metrics& m, const std::string& name);
+
 /// Seeds of the tuning realisations and of the held-out ones.
 std::uint64_t tuning_realisation_seed(std::uint64_t tune_seed, int k);
 std::uint64_t held_out_realisation_seed(std::uint64_t tune_seed, int k);
@@ -35,7 +45,7 @@ std::uint64_t held_out_realisation_seed(std::uint64_t tune_seed, int k);
 struct TuningScenario {
   ScenarioConfig base;               ///< controller.type selects the gains tuned
   std::vector<std::uint64_t> seeds;  ///< one run seed per road realisation
-  std::string objective = "rms_body_acc";  ///< rms_body_acc | rms_body_acc_wk
+  std::string objective = "rms_body_acc";  ///< one of tuning_objectives()
   ConstraintAggregate aggregate;     ///< each constraint over the realisations (worst: their max)
   /// Parameter scatter: each realisation's plant has the sprung mass
   /// m_b (1 + s u), u uniform in [-1, 1] drawn from its seed

@@ -75,7 +75,7 @@ void add_decrease_column(const std::string& dir, const StudyStage& st, std::map<
 /// paths, every swept path unless group_by says, in order of first
 /// appearance), the mean and 95 % CI of each summarised metric over its ok rows.
 std::string summary_text(const StudyStage& st, const std::vector<StudyCase>& cases,
-                         const std::map<std::size_t, std::string>& rows) {
+                         const std::map<std::size_t, std::string>& rows, VehicleLayout layout) {
   // Groups: the cases with the same values of the grouping paths (every
   // swept path unless group_by says), in order of first appearance.
   const std::vector<std::string> keys = st.group_by ? *st.group_by : st.swept_paths();
@@ -93,16 +93,16 @@ std::string summary_text(const StudyStage& st, const std::vector<StudyCase>& cas
   su << "group";
   for (const auto& p : keys) su << ',' << column_name(p);
   su << ",cases,ok";
-  const auto& names = summary_metrics();
+  const auto& names = summary_metrics(layout);
   for (const auto& m : names) su << ',' << m << "_mean," << m << "_ci95";
   su << '\n';
   // The summarised metrics' places in a row: after case, replicate, seed,
-  // status and the swept values, in metric_columns() order.
+  // status and the swept values, in metric_columns(layout) order.
   const std::size_t m0 = 4 + st.swept_paths().size();
   std::vector<std::size_t> idx;
   for (const auto& name : names)
-    for (std::size_t k = 0; k < metric_columns().size(); ++k)
-      if (name == metric_columns()[k].name) idx.push_back(m0 + k);
+    for (std::size_t k = 0; k < metric_columns(layout).size(); ++k)
+      if (name == metric_columns(layout)[k].name) idx.push_back(m0 + k);
   const std::size_t nm = idx.size(), last = idx.empty() ? m0 : *std::max_element(idx.begin(), idx.end());
   for (std::size_t g = 0; g < groups.size(); ++g) {
     std::vector<std::vector<double>> cols(nm);
@@ -152,6 +152,14 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
   if (cx.opt.progress) cx.opt.progress(st.name, done, cases.size());  // the stage starts: its clock starts
   std::vector<std::string> new_rows(cases.size());
   std::vector<std::string> extras(cases.size());
+  // The stage's vehicle layout (its base and set; a sweep cannot change it)
+  // names its table's columns.
+  const VehicleLayout layout = [&] {
+    ScenarioConfig cfg = stage_base(cx, st, inputs, "");
+    ConfigSources src;
+    for (const auto& [k, v] : st.set) apply_value(k, v, {cx.spec.file, 0, 0}, cfg, src);
+    return cfg.vehicle.layout;
+  }();
   const int threads = cx.opt.threads > 0 ? cx.opt.threads : omp_get_max_threads();
   // One case: its table row, and the PSD / trace lines of a replicate-0 case.
   auto run_case = [&](const StudyCase& c, std::string& row_text, std::string& extra_text) {
@@ -183,18 +191,18 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
           for (const auto& tr : sim.trace.rows) ex << "trace," << c.index << ',' << trace_csv_row(tr, 7) << '\n';
         extra_text = ex.str();
       }
-      metrics = metric_columns_row(r.result.metrics);
+      metrics = metric_columns_row(r.result.metrics, layout);
       status = to_string(r.result.status);
       message = r.result.message;
     } catch (const ConfigError& e) {
       status = to_string(SimStatus::invalid);
       message = e.what();
-      metrics = metric_columns_blank();
+      metrics = metric_columns_blank(layout);
     } catch (const std::exception& e) {
       // Not the input's fault: still a row with a status, never a crash.
       status = to_string(SimStatus::error);
       message = e.what();
-      metrics = metric_columns_blank();
+      metrics = metric_columns_blank(layout);
     }
     row << status;
     for (const auto& [k, v] : c.assignments) row << ',' << value_text(v);
@@ -224,7 +232,7 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
   for (std::size_t i : todo) rows[i] = new_rows[i];
   if (!st.compare_to.empty()) add_decrease_column(cx.dir, st, rows);
   std::ostringstream tab;
-  tab << simulate_table_header(st) << '\n';
+  tab << simulate_table_header(st, layout) << '\n';
   for (const auto& [i, r] : rows) {
     tab << r << '\n';
     if (r.find(",ok,") == std::string::npos) ++out.failed;
@@ -261,7 +269,7 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
     }
   }
   if (st.summary) {
-    const std::string su = summary_text(st, cases, rows);
+    const std::string su = summary_text(st, cases, rows, layout);
     const std::string sp = cx.dir + "/" + st.name + "_summary.csv";
     write_file_atomically(sp, [&](std::ostream& o) { o << su; });
     write_sidecar(cx, st, sp, hash, start, cases.size(), out.failed, stage_base(cx, st, inputs, ""));
@@ -284,10 +292,10 @@ std::string plan_simulate(const StudySpec& s, const StudyStage& st, std::size_t&
   return line;
 }
 
-std::string simulate_table_header(const StudyStage& st) {
+std::string simulate_table_header(const StudyStage& st, VehicleLayout layout) {
   std::string h = "case,replicate,seed,status";
   for (const auto& p : st.swept_paths()) h += "," + column_name(p);
-  h += "," + metric_columns_header();
+  h += "," + metric_columns_header(layout);
   if (!st.compare_to.empty()) h += ",rms_body_acc_decrease_pct";
   return h + ",message";
 }

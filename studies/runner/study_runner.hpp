@@ -70,7 +70,8 @@ std::set<std::string> stages_with_needs(const StudySpec& s, const std::vector<st
 /// The plan `raisc check` prints: stages, cases, simulations.
 std::string describe_study_plan(const StudySpec& s);
 
-/// Header and metric columns of a simulate stage's table.
-std::string simulate_table_header(const StudyStage& st);
+/// Header and metric columns of a simulate stage's table (the columns of
+/// the stage's vehicle.layout).
+std::string simulate_table_header(const StudyStage& st, VehicleLayout layout = VehicleLayout::quarter);
 
 }  // namespace raisc

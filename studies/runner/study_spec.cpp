@@ -169,14 +169,16 @@ StudyStage parse_stage(const YAML::Node& n, std::size_t si, const std::string& f
     // list is built in that order: yaml-cpp's Node assignment rebinds the
     // node it is assigned to, so reordering a vector of Nodes in place, as
     // std::stable_partition does, corrupts their values.)
-    if (n["set"]["controller.type"]) {
-      apply_checked("controller.type", n["set"]["controller.type"], file, probe);
-      st.set.emplace_back("controller.type", n["set"]["controller.type"]);
-    }
+    // vehicle.layout likewise decides the vehicle keys.
+    for (const char* first : {"controller.type", "vehicle.layout"})
+      if (n["set"][first]) {
+        apply_checked(first, n["set"][first], file, probe);
+        st.set.emplace_back(first, n["set"][first]);
+      }
     for (const auto& kv : n["set"]) {
       const std::string path = kv.first.Scalar();
       apply_checked(path, kv.second, file, probe);
-      if (path != "controller.type") st.set.emplace_back(path, kv.second);
+      if (path != "controller.type" && path != "vehicle.layout") st.set.emplace_back(path, kv.second);
     }
   }
   if (n["gains_from"]) st.gains_from = text(n["gains_from"], file, "gains_from");
@@ -276,6 +278,11 @@ StudyStage parse_stage(const YAML::Node& n, std::size_t si, const std::string& f
       yaml_fail(sw, file, e.what());
     }
   }
+  for (const auto& p : st.swept_paths())
+    if (p == "vehicle.layout")
+      yaml_fail(n["sweep"], file,
+                "sweep: vehicle.layout cannot be swept (a table's columns are its layout's): give each layout its own "
+                "stage, with set: {vehicle.layout: ...}");
   if (st.group_by)
     for (const auto& g : *st.group_by) {
       const auto sw = st.swept_paths();

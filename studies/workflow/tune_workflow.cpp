@@ -41,7 +41,7 @@ void TuneWorkflowOptions::describe(FieldRegistry& r) {
   r.number("sprung_mass_scatter", tune.sprung_mass_scatter, "-",
            "parameter scatter: each realisation's sprung mass x (1 + s u), u uniform in [-1, 1] from its seed, the "
            "controller designed on the nominal car (tuning and held-out roads; 0: none)");
-  r.text("objective", tune.objective, "what is minimised", {"rms_body_acc", "rms_body_acc_wk"});
+  r.text("objective", tune.objective, "what is minimised (the mean over the realisations)", tuning_objectives());
   r.text("evaluator", tune.evaluator, kEvaluatorDoc, evaluator_names());
   r.seed("seed", tune.seed, "tuning seed: the optimiser and the road realisations derive from it "
                             "(a study stage: derived from the study seed and the stage name)");
