@@ -136,6 +136,29 @@ TEST_CASE("vehicle: the exact reference of a half car with no pitch coupling is 
   CHECK(e.tire_load_ratio[1] == Approx(p.tire_load_ratio).epsilon(1e-9));
 }
 
+TEST_CASE("vehicle: a half car with I_yy = M a b is two quarter cars: its rear corner runs the quarter car's run", "[vehicle]") {
+  // With the dynamic index 1 a force at one axle moves only that axle
+  // (1/M + x_i x_j / I_yy = 0 for i != j): the rear corner, on the road at
+  // t as the quarter car is, is the paper's quarter car (the default body
+  // carries the paper's 342.5 kg per corner).
+  for (const char* controller : {"passive", "skyhook", "lqr"}) {
+    ScenarioConfig q;
+    q.controller.type = controller;
+    q.road.road_class = "B";
+    q.simulation.duration = 10.0;
+    ScenarioConfig h = q;
+    h.vehicle.layout = VehicleLayout::half;
+    CarBody& b = h.vehicle.car.half;
+    b.pitch_inertia = b.sprung_mass * b.front_distance * b.rear_distance;
+    const Metrics mq = run_scenario(q).result.metrics, mh = run_scenario(h).result.metrics;
+    INFO(controller);
+    CHECK(mh.corner[1].rms_stroke == Approx(mq.rms_stroke).epsilon(1e-9));
+    CHECK(mh.corner[1].rms_body_acc == Approx(mq.rms_body_acc).epsilon(1e-9));
+    CHECK(mh.corner[1].max_tire_load_ratio == Approx(mq.max_tire_load_ratio).epsilon(1e-9));
+    CHECK(mh.corner[1].rms_force == Approx(mq.rms_force).margin(1e-9));
+  }
+}
+
 TEST_CASE("vehicle: a symmetric full car on identical tracks has no roll and the half car's heave and pitch", "[vehicle]") {
   for (const char* controller : {"passive", "skyhook", "hosm", "lqr"}) {
     ScenarioConfig full;
@@ -251,4 +274,21 @@ TEST_CASE("vehicle: the mode relay hands the corner behind the front's modes a l
   for (long j = 0; j < 9; ++j) rear.push_back(r.pass(0, j, front[j]));
   CHECK(rear == std::vector<int>{-1, -1, -1, 1, 1, 2, 2, 2, 0});
   for (long j = 0; j < 4; ++j) CHECK(r.pass(1, j, static_cast<int>(j)) == j);  // lane 1: no lead
+}
+
+TEST_CASE("vehicle: the vehicle study checks, its quick profile runs, its tables are the full car's", "[vehicle][study]") {
+  const std::string study = std::string(RAISC_SOURCE_DIR) + "/studies/vehicle.yaml";
+  CHECK(raisc_cli("check " + study).code == 0);
+  const std::string out = (test::scratch("vehicle_layout_test") / "vehicle_quick").string();
+  fs::remove_all(out);
+  const Cli r = raisc_cli("run " + study + " --profile quick --out " + out);
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  std::string header;
+  std::getline(std::ifstream(out + "/raisc.csv"), header);
+  for (const char* col : {"rms_roll_acc_rad_s2", "vibration_total_value_m_s2", "max_tire_load_ratio_rear_right",
+                          "rms_body_acc_decrease_pct"})
+    CHECK_THAT(header, Catch::Contains(col));
+  std::getline(std::ifstream(out + "/raisc_no_axle_preview_summary.csv"), header);
+  CHECK_THAT(header, Catch::Contains("vibration_total_value_m_s2_mean"));
 }
