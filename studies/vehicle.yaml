@@ -38,6 +38,7 @@ profiles:
       hosm: {sweep: {replicates: 2}}
       raisc: {sweep: {replicates: 2}}
       raisc_no_axle_preview: {sweep: {replicates: 2}}
+      hosm_half: {sweep: {replicates: 2}}
 stages:
   - {name: tune_hosm, kind: tune, set: {controller.type: hosm},
      tune: {roads: [A, B, C], swarm: 12, iterations: 25, realisations: 8, objective: vibration_total_value, held_out: 3}}
@@ -62,3 +63,7 @@ stages:
   - {name: raisc_no_axle_preview, gains_from: tune_hosm, classifier_from: classifier, seed_stage: passive,
      compare_to: passive, set: {controller.type: raisc, controller.axle_preview: false}, sweep: *roads,
      summary: true}
+  # The same HOSM-NSTSM sets on the half car (no roll, no diagonal coupling
+  # between the corners) on the same roads' left track: where the full car's
+  # per-corner design loses its robustness (docs/vehicle.md).
+  - {name: hosm_half, gains_from: tune_hosm, seed_stage: passive, set: {vehicle.layout: half}, sweep: *roads, summary: true}

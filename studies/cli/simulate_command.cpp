@@ -80,11 +80,14 @@ void add_keys(CLI::App& app, int& /*exit_code*/) {
                                              "default and meaning (paper equation); with --stage, the keys of "
                                              "a study stage kind's section, which are also its subcommand's flags.");
   cmd->add_option("--controller", *type, "list the keys of this controller type");
+  auto layout = std::make_shared<std::string>("quarter");
+  cmd->add_option("--layout", *layout, "list the vehicle keys of this vehicle.layout")
+      ->check(CLI::IsMember(vehicle_layout_names()));
   std::vector<std::string> kinds = {"all"};
   for (const auto& k : stage_kinds())
     if (!k.section.empty()) kinds.push_back(k.name);
   cmd->add_option("--stage", *stage, "list the section keys of this stage kind (or all)")->check(CLI::IsMember(kinds));
-  cmd->callback([type, stage] {
+  cmd->callback([type, stage, layout] {
     if (!stage->empty()) {
       for (const auto& k : stage_kinds()) {
         if (k.section.empty() || (*stage != "all" && *stage != k.name)) continue;
@@ -103,6 +106,7 @@ void add_keys(CLI::App& app, int& /*exit_code*/) {
     ScenarioConfig cfg;
     ConfigSources src;
     apply_value("controller.type", YAML::Node(*type), {"--controller " + *type, 0, 0}, cfg, src);
+    apply_value("vehicle.layout", YAML::Node(*layout), {"--layout " + *layout, 0, 0}, cfg, src);
     const FieldRegistry reg = cfg.registry();
     for (const auto& f : reg.fields()) {
       YAML::Emitter em;
