@@ -292,3 +292,43 @@ TEST_CASE("vehicle: the vehicle study checks, its quick profile runs, its tables
   std::getline(std::ifstream(out + "/raisc_no_axle_preview_summary.csv"), header);
   CHECK_THAT(header, Catch::Contains("vibration_total_value_m_s2_mean"));
 }
+
+TEST_CASE("vehicle: a full car's trace names every corner and agrees with its metrics", "[vehicle]") {
+  ScenarioConfig cfg;
+  cfg.vehicle.layout = VehicleLayout::full;
+  cfg.controller.type = "skyhook";
+  cfg.road.road_class = "B";
+  cfg.road.track_coherence = "independent";
+  cfg.simulation.duration = 2.0;
+  cfg.simulation.settle_time = 0.5;
+  cfg.simulation.trace_decimation = 1;
+  Trace tr;
+  const ScenarioRun run = run_scenario(cfg, &tr);
+  REQUIRE(run.result.status == SimStatus::ok);
+  CHECK(tr.layout == VehicleLayout::full);
+  CHECK(tr.rows.empty());
+  REQUIRE(tr.car_rows.size() == static_cast<std::size_t>(cfg.simulation.steps() + 1));
+  const std::string header = tr.csv_header();
+  for (const char* col : {"t_s,true_class,heave_m", "roll_acc_rad_s2", "force_rear_right_N", "controller_mode_front_left"})
+    CHECK_THAT(header, Catch::Contains(col));
+  const auto& cols = car_trace_columns(VehicleLayout::full);
+  auto column = [&](const std::string& name) {
+    std::size_t i = 0;
+    while (cols[i] != name) ++i;
+    return i;
+  };
+  // The RMS over the trace's steps after the settle time are the metrics'.
+  double heave2 = 0, stroke2 = 0;
+  long n = 0;
+  const std::size_t ha = column("heave_acc_m_s2"), sr = column("stroke_rear_right_m");
+  for (const CarTraceRow& r : tr.car_rows)
+    if (r.t >= cfg.simulation.settle_time - 1e-9) heave2 += r.values[ha] * r.values[ha], stroke2 += r.values[sr] * r.values[sr], ++n;
+  CHECK(std::sqrt(heave2 / n) == Approx(run.result.metrics.rms_heave_acc).epsilon(1e-9));
+  CHECK(std::sqrt(stroke2 / n) == Approx(run.result.metrics.corner[3].rms_stroke).epsilon(1e-9));
+  CHECK(tr.comfort().size() == tr.car_rows.size());
+  std::ostringstream os;
+  tr.write_csv(os);
+  std::string first;
+  std::getline(std::istringstream(os.str()), first);
+  CHECK(first == header);
+}

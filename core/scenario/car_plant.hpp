@@ -30,7 +30,6 @@ template <int N>
 struct CarPlant {
   static constexpr int kCorners = N;
   static constexpr int kRotations = N == 4 ? 2 : 1;  ///< pitch (and roll), weighted by We
-  static constexpr bool kTrace = false;
   template <class W> using State = CarStateT<W, N>;
   template <class W> using Coeffs = CarCoeffs<W, N>;
   template <class W> using Sums = CarSums<W, N>;
@@ -225,9 +224,27 @@ struct CarPlant {
   RAISC_KERNEL static std::array<W, 2> observed(const Coeffs<W>& c, const State<W>&, const Roads<W>&, const Observed<W>& a) {
     return {body_acc_over(c, a, 0), a.w[0]};
   }
-  template <class W>
-  static TraceRow trace_row(const Coeffs<W>&, const State<W>&, const Roads<W>&, W, const Roads<W>&, int, double, char, int) {
-    return {};
+  /// Lane l's trace row at t [s]: car_trace_columns' values in order.
+  template <class W, class Mode>
+  static CarTraceRow trace_row(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xr, const Observed<W>& a,
+                               const Roads<W>& u, int l, double t, char label, const Mode& mode) {
+    using simd::lane;
+    CarTraceRow r;
+    r.t = t;
+    r.road_class = label;
+    auto& v = r.values;
+    v = {lane(s.z, l), lane(s.vz, l), lane(s.th, l), lane(s.vth, l)};
+    if constexpr (N == 4) v.insert(v.end(), {lane(s.ph, l), lane(s.vph, l)});
+    v.insert(v.end(), {lane(a.z, l), lane(a.th, l)});
+    if constexpr (N == 4) v.push_back(lane(a.ph, l));
+    for (int i = 0; i < N; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      const W tlr = simd::abs(s.xw[i] - xr[ui]) * c.kt_over_fst[i];
+      v.insert(v.end(), {lane(xr[ui], l), lane(s.xw[i], l), lane(s.vw[i], l), lane(s.fa[i], l),
+                         lane(car_stroke(c, s, i), l), lane(body_acc_over(c, a, i), l), lane(a.w[i], l), lane(u[ui], l),
+                         lane(tlr, l), static_cast<double>(mode(i))});
+    }
+    return r;
   }
 };
 

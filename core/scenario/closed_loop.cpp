@@ -296,16 +296,17 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
       }
     }
     if (n >= settle_step) Plant::add(acc, c, s, xfn, o, wab, wrot);
-    if constexpr (Plant::kTrace)
-      if (traced && trace_in-- == 0) {
-        trace_in = decim - 1;
-        const double t = h * static_cast<double>(n);
-        for (int l = 0; l < L; ++l) {
-          const auto ul = static_cast<std::size_t>(l);
-          if (!live[ul] || !g.trace[ul]) continue;
-          g.trace[ul]->rows.push_back(Plant::trace_row(c, s, xfn, ab, u, l, t, g.su[ul]->road->label_at(t), law[0]->mode(l)));
-        }
+    if (traced && trace_in-- == 0) {
+      trace_in = decim - 1;
+      const double t = h * static_cast<double>(n);
+      for (int l = 0; l < L; ++l) {
+        const auto ul = static_cast<std::size_t>(l);
+        if (!live[ul] || !g.trace[ul]) continue;
+        const CornerRoad r0 = Plant::road(*g.su[ul], 0);
+        g.trace[ul]->add(Plant::trace_row(c, s, xfn, o, u, l, t, r0.road->label_at(t + r0.lead),
+                                          [&](int k) { return law[static_cast<std::size_t>(k)]->mode(l); }));
       }
+    }
   };
   auto record_call = [&](long n, const Roads& xfn) __attribute__((noinline)) { record_here(n, xfn); };
   // A run alone keeps its state in registers with the record inlined into
@@ -443,10 +444,12 @@ void run_layout(const Group& g, std::vector<SimResult>& out, const std::vector<s
 
 SimResult simulate(const SimulationSetup& su, Trace* trace) {
   check_setup(su);
-  if (trace && su.layout() != VehicleLayout::quarter)
-    throw ConfigError(std::string("simulate: a trace of vehicle.layout ") + to_string(su.layout()) +
-                      " is not written (traces are the quarter car's columns); run without --trace");
-  if (trace) trace->rows.reserve(static_cast<std::size_t>(su.sim.steps() / su.sim.trace_decimation + 2));
+  if (trace) {
+    trace->layout = su.layout();
+    const auto rows = static_cast<std::size_t>(su.sim.steps() / su.sim.trace_decimation + 2);
+    if (trace->layout == VehicleLayout::quarter) trace->rows.reserve(rows);
+    else trace->car_rows.reserve(rows);
+  }
   Group g;
   g.su[0] = &su;
   g.trace[0] = trace;

@@ -16,7 +16,7 @@
 //   comfort, rotations            the signals Wk weights [m/s^2] and We weights [rad/s^2]
 //   add, metrics                  one step's sums after the settle time, the run's metrics
 //   true_view, sensor_truth, measurement  what an ideal suite and the sensors read at a corner
-//   kTrace, trace_row, observed   a trace row, the step observer's values
+//   trace_row, observed           a trace row, the step observer's values
 #include <array>
 
 #include "core/model/quarter_car.hpp"
@@ -36,7 +36,6 @@ struct CornerRoad {
 struct QuarterCarPlant {
   static constexpr int kCorners = 1;
   static constexpr int kRotations = 0;  ///< the body rotations weighted by We (none)
-  static constexpr bool kTrace = true;
   // The state [m, m/s, N], one lane's constants, the metric sums.
   template <class W> using State = PlantStateT<W>;
   template <class W> using Coeffs = PlantCoeffs<W>;
@@ -134,15 +133,15 @@ struct QuarterCarPlant {
   RAISC_KERNEL static std::array<W, 2> observed(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xf, W ab) {
     return {ab, plant_wheel_acc(c, s, xf[0])};
   }
-  /// Lane l's trace row at t [s] (road label and design mode given).
-  template <class W>
+  /// Lane l's trace row at t [s] (road label given; mode(k): corner k's design mode).
+  template <class W, class Mode>
   static TraceRow trace_row(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xfr, W ab, const Roads<W>& ur, int l,
-                            double t, char label, int mode) {
+                            double t, char label, const Mode& mode) {
     using simd::lane;
     const W xf = xfr[0], u = ur[0];
     const W aw = plant_wheel_acc(c, s, xf), tlr = plant_tire_load_ratio(c, s, xf), d = s.stroke();
     return {t,           lane(xf, l),  lane(s.xb, l), lane(s.vb, l), lane(s.xw, l),  lane(s.vw, l), lane(s.fa, l),
-            lane(d, l),  lane(ab, l),  lane(aw, l),   lane(u, l),    lane(tlr, l),   label,         mode};
+            lane(d, l),  lane(ab, l),  lane(aw, l),   lane(u, l),    lane(tlr, l),   label,         mode(0)};
   }
 };
 

@@ -187,8 +187,7 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
         std::ostringstream ex;
         ex << std::setprecision(7);
         for (const PsdPoint& p : sim.psd) ex << "psd," << c.index << ',' << p.frequency_hz << ',' << p.density << '\n';
-        if (st.trace)
-          for (const auto& tr : sim.trace.rows) ex << "trace," << c.index << ',' << trace_csv_row(tr, 7) << '\n';
+        if (st.trace) sim.trace.write_rows(ex, "trace," + std::to_string(c.index) + ",", 7);
         extra_text = ex.str();
       }
       metrics = metric_columns_row(r.result.metrics, layout);
@@ -249,7 +248,9 @@ StageOutcome run_simulate(StageContext& cx, const StudyStage& st, const std::str
       }
     std::ostringstream ps, ts;
     ps << "case,frequency_hz,psd_m2_s4_per_hz\n";
-    ts << "case," << trace_csv_header() << '\n';
+    Trace of_layout;
+    of_layout.layout = layout;
+    ts << "case," << of_layout.csv_header() << '\n';
     for (const auto& e : extras) {
       std::stringstream ss(e);
       for (std::string line; std::getline(ss, line);) {

@@ -16,8 +16,8 @@ SimulatedRun simulate_run(ScenarioConfig cfg, const std::optional<DesignModel>& 
   out.run = run_scenario(cfg, traced ? &out.trace : nullptr, design);
   if (extras.psd) {
     std::vector<double> acc;
-    for (const auto& tr : out.trace.rows)
-      if (tr.t >= cfg.simulation.settle_time) acc.push_back(tr.body_acc);
+    for (const auto& [t, a] : out.trace.comfort())
+      if (t >= cfg.simulation.settle_time) acc.push_back(a);
     const double fs = 1.0 / (cfg.simulation.dt * cfg.simulation.trace_decimation);
     if (acc.size() >= 512) {
       const Psd psd = welch_psd(acc, fs, 512);
