@@ -13,7 +13,7 @@ import csv
 import os
 import sys
 
-STAGES = ["passive", "skyhook", "hosm", "hosm_half", "raisc", "raisc_no_axle_preview"]
+STAGES = ["passive", "skyhook", "lqr", "car_lqr", "hosm", "hosm_half", "raisc", "raisc_no_axle_preview"]
 
 
 def main():

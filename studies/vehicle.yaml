@@ -2,7 +2,8 @@
 # four corners are the paper's quarter car (the body's masses and
 # inertias documented there), the left and right tracks independent
 # realisations. Every design runs at each corner on that corner's
-# measurements, its gains tuned by the same PSO on the full car (objective
+# measurements (the whole-vehicle LQR car_lqr on the whole car's state, the
+# reference), its gains tuned by the same PSO on the full car (objective
 # the ISO 2631-1 vibration total value over 8 road realisations, every
 # corner's constraints met on each of them: docs/tuning.md "Robust
 # tuning"; one road let HOSM-NSTSM's sets fail on held-out roads); RAISC
@@ -32,9 +33,13 @@ profiles:
     stages:
       tune_hosm: {tune: {swarm: 6, iterations: 3, realisations: 1, held_out: 0}}
       tune_skyhook: {tune: {swarm: 6, iterations: 3, realisations: 1, held_out: 0}}
+      tune_lqr: {tune: {swarm: 6, iterations: 3, realisations: 1, held_out: 0}}
+      tune_car_lqr: {tune: {swarm: 6, iterations: 3, realisations: 1, held_out: 0}}
       classifier: {classifier: {test_duration: 6, validation_segment: 3}}
       passive: {sweep: {replicates: 2}}
       skyhook: {sweep: {replicates: 2}}
+      lqr: {sweep: {replicates: 2}}
+      car_lqr: {sweep: {replicates: 2}}
       hosm: {sweep: {replicates: 2}}
       raisc: {sweep: {replicates: 2}}
       raisc_no_axle_preview: {sweep: {replicates: 2}}
@@ -43,6 +48,11 @@ stages:
   - {name: tune_hosm, kind: tune, set: {controller.type: hosm},
      tune: {roads: [A, B, C], swarm: 12, iterations: 25, realisations: 8, objective: vibration_total_value, held_out: 3}}
   - {name: tune_skyhook, kind: tune, set: {controller.type: skyhook},
+     tune: {roads: [A, B, C], swarm: 12, iterations: 25, realisations: 8, objective: vibration_total_value, held_out: 3}}
+  - {name: tune_lqr, kind: tune, set: {controller.type: lqr},
+     tune: {roads: [A, B, C], swarm: 12, iterations: 25, realisations: 8, objective: vibration_total_value, held_out: 3}}
+  # The whole-vehicle LQR: every corner's force from the whole car's state.
+  - {name: tune_car_lqr, kind: tune, set: {controller.type: car_lqr},
      tune: {roads: [A, B, C], swarm: 12, iterations: 25, realisations: 8, objective: vibration_total_value, held_out: 3}}
   # The road classifier per axle: the model-based iso_psd on the front
   # corner's quarter car (RAISC's classifier reads a corner).
@@ -57,6 +67,8 @@ stages:
       replicates: 20
     summary: true
   - {name: skyhook, gains_from: tune_skyhook, seed_stage: passive, compare_to: passive, sweep: *roads, summary: true}
+  - {name: lqr, gains_from: tune_lqr, seed_stage: passive, compare_to: passive, sweep: *roads, summary: true}
+  - {name: car_lqr, gains_from: tune_car_lqr, seed_stage: passive, compare_to: passive, sweep: *roads, summary: true}
   - {name: hosm, gains_from: tune_hosm, seed_stage: passive, compare_to: passive, sweep: *roads, summary: true}
   - {name: raisc, gains_from: tune_hosm, classifier_from: classifier, seed_stage: passive, compare_to: passive,
      sweep: *roads, summary: true}

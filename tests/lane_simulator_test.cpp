@@ -21,6 +21,8 @@
 #include "core/control/ann.hpp"
 #include "core/simd/lanes.hpp"
 
+#include "core/control/controller_registry.hpp"
+
 using namespace raisc;
 
 namespace {
@@ -67,6 +69,8 @@ ScenarioConfig base(const std::string& controller, const std::string& road_class
   c.simulation.duration = 2.0;
   c.simulation.settle_time = 0.5;
   c.simulation.seed = seed;
+  // A design of the whole car (car_lqr) runs on the full car.
+  if (controller_kind(controller).whole_car) c.vehicle.layout = VehicleLayout::full;
   if (controller == "raisc") {
     c.controller.raisc.database = std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml";
     c.controller.raisc.classifier = std::string(RAISC_SOURCE_DIR) + "/results/paper/classifier_iso_psd.yaml";

@@ -15,6 +15,8 @@
 #include "core/scenario/metric_columns.hpp"
 #include "core/scenario/run_scenario.hpp"
 
+#include "core/control/controller_registry.hpp"
+
 using namespace raisc;
 
 namespace {
@@ -26,6 +28,8 @@ ScenarioConfig accuracy_case(const std::string& controller, const std::string& r
   c.simulation.duration = 10.0;
   c.simulation.seed = 7;
   c.simulation.dt = SimulationParams{}.dt / dt_divisor;
+  // A design of the whole car (car_lqr) runs on the full car.
+  if (controller_kind(controller).whole_car) c.vehicle.layout = VehicleLayout::full;
   if (controller == "raisc") {
     c.controller.raisc.database = std::string(RAISC_SOURCE_DIR) + "/studies/gains/paper_table2.yaml";
     c.controller.raisc.classifier = std::string(RAISC_SOURCE_DIR) + "/results/paper/classifier_iso_psd.yaml";

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "core/control/car_lqr.hpp"
+#include "core/model/car_model.hpp"
 #include "core/model/linear_car_response.hpp"
 #include "core/model/linear_passive_response.hpp"
 #include "core/random/rng.hpp"
@@ -331,4 +333,84 @@ TEST_CASE("vehicle: a full car's trace names every corner and agrees with its me
   std::string first;
   std::getline(std::istringstream(os.str()), first);
   CHECK(first == header);
+}
+
+TEST_CASE("vehicle: car_lqr's linear model is the plant's equations (k_n = 0) in its design state", "[vehicle][lqr]") {
+  for (const VehicleLayout l : {VehicleLayout::half, VehicleLayout::full}) {
+    VehicleParams v;
+    v.layout = l;
+    v.car.front.spring_cubic = v.car.rear.spring_cubic = 0.0;
+    v.car.full.anti_roll_rear = 5000.0;
+    const LinearCar lc = linear_car(v);
+    const int nc = lc.corners, nb = lc.modes, n = lc.size();
+    auto check = [&](const auto& model) {
+      const auto& c = model.coeffs();
+      using S = std::decay_t<decltype(c)>;
+      constexpr int N = sizeof(S::x) / sizeof(double);
+      CarStateT<double, N> s;
+      s.z = 0.01, s.vz = -0.2, s.th = 0.003, s.vth = 0.05, s.vph = -0.04;
+      if (N == 4) s.ph = -0.002;
+      std::array<double, N> xr{}, u{};
+      for (int i = 0; i < N; ++i) s.xw[i] = 0.002 * (i + 1), s.vw[i] = 0.1 * (i - 1.5), s.fa[i] = 100.0 * (i + 1);
+      // A planar road under the wheels (the design's assumption): x_r = J r.
+      const double r[3] = {0.004, -0.001, 0.0015};
+      for (int i = 0; i < N; ++i) xr[i] = r[0] + c.x[i] * r[1] + (N == 4 ? c.y[i] * r[2] : 0.0);
+      const CarStateT<double, N> ds = car_derivative<true>(c, s, xr, u);
+      const CarAccT<double, N> acc = car_acc<true>(c, s, xr);
+      Eigen::VectorXd x(n), f(nc), xdot(n);
+      Eigen::VectorXd d(nc), e(nc);
+      for (int i = 0; i < nc; ++i) d(i) = car_stroke(c, s, i), e(i) = s.xw[i] - xr[i], f(i) = s.fa[i];
+      x.segment(0, nc) = d;
+      x.segment(nc, nb) = lc.P * (d + e);
+      x(nc + nb) = s.vz, x(nc + nb + 1) = s.vth;
+      if (nb == 3) x(nc + nb + 2) = s.vph;
+      for (int i = 0; i < nc; ++i) x(nc + 2 * nb + i) = s.vw[i];
+      for (int i = 0; i < nc; ++i) xdot(i) = car_body_vel(c, s, i) - s.vw[i];
+      xdot(nc) = s.vz, xdot(nc + 1) = s.vth;
+      if (nb == 3) xdot(nc + 2) = s.vph;
+      xdot(nc + nb) = acc.z, xdot(nc + nb + 1) = acc.th;
+      if (nb == 3) xdot(nc + nb + 2) = acc.ph;
+      for (int i = 0; i < nc; ++i) xdot(nc + 2 * nb + i) = ds.vw[i];
+      const Eigen::VectorXd lin = lc.A * x + lc.B * f;  // the road at rest: no G term
+      INFO(to_string(l) << "\n" << lin.transpose() << "\n" << xdot.transpose());
+      CHECK((lin - xdot).norm() < 1e-9 * (1.0 + xdot.norm()));
+    };
+    if (l == VehicleLayout::half) check(CarModel<2>(v, ActuatorParams{}));
+    else check(CarModel<4>(v, ActuatorParams{}));
+  }
+}
+
+TEST_CASE("vehicle: car_lqr with ideal forces lowers the heave, and the force loop realises its exact answer", "[vehicle][lqr]") {
+  for (const VehicleLayout l : {VehicleLayout::half, VehicleLayout::full}) {
+    // The linear car on one road under both tracks (a plane under the
+    // wheels: the design model is exact), class B, 40 km/h, 300 s.
+    ScenarioConfig cfg = linear_car(l);
+    cfg.controller.type = "car_lqr";
+    cfg.simulation.dt = 1e-4;
+    cfg.simulation.control_period = 2e-4;
+    cfg.simulation.duration = 120.0;
+    const ScenarioRun run = run_scenario(cfg);
+    REQUIRE(run.result.status == SimStatus::ok);
+    std::vector<double> lead;
+    for (int i = 0; i < corner_count(l); ++i) lead.push_back(cfg.vehicle.car.lead_time(l, i, cfg.road.speed()));
+    const Eigen::MatrixXd k = car_lqr_gain(cfg.vehicle, cfg.controller.lqr);
+    const CarRms ideal = car_state_feedback_rms(cfg.vehicle, k, track(cfg, run.road_seed), lead);
+    const CarRms passive = car_state_feedback_rms(cfg.vehicle, Eigen::MatrixXd::Zero(k.rows(), k.cols()),
+                                                  track(cfg, run.road_seed), lead);
+    const CarRms open_loop = exact(cfg, run.road_seed);  // the passive car's answer, another way
+    CHECK(passive.heave_acc == Approx(open_loop.heave_acc).epsilon(1e-9));
+    CHECK(passive.stroke[0] == Approx(open_loop.stroke[0]).epsilon(1e-9));
+    const Metrics& m = run.result.metrics;
+    INFO(to_string(l) << ": heave sim " << m.rms_heave_acc << " ideal force " << ideal.heave_acc << " passive "
+                      << passive.heave_acc << "; pitch sim " << m.rms_pitch_acc << " ideal " << ideal.pitch_acc
+                      << "; stroke0 sim " << m.corner[0].rms_stroke << " ideal " << ideal.stroke[0] << "; force0 sim "
+                      << m.corner[0].rms_force << " ideal " << ideal.force[0]);
+    CHECK(ideal.heave_acc < passive.heave_acc);
+    // Through the hydraulic force loop the simulated car is held to the
+    // ideal-force answer within 10 % (measured gaps in docs/vehicle.md).
+    CHECK(m.rms_heave_acc == Approx(ideal.heave_acc).epsilon(0.10));
+    CHECK(m.rms_pitch_acc == Approx(ideal.pitch_acc).epsilon(0.10));
+    CHECK(m.corner[0].rms_stroke == Approx(ideal.stroke[0]).epsilon(0.10));
+    CHECK(m.corner[0].rms_force == Approx(ideal.force[0]).epsilon(0.10));
+  }
 }

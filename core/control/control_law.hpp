@@ -51,6 +51,10 @@ class LawLanes {
   /// A law that follows the corner ahead takes it (RAISC with
   /// controller.axle_preview); others ignore it.
   virtual void lead(int /*lane*/, int /*mode*/) {}
+  /// Every corner's input this sample (the loop's corner order) before
+  /// command(), `self` this law's corner: a design of the whole car
+  /// (car_lqr) reads the others' too; a corner's design ignores it.
+  virtual void car(std::span<const LawInput<W>> /*corners*/, int /*self*/) {}
 };
 
 

@@ -1,5 +1,7 @@
 #include "core/control/controller_registry.hpp"
 
+#include "core/control/car_lqr.hpp"
+
 #include "core/config/config_error.hpp"
 #include "core/control/fixed_command.hpp"
 
@@ -92,6 +94,12 @@ std::vector<ControllerKind> build() {
       "lqr", "LQR full-state feedback on the linearised quarter car (ideal force actuator)", &ControllerConfig::lqr,
       [](const LqrParams& p, const DesignModel& d) { return make_lqr_controller(p, d.vehicle, d.actuator); },
       {"stroke", "stroke_rate", "body_vel", "wheel_vel", "tire_deflection", "force"}));
+  v.push_back(tuned_design(
+      "car_lqr", "whole-vehicle LQR of the half or full car: every corner's force from the whole car's state (lqr's weights)",
+      &ControllerConfig::lqr,
+      [](const LqrParams& p, const DesignModel& d) { return make_car_lqr_controller(p, d.vehicle, d.actuator); },
+      {"stroke", "stroke_rate", "body_vel", "wheel_vel", "tire_deflection", "force"}));
+  v.back().whole_car = true;
   {
     ControllerKind k;
     k.name = "raisc";

@@ -35,6 +35,10 @@ struct ControllerKind {
   std::function<std::vector<std::string>(const ControllerConfig&)> needs;  ///< Measurement channels
   std::function<std::unique_ptr<Controller>(const ControllerConfig&, const DesignModel&, const ControllerData&)> make;
   bool reads_files = false;  ///< needs ControllerData (controller.database, controller.classifier)
+  /// A design of the whole half or full car (car_lqr): built once on the
+  /// vehicle and run at every corner; else each axle's corners get a design
+  /// on their quarter car.
+  bool whole_car = false;
 };
 
 /// Every design, in the order `raisc keys` lists them.

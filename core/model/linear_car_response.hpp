@@ -28,6 +28,7 @@ struct CarRms {
   std::vector<double> stroke;           ///< per corner [m]
   std::vector<double> tire_load_ratio;  ///< per corner, against its own static load [-]
   std::vector<double> body_acc;         ///< the body over each corner [m/s^2]
+  std::vector<double> force;            ///< per corner, under state feedback (car_state_feedback_rms) [N]
 };
 
 /// `tracks[k]`: the harmonics of track k (all on one frequency grid;

@@ -332,12 +332,15 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     if constexpr (kActuator) {
       if (control_in-- == 0) {
         control_in = every - 1;
+        // What each corner's law reads: the ideal suite's measurement
+        // (measure_plant) of the lanes' state, the lanes' estimates, or each
+        // live lane's own; every corner's first (a design of the whole car
+        // reads them all: LawLanes::car), then the commands.
+        std::array<LawInput<W>, K> view;
         for (int k = 0; k < K; ++k) {
           const auto uk = static_cast<std::size_t>(k);
-          // What corner k's law reads: the ideal suite's measurement
-          // (measure_plant) of the lanes' state, the lanes' estimates, or
-          // each live lane's own.
-          LawInput<W> in = Plant::true_view(c, s, xf0, k, !measured_lanes);
+          LawInput<W>& in = view[uk];
+          in = Plant::true_view(c, s, xf0, k, !measured_lanes);
           if constexpr (L > 1) if (est[uk]) {
             // The readings by channel: the lanes' sensors on measure_plant's
             // true values in lanes, or (a Kalman filter's only) each live lane's own bank.
@@ -366,6 +369,11 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
                 set_lane<LawInput, W>(in, l, law_input(m));
               }
           }
+        }
+        for (int k = 0; k < K; ++k) {
+          const auto uk = static_cast<std::size_t>(k);
+          const LawInput<W>& in = view[uk];
+          if constexpr (K > 1) law[uk]->car(view, k);
           if (relay[uk])
             for (int l = 0; l < L; ++l) {
               const int m = relay[uk]->pass(l, samples, law[static_cast<std::size_t>(Plant::ahead(k))]->mode(l));

@@ -10,6 +10,7 @@
 #include "core/config/config_error.hpp"
 #include "core/road/road_config.hpp"
 #include "core/io/csv_row.hpp"
+#include "core/control/controller_registry.hpp"
 #include "core/scenario/controller_data.hpp"
 #include "core/scenario/closed_loop.hpp"
 #include "core/scenario/metric_columns.hpp"
@@ -46,18 +47,24 @@ void prepare_car(const ScenarioConfig& cfg, const DesignModel& model, PreparedRu
   }
   // Each axle's controller is designed on its corners' quarter car (the
   // design model's, VehicleParams::corner_car).
+  // A design of the whole car is built once on the vehicle and runs at
+  // every corner.
   const int rear = corner_count(l) / 2;
   DesignModel front_model{model.vehicle.corner_car(0), model.actuator, model.speed};
   DesignModel rear_model{model.vehicle.corner_car(rear), model.actuator, model.speed};
-  p.controller = make_scenario_controller(cfg.controller, front_model);
-  p.rear_controller = make_scenario_controller(cfg.controller, rear_model);
+  if (controller_kind(cfg.controller.type).whole_car) {
+    p.controller = make_scenario_controller(cfg.controller, model);
+  } else {
+    p.controller = make_scenario_controller(cfg.controller, front_model);
+    p.rear_controller = make_scenario_controller(cfg.controller, rear_model);
+  }
   for (int i = 0; i < corner_count(l); ++i) {
     CornerSetup c;
     const bool front = CarParams::is_front(l, i);
     const bool left = l != VehicleLayout::full || i % 2 == 0;
     c.road = left ? p.road.get() : right;
     c.lead = cfg.vehicle.car.lead_time(l, i, cfg.road.speed());
-    c.controller = front ? p.controller.get() : p.rear_controller.get();
+    c.controller = front || !p.rear_controller ? p.controller.get() : p.rear_controller.get();
     c.estimator_model = (front ? front_model : rear_model).vehicle;
     c.sensor_seed = derive_seed(p.run.sensor_seed, "corner", static_cast<std::uint64_t>(i));
     su.corners.push_back(std::move(c));
