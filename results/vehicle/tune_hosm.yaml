@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study vehicle, stage tune_hosm
 provenance:
-  stage_hash: 5cfa2351c4f4c4a7
+  stage_hash: 73666d427230015d
   tune_seed: 10860861529239848267
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: skyhook
 description: tuned by study vehicle, stage tune_skyhook
 provenance:
-  stage_hash: bc2280e00a950cfb
+  stage_hash: 7b68cbd7f62164f9
   tune_seed: 8862728276617637298
   optimizer: pso
 sets:
