@@ -22,6 +22,7 @@
 #include "core/scenario/run_scenario.hpp"
 #include "core/scenario/yaml_config.hpp"
 #include "core/signal/wk_weighting.hpp"
+#include "optimize/tuning/tuning_problem.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 using namespace raisc;
@@ -413,4 +414,31 @@ TEST_CASE("vehicle: car_lqr with ideal forces lowers the heave, and the force lo
     CHECK(m.corner[0].rms_stroke == Approx(ideal.stroke[0]).epsilon(0.10));
     CHECK(m.corner[0].rms_force == Approx(ideal.force[0]).epsilon(0.10));
   }
+}
+
+TEST_CASE("vehicle: the toolchain's quarter-car-only parts refuse a car, the rest take it", "[vehicle][cli]") {
+  // Robust tuning's sprung-mass scatter moves a car's body (its mass and
+  // inertias), the controller staying designed on the nominal car.
+  ScenarioConfig cfg;
+  cfg.vehicle.layout = VehicleLayout::full;
+  const Realisation r = realisation_of(cfg, 7, 0.2);
+  const double f = realisation_mass_factor(7, 0.2);
+  REQUIRE(f != 1.0);
+  CHECK(r.cfg.vehicle.car.full.sprung_mass == cfg.vehicle.car.full.sprung_mass * f);
+  CHECK(r.cfg.vehicle.car.full.roll_inertia == cfg.vehicle.car.full.roll_inertia * f);
+  REQUIRE(r.design);
+  CHECK(r.design->vehicle.car.full.sprung_mass == cfg.vehicle.car.full.sprung_mass);
+  // The closed forms of the quarter car are refused, not silently used.
+  const fs::path dir = test::scratch("vehicle_layout_test");
+  const Cli h2 = raisc_cli("pareto --model h2 --road B --set vehicle.layout=full --objectives "
+                           "rms_body_acc,sigma3_tire_load_ratio --out " + (dir / "never_h2.csv").string());
+  CHECK(h2.code == 2);
+  CHECK_THAT(h2.out, Catch::Contains("quarter car's closed form"));
+  CHECK_FALSE(fs::exists(dir / "never_h2.csv"));
+  const Cli ps = raisc_cli("passive-study --set vehicle.layout=half --out " + (dir / "never_ps.csv").string());
+  CHECK(ps.code == 2);
+  CHECK_FALSE(fs::exists(dir / "never_ps.csv"));
+  const Cli tr = raisc_cli("simulate --controller car_lqr --duration 2 --metrics " + (dir / "never_q.csv").string());
+  CHECK(tr.code == 2);
+  CHECK_THAT(tr.out, Catch::Contains("set vehicle.layout half or full"));
 }

@@ -27,6 +27,10 @@ H2ReferenceProblem::H2ReferenceProblem(const ScenarioConfig& base, std::vector<s
   if (auto e = h2_objectives_rule(objectives_); !e.empty()) throw ConfigError("pareto objectives: " + e);
   if (base.road.type != "iso")
     throw ConfigError("road.type = " + base.road.type + ": the h2 reference front needs an ISO road (road.type: iso)");
+  if (base.vehicle.layout != VehicleLayout::quarter)
+    throw ConfigError(std::string("vehicle.layout = ") + to_string(base.vehicle.layout) +
+                      ": the h2 reference front is the quarter car's closed form; a half or full car's is not built "
+                      "(docs/vehicle.md)");
   Rng phases(0);  // the variances do not depend on them
   road_ = iso8608_harmonics(harmonic_spec(base.road, base.road.road_class.at(0)), phases);
   kept_ = kept_limits(objectives_);

@@ -27,7 +27,13 @@ Realisation realisation_of(ScenarioConfig cfg, std::uint64_t seed, double scatte
   cfg.simulation.seed = seed;
   if (scatter == 0.0) return {std::move(cfg), std::nullopt};
   const DesignModel nominal{cfg.vehicle, cfg.actuator};
-  cfg.vehicle.sprung_mass *= realisation_mass_factor(seed, scatter);
+  const double f = realisation_mass_factor(seed, scatter);
+  if (cfg.vehicle.layout == VehicleLayout::quarter) {
+    cfg.vehicle.sprung_mass *= f;
+  } else {  // a half or full car: the body's mass and, as a load spread like the body, its inertias
+    CarBody& b = cfg.vehicle.car.body(cfg.vehicle.layout);
+    b.sprung_mass *= f, b.pitch_inertia *= f, b.roll_inertia *= f;
+  }
   return {std::move(cfg), nominal};
 }
 

@@ -224,7 +224,9 @@ void add_classify(CLI::App& app, int& /*exit_code*/) {
       so.config_file = o->config;
       ConfigSources src;
       const ScenarioConfig c = so.resolve(src);
-      m = iso_psd_model(c.vehicle.sprung_mass, c.vehicle.unsprung_mass, c.vehicle.tire_stiffness);
+      // A half or full car's classifier reads its front corner (docs/vehicle.md).
+      const VehicleParams q = c.vehicle.corner_car(0);
+      m = iso_psd_model(q.sprung_mass, q.unsprung_mass, q.tire_stiffness);
     }
     const bool iso = m.method == "iso_psd";
     std::string column = o->column;

@@ -21,6 +21,7 @@
 #include "core/scenario/run_scenario.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "core/config/work_limits.hpp"
+#include "core/config/config_error.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/provenance.hpp"
 #include "studies/workflow/paper_reference.hpp"
@@ -55,6 +56,10 @@ void add_passive_study(CLI::App& app, int& exit_code) {
   cmd->callback([opt, &exit_code] {
     ConfigSources src;
     const ScenarioConfig base = opt->scenario.resolve(src);
+    if (base.vehicle.layout != VehicleLayout::quarter)
+      throw ConfigError(std::string("vehicle.layout = ") + to_string(base.vehicle.layout) +
+                        ": passive-study is the paper's quarter car beside its exact answer and the paper's; a half or "
+                        "full car's passive runs are a simulate stage (studies/vehicle.yaml)");
     const std::vector<std::string> roads = {"A", "B", "C", "All"};
     const int k = opt->realisations;
     // Every case and its seed fixed on the main thread, results by index:
