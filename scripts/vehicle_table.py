@@ -13,7 +13,8 @@ import csv
 import os
 import sys
 
-STAGES = ["passive", "skyhook", "lqr", "car_lqr", "hosm", "hosm_half", "raisc", "raisc_no_axle_preview"]
+STAGES = ["passive", "skyhook", "lqr", "car_lqr", "hosm", "hosm_half", "raisc", "raisc_no_axle_preview",
+          "passive_half", "raisc_half", "raisc_half_no_axle_preview"]
 
 
 def main():

@@ -44,6 +44,10 @@ profiles:
       raisc: {sweep: {replicates: 2}}
       raisc_no_axle_preview: {sweep: {replicates: 2}}
       hosm_half: {sweep: {replicates: 2}}
+      tune_hosm_half: {tune: {swarm: 6, iterations: 3, realisations: 1, held_out: 0}}
+      passive_half: {sweep: {replicates: 2}}
+      raisc_half: {sweep: {replicates: 2}}
+      raisc_half_no_axle_preview: {sweep: {replicates: 2}}
 stages:
   - {name: tune_hosm, kind: tune, set: {controller.type: hosm},
      tune: {roads: [A, B, C], swarm: 12, iterations: 25, realisations: 8, objective: vibration_total_value, held_out: 3}}
@@ -79,3 +83,14 @@ stages:
   # between the corners) on the same roads' left track: where the full car's
   # per-corner design loses its robustness (docs/vehicle.md).
   - {name: hosm_half, gains_from: tune_hosm, seed_stage: passive, set: {vehicle.layout: half}, sweep: *roads, summary: true}
+  # RAISC on the half car, where the per-corner design holds: HOSM-NSTSM
+  # tuned on the half car, the wheelbase-early switch against none.
+  - {name: tune_hosm_half, kind: tune, set: {controller.type: hosm, vehicle.layout: half},
+     tune: {roads: [A, B, C], swarm: 12, iterations: 25, realisations: 8, objective: vibration_total_value, held_out: 3}}
+  - {name: passive_half, set: {controller.type: passive, vehicle.layout: half}, seed_stage: passive, sweep: *roads,
+     summary: true}
+  - {name: raisc_half, gains_from: tune_hosm_half, classifier_from: classifier, seed_stage: passive,
+     compare_to: passive_half, set: {controller.type: raisc, vehicle.layout: half}, sweep: *roads, summary: true}
+  - {name: raisc_half_no_axle_preview, gains_from: tune_hosm_half, classifier_from: classifier, seed_stage: passive,
+     compare_to: passive_half, set: {controller.type: raisc, vehicle.layout: half, controller.axle_preview: false},
+     sweep: *roads, summary: true}

@@ -29,7 +29,7 @@ classes:
   - G
   - H
 provenance:
-  stage_hash: b0b473251eec0c23
+  stage_hash: 5adbcce23dfa4359
   classifier_seed: 10833646515823198703
   road_seeds:
     test-A-A: 9440691156540317396

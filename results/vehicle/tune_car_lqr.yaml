@@ -2,7 +2,7 @@ raisc: controller_database
 controller: car_lqr
 description: tuned by study vehicle, stage tune_car_lqr
 provenance:
-  stage_hash: 929874bd474ee379
+  stage_hash: 25bd5443cb70941c
   tune_seed: 967248861727597641
   optimizer: pso
 sets:

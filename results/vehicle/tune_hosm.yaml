@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study vehicle, stage tune_hosm
 provenance:
-  stage_hash: 73666d427230015d
+  stage_hash: 91b84779d2027128
   tune_seed: 10860861529239848267
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: lqr
 description: tuned by study vehicle, stage tune_lqr
 provenance:
-  stage_hash: 15ad093be332efa1
+  stage_hash: c1a2d62c3c5bd3c4
   tune_seed: 16338865131727172878
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: skyhook
 description: tuned by study vehicle, stage tune_skyhook
 provenance:
-  stage_hash: 7b68cbd7f62164f9
+  stage_hash: 0e8dab5e7a43159c
   tune_seed: 8862728276617637298
   optimizer: pso
 sets:
