@@ -199,7 +199,10 @@ TEST_CASE("measured road profile from CSV", "[road][csv]") {
   CHECK_THROWS_WITH(read_road_profile_csv(bad_nan), Catch::Contains("nan.csv:3:2") && Catch::Contains("finite number"));
   const auto bad_cols = write("cols.csv", "distance,elevation\n0,0\n1\n");
   CHECK_THROWS_WITH(read_road_profile_csv(bad_cols), Catch::Contains("cols.csv:3") && Catch::Contains("fields"));
-  const auto three = write("three.csv", "0,0,0\n1,1,1\n");
-  CHECK_THROWS_WITH(read_road_profile_csv(three), Catch::Contains("expected 2"));
+  const auto three = write("three.csv", "0,0,0.5\n1,1,1.5\n");  // a two-track profile: distance, left, right
+  CHECK(read_road_profile_csv(three).right == std::vector<double>{0.5, 1.5});
+  CHECK(read_road_profile_csv(three).elevation == std::vector<double>{0.0, 1.0});
+  const auto four = write("four.csv", "0,0,0,0\n1,1,1,1\n");
+  CHECK_THROWS_WITH(read_road_profile_csv(four), Catch::Contains("expected 2") && Catch::Contains("or 3"));
   CHECK_THROWS_WITH(read_road_profile_csv((dir / "missing.csv").string()), Catch::Contains("cannot open"));
 }

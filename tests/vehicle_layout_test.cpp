@@ -442,3 +442,37 @@ TEST_CASE("vehicle: the toolchain's quarter-car-only parts refuse a car, the res
   CHECK(tr.code == 2);
   CHECK_THAT(tr.out, Catch::Contains("set vehicle.layout half or full"));
 }
+
+TEST_CASE("vehicle: a two-track profile gives the full car its left and right tracks", "[vehicle][road]") {
+  const fs::path dir = test::scratch("vehicle_layout_test");
+  auto write = [&](const std::string& name, bool two, double right_scale) {
+    std::ofstream f(dir / name);
+    f << (two ? "distance_m,left_m,right_m\n" : "distance_m,elevation_m\n");
+    for (int i = 0; i <= 4000; ++i) {
+      const double d = 0.05 * i, z = 0.01 * std::sin(0.7 * d) + 0.004 * std::sin(5.3 * d);
+      f << d << ',' << z;
+      if (two) f << ',' << right_scale * z;
+      f << '\n';
+    }
+    return (dir / name).string();
+  };
+  ScenarioConfig cfg;
+  cfg.vehicle.layout = VehicleLayout::full;
+  cfg.road.type = "profile";
+  cfg.simulation.duration = 5.0;
+  cfg.simulation.settle_time = 0.5;
+  // Right = left: the same run as one track under both wheels, bit for bit.
+  cfg.road.profile = write("one.csv", false, 1.0);
+  const Metrics one = run_scenario(cfg).result.metrics;
+  cfg.road.profile = write("same.csv", true, 1.0);
+  cfg.road.track_coherence = "independent";
+  const Metrics same = run_scenario(cfg).result.metrics;
+  CHECK(same == one);
+  CHECK(one.rms_roll_acc == 0.0);
+  // A right track of its own rolls the body.
+  cfg.road.profile = write("two.csv", true, 0.3);
+  CHECK(run_scenario(cfg).result.metrics.rms_roll_acc > 0.01);
+  // Independent tracks from a one-track profile: refused, naming the file.
+  cfg.road.profile = (dir / "one.csv").string();
+  CHECK_THROWS_WITH(run_scenario(cfg), Catch::Contains("one.csv") && Catch::Contains("two-track profile"));
+}

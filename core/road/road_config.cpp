@@ -80,11 +80,11 @@ std::string RoadConfig::validate() const {
 
 RoadProfile read_road_profile_csv(const std::string& path) {
   NumericCsv csv = read_numeric_csv(path);
-  if (csv.columns.size() != 2)
+  if (csv.columns.size() != 2 && csv.columns.size() != 3)
     throw ConfigError(path + ": " + std::to_string(csv.columns.size()) +
-                      " columns, expected 2 (distance in m, elevation in m)");
+                      " columns, expected 2 (distance in m, elevation in m) or 3 (distance, left, right in m)");
   if (csv.rows() < 2) throw ConfigError(path + ": needs at least 2 rows (distance, elevation)");
-  RoadProfile p{csv.columns[0], csv.columns[1]};
+  RoadProfile p{csv.columns[0], csv.columns[1], csv.columns.size() == 3 ? csv.columns[2] : std::vector<double>{}};
   for (std::size_t i = 1; i < p.distance.size(); ++i)
     if (!(p.distance[i] > p.distance[i - 1]))
       throw ConfigError(path + ":" + std::to_string(csv.line_of_row[i]) + ": distance " +
@@ -93,8 +93,9 @@ RoadProfile read_road_profile_csv(const std::string& path) {
   return p;
 }
 
-RoadSignal make_road(const RoadConfig& c, double duration, std::uint64_t seed) {
+RoadSignal make_road(const RoadConfig& c, double duration, std::uint64_t seed_in, int track) {
   if (auto e = c.validate(); !e.empty()) throw ConfigError(e);
+  const std::uint64_t seed = track == 0 ? seed_in : derive_seed(seed_in, "right track");
   RoadSignal r;
   r.dt = 1.0 / c.sample_rate;
   // Two samples beyond the end so interpolation at t = duration is interior.
@@ -134,6 +135,10 @@ RoadSignal make_road(const RoadConfig& c, double duration, std::uint64_t seed) {
     }
   } else {
     const RoadProfile p = read_road_profile_csv(c.profile);
+    if (track != 0 && p.right.empty())
+      throw ConfigError(c.profile + ": one track (distance, elevation): road.track_coherence = independent on a "
+                        "profile needs a two-track profile (distance, left, right)");
+    const std::vector<double>& z = track == 0 ? p.elevation : p.right;
     const double v = c.speed();
     const double need = p.distance.front() + v * (duration + 2.0 * r.dt);
     if (p.distance.back() < need - 1e-9)
@@ -147,7 +152,7 @@ RoadSignal make_road(const RoadConfig& c, double duration, std::uint64_t seed) {
       const double d = p.distance.front() + v * r.dt * static_cast<double>(i);
       while (j + 2 < p.distance.size() && p.distance[j + 1] < d) ++j;
       const double w = std::clamp((d - p.distance[j]) / (p.distance[j + 1] - p.distance[j]), 0.0, 1.0);
-      r.x[i] = p.elevation[j] + w * (p.elevation[j + 1] - p.elevation[j]);
+      r.x[i] = z[j] + w * (z[j + 1] - z[j]);
     }
   }
   return r;

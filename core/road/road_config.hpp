@@ -53,13 +53,18 @@ HarmonicRoadSpec harmonic_spec(const RoadConfig& cfg, char cls);
 /// realisation are drawn from `seed` (segment k of a sequence uses
 /// derive_seed(seed, "segment", k)). Throws ConfigError on bad input (a
 /// profile file that cannot be read or is too short for the run).
-RoadSignal make_road(const RoadConfig& cfg, double duration, std::uint64_t seed);
+/// `track` 1 is a full car's independent right track: an ISO road's or a
+/// sequence's second realisation (its seed derive_seed(seed, "right track")),
+/// a profile's right column (ConfigError for a one-track profile).
+RoadSignal make_road(const RoadConfig& cfg, double duration, std::uint64_t seed, int track = 0);
 
-/// A measured profile: rows "distance,elevation" [m], strictly increasing
-/// distance, an optional header line. Errors name the file and line.
+/// A measured profile: rows "distance,elevation" [m], or "distance,left,right"
+/// for two tracks (a full car's), strictly increasing distance, an optional
+/// header line. Errors name the file and line.
 struct RoadProfile {
   std::vector<double> distance;
-  std::vector<double> elevation;
+  std::vector<double> elevation;  ///< the (left) track
+  std::vector<double> right;      ///< a two-track profile's right track, else empty
 };
 RoadProfile read_road_profile_csv(const std::string& path);
 

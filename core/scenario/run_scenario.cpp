@@ -41,8 +41,8 @@ void prepare_car(const ScenarioConfig& cfg, const DesignModel& model, PreparedRu
   su.full_car = p.full_car.get();
   const RoadSignal* right = p.road.get();
   if (l == VehicleLayout::full && cfg.road.track_coherence == "independent") {
-    p.right_road = std::make_shared<const RoadSignal>(make_road(cfg.road, cfg.simulation.duration + road_lead(cfg),
-                                                                derive_seed(p.run.road_seed, "right track")));
+    p.right_road =
+        std::make_shared<const RoadSignal>(make_road(cfg.road, cfg.simulation.duration + road_lead(cfg), p.run.road_seed, 1));
     right = p.right_road.get();
   }
   // Each axle's controller is designed on its corners' quarter car (the
