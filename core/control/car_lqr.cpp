@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/config/config_error.hpp"
+#include "core/signal/wk_weighting.hpp"
 
 namespace raisc {
 
@@ -60,10 +61,10 @@ LinearCar linear_car(const VehicleParams& v) {
   c.A.block(VB, 0, nb, n) = c.acc_x;
   c.B.block(VB, 0, nb, nc) = c.acc_f;
   // The wheels: m_w v_w' = F_s - F - K_t e, e = J m - d.
-  Eigen::MatrixXd e_x = Eigen::MatrixXd::Zero(nc, n);
-  e_x.block(0, M, nc, nb) = c.J;
-  e_x.block(0, D, nc, nc) = -I;
-  c.A.block(VW, 0, nc, n) = inv_mw * (fs_x - Kt * e_x);
+  c.tire_x = Eigen::MatrixXd::Zero(nc, n);
+  c.tire_x.block(0, M, nc, nb) = c.J;
+  c.tire_x.block(0, D, nc, nc) = -I;
+  c.A.block(VW, 0, nc, n) = inv_mw * (fs_x - Kt * c.tire_x);
   c.B.block(VW, 0, nc, nc) = -inv_mw;
   return c;
 }
@@ -73,16 +74,13 @@ Eigen::MatrixXd car_lqr_gain(const VehicleParams& v, const LqrParams& p) {
   const int n = c.size(), nc = c.corners, nb = c.modes;
   // The accelerations weighted as the vibration total value weighs them.
   Eigen::VectorXd wa(nb);
-  wa(0) = 1.0, wa(1) = 0.40 * 0.40;
-  if (nb == 3) wa(2) = 0.63 * 0.63;
+  wa(0) = 1.0, wa(1) = kIsoPitchFactor * kIsoPitchFactor;
+  if (nb == 3) wa(2) = kIsoRollFactor * kIsoRollFactor;
   const Eigen::MatrixXd Wa = wa.asDiagonal();
   Eigen::MatrixXd Q = c.acc_x.transpose() * Wa * c.acc_x;
   Q.block(0, 0, nc, nc) += (p.w_stroke / (0.08 * 0.08)) * Eigen::MatrixXd::Identity(nc, nc);
-  Eigen::MatrixXd e_x = Eigen::MatrixXd::Zero(nc, n);
-  e_x.block(0, nc, nc, nb) = c.J;
-  e_x.block(0, 0, nc, nc) = -Eigen::MatrixXd::Identity(nc, nc);
-  const Eigen::MatrixXd Sc = c.tire_load.asDiagonal();
-  Q += p.w_tire * (Sc * e_x).transpose() * (Sc * e_x);
+  const Eigen::MatrixXd sc_x = c.tire_load.asDiagonal() * c.tire_x;  // S_c per state
+  Q += p.w_tire * sc_x.transpose() * sc_x;
   const Eigen::MatrixXd Nx = c.acc_x.transpose() * Wa * c.acc_f;
   const Eigen::MatrixXd R = c.acc_f.transpose() * Wa * c.acc_f +
                             (p.w_force / (1500.0 * 1500.0)) * Eigen::MatrixXd::Identity(nc, nc);
@@ -130,12 +128,11 @@ CarRms car_state_feedback_rms(const VehicleParams& v, const Eigen::MatrixXd& k, 
     h2 += std::norm(a(0)) * a2, p2 += std::norm(a(1)) * a2;
     if (nb == 3) r2 += std::norm(a(2)) * a2;
     const Eigen::VectorXcd f = -(k.cast<C>() * x);
+    const Eigen::VectorXcd e = c.tire_x.cast<C>() * x;
     for (int i = 0; i < nc; ++i) {
       const auto ui = static_cast<std::size_t>(i);
-      C e = -x(i);  // e = J m - d
-      for (int r = 0; r < nb; ++r) e += c.J(i, r) * x(nc + r);
       s2[ui] += std::norm(x(i)) * a2;
-      t2[ui] += std::norm(e) * a2;
+      t2[ui] += std::norm(e(i)) * a2;
       f2[ui] += std::norm(f(i)) * a2;
     }
   }

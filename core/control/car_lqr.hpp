@@ -39,6 +39,7 @@ struct LinearCar {
   Eigen::MatrixXd J;                ///< N x nb: the body's displacement over each corner per mode
   Eigen::MatrixXd P;                ///< nb x N: (J'J)^-1 J'
   Eigen::MatrixXd acc_x, acc_f;     ///< the body's modal accelerations: acc_x x + acc_f F
+  Eigen::MatrixXd tire_x;           ///< N x n: the tyre deflections e = J m - d per state
   Eigen::VectorXd tire_load;        ///< k_t,i / F_st,i [1/m]
   int size() const { return 2 * corners + 2 * modes; }
 };

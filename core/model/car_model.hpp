@@ -72,6 +72,12 @@ RAISC_KERNEL T car_body_vel(const CarCoeffs<T, N>& c, const CarStateT<T, N>& s, 
   return vi;
 }
 
+/// Corner i's S_c = k_t |x_w - x_r| / F_st,i against its own static load [-].
+template <class T, int N>
+RAISC_KERNEL T car_tire_load_ratio(const CarCoeffs<T, N>& c, const CarStateT<T, N>& s, const CarRoads<T, N>& xr, int i) {
+  return simd::abs(s.xw[i] - xr[static_cast<std::size_t>(i)]) * c.kt_over_fst[i];
+}
+
 /// The accelerations of state s over the roads xr (V1-V4).
 template <bool kActuator, class T, int N>
 RAISC_KERNEL CarAccT<T, N> car_acc(const CarCoeffs<T, N>& c, const CarStateT<T, N>& s, const CarRoads<T, N>& xr) {

@@ -144,7 +144,7 @@ struct CarPlant {
     }
     for (int i = 0; i < N; ++i) {
       const W bi = body_acc_over(c, a, i), d = car_stroke(c, s, i);
-      const W tlr = simd::abs(s.xw[i] - xr[static_cast<std::size_t>(i)]) * c.kt_over_fst[i];
+      const W tlr = car_tire_load_ratio(c, s, xr, i);
       acc.bacc2[i] = acc.bacc2[i] + bi * bi;
       acc.stroke2[i] = acc.stroke2[i] + d * d;
       acc.force2[i] = acc.force2[i] + s.fa[i] * s.fa[i];
@@ -190,28 +190,26 @@ struct CarPlant {
                        m.max_tire_load_ratio < lim.max_tire_load_ratio;
     return m;
   }
-  /// Corner i as its sensors see it (a quarter car's view of the corner).
+  /// Every corner as its sensors see it (a quarter car's view of each
+  /// corner); the accelerations (one car_acc for all corners) only when asked for.
   template <class W>
-  RAISC_KERNEL static ControllerView<W> true_view(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xr, int i,
-                                                  bool accelerations) {
-    const W vb = car_body_vel(c, s, i);
-    ControllerView<W> v{car_stroke(c, s, i), vb - s.vw[i], s.fa[i], s.xw[i] - xr[static_cast<std::size_t>(i)], vb, s.vw[i],
-                        W{}, W{}};
+  RAISC_KERNEL static void true_views(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xr, bool accelerations,
+                                      std::array<ControllerView<W>, N>& v) {
+    for (int i = 0; i < N; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      const W vb = car_body_vel(c, s, i);
+      v[ui] = {car_stroke(c, s, i), vb - s.vw[i], s.fa[i], s.xw[i] - xr[ui], vb, s.vw[i], W{}, W{}};
+    }
     if (accelerations) {
       const CarAccT<W, N> a = car_acc<true>(c, s, xr);
-      v.body_acc = body_acc_over(c, a, i), v.wheel_acc = a.w[i];
+      for (int i = 0; i < N; ++i) v[static_cast<std::size_t>(i)].body_acc = body_acc_over(c, a, i), v[static_cast<std::size_t>(i)].wheel_acc = a.w[i];
     }
-    return v;
-  }
-  template <class W>
-  RAISC_KERNEL static void sensor_truth(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xr, int i, W& body_acc,
-                                        W& wheel_acc, W& stroke, W& force) {
-    const ControllerView<W> v = true_view(c, s, xr, i, true);
-    body_acc = v.body_acc, wheel_acc = v.wheel_acc, stroke = v.stroke, force = v.force;
   }
   static Measurement measurement(const Coeffs<double>& c, const State<double>& s, const Roads<double>& xr, int i,
                                  double t) {
-    const ControllerView<double> v = true_view(c, s, xr, i, true);
+    std::array<ControllerView<double>, N> views;
+    true_views(c, s, xr, true, views);
+    const ControllerView<double>& v = views[static_cast<std::size_t>(i)];
     Measurement m;
     m.t = t;
     m.stroke = v.stroke, m.stroke_rate = v.stroke_rate, m.force = v.force, m.tire_deflection = v.tire_deflection;
@@ -239,7 +237,7 @@ struct CarPlant {
     if constexpr (N == 4) v.push_back(lane(a.ph, l));
     for (int i = 0; i < N; ++i) {
       const auto ui = static_cast<std::size_t>(i);
-      const W tlr = simd::abs(s.xw[i] - xr[ui]) * c.kt_over_fst[i];
+      const W tlr = car_tire_load_ratio(c, s, xr, i);
       v.insert(v.end(), {lane(xr[ui], l), lane(s.xw[i], l), lane(s.vw[i], l), lane(s.fa[i], l),
                          lane(car_stroke(c, s, i), l), lane(body_acc_over(c, a, i), l), lane(a.w[i], l), lane(u[ui], l),
                          lane(tlr, l), static_cast<double>(mode(i))});

@@ -337,19 +337,23 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
         // live lane's own; every corner's first (a design of the whole car
         // reads them all: LawLanes::car), then the commands.
         std::array<LawInput<W>, K> view;
+        Plant::true_views(c, s, xf0, !measured_lanes, view);
+        // The sensors in lanes read the true values, the accelerations
+        // included: every corner's at once, the first time one needs them.
+        [[maybe_unused]] std::array<LawInput<W>, K> truth;
+        [[maybe_unused]] bool have_truth = false;
         for (int k = 0; k < K; ++k) {
           const auto uk = static_cast<std::size_t>(k);
           LawInput<W>& in = view[uk];
-          in = Plant::true_view(c, s, xf0, k, !measured_lanes);
           if constexpr (L > 1) if (est[uk]) {
             // The readings by channel: the lanes' sensors on measure_plant's
             // true values in lanes, or (a Kalman filter's only) each live lane's own bank.
             W reading[QuarterCarKalman::kChannels] = {};
             if (sensors[uk])
             {
-              W ba, wa, d, f;
-              Plant::sensor_truth(c, s, xf0, k, ba, wa, d, f);
-              sensors[uk]->sample(ba, wa, d, f, reading);
+              if (!have_truth) Plant::true_views(c, s, xf0, true, truth), have_truth = true;
+              const LawInput<W>& tr = truth[uk];
+              sensors[uk]->sample(tr.body_acc, tr.wheel_acc, tr.stroke, tr.force, reading);
             }
             else
               for (int l = 0; l < L; ++l)

@@ -84,6 +84,10 @@ struct SimulationSetup {
   VehicleLayout layout() const {
     return half_car ? VehicleLayout::half : full_car ? VehicleLayout::full : VehicleLayout::quarter;
   }
+  /// Every corner's actuator (the quarter car's, or the car's).
+  const ActuatorParams& actuator() const {
+    return half_car ? half_car->actuator() : full_car ? full_car->actuator() : plant->actuator();
+  }
   /// The controller of corner 0 (the quarter car's own): the run's design.
   const Controller* design() const { return corners.empty() ? controller : corners[0].controller; }
 };

@@ -47,8 +47,7 @@ ControlSample::ControlSample(const SimulationSetup& su, int corner)
   if (ctrl.uses_actuator() && !su.sensors.ideal()) {
     const bool car = !su.corners.empty();
     const CornerSetup* cs = car ? &su.corners[static_cast<std::size_t>(corner)] : nullptr;
-    const ActuatorParams& act = su.half_car ? su.half_car->actuator() : su.full_car ? su.full_car->actuator() : su.plant->actuator();
-    bank_ = std::make_unique<SensorBank>(su.sensors, su.sim.control_period, act.piston_area,
+    bank_ = std::make_unique<SensorBank>(su.sensors, su.sim.control_period, su.actuator().piston_area,
                                          car ? cs->sensor_seed : su.sensor_seed);
     estimator_ = make_estimator(su.sensors, car ? cs->estimator_model : su.estimator_model, su.estimator_actuator,
                                 su.estimator_road, su.sim.control_period);

@@ -107,20 +107,19 @@ SimResult get_run_outcome(ByteReader& r) {
 std::string metric_columns_blank(VehicleLayout l) { return std::string(metric_columns(l).size(), ',') + "false"; }
 
 const std::vector<std::string>& summary_metrics(VehicleLayout l) {
-  static const std::vector<std::string> quarter = {"rms_body_acc_m_s2", "rms_body_acc_wk_m_s2", "max_abs_stroke_m",
-                                                   "max_abs_force_N", "max_tire_load_ratio"};
-  static const std::vector<std::string> car[2] = {
-      [] {
-        auto v = quarter;
-        for (const char* m : {"rms_pitch_acc_rad_s2", "vibration_total_value_m_s2"}) v.push_back(m);
-        return v;
-      }(),
-      [] {
-        auto v = quarter;
-        for (const char* m : {"rms_pitch_acc_rad_s2", "rms_roll_acc_rad_s2", "vibration_total_value_m_s2"}) v.push_back(m);
-        return v;
-      }()};
-  return l == VehicleLayout::quarter ? quarter : car[l == VehicleLayout::full ? 1 : 0];
+  // The quarter car's, and a car's rotations and vibration total value.
+  auto of = [](VehicleLayout layout) {
+    std::vector<std::string> v = {"rms_body_acc_m_s2", "rms_body_acc_wk_m_s2", "max_abs_stroke_m", "max_abs_force_N",
+                                  "max_tire_load_ratio"};
+    if (layout == VehicleLayout::quarter) return v;
+    v.push_back("rms_pitch_acc_rad_s2");
+    if (layout == VehicleLayout::full) v.push_back("rms_roll_acc_rad_s2");
+    v.push_back("vibration_total_value_m_s2");
+    return v;
+  };
+  static const std::vector<std::string> v[3] = {of(VehicleLayout::quarter), of(VehicleLayout::half),
+                                                of(VehicleLayout::full)};
+  return v[static_cast<int>(l)];
 }
 
 }  // namespace raisc

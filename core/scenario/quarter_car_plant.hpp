@@ -15,7 +15,7 @@
 //   Observed<W>, observe          what a step's metrics read of the state
 //   comfort, rotations            the signals Wk weights [m/s^2] and We weights [rad/s^2]
 //   add, metrics                  one step's sums after the settle time, the run's metrics
-//   true_view, sensor_truth, measurement  what an ideal suite and the sensors read at a corner
+//   true_views, measurement       what an ideal suite and the sensors read at each corner
 //   trace_row, observed           a trace row, the step observer's values
 #include <array>
 
@@ -111,17 +111,10 @@ struct QuarterCarPlant {
   /// What the ideal, noiseless suite reads (measure_plant in lanes); the
   /// accelerations only when asked for.
   template <class W>
-  RAISC_KERNEL static ControllerView<W> true_view(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xf, int,
-                                                  bool accelerations) {
-    ControllerView<W> v{s.xb - s.xw, s.vb - s.vw, s.fa, s.xw - xf[0], s.vb, s.vw, W{}, W{}};
-    if (accelerations) v.body_acc = plant_body_acc(c, s), v.wheel_acc = plant_wheel_acc(c, s, xf[0]);
-    return v;
-  }
-  /// The true values the sensors read: body_acc, wheel_acc, stroke, force.
-  template <class W>
-  RAISC_KERNEL static void sensor_truth(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xf, int, W& body_acc,
-                                        W& wheel_acc, W& stroke, W& force) {
-    body_acc = plant_body_acc(c, s), wheel_acc = plant_wheel_acc(c, s, xf[0]), stroke = s.stroke(), force = s.fa;
+  RAISC_KERNEL static void true_views(const Coeffs<W>& c, const State<W>& s, const Roads<W>& xf, bool accelerations,
+                                      std::array<ControllerView<W>, 1>& v) {
+    v[0] = {s.xb - s.xw, s.vb - s.vw, s.fa, s.xw - xf[0], s.vb, s.vw, W{}, W{}};
+    if (accelerations) v[0].body_acc = plant_body_acc(c, s), v[0].wheel_acc = plant_wheel_acc(c, s, xf[0]);
   }
   /// What the sensors would read of one lane (plant_measurement).
   static Measurement measurement(const Coeffs<double>& c, const State<double>& s, const Roads<double>& xf, int,

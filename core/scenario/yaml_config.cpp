@@ -2,6 +2,7 @@
 
 #include "core/config/yaml_input.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -36,10 +37,10 @@ std::string unknown_key_message(const std::string& path, const ScenarioConfig& c
   }
   {
     std::string layouts;
-    for (const auto& name : vehicle_layout_names()) {
+    for (const VehicleLayout l : {VehicleLayout::quarter, VehicleLayout::half, VehicleLayout::full}) {
       ScenarioConfig probe;
-      probe.vehicle.layout = static_cast<VehicleLayout>(&name - vehicle_layout_names().data());
-      if (probe.registry().find(path)) layouts += (layouts.empty() ? "" : ", ") + name;
+      probe.vehicle.layout = l;
+      if (probe.registry().find(path)) layouts += std::string(layouts.empty() ? "" : ", ") + to_string(l);
     }
     if (!layouts.empty())
       return msg + ": not a key of vehicle.layout " + to_string(cfg.vehicle.layout) + " (it belongs to layout: " +
@@ -99,17 +100,28 @@ void apply_value(const std::string& path, const YAML::Node& value, const SourceM
   src.marks[path] = where;
 }
 
+const std::vector<std::string>& keys_applied_first() {
+  static const std::vector<std::string> v = {"controller.type", "vehicle.layout"};
+  return v;
+}
+
+bool applied_first(const std::string& path) {
+  const auto& v = keys_applied_first();
+  return std::find(v.begin(), v.end(), path) != v.end();
+}
+
 void apply_yaml(const YAML::Node& root, const std::string& file, ScenarioConfig& cfg,
                 ConfigSources& src) {
   if (!root || root.IsNull()) return;
   if (!root.IsMap()) fail(yaml_mark(root, file), "the top level must be a mapping of sections");
-  // controller.type and vehicle.layout first: they decide which controller
-  // and vehicle keys exist.
-  for (const auto& [section, key] : {std::pair{"controller", "type"}, std::pair{"vehicle", "layout"}})
+  for (const std::string& first : keys_applied_first()) {
+    const auto dot = first.find('.');
+    const std::string section = first.substr(0, dot), key = first.substr(dot + 1);
     if (root[section] && root[section].IsMap() && root[section][key]) {
       const YAML::Node t = root[section][key];
-      apply_value(std::string(section) + "." + key, t, yaml_mark(t, file), cfg, src);
+      apply_value(first, t, yaml_mark(t, file), cfg, src);
     }
+  }
   YAML::Node body = root;
   if (const YAML::Node weak = root["weak"]) {
     const SourceMark wm = yaml_mark(weak, file);
@@ -129,7 +141,7 @@ void apply_yaml(const YAML::Node& root, const std::string& file, ScenarioConfig&
   std::vector<Leaf> leaves;
   collect(body, "", file, cfg, reg, leaves);
   for (const auto& l : leaves)
-    if (l.path != "controller.type" && l.path != "vehicle.layout") apply_value(l.path, l.node, l.mark, cfg, src);
+    if (!applied_first(l.path)) apply_value(l.path, l.node, l.mark, cfg, src);
 }
 
 void load_yaml_file(const std::string& file, ScenarioConfig& cfg, ConfigSources& src) {

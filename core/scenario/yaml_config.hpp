@@ -44,6 +44,13 @@ void load_yaml_file(const std::string& file, ScenarioConfig& cfg, ConfigSources&
 void apply_assignment(const std::string& assignment, ScenarioConfig& cfg, ConfigSources& src,
                       const std::string& origin = "--set");
 
+/// The keys that decide which other keys exist (controller.type: the
+/// design's keys; vehicle.layout: the vehicle's): a file or a stage's set
+/// applies them before the rest.
+const std::vector<std::string>& keys_applied_first();
+/// Whether `path` is one of keys_applied_first().
+bool applied_first(const std::string& path);
+
 /// Sets one dotted path from a YAML value.
 void apply_value(const std::string& path, const YAML::Node& value, const SourceMark& where,
                  ScenarioConfig& cfg, ConfigSources& src);

@@ -165,12 +165,11 @@ StudyStage parse_stage(const YAML::Node& n, std::size_t si, const std::string& f
   ScenarioConfig probe = s.base;
   if (n["set"]) {
     if (!n["set"].IsMap()) yaml_fail(n["set"], file, "set: map dotted paths to values");
-    // controller.type first: it decides which controller keys exist. (The
-    // list is built in that order: yaml-cpp's Node assignment rebinds the
-    // node it is assigned to, so reordering a vector of Nodes in place, as
-    // std::stable_partition does, corrupts their values.)
-    // vehicle.layout likewise decides the vehicle keys.
-    for (const char* first : {"controller.type", "vehicle.layout"})
+    // The keys that decide which keys exist first (keys_applied_first).
+    // (The list is built in that order: yaml-cpp's Node assignment rebinds
+    // the node it is assigned to, so reordering a vector of Nodes in place,
+    // as std::stable_partition does, corrupts their values.)
+    for (const std::string& first : keys_applied_first())
       if (n["set"][first]) {
         apply_checked(first, n["set"][first], file, probe);
         st.set.emplace_back(first, n["set"][first]);
@@ -178,7 +177,7 @@ StudyStage parse_stage(const YAML::Node& n, std::size_t si, const std::string& f
     for (const auto& kv : n["set"]) {
       const std::string path = kv.first.Scalar();
       apply_checked(path, kv.second, file, probe);
-      if (path != "controller.type" && path != "vehicle.layout") st.set.emplace_back(path, kv.second);
+      if (!applied_first(path)) st.set.emplace_back(path, kv.second);
     }
   }
   if (n["gains_from"]) st.gains_from = text(n["gains_from"], file, "gains_from");
