@@ -120,9 +120,40 @@ message(STATUS "raisc: ${RAISC_LANES} lanes, groups of ${RAISC_GROUP_VECTORS} ve
 # read at each build (core/config/build_info.cmake).
 
 include(GNUInstallDirs)  # before optimize/: the pagmo module's install path
+
+# The Python package (python/, docs/python.md), with Debian's pybind11-dev
+# and python3-dev for /usr/bin/python3 (Debian's numpy and scipy). Without
+# pybind11 (or with -DRAISC_WITH_PYTHON=OFF) the rest builds as before and
+# the Python tests say they were skipped. The package is a shared module
+# over the static libraries, so they are position-independent code; without
+# semantic interposition the calls inside them are inlined as before.
+option(RAISC_WITH_PYTHON "build the Python package when pybind11 is found" ON)
+set(RAISC_PYTHON OFF)
+if(RAISC_WITH_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, whose numpy the package uses (not a pyenv on PATH)
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+    if(pybind11_FOUND)
+      set(RAISC_PYTHON ON)
+    endif()
+  endif()
+endif()
+message(STATUS "raisc: Python package ${RAISC_PYTHON}")
+if(RAISC_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(optimize)
 add_subdirectory(studies)
+if(RAISC_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # cmake --install: the raisc binary, the libraries, the headers under
 # include/raisc/ (core/, optimize/, studies/ as in the tree) and

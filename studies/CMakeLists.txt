@@ -6,8 +6,15 @@ add_library(raisc_studies STATIC ${RAISC_RUNNER_SOURCES})
 target_link_libraries(raisc_studies PUBLIC raisc_optimize raisc_core nlohmann_json::nlohmann_json)
 target_compile_definitions(raisc_studies PRIVATE RAISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The subcommands as a library (the executable's main() and the Python
+# package, python/, which runs the file-writing workflows through them).
 file(GLOB_RECURSE RAISC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(raisc ${RAISC_CLI_SOURCES})
-target_link_libraries(raisc PRIVATE raisc_studies raisc_optimize raisc_core CLI11::CLI11)
+list(FILTER RAISC_CLI_SOURCES EXCLUDE REGEX "/cli/main\\.cpp$")
+add_library(raisc_cli STATIC ${RAISC_CLI_SOURCES})
+target_link_libraries(raisc_cli PUBLIC raisc_studies raisc_optimize raisc_core CLI11::CLI11)
+target_compile_definitions(raisc_cli PRIVATE RAISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(raisc ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+target_link_libraries(raisc PRIVATE raisc_cli)
 set_target_properties(raisc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(raisc PRIVATE RAISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

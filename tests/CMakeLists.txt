@@ -66,6 +66,18 @@ endif()
 # Every include points down the layers (docs/architecture.md).
 add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
 
+# The Python package (python/, docs/python.md): its pytest suite over this
+# build's package and binary. Built without pybind11, it says why it is skipped.
+if(RAISC_PYTHON)
+  add_test(NAME python_package COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_package PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RAISC_BINARY=$<TARGET_FILE:raisc>;RAISC_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+else()
+  add_test(NAME python_package COMMAND ${CMAKE_COMMAND} -E echo
+           "skipped: this build was configured without the Python package (pybind11-dev, python3-dev, python3-numpy, python3-pytest: scripts/setup.sh installs them; then reconfigure)")
+  set_tests_properties(python_package PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+endif()
+
 # cmake --install and find_package(raisc) from another project.
 add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                                        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -DCXX_COMPILER=${CMAKE_CXX_COMPILER}

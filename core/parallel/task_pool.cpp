@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/parallel/bytes.hpp"
+#include "core/parallel/interrupt.hpp"
 
 namespace raisc {
 namespace {
@@ -74,7 +75,7 @@ LoadReport run_pool(const Ranks& ranks, std::size_t n, int threads, const TaskFu
     std::atomic<std::size_t> next{0};
 #pragma omp parallel num_threads(load.threads)
     for (;;) {
-      const std::size_t i = stop.load() ? n : next.fetch_add(1);
+      const std::size_t i = stop.load() || interrupt_requested() ? n : next.fetch_add(1);
       if (i >= n) break;
       const auto t = Clock::now();
       Outcome o = run_one(run, i);
@@ -218,6 +219,7 @@ LoadReport run_tasks(const Ranks& ranks, std::size_t n, int threads, const TaskF
     }
   };
   LoadReport load = run_pool(ranks, n, threads, run, deliver, stop);
+  throw_if_interrupted();  // the tasks not handed out have no result
   if (sink_error) std::rethrow_exception(sink_error);
   if (!failed.empty()) rethrow(failed.front());
   return load;
@@ -229,6 +231,7 @@ std::vector<std::string> map_tasks(const Ranks& ranks, std::size_t n, int thread
   std::atomic<bool> stop{false};  // every task runs: the lowest failing index must be known
   const LoadReport l = run_pool(ranks, n, threads, run, [&](std::size_t i, Outcome&& o) { out[i] = std::move(o); }, stop);
   if (load) load->merge(l);
+  throw_if_interrupted();  // the tasks not handed out have no result
   if (ranks.distributed()) {
     std::string all;
     if (ranks.root()) {

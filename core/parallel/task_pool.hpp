@@ -50,6 +50,9 @@ struct LoadReport {
 using TaskFunction = std::function<std::string(std::size_t task)>;
 using ResultFunction = std::function<void(std::size_t task, const std::string& result)>;
 
+/// A process alone (not distributed) stops handing out tasks once a front
+/// end requests an interrupt (core/parallel/interrupt.hpp): run_tasks,
+/// map_tasks and map_task_groups then throw Interrupted.
 /// Runs every task once; on the root, `on_result` sees each result once
 /// (one call at a time, in order of completion). An exception from a task
 /// or from on_result stops the hand-out; after the loop the root rethrows

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/parallel/interrupt.hpp"
 #include "core/road/harmonic_road.hpp"
 #include "core/simd/lanes.hpp"
 
@@ -29,6 +30,7 @@ std::vector<double> synthesize_harmonics(const std::vector<Harmonic>& h, double 
   std::vector<Vec> re(m), im(m);
   const std::size_t blocks = (n + kResync - 1) / kResync;
   for (std::size_t b0 = 0; b0 < blocks; b0 += L) {
+    throw_if_interrupted();  // a long road is the larger part of a long run
     // Each lane's phasors at its block's first sample, exactly.
     for (std::size_t k = 0; k < m; ++k)
       for (int l = 0; l < L; ++l) {

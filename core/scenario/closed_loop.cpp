@@ -13,6 +13,7 @@
 
 #include "core/config/config_error.hpp"
 #include "core/estimation/estimator.hpp"
+#include "core/parallel/interrupt.hpp"
 #include "core/scenario/car_plant.hpp"
 #include "core/scenario/loop_parts.hpp"
 #include "core/scenario/quarter_car_plant.hpp"
@@ -109,7 +110,10 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
         if (r == tables.size()) {
           const RoadSampler xf(*cr.road, 0.5 * h, cr.lead);
           std::vector<double> x(static_cast<std::size_t>(2 * nsteps + 3));
-          for (long j = 0; j < 2 * nsteps + 3; ++j) x[static_cast<std::size_t>(j)] = xf(j);
+          for (long j = 0; j < 2 * nsteps + 3; ++j) {
+            if ((j & 0xffff) == 0 && interrupt_requested()) break;  // the loop's first step ends the run
+            x[static_cast<std::size_t>(j)] = xf(j);
+          }
           tables.push_back({cr.road, cr.lead, std::move(x)});  // a moved table keeps its buffer
         }
         std::size_t m = 0;
@@ -329,6 +333,13 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   };
   for (long n = 0; n < nsteps && live_count > 0; ++n) {
     const double t = h * static_cast<double>(n);
+    // A front end's stop (core/parallel/interrupt.hpp), looked at every
+    // 2^14 steps: the run ends as an error that its caller never reports.
+    if ((n & 0x3fff) == 0 && interrupt_requested()) {
+      for (int l = 0; l < g.count; ++l)
+        if (live[static_cast<std::size_t>(l)]) finish(l, SimStatus::error, "interrupted", t, n);
+      break;
+    }
     if constexpr (kActuator) {
       if (control_in-- == 0) {
         control_in = every - 1;

@@ -19,6 +19,48 @@
 
 namespace raisc {
 
+void check_bench_record(const BenchRecord& r, const ActuatorParams& actuator, const std::string& source,
+                        const SamplePlace& where, const std::vector<double>& measured) {
+  const std::size_t n = r.t.size();
+  if (r.u.size() != n || r.v.size() != n || r.f.size() != n || measured.size() != n)
+    throw ConfigError(source + ": the record's columns differ in length (time " + std::to_string(n) + ", valve " +
+                      std::to_string(r.u.size()) + ", velocity " + std::to_string(r.v.size()) + ", force " +
+                      std::to_string(r.f.size()) + ")");
+  const std::pair<const std::vector<double>*, const char*> columns[] = {
+      {&r.t, "time_s"}, {&r.u, "valve_command_m"}, {&r.v, "piston_velocity_m_s"}, {&measured, r.force_source.c_str()}};
+  for (const auto& [c, name] : columns)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite((*c)[i])) {
+        std::ostringstream os;
+        os << where(i, name) << " = " << (*c)[i] << ": must be a finite number";
+        throw ConfigError(os.str());
+      }
+  // A record, not a spike: isolated glitches beyond the bound are the robust
+  // loss's (and the outlier report's); more than 1 % of the samples beyond
+  // it is a record in the wrong unit or of another actuator.
+  const double piston_area = actuator.piston_area;
+  const double fmax = kMaxLoadPressureFactor * actuator.supply_pressure * piston_area;
+  std::size_t beyond = 0, first_beyond = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::abs(r.f[i]) > fmax && beyond++ == 0) first_beyond = i;
+  if (beyond > std::max<std::size_t>(1, n / 100)) {
+    const std::size_t i = first_beyond;
+    std::ostringstream os;
+    os << where(i, r.force_source) << " = " << measured[i] << " at time_s " << r.t[i] << " (and " << beyond - 1
+       << " more of " << n << " samples): a force of " << r.f[i]
+       << " N is beyond anything the actuator model produces: |F| <= " << kMaxLoadPressureFactor
+       << " P_s A_p = " << fmax << " N (P_s = " << actuator.supply_pressure << " Pa, A_p = " << piston_area
+       << " m^2); check the column's unit (N, Pa) or give the bench's actuator with --fix P_s=...,A_p=...";
+    throw ConfigError(os.str());
+  }
+  if (n < kMinBenchSamples)
+    throw ConfigError(source + ": " + std::to_string(n) + " samples: a fit needs at least " + std::to_string(kMinBenchSamples));
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(r.t[i] > r.t[i - 1]))
+      throw ConfigError(where(i, "time_s") + " " + std::to_string(r.t[i]) + " after " + std::to_string(r.t[i - 1]) +
+                        ": time must be strictly increasing");
+}
+
 BenchRecord read_bench_csv(const std::string& path, const ActuatorParams& actuator) {
   const double piston_area = actuator.piston_area;
   const NumericCsv csv = read_numeric_csv(path);
@@ -46,30 +88,10 @@ BenchRecord read_bench_csv(const std::string& path, const ActuatorParams& actuat
   r.f = csv.columns[iforce];
   if (r.force_source == "load_pressure_Pa")
     for (auto& x : r.f) x *= piston_area;
-  // A record, not a spike: isolated glitches beyond the bound are the robust
-  // loss's (and the outlier report's); more than 1 % of the samples beyond
-  // it is a record in the wrong unit or of another actuator.
-  const double fmax = kMaxLoadPressureFactor * actuator.supply_pressure * piston_area;
-  std::size_t beyond = 0, first_beyond = 0;
-  for (std::size_t i = 0; i < r.f.size(); ++i)
-    if (std::abs(r.f[i]) > fmax && beyond++ == 0) first_beyond = i;
-  if (beyond > std::max<std::size_t>(1, r.f.size() / 100)) {
-    const std::size_t i = first_beyond;
-    std::ostringstream os;
-    os << path << ":" << csv.line_of_row[i] << ":" << iforce + 1 << ": " << csv.header[iforce] << " = "
-       << csv.columns[iforce][i] << " at time_s " << r.t[i] << " (and " << beyond - 1 << " more of " << r.f.size()
-       << " samples): a force of " << r.f[i] << " N is beyond anything the actuator model produces: |F| <= "
-       << kMaxLoadPressureFactor << " P_s A_p = " << fmax << " N (P_s = " << actuator.supply_pressure
-       << " Pa, A_p = " << piston_area
-       << " m^2); check the column's unit (N, Pa) or give the bench's actuator with --fix P_s=...,A_p=...";
-    throw ConfigError(os.str());
-  }
-  if (r.t.size() < 50)
-    throw ConfigError(path + ": " + std::to_string(r.t.size()) + " samples: a fit needs at least 50");
-  for (std::size_t i = 1; i < r.t.size(); ++i)
-    if (!(r.t[i] > r.t[i - 1]))
-      throw ConfigError(path + ":" + std::to_string(csv.line_of_row[i]) + ": time_s " + std::to_string(r.t[i]) +
-                        " after " + std::to_string(r.t[i - 1]) + ": time must be strictly increasing");
+  check_bench_record(r, actuator, path, [&](std::size_t i, const std::string& column) {
+    const std::size_t col = column == csv.header[iforce] ? iforce : it;
+    return path + ":" + std::to_string(csv.line_of_row[i]) + ":" + std::to_string(col + 1) + ": " + column;
+  }, csv.columns[iforce]);
   return r;
 }
 

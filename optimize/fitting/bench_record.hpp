@@ -10,6 +10,7 @@
 //   load_pressure_Pa     measured load pressure P_L [Pa]   } the two
 // Other columns are ignored (listed in `ignored_columns`).
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,22 @@ struct BenchRecord {
   std::vector<std::string> ignored_columns;
   std::vector<std::size_t> glitch_samples;  ///< synthetic records: the samples given a spike
 };
+
+/// The fewest samples a fit takes.
+inline constexpr std::size_t kMinBenchSamples = 50;
+
+/// Names sample i of a record's column for a message: "FILE:LINE:COL:
+/// NAME" of a CSV, "NAME[i]" of arrays (the Python package's).
+using SamplePlace = std::function<std::string(std::size_t sample, const std::string& column)>;
+
+/// The rules every record keeps, read from a file or given as arrays:
+/// columns of one length, finite values, at most 1 % of the samples (and
+/// one) at a force beyond kMaxLoadPressureFactor P_s A_p, at least
+/// kMinBenchSamples samples, time strictly increasing. `measured` is the
+/// force column as recorded (a load pressure before its conversion); `r.f`
+/// the force [N]. Throws ConfigError at the first sample that breaks one.
+void check_bench_record(const BenchRecord& r, const ActuatorParams& actuator, const std::string& source,
+                        const SamplePlace& where, const std::vector<double>& measured);
 
 /// Reads and checks a bench CSV; a load pressure is converted to force with
 /// the actuator's piston area. Throws ConfigError naming the file, line,

@@ -1,6 +1,9 @@
 #pragma once
 // Subcommands of the `raisc` executable. Each add_* registers its options on
 // the CLI11 app and sets the callback that runs it.
+#include <string>
+#include <vector>
+
 #include <CLI/CLI.hpp>
 
 namespace raisc::cli {
@@ -10,6 +13,15 @@ namespace raisc::cli {
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitRunFailed = 3;
 
+/// Every subcommand below, in the order `raisc --help` lists them.
+void add_commands(CLI::App& app, int& exit_code);
+/// Runs `raisc ARGS...` in this process (a front end's call, the Python
+/// package's): no MPI, no signal handler, nothing printed for an error.
+/// Only the subcommands in_process_commands() names. Returns the exit code
+/// (0, or kExitRunFailed); throws ConfigError for bad input (a flag CLI11
+/// refuses included, with its message).
+int run_in_process(const std::vector<std::string>& args);
+const std::vector<std::string>& in_process_commands();
 void add_simulate(CLI::App& app, int& exit_code);
 void add_keys(CLI::App& app, int& exit_code);
 void add_passive_study(CLI::App& app, int& exit_code);

@@ -46,22 +46,7 @@ int run_cli(int argc, char** argv) {
   }));
   app.require_subcommand(1);
   int exit_code = 0;
-  raisc::cli::add_simulate(app, exit_code);
-  raisc::cli::add_keys(app, exit_code);
-  raisc::cli::add_passive_study(app, exit_code);
-  raisc::cli::add_tune(app, exit_code);
-  raisc::cli::add_pareto(app, exit_code);
-  raisc::cli::add_compare_optimizers(app, exit_code);
-  raisc::cli::add_design_bench(app, exit_code);
-  raisc::cli::add_bench_data(app, exit_code);
-  raisc::cli::add_fit_actuator(app, exit_code);
-  raisc::cli::add_train_classifier(app, exit_code);
-  raisc::cli::add_classify(app, exit_code);
-  raisc::cli::add_features(app, exit_code);
-  raisc::cli::add_classifier_robustness(app, exit_code);
-  raisc::cli::add_run(app, exit_code);
-  raisc::cli::add_check(app, exit_code);
-  raisc::cli::add_limits(app, exit_code);
+  raisc::cli::add_commands(app, exit_code);
   // An unknown subcommand is named, with the nearest one.
   if (argc > 1 && argv[1][0] != '-') {
     const std::string given = argv[1];

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/road/iso8608.hpp"
+#include "optimize/evaluation/batch_evaluator.hpp"
 #include "core/stats/sample_summary.hpp"
 #include "studies/workflow/paper_reference.hpp"
 #include "core/config/value_rules.hpp"
@@ -275,6 +276,100 @@ void add_tune_files(AtomicFileSet& files, const TuneFiles& paths, ControllerData
   if (!paths.table.empty()) files.add(paths.table, table.str());
   if (!paths.log.empty()) files.add(paths.log, log.str());
   if (!paths.gains.empty()) files.add(paths.gains, gains.str());
+}
+
+}  // namespace raisc
+
+namespace raisc {
+
+namespace {
+
+/// One gain set on several roads: each road's TuningProblem, their pieces
+/// one after the other.
+class RoadsProblem final : public Problem {
+ public:
+  explicit RoadsProblem(std::vector<std::unique_ptr<TuningProblem>> roads) : roads_(std::move(roads)) {
+    for (const auto& r : roads_) first_.push_back(total_), total_ += r->pieces();
+  }
+  std::size_t dimension() const override { return roads_.front()->dimension(); }
+  std::vector<double> lower_bounds() const override { return roads_.front()->lower_bounds(); }
+  std::vector<double> upper_bounds() const override { return roads_.front()->upper_bounds(); }
+  std::size_t constraint_count() const override { return roads_.front()->constraint_count(); }
+  std::vector<std::string> variable_names() const override { return roads_.front()->variable_names(); }
+  Evaluation evaluate(const std::vector<double>& x) const override {
+    std::vector<std::string> pieces;
+    for (std::size_t k = 0; k < total_; ++k) pieces.push_back(evaluate_piece(x, k));
+    return combine(x, pieces);
+  }
+  std::size_t pieces() const override { return total_; }
+  std::string evaluate_piece(const std::vector<double>& x, std::size_t k) const override {
+    const std::size_t r = road_of(k);
+    return roads_[r]->evaluate_piece(x, k - first_[r]);
+  }
+  std::size_t piece_group() const override { return roads_.front()->piece_group(); }
+  std::vector<std::string> evaluate_pieces(const std::vector<PieceRef>& refs) const override {
+    // Each road's pieces together (its realisations share their roads).
+    std::vector<std::string> out(refs.size());
+    for (std::size_t r = 0; r < roads_.size(); ++r) {
+      std::vector<PieceRef> mine;
+      std::vector<std::size_t> where;
+      for (std::size_t i = 0; i < refs.size(); ++i)
+        if (road_of(refs[i].k) == r) mine.push_back({refs[i].x, refs[i].k - first_[r]}), where.push_back(i);
+      if (mine.empty()) continue;
+      auto got = roads_[r]->evaluate_pieces(mine);
+      for (std::size_t j = 0; j < where.size(); ++j) out[where[j]] = std::move(got[j]);
+    }
+    return out;
+  }
+  Evaluation combine(const std::vector<double>& x, const std::vector<std::string>& pieces) const override {
+    Evaluation e;
+    e.objective = 0.0;
+    e.constraints.assign(constraint_count(), -std::numeric_limits<double>::infinity());
+    for (std::size_t r = 0; r < roads_.size(); ++r) {
+      const std::vector<std::string> mine(pieces.begin() + static_cast<long>(first_[r]),
+                                          pieces.begin() + static_cast<long>(first_[r] + roads_[r]->pieces()));
+      const Evaluation er = roads_[r]->combine(x, mine);
+      e.objective += er.objective / static_cast<double>(roads_.size());
+      for (std::size_t i = 0; i < e.constraints.size(); ++i) e.constraints[i] = std::max(e.constraints[i], er.constraints[i]);
+      if (!er.ok && e.ok) e.ok = false, e.status = er.status;
+    }
+    return e;
+  }
+
+ private:
+  std::size_t road_of(std::size_t k) const {
+    std::size_t r = 0;
+    while (r + 1 < first_.size() && first_[r + 1] <= k) ++r;
+    return r;
+  }
+  std::vector<std::unique_ptr<TuningProblem>> roads_;
+  std::vector<std::size_t> first_;
+  std::size_t total_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Problem> roads_tuning_problem(const ScenarioConfig& base, const std::vector<std::string>& roads,
+                                              const TuneOptions& o) {
+  if (auto e = o.validate(); !e.empty()) throw ConfigError(e);
+  if (roads.empty()) throw ConfigError("roads: give at least one ISO 8608 road class");
+  std::vector<std::unique_ptr<TuningProblem>> problems;
+  std::vector<std::uint64_t> seeds;
+  for (int k = 0; k < o.realisations; ++k) seeds.push_back(tuning_realisation_seed(o.seed, k));
+  if (auto e = iso8608_classes_rule(roads); !e.empty()) throw ConfigError("roads: " + e);
+  for (const auto& road : roads) {
+    ScenarioConfig cfg = base;
+    cfg.road.type = "iso";
+    cfg.road.road_class = road;
+    problems.push_back(std::make_unique<TuningProblem>(TuningScenario{
+        cfg, seeds, o.objective, ConstraintAggregate::parse(o.aggregate), o.sprung_mass_scatter, lanes_evaluator(o.evaluator)}));
+  }
+  if (problems.size() == 1) return std::move(problems.front());
+  return std::make_unique<RoadsProblem>(std::move(problems));
+}
+
+std::vector<Evaluation> evaluate_points(const Problem& p, const std::vector<std::vector<double>>& xs, int threads) {
+  return BatchEvaluator(threads).evaluate(p, xs);
 }
 
 }  // namespace raisc

@@ -17,6 +17,7 @@
 //             Table 2 value for HOSM-NSTSM
 // Wall-clock times are printed, never written: the files are a function of
 // the inputs and the seed.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,20 @@ std::vector<TunedRoad> tune_roads(
     const ScenarioConfig& base, const std::vector<std::string>& roads, const TuneOptions& o,
     const std::function<void(std::size_t, const IterationRecord&, int)>& cb = {},
     const std::function<void(std::size_t, const TunedRoad&)>& done = {});
+
+/// The problem tune_controller minimises, for a front end's own optimiser
+/// (the Python package's raisc.Problem): base.controller.type's gains on
+/// ISO road classes `roads` with o's realisations, objective, aggregate,
+/// sprung-mass scatter, evaluator and seed. One road: that road's
+/// TuningProblem. Several: one gain set for all of them, every road's
+/// realisations its pieces, the objective the mean of the roads' objectives
+/// and each constraint the largest of the roads' (each aggregated over its
+/// own realisations as o.aggregate says). Throws ConfigError.
+std::unique_ptr<Problem> roads_tuning_problem(const ScenarioConfig& base, const std::vector<std::string>& roads,
+                                              const TuneOptions& o);
+/// The evaluations of points xs of a problem, every piece a task of the
+/// batch evaluator over `threads` threads (0: all cores) of this process.
+std::vector<Evaluation> evaluate_points(const Problem& p, const std::vector<std::vector<double>>& xs, int threads);
 
 struct TuneFiles {
   std::string table, database, log, gains;  ///< "" = not written

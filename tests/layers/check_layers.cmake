@@ -13,7 +13,8 @@ set(RAISC_LAYERS
   optimize/problem optimize/evaluation optimize/algorithm                      # design machinery
   optimize/fitting optimize/classifier optimize/tuning optimize/pareto         # design
   studies/workflow                              # workflows: typed options, run, one writer
-  studies/runner studies/cli)                   # front ends
+  studies/runner studies/cli                    # front ends
+  python/src)                                   # the Python package's module (may run the CLI's subcommands)
 # The machinery folders may include each other (one level).
 set(RAISC_BASE core/config core/io core/random core/stats core/parallel core/simd)
 
@@ -21,7 +22,7 @@ if(NOT SOURCE_DIR)
   message(FATAL_ERROR "check_layers: give -DSOURCE_DIR=")
 endif()
 # The front ends reach optimize/ only through studies/workflow.
-set(RAISC_FRONT_ENDS studies/runner studies/cli)
+set(RAISC_FRONT_ENDS studies/runner studies/cli python/src)
 
 # The layer of a tree path (a folder or a file): the longest listed folder
 # that holds it (a nested folder such as optimize/algorithm/pagmo_module
