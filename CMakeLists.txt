@@ -125,8 +125,8 @@ include(GNUInstallDirs)  # before optimize/: the pagmo module's install path
 # and python3-dev for /usr/bin/python3 (Debian's numpy and scipy). Without
 # pybind11 (or with -DRAISC_WITH_PYTHON=OFF) the rest builds as before and
 # the Python tests say they were skipped. The package is a shared module
-# over the static libraries, so they are position-independent code; without
-# semantic interposition the calls inside them are inlined as before.
+# over position-independent copies of the static libraries
+# (cmake/pic_copy.cmake), built only for it.
 option(RAISC_WITH_PYTHON "build the Python package when pybind11 is found" ON)
 set(RAISC_PYTHON OFF)
 if(RAISC_WITH_PYTHON)
@@ -144,9 +144,17 @@ if(RAISC_WITH_PYTHON)
 endif()
 message(STATUS "raisc: Python package ${RAISC_PYTHON}")
 if(RAISC_PYTHON)
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-  add_compile_options(-fno-semantic-interposition)
+  # cmake --install: the package where Debian's python3 finds it (prefix
+  # /usr: lib/python3/dist-packages; any other prefix, /usr/local by
+  # default: lib/python3.X/dist-packages, on Debian's sys.path for /usr/local).
+  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+    set(raisc_py_default lib/python3/dist-packages)
+  else()
+    set(raisc_py_default lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages)
+  endif()
+  set(RAISC_PYTHON_INSTALL_DIR ${raisc_py_default} CACHE STRING "where cmake --install puts the Python package (relative to the prefix)")
 endif()
+include(cmake/pic_copy.cmake)
 
 add_subdirectory(core)
 add_subdirectory(optimize)

@@ -41,3 +41,7 @@ add_dependencies(raisc_core raisc_build_info)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/config/build_info.cpp PROPERTIES
   INCLUDE_DIRECTORIES ${CMAKE_CURRENT_BINARY_DIR}/generated
   OBJECT_DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info_generated.hpp)
+
+if(RAISC_PYTHON)  # the Python package's copy (cmake/pic_copy.cmake)
+  raisc_pic_copy(raisc_core)
+endif()

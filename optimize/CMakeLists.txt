@@ -21,3 +21,7 @@ else()
   add_library(raisc_optimize INTERFACE)
   target_link_libraries(raisc_optimize INTERFACE raisc_core)
 endif()
+
+if(RAISC_PYTHON AND RAISC_OPTIMIZE_SOURCES)  # the Python package's copy (cmake/pic_copy.cmake)
+  raisc_pic_copy(raisc_optimize)
+endif()

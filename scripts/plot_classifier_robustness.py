@@ -1,51 +1,24 @@
 #!/usr/bin/python3
 """Heat maps of studies/examples/classifier_robustness.yaml: for every
-classifier-robustness table in DIR (a CSV with a fraction_right column) one
-PNG beside it, one panel per method (pnn, iso_psd): rows design @ speed,
-columns road class, the fraction of frames right in each cell (a failed run
-is grey and marked 'failed'). Prints, per table and method, the cells that
+classifier-robustness table in DIR one PNG beside it (raisc.figures.robustness:
+a panel per method, rows design @ speed, columns road class, the fraction
+of frames right in each cell). Prints, per table and method, the cells that
 meet the issue's goals (>= 0.95 in A-C, >= 0.90 in D-E) and the lowest.
   /usr/bin/python3 scripts/plot_classifier_robustness.py results/classifier_robustness"""
 import csv
-import glob
 import os
 import sys
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-import numpy as np
+sys.path.insert(0, os.environ.get("RAISC_PYTHONPATH", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "python")))
+from raisc import figures  # noqa: E402
 
 GOAL = {"A": 0.95, "B": 0.95, "C": 0.95, "D": 0.90, "E": 0.90}
 
 
-def plot(path):
+def goals(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
-    methods = list(dict.fromkeys(r["method"] for r in rows))
-    cells = list(dict.fromkeys((r["controller"], r["speed_kmh"]) for r in rows))
-    classes = list(dict.fromkeys(r["road_class"] for r in rows))
-    fig, axes = plt.subplots(1, len(methods), figsize=(4.2 * len(methods), 0.32 * len(cells) + 1.6), squeeze=False)
-    for ax, m in zip(axes[0], methods):
-        grid = np.full((len(cells), len(classes)), np.nan)
-        lifted = np.zeros((len(cells), len(classes)), dtype=bool)
-        for r in rows:
-            if r["method"] != m or r["fraction_right"] == "":
-                continue
-            i, j = cells.index((r["controller"], r["speed_kmh"])), classes.index(r["road_class"])
-            grid[i, j] = float(r["fraction_right"])
-            lifted[i, j] = float(r["run_max_tire_load_ratio"]) >= 1
-        cmap = plt.get_cmap("RdYlGn").copy()
-        cmap.set_bad("0.7")
-        ax.imshow(np.ma.masked_invalid(grid), cmap=cmap, vmin=0.5, vmax=1.0, aspect="auto")
-        for i in range(len(cells)):
-            for j in range(len(classes)):
-                v = grid[i, j]
-                ax.text(j, i, "failed" if np.isnan(v) else f"{100 * v:.0f}" + ("*" if lifted[i, j] else ""),
-                        ha="center", va="center", fontsize=7)
-        ax.set_xticks(range(len(classes)), classes)
-        ax.set_yticks(range(len(cells)), [f"{c} @ {s} km/h" for c, s in cells], fontsize=7)
-        ax.set_title(f"{m}: % of frames right\n(* the run's S_c >= 1)", fontsize=9)
+    for m in dict.fromkeys(r["method"] for r in rows):
         for only_contact in (False, True):
             met = {g: [0, 0] for g in ("A-C", "D-E")}
             low = {}
@@ -63,22 +36,13 @@ def plot(path):
             print(os.path.basename(path), m, "(runs with S_c < 1)" if only_contact else "(all cells)", "; ".join(
                 f"{g}: {met[g][0]}/{met[g][1]} cells meet the goal, lowest {low[g][0]:.3f} ({low[g][1]})"
                 for g in met if met[g][1]))
-    ax.set_xlabel("road class")
-    fig.tight_layout()
-    out = os.path.splitext(path)[0] + ".png"
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    print("wrote", out)
 
 
-def main(d):
-    tables = [p for p in sorted(glob.glob(os.path.join(d, "*.csv")))
-              if open(p).readline().startswith("method,controller,speed_kmh,road_class")]
-    if not tables:
-        sys.exit(f"{d}: no classifier-robustness table")
-    for p in tables:
-        plot(p)
-
-
-if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "results/classifier_robustness")
+d = sys.argv[1] if len(sys.argv) > 1 else "results/classifier_robustness"
+tables = figures.robustness_tables(d)
+if not tables:
+    sys.exit(f"{d}: no classifier-robustness table")
+for t in tables:
+    goals(os.path.join(d, t))
+for p in figures.write_pngs(d, out_dir=d, names={os.path.splitext(t)[0] for t in tables}, dpi=110):
+    print("wrote", p)

@@ -11,7 +11,8 @@ cd "$(dirname "$0")/.."
 packages=(g++ cmake make git pkg-config libeigen3-dev libnlopt-cxx-dev libceres-dev
           catch2 libyaml-cpp-dev libcli11-dev libboost-math-dev libboost-random-dev nlohmann-json3-dev libpagmo-dev python3 python3-matplotlib
           python3-scipy python3-pywt libopenmpi-dev openmpi-bin clang
-          pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas)  # the Python package (docs/python.md)
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas  # the Python package (docs/python.md)
+          chromium chromium-driver python3-selenium)                             # the report tested in a browser (docs/report.md)
 read -r -a extra <<< "${RAISC_EXTRA_PACKAGES:-}"
 packages+=("${extra[@]}")
 missing=()

@@ -5,6 +5,10 @@ file(GLOB_RECURSE RAISC_RUNNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 add_library(raisc_studies STATIC ${RAISC_RUNNER_SOURCES})
 target_link_libraries(raisc_studies PUBLIC raisc_optimize raisc_core nlohmann_json::nlohmann_json)
 target_compile_definitions(raisc_studies PRIVATE RAISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(RAISC_PYTHON)  # where the report workflow finds the interpreter and the package (docs/report.md)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/workflow/report_workflow.cpp PROPERTIES COMPILE_DEFINITIONS
+    "RAISC_PYTHON_EXECUTABLE=\"${Python_EXECUTABLE}\";RAISC_PYTHON_PACKAGE_BUILT=\"${PROJECT_BINARY_DIR}/python\";RAISC_PYTHON_PACKAGE_INSTALLED=\"${CMAKE_INSTALL_PREFIX}/${RAISC_PYTHON_INSTALL_DIR}\"")
+endif()
 
 # The subcommands as a library (the executable's main() and the Python
 # package, python/, which runs the file-writing workflows through them).
@@ -18,3 +22,8 @@ add_executable(raisc ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 target_link_libraries(raisc PRIVATE raisc_cli)
 set_target_properties(raisc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(raisc PRIVATE RAISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(RAISC_PYTHON)  # the Python package's copies (cmake/pic_copy.cmake)
+  raisc_pic_copy(raisc_studies)
+  raisc_pic_copy(raisc_cli)
+endif()

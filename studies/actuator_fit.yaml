@@ -23,3 +23,5 @@ stages:
            bench_seed: 1, initial_factor: 3, truth_factor: 0.8}}
   - {name: bench_fit_default, kind: fit-actuator,
      fit: {force_noise: 10, glitches: 20, glitch_size: 0.3, huber_scale: 20, bench_seed: 1, initial_factor: 3, truth_factor: 0.8}}
+  # One self-contained HTML file of every table and figure above (docs/report.md).
+  - {name: report, kind: report}

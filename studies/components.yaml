@@ -36,3 +36,5 @@ stages:
     summary: true
   - {name: tune_hosm, kind: tune, set: {controller.type: hosm}, tune: {roads: [A, B, C], realisations: 3, held_out: 5}}
   - {name: classifier, kind: train-classifier, gains_from: tune_hosm}
+  # One self-contained HTML file of every table and figure above (docs/report.md).
+  - {name: report, kind: report}

@@ -39,3 +39,5 @@ stages:
   - {name: ann, set: {controller.type: ann}, seed_stage: passive, compare_to: passive, sweep: *roads, summary: true}
   - {name: skyhook, set: {controller.type: skyhook}, seed_stage: passive, compare_to: passive, sweep: *roads, summary: true}
   - {name: lqr, set: {controller.type: lqr}, seed_stage: passive, compare_to: passive, sweep: *roads, summary: true}
+  # One self-contained HTML file of every table and figure above (docs/report.md).
+  - {name: report, kind: report}

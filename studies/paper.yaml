@@ -164,3 +164,5 @@ stages:
             tune_hosm_kalman, t5n_passive, t5n_raisc_kalman, t5n_raisc_kalman_tuned, tune_hosm_robust, t4r_passive,
             t4r_raisc, t4r_raisc_paper_gains, t5n_raisc_kalman_robust]
     tables: {t4_replicates: 5, t5_replicates: 3, t4r_replicates: 20}
+  # One self-contained HTML file of every table and figure above (docs/report.md).
+  - {name: report, kind: report}

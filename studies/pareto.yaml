@@ -61,3 +61,5 @@ stages:
      pareto: {model: h2, roads: [A, B, C], objectives: [rms_body_acc, sigma3_stroke], population: 100, generations: 100, seed: 7}}
   - {name: front_max_sc_hosm, kind: pareto, set: {controller.type: hosm},
      pareto: {roads: [A, B, C], objectives: [rms_body_acc, max_tire_load_ratio], population: 40, generations: 25, seed: 7}}
+  # One self-contained HTML file of every table and figure above (docs/report.md).
+  - {name: report, kind: report}

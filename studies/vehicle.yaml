@@ -94,3 +94,5 @@ stages:
   - {name: raisc_half_no_axle_preview, gains_from: tune_hosm_half, classifier_from: classifier, seed_stage: passive,
      compare_to: passive_half, set: {controller.type: raisc, vehicle.layout: half, controller.axle_preview: false},
      sweep: *roads, summary: true}
+  # One self-contained HTML file of every table and figure above (docs/report.md).
+  - {name: report, kind: report}

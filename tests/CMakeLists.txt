@@ -81,6 +81,7 @@ endif()
 # cmake --install and find_package(raisc) from another project.
 add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                                        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                                       "-DPYTHON=$<$<BOOL:${RAISC_PYTHON}>:${Python_EXECUTABLE}>" "-DPYTHON_DIR=${RAISC_PYTHON_INSTALL_DIR}"
                                        -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 
 # MPI (docs/scaling.md): the task pool on 1-3 ranks and whole runs against

@@ -29,14 +29,25 @@ std::string utc_now() {
 
 namespace {
 
-/// The GNU build ID of the running executable (the linker's SHA-1 of the
-/// linked file, note NT_GNU_BUILD_ID in a PT_NOTE segment), as hex; empty
-/// when it was linked without one.
+/// The GNU build ID of the file this code was linked into (the linker's
+/// SHA-1 of it, note NT_GNU_BUILD_ID in a PT_NOTE segment), as hex; empty
+/// when it was linked without one. The raisc executable's own, or the
+/// Python package's module when it runs there (not the interpreter's).
 std::string gnu_build_id() {
-  std::string id;
+  struct Search {
+    ElfW(Addr) code;
+    std::string id;
+  } search{reinterpret_cast<ElfW(Addr)>(&gnu_build_id), {}};
   dl_iterate_phdr(
-      [](dl_phdr_info* info, std::size_t, void* out) -> int {
-        // The first object reported is the executable itself.
+      [](dl_phdr_info* info, std::size_t, void* arg) -> int {
+        auto& s = *static_cast<Search*>(arg);
+        bool mine = false;  // does one of this object's loaded segments hold this function?
+        for (int i = 0; i < info->dlpi_phnum && !mine; ++i) {
+          const ElfW(Phdr)& ph = info->dlpi_phdr[i];
+          const ElfW(Addr) lo = info->dlpi_addr + ph.p_vaddr;
+          mine = ph.p_type == PT_LOAD && s.code >= lo && s.code < lo + ph.p_memsz;
+        }
+        if (!mine) return 0;
         for (int i = 0; i < info->dlpi_phnum; ++i) {
           const ElfW(Phdr)& ph = info->dlpi_phdr[i];
           if (ph.p_type != PT_NOTE) continue;
@@ -51,21 +62,20 @@ std::string gnu_build_id() {
             if (next > end) break;
             if (nh.n_type == NT_GNU_BUILD_ID && nh.n_namesz == 4 && std::memcmp(name, "GNU", 4) == 0) {
               static const char* kHex = "0123456789abcdef";
-              auto& s = *static_cast<std::string*>(out);
               for (std::size_t k = 0; k < nh.n_descsz; ++k) {
                 const auto b = static_cast<unsigned char>(desc[k]);
-                s += kHex[b >> 4];
-                s += kHex[b & 15];
+                s.id += kHex[b >> 4];
+                s.id += kHex[b & 15];
               }
               return 1;
             }
             p = next;
           }
         }
-        return 1;  // only the executable
+        return 1;  // this object has no build ID
       },
-      &id);
-  return id;
+      &search);
+  return search.id;
 }
 
 }  // namespace

@@ -9,10 +9,11 @@ namespace raisc {
 std::string utc_now();
 /// This machine's host name.
 std::string host_name();
-/// The running executable's identity, computed once: its GNU build ID (the
-/// linker's SHA-1 of the linked file; the build links with
-/// -Wl,--build-id=sha1, core/CMakeLists.txt), or, for an executable linked
-/// without one, FNV-1a 64 of its bytes (/proc/self/exe, ~30 ms for the CLI).
+/// The identity of the file raisc's code runs from (the raisc executable,
+/// or the Python package's module inside an interpreter), computed once:
+/// its GNU build ID (the linker's SHA-1 of the linked file; the build links
+/// with -Wl,--build-id=sha1, core/CMakeLists.txt), or, for a file linked
+/// without one, FNV-1a 64 of the executable's bytes (/proc/self/exe).
 /// Two builds that differ in any byte have different identities; a journal
 /// written by one is not resumed by the other.
 const std::string& binary_identity();

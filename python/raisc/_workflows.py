@@ -56,6 +56,11 @@ def _scenario_args(scratch, config, set, controller, duration_flag=True):
     return args, ctl
 
 
+def _roads(roads):
+    """A class, or classes; anything else goes to the key's own rule."""
+    return [roads] if isinstance(roads, str) else list(roads) if isinstance(roads, (list, tuple)) else roads
+
+
 class TuneResult:
     """What ``raisc tune`` wrote: the controller database (``database``, a
     dict; ``database_yaml``, usable as ``--gains``), the per-class table,
@@ -88,7 +93,7 @@ def tune(controller, roads=None, config=None, set=None, out=None, threads=0, **o
         names = {"database": "controller_db.yaml", "table": "tune.csv", "log": "tune_log.csv", "gains": "tune_gains.csv"}
         paths = {k: os.path.join(d, v) for k, v in names.items()}
         if roads is not None:
-            options = dict(options, roads=[roads] if isinstance(roads, str) else list(roads))
+            options = dict(options, roads=_roads(roads))
         args = ["tune", "--controller", ctl, "--display", "off", "--threads", str(_core._threads(int(threads)))] + scen
         args += ["--out", paths["database"], "--metrics", paths["table"], "--log", paths["log"], "--table", paths["gains"]]
         args += _core._workflow_args("tune", options)
@@ -122,7 +127,7 @@ def pareto(controller=None, roads=None, config=None, set=None, out=None, threads
         names = {"front": "pareto_front.csv", "summary": "pareto_summary.csv", "log": "pareto_log.csv"}
         paths = {k: os.path.join(d, v) for k, v in names.items()}
         if roads is not None:
-            options = dict(options, roads=[roads] if isinstance(roads, str) else list(roads))
+            options = dict(options, roads=_roads(roads))
         args = ["pareto", "--threads", str(_core._threads(int(threads)))] + scen
         if controller is not None:
             args += ["--controller", ctl]
@@ -295,3 +300,20 @@ def run_study(path, out=None, profile=None, threads=0, resume=False, force=False
     only = [only] if isinstance(only, str) else only
     name, d, stages, failed = _core._run_study(os.fspath(path), out, profile, int(threads), bool(resume), bool(force), only)
     return StudyResult(name, d, stages, failed)
+
+
+def _document(fn, kind, only=None):
+    """Appends the workflow's keywords, from the registry itself, to its docstring."""
+    lines = []
+    for k in _core._keys("passive", "quarter", kind):
+        if only is not None and k["key"] not in only:
+            continue
+        unit = f", {k['unit']}" if k["unit"] not in ("", "-") else ""
+        lines.append(f"        {k['key']} [{k['type']}{unit}] = {k['default']!r}: {k['doc']}")
+    fn.__doc__ = (fn.__doc__ or "") + "\n    Keywords (the keys of raisc.keys(stage=%r), the CLI's flags):\n%s\n" % (
+        kind, "\n".join(lines))
+
+
+for _fn, _kind in ((tune, "tune"), (pareto, "pareto"), (train_classifier, "train-classifier")):
+    _document(_fn, _kind)
+_document(fit_actuator, "fit-actuator", _FIT_KEYS)

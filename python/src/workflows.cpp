@@ -64,9 +64,14 @@ std::vector<double> as_vector(py::handle a, const std::string& name) {
 }
 
 /// A table raisc wrote: each column a float array when every field is a
-/// number or empty (NaN), else a list of text.
+/// number or empty (NaN), else a list of text. A row with another number
+/// of fields than the header is an error naming its line.
 py::dict read_columns(const std::string& path) {
   const TextCsv csv = read_text_csv(path);
+  for (std::size_t r = 0; r < csv.rows.size(); ++r)  // a table raisc wrote has every field of every row
+    if (csv.rows[r].size() != csv.header.size())
+      throw ConfigError(path + ":" + std::to_string(csv.line_of_row[r]) + ": " + std::to_string(csv.rows[r].size()) +
+                        " fields, the header has " + std::to_string(csv.header.size()) + " (a row cut short or damaged)");
   py::dict out;
   for (std::size_t c = 0; c < csv.header.size(); ++c) {
     std::vector<double> numbers(csv.rows.size());
@@ -228,6 +233,9 @@ void bind_workflows(py::module_& m) {
   m.def("_classify", &classify, py::arg("signal"), py::arg("body"), py::arg("rate_hz"), py::arg("speed_kmh"),
         py::arg("model_path"), py::arg("model_text"), py::arg("method"), py::arg("config"), py::arg("set"));
 
+  m.def("_study_plan", [](const std::string& path, py::object profile) {
+    return describe_study_plan(load_study(path, profile.is_none() ? std::string() : profile.cast<std::string>()));
+  }, py::arg("path"), py::arg("profile"));
   m.def("_read_columns", &read_columns, py::arg("path"));
   m.def("_load_yaml", [](const std::string& path) {
     try {

@@ -179,3 +179,25 @@ def test_read_table_units_and_provenance(source):
         pytest.skip("pandas is not installed (python3-pandas): the DataFrame path is not checked")
     df = raisc.read_table(source / "results" / "paper" / "classifier.csv")
     assert df.attrs["provenance"] == t.provenance and list(df.columns) == list(t.keys())
+
+
+def test_ctrl_c_stops_a_tuning_and_writes_nothing(tmp_path):
+    import os
+    import signal
+    import threading
+    import time
+    timer = threading.Timer(0.4, lambda: os.kill(os.getpid(), signal.SIGINT))
+    t0 = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        raisc.tune("hosm", ["A", "B"], out=tmp_path / "t", swarm=40, iterations=200, held_out=1)
+    assert time.perf_counter() - t0 < 3.0
+    assert not (tmp_path / "t").exists()  # the directory it made is gone, no file was committed
+
+
+def test_pygmo_solves_the_problem_where_installed():
+    pg = pytest.importorskip("pygmo", reason="pygmo is not installed (not a Debian package): the protocol is checked above")
+    prob = pg.problem(raisc.Problem("hosm", "B", set={"simulation.duration": 2.0}))
+    algo = pg.algorithm(pg.cstrs_self_adaptive(iters=2, algo=pg.de(gen=1)))
+    pop = algo.evolve(pg.population(prob, size=8, b=pg.bfe()))
+    assert len(pop.champion_x) == 4

@@ -25,6 +25,7 @@ void add_commands(CLI::App& app, int& exit_code) {
   add_run(app, exit_code);
   add_check(app, exit_code);
   add_limits(app, exit_code);
+  add_report(app, exit_code);
 }
 
 const std::vector<std::string>& in_process_commands() {

@@ -77,6 +77,7 @@ StageOutcome run_fit(StageContext& cx, const StudyStage& st, const std::string& 
 StageOutcome run_classifier(StageContext& cx, const StudyStage& st, const std::string& hash);
 StageOutcome run_classifier_robustness(StageContext& cx, const StudyStage& st, const std::string& hash);
 StageOutcome run_paper_tables(StageContext& cx, const StudyStage& st, const std::string& hash);
+StageOutcome run_report_stage(StageContext& cx, const StudyStage& st, const std::string& hash);
 std::string plan_simulate(const StudySpec& s, const StudyStage& st, std::size_t& simulations);
 std::string plan_tune(const StudySpec& s, const StudyStage& st, std::size_t& simulations);
 std::string plan_pareto(const StudySpec& s, const StudyStage& st, std::size_t& simulations);

@@ -46,6 +46,10 @@ std::vector<StageKind> build_stage_kinds() {
                [](const StudyStage& st) { return st.tables.validate(); },
                [](const StudySpec&, const StudyStage&, std::size_t&) { return std::string(": tables and figures"); },
                run_paper_tables});
+  v.push_back({"report", "", "one self-contained HTML report of the study's directory (docs/report.md); without needs: "
+               "after every other stage", "", [](StudyStage&, FieldRegistry&) {}, [](const StudyStage&) { return std::string(); },
+               [](const StudySpec&, const StudyStage&, std::size_t&) { return std::string(": one HTML file, report.html"); },
+               run_report_stage});
   return v;
 }
 

@@ -363,6 +363,10 @@ void link_stages(std::vector<StudyStage>& parsed, const YAML::Node& stages, cons
                                 find_stage_kind(kind)->produces);
       if (std::find(st.needs.begin(), st.needs.end(), name) == st.needs.end()) st.needs.push_back(name);
     };
+    // A report stage without needs reads every other stage's files.
+    if (st.kind == "report" && !n["needs"])
+      for (const auto& q : parsed)
+        if (q.name != st.name && q.kind != "report") st.needs.push_back(q.name);
     for (const auto& d : std::vector<std::string>(st.needs)) need("needs", d, "");
     if (!st.gains_from.empty()) need("gains_from", st.gains_from, "tune");
     if (!st.actuator_from.empty()) need("actuator_from", st.actuator_from, "fit-actuator");

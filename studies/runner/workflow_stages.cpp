@@ -17,6 +17,7 @@
 #include "studies/runner/stage_journal.hpp"
 #include "studies/workflow/classifier_workflow.hpp"
 #include "studies/workflow/fit_workflow.hpp"
+#include "studies/workflow/report_workflow.hpp"
 #include "studies/workflow/paper_tables.hpp"
 #include "studies/workflow/pareto_workflow.hpp"
 #include "studies/workflow/tune_workflow.hpp"
@@ -239,6 +240,23 @@ StageOutcome run_paper_tables(StageContext& cx, const StudyStage& st, const std:
   const std::string start = utc_now();
   for (const auto& f : r.files)  // every paper table carries its provenance
     write_sidecar(cx, st, f, hash, start, 1, 0, cx.spec.base);
+  write_sidecar(cx, st, marker, hash, start, 1, 0, cx.spec.base, r.files);  // last: the stage is complete
+  return r;
+}
+
+StageOutcome run_report_stage(StageContext& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome r = outcome_of(st);
+  if (!cx.ranks.root()) return r;  // reads and writes files: the root's
+  if (auto why = report_unavailable(); !why.empty()) throw ConfigError("stage " + st.name + ": " + why);
+  const std::string start = utc_now();
+  const std::string report = cx.dir + "/report.html";
+  if (const int code = run_report(cx.dir, report); code != 0)
+    throw std::runtime_error("stage " + st.name + ": the report failed (exit " + std::to_string(code) + ", its message above)");
+  r.files = {report};
+  r.cases = 1;
+  const std::string marker = cx.dir + "/" + st.name + ".csv";
+  write_file_atomically(marker, [&](std::ostream& o) { o << "file\nreport.html\n"; });
+  write_sidecar(cx, st, report, hash, start, 1, 0, cx.spec.base);
   write_sidecar(cx, st, marker, hash, start, 1, 0, cx.spec.base, r.files);  // last: the stage is complete
   return r;
 }

@@ -1,6 +1,9 @@
 # Installs the build into a scratch prefix, builds tests/install/consumer
 # against it with find_package(raisc) and runs it. Run as
-#   cmake -DBUILD_DIR=<build> -DSOURCE_DIR=<tree> -DWORK_DIR=<scratch> -DCXX_COMPILER=<c++> -P check_install.cmake
+#   cmake -DBUILD_DIR=<build> -DSOURCE_DIR=<tree> -DWORK_DIR=<scratch> -DCXX_COMPILER=<c++>
+#         [-DPYTHON=<python3> -DPYTHON_DIR=<lib/python3.X/dist-packages>] -P check_install.cmake
+# With PYTHON, the installed Python package is imported from the prefix and
+# runs a simulation.
 # The consumer is built with the build's own C++ compiler: its OpenMP
 # runtime is the library's (GCC's libgomp, clang's libomp).
 file(REMOVE_RECURSE ${WORK_DIR})
@@ -33,4 +36,16 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the consumer failed: ${out}")
 endif()
 message(STATUS "installed raisc used by a consumer project: ${out}")
+if(PYTHON)
+  if(NOT EXISTS ${WORK_DIR}/prefix/${PYTHON_DIR}/raisc/__init__.py)
+    message(FATAL_ERROR "not installed: the Python package ${PYTHON_DIR}/raisc")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${WORK_DIR}/prefix/${PYTHON_DIR}
+                          ${PYTHON} -c "import raisc, os; r = raisc.simulate(set={'simulation.duration': 2.0}); print(os.path.dirname(raisc.__file__), r.status)"
+                  WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "${WORK_DIR}/prefix/.* ok")
+    message(FATAL_ERROR "the installed Python package failed: ${out}${err}")
+  endif()
+  message(STATUS "installed Python package: ${out}")
+endif()
 file(REMOVE_RECURSE ${WORK_DIR})
