@@ -11,4 +11,4 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 rm -rf results/classifier_robustness
 "${RAISC_BUILD_DIR:-build}/raisc" run studies/examples/classifier_robustness.yaml --out results/classifier_robustness
-/usr/bin/python3 scripts/plot_classifier_robustness.py results/classifier_robustness
+RAISC_PYTHONPATH="${RAISC_BUILD_DIR:-build}/python" /usr/bin/python3 scripts/plot_classifier_robustness.py results/classifier_robustness

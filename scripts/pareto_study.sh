@@ -9,4 +9,4 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 rm -rf results/pareto
 "${RAISC_BUILD_DIR:-build}/raisc" run studies/pareto.yaml --out results/pareto
-/usr/bin/python3 scripts/plot_pareto.py results/pareto
+RAISC_PYTHONPATH="${RAISC_BUILD_DIR:-build}/python" /usr/bin/python3 scripts/plot_pareto.py results/pareto

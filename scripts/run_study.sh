@@ -18,4 +18,4 @@ else
 fi
 # Debian's interpreter, where python3-matplotlib is installed (another python3
 # may come first on PATH).
-/usr/bin/python3 scripts/plot_paper.py "$out"
+RAISC_PYTHONPATH="${RAISC_BUILD_DIR:-build}/python" /usr/bin/python3 scripts/plot_paper.py "$out"

@@ -29,7 +29,7 @@ classes:
   - G
   - H
 provenance:
-  stage_hash: 2fbefd821532e8e7
+  stage_hash: 3ce45ab898bc0e1d
   classifier_seed: 17843986718805235280
   road_seeds:
     test-A-A: 292149237732779598

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ann
 description: tuned by study paper, stage tune_ann
 provenance:
-  stage_hash: a3e1090c40b21ec5
+  stage_hash: cfafe9bc15dfa633
   tune_seed: 5917054126987476635
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm
 provenance:
-  stage_hash: 386820bec32fa85d
+  stage_hash: dd223e5cb371fadb
   tune_seed: 14798907750049369695
   optimizer: pso
 sets:

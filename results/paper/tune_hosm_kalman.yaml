@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_kalman
 provenance:
-  stage_hash: fe0a9b6b0b7bdc4c
+  stage_hash: 89eb345860532ace
   tune_seed: 15069181346411525248
   optimizer: pso
 sets:

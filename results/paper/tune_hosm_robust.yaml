@@ -2,7 +2,7 @@ raisc: controller_database
 controller: hosm
 description: tuned by study paper, stage tune_hosm_robust
 provenance:
-  stage_hash: e4fe59e755e5d599
+  stage_hash: 7504f8426bebca3f
   tune_seed: 6988840579919031025
   optimizer: pso
 sets:

@@ -2,7 +2,7 @@ raisc: controller_database
 controller: ihosm
 description: tuned by study paper, stage tune_ihosm
 provenance:
-  stage_hash: d5c8f791e924d719
+  stage_hash: ac11cd6d9e408fbf
   tune_seed: 13967970938237579679
   optimizer: pso
 sets:

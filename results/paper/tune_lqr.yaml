@@ -2,7 +2,7 @@ raisc: controller_database
 controller: lqr
 description: tuned by study paper, stage tune_lqr
 provenance:
-  stage_hash: a04849f060aaf5a1
+  stage_hash: 397f32a1f3624417
   tune_seed: 3424094344541981489
   optimizer: pso
 sets:

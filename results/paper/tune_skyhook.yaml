@@ -2,7 +2,7 @@ raisc: controller_database
 controller: skyhook
 description: tuned by study paper, stage tune_skyhook
 provenance:
-  stage_hash: 8ddeaf8c0e6c4779
+  stage_hash: 77d4c47c10e23d9f
   tune_seed: 4053410476078150120
   optimizer: pso
 sets:
