@@ -230,11 +230,12 @@ def build(d, out):
                 st["sidecar"] = s  # the stage's own table (its sidecar lists the stage's files)
     parts.append('<h2 id="plan">Plan and timings</h2>')
     study_file = next((s.get("study_file") for s in good if s.get("study_file")), None)
-    plan_text = None
+    plan_text, needs = None, {}
     for cand in filter(None, [study_file and os.path.join(d, study_file), study_file]):
         if os.path.exists(cand):
             try:
                 plan_text = _core._study_plan(cand, profile or None)
+                needs = _core._study_needs(cand, profile or None)
             except _core.ConfigError as e:
                 plan_text = f"(the study file {cand} does not load: {e})"
             break
@@ -243,8 +244,9 @@ def build(d, out):
                      f"<pre>{esc(plan_text)}</pre></details>")
     else:
         parts.append(f'<p class="note">the study file {esc(study_file or "?")} is not here: the plan below is the sidecars\'.</p>')
-    parts.append('<table class="data" id="plan-table"><thead><tr><th>stage</th><th>kind</th><th>cases</th><th>failed</th>'
-                 '<th>start (UTC)</th><th>wall [s]</th><th>threads</th><th>MPI ranks</th><th>files</th></tr></thead><tbody>')
+    parts.append('<table class="data" id="plan-table"><thead><tr><th>stage</th><th>kind</th><th>needs</th><th>cases</th>'
+                 '<th>failed</th><th>start (UTC)</th><th>wall [s]</th><th>threads</th><th>MPI ranks</th><th>files</th></tr></thead>'
+                 '<tbody>')
     total = 0.0
     for name in sorted(stages, key=lambda n: (stages[n]["start"] or "", n)):
         st = stages[name]
@@ -254,7 +256,8 @@ def build(d, out):
         files = " ".join(f'<a href="{esc(rel(f))}">{esc(f)}</a>' for f in sorted(st["files"]))
         cls = ' class="failed"' if st["failed"] else ""
         parts.append(f"<tr{cls}><td class=\"t\" data-v=\"{esc(name)}\">{esc(name)}</td><td class=\"t\" data-v=\"{esc(st['kind'])}\">"
-                     f"{esc(st['kind'])}</td><td data-v=\"{esc(st['cases'])}\">{esc(st['cases'])}</td>"
+                     f"{esc(st['kind'])}</td><td class=\"t\" data-v=\"{esc(' '.join(needs.get(name, [])))}\">"
+                     f"{esc(', '.join(needs.get(name, [])) if name in needs else '?')}</td><td data-v=\"{esc(st['cases'])}\">{esc(st['cases'])}</td>"
                      f"<td data-v=\"{esc(st['failed'])}\">{esc(st['failed'])}</td><td class=\"t\" data-v=\"{esc(st['start'])}\">"
                      f"{esc(st['start'])}</td><td data-v=\"{'' if wall is None else wall}\">{'' if wall is None else int(wall)}</td>"
                      f"<td data-v=\"{esc(s.get('threads', ''))}\">{esc(s.get('threads', ''))}</td>"

@@ -236,6 +236,12 @@ void bind_workflows(py::module_& m) {
   m.def("_study_plan", [](const std::string& path, py::object profile) {
     return describe_study_plan(load_study(path, profile.is_none() ? std::string() : profile.cast<std::string>()));
   }, py::arg("path"), py::arg("profile"));
+  m.def("_study_needs", [](const std::string& path, py::object profile) {
+    py::dict out;  // stage name -> the stages it needs (its own and those its inputs imply)
+    for (const auto& st : load_study(path, profile.is_none() ? std::string() : profile.cast<std::string>()).stages)
+      out[py::str(st.name)] = st.needs;
+    return out;
+  }, py::arg("path"), py::arg("profile"));
   m.def("_read_columns", &read_columns, py::arg("path"));
   m.def("_load_yaml", [](const std::string& path) {
     try {

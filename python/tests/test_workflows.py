@@ -201,3 +201,14 @@ def test_pygmo_solves_the_problem_where_installed():
     algo = pg.algorithm(pg.cstrs_self_adaptive(iters=2, algo=pg.de(gen=1)))
     pop = algo.evolve(pg.population(prob, size=8, b=pg.bfe()))
     assert len(pop.champion_x) == 4
+
+
+def test_train_classifier_gives_a_model_that_classifies_and_pickles(tmp_path):
+    m = raisc.train_classifier(out=tmp_path, train_duration=20, test_duration=6, validation_segment=3, seed=2)
+    assert m.model["raisc"] == "road_classifier" and m.scores.rows > 0 and (tmp_path / "classifier.yaml.json").exists()
+    back = pickle.loads(pickle.dumps(m))
+    run = raisc.simulate(set={"simulation.duration": 8.0, "road.class": "A", "simulation.trace_decimation": 50}, trace=True)
+    frames = raisc.classify(run.trace["wheel_acc_m_s2"], 200.0, model=back)
+    assert frames.rows > 0 and "ok" in set(frames["status"])
+    with pytest.raises(raisc.ConfigError, match="--frame"):
+        raisc.train_classifier(frame=-1)
