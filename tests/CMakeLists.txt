@@ -69,7 +69,7 @@ add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
 # The Python package (python/, docs/python.md): its pytest suite over this
 # build's package and binary. Built without pybind11, it says why it is skipped.
 if(RAISC_PYTHON)
-  add_test(NAME python_package COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  add_test(NAME python_package COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)  # -rs: every skip with its reason
   set_tests_properties(python_package PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RAISC_BINARY=$<TARGET_FILE:raisc>;RAISC_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 else()

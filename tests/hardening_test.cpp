@@ -45,6 +45,21 @@ std::string damaged_model(const std::function<void(YAML::Node&)>& change) {
   return emit(n);
 }
 
+/// A bench record with line ends of a carriage return alone, long enough
+/// that echoing it as one line would be a 200 kB message.
+std::string cr_only_record() {
+  std::string s = "time_s,valve_command_m,piston_velocity_m_s,force_N\r";
+  for (int i = 0; i < 8000; ++i) s += std::to_string(i * 0.001) + ",0,0," + std::to_string(i) + "\r";
+  return s;
+}
+
+/// A signal whose acceleration column is named twice (different values).
+std::string duplicate_column_csv() {
+  std::string s = "t_s,wheel_acc_m_s2,wheel_acc_m_s2\n";
+  for (int i = 0; i < 2000; ++i) s += std::to_string(i / 200.0) + "," + std::to_string(std::sin(i * 0.3)) + ",0\n";
+  return s;
+}
+
 std::string signal_csv(double rate, double seconds) {
   std::ostringstream os;
   os << "t_s,wheel_acc_m_s2\n";
@@ -137,6 +152,19 @@ std::vector<BadInput> catalogue() {
       {"fit-actuator", "fit-actuator --data f.csv --loss huber:5 --huber-scale 7", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}}, {"--loss huber:5", "give one"}},
       {"fit-actuator", "fit-actuator --data f.csv --segments 0", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}}, {"--segments", "[1, 10000]"}},
       {"fit-actuator", "fit-actuator --data f.csv --design d.yaml", {{"f.csv", "time_s,valve_command_m,piston_velocity_m_s,force_N\n0,0,0,1\n"}, {"d.yaml", "bench: {}\nexpected: {alpha: {std_error: -1}}\n"}}, {"d.yaml:2:31", "std_error"}},
+      // round 2 (issue: hardening round 2); each failed before its fix
+      {"simulate", "simulate --seed -1", {}, {"--seed '-1'", "non-negative integer seed"}},  // was 2^64 - 1
+      {"simulate", "simulate --seed 18446744073709551616", {}, {"--seed", "non-negative integer seed"}},
+      {"simulate", "simulate --metrics ''", {}, {"--metrics ''", "an empty path"}},  // was ": cannot replace the file"
+      {"simulate", "simulate --config /proc/self/status", {}, {"/proc/self/status:1:1", "unknown key"}},  // was read as empty
+      {"simulate", "simulate --config c.yaml", {{"c.yaml", "vehicle: {sprung_mass: 300}\n---\nroad: {class: C}\n"}},
+       {"c.yaml:3:1", "a second YAML document"}},  // was ignored
+      {"classify", "classify --model " + kModel + " --in s.csv", {{"s.csv", duplicate_column_csv()}},
+       {"s.csv:1", "'wheel_acc_m_s2' appears twice"}},  // one reader took the first, another the last
+      {"fit-actuator", "fit-actuator --data f.csv", {{"f.csv", cr_only_record()}}, {"f.csv:1", "carriage return alone"}},  // was a 200 kB message
+      {"bench-data", "bench-data --stroke 1e308 --out b.csv", {}, {"not finite", "--stroke = 1e+308"}},  // wrote inf and nan
+      {"check", "check s.yaml", {{"s.yaml", kHead + "  - name: a\n    set:\n      vehicle: {sprng_mass: 300}\n"}},
+       {"s.yaml:6:16", "a section, not a key", "vehicle.sprung_mass"}},  // no suggestion
       // train-classifier
       {"train-classifier", "train-classifier --signal foo", {}, {"--signal", "wheel_acc"}},
       {"train-classifier", "train-classifier --features 0", {}, {"--features", ">= 1"}},
@@ -362,3 +390,26 @@ TEST_CASE("a stage's set: keeps every value when controller.type is moved first 
   CHECK(c.sensors.estimator == "kalman");
   CHECK(c.vehicle.sprung_mass == 350.0);
 }
+
+TEST_CASE("round 2: a write error on stdout is exit 1, not data lost with exit 0", "[hardening][cli]") {
+  // Failed before the fix: exit 0 with the metrics lost.
+  const std::string cmd = std::string(RAISC_BINARY) + " simulate --set simulation.duration=2 --metrics - > /dev/full 2>/dev/null";
+  const int st = std::system(cmd.c_str());
+  CHECK(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 1);
+}
+
+TEST_CASE("round 2: simulate --metrics FILE's sidecar has the resolved configuration and the seeds", "[hardening][cli]") {
+  // Failed before the fix: the README promises both in every table's sidecar.
+  const fs::path d = raisc::test::scratch("sidecar2");
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const auto r = raisc_cli("simulate --set simulation.duration=2 --seed 7 --metrics m.csv", d.string());
+  REQUIRE(r.code == 0);
+  const std::string j = raisc::test::slurp((d / "m.csv.json").string());
+  CHECK_THAT(j, Catch::Contains("\"seed\": 7"));
+  CHECK_THAT(j, Catch::Contains("\"road_seed\""));
+  CHECK_THAT(j, Catch::Contains("\"resolved_configuration\""));
+  CHECK_THAT(j, Catch::Contains("\"sprung_mass\""));
+}
+

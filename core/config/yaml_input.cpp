@@ -1,6 +1,7 @@
 #include "core/config/yaml_input.hpp"
 
 #include <set>
+#include <vector>
 
 #include <yaml-cpp/depthguard.h>
 
@@ -48,7 +49,13 @@ void check_yaml_tree(const YAML::Node& root, const std::string& file) {
 YAML::Node parse_yaml_text(const std::string& text, const std::string& file) {
   YAML::Node n;
   try {
-    n = YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1) {  // yaml-cpp's Load would keep the first and drop the rest unsaid
+      const YAML::Mark m = docs[1].Mark();
+      throw ConfigError(SourceMark{file, m.line + 1, m.column + 1}.str() +
+                        ": a second YAML document ('---'): the input holds one document");
+    }
+    if (!docs.empty()) n = docs.front();
   } catch (const YAML::DeepRecursion& e) {
     throw ConfigError(SourceMark{file, e.mark.line + 1, e.mark.column + 1}.str() +
                       ": invalid YAML: nested too deeply for the parser");

@@ -1,5 +1,7 @@
 #include "core/io/atomic_file.hpp"
 
+#include "core/config/config_error.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -16,6 +18,7 @@ namespace fs = std::filesystem;
 std::string temporary_of(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
 
 void make_parent(const std::string& path) {
+  if (path.empty()) throw ConfigError("an output path is empty: give a file name");
   const fs::path target(path);
   if (!target.has_parent_path()) return;
   std::error_code ec;

@@ -89,11 +89,26 @@ double TextCsv::number(std::size_t r, const std::string& name) const {
 
 namespace {
 
+/// The one header rule: every column named once (a reader by name would
+/// take one of two and silently drop the other).
+void check_header(const std::string& path, int lineno, const std::vector<std::string>& header) {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (header[i] == header[j])
+        throw ConfigError(path + ":" + std::to_string(lineno) + ": column " + shown_value(header[i]) + " appears twice (fields " +
+                          std::to_string(j + 1) + " and " + std::to_string(i + 1) + "): every column is named once");
+}
+
 /// Calls each(fields, line number) for every line of the file with text on
 /// it; with `comments`, a line whose first character is '#' is skipped too.
 template <class F>
 void for_each_csv_line(const std::string& path, bool comments, F&& each) {
-  std::istringstream in(read_input_file(path, kMaxCsvBytes));
+  const std::string text = read_input_file(path, kMaxCsvBytes);
+  // Line ends of a '\r' alone (classic Mac OS) would make the file one line.
+  if (const auto cr = text.find('\r'); cr != std::string::npos && (cr + 1 == text.size() ? false : text[cr + 1] != '\n'))
+    throw ConfigError(path + ":1: line ends are a carriage return alone ('\\r', classic Mac OS): save the file with LF "
+                             "or CRLF line ends");
+  std::istringstream in(text);
   std::string line;
   int lineno = 0;
   while (std::getline(in, line)) {
@@ -110,8 +125,10 @@ TextCsv read_text_csv(const std::string& path) {
   TextCsv t;
   t.path = path;
   for_each_csv_line(path, false, [&](std::vector<std::string> fields, int lineno) {
-    if (t.header.empty()) t.header = std::move(fields);
-    else {
+    if (t.header.empty()) {
+      check_header(path, lineno, fields);
+      t.header = std::move(fields);
+    } else {
       t.rows.push_back(std::move(fields));
       t.line_of_row.push_back(lineno);
     }
@@ -132,6 +149,7 @@ NumericCsv read_numeric_csv(const std::string& path) {
       bool numeric = true;
       for (const auto& f : fields) numeric = numeric && parse_csv_number(f, v);
       if (!numeric) {
+        check_header(path, lineno, fields);
         csv.header = fields;
         return;
       }

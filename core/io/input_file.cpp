@@ -6,6 +6,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <vector>
 #include <sys/stat.h>
 
 #include "core/config/config_error.hpp"
@@ -54,10 +55,16 @@ std::string read_input_file(const std::string& path, std::size_t max_bytes) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open file for reading: " + last_os_error());
-  std::string text(static_cast<std::size_t>(st.st_size), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.gcount() != static_cast<std::streamsize>(text.size()))
-    throw ConfigError(path + ": read failed: " + last_os_error());
+  // Read to the end, not st_size bytes: a file of /proc says 0 and has text.
+  std::string text;
+  std::vector<char> buf(1 << 16);
+  while (in.read(buf.data(), static_cast<std::streamsize>(buf.size())) || in.gcount() > 0) {
+    text.append(buf.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_bytes)
+      throw ConfigError(path + ": more than the " + std::to_string(max_bytes) +
+                        " bytes allowed for this kind of input ('raisc limits' lists the limits)");
+  }
+  if (in.bad()) throw ConfigError(path + ": read failed: " + last_os_error());
   return text;
 }
 

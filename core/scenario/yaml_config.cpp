@@ -46,6 +46,13 @@ std::string unknown_key_message(const std::string& path, const ScenarioConfig& c
       return msg + ": not a key of vehicle.layout " + to_string(cfg.vehicle.layout) + " (it belongs to layout: " +
              layouts + "; set vehicle.layout first)";
   }
+  if (reg.is_section(path)) {  // e.g. a stage's set: {vehicle: {sprung_mass: 300}}, which takes dotted keys
+    std::string some;
+    int n = 0;
+    for (const auto& f : reg.fields())
+      if (f.path.rfind(path + ".", 0) == 0 && n++ < 3) some += (some.empty() ? "" : ", ") + f.path;
+    return msg + ": a section, not a key; here keys are dotted paths (" + some + ", ...: 'raisc keys')";
+  }
   const std::string near = reg.nearest(path);
   if (!near.empty()) msg += " (did you mean '" + near + "'?)";
   else msg += " (run 'raisc keys' for the list of keys)";

@@ -190,6 +190,16 @@ BenchRecord make_synthetic_bench(const ActuatorParams& a, const SyntheticBenchOp
     r.f[i] += (rng.uniform() < 0.5 ? -1.0 : 1.0) * o.glitch_size * range;
   }
   std::sort(r.glitch_samples.begin(), r.glitch_samples.end());
+  // Inside every option's own range the excitation can still overflow (a
+  // stroke of 1e308 m): a record that is not finite is refused, never written.
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(std::isfinite(r.u[i]) && std::isfinite(r.v[i]) && std::isfinite(r.f[i]))) {
+      std::ostringstream os;
+      os << "the bench record is not finite at t = " << r.t[i] << " s (valve " << r.u[i] << " m, velocity " << r.v[i]
+         << " m/s, force " << r.f[i] << " N): --stroke = " << o.stroke << " m at --piston-frequency = " << o.piston_frequency
+         << " Hz and --command-amplitude = " << o.command_amplitude << " m are beyond what the model can follow";
+      throw ConfigError(os.str());
+    }
   return r;
 }
 

@@ -70,6 +70,11 @@ int run_cli(int argc, char** argv) {
   }
   try {
     app.parse(argc, argv);
+    // Every command's output on stdout (a table with --metrics -, keys,
+    // a plan) is checked once here: a full disk or a closed pipe is an error
+    // (exit 1), not data lost with exit 0.
+    std::cout.flush();
+    if (!std::cout) return fail(1, "error: the standard output could not be written (a full disk, or a closed pipe)");
   } catch (const CLI::ParseError& e) {
     if (!raisc::Ranks::world().root()) return e.get_exit_code() == 0 ? 0 : raisc::cli::kExitBadInput;
     return app.exit(e) == 0 ? 0 : raisc::cli::kExitBadInput;

@@ -40,13 +40,14 @@ YAML::Node provenance_node(int threads) {
   return n;
 }
 
-void commit_with_provenance(AtomicFileSet& files, int threads) {
+void commit_with_provenance(AtomicFileSet& files, int threads, const nlohmann::ordered_json& extra) {
   for (const auto& path : files.targets()) {
     nlohmann::ordered_json j;
     for (const auto& kv : provenance_node(threads)) j[kv.first.Scalar()] = kv.second.Scalar();  // one list of fields
     j["threads"] = threads;
     j["binary"] = binary_identity();
     j["file"] = std::filesystem::path(path).filename().string();
+    for (const auto& [k, v] : extra.items()) j[k] = v;
     files.add(path + ".json", j.dump(2) + "\n");
   }
   files.commit();

@@ -18,7 +18,8 @@ void ScenarioOptions::add_to(CLI::App& cmd, unsigned shortcuts) {
   if (shortcuts & kDuration)
     cmd.add_option("--duration", duration,
                    "simulated time [s] (simulation.duration, default " + (duration ? rules::fmt(*duration) : std::string("10")) + ")");
-  if (shortcuts & kSeed) cmd.add_option("--seed", seed, "run seed; road and sensor seeds derive from it (simulation.seed)");
+  if (shortcuts & kSeed)
+    cmd.add_option("--seed", seed, "run seed; road and sensor seeds derive from it (simulation.seed)")->type_name("UINT");
   if (shortcuts & kController) {
     cmd.add_option("--controller", controller, "controller design (controller.type): " + joined(controller_types()));
   }
@@ -67,7 +68,7 @@ ScenarioConfig ScenarioOptions::resolve(ConfigSources& src) const {
   }
   if (speed_kmh) apply_value("road.speed_kmh", YAML::Node(*speed_kmh), {"--speed", 0, 0}, cfg, src);
   if (duration) apply_value("simulation.duration", YAML::Node(*duration), {"--duration", 0, 0}, cfg, src);
-  if (seed) apply_value("simulation.seed", YAML::Node(*seed), {"--seed", 0, 0}, cfg, src);
+  if (seed) apply_value("simulation.seed", YAML::Node(*seed), {"--seed " + shown_value(*seed), 0, 0}, cfg, src);
   for (const auto& s : sets) apply_assignment(s, cfg, src);
   check_valid(cfg, src);
   return cfg;

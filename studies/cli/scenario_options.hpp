@@ -20,7 +20,9 @@ struct ScenarioOptions {
   std::string road;
   std::optional<double> speed_kmh;
   std::optional<double> duration;
-  std::optional<std::uint64_t> seed;
+  /// As given: the registry's seed rule reads it (the same words as a file's
+  /// simulation.seed; CLI11's own unsigned parse turned -1 into 2^64 - 1).
+  std::optional<std::string> seed;
   std::string controller;
   std::string gains;  ///< controller database FILE or FILE:SET
 

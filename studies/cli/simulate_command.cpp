@@ -8,6 +8,7 @@
 #include "core/scenario/metric_columns.hpp"
 #include "studies/cli/commands.hpp"
 #include "studies/cli/provenance.hpp"
+#include "studies/runner/stage_context.hpp"
 #include "studies/runner/stage_kinds.hpp"
 #include "studies/runner/study_spec.hpp"
 #include "studies/cli/scenario_options.hpp"
@@ -37,13 +38,17 @@ void add_simulate(CLI::App& app, int& exit_code) {
           "Exit code 0 when the run is ok, 3 when it diverged (metrics still written),\n"
           "2 when the input is rejected (nothing written).");
   opt->scenario.add_to(*cmd);
-  cmd->add_option("--trace", opt->trace_file,
+  auto* trace_opt = cmd->add_option("--trace", opt->trace_file,
                   "write the time series (road, states, accelerations, force, command, S_c) to "
                   "this CSV, every simulation.trace_decimation-th step");
-  cmd->add_option("--metrics", opt->metrics_file, "metrics CSV file, or - for stdout (default)");
-  cmd->add_option("--print-config", opt->print_config,
+  auto* metrics_opt = cmd->add_option("--metrics", opt->metrics_file, "metrics CSV file, or - for stdout (default)");
+  auto* print_opt = cmd->add_option("--print-config", opt->print_config,
                   "also write the fully resolved configuration as YAML to this file (- for stderr)");
-  cmd->callback([opt, &exit_code] {
+  cmd->callback([opt, &exit_code, trace_opt, metrics_opt, print_opt] {
+    // Refused before the run (exit 2, nothing written): an output given as ''.
+    for (const CLI::Option* o : {trace_opt, metrics_opt, print_opt})
+      if (o->count() > 0 && o->as<std::string>().empty())
+        throw ConfigError(o->get_name() + " '': an empty path (give a file, or - for the standard stream)");
     ConfigSources src;
     ScenarioConfig cfg = opt->scenario.resolve(src);
     const SimulatedRun sim = simulate_run(cfg, std::nullopt, {!opt->trace_file.empty(), false});
@@ -65,7 +70,14 @@ void add_simulate(CLI::App& app, int& exit_code) {
       if (opt->print_config == "-") std::cerr << em.c_str() << "\n";
       else files.add(opt->print_config, std::string(em.c_str()) + "\n");
     }
-    commit_with_provenance(files, 1);
+    // The README's promise: every table's sidecar has the resolved
+    // configuration and the seeds.
+    nlohmann::ordered_json extra;
+    extra["seed"] = cfg.simulation.seed;
+    extra["road_seed"] = run.road_seed;
+    extra["sensor_seed"] = run.sensor_seed;
+    extra["resolved_configuration"] = yaml_to_json(resolved_yaml(cfg));
+    commit_with_provenance(files, 1, extra);
     if (run.result.status != SimStatus::ok) {
       std::cerr << "raisc: run " << to_string(run.result.status) << ": " << run.result.message << "\n";
       exit_code = kExitRunFailed;

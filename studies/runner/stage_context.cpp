@@ -48,19 +48,17 @@ StageOutcome outcome_of(const StudyStage& st) {
   return o;
 }
 
-namespace {
-
 /// A YAML tree as JSON: maps and lists as objects and arrays, scalars as
 /// numbers, true/false or text (what they read as).
-nlohmann::json to_json(const YAML::Node& n) {
+nlohmann::json yaml_to_json(const YAML::Node& n) {
   if (n.IsMap()) {
     nlohmann::json o = nlohmann::json::object();
-    for (const auto& kv : n) o[kv.first.Scalar()] = to_json(kv.second);
+    for (const auto& kv : n) o[kv.first.Scalar()] = yaml_to_json(kv.second);
     return o;
   }
   if (n.IsSequence()) {
     nlohmann::json a = nlohmann::json::array();
-    for (const auto& x : n) a.push_back(to_json(x));
+    for (const auto& x : n) a.push_back(yaml_to_json(x));
     return a;
   }
   if (!n.IsScalar()) return nullptr;
@@ -76,8 +74,6 @@ nlohmann::json to_json(const YAML::Node& n) {
   }
   return t;
 }
-
-}  // namespace
 
 void write_sidecar(const StageContext& cx, const StudyStage& st, const std::string& table, const std::string& hash,
                    const std::string& start, std::size_t cases, std::size_t failed, const ScenarioConfig& resolved,
@@ -124,7 +120,7 @@ void write_sidecar(const StageContext& cx, const StudyStage& st, const std::stri
     for (const auto& x : files) f.push_back(fs::path(x).filename().string());
     j["files"] = f;
   }
-  j["resolved_configuration"] = to_json(resolved_yaml(r));
+  j["resolved_configuration"] = yaml_to_json(resolved_yaml(r));
   const std::string text = j.dump(2) + "\n";
   write_file_atomically(table + ".json", [&](std::ostream& o) { o << text; });
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "core/scenario/controller_database.hpp"
@@ -16,6 +17,10 @@
 #include "studies/runner/study_runner.hpp"
 
 namespace raisc {
+
+/// A YAML tree as JSON (the sidecars' resolved configuration): maps and
+/// lists as objects and arrays, scalars as numbers, true/false or text.
+nlohmann::json yaml_to_json(const YAML::Node& n);
 
 struct StageContext {
   const StudySpec& spec;
