@@ -3,10 +3,9 @@
 // what every binding shares. Python values become YAML nodes and go
 // through the same registries as the CLI's flags and the study keys, so a
 // key has one spelling, one type rule and one error message everywhere.
-#include <chrono>
-#include <future>
+#include <exception>
+#include <optional>
 #include <string>
-#include <thread>
 #include <utility>
 
 #include <pybind11/pybind11.h>
@@ -48,10 +47,34 @@ ScenarioConfig resolve_config(py::handle config, py::handle set, const std::stri
 /// Whether this is Python's main thread (the only one that sees signals).
 bool on_main_thread();
 
-/// Runs f with the GIL released. On Python's main thread f runs on a
-/// worker thread while this one looks at Python's signal flag every 20 ms:
-/// a Ctrl-C requests an interrupt (core/parallel/interrupt.hpp), waits for
-/// f to stop and raises KeyboardInterrupt. f must not touch Python objects.
+namespace detail {
+/// While alive (on the main thread, around a call with the GIL released):
+/// SIGINT is raisc's, which requests an interrupt (core/parallel/
+/// interrupt.hpp); Python's handler is back when it ends.
+class SigintScope {
+ public:
+  SigintScope();
+  ~SigintScope();
+  SigintScope(const SigintScope&) = delete;
+  SigintScope& operator=(const SigintScope&) = delete;
+  /// Whether a SIGINT arrived while it was alive.
+  static bool seen();
+
+ private:
+  struct Saved;
+  Saved* saved_;
+};
+/// After a call a SIGINT interrupted: clears the interrupt, lets Python's
+/// own handler see the signal and raises what it raised (KeyboardInterrupt
+/// by default; KeyboardInterrupt when it raised nothing).
+[[noreturn]] void raise_interrupt();
+}  // namespace detail
+
+/// Runs f with the GIL released, on this thread. On Python's main thread a
+/// Ctrl-C meanwhile requests an interrupt (core/parallel/interrupt.hpp: the
+/// task pool hands out no more tasks, a run ends within 2^14 steps) and
+/// raises KeyboardInterrupt once f has stopped. f must not touch Python
+/// objects.
 template <class F>
 auto call_released(F&& f) -> decltype(f()) {
   using R = decltype(f());
@@ -59,27 +82,22 @@ auto call_released(F&& f) -> decltype(f()) {
     py::gil_scoped_release nogil;
     return f();
   }
-  std::packaged_task<R()> task(std::forward<F>(f));
-  auto result = task.get_future();
+  std::optional<R> result;
+  std::exception_ptr error;
   bool interrupted = false;
   {
+    detail::SigintScope sigint;
     py::gil_scoped_release nogil;
-    std::thread worker(std::move(task));
-    while (result.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
-      if (interrupted) continue;
-      py::gil_scoped_acquire gil;
-      if (PyErr_CheckSignals() != 0) {  // the handler raised (KeyboardInterrupt): stop the work
-        interrupted = true;
-        request_interrupt();
-      }
+    try {
+      result.emplace(f());
+    } catch (...) {
+      error = std::current_exception();
     }
-    worker.join();
+    interrupted = detail::SigintScope::seen();
   }
-  if (interrupted) {
-    clear_interrupt();
-    throw py::error_already_set();
-  }
-  return result.get();
+  if (interrupted) detail::raise_interrupt();
+  if (error) std::rethrow_exception(error);
+  return std::move(*result);
 }
 
 // The parts of the module, each in its file.

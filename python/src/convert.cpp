@@ -1,4 +1,7 @@
 // Python values <-> YAML, configurations from Python arguments.
+#include <signal.h>
+
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -162,6 +165,44 @@ ScenarioConfig resolve_config(py::handle config, py::handle set, const std::stri
   check_valid(cfg, src);
   return cfg;
 }
+
+namespace detail {
+
+namespace {
+std::atomic<bool> sigint_seen{false};
+extern "C" void on_sigint(int) {  // async-signal-safe: two lock-free atomic stores
+  sigint_seen.store(true);
+  request_interrupt();
+}
+}  // namespace
+
+struct SigintScope::Saved {
+  struct sigaction old;
+};
+
+SigintScope::SigintScope() : saved_(new Saved) {
+  sigint_seen.store(false);
+  struct sigaction sa {};
+  sa.sa_handler = on_sigint;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, &saved_->old);
+}
+
+SigintScope::~SigintScope() {
+  sigaction(SIGINT, &saved_->old, nullptr);
+  delete saved_;
+}
+
+bool SigintScope::seen() { return sigint_seen.load(); }
+
+void raise_interrupt() {
+  clear_interrupt();
+  PyErr_SetInterrupt();  // Python's own SIGINT handler runs at the next check
+  if (PyErr_CheckSignals() == 0) PyErr_SetNone(PyExc_KeyboardInterrupt);
+  throw py::error_already_set();
+}
+
+}  // namespace detail
 
 bool on_main_thread() {
   static py::object* threading = new py::object(py::module_::import("threading"));  // kept for the process
