@@ -53,6 +53,15 @@ std::string cr_only_record() {
   return s;
 }
 
+/// A bench record whose force column is all zero (a disconnected load cell).
+std::string zero_force_record() {
+  std::string s = "time_s,valve_command_m,piston_velocity_m_s,force_N\n";
+  for (int i = 0; i < 4000; ++i)
+    s += std::to_string(i * 5e-4) + "," + std::to_string(2e-6 * std::sin(i * 0.01)) + "," +
+         std::to_string(0.004 * std::cos(i * 0.005)) + ",0\n";
+  return s;
+}
+
 /// A signal whose acceleration column is named twice (different values).
 std::string duplicate_column_csv() {
   std::string s = "t_s,wheel_acc_m_s2,wheel_acc_m_s2\n";
@@ -163,6 +172,9 @@ std::vector<BadInput> catalogue() {
        {"s.csv:1", "'wheel_acc_m_s2' appears twice"}},  // one reader took the first, another the last
       {"fit-actuator", "fit-actuator --data f.csv", {{"f.csv", cr_only_record()}}, {"f.csv:1", "carriage return alone"}},  // was a 200 kB message
       {"bench-data", "bench-data --stroke 1e308 --out b.csv", {}, {"not finite", "--stroke = 1e+308"}},  // wrote inf and nan
+      {"fit-actuator", "fit-actuator --data f.csv", {{"f.csv", zero_force_record()}}, {"f.csv:2:4", "nothing was measured"}},  // ran for minutes
+      {"simulate", "simulate --set simulation.duration=2 --metrics m.csv --trace m.csv", {}, {"m.csv", "two outputs"}},  // wrote one, then failed
+      {"simulate", "simulate --set simulation.duration=2 --metrics m.csv --trace m.csv.json", {}, {"m.csv.json", "two outputs"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - name: a\n    set:\n      vehicle: {sprng_mass: 300}\n"}},
        {"s.yaml:6:16", "a section, not a key", "vehicle.sprung_mass"}},  // no suggestion
       // train-classifier

@@ -71,6 +71,16 @@ std::vector<std::string> AtomicFileSet::targets() const {
 }
 
 void AtomicFileSet::add(const std::string& path, const std::string& content) {
+  // Two outputs on one file (--metrics m.csv --trace m.csv, or an output on
+  // another's sidecar name): refused before anything is committed.
+  std::error_code ec;
+  const fs::path key = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  for (const auto& [tmp, target] : staged_) {
+    std::error_code e2;
+    if (fs::weakly_canonical(fs::absolute(target, e2), e2) == key)
+      throw ConfigError(path + ": given for two outputs of one command (also " + target +
+                        "; a table's sidecar is TABLE.json): each output needs its own file");
+  }
   make_parent(path);
   const std::string tmp = temporary_of(path);
   staged_.emplace_back(tmp, path);
