@@ -65,7 +65,7 @@ void merge(YAML::Node dst, const YAML::Node& src, const std::string& file, int d
     } else if (kv.second.IsMap() && dst[k] && dst[k].IsMap()) {
       merge(dst[k], kv.second, file, depth + 1);
     } else {
-      dst[k] = YAML::Clone(kv.second);
+      dst[k] = kv.second;  // shared, not cloned: a clone loses the marks (an error would say file:1:1)
     }
   }
 }
