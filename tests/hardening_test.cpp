@@ -175,7 +175,7 @@ std::vector<BadInput> catalogue() {
       {"check", "check s.yaml --profile quick",
        {{"s.yaml", "raisc: study\nname: s\nprofiles:\n  quick:\n    stages:\n      a: {set: {vehicle.sprng_mass: 3}}\nstages:\n  - {name: a}\n"}},
        {"s.yaml:6:", "did you mean 'vehicle.sprung_mass'"}},  // was located at s.yaml:1:1
-      {"fit-actuator", "fit-actuator --data f.csv", {{"f.csv", zero_force_record()}}, {"f.csv:2:4", "nothing was measured"}},  // ran for minutes
+      {"fit-actuator", "fit-actuator --data f.csv", {{"f.csv", zero_force_record()}}, {"at every one of its 4000 samples", "nothing was measured"}},  // ran for minutes
       {"simulate", "simulate --set simulation.duration=2 --metrics m.csv --trace m.csv", {}, {"m.csv", "two outputs"}},  // wrote one, then failed
       {"simulate", "simulate --set simulation.duration=2 --metrics m.csv --trace m.csv.json", {}, {"m.csv.json", "two outputs"}},
       {"check", "check s.yaml", {{"s.yaml", kHead + "  - name: a\n    set:\n      vehicle: {sprng_mass: 300}\n"}},

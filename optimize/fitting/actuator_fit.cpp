@@ -129,6 +129,14 @@ std::string direction_text(const Eigen::VectorXd& v, const std::vector<std::stri
 
 ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o) {
   if (auto e = o.validate(); !e.empty()) throw ConfigError(e);
+  // A force that never moves carries nothing to fit (a disconnected load
+  // cell); the solver searched it for minutes before this rule.
+  if (!r.f.empty() && std::all_of(r.f.begin(), r.f.end(), [&](double f) { return f == r.f.front(); })) {
+    std::ostringstream os;
+    os << "the record's force is " << r.f.front() << " N at every one of its " << r.f.size()
+       << " samples: nothing was measured (a disconnected load cell?), there is nothing to fit";
+    throw ConfigError(os.str());
+  }
   const std::size_t n = r.t.size(), k = o.fit.size();
   if (n < 50) throw ConfigError("fit-actuator: the record has " + std::to_string(n) + " samples, needs at least 50");
   const std::size_t S = static_cast<std::size_t>(o.segments);

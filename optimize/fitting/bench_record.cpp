@@ -55,14 +55,7 @@ void check_bench_record(const BenchRecord& r, const ActuatorParams& actuator, co
   }
   if (n < kMinBenchSamples)
     throw ConfigError(source + ": " + std::to_string(n) + " samples: a fit needs at least " + std::to_string(kMinBenchSamples));
-  // A force that never moves carries nothing to fit (a disconnected load
-  // cell); the solver searched it for minutes before this rule.
-  if (std::all_of(r.f.begin(), r.f.end(), [&](double f) { return f == r.f.front(); })) {
-    std::ostringstream os;
-    os << where(0, r.force_source) << ": the force is " << r.f.front() << " N at every one of the " << n
-       << " samples: nothing was measured (a disconnected load cell?), there is nothing to fit";
-    throw ConfigError(os.str());
-  }
+
   for (std::size_t i = 1; i < n; ++i)
     if (!(r.t[i] > r.t[i - 1]))
       throw ConfigError(where(i, "time_s") + " " + std::to_string(r.t[i]) + " after " + std::to_string(r.t[i - 1]) +
