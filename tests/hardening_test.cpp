@@ -172,6 +172,7 @@ std::vector<BadInput> catalogue() {
        {"s.csv:1", "'wheel_acc_m_s2' appears twice"}},  // one reader took the first, another the last
       {"fit-actuator", "fit-actuator --data f.csv", {{"f.csv", cr_only_record()}}, {"f.csv:1", "carriage return alone"}},  // was a 200 kB message
       {"bench-data", "bench-data --stroke 1e308 --out b.csv", {}, {"not finite", "--stroke = 1e+308"}},  // wrote inf and nan
+      {"simulate", "simulate --set simulation.duration=2 --metrics /dev/null", {}, {"/dev/null: is a character device"}},  // replaced /dev/null, exit 0
       {"check", "check s.yaml --profile quick",
        {{"s.yaml", "raisc: study\nname: s\nprofiles:\n  quick:\n    stages:\n      a: {set: {vehicle.sprng_mass: 3}}\nstages:\n  - {name: a}\n"}},
        {"s.yaml:6:", "did you mean 'vehicle.sprung_mass'"}},  // was located at s.yaml:1:1

@@ -19,6 +19,16 @@ std::string temporary_of(const std::string& path) { return path + ".tmp." + std:
 
 void make_parent(const std::string& path) {
   if (path.empty()) throw ConfigError("an output path is empty: give a file name");
+  // A device or a FIFO given as an output would be replaced by the rename
+  // (as root, /dev/null became a regular file): refused, nothing written.
+  std::error_code sec;
+  const fs::file_status st = fs::status(path, sec);
+  if (!sec && fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st))
+    throw ConfigError(path + ": is a " + (fs::is_character_file(st) ? std::string("character device") :
+                                          fs::is_fifo(st) ? std::string("FIFO") : fs::is_block_file(st) ? std::string("block device") :
+                                          std::string("special file")) +
+                      ", not a regular file: raisc writes its outputs as files, replaced whole (for the standard output "
+                      "give -, e.g. --metrics - > " + path + ")");
   const fs::path target(path);
   if (!target.has_parent_path()) return;
   std::error_code ec;
