@@ -138,7 +138,9 @@ ActuatorFitResult fit_actuator(const BenchRecord& r, const ActuatorFitOptions& o
     throw ConfigError(os.str());
   }
   const std::size_t n = r.t.size(), k = o.fit.size();
-  if (n < 50) throw ConfigError("fit-actuator: the record has " + std::to_string(n) + " samples, needs at least 50");
+  if (n < kMinBenchSamples)
+    throw ConfigError("fit-actuator: the record has " + std::to_string(n) + " samples, needs at least " +
+                      std::to_string(kMinBenchSamples));
   const std::size_t S = static_cast<std::size_t>(o.segments);
   if (S * 20 > n)
     throw ConfigError("--segments (segments) = " + std::to_string(S) + ": the record's " + std::to_string(n) +

@@ -90,7 +90,7 @@ BenchRecord read_bench_csv(const std::string& path, const ActuatorParams& actuat
   if (r.force_source == "load_pressure_Pa")
     for (auto& x : r.f) x *= piston_area;
   check_bench_record(r, actuator, path, [&](std::size_t i, const std::string& column) {
-    const std::size_t col = column == csv.header[iforce] ? iforce : it;
+    const std::size_t col = csv.column(column);
     return path + ":" + std::to_string(csv.line_of_row[i]) + ":" + std::to_string(col + 1) + ": " + column;
   }, csv.columns[iforce]);
   return r;

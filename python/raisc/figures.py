@@ -25,6 +25,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from cycler import cycler  # noqa: E402
 
+from . import _raisc as _core  # noqa: E402
+
 # Okabe & Ito (2008), "Color universal design": black first, then by luminance contrast.
 COLOURS = ["#000000", "#E69F00", "#56B4E9", "#009E73", "#0072B2", "#D55E00", "#CC79A7", "#F0E442"]
 MARKERS = ["o", "s", "^", "D", "v", "P", "X", "*"]
@@ -47,8 +49,9 @@ def series(i):
 
 
 def rows(d, name):
-    with open(os.path.join(d, name), newline="") as f:
-        return list(csv.DictReader(f))
+    """The rows of table `name` of d as dicts of text, by raisc's own CSV rule (a row cut short is refused)."""
+    header, body = _core._read_text(os.path.join(d, name))
+    return [dict(zip(header, r)) for r in body]
 
 
 def num(x):

@@ -89,20 +89,12 @@ def _sidecar(path):
 
 
 def _read(path):
-    """(header, rows of text, None) by raisc's own CSV rule, or (None, None, reason)."""
+    """(header, rows of text as written, None) by raisc's own CSV rule, or (None, None, reason)."""
     try:
-        cols = _core._read_columns(path)
+        header, rows = _core._read_text(path)
     except (_core.ConfigError, OSError) as e:
         return None, None, str(e)
-    header = list(cols)
-    n = len(next(iter(cols.values()))) if cols else 0
-    text = {}
-    for k, v in cols.items():
-        if isinstance(v, list):
-            text[k] = v
-        else:
-            text[k] = ["" if x != x else format(float(x), ".6g") for x in v.tolist()]
-    return header, [[text[k][i] for k in header] for i in range(n)], None
+    return header, rows, None
 
 
 def _num(x):

@@ -44,6 +44,10 @@ std::string flag_text(py::handle v, const std::string& where);
 /// parameters are a Python UserWarning.
 ScenarioConfig resolve_config(py::handle config, py::handle set, const std::string& controller = "");
 
+/// `threads` when it lies in [0, kMaxThreads] (0: every core), else
+/// ConfigError with the CLI's rule (threads_rule).
+int checked_threads(int threads);
+
 /// Whether this is Python's main thread (the only one that sees signals).
 bool on_main_thread();
 

@@ -10,6 +10,7 @@
 #include <pybind11/stl.h>
 
 #include "core/config/config_error.hpp"
+#include "core/config/work_limits.hpp"
 #include "python/src/bindings.hpp"
 
 namespace raisc::python {
@@ -203,6 +204,11 @@ void raise_interrupt() {
 }
 
 }  // namespace detail
+
+int checked_threads(int threads) {
+  if (auto e = threads_rule(threads); !e.empty()) throw ConfigError(e);
+  return threads;
+}
 
 bool on_main_thread() {
   static py::object* threading = new py::object(py::module_::import("threading"));  // kept for the process

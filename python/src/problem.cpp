@@ -10,7 +10,6 @@
 
 #include "core/config/config_error.hpp"
 #include "core/config/option_section.hpp"
-#include "core/config/work_limits.hpp"
 #include "studies/workflow/tune_workflow.hpp"
 #include "python/src/bindings.hpp"
 
@@ -30,8 +29,7 @@ class TuningProblemCore {
   TuningProblemCore(const std::string& controller, std::vector<std::string> roads, py::object config, py::object set,
                     py::dict options, int threads)
       : roads_(std::move(roads)), threads_(threads) {
-    if (threads < 0 || threads > kMaxThreads)
-      throw ConfigError("threads=" + std::to_string(threads) + ": must lie in [0, " + std::to_string(kMaxThreads) + "]");
+    checked_threads(threads);
     const ScenarioConfig base = resolve_config(config, set, controller);
     if (base.controller.gain_ranges().empty())
       throw ConfigError("controller=" + base.controller.type + ": has no tuned gains");

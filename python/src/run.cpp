@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstring>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -12,11 +13,11 @@
 #include <pybind11/stl.h>
 
 #include "core/config/config_error.hpp"
-#include "core/config/work_limits.hpp"
 #include "core/parallel/ranks.hpp"
 #include "core/parallel/task_pool.hpp"
 #include "core/scenario/metric_columns.hpp"
 #include "core/scenario/run_scenario.hpp"
+#include "core/scenario/trace.hpp"
 #include "studies/runner/stage_kinds.hpp"
 #include "studies/runner/study_spec.hpp"
 #include "studies/workflow/simulate_workflow.hpp"
@@ -58,12 +59,16 @@ Run make_run(const ScenarioConfig& cfg, const ScenarioRun& sr, const Trace* trac
   if (!trace) return r;
   r.traced = true;
   if (trace->layout == VehicleLayout::quarter) {
-    r.trace_names = {"t_s", "road_m", "xb_m", "vb_m_s", "xw_m", "vw_m_s", "force_N", "stroke_m", "body_acc_m_s2",
-                     "wheel_acc_m_s2", "command_m", "tire_load_ratio", "controller_mode"};
+    // The names of trace_csv_header() (one home), true_class apart; the
+    // fields below are TraceRow's in that order, controller_mode last.
+    std::stringstream header(trace_csv_header());
+    for (std::string name; std::getline(header, name, ',');)
+      if (name != "true_class") r.trace_names.push_back(name);
     static constexpr double TraceRow::*fields[] = {&TraceRow::t,  &TraceRow::road, &TraceRow::xb, &TraceRow::vb,
                                                    &TraceRow::xw, &TraceRow::vw,   &TraceRow::fa, &TraceRow::stroke,
                                                    &TraceRow::body_acc, &TraceRow::wheel_acc, &TraceRow::command,
                                                    &TraceRow::tire_load_ratio};
+    if (r.trace_names.size() != std::size(fields) + 1) throw std::logic_error("raisc.Run: the trace's columns changed");
     r.trace_data.assign(r.trace_names.size(), std::vector<double>(trace->rows.size()));
     for (std::size_t i = 0; i < trace->rows.size(); ++i) {
       const TraceRow& row = trace->rows[i];
@@ -139,12 +144,8 @@ Run run_from_state(const py::tuple& t) {
   return r;
 }
 
-int threads_of(int threads) {
-  if (threads < 0 || threads > kMaxThreads)
-    throw ConfigError("threads=" + std::to_string(threads) + ": must lie in [0, " + std::to_string(kMaxThreads) +
-                      "] (0: all cores)");
-  return threads > 0 ? threads : omp_get_max_threads();
-}
+/// A checked thread count with 0 as every core.
+int threads_of(int threads) { return checked_threads(threads) > 0 ? threads : omp_get_max_threads(); }
 
 py::list keys_of(const std::string& controller, const std::string& layout, py::object stage) {
   py::list out;

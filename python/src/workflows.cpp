@@ -13,7 +13,6 @@
 
 #include "core/classify/road_classifier.hpp"
 #include "core/config/config_error.hpp"
-#include "core/config/work_limits.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/csv_reader.hpp"
 #include "core/io/input_file.hpp"
@@ -63,15 +62,21 @@ std::vector<double> as_vector(py::handle a, const std::string& name) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
 
-/// A table raisc wrote: each column a float array when every field is a
-/// number or empty (NaN), else a list of text. A row with another number
-/// of fields than the header is an error naming its line.
-py::dict read_columns(const std::string& path) {
-  const TextCsv csv = read_text_csv(path);
+/// A table raisc wrote, as text: a row with another number of fields than
+/// the header is an error naming its line (a table cut short).
+TextCsv read_table_text(const std::string& path) {
+  TextCsv csv = read_text_csv(path);
   for (std::size_t r = 0; r < csv.rows.size(); ++r)  // a table raisc wrote has every field of every row
     if (csv.rows[r].size() != csv.header.size())
       throw ConfigError(path + ":" + std::to_string(csv.line_of_row[r]) + ": " + std::to_string(csv.rows[r].size()) +
                         " fields, the header has " + std::to_string(csv.header.size()) + " (a row cut short or damaged)");
+  return csv;
+}
+
+/// The same table by column: each a float array when every field is a
+/// number or empty (NaN), else a list of text.
+py::dict read_columns(const std::string& path) {
+  const TextCsv csv = read_table_text(path);
   py::dict out;
   for (std::size_t c = 0; c < csv.header.size(); ++c) {
     std::vector<double> numbers(csv.rows.size());
@@ -202,8 +207,7 @@ void bind_workflows(py::module_& m) {
 
   m.def("_run_study", [](const std::string& path, py::object out, py::object profile, int threads, bool resume, bool force,
                          py::object only) {
-    if (threads < 0 || threads > kMaxThreads)
-      throw ConfigError("threads=" + std::to_string(threads) + ": must lie in [0, " + std::to_string(kMaxThreads) + "]");
+    checked_threads(threads);
     const StudySpec s = load_study(path, profile.is_none() ? std::string() : profile.cast<std::string>());
     StudyRunOptions ro;
     ro.out_dir = out.is_none() ? std::string() : py::str(py::module_::import("os").attr("fspath")(out)).cast<std::string>();
@@ -243,6 +247,10 @@ void bind_workflows(py::module_& m) {
     return out;
   }, py::arg("path"), py::arg("profile"));
   m.def("_read_columns", &read_columns, py::arg("path"));
+  m.def("_read_text", [](const std::string& path) {
+    TextCsv csv = read_table_text(path);
+    return py::make_tuple(std::move(csv.header), std::move(csv.rows));
+  }, py::arg("path"));
   m.def("_load_yaml", [](const std::string& path) {
     try {
       return from_yaml(YAML::LoadFile(path));

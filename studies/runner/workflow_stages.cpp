@@ -227,20 +227,30 @@ StageOutcome run_classifier_robustness(StageContext& cx, const StudyStage& st, c
   return out;
 }
 
-StageOutcome run_paper_tables(StageContext& cx, const StudyStage& st, const std::string& hash) {
-  StageOutcome r = outcome_of(st);
-  if (!cx.ranks.root()) return r;  // reads and writes files: the root's
-  r.files = write_paper_tables(cx.dir, st.tables);
+namespace {
+
+/// A stage of one case whose files are `files` (written): NAME.csv names
+/// them (relative to it), each carries the stage's sidecar, NAME.csv's last
+/// (the stage is complete).
+void commit_file_stage(StageContext& cx, const StudyStage& st, const std::string& hash, const std::string& start,
+                       StageOutcome& r) {
   r.cases = 1;
   const std::string marker = cx.dir + "/" + st.name + ".csv";
   std::ostringstream m;
   m << "file\n";
-  for (const auto& f : r.files) m << std::filesystem::path(f).filename().string() << '\n';  // relative to the table
+  for (const auto& f : r.files) m << std::filesystem::path(f).filename().string() << '\n';
   write_file_atomically(marker, [&](std::ostream& o) { o << m.str(); });
-  const std::string start = utc_now();
-  for (const auto& f : r.files)  // every paper table carries its provenance
-    write_sidecar(cx, st, f, hash, start, 1, 0, cx.spec.base);
-  write_sidecar(cx, st, marker, hash, start, 1, 0, cx.spec.base, r.files);  // last: the stage is complete
+  for (const auto& f : r.files) write_sidecar(cx, st, f, hash, start, 1, 0, cx.spec.base);
+  write_sidecar(cx, st, marker, hash, start, 1, 0, cx.spec.base, r.files);
+}
+
+}  // namespace
+
+StageOutcome run_paper_tables(StageContext& cx, const StudyStage& st, const std::string& hash) {
+  StageOutcome r = outcome_of(st);
+  if (!cx.ranks.root()) return r;  // reads and writes files: the root's
+  r.files = write_paper_tables(cx.dir, st.tables);
+  commit_file_stage(cx, st, hash, utc_now(), r);  // every paper table carries its provenance
   return r;
 }
 
@@ -253,11 +263,7 @@ StageOutcome run_report_stage(StageContext& cx, const StudyStage& st, const std:
   if (const int code = run_report(cx.dir, report); code != 0)
     throw std::runtime_error("stage " + st.name + ": the report failed (exit " + std::to_string(code) + ", its message above)");
   r.files = {report};
-  r.cases = 1;
-  const std::string marker = cx.dir + "/" + st.name + ".csv";
-  write_file_atomically(marker, [&](std::ostream& o) { o << "file\nreport.html\n"; });
-  write_sidecar(cx, st, report, hash, start, 1, 0, cx.spec.base);
-  write_sidecar(cx, st, marker, hash, start, 1, 0, cx.spec.base, r.files);  // last: the stage is complete
+  commit_file_stage(cx, st, hash, start, r);
   return r;
 }
 
