@@ -25,6 +25,7 @@ const std::vector<WorkLimit>& work_limits() {
       {"fit sub-steps", kMaxFitSubsteps, "fit-actuator: record length / max_step (and the valve term's stiffness)", "56 bytes of memory each, RK4 steps of every evaluation"},
       {"design samples", kMaxDesignSamples, "design-bench --max-samples, a fit stage's max_samples", "one Jet RK4 sub-step per 2.5e-4 s of record for each PSO evaluation"},
       {"classifier data seconds", kMaxClassifierSeconds, "--train-duration, --test-duration, validation_segment", "simulated seconds per class or pair"},
+      {"preview points", kMaxPreviewPoints, "preview.horizon_s, preview.horizon_m over simulation.control_period", "two doubles a point and a lane, one multiply-add a point per controller sample"},
   };
   return v;
 }

@@ -26,6 +26,7 @@ inline constexpr double kMaxBenchSamples = 1e7;                ///< samples of a
 inline constexpr double kMaxFitSubsteps = 2e8;                 ///< RK4 sub-steps of the actuator fit's model over one record
 inline constexpr double kMaxDesignSamples = 1e6;               ///< the sample budget of a bench test design (max_samples)
 inline constexpr double kMaxClassifierSeconds = 1e5;           ///< simulated seconds of one classifier data set
+inline constexpr double kMaxPreviewPoints = 1e5;               ///< points of a preview buffer (horizon / control period)
 
 /// "" when threads lies in [0, kMaxThreads], else "--threads = n: must lie in
 /// [0, 1024] (0: all cores)" (for every options struct with a thread count).

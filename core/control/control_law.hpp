@@ -55,6 +55,13 @@ class LawLanes {
   /// command(), `self` this law's corner: a design of the whole car
   /// (car_lqr) reads the others' too; a corner's design ignores it.
   virtual void car(std::span<const LawInput<W>> /*corners*/, int /*self*/) {}
+  /// The previewed road (core/sensor/preview_sensor.hpp) before command(),
+  /// at every preview update (preview.rate_hz) when the run has preview on:
+  /// `count` heights [m], points[i] the road i controller periods ahead
+  /// (i = 0 under the wheel). Valid during this call only. A design that
+  /// uses preview (ControllerKind::preview) takes what it needs until the
+  /// next update; the configuration refuses preview for the others.
+  virtual void preview(const W* /*points*/, int /*count*/) {}
 };
 
 

@@ -69,6 +69,13 @@ struct DesignModel {
   /// design choice): RAISC's classifier needs it for iso_psd and for
   /// speed-scaled features. NaN: not known.
   double speed = std::numeric_limits<double>::quiet_NaN();
+  /// The run's road preview (core/sensor/preview_sensor.hpp), a condition
+  /// too: the buffer's points n + 1 (0: no preview), one every
+  /// control_period [s]. A design that uses preview (ControllerKind::preview)
+  /// is built for it; the configuration refuses preview for the others.
+  int preview_points = 0;
+  int preview_lead = 0;  ///< of those, the first ones the design skips (PreviewParams::lead_points)
+  double control_period = 0.0;
 };
 
 struct ControllerData;

@@ -4,6 +4,7 @@
 
 #include "core/config/config_error.hpp"
 #include "core/control/fixed_command.hpp"
+#include "core/control/preview_lqr.hpp"
 
 namespace raisc {
 
@@ -92,8 +93,13 @@ std::vector<ControllerKind> build() {
       {"stroke_rate", "body_vel", "wheel_vel", "force"}));
   v.push_back(tuned_design(
       "lqr", "LQR full-state feedback on the linearised quarter car (ideal force actuator)", &ControllerConfig::lqr,
-      [](const LqrParams& p, const DesignModel& d) { return make_lqr_controller(p, d.vehicle, d.actuator); },
+      [](const LqrParams& p, const DesignModel& d) {
+        return d.preview_points > 0 ? make_preview_lqr_controller(p, d.vehicle, d.actuator, d.preview_points, d.preview_lead,
+                                                                      d.control_period)
+                                    : make_lqr_controller(p, d.vehicle, d.actuator);
+      },
       {"stroke", "stroke_rate", "body_vel", "wheel_vel", "tire_deflection", "force"}));
+  v.back().preview = true;
   v.push_back(tuned_design(
       "car_lqr", "whole-vehicle LQR of the half or full car: every corner's force from the whole car's state (lqr's weights)",
       &ControllerConfig::lqr,

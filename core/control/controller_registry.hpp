@@ -39,6 +39,9 @@ struct ControllerKind {
   /// vehicle and run at every corner; else each axle's corners get a design
   /// on their quarter car.
   bool whole_car = false;
+  /// The design feeds the road ahead forward when the run has a preview
+  /// (`preview:`, DesignModel::preview_points); the others refuse one.
+  bool preview = false;
 };
 
 /// Every design, in the order `raisc keys` lists them.

@@ -47,23 +47,26 @@ LinearQuarterCar linear_quarter_car(const VehicleParams& v) {
   return c;
 }
 
-H2Response h2_response(const VehicleParams& v, const std::array<double, 4>& k, double phi) {
-  const LinearQuarterCar c = linear_quarter_car(v);
-  const Eigen::Vector4d K(k[0], k[1], k[2], k[3]);
-  const Eigen::Matrix4d Acl = c.A - c.B * K.transpose();
-  if ((Acl.eigenvalues().real().array() >= 0.0).any())
-    throw ConfigError("h2_response: the closed loop A - B K is not stable");
+Eigen::Matrix4d lyapunov(const Eigen::Matrix4d& Acl, const Eigen::Matrix4d& W) {
   // vec(Acl P + P Acl') = (I (x) Acl + Acl (x) I) vec(P), column-major vec.
   Eigen::Matrix<double, 16, 16> L = Eigen::Matrix<double, 16, 16>::Zero();
   const Eigen::Matrix4d I = Eigen::Matrix4d::Identity();
   for (int j = 0; j < 4; ++j) L.block<4, 4>(4 * j, 4 * j) += Acl;  // I (x) Acl
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) L.block<4, 4>(4 * i, 4 * j) += Acl(i, j) * I;  // Acl (x) I
-  const Eigen::Matrix4d W = phi * c.G * c.G.transpose();
   const Eigen::Matrix<double, 16, 1> w = Eigen::Map<const Eigen::Matrix<double, 16, 1>>(W.data());
   const Eigen::Matrix<double, 16, 1> p = L.fullPivLu().solve(-w);
   Eigen::Matrix4d P = Eigen::Map<const Eigen::Matrix4d>(p.data());
-  P = 0.5 * (P + P.transpose());
+  return 0.5 * (P + P.transpose());
+}
+
+H2Response h2_response(const VehicleParams& v, const std::array<double, 4>& k, double phi) {
+  const LinearQuarterCar c = linear_quarter_car(v);
+  const Eigen::Vector4d K(k[0], k[1], k[2], k[3]);
+  const Eigen::Matrix4d Acl = c.A - c.B * K.transpose();
+  if ((Acl.eigenvalues().real().array() >= 0.0).any())
+    throw ConfigError("h2_response: the closed loop A - B K is not stable");
+  const Eigen::Matrix4d P = lyapunov(Acl, phi * c.G * c.G.transpose());
   const Eigen::RowVector4d acc = c.Ca.transpose() - c.Da * K.transpose();
   H2Response r;
   r.rms_body_acc = std::sqrt(std::max(0.0, (acc * P * acc.transpose())(0, 0)));
@@ -80,27 +83,36 @@ H2Response harmonic_response(const VehicleParams& v, const std::array<double, 4>
   if ((Acl.eigenvalues().real().array() >= 0.0).any())
     throw ConfigError("harmonic_response: the closed loop A - B K is not stable");
   const Eigen::RowVector4d acc = c.Ca.transpose() - c.Da * K.transpose();
-  double va = 0, vs = 0, vt = 0, vf = 0;
+  HarmonicVariances var;
   for (const Harmonic& h : road) {
     const double w = 2.0 * std::numbers::pi * h.frequency;
     const std::complex<double> jw(0.0, w);
     const Eigen::Matrix4cd M = jw * Eigen::Matrix4cd::Identity() - Acl.cast<std::complex<double>>();
     const Eigen::Vector4cd z = M.partialPivLu().solve(c.G.cast<std::complex<double>>() * jw);  // per unit X_f
-    const double a2 = 0.5 * h.amplitude * h.amplitude;
-    va += std::norm((acc.cast<std::complex<double>>() * z)(0)) * a2;
-    vs += std::norm(z(0)) * a2;
-    vt += std::norm(z(2)) * a2;
-    vf += std::norm((K.transpose().cast<std::complex<double>>() * z)(0)) * a2;
+    var.add(h, (acc.cast<std::complex<double>>() * z)(0), z(0), z(2), (K.transpose().cast<std::complex<double>>() * z)(0));
   }
+  return var.rms(c.tire_load_per_deflection);
+}
+
+void HarmonicVariances::add(const Harmonic& h, std::complex<double> a, std::complex<double> s, std::complex<double> t,
+                            std::complex<double> f) {
+  const double a2 = 0.5 * h.amplitude * h.amplitude;
+  acc += std::norm(a) * a2;
+  stroke += std::norm(s) * a2;
+  tire_deflection += std::norm(t) * a2;
+  force += std::norm(f) * a2;
+}
+
+H2Response HarmonicVariances::rms(double tire_load_per_deflection) const {
   H2Response r;
-  r.rms_body_acc = std::sqrt(va);
-  r.rms_stroke = std::sqrt(vs);
-  r.rms_tire_load_ratio = c.tire_load_per_deflection * std::sqrt(vt);
-  r.rms_force = std::sqrt(vf);
+  r.rms_body_acc = std::sqrt(acc);
+  r.rms_stroke = std::sqrt(stroke);
+  r.rms_tire_load_ratio = tire_load_per_deflection * std::sqrt(tire_deflection);
+  r.rms_force = std::sqrt(force);
   return r;
 }
 
-std::array<double, 4> lqr_gain(const VehicleParams& v, const LqrParams& p) {
+LqrSolution lqr_solution(const VehicleParams& v, const LqrParams& p) {
   using Mat = Eigen::Matrix4d;
   using Vec = Eigen::Vector4d;
   const LinearQuarterCar c = linear_quarter_car(v);
@@ -130,6 +142,11 @@ std::array<double, 4> lqr_gain(const VehicleParams& v, const LqrParams& p) {
   const Mat P = (X2 * X1.inverse()).real();
   const Vec K = (B.transpose() * P + N.transpose()) / R;
   if (!K.allFinite()) throw ConfigError("controller (lqr): Riccati solution is not finite");
+  return {Q, P, A - B * K.transpose(), N, K, R};
+}
+
+std::array<double, 4> lqr_gain(const VehicleParams& v, const LqrParams& p) {
+  const Eigen::Vector4d K = lqr_solution(v, p).K;
   return {K(0), K(1), K(2), K(3)};
 }
 

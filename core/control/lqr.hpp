@@ -14,6 +14,7 @@
 // The CARE is solved through the stable invariant subspace of the
 // Hamiltonian. F_d = -K z is realised by the inner force loop.
 #include <array>
+#include <complex>
 #include <memory>
 #include <vector>
 
@@ -41,9 +42,24 @@ struct LqrParams : ForceLoopParams {
   std::string validate() const;
 };
 
+/// The LQ problem of the weights on the linearised car (k_n = 0) and its
+/// solution: J = E[z'Qz + 2 z'N F + R F^2], P the stabilising solution of
+/// the CARE, K = R^-1 (B'P + N'), Ac = A - B K.
+struct LqrSolution {
+  Eigen::Matrix4d Q, P, Ac;
+  Eigen::Vector4d N, K;
+  double R = 0.0;
+};
+/// Throws ConfigError when the Riccati equation has no stabilising solution.
+LqrSolution lqr_solution(const VehicleParams& v, const LqrParams& p);
+
 /// K of F = -K z for the linearised car (k_n = 0) and the weights; throws
 /// ConfigError when the Riccati equation has no stabilising solution.
 std::array<double, 4> lqr_gain(const VehicleParams& v, const LqrParams& p);
+
+/// The stationary covariance X of x' = Acl x + w, w white of intensity W:
+/// Acl X + X Acl' + W = 0 (Acl stable).
+Eigen::Matrix4d lyapunov(const Eigen::Matrix4d& Acl, const Eigen::Matrix4d& W);
 
 /// The linearised quarter car in the state z above (eq 1-2, k_n = 0):
 /// z' = A z + B F + G xf', body acceleration xb'' = Ca z + Da F.
@@ -67,6 +83,16 @@ struct H2Response {
 };
 /// Throws ConfigError when A - B K is not stable (no stationary response).
 H2Response h2_response(const VehicleParams& v, const std::array<double, 4>& k, double phi);
+
+/// The stationary variances of the four outputs on harmonics: each output
+/// per unit road height at w_K (complex), its variance sum |H|^2 A_K^2 / 2.
+struct HarmonicVariances {
+  double acc = 0.0, stroke = 0.0, tire_deflection = 0.0, force = 0.0;
+  void add(const Harmonic& h, std::complex<double> acc_per_m, std::complex<double> stroke_per_m,
+           std::complex<double> tire_deflection_per_m, std::complex<double> force_per_m);
+  /// The RMS responses (S_c = tire_load_per_deflection x the tyre deflection).
+  H2Response rms(double tire_load_per_deflection) const;
+};
 
 /// The same responses on the road the simulator drives (eq 5: harmonics of
 /// frequency f_K and amplitude A_K, core/road/harmonic_road.hpp): each

@@ -173,6 +173,36 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
     law[static_cast<std::size_t>(k)] = ck[0]->lanes(LaneControllers(ck.data(), L), sp.control_period, Width<W>{});
   }
 
+  // The road ahead (SimulationSetup::preview; check_setup allows it on the
+  // quarter car only): a ring of the group's previewed heights, each lane's
+  // own sensor filling its lane (np points). At every controller sample after the
+  // first, the point that was under the wheel leaves and the sensor's
+  // newest enters at the far end (preview_sensor.hpp). Each point is held
+  // twice, at i and i + np, so the np points from the head are contiguous.
+  // A design held between updates (preview.rate_hz) reads the points from
+  // its hold's middle on: the sensor keeps `lag` more.
+  const int points = first.preview_points;
+  const long preview_every = points > 0 ? first.preview.update_every(sp.control_period) : 1;
+  const int lag = static_cast<int>((preview_every - 1) / 2);
+  const int np = points > 0 ? points + lag : 0;
+  std::vector<W> ring(static_cast<std::size_t>(2 * np));
+  std::vector<PreviewSensor> ahead;
+  int head = 0;
+  if (np > 0) {
+    ahead.reserve(L);
+    std::vector<double> heights(static_cast<std::size_t>(np));
+    for (int l = 0; l < L; ++l) {
+      const SimulationSetup& su = *g.su[static_cast<std::size_t>(l)];
+      ahead.emplace_back(su.preview, *su.road, su.speed, sp.control_period, su.preview_seed);
+      if (l >= g.count) continue;  // a padding lane reads nothing
+      ahead.back().fill(heights.data());
+      for (int i = 0; i < np; ++i) {
+        set(ring[static_cast<std::size_t>(i)], l, heights[static_cast<std::size_t>(i)]);
+        set(ring[static_cast<std::size_t>(i + np)], l, heights[static_cast<std::size_t>(i)]);
+      }
+    }
+  }
+
   // A corner behind another on its track hears the modes of the one ahead
   // (LawLanes::lead) as it reaches where they were: after the lead between
   // them over the controller period, per lane.
@@ -385,6 +415,18 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
               }
           }
         }
+        if (np > 0) {
+          if (samples > 0) {
+            for (int l = 0; l < g.count; ++l)
+              if (live[static_cast<std::size_t>(l)]) {
+                const double x = ahead[static_cast<std::size_t>(l)].next(samples);
+                set(ring[static_cast<std::size_t>(head)], l, x);
+                set(ring[static_cast<std::size_t>(head + np)], l, x);
+              }
+            head = head + 1 == np ? 0 : head + 1;
+          }
+          if (samples % preview_every == 0) law[0]->preview(ring.data() + head + lag, points);
+        }
         for (int k = 0; k < K; ++k) {
           const auto uk = static_cast<std::size_t>(k);
           const LawInput<W>& in = view[uk];
@@ -445,7 +487,8 @@ bool lane_compatible(const SimulationSetup& a, const SimulationSetup& b) {
   return a.layout() == b.layout() && a.design()->law_type() == b.design()->law_type() &&
          a.design()->uses_actuator() == b.design()->uses_actuator() && a.sim.dt == b.sim.dt &&
          a.sim.steps() == b.sim.steps() && a.sim.control_period == b.sim.control_period &&
-         a.sim.settle_time == b.sim.settle_time;
+         a.sim.settle_time == b.sim.settle_time && a.preview_points == b.preview_points &&
+         (a.preview_points == 0 || a.preview.update_every(a.sim.control_period) == b.preview.update_every(b.sim.control_period));
 }
 
 namespace {

@@ -36,6 +36,7 @@
 #include "core/model/quarter_car.hpp"
 #include "core/road/road_signal.hpp"
 #include "core/road/road_config.hpp"
+#include "core/sensor/preview_sensor.hpp"
 #include "core/sensor/sensor.hpp"
 #include "core/sensor/sensor_suite.hpp"
 #include "core/scenario/sim_result.hpp"
@@ -80,6 +81,13 @@ struct SimulationSetup {
   SimulationParams sim;
   ConstraintLimits limits;
   StepObserver on_step;  ///< optional (a half or full car's: corner 0's wheel and the body over it)
+  /// The look-ahead road sensor (the quarter car's): off when
+  /// preview_points is 0; else its buffer's points, the car's speed [m/s]
+  /// and the sensor's seed. The road must cover the run and preview.reach.
+  PreviewParams preview;
+  int preview_points = 0;
+  double speed = 0.0;
+  std::uint64_t preview_seed = 0;
 
   VehicleLayout layout() const {
     return half_car ? VehicleLayout::half : full_car ? VehicleLayout::full : VehicleLayout::quarter;
@@ -103,8 +111,9 @@ SimResult simulate(const SimulationSetup& setup, Trace* trace = nullptr);
 
 /// Whether a setup can share a lane group with `first`: the same law
 /// (Controller::law_type), both with or both without the actuator, the same
-/// simulation step, length, controller period and settle time (step
-/// observers are called lane by lane, so they do not matter).
+/// simulation step, length, controller period and settle time, and as many
+/// preview points (step observers are called lane by lane, so they do not
+/// matter).
 bool lane_compatible(const SimulationSetup& first, const SimulationSetup& other);
 
 /// Runs every setup (any number; compatible ones in groups of up to

@@ -108,6 +108,14 @@ void check_setup(const SimulationSetup& su) {
       throw ConfigError("simulate: road covers " + std::to_string(road->duration()) + " s, the run needs " +
                         std::to_string(su.sim.duration + lead) + " s");
   };
+  if (su.preview_points > 0) {
+    if (car) throw ConfigError("simulate: road preview runs on the quarter car only");
+    if (auto e = su.preview.validate(); !e.empty()) throw ConfigError(e);
+    if (auto e = check_preview(su.preview, su.speed, su.sim.control_period); !e.empty()) throw ConfigError(e);
+    if (su.preview.points(su.speed, su.sim.control_period) != su.preview_points)
+      throw ConfigError("simulate: preview_points does not match the preview's horizon and the controller period");
+    covers(su.road, su.preview.reach(su.speed));
+  }
   if (!car) return covers(su.road, 0.0);
   for (const CornerSetup& c : su.corners) {
     if (!c.controller) throw ConfigError("simulate: a corner has no controller");

@@ -27,7 +27,8 @@ double road_lead(const ScenarioConfig& cfg) {
 
 std::shared_ptr<const RoadSignal> scenario_road(const ScenarioConfig& cfg) {
   return std::make_shared<const RoadSignal>(
-      make_road(cfg.road, cfg.simulation.duration + road_lead(cfg), road_seed_of(cfg.simulation.seed)));
+      make_road(cfg.road, cfg.simulation.duration + road_lead(cfg) + cfg.preview.reach(cfg.road.speed()),
+                road_seed_of(cfg.simulation.seed)));
 }
 
 namespace {
@@ -81,6 +82,9 @@ std::unique_ptr<PreparedRun> prepare_run(const ScenarioConfig& cfg, const std::o
   p->road = road ? std::move(road) : scenario_road(cfg);
   DesignModel model = design ? *design : DesignModel{cfg.vehicle, cfg.actuator};
   model.speed = cfg.road.speed();
+  model.preview_points = cfg.preview_points();
+  model.preview_lead = cfg.preview.lead_points(cfg.simulation.control_period);
+  model.control_period = cfg.simulation.control_period;
   SimulationSetup& su = p->setup;
   if (cfg.vehicle.layout == VehicleLayout::quarter) {
     p->plant = std::make_unique<QuarterCar>(cfg.vehicle, cfg.actuator);
@@ -99,6 +103,10 @@ std::unique_ptr<PreparedRun> prepare_run(const ScenarioConfig& cfg, const std::o
   su.sensor_seed = p->run.sensor_seed;
   su.sim = cfg.simulation;
   su.limits = cfg.limits;
+  su.preview = cfg.preview;
+  su.preview_points = cfg.preview_points();
+  su.speed = cfg.road.speed();
+  su.preview_seed = derive_seed(p->run.sensor_seed, "preview");
   return p;
 }
 

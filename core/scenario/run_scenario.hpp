@@ -41,7 +41,8 @@ struct PreparedRun {
 
 /// The road of a run of `cfg` with run seed cfg.simulation.seed (make_road
 /// with the derived road seed): what prepare_run builds when no road is
-/// given. A half or full car's covers the run plus the front axle's lead.
+/// given. A half or full car's covers the run plus the front axle's lead; a
+/// run with preview, the preview's reach too (PreviewParams::reach).
 std::shared_ptr<const RoadSignal> scenario_road(const ScenarioConfig& cfg);
 /// How far ahead of the rear wheels the front wheels run [s] (0 for the
 /// quarter car): the road must cover the duration and this.

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <tuple>
 
+#include "core/config/value_rules.hpp"
+#include "core/control/controller_registry.hpp"
 #include "core/estimation/estimator.hpp"
 #include "core/road/iso8608.hpp"
 
@@ -65,6 +67,8 @@ void describe_road_sequence(FieldRegistry& r, std::vector<RoadSegment>& seq) {
 }
 
 }  // namespace
+
+int ScenarioConfig::preview_points() const { return preview.points(road.speed(), simulation.control_period); }
 
 FieldRegistry ScenarioConfig::registry() {
   FieldRegistry r;
@@ -139,13 +143,30 @@ FieldRegistry ScenarioConfig::registry() {
   r.number("limits.max_stroke", l.max_stroke, "m", "|x_b - x_w| limit (Sect 2)");
   r.number("limits.max_force", l.max_force, "N", "|F_a| limit (Sect 2)");
   r.number("limits.max_tire_load_ratio", l.max_tire_load_ratio, "-", "S_c limit, S_c < value (Sect 2)");
+  preview.describe(r);
   return r;
 }
 
 std::string ScenarioConfig::validate() const {
   for (auto e : {vehicle.validate(), actuator.validate(), road.validate(), simulation.validate(),
-                 controller.validate(), sensor.validate(), limits.validate()})
+                 controller.validate(), sensor.validate(), limits.validate(), preview.validate()})
     if (!e.empty()) return e;
+  if (preview.on()) {
+    if (auto e = check_preview(preview, road.speed(), simulation.control_period); !e.empty()) return e;
+    const std::string key = preview.horizon_m > 0.0 ? "preview.horizon_m" : "preview.horizon_s";
+    const double given = preview.horizon_m > 0.0 ? preview.horizon_m : preview.horizon_s;
+    const ControllerKind* k = find_controller_kind(controller.type);
+    if (k && !k->preview) {
+      std::string can;
+      for (const auto& d : controller_kinds())
+        if (d.preview) can += (can.empty() ? "" : ", ") + d.name;
+      return key + " = " + rules::fmt(given) + ": controller " + controller.type +
+             " cannot use road preview (designs that can: " + can + "; preview.horizon_s: 0 turns it off)";
+    }
+    if (vehicle.layout != VehicleLayout::quarter)
+      return key + " = " + rules::fmt(given) + ": road preview runs on the quarter car only so far (vehicle.layout = " +
+             to_string(vehicle.layout) + ", docs/preview.md)";
+  }
   if (auto e = sensors.validate(simulation.control_period); !e.empty()) return e;
   if (!find_estimator_kind(sensors.estimator)) {
     return "sensors.estimator = " + sensors.estimator + ": must be one of " + joined(estimator_names());

@@ -5,6 +5,7 @@
 
 #include "core/config/config_error.hpp"
 #include "core/control/lqr.hpp"
+#include "core/control/preview_lqr.hpp"
 #include "core/random/rng.hpp"
 #include "core/road/road_config.hpp"
 #include "optimize/pareto/design_front.hpp"
@@ -22,7 +23,8 @@ std::string h2_objectives_rule(const std::vector<std::string>& objectives) {
 }
 
 H2ReferenceProblem::H2ReferenceProblem(const ScenarioConfig& base, std::vector<std::string> objectives)
-    : vehicle_(base.vehicle), limits_(base.limits), objectives_(std::move(objectives)) {
+    : vehicle_(base.vehicle), limits_(base.limits), objectives_(std::move(objectives)),
+      horizon_(base.preview.on() ? base.preview.horizon(base.road.speed()) : 0.0) {
   if (auto e = objectives_rule(objectives_); !e.empty()) throw ConfigError("pareto objectives: " + e);
   if (auto e = h2_objectives_rule(objectives_); !e.empty()) throw ConfigError("pareto objectives: " + e);
   if (base.road.type != "iso")
@@ -51,7 +53,8 @@ Evaluation H2ReferenceProblem::evaluate(const std::vector<double>& x) const {
     p.w_stroke = std::pow(10.0, x.at(0));
     p.w_tire = std::pow(10.0, x.at(1));
     p.w_force = std::pow(10.0, x.at(2));
-    const H2Response r = harmonic_response(vehicle_, lqr_gain(vehicle_, p), road_);
+    const H2Response r = horizon_ > 0.0 ? harmonic_preview_response(vehicle_, p, horizon_, road_)
+                                        : harmonic_response(vehicle_, lqr_gain(vehicle_, p), road_);
     e.objectives = values(r, objectives_);
     const double g[3] = {3.0 * r.rms_stroke / limits_.max_stroke - 1.0, 3.0 * r.rms_force / limits_.max_force - 1.0,
                          3.0 * r.rms_tire_load_ratio / limits_.max_tire_load_ratio - 1.0};

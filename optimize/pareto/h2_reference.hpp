@@ -17,6 +17,10 @@
 //
 // Decision vector: log10 of (w_stroke, w_tire, w_force), each in [-3, 3]
 // (LqrParams' ranges on a log scale, 1e-3 standing for 0).
+//
+// With base.preview on, each point is the exact preview LQ of its weights
+// and the horizon (core/control/preview_lqr.hpp, harmonic_preview_response):
+// the limit of linear control with that much look-ahead.
 #include <string>
 #include <vector>
 
@@ -55,6 +59,7 @@ class H2ReferenceProblem final : public Problem {
   std::vector<Harmonic> road_;  ///< frequencies and amplitudes (phases unused)
   std::vector<std::string> objectives_;
   std::vector<int> kept_;
+  double horizon_;  ///< the exact preview's horizon [s] (base.preview; 0: the LQR without preview)
 };
 
 }  // namespace raisc

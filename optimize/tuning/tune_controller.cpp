@@ -46,6 +46,7 @@ std::vector<SimResult> passive_runs(const ScenarioConfig& base, const std::vecto
                                     const BatchEvaluator& eval) {
   ScenarioConfig passive = base;
   passive.controller.type = "passive";
+  passive.preview = PreviewParams{};  // the passive car looks at nothing (its road is the same realisation)
   const auto bytes = eval.map(seeds.size(), [&](std::size_t k) {
     const SimResult r = run_realisation(passive, seeds[k], scatter).result;
     ByteWriter w;

@@ -44,6 +44,9 @@ void ParetoWorkflowOptions::describe(FieldRegistry& r) {
            "parameter scatter: each realisation's sprung mass x (1 + s u), u uniform in [-1, 1] from its seed, the "
            "controller designed on the nominal car (0: none)");
   r.text("evaluator", evaluator, kEvaluatorDoc, evaluator_names());
+  r.number("preview", preview, "s",
+           "road preview horizon: h2, the exact preview LQ's front (docs/preview.md); simulation, the runs' "
+           "preview.horizon_s (a design that uses preview); 0: none");
   r.number("reference_scale", reference_scale, "-", "hypervolume reference point = this x the passive car's point");
   r.seed("seed", seed, "front seed: NSGA-II and the road realisations derive from it (the same seed, the same roads "
                        "for every design; a study stage: derived from the study seed and the stage name unless given)");
@@ -71,6 +74,8 @@ std::string ParetoWorkflowOptions::validate() const {
   if (!(sprung_mass_scatter >= 0.0 && sprung_mass_scatter <= 0.5))
     return "sprung_mass_scatter = " + rules::shortest(sprung_mass_scatter) + ": must lie in [0, 0.5]";
   if (model == "h2" && sprung_mass_scatter > 0) return "sprung_mass_scatter: the h2 reference front is of the nominal car";
+  if (!(std::isfinite(preview) && preview >= 0.0 && preview <= 5.0))
+    return "preview = " + rules::shortest(preview) + ": must lie in [0, 5] s";
   if (!(reference_scale > 1.0 && reference_scale <= 100.0))
     return "reference_scale = " + rules::shortest(reference_scale) + ": must lie in (1, 100]";
   return threads_rule(threads);
@@ -109,6 +114,12 @@ FrontRoad pareto_road(const ScenarioConfig& base, const std::string& road, const
   ScenarioConfig cfg = base;
   cfg.road.type = "iso";
   cfg.road.road_class = road;
+  // A preview front's rows say their horizon in the design's name.
+  const std::string previewed = o.preview > 0.0 ? "_preview_" + rules::shortest(o.preview) + "s" : "";
+  if (o.preview > 0.0) {
+    cfg.preview.horizon_s = o.preview;
+    cfg.preview.horizon_m = 0.0;
+  }
   const ConstraintAggregate agg = ConstraintAggregate::parse(o.aggregate);
   const BatchEvaluator eval(o.threads, o.ranks, o.load, o.batcher);
   std::unique_ptr<Problem> problem;
@@ -117,7 +128,7 @@ FrontRoad pareto_road(const ScenarioConfig& base, const std::string& road, const
   if (o.model == "h2") {
     auto h = std::make_unique<H2ReferenceProblem>(cfg, o.objectives);
     passive = h->passive_point();
-    design = "lqr_h2_ideal";
+    design = "lqr_h2_ideal" + previewed;
     problem = std::move(h);
   } else {
     if (cfg.controller.gain_ranges().empty())
@@ -125,7 +136,8 @@ FrontRoad pareto_road(const ScenarioConfig& base, const std::string& road, const
     std::vector<std::uint64_t> seeds;
     for (int k = 0; k < o.realisations; ++k) seeds.push_back(tuning_realisation_seed(o.seed, k));
     problem = std::make_unique<DesignFrontProblem>(TuningScenario{cfg, seeds, "rms_body_acc", agg, o.sprung_mass_scatter, lanes_evaluator(o.evaluator)}, o.objectives);
-    design = cfg.controller.type;
+    if (auto e = cfg.validate(); !e.empty()) throw ConfigError(e);  // e.g. a design that cannot use preview
+    design = cfg.controller.type + previewed;
     std::vector<Metrics> pm;
     bool ok = true;
     for (const SimResult& r : passive_runs(cfg, seeds, o.sprung_mass_scatter, eval)) {

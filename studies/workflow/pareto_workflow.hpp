@@ -38,6 +38,7 @@ struct ParetoWorkflowOptions {
   double sprung_mass_scatter = 0.0;        ///< TuningScenario::sprung_mass_scatter (designs and passive alike)
   std::string evaluator = "lanes";         ///< lanes | scalar (TuningScenario::lanes)
   double reference_scale = 2.0;            ///< hypervolume reference point = this x the passive point
+  double preview = 0.0;                    ///< road preview horizon [s] (preview.horizon_s of the runs; 0: none)
   std::uint64_t seed = 1;
   // Not keys: where the evaluations run (`batcher`: with other fronts',
   // pareto_roads).

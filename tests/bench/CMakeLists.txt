@@ -32,3 +32,7 @@ set_target_properties(bench_vector_clock PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${P
 add_executable(bench_vehicle bench_vehicle.cpp)
 target_link_libraries(bench_vehicle PRIVATE raisc_core)
 set_target_properties(bench_vehicle PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Road preview against none (docs/preview.md): build/bench_preview.
+add_executable(bench_preview bench_preview.cpp)
+target_link_libraries(bench_preview PRIVATE raisc_core)
+set_target_properties(bench_preview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
