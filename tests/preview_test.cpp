@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -322,4 +323,25 @@ TEST_CASE("preview: bad input is refused with exit 2 naming the key, nothing wri
   INFO(ok.out);
   CHECK(ok.code == 0);
   CHECK(std::filesystem::exists(out));
+}
+
+TEST_CASE("preview: the preview study checks, its quick profile runs, its report draws the preview figure", "[preview][study]") {
+  using raisc::test::raisc_cli;
+  const std::string study = std::string(RAISC_SOURCE_DIR) + "/studies/preview.yaml";
+  REQUIRE(raisc_cli("check " + study).code == 0);
+  const std::string out = (raisc::test::scratch("preview_study") / "quick").string();
+  std::filesystem::remove_all(out);
+  const auto r = raisc_cli("run " + study + " --profile quick --out " + out);
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  // The bounds are named by their horizon; the design's decrease column is there.
+  std::string line;
+  std::ifstream summary(out + "/front_sc_h2p02_summary.csv");
+  std::getline(summary, line);
+  std::getline(summary, line);
+  CHECK_THAT(line, Catch::StartsWith("lqr_h2_ideal_preview_0.2s,C,h2"));
+  std::ifstream table(out + "/lqr_h02.csv");
+  std::getline(table, line);
+  CHECK_THAT(line, Catch::Contains("rms_body_acc_decrease_pct"));
+  CHECK_THAT(raisc::test::slurp(out + "/report.html"), Catch::Contains("Road preview: decrease against the horizon"));
 }

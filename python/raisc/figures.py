@@ -390,15 +390,80 @@ def sweep(d, name):
     return fig
 
 
-def write_sweep_table(d, name):
-    out = sweep_table(d, name)
-    table = os.path.join(d, name + ".csv")
-    with open(table + ".tmp", "w", newline="") as f:  # renamed into place when complete
+def _write_rows(table, out):
+    """Rows of dicts as a CSV file (NaN as empty), renamed into place when complete."""
+    with open(table + ".tmp", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(out[0]))
         w.writeheader()
         for r in out:
             w.writerow({k: ("" if isinstance(v, float) and math.isnan(v) else v) for k, v in r.items()})
     os.replace(table + ".tmp", table)
+
+
+def write_sweep_table(d, name):
+    _write_rows(os.path.join(d, name + ".csv"), sweep_table(d, name))
+
+
+# -- road preview (studies/preview.yaml) --------------------------------------
+
+PREVIEW = {
+    "horizon": {"stages": [("lqr_h0", 0.0), ("lqr_h005", 0.05), ("lqr_h01", 0.1), ("lqr_h02", 0.2), ("lqr_h03", 0.3),
+                           ("lqr_h05", 0.5)],
+                "key": "horizon_s", "xlabel": "preview horizon [s]"},
+    "noise": {"stages": [("lqr_n0", 0.0), ("lqr_n001", 0.001), ("lqr_h02", 0.003), ("lqr_n005", 0.005), ("lqr_n01", 0.01)],
+              "key": "noise_m", "xlabel": "previewed height's noise, standard deviation [m] (0.2 s horizon)"},
+}
+PREVIEW_BOUNDS = [("front_sc_h2", 0.0), ("front_sc_h2p005", 0.05), ("front_sc_h2p01", 0.1), ("front_sc_h2p02", 0.2),
+                  ("front_sc_h2p03", 0.3), ("front_sc_h2p05", 0.5)]
+PREVIEW_FRONTS = [("front_sc_lqr", 0.0), ("front_sc_lqrp02", 0.2)]
+
+
+def preview_table(d):
+    """The preview study's figures as rows: per sweep and value, the preview LQ's decrease against the passive car on
+    the same road (mean and 95 % CI over the roads, constraints met on every road?), and per horizon the bound (the
+    exact preview LQ's best point no worse than passive in 3-sigma S_c) and the design's own front's."""
+    from scipy import stats
+    out = []
+    for sweep, sw in PREVIEW.items():
+        for stage, x in sw["stages"]:
+            r = rows(d, stage + ".csv")
+            v = [float(c["rms_body_acc_decrease_pct"]) for c in r if c["status"] == "ok" and c["rms_body_acc_decrease_pct"]]
+            mean = sum(v) / len(v) if v else float("nan")
+            ci = (stats.t.ppf(0.975, len(v) - 1) * math.sqrt(sum((y - mean) ** 2 for y in v) / (len(v) - 1) / len(v))
+                  if len(v) > 1 else float("nan"))
+            out.append({"sweep": sweep, "value": x, "series": "lqr, default weights (S_c free up to 1)", "roads": len(v), "decrease_pct": mean,
+                        "decrease_pct_ci95": ci, "constraints_ok": str(all(c["constraints_ok"] == "true" for c in r)).lower()})
+    for series, table in (("H2 preview bound, ideal force (3-sigma S_c <= passive's)", PREVIEW_BOUNDS),
+                          ("lqr's front, hydraulic (3-sigma S_c <= passive's)", PREVIEW_FRONTS)):
+        for stage, x in table:
+            s = rows(d, stage + "_summary.csv")[0]
+            out.append({"sweep": "horizon", "value": x, "series": series, "roads": "", "decrease_pct": num(s["decrease_no_worse_than_passive_pct"]),
+                        "decrease_pct_ci95": float("nan"), "constraints_ok": ""})
+    return out
+
+
+def preview(d):
+    out = preview_table(d)
+    fig, axes = _figure(10.0, 3.8, 1, 2)
+    for ax, (sweep, sw) in zip(axes, PREVIEW.items()):
+        series = list(dict.fromkeys(r["series"] for r in out if r["sweep"] == sweep))
+        for i, s in enumerate(series):
+            sel = sorted([r for r in out if r["sweep"] == sweep and r["series"] == s], key=lambda r: r["value"])
+            st = {"color": "k", "marker": "D", "linestyle": "-"} if s.startswith("H2") else _line(i + 1)
+            ax.errorbar([r["value"] for r in sel], [r["decrease_pct"] for r in sel],
+                        yerr=[0 if math.isnan(r["decrease_pct_ci95"]) else r["decrease_pct_ci95"] for r in sel],
+                        capsize=3, label=s, **st)
+        ax.set_xlabel(sw["xlabel"])
+        ax.set_ylabel("RMS body acceleration decrease vs passive [%]")
+        ax.axhline(0, color="k", lw=0.8)
+        ax.legend(fontsize=7)
+    axes[0].set_title("Class C, 40 km/h: preview horizon")
+    axes[1].set_title("Class C, 40 km/h: preview noise")
+    return fig
+
+
+def write_preview_table(d):
+    _write_rows(os.path.join(d, "preview.csv"), preview_table(d))
 
 
 # -- the catalogue -----------------------------------------------------------
@@ -429,6 +494,11 @@ def catalogue(d):
     for t in robustness_tables(d):
         out.append((os.path.splitext(t)[0], f"Classifier robustness ({t}): % of frames right per cell", [t],
                     lambda t=t: robustness(d, t)))
+    needs = ([s + ".csv" for sw in PREVIEW.values() for s, _ in sw["stages"]] +
+             [s + "_summary.csv" for s, _ in PREVIEW_BOUNDS + PREVIEW_FRONTS])
+    if all(os.path.exists(os.path.join(d, n)) for n in needs):
+        out.append(("preview", "Road preview: decrease against the horizon and the noise, beside the limit", sorted(set(needs)),
+                    lambda: preview(d)))
     for name, sw in SWEEPS.items():
         needs = [sw["passive"] + ".csv"] + [x + ".csv" for x in sw["designs"]]
         if all(os.path.exists(os.path.join(d, n)) for n in needs):
