@@ -4,6 +4,9 @@
 // which rule, write nothing, and never crash.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -429,3 +432,76 @@ TEST_CASE("round 2: simulate --metrics FILE's sidecar has the resolved configura
   CHECK_THAT(j, Catch::Contains("\"sprung_mass\""));
 }
 
+
+namespace {
+/// A one-stage study of two short passive runs, in dir/s.yaml.
+std::string tiny_study(const fs::path& dir) {
+  const std::string path = (dir / "s.yaml").string();
+  put(path,
+      "raisc: study\nname: tiny\nseed: 1\nbase:\n  simulation: {duration: 1, settle_time: 0.2}\n"
+      "stages:\n  - {name: p, set: {controller.type: passive}, sweep: {replicates: 2}}\n");
+  return path;
+}
+}  // namespace
+
+TEST_CASE("round 2: a temporary is never opened through a link planted at its name", "[hardening][cli]") {
+  // Failed before the fix: the temporary was m.csv.tmp.PID, opened with
+  // O_TRUNC through whatever was there, so a link at the next PIDs' names
+  // wrote the metrics into its target.
+  const fs::path d = raisc::test::scratch("tmp_links");
+  fs::remove_all(d);
+  fs::create_directories(d);
+  raisc::test::put((d / "victim.txt").string(), "keep me\n");
+  // Links at the PIDs the next processes are likely to get.
+  const int pid = static_cast<int>(::getpid());
+  for (int k = 1; k < 400; ++k) fs::create_symlink(d / "victim.txt", d / ("m.csv.tmp." + std::to_string(pid + k)));
+  const auto r = raisc_cli("simulate --set simulation.duration=2 --metrics m.csv", d.string());
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  CHECK(raisc::test::slurp((d / "victim.txt").string()) == "keep me\n");
+  CHECK(fs::is_regular_file(d / "m.csv"));
+  CHECK(!fs::is_symlink(d / "m.csv"));
+  // The output has a regular file's permissions, not mkstemp's 0600.
+  CHECK((fs::status(d / "m.csv").permissions() & fs::perms::others_read) != fs::perms::none);
+}
+
+TEST_CASE("round 2: OUT/.lock and a stage journal are never written through a link or a FIFO", "[hardening][study]") {
+  const fs::path d = raisc::test::scratch("own_files");
+  fs::remove_all(d);
+  fs::create_directories(d / "out" / ".journal");
+  const std::string study = tiny_study(d);
+  raisc::test::put((d / "victim.txt").string(), "keep me\n");
+  // Failed before the fix: the lock was opened through the link and the pid written into its target.
+  fs::create_symlink(d / "victim.txt", d / "out" / ".lock");
+  auto r = raisc_cli("run " + study + " --out out", d.string());
+  INFO(r.out);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains(".lock: is a symbolic link"));
+  CHECK(raisc::test::slurp((d / "victim.txt").string()) == "keep me\n");
+  fs::remove(d / "out" / ".lock");
+  // Failed before the fix: run blocked for ever in open() on the FIFO (the
+  // test's timeout turns a hang into exit 124).
+  REQUIRE(::mkfifo((d / "out" / ".journal" / "p.csv").c_str(), 0644) == 0);
+  r = raisc_cli("run " + study + " --out out --resume", d.string());
+  INFO(r.out);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("not a regular file"));
+  fs::remove(d / "out" / ".journal" / "p.csv");
+  CHECK(raisc_cli("run " + study + " --out out", d.string()).code == 0);
+}
+
+TEST_CASE("round 2: a killed run's temporaries are removed by the next run of that directory", "[hardening][study]") {
+  // Failed before the fix: NAME.tmp.PID files of a kill during a commit stayed for ever.
+  const fs::path d = raisc::test::scratch("leftovers");
+  fs::remove_all(d);
+  fs::create_directories(d / "out");
+  const std::string study = tiny_study(d);
+  for (const char* n : {"p.csv.tmp.12345", "p.csv.json.tmp.Ab3dE9", "notes.tmp.txt"}) raisc::test::put((d / "out" / n).string(), "x");
+  const auto r = raisc_cli("run " + study + " --out out --resume", d.string());
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  CHECK(!fs::exists(d / "out" / "p.csv.tmp.12345"));
+  CHECK(!fs::exists(d / "out" / "p.csv.json.tmp.Ab3dE9"));
+  CHECK(fs::exists(d / "out" / "notes.tmp.txt"));  // not a raisc temporary's name
+  CHECK(fs::is_regular_file(d / "out" / "p.csv"));
+}

@@ -203,15 +203,23 @@ TEST_CASE("a torn or damaged journal tail is dropped and those cases run again",
 TEST_CASE("a journal write that fails (full disk) stops the stage with the reason, no table", "[resume]") {
   const fs::path d = raisc::test::scratch("resume_full");
   const std::string study = (d / "mc.yaml").string();
-  put(study, sim_study(4));
+  put(study, sim_study(12));
   const fs::path out = d / "out";
   fs::remove_all(out);
-  fs::create_directories(out / ".journal");
-  fs::create_symlink("/dev/full", out / ".journal" / "mc.csv");
-  const auto r = raisc_cli("run " + study + " --out " + out.string(), d.string());
-  INFO(r.out);
-  CHECK(r.code == 1);
-  CHECK_THAT(r.out, Catch::Contains("journal write failed") && Catch::Contains("No space left on device"));
+  // A disk that fills while the journal grows: files of at most 1 KiB
+  // (RLIMIT_FSIZE, its signal ignored, so a write past it fails with
+  // EFBIG). The journal goes past it by its eighth row; the lock and the
+  // error message stay under it. (The journal is no longer opened through
+  // a link to /dev/full: a journal's place must be a regular file.)
+  const std::string log = (d / "full.txt").string();
+  const std::string cmd = "cd '" + d.string() + "' && trap '' XFSZ && ulimit -f 1 && timeout 300 " + std::string(RAISC_BINARY) +
+                          " run " + study + " --out " + out.string() + " > '" + log + "' 2>&1";
+  const int st = std::system(cmd.c_str());
+  const std::string said = raisc::test::slurp(log);
+  INFO(said);
+  CHECK(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 1);
+  CHECK_THAT(said, Catch::Contains("journal write failed") && Catch::Contains("File too large"));
   CHECK_FALSE(fs::exists(out / "mc.csv"));
 }
 

@@ -2,7 +2,11 @@
 // Results are written atomically: into a temporary file beside the target,
 // flushed, then renamed over it. A crash or Ctrl-C leaves either the old
 // file or the new one, never half of one. A command that writes several
-// files writes them as an AtomicFileSet: all of them or none.
+// files writes them as an AtomicFileSet: all of them or none. A temporary
+// is NAME.tmp.XXXXXX, its suffix random and the file created exclusively,
+// so a link planted at a predictable name is never written through.
+#include <sys/types.h>
+
 #include <functional>
 #include <ostream>
 #include <string>
@@ -10,6 +14,17 @@
 #include <vector>
 
 namespace raisc {
+
+/// Opens `path` (flags as ::open's) for a file raisc keeps for itself (a
+/// stage journal, the output lock): never through a symbolic link, never a
+/// FIFO (which would block the open) or a device: ConfigError naming the
+/// path. Other failures are std::runtime_error with the errno text.
+int open_own_file(const std::string& path, int flags, mode_t mode = 0644);
+
+/// Removes the temporaries a killed run left in `dir` (NAME.tmp.XXXXXX, and
+/// NAME.tmp.PID of earlier versions; regular files only), for a caller that
+/// holds the directory's output lock. Returns what it removed.
+std::vector<std::string> remove_leftover_temporaries(const std::string& dir);
 
 /// Calls write(stream) on a temporary file and renames it to `path`.
 /// Throws std::runtime_error naming the path and the reason (errno text)

@@ -9,14 +9,18 @@
 #include <string>
 
 #include "core/config/config_error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/io/input_file.hpp"
 
 namespace raisc {
 
 OutputLock::OutputLock(const std::string& dir) {
   const std::string path = dir + "/.lock";
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw ConfigError(path + ": cannot create the output lock: " + last_os_error());
+  try {
+    fd_ = open_own_file(path, O_RDWR | O_CREAT);
+  } catch (const std::exception& e) {
+    throw ConfigError(std::string(e.what()) + " (the output lock)");
+  }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     char buf[32] = {0};

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/config/config_error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/io/content_hash.hpp"
 #include "core/io/input_file.hpp"
 #include "core/io/run_environment.hpp"
@@ -46,6 +48,16 @@ StageJournal::StageJournal(std::string path, const std::string& stage, const std
   namespace fs = std::filesystem;
   fs::create_directories(fs::path(path_).parent_path());
   std::size_t keep = 0;  // bytes of the file that stay
+  // A journal that is a FIFO, a device or a link is refused before it is
+  // read or opened (a FIFO would block either).
+  {
+    std::error_code ec;
+    const fs::file_status st = fs::symlink_status(path_, ec);
+    if (!ec && fs::exists(st) && !fs::is_regular_file(st))
+      throw ConfigError(path_ + ": the stage journal's place holds " +
+                        (fs::is_symlink(st) ? std::string("a symbolic link") : std::string("a FIFO, a device or a directory")) +
+                        ", not a regular file: remove it");
+  }
   if (resume && fs::exists(path_)) {
     std::string text;
     try {
@@ -91,12 +103,10 @@ StageJournal::StageJournal(std::string path, const std::string& stage, const std
   }
   if (keep == 0) {
     rows_.clear();
-    fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw std::runtime_error(path_ + ": cannot open the journal: " + last_os_error());
+    fd_ = open_own_file(path_, O_WRONLY | O_CREAT | O_TRUNC);
     write_all(fd_, header_, path_);
   } else {
-    fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
-    if (fd_ < 0) throw std::runtime_error(path_ + ": cannot open the journal: " + last_os_error());
+    fd_ = open_own_file(path_, O_WRONLY);
     if (::ftruncate(fd_, static_cast<off_t>(keep)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0)
       throw std::runtime_error(path_ + ": cannot cut the journal's torn tail: " + last_os_error());
   }

@@ -1,5 +1,7 @@
 #include "studies/runner/study_runner.hpp"
 
+#include "core/io/atomic_file.hpp"
+
 #include <chrono>
 #include <filesystem>
 #include <optional>
@@ -26,15 +28,27 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
   // others read only what the root has committed (a barrier ends a stage).
   std::optional<OutputLock> lock;
   std::string refused;  // the root's reason, so that every rank stops with it
+  bool input = false;   // a refused input (exit 2) rather than a failed write (exit 1)
   if (ranks.root()) try {
       fs::create_directories(cx.dir);
       lock.emplace(cx.dir);  // one run per output directory
+      // Holding the lock, nothing else writes here: a killed run's
+      // temporaries go (a stage's commit is renames of them).
+      (void)remove_leftover_temporaries(cx.dir);
     } catch (const ConfigError& e) {
+      if (!ranks.distributed()) throw;
+      refused = e.what();
+      input = true;
+    } catch (const std::exception& e) {  // e.g. a directory that cannot be made: every rank must hear it
       if (!ranks.distributed()) throw;
       refused = e.what();
     }
   ranks.broadcast(refused);
-  if (!refused.empty()) throw ConfigError(refused);
+  input = ranks.broadcast_flag(input);
+  if (!refused.empty()) {
+    if (input) throw ConfigError(refused);
+    throw std::runtime_error(refused);
+  }
   begin_collective_work();
   StudyOutcome out;
   ScenarioConfig base = s.base;
