@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <sys/wait.h>
 #include <thread>
@@ -14,6 +15,7 @@
 
 #include "core/config/config_error.hpp"
 #include "core/random/rng.hpp"
+#include "studies/runner/stage_kinds.hpp"
 #include "studies/runner/study_runner.hpp"
 #include "tests/support/scratch_dir.hpp"
 
@@ -190,4 +192,54 @@ TEST_CASE("resume after kill -9 gives the same table as an uninterrupted run, fo
   CHECK(slurp(cut + "/mc.csv") == slurp(ref + "/mc.csv"));
   CHECK(slurp(cut + "/mc_summary.csv") == slurp(ref + "/mc_summary.csv"));
   CHECK_FALSE(fs::exists(journal));
+}
+
+TEST_CASE("two stages on one output file are refused by check and run before any stage runs", "[study][hardening]") {
+  // Failed before the fix: s's summary and stage s_summary's table were
+  // both s_summary.csv; check and run accepted it and one was overwritten.
+  const fs::path d = raisc::test::scratch("stage_collision");
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string study = (d / "c.yaml").string();
+  std::ofstream(study) << "raisc: study\nname: c\nseed: 1\nbase: {simulation: {duration: 1, settle_time: 0.2}}\nstages:\n"
+                          "  - {name: s, summary: true, sweep: {replicates: 2}}\n"
+                          "  - {name: s_summary, sweep: {replicates: 2}}\n";
+  try {
+    (void)load_study(study);
+    FAIL("the collision was accepted");
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    INFO(m);
+    CHECK(m.find("c.yaml:7:") != std::string::npos);
+    CHECK(m.find("stage s_summary would write s_summary.csv, which stage s (simulate) writes too") != std::string::npos);
+  }
+  const std::string cmd = std::string(RAISC_BINARY) + " run " + study + " --out " + (d / "out").string() + " > /dev/null 2>&1";
+  const int st = std::system(cmd.c_str());
+  CHECK(WEXITSTATUS(st) == 2);
+  CHECK_FALSE(fs::exists(d / "out" / "s.csv"));
+}
+
+TEST_CASE("every file a study run writes is one its stage kind declares (StageKind::outputs)", "[study]") {
+  // Quick profiles: the preview study (simulate, pareto, report) and the
+  // chained example (fit-actuator, tune, simulate, train-classifier).
+  for (const char* name : {"preview.yaml", "examples/tune_then_evaluate.yaml"}) {
+    const std::string study = std::string(RAISC_SOURCE_DIR) + "/studies/" + name;
+    const fs::path out = raisc::test::scratch("declared_outputs") / fs::path(name).stem();
+    fs::remove_all(out);
+    const std::string cmd = std::string(RAISC_BINARY) + " run " + study + " --profile quick --out " + out.string() + " > /dev/null 2>&1";
+    REQUIRE(WEXITSTATUS(std::system(cmd.c_str())) == 0);
+    const StudySpec s = load_study(study, "quick");
+    std::set<std::string> declared;
+    for (const StudyStage& st : s.stages)
+      for (const auto& f : find_stage_kind(st.kind)->outputs(st)) declared.insert(f), declared.insert(f + ".json");
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(out)) {
+      const std::string n = e.path().filename().string();
+      if (n == ".lock" || n == ".journal") continue;
+      INFO(name << ": " << n);
+      CHECK(declared.count(n) == 1);
+      ++files;
+    }
+    CHECK(files > 20);
+  }
 }

@@ -2,6 +2,7 @@
 
 #include "studies/runner/stage_context.hpp"
 #include "studies/workflow/classifier_workflow.hpp"
+#include "studies/workflow/paper_tables.hpp"
 
 namespace raisc {
 
@@ -50,6 +51,40 @@ std::vector<StageKind> build_stage_kinds() {
                "after every other stage", "", [](StudyStage&, FieldRegistry&) {}, [](const StudyStage&) { return std::string(); },
                [](const StudySpec&, const StudyStage&, std::size_t&) { return std::string(": one HTML file, report.html"); },
                run_report_stage});
+  // What each kind writes (the writers in simulate_stage.cpp and
+  // workflow_stages.cpp; tests/study_engine_test.cpp checks a run's files
+  // against these).
+  auto named = [](std::initializer_list<const char*> suffixes) {
+    return [v = std::vector<std::string>(suffixes.begin(), suffixes.end())](const StudyStage& st) {
+      std::vector<std::string> out;
+      for (const auto& x : v) out.push_back(st.name + x);
+      return out;
+    };
+  };
+  for (StageKind& k : v) {
+    if (k.name == "simulate")
+      k.outputs = [](const StudyStage& st) {
+        std::vector<std::string> out = {st.name + ".csv"};
+        if (st.summary) out.push_back(st.name + "_summary.csv");
+        if (st.psd) out.push_back(st.name + "_psd.csv");
+        if (st.trace) out.push_back(st.name + "_trace.csv");
+        return out;
+      };
+    else if (k.name == "tune") k.outputs = named({".csv", ".yaml", "_log.csv", "_gains.csv"});
+    else if (k.name == "pareto") k.outputs = named({".csv", "_summary.csv", "_log.csv"});
+    else if (k.name == "fit-actuator") k.outputs = named({".csv", "_actuator.yaml", "_outliers.csv", "_bench.csv", "_design.yaml"});
+    else if (k.name == "train-classifier")
+      k.outputs = named({".yaml", ".csv", "_fig6a.csv", "_roc.csv", "_confusion.csv", "_validation.csv"});
+    else if (k.name == "classifier-robustness") k.outputs = named({".csv"});
+    else if (k.name == "paper-tables")
+      k.outputs = [](const StudyStage& st) {
+        std::vector<std::string> out = paper_table_files();
+        out.push_back(st.name + ".csv");  // the stage's marker
+        return out;
+      };
+    else if (k.name == "report")
+      k.outputs = [](const StudyStage& st) { return std::vector<std::string>{st.name + ".csv", "report.html"}; };
+  }
   return v;
 }
 

@@ -32,6 +32,9 @@ struct StageKind {
   /// The plan line after "stage NAME [kind]"; adds its closed-loop runs to `simulations`.
   std::function<std::string(const StudySpec&, const StudyStage&, std::size_t& simulations)> plan;
   std::function<StageOutcome(StageContext&, const StudyStage&, const std::string& hash)> run;
+  /// The files the stage may write in the output directory (names, each
+  /// with its sidecar NAME.json): the loader refuses two stages on one file.
+  std::function<std::vector<std::string>(const StudyStage&)> outputs;
 };
 
 const std::vector<StageKind>& stage_kinds();

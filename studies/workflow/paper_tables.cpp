@@ -1,5 +1,8 @@
 #include "studies/workflow/paper_tables.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -335,9 +338,20 @@ void table4_robust(const std::string& dir, int R4r, const Emit& emit) {
 
 }  // namespace
 
+const std::vector<std::string>& paper_table_files() {
+  static const std::vector<std::string> v = {"table2.csv",          "table4.csv",        "table5.csv",
+                                             "classifier.csv",      "fig6a_insensitive_index.csv", "fig6b_roc.csv",
+                                             "fig9a_interval.csv",  "fig9b_features.csv", "fig10_psd.csv",
+                                             "fig7_8_traces.csv",   "table4_robust.csv"};
+  return v;
+}
+
 std::vector<std::string> write_paper_tables(const std::string& dir, const PaperTablesOptions& o) {
   std::vector<std::string> files;
   const Emit emit = [&](const std::string& name, const std::string& text) {
+    const auto& own = paper_table_files();
+    if (std::find(own.begin(), own.end(), name) == own.end())
+      throw std::logic_error("paper tables: " + name + " is not in paper_table_files()");
     const std::string p = dir + "/" + name;
     write_file_atomically(p, [&](std::ostream& os) { os << text; });
     files.push_back(p);

@@ -37,4 +37,8 @@ const std::vector<std::pair<std::string, std::string>>& paper_tables_inputs();
 /// when an expected stage output is missing.
 std::vector<std::string> write_paper_tables(const std::string& dir, const PaperTablesOptions& o);
 
+/// The names of every file write_paper_tables may write in its directory
+/// (it refuses to write another): what a paper-tables stage owns.
+const std::vector<std::string>& paper_table_files();
+
 }  // namespace raisc
