@@ -50,7 +50,7 @@ TEST_CASE("a database round-trips through write and read", "[database]") {
 }
 
 TEST_CASE("bad gain files are rejected with the location, key and range", "[database]") {
-  const auto range = write("range.yaml", "raisc: controller_database\ncontroller: hosm\nsets:\n  B:\n    gains: {kappa1: 1200}\n");
+  const auto range = write("range.yaml", "raisc: controller_database\ncontroller: hosm\nsets:\n  B:\n    gains: {kappa1: 1200, kappa2: 1, beta1: 1, beta2: 1}\n");
   const auto db = read_controller_database(range);
   ScenarioConfig cfg;
   ConfigSources src;

@@ -505,3 +505,45 @@ TEST_CASE("round 2: a killed run's temporaries are removed by the next run of th
   CHECK(fs::exists(d / "out" / "notes.tmp.txt"));  // not a raisc temporary's name
   CHECK(fs::is_regular_file(d / "out" / "p.csv"));
 }
+
+TEST_CASE("round 2: a gain set that leaves out a tuned gain is refused, naming it", "[hardening][cli]") {
+  // Failed before the fix: the set ran with controller.beta2's default, exit 0.
+  const fs::path d = raisc::test::scratch("partial_set");
+  fs::remove_all(d);
+  fs::create_directories(d);
+  put((d / "db.yaml").string(),
+      "raisc: controller_database\ncontroller: hosm\nsets:\n  C:\n    gains: {kappa1: 417, kappa2: 990, beta1: 14}\n");
+  const auto r = raisc_cli("simulate --controller hosm --gains db.yaml:C --set simulation.duration=2 --metrics m.csv", d.string());
+  INFO(r.out);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("db.yaml:5:") && Catch::Contains("sets.C.gains: beta2 missing") &&
+                        Catch::Contains("kappa1, kappa2, beta1, beta2"));
+  CHECK_FALSE(fs::exists(d / "m.csv"));
+}
+
+TEST_CASE("round 2: a body-acceleration model does not read a wheel-acceleration file by position", "[hardening][classify]") {
+  // Failed before the fix: t_s,wheel_acc_m_s2 was read as time and the
+  // body's acceleration, and frames were classified, exit 0.
+  const fs::path d = raisc::test::scratch("body_positional");
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::string model = raisc::test::slurp(std::string(RAISC_SOURCE_DIR) + "/results/paper/classifier_lambda_1.yaml");
+  const auto at = model.find("signal: wheel_acc");
+  REQUIRE(at != std::string::npos);
+  model.replace(at, 17, "signal: body_acc");
+  put((d / "body.yaml").string(), model);
+  std::string csv = "t_s,wheel_acc_m_s2\n";
+  for (int i = 0; i < 4000; ++i) csv += std::to_string(i / 200.0) + "," + std::to_string(std::sin(0.3 * i)) + "\n";
+  put((d / "wheel.csv").string(), csv);
+  const auto r = raisc_cli("classify --model body.yaml --in wheel.csv --speed 40 --out c.csv", d.string());
+  INFO(r.out);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("no column 'body_acc_m_s2'") && Catch::Contains("columns: t_s, wheel_acc_m_s2"));
+  CHECK_FALSE(fs::exists(d / "c.csv"));
+  // Two columns named otherwise are still time and acceleration.
+  csv.replace(0, csv.find('\n'), "time,accel");
+  put((d / "plain.csv").string(), csv);
+  const auto ok = raisc_cli("classify --model body.yaml --in plain.csv --speed 40 --out c.csv", d.string());
+  INFO(ok.out);
+  CHECK(ok.code == 0);
+}

@@ -1,5 +1,7 @@
 #include "core/scenario/controller_database.hpp"
 
+#include "core/control/controller_registry.hpp"
+
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -53,6 +55,20 @@ ControllerDatabase read_controller_database(const std::string& file) {
       if (!std::isfinite(v)) yaml_fail(gk.second, file, where + "gains." + key + ": must be a finite number");
       g.gains.emplace_back(key, v);
       g.marks.push_back(yaml_mark(gk.second, file));
+    }
+    // Every tuned gain of the design, or the set would run with the
+    // defaults of those it leaves out (a silent guess): refused, named.
+    std::string missing;
+    for (const GainRange& r : controller_kind(db.controller).gain_ranges()) {
+      bool given = false;
+      for (const auto& [k, v] : g.gains) given = given || k == r.key;
+      if (!given) missing += (missing.empty() ? "" : ", ") + r.key;
+    }
+    if (!missing.empty()) {
+      std::string all;
+      for (const GainRange& r : controller_kind(db.controller).gain_ranges()) all += (all.empty() ? "" : ", ") + r.key;
+      yaml_fail(s["gains"], file, "sets." + g.name + ".gains: " + missing + " missing (a set gives every tuned gain of controller " +
+                                      db.controller + ": " + all + ")");
     }
     if (s["metrics"]) g.metrics = s["metrics"];
     if (s["provenance"]) g.provenance = s["provenance"];

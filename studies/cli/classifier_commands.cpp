@@ -46,7 +46,8 @@ struct Recorded {
 /// (or time_s), the signal from `column`, the body acceleration from
 /// body_acc_m_s2 when `want_body`, the speed from speed_kmh when present
 /// (`speed_kmh` > 0 overrides it). A file of two columns (with a header
-/// that does not name `column`, or none) is time and acceleration.
+/// that names neither `column` nor the other signal, wheel_acc_m_s2 or
+/// body_acc_m_s2, or none) is time and acceleration.
 Recorded read_signal_csv(const std::string& path, double min_rate, int min_samples, const std::string& column,
                          bool want_body, double speed_kmh) {
   const TextCsv csv = read_text_csv(path);
@@ -80,8 +81,12 @@ Recorded read_signal_csv(const std::string& path, double min_rate, int min_sampl
     }
     return static_cast<std::size_t>(i);
   };
-  // Two named columns without the signal's name: time and acceleration by position.
-  const bool positional = named && header.size() == 2 && index_of(column) < 0 && !want_body;
+  // Two named columns without the signal's name: time and acceleration by
+  // position, unless the second names the other signal a model can read
+  // (a trace's wheel_acc_m_s2 for a body-acceleration model): that is not
+  // this model's signal, and the error lists the columns.
+  const bool other_signal = header.size() == 2 && (header[1] == "wheel_acc_m_s2" || header[1] == "body_acc_m_s2");
+  const bool positional = named && header.size() == 2 && index_of(column) < 0 && !want_body && !other_signal;
   const long tcol = positional ? 0 : index_of("t_s") >= 0 ? index_of("t_s") : index_of("time_s");
   if (tcol < 0) need("t_s", "the time in s");
   const std::size_t ct = static_cast<std::size_t>(tcol), cx = positional ? 1 : need(column, "the signal, --column");
