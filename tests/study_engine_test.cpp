@@ -243,3 +243,47 @@ TEST_CASE("every file a study run writes is one its stage kind declares (StageKi
     CHECK(files > 20);
   }
 }
+
+TEST_CASE("a stage that fails during its commit leaves no table under the old version's key", "[study][resume][hardening]") {
+  // Failed before the fix: the old sidecar (the cache's key) stayed beside
+  // the new table, so going back to the old study with --resume took the
+  // new table for the old one's.
+  const fs::path d = raisc::test::scratch("commit_key");
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string study = (d / "k.yaml").string();
+  auto write_study = [&](int reps) {
+    std::ofstream(study) << "raisc: study\nname: k\nseed: 1\nbase: {simulation: {duration: 1, settle_time: 0.2}}\nstages:\n"
+                            "  - {name: s, summary: true, sweep: {replicates: " << reps << "}}\n";
+  };
+  const fs::path out = d / "out";
+  auto run = [&](const std::string& extra) {
+    const std::string cmd = std::string(RAISC_BINARY) + " run " + study + " --out " + out.string() + extra + " > /dev/null 2>&1";
+    return WEXITSTATUS(std::system(cmd.c_str()));
+  };
+  auto rows = [&] {
+    std::ifstream in(out / "s.csv");
+    int n = 0;
+    for (std::string line; std::getline(in, line);) ++n;
+    return n - 1;
+  };
+  write_study(2);
+  REQUIRE(run("") == 0);
+  REQUIRE(rows() == 2);
+  fs::copy_file(out / "s_summary.csv", d / "keep.csv");
+  fs::copy_file(out / "s_summary.csv.json", d / "keep.csv.json");
+  // Version 2 commits its table, then cannot write its summary (a directory there).
+  write_study(3);
+  fs::remove(out / "s_summary.csv");
+  fs::create_directory(out / "s_summary.csv");
+  CHECK(run("") == 1);
+  CHECK(rows() == 3);
+  CHECK_FALSE(fs::exists(out / "s.csv.json"));
+  // Back to version 1, its summary as it was: the stage is recomputed.
+  fs::remove(out / "s_summary.csv");
+  fs::copy_file(d / "keep.csv", out / "s_summary.csv");
+  fs::copy_file(d / "keep.csv.json", out / "s_summary.csv.json", fs::copy_options::overwrite_existing);
+  write_study(2);
+  CHECK(run(" --resume") == 0);
+  CHECK(rows() == 2);
+}

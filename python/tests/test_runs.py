@@ -48,6 +48,22 @@ def test_metrics_equal_the_cli(raisc_bin, args, set):
     assert run.road_seed == int(want["road_seed"], 0)
 
 
+def test_preview_runs_as_the_cli_and_refuses_a_design_without_it(raisc_bin):
+    """Road preview (docs/preview.md) through the package: the CLI's numbers, lanes equal to runs alone, and the
+    CLI's refusal as a ConfigError naming the key."""
+    set = {"controller.type": "lqr", "road.class": "C", "simulation.duration": 3.0, "preview.horizon_s": 0.2}
+    want = cli_metrics(raisc_bin, *[a for k, v in set.items() for a in ("--set", f"{k}={v}")])
+    run = raisc.simulate(set=set)
+    for name, value in run.metrics.items():
+        assert same_digits(want[name], value), (name, want[name], value)
+    many = raisc.simulate_many([{"simulation": {"seed": s}} for s in (1, 2, 3)], threads=2, set=set)
+    alone = [raisc.simulate({"simulation": {"seed": s}}, set=set) for s in (1, 2, 3)]
+    assert [m.metrics for m in many] == [a.metrics for a in alone]
+    assert raisc.simulate(set={**set, "preview.horizon_s": 0.0}).metrics["rms_body_acc_m_s2"] > run.metrics["rms_body_acc_m_s2"]
+    with pytest.raises(raisc.ConfigError, match="preview.horizon_s = 0.2: controller skyhook cannot use road preview"):
+        raisc.simulate(set={**set, "controller.type": "skyhook"})
+
+
 def test_config_dict_and_config_agree():
     cfg = {"road": {"type": "iso", "class": "B"}, "simulation": {"duration": 2.0, "seed": 3},
            "controller": {"type": "lqr"}}

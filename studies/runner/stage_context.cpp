@@ -132,8 +132,14 @@ bool cached(const std::string& table, const std::string& hash) {
   if (!side.contains("files")) return true;
   if (!side["files"].is_array()) return false;
   const fs::path dir = fs::path(table).parent_path();
-  for (const auto& f : side["files"])
+  for (const auto& f : side["files"]) {
     if (!f.is_string() || !fs::exists(dir / f.get<std::string>())) return false;
+    // Each file's own sidecar, of this stage version, whole.
+    const fs::path fj = dir / (f.get<std::string>() + ".json");
+    if (!fs::exists(fj)) return false;
+    const auto own = nlohmann::json::parse(read_file(fj.string()), nullptr, false);
+    if (own.is_discarded() || !own.is_object() || own.value("stage_hash", std::string()) != hash) return false;
+  }
   return true;
 }
 

@@ -77,6 +77,13 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
       out.stages.push_back(c);
       continue;
     }
+    // The stage is recomputed: its old sidecar, the cache's key, goes
+    // first, so that a run that fails half-way through the commit never
+    // leaves new tables under the old version's key.
+    if (ranks.root()) {
+      std::error_code ec;
+      fs::remove(table + ".json", ec);
+    }
     share_stage_inputs(cx, st);  // the other ranks never open the output directory
     cx.load = LoadReport();
     const auto t0 = std::chrono::steady_clock::now();
@@ -84,13 +91,17 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
     r.load = cx.load;
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // Every file of the stage has its provenance: the stage's sidecar beside
-    // each of its other files too (the cache check reads the table's only).
-    if (ranks.root() && fs::exists(table + ".json"))
+    // each of its other files too, each written whole (atomically); the
+    // cache check reads them all, so a kill between two leaves the stage to
+    // be recomputed.
+    if (ranks.root() && fs::exists(table + ".json")) {
+      const std::string side = read_file(table + ".json");
       for (const auto& f : r.files) {
         const bool own = fs::exists(f + ".json") &&
                          read_file(f + ".json").find("\"stage_hash\": \"" + hash + "\"") != std::string::npos;
-        if (f != table && !own) fs::copy_file(table + ".json", f + ".json", fs::copy_options::overwrite_existing);
+        if (f != table && !own) write_file_atomically(f + ".json", [&](std::ostream& os) { os << side; });
       }
+    }
     ranks.barrier();  // the stage's files are committed before any rank reads them
     out.any_failed = ranks.broadcast_flag(out.any_failed || r.failed > 0);
     out.stages.push_back(r);
