@@ -4,9 +4,11 @@
 // which rule, write nothing, and never crash.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -546,4 +548,57 @@ TEST_CASE("round 2: a body-acceleration model does not read a wheel-acceleration
   const auto ok = raisc_cli("classify --model body.yaml --in plain.csv --speed 40 --out c.csv", d.string());
   INFO(ok.out);
   CHECK(ok.code == 0);
+}
+
+TEST_CASE("round 2: an output directory that cannot be written is exit 1, a failed write", "[hardening][study]") {
+  // Failed before the fix: the output lock's open failure was a refused
+  // input, exit 2 (docs: 2 is bad input, 1 a failed write). /sys exists
+  // and cannot be written, even by root.
+  const bool writable = !fs::is_directory("/sys") || [] {
+    const int fd = ::open("/sys/.raisc_probe", O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd < 0) return false;
+    ::close(fd);
+    ::unlink("/sys/.raisc_probe");
+    return true;
+  }();
+  if (writable) {
+    WARN("skipped: no existing unwritable directory (/sys) on this machine");
+    return;
+  }
+  const fs::path d = raisc::test::scratch("unwritable_out");
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string study = tiny_study(d);
+  const auto r = raisc_cli("run " + study + " --out /sys", d.string());
+  INFO(r.out);
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::Contains("/sys/.lock") && Catch::Contains("not writable"));
+}
+
+TEST_CASE("round 2: two outputs on one file are refused before the work", "[hardening][cli]") {
+  // Failed before the fix: refused at the commit, after the run (a 3000 s
+  // simulation, a whole tuning) had been done.
+  const fs::path d = raisc::test::scratch("outputs_apart");
+  fs::remove_all(d);
+  fs::create_directories(d);
+  struct Case {
+    std::string args, says;
+  };
+  for (const Case& k : std::vector<Case>{
+           {"simulate --set simulation.duration=3000 --metrics m.csv --trace m.csv", "--trace and --metrics name one file"},
+           {"simulate --set simulation.duration=3000 --metrics m.csv --trace m.csv.json", "is the sidecar of --metrics"},
+           {"tune --controller skyhook --road B --swarm 50 --iterations 100 --out db.yaml --metrics db.yaml",
+            "--out and --metrics name one file"},
+           {"tune --controller skyhook --road B --swarm 50 --iterations 100 --metrics m.csv --log m.csv.json", "is the sidecar of --metrics"},
+           {"pareto --model h2 --road C --objectives rms_body_acc,sigma3_tire_load_ratio --population 200 --generations 500 --out f.csv --summary f.csv",
+            "--out and --summary name one file"}}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = raisc_cli(k.args, d.string());
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    INFO(k.args << " -> " << r.out);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.out, Catch::Contains(k.says));
+    CHECK(s < 2.0);
+    CHECK(fs::is_empty(d));
+  }
 }

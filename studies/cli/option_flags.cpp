@@ -1,4 +1,6 @@
 #include "studies/cli/option_flags.hpp"
+#include <vector>
+#include <filesystem>
 
 #include <sstream>
 
@@ -59,6 +61,28 @@ void OptionFlags::apply() const {
   set_then_validate(given, validate_, [&](std::size_t i, const std::string& message) {
     throw ConfigError(i == given.size() ? message : labels[i] + ": " + message);
   });
+}
+
+void check_outputs_apart(std::initializer_list<std::pair<std::string, std::string>> outputs) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<std::string, fs::path>> files;
+  for (const auto& [flag, path] : outputs) {
+    if (path.empty() || path == "-") continue;
+    std::error_code ec;
+    files.emplace_back(flag, fs::weakly_canonical(fs::absolute(path, ec), ec));
+  }
+  for (std::size_t i = 0; i < files.size(); ++i)
+    for (std::size_t j = 0; j < files.size(); ++j) {
+      if (i == j) continue;
+      const auto& [a, pa] = files[i];
+      const auto& [b, pb] = files[j];
+      if (i < j && pa == pb)
+        throw ConfigError(a + " and " + b + " name one file (" + pa.string() +
+                          "): two outputs of one command need two files");
+      if (pa.string() == pb.string() + ".json")
+        throw ConfigError(a + " " + pa.string() + ": is the sidecar of " + b +
+                          "'s file (a table's provenance is TABLE.json): two outputs of one command on one file");
+    }
 }
 
 }  // namespace raisc::cli

@@ -4,9 +4,11 @@
 // name the key registers), so a study stage's section and the subcommand
 // read the same keys with the same rules. Help text shows unit and default.
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -29,5 +31,11 @@ class OptionFlags {
   std::map<std::string, std::string> given_;  ///< flag -> value text (stable addresses for CLI11)
   std::map<std::string, CLI::Option*> options_;
 };
+
+/// A command's output files (flag, path as parsed or at its default),
+/// refused before any work when two of them are one file or one is
+/// another's sidecar (TABLE.json): ConfigError naming both flags (exit 2).
+/// '' (not requested) and '-' (a standard stream) are not files.
+void check_outputs_apart(std::initializer_list<std::pair<std::string, std::string>> outputs);
 
 }  // namespace raisc::cli

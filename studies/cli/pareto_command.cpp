@@ -50,6 +50,7 @@ void add_pareto(CLI::App& app, int& exit_code) {
   cmd->add_option("--log", opt->files.log, "generation log CSV");
   cmd->callback([opt, flags, &exit_code] {
     flags->apply();
+    check_outputs_apart({{"--out", opt->files.front}, {"--summary", opt->files.summary}, {"--log", opt->files.log}});
     if (opt->workflow.model != "h2" && opt->scenario.controller.empty() && opt->scenario.config_file.empty())
       throw ConfigError("--controller is required: the design whose front is computed (one of " +
                         joined(tuned_controller_types()) + "), or --model h2 for the reference front");

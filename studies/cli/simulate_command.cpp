@@ -7,6 +7,7 @@
 #include "core/scenario/run_scenario.hpp"
 #include "core/scenario/metric_columns.hpp"
 #include "studies/cli/commands.hpp"
+#include "studies/cli/option_flags.hpp"
 #include "studies/cli/provenance.hpp"
 #include "studies/runner/stage_context.hpp"
 #include "studies/runner/stage_kinds.hpp"
@@ -49,6 +50,7 @@ void add_simulate(CLI::App& app, int& exit_code) {
     for (const CLI::Option* o : {trace_opt, metrics_opt, print_opt})
       if (o->count() > 0 && o->as<std::string>().empty())
         throw ConfigError(o->get_name() + " '': an empty path (give a file, or - for the standard stream)");
+    check_outputs_apart({{"--trace", opt->trace_file}, {"--metrics", opt->metrics_file}, {"--print-config", opt->print_config}});
     ConfigSources src;
     ScenarioConfig cfg = opt->scenario.resolve(src);
     const SimulatedRun sim = simulate_run(cfg, std::nullopt, {!opt->trace_file.empty(), false});

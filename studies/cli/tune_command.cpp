@@ -60,6 +60,8 @@ void add_tune(CLI::App& app, int& exit_code) {
   cmd->add_option("--table", opt->files.gains, "gains table CSV (parameter, range, ours, paper)");
   cmd->callback([opt, flags, &exit_code] {
     flags->apply();
+    check_outputs_apart({{"--out", opt->files.database}, {"--metrics", opt->files.table}, {"--log", opt->files.log},
+                         {"--table", opt->files.gains}});
     if (opt->scenario.controller.empty() && opt->scenario.config_file.empty())
       throw ConfigError("--controller is required: the design whose gains are tuned (one of " +
                         joined(tuned_controller_types()) + ")");

@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "core/config/config_error.hpp"
@@ -16,10 +17,15 @@ namespace raisc {
 
 OutputLock::OutputLock(const std::string& dir) {
   const std::string path = dir + "/.lock";
+  // A link or a FIFO there is a refused input (ConfigError, exit 2); a
+  // directory that cannot be written is a failed write (exit 1, as for
+  // every output).
   try {
     fd_ = open_own_file(path, O_RDWR | O_CREAT);
-  } catch (const std::exception& e) {
+  } catch (const ConfigError& e) {
     throw ConfigError(std::string(e.what()) + " (the output lock)");
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string(e.what()) + " (the output lock: the output directory is not writable)");
   }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
