@@ -7,6 +7,8 @@
 //   bench_preview [seconds simulated per run, default 20]
 //
 // Each lane's result is checked equal to its run alone (bits) first.
+#include <malloc.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -66,6 +68,13 @@ Cost measure(double horizon, double duration) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // glibc returns a freed large buffer (a lane group's road tables) to the
+  // system and maps a fresh one for the next group; on a VM whose page
+  // faults are slow that cost (about 3.5 ms a run here) swamped the lanes'
+  // figures and depended on the order of the measurements. Kept on the heap,
+  // every group reuses the pages, and each figure is the loop's own.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const double duration = argc > 1 ? std::atof(argv[1]) : 20.0;
   if (!(duration > 1.0 && duration <= 1000.0)) {
     std::fprintf(stderr, "usage: bench_preview [seconds 1..1000]\n");
@@ -74,7 +83,7 @@ int main(int argc, char** argv) {
   std::printf("bench_preview: lqr, groups of %d lanes, %g s a run, dt 1e-4 s, 5 kHz control, class C at 40 km/h, one core; "
               "wall per run, best of 3\n",
               lane_count(), duration);
-  (void)measure(0.2, duration);  // warm-up: the first groups of a process run slower
+  (void)measure(0.2, duration);  // warm-up
   const Cost none = measure(0.0, duration);
   for (const double h : {0.0, 0.05, 0.1, 0.2, 0.5}) {
     const Cost c = h == 0.0 ? none : measure(h, duration);
