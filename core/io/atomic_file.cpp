@@ -79,6 +79,11 @@ void rename_into_place(const std::string& tmp, const std::string& path) {
 
 }  // namespace
 
+bool same_output_file(const std::string& a, const std::string& b) {
+  std::error_code ea, eb;
+  return fs::weakly_canonical(fs::absolute(a, ea), ea) == fs::weakly_canonical(fs::absolute(b, eb), eb);
+}
+
 int open_own_file(const std::string& path, int flags, mode_t mode) {
   const int fd = ::open(path.c_str(), flags | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, mode);
   if (fd < 0) {
@@ -141,11 +146,8 @@ std::vector<std::string> AtomicFileSet::targets() const {
 void AtomicFileSet::add(const std::string& path, const std::string& content) {
   // Two outputs on one file (--metrics m.csv --trace m.csv, or an output on
   // another's sidecar name): refused before anything is committed.
-  std::error_code ec;
-  const fs::path key = fs::weakly_canonical(fs::absolute(path, ec), ec);
   for (const auto& [tmp, target] : staged_) {
-    std::error_code e2;
-    if (fs::weakly_canonical(fs::absolute(target, e2), e2) == key)
+    if (same_output_file(path, target))
       throw ConfigError(path + ": given for two outputs of one command (also " + target +
                         "; a table's sidecar is TABLE.json): each output needs its own file");
   }

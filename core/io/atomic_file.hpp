@@ -26,6 +26,11 @@ int open_own_file(const std::string& path, int flags, mode_t mode = 0644);
 /// holds the directory's output lock. Returns what it removed.
 std::vector<std::string> remove_leftover_temporaries(const std::string& dir);
 
+/// Whether two output paths name one file (each made absolute and
+/// canonical as far as it exists): the rule of AtomicFileSet::add and of a
+/// command's check of its outputs before its work.
+bool same_output_file(const std::string& a, const std::string& b);
+
 /// Calls write(stream) on a temporary file and renames it to `path`.
 /// Throws std::runtime_error naming the path and the reason (errno text)
 /// when the file cannot be written; the temporary is removed on failure.

@@ -183,8 +183,8 @@ void run_group(const Group& g, std::vector<SimResult>& out, const std::vector<st
   // its hold's middle on: the sensor keeps `lag` more.
   const int points = first.preview_points;
   const long preview_every = points > 0 ? first.preview.update_every(sp.control_period) : 1;
-  const int lag = static_cast<int>((preview_every - 1) / 2);
-  const int np = points > 0 ? points + lag : 0;
+  const int np = first.preview.sensor_points(first.speed, sp.control_period);  // what each lane's sensor keeps
+  const int lag = np - points;
   std::vector<W> ring(static_cast<std::size_t>(2 * np));
   std::vector<PreviewSensor> ahead;
   int head = 0;

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <tuple>
 
-#include "core/config/value_rules.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/estimation/estimator.hpp"
 #include "core/road/iso8608.hpp"
@@ -153,18 +152,16 @@ std::string ScenarioConfig::validate() const {
     if (!e.empty()) return e;
   if (preview.on()) {
     if (auto e = check_preview(preview, road.speed(), simulation.control_period); !e.empty()) return e;
-    const std::string key = preview.horizon_m > 0.0 ? "preview.horizon_m" : "preview.horizon_s";
-    const double given = preview.horizon_m > 0.0 ? preview.horizon_m : preview.horizon_s;
     const ControllerKind* k = find_controller_kind(controller.type);
     if (k && !k->preview) {
       std::string can;
       for (const auto& d : controller_kinds())
         if (d.preview) can += (can.empty() ? "" : ", ") + d.name;
-      return key + " = " + rules::fmt(given) + ": controller " + controller.type +
+      return preview.horizon_given() + ": controller " + controller.type +
              " cannot use road preview (designs that can: " + can + "; preview.horizon_s: 0 turns it off)";
     }
     if (vehicle.layout != VehicleLayout::quarter)
-      return key + " = " + rules::fmt(given) + ": road preview runs on the quarter car only so far (vehicle.layout = " +
+      return preview.horizon_given() + ": road preview runs on the quarter car only so far (vehicle.layout = " +
              to_string(vehicle.layout) + ", docs/preview.md)";
   }
   if (auto e = sensors.validate(simulation.control_period); !e.empty()) return e;

@@ -60,6 +60,12 @@ std::string PreviewParams::validate() const {
 
 double PreviewParams::horizon(double speed) const { return horizon_m > 0.0 ? horizon_m / speed : horizon_s; }
 
+const char* PreviewParams::horizon_key() const { return horizon_m > 0.0 ? "preview.horizon_m" : "preview.horizon_s"; }
+
+std::string PreviewParams::horizon_given() const {
+  return std::string(horizon_key()) + " = " + fmt(horizon_m > 0.0 ? horizon_m : horizon_s);
+}
+
 int PreviewParams::points(double speed, double dt) const {
   if (!on()) return 0;
   return static_cast<int>(std::lround(horizon(speed) / dt)) + 1;
@@ -83,13 +89,11 @@ double PreviewParams::reach(double speed) const {
 
 std::string check_preview(const PreviewParams& p, double speed, double dt) {
   if (!p.on()) return {};
-  const char* key = p.horizon_m > 0.0 ? "preview.horizon_m" : "preview.horizon_s";
-  const double given = p.horizon_m > 0.0 ? p.horizon_m : p.horizon_s;
-  if (!(speed > 0.0))
-    return std::string(key) + " = " + fmt(given) + ": road preview needs a moving car (road.speed_kmh > 0)";
+  const std::string given = p.horizon_given();
+  if (!(speed > 0.0)) return given + ": road preview needs a moving car (road.speed_kmh > 0)";
   const double h = p.horizon(speed);
   if (h < 0.5 * dt)
-    return std::string(key) + " = " + fmt(given) + ": the horizon (" + fmt(h) +
+    return given + ": the horizon (" + fmt(h) +
            " s) must be 0 or at least half a controller period (simulation.control_period = " + fmt(dt) + " s)";
   if (p.points(speed, dt) - p.lead_points(dt) < 2)
     return "preview.lead_s = " + fmt(p.lead_s) + ": must be at least a controller period less than the horizon (" +
@@ -99,10 +103,10 @@ std::string check_preview(const PreviewParams& p, double speed, double dt) {
            fmt(1.0 / dt) + " Hz)";
   const double far = speed * (1.0 + std::abs(p.speed_error)) * (h + p.latency_s);
   if (far > p.range_m)
-    return std::string(key) + " = " + fmt(given) + ": the farthest previewed point lies " + fmt(far) +
+    return given + ": the farthest previewed point lies " + fmt(far) +
            " m ahead (horizon and latency at " + fmt(speed * 3.6) + " km/h), beyond the sensor's range (preview.range_m = " +
            fmt(p.range_m) + " m)";
-  return work_limit_message(std::string(key) + " / simulation.control_period (preview points)", h / dt + 1.0,
+  return work_limit_message(std::string(p.horizon_key()) + " / simulation.control_period (preview points)", h / dt + 1.0,
                             kMaxPreviewPoints, 16.0);
 }
 

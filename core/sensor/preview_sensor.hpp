@@ -65,6 +65,11 @@ struct PreviewParams {
   std::string validate() const;
   /// The look-ahead [s] at speed v [m/s].
   double horizon(double speed) const;
+  /// The key the horizon is given by (preview.horizon_m when it is set,
+  /// else preview.horizon_s), and it with its value for messages
+  /// ("preview.horizon_s = 0.2").
+  const char* horizon_key() const;
+  std::string horizon_given() const;
   bool on() const { return horizon_s > 0.0 || horizon_m > 0.0; }
   /// The buffer's points n + 1 (0 when off) with controller period dt [s].
   int points(double speed, double dt) const;

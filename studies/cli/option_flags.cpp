@@ -1,10 +1,10 @@
 #include "studies/cli/option_flags.hpp"
-#include <vector>
-#include <filesystem>
 
 #include <sstream>
+#include <vector>
 
 #include "core/config/config_error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/config/option_section.hpp"
 
 namespace raisc::cli {
@@ -64,23 +64,17 @@ void OptionFlags::apply() const {
 }
 
 void check_outputs_apart(std::initializer_list<std::pair<std::string, std::string>> outputs) {
-  namespace fs = std::filesystem;
-  std::vector<std::pair<std::string, fs::path>> files;
-  for (const auto& [flag, path] : outputs) {
-    if (path.empty() || path == "-") continue;
-    std::error_code ec;
-    files.emplace_back(flag, fs::weakly_canonical(fs::absolute(path, ec), ec));
-  }
-  for (std::size_t i = 0; i < files.size(); ++i)
-    for (std::size_t j = 0; j < files.size(); ++j) {
-      if (i == j) continue;
-      const auto& [a, pa] = files[i];
-      const auto& [b, pb] = files[j];
-      if (i < j && pa == pb)
-        throw ConfigError(a + " and " + b + " name one file (" + pa.string() +
-                          "): two outputs of one command need two files");
-      if (pa.string() == pb.string() + ".json")
-        throw ConfigError(a + " " + pa.string() + ": is the sidecar of " + b +
+  const std::vector<std::pair<std::string, std::string>> o(outputs);
+  auto file = [](const std::string& p) { return !p.empty() && p != "-"; };
+  for (std::size_t i = 0; i < o.size(); ++i)
+    for (std::size_t j = 0; j < o.size(); ++j) {
+      const auto& [a, pa] = o[i];
+      const auto& [b, pb] = o[j];
+      if (i == j || !file(pa) || !file(pb)) continue;
+      if (i < j && same_output_file(pa, pb))
+        throw ConfigError(a + " and " + b + " name one file (" + pa + "): two outputs of one command need two files");
+      if (same_output_file(pa, pb + ".json"))
+        throw ConfigError(a + " " + pa + ": is the sidecar of " + b +
                           "'s file (a table's provenance is TABLE.json): two outputs of one command on one file");
     }
 }

@@ -125,20 +125,29 @@ void write_sidecar(const StageContext& cx, const StudyStage& st, const std::stri
   write_file_atomically(table + ".json", [&](std::ostream& o) { o << text; });
 }
 
+namespace {
+/// FILE.json as an object, or a discarded value when it is missing or cut.
+nlohmann::json read_sidecar(const std::string& file) {
+  if (!fs::exists(file + ".json")) return nlohmann::json(nlohmann::json::value_t::discarded);
+  return nlohmann::json::parse(read_file(file + ".json"), nullptr, false);
+}
+bool of_stage(const nlohmann::json& side, const std::string& hash) {
+  return !side.is_discarded() && side.is_object() && side.value("stage_hash", std::string()) == hash;
+}
+}  // namespace
+
+bool sidecar_of(const std::string& file, const std::string& hash) { return of_stage(read_sidecar(file), hash); }
+
 bool cached(const std::string& table, const std::string& hash) {
-  if (!fs::exists(table) || !fs::exists(table + ".json")) return false;
-  const auto side = nlohmann::json::parse(read_file(table + ".json"), nullptr, false);
-  if (side.is_discarded() || !side.is_object() || side.value("stage_hash", std::string()) != hash) return false;
+  if (!fs::exists(table)) return false;
+  const auto side = read_sidecar(table);
+  if (!of_stage(side, hash)) return false;
   if (!side.contains("files")) return true;
   if (!side["files"].is_array()) return false;
   const fs::path dir = fs::path(table).parent_path();
   for (const auto& f : side["files"]) {
     if (!f.is_string() || !fs::exists(dir / f.get<std::string>())) return false;
-    // Each file's own sidecar, of this stage version, whole.
-    const fs::path fj = dir / (f.get<std::string>() + ".json");
-    if (!fs::exists(fj)) return false;
-    const auto own = nlohmann::json::parse(read_file(fj.string()), nullptr, false);
-    if (own.is_discarded() || !own.is_object() || own.value("stage_hash", std::string()) != hash) return false;
+    if (!sidecar_of((dir / f.get<std::string>()).string(), hash)) return false;  // whole, of this stage version
   }
   return true;
 }

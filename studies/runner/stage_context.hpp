@@ -44,8 +44,10 @@ StageOutcome outcome_of(const StudyStage& st);
 void write_sidecar(const StageContext& cx, const StudyStage& st, const std::string& table, const std::string& hash,
                    const std::string& start, std::size_t cases, std::size_t failed, const ScenarioConfig& resolved,
                    const std::vector<std::string>& files = {});
+/// FILE.json is whole and names the stage version `hash`.
+bool sidecar_of(const std::string& file, const std::string& hash);
 /// The stage's sidecar (written last, after every output) names this hash,
-/// and every output file it lists is there.
+/// and every output file it lists is there with a sidecar of this hash.
 bool cached(const std::string& table, const std::string& hash);
 
 /// What a stage consumes from earlier stages, read once per stage: the

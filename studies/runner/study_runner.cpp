@@ -96,11 +96,8 @@ StudyOutcome run_study(const StudySpec& s, const StudyRunOptions& o) {
     // be recomputed.
     if (ranks.root() && fs::exists(table + ".json")) {
       const std::string side = read_file(table + ".json");
-      for (const auto& f : r.files) {
-        const bool own = fs::exists(f + ".json") &&
-                         read_file(f + ".json").find("\"stage_hash\": \"" + hash + "\"") != std::string::npos;
-        if (f != table && !own) write_file_atomically(f + ".json", [&](std::ostream& os) { os << side; });
-      }
+      for (const auto& f : r.files)
+        if (f != table && !sidecar_of(f, hash)) write_file_atomically(f + ".json", [&](std::ostream& os) { os << side; });
     }
     ranks.barrier();  // the stage's files are committed before any rank reads them
     out.any_failed = ranks.broadcast_flag(out.any_failed || r.failed > 0);

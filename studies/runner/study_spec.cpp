@@ -1,6 +1,7 @@
 #include "studies/runner/study_spec.hpp"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -471,18 +472,18 @@ StudySpec load_study_checked(const std::string& file, const std::string& profile
   const YAML::Node stages = doc["stages"];
   if (!stages || !stages.IsSequence() || stages.size() == 0) yaml_fail(doc, file, "stages: expected a non-empty list");
   std::vector<StudyStage> parsed;
+  // Two stages on one output file would overwrite one table with the other
+  // (`s` with summary: true and a stage `s_summary`): refused here, so that
+  // check and run both refuse it before any stage runs.
+  std::map<std::string, std::size_t> writer;  // output file -> the stage (index in parsed) that writes it
   for (std::size_t si = 0; si < stages.size(); ++si) {
     StudyStage st = parse_stage(stages[si], si, file, s, parsed);
-    // Two stages on one output file would overwrite one table with the
-    // other (`s` with summary: true and a stage `s_summary`): refused here,
-    // so that check and run both refuse it before any stage runs.
     for (const std::string& f : find_stage_kind(st.kind)->outputs(st))
-      for (const StudyStage& p : parsed) {
-        const auto theirs = find_stage_kind(p.kind)->outputs(p);
-        if (std::find(theirs.begin(), theirs.end(), f) != theirs.end())
-          yaml_fail(stages[si]["name"] ? stages[si]["name"] : stages[si], file,
-                    "stage " + st.name + " would write " + f + ", which stage " + p.name + " (" + p.kind +
-                        ") writes too: rename one of them");
+      if (const auto [at, fresh] = writer.emplace(f, parsed.size()); !fresh) {
+        const StudyStage& p = parsed[at->second];
+        yaml_fail(stages[si]["name"] ? stages[si]["name"] : stages[si], file,
+                  "stage " + st.name + " would write " + f + ", which stage " + p.name + " (" + p.kind +
+                      ") writes too: rename one of them");
       }
     parsed.push_back(std::move(st));
   }
